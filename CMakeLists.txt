@@ -1,0 +1,59 @@
+cmake_minimum_required(VERSION 3.20)
+project(chuteperf VERSION 0.1.0 LANGUAGES C
+        DESCRIPTION "Parachute performance by the method of Haak, AFFDL-TR-66-103")
+
+set(CMAKE_C_STANDARD 11)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+include(GNUInstallDirs)
+
+option(CHUTEPERF_WERROR "Treat warnings as errors" ON)
+option(CHUTEPERF_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(GSL REQUIRED IMPORTED_TARGET gsl)
+pkg_check_modules(INIH REQUIRED IMPORTED_TARGET inih)
+pkg_check_modules(UDUNITS REQUIRED IMPORTED_TARGET udunits)
+
+# Warnings for everything the project builds.
+add_compile_options(-Wall -Wextra -Wshadow -Wstrict-prototypes -Wmissing-prototypes
+                    -Wformat=2 -Wno-format-nonliteral)
+if(CHUTEPERF_WERROR)
+  add_compile_options(-Werror)
+endif()
+add_compile_definitions(_POSIX_C_SOURCE=200809L _XOPEN_SOURCE=700)
+if(CHUTEPERF_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Where plugins are installed, absolute and relative to the prefix (the
+# program finds them relative to itself, so an installed tree can be moved).
+set(CHUTEPERF_PLUGIN_RELDIR "${CMAKE_INSTALL_LIBDIR}/chuteperf/plugins")
+set(CHUTEPERF_PLUGIN_DIR "${CMAKE_INSTALL_FULL_LIBDIR}/chuteperf/plugins")
+
+# Build tree layout: build/chuteperf and build/plugins/<id>.so, so the program
+# finds its plugins in the build tree with no environment variable.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}")
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
+set(CHUTEPERF_PLUGIN_BUILD_DIR "${CMAKE_BINARY_DIR}/plugins")
+
+# Installed binaries find libchuteperf relative to themselves.
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+
+add_subdirectory(sdk)
+add_subdirectory(host)
+add_subdirectory(plugins)
+
+install(FILES README.md LICENSE DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(DIRECTORY conf/ DESTINATION ${CMAKE_INSTALL_DATADIR}/chuteperf/conf)
+
+include(CTest)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()

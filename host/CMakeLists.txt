@@ -1,0 +1,16 @@
+# The host as a static core library (the tests link it) plus a thin main.c.
+add_library(chuteperf_core STATIC
+  builtin_descent.c builtin_inflation.c chain.c cli.c config.c loader.c report.c
+  suggest.c units.c)
+target_include_directories(chuteperf_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(chuteperf_core PUBLIC chuteperf PkgConfig::INIH PkgConfig::UDUNITS
+                      ${CMAKE_DL_LIBS} m)
+target_compile_definitions(chuteperf_core PRIVATE
+  CHUTEPERF_VERSION="${PROJECT_VERSION}"
+  CHUTEPERF_PLUGIN_DIR="${CHUTEPERF_PLUGIN_DIR}"
+  CHUTEPERF_RELATIVE_PLUGIN_DIR="${CHUTEPERF_PLUGIN_RELDIR}")
+
+add_executable(chuteperf_exe main.c)
+set_target_properties(chuteperf_exe PROPERTIES OUTPUT_NAME chuteperf)
+target_link_libraries(chuteperf_exe PRIVATE chuteperf_core)
+install(TARGETS chuteperf_exe RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

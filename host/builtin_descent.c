@@ -1,0 +1,75 @@
+/* Built-in stage `descent`: rate of descent (Eqn 6) and total time down
+ * (Eqn 7). */
+#include "builtin.h"
+
+#include "chuteperf/physics.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+static const chute_param descent_params[] = {CHUTE_PARAM_END};
+
+typedef struct descent {
+    chute_host host;
+    double weight_n; /* W_total = W_b + W_p */
+    double d_o_m;
+    double cd0;
+} descent;
+
+static int descent_create(const chute_host *host, const chute_system *sys, const void *config,
+                          void **self, char *err, size_t errlen)
+{
+    (void)config;
+    descent *s = calloc(1, sizeof *s);
+    if (!s) {
+        snprintf(err, errlen, "out of memory");
+        return CHUTE_ERR_MEMORY;
+    }
+    s->host = *host;
+    s->weight_n = (sys->load_mass_kg + sys->parachute_mass_kg) * CHUTE_G0;
+    s->d_o_m = sys->nominal_diameter_m;
+    s->cd0 = sys->cd0;
+    *self = s;
+    return CHUTE_OK;
+}
+
+static int descent_run(void *self, chute_state *st, char *err, size_t errlen)
+{
+    const descent *s = self;
+    if (st->phase != CHUTE_PHASE_OPEN) {
+        snprintf(err, errlen, "the descent begins when the canopy is open: put 'inflation' (or "
+                              "another inflation stage) before 'descent' in the chain");
+        return CHUTE_ERR_INPUT;
+    }
+    /* Eqn 6: rho_ave is the mean of the densities at the release altitude
+     * and the landing zone (method notes; the density at mid-height differs
+     * by under 0.1 %). */
+    double rho_lz = s->host.density(s->host.ctx, st->landing_altitude_m);
+    double rho_ave = 0.5 * (st->rho_kgm3 + rho_lz);
+    st->v_e_ms = chute_descent_velocity(s->weight_n, s->d_o_m, s->cd0, rho_ave);
+    /* Eqn 7: the report's 1500 ft is the height of release above the
+     * landing zone; no altitude is lost during the opening. */
+    st->t_t_s = chute_time_down(st->t_o_s, st->release_altitude_m - st->landing_altitude_m,
+                                st->v_e_ms);
+    st->v_load_ms = st->v_e_ms;
+    st->t_s = st->t_t_s;
+    st->phase = CHUTE_PHASE_DOWN;
+    st->have |= CHUTE_HAVE_V_E | CHUTE_HAVE_T_T;
+    return CHUTE_OK;
+}
+
+static void descent_destroy(void *self)
+{
+    free(self);
+}
+
+const chute_plugin builtin_descent = {
+    CHUTE_ABI_HEADER(chute_plugin),
+    "descent",
+    "rate of descent (Eqn 6) and total time down (Eqn 7)",
+    descent_params,
+    0,
+    descent_create,
+    descent_run,
+    descent_destroy};

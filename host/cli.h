@@ -1,0 +1,16 @@
+/* The chuteperf command line.  main.c only calls cli_main, so the tests can
+ * drive every command in-process. */
+#ifndef CHUTEPERF_CLI_H
+#define CHUTEPERF_CLI_H
+
+/* Exit statuses. */
+enum {
+    CLI_OK = 0,          /* every case computed */
+    CLI_CASE_FAILED = 1, /* the input was valid but at least one case failed */
+    CLI_BAD_INPUT = 2,   /* usage, system file or plugin error: nothing computed */
+    CLI_IO_ERROR = 3     /* the results could not be written */
+};
+
+int cli_main(int argc, char **argv);
+
+#endif

@@ -1,0 +1,815 @@
+#include "config.h"
+
+#include "chuteperf/physics.h"
+#include "suggest.h"
+
+#include <errno.h>
+#include <ini.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+/* ---- The host's own sections ------------------------------------------- */
+
+#define SYS_OFF(field) offsetof(chute_system, field)
+
+static const char *const canopy_types[] = {"extended_skirt", "flat_circular",
+                                           "hemispherical", NULL};
+
+static const chute_param load_table[] = {
+    {"weight", "weight of the suspended load, W_b (a mass: lb, kg; or a force: lbf, N)",
+     CHUTE_PARAM_REAL, CHUTE_DIM_MASS, CHUTE_PARAM_REQUIRED, 1e-3, 1e7, 0, NULL,
+     SYS_OFF(load_mass_kg)},
+    {"drag_area", "drag area of the suspended load, (C_D S)_b", CHUTE_PARAM_REAL,
+     CHUTE_DIM_AREA, CHUTE_PARAM_REQUIRED, 0, 1e4, 0, NULL, SYS_OFF(load_drag_area_m2)},
+    CHUTE_PARAM_END};
+
+static const chute_param canopy_table[] = {
+    {"type", "canopy type: selects the filling equation (Eqn 3 or Eqn 18)", CHUTE_PARAM_ENUM,
+     CHUTE_DIM_NONE, CHUTE_PARAM_REQUIRED, 0, 2, 0, canopy_types, SYS_OFF(canopy_type)},
+    {"nominal_diameter", "nominal canopy diameter, D_o = sqrt(4 S_o / pi)", CHUTE_PARAM_REAL,
+     CHUTE_DIM_LENGTH, CHUTE_PARAM_REQUIRED, 0.01, 1000, 0, NULL, SYS_OFF(nominal_diameter_m)},
+    {"drag_coefficient", "drag coefficient on the surface area S_o, C_Do", CHUTE_PARAM_REAL,
+     CHUTE_DIM_NONE, CHUTE_PARAM_REQUIRED, 0.01, 3, 0, NULL, SYS_OFF(cd0)},
+    {"canopy_weight", "weight of the canopy only, W_c", CHUTE_PARAM_REAL, CHUTE_DIM_MASS,
+     CHUTE_PARAM_REQUIRED, 1e-4, 1e6, 0, NULL, SYS_OFF(canopy_mass_kg)},
+    {"parachute_weight", "weight of the complete parachute, W_p", CHUTE_PARAM_REAL,
+     CHUTE_DIM_MASS, CHUTE_PARAM_REQUIRED, 1e-4, 1e6, 0, NULL, SYS_OFF(parachute_mass_kg)},
+    {"pack_drag_area", "drag area of the deployment bag or uninflated canopy, (C_D S)_c",
+     CHUTE_PARAM_REAL, CHUTE_DIM_AREA, CHUTE_PARAM_REQUIRED, 0, 1e4, 0, NULL,
+     SYS_OFF(pack_drag_area_m2)},
+    {"k_factor", "dimensionless factor K of the opening force, Eqn 4", CHUTE_PARAM_REAL,
+     CHUTE_DIM_NONE, CHUTE_PARAM_REQUIRED, 0.01, 10, 0, NULL, SYS_OFF(k_factor)},
+    CHUTE_PARAM_END};
+
+static const chute_param lines_table[] = {
+    {"count", "number of suspension lines, Z", CHUTE_PARAM_INT, CHUTE_DIM_NONE,
+     CHUTE_PARAM_REQUIRED, 1, 10000, 0, NULL, SYS_OFF(line_count)},
+    {"strength", "breaking strength of one suspension line, P'", CHUTE_PARAM_REAL,
+     CHUTE_DIM_FORCE, CHUTE_PARAM_REQUIRED, 1e-3, 1e8, 0, NULL, SYS_OFF(line_strength_n)},
+    {"length", "suspension line length, L_s", CHUTE_PARAM_REAL, CHUTE_DIM_LENGTH,
+     CHUTE_PARAM_REQUIRED, 0.01, 1000, 0, NULL, SYS_OFF(line_length_m)},
+    {"elongation", "elongation of the lines at rated strength, xi' (\"32 %\")",
+     CHUTE_PARAM_REAL, CHUTE_DIM_NONE, CHUTE_PARAM_REQUIRED, 1e-4, 2, 0, NULL,
+     SYS_OFF(line_elongation)},
+    {"riser_length", "riser length L_R, added to the lines during deployment",
+     CHUTE_PARAM_REAL, CHUTE_DIM_LENGTH, CHUTE_PARAM_DEFAULT, 0, 1000, 0, NULL,
+     SYS_OFF(riser_length_m)},
+    CHUTE_PARAM_END};
+
+/* [system] and [conditions] hold strings and lists: parsed by hand below,
+ * described by these tables. */
+static const chute_param system_table[] = {
+    {"name", "the system's name, as the report names it", CHUTE_PARAM_REAL, CHUTE_DIM_NONE,
+     CHUTE_PARAM_REQUIRED, 0, 0, 0, NULL, 0},
+    {"chain", "the stages in deployment order, comma-separated method ids", CHUTE_PARAM_REAL,
+     CHUTE_DIM_NONE, CHUTE_PARAM_REQUIRED, 0, 0, 0, NULL, 0},
+    CHUTE_PARAM_END};
+
+static const chute_param conditions_table[] = {
+    {"release_altitudes", "release altitudes above mean sea level, a comma-separated list",
+     CHUTE_PARAM_REAL, CHUTE_DIM_LENGTH, CHUTE_PARAM_REQUIRED, -1000, 80000, 0, NULL, 0},
+    {"height_above_ground", "height of release above the landing zone (1500 ft in the report)",
+     CHUTE_PARAM_REAL, CHUTE_DIM_LENGTH, CHUTE_PARAM_REQUIRED, 0, 80000, 0, NULL, 0},
+    {"speeds", "launch speeds V_o (true airspeed), a comma-separated list", CHUTE_PARAM_REAL,
+     CHUTE_DIM_SPEED, CHUTE_PARAM_REQUIRED, 0.1, 2000, 0, NULL, 0},
+    CHUTE_PARAM_END};
+
+static const struct {
+    const char *name;
+    const chute_param *table;
+} host_sections[] = {
+    {"system", system_table}, {"conditions", conditions_table}, {"load", load_table},
+    {"canopy", canopy_table}, {"lines", lines_table}};
+#define N_HOST_SECTIONS (sizeof host_sections / sizeof host_sections[0])
+
+const chute_param *config_host_table(const char *section)
+{
+    for (size_t i = 0; i < N_HOST_SECTIONS; i++)
+        if (strcmp(host_sections[i].name, section) == 0)
+            return host_sections[i].table;
+    return NULL;
+}
+
+/* ---- Reading the file --------------------------------------------------- */
+
+typedef struct entry {
+    char *section, *key, *value;
+    int line;
+    int used;
+} entry;
+
+typedef struct section_rec {
+    char *name;
+    int line;
+} section_rec;
+
+typedef struct ini_doc {
+    const char *path;
+    FILE *f;
+    int line;         /* line the reader last returned */
+    char *err;        /* first error, "path:line: ..." */
+    size_t errlen;
+    int failed;
+    entry *entries;
+    size_t n_entries, cap_entries;
+    section_rec *sections;
+    size_t n_sections, cap_sections;
+} ini_doc;
+
+static char *xstrdup(const char *s)
+{
+    size_t n = strlen(s) + 1;
+    char *d = malloc(n);
+    if (d)
+        memcpy(d, s, n);
+    return d;
+}
+
+static void doc_fail(ini_doc *d, int line, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+
+#include <stdarg.h>
+static void doc_fail(ini_doc *d, int line, const char *fmt, ...)
+{
+    if (d->failed)
+        return;
+    d->failed = 1;
+    int n = line > 0 ? snprintf(d->err, d->errlen, "%s:%d: ", d->path, line)
+                     : snprintf(d->err, d->errlen, "%s: ", d->path);
+    if (n < 0 || (size_t)n >= d->errlen)
+        return;
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(d->err + n, d->errlen - (size_t)n, fmt, ap);
+    va_end(ap);
+}
+
+static const char *trim_left(const char *s)
+{
+    while (*s == ' ' || *s == '\t')
+        s++;
+    return s;
+}
+
+/* The line-counting reader that gives inih's handler its line numbers (the
+ * packaged inih passes none).  It also catches what inih would let through
+ * silently: NUL bytes, overlong lines (inih would split them), overlong or
+ * duplicate section names (inih truncates them). */
+static char *doc_reader(char *str, int num, void *stream)
+{
+    ini_doc *d = stream;
+    if (d->failed)
+        return NULL;
+    int i = 0, c = 0;
+    while (i < num - 1 && (c = getc(d->f)) != EOF) {
+        if (c == '\0') {
+            doc_fail(d, d->line + 1, "NUL byte in the file: a system file is text");
+            return NULL;
+        }
+        str[i++] = (char)c;
+        if (c == '\n')
+            break;
+    }
+    if (i == 0 && c == EOF) {
+        if (ferror(d->f))
+            doc_fail(d, 0, "read error: %s", strerror(errno));
+        return NULL;
+    }
+    str[i] = '\0';
+    d->line++;
+    if (str[i - 1] != '\n' && i == num - 1) {
+        int next = getc(d->f);
+        if (next != EOF && next != '\n') {
+            doc_fail(d, d->line, "line is longer than %d characters", CONFIG_MAX_LINE);
+            return NULL;
+        }
+    }
+    const char *s = trim_left(str);
+    if (*s == '[') {
+        const char *end = strchr(s, ']');
+        if (end) {
+            size_t len = (size_t)(end - s - 1);
+            if (len > 48) {
+                doc_fail(d, d->line, "section name is longer than 48 characters");
+                return NULL;
+            }
+            char name[64];
+            memcpy(name, s + 1, len);
+            name[len] = '\0';
+            for (size_t k = 0; k < d->n_sections; k++)
+                if (strcmp(d->sections[k].name, name) == 0) {
+                    doc_fail(d, d->line, "duplicate section [%s] (first at line %d)", name,
+                             d->sections[k].line);
+                    return NULL;
+                }
+            if (d->n_sections == d->cap_sections) {
+                size_t cap = d->cap_sections ? 2 * d->cap_sections : 16;
+                section_rec *ns = realloc(d->sections, cap * sizeof *ns);
+                if (!ns) {
+                    doc_fail(d, d->line, "out of memory");
+                    return NULL;
+                }
+                d->sections = ns;
+                d->cap_sections = cap;
+            }
+            d->sections[d->n_sections].name = xstrdup(name);
+            d->sections[d->n_sections].line = d->line;
+            d->n_sections++;
+        }
+    }
+    return str;
+}
+
+static int doc_handler(void *user, const char *section, const char *key, const char *value)
+{
+    ini_doc *d = user;
+    if (d->failed)
+        return 0;
+    if (!*section) {
+        doc_fail(d, d->line, "'%s' is outside any section: start the file with [system]", key);
+        return 0;
+    }
+    if (strlen(key) > 64) {
+        doc_fail(d, d->line, "[%s] key '%.20s...' is longer than 64 characters", section, key);
+        return 0;
+    }
+    for (size_t i = 0; i < d->n_entries; i++) {
+        entry *e = &d->entries[i];
+        if (strcmp(e->section, section) == 0 && strcmp(e->key, key) == 0) {
+            doc_fail(d, d->line, "[%s] duplicate key '%s' (first given at line %d)", section,
+                     key, e->line);
+            return 0;
+        }
+    }
+    if (d->n_entries == d->cap_entries) {
+        size_t cap = d->cap_entries ? 2 * d->cap_entries : 32;
+        entry *ne = realloc(d->entries, cap * sizeof *ne);
+        if (!ne) {
+            doc_fail(d, d->line, "out of memory");
+            return 0;
+        }
+        d->entries = ne;
+        d->cap_entries = cap;
+    }
+    entry *e = &d->entries[d->n_entries];
+    e->section = xstrdup(section);
+    e->key = xstrdup(key);
+    e->value = xstrdup(value);
+    e->line = d->line;
+    e->used = 0;
+    d->n_entries++;
+    if (!e->section || !e->key || !e->value) {
+        doc_fail(d, d->line, "out of memory");
+        return 0;
+    }
+    return 1;
+}
+
+static void doc_free(ini_doc *d)
+{
+    for (size_t i = 0; i < d->n_entries; i++) {
+        free(d->entries[i].section);
+        free(d->entries[i].key);
+        free(d->entries[i].value);
+    }
+    free(d->entries);
+    for (size_t i = 0; i < d->n_sections; i++)
+        free(d->sections[i].name);
+    free(d->sections);
+}
+
+static int doc_read(ini_doc *d)
+{
+    struct stat st;
+    if (stat(d->path, &st) != 0) {
+        doc_fail(d, 0, "cannot open: %s", strerror(errno));
+        return -1;
+    }
+    if (S_ISDIR(st.st_mode)) {
+        doc_fail(d, 0, "is a directory, not a system file");
+        return -1;
+    }
+    d->f = fopen(d->path, "rb");
+    if (!d->f) {
+        doc_fail(d, 0, "cannot open: %s", strerror(errno));
+        return -1;
+    }
+    /* inih's options are process-wide variables in Debian's build. */
+    ini_allow_multiline = false;     /* an indented line is not a continuation */
+    ini_stop_on_first_error = true;
+    ini_max_line = CONFIG_MAX_LINE + 3; /* room for "\r\n\0" */
+    ini_inline_comment_prefixes = (char *)";#";
+    int rc = ini_parse_stream(doc_reader, d, doc_handler, d);
+    fclose(d->f);
+    d->f = NULL;
+    if (d->failed)
+        return -1;
+    if (rc > 0) {
+        doc_fail(d, rc, "syntax error: expected '[section]', 'key = value' or a comment");
+        return -1;
+    }
+    if (rc < 0) {
+        doc_fail(d, 0, "cannot parse (inih error %d)", rc);
+        return -1;
+    }
+    if (d->n_sections == 0) {
+        doc_fail(d, 0, "no sections: not a system file (see 'chuteperf describe')");
+        return -1;
+    }
+    return 0;
+}
+
+static const section_rec *doc_section(const ini_doc *d, const char *name)
+{
+    for (size_t i = 0; i < d->n_sections; i++)
+        if (strcmp(d->sections[i].name, name) == 0)
+            return &d->sections[i];
+    return NULL;
+}
+
+static entry *doc_get(ini_doc *d, const char *section, const char *key)
+{
+    for (size_t i = 0; i < d->n_entries; i++) {
+        entry *e = &d->entries[i];
+        if (strcmp(e->section, section) == 0 && strcmp(e->key, key) == 0) {
+            e->used = 1;
+            return e;
+        }
+    }
+    return NULL;
+}
+
+/* ---- Values ------------------------------------------------------------- */
+
+static void format_si(char *buf, size_t len, double v, chute_dimension dim)
+{
+    if (dim == CHUTE_DIM_NONE)
+        snprintf(buf, len, "%g", v);
+    else
+        snprintf(buf, len, "%g %s", v, units_si_symbol(dim));
+}
+
+/* Convert one value of a parameter and check its range.  msg gets the reason
+ * (without position) on failure. */
+static int parse_param_value(units *u, const chute_param *p, const char *value, void *field,
+                             char *msg, size_t msglen)
+{
+    char lo[64], hi[64];
+    double v = 0;
+    switch (p->kind) {
+    case CHUTE_PARAM_REAL:
+    case CHUTE_PARAM_INT:
+        if (*value == '\0') {
+            snprintf(msg, msglen, "no value given");
+            return -1;
+        }
+        if (units_parse_quantity(u, value, p->dim, &v, msg, msglen) != 0)
+            return -1;
+        if (p->kind == CHUTE_PARAM_INT && v != floor(v)) {
+            snprintf(msg, msglen, "'%s' is not a whole number", value);
+            return -1;
+        }
+        format_si(lo, sizeof lo, p->min, p->dim);
+        format_si(hi, sizeof hi, p->max, p->dim);
+        if (v < p->min) {
+            snprintf(msg, msglen, "'%s' is below the minimum %s", value, lo);
+            return -1;
+        }
+        if (v > p->max) {
+            snprintf(msg, msglen, "'%s' is above the maximum %s", value, hi);
+            return -1;
+        }
+        if (p->kind == CHUTE_PARAM_INT)
+            *(int *)field = (int)v;
+        else
+            *(double *)field = v;
+        return 0;
+    case CHUTE_PARAM_ENUM: {
+        const char *best = NULL;
+        for (int i = 0; p->choices[i]; i++) {
+            if (strcmp(p->choices[i], value) == 0) {
+                *(int *)field = i;
+                return 0;
+            }
+            best = suggest_better(value, p->choices[i], best);
+        }
+        size_t n = (size_t)snprintf(msg, msglen, "'%s' is not one of:", value);
+        for (int i = 0; p->choices[i] && n < msglen; i++)
+            n += (size_t)snprintf(msg + n, msglen - n, "%s %s", i ? "," : "", p->choices[i]);
+        if (best && n < msglen)
+            snprintf(msg + n, msglen - n, " (did you mean '%s'?)", best);
+        return -1;
+    }
+    case CHUTE_PARAM_BOOL: {
+        static const char *const yes[] = {"yes", "true", "on", "1"};
+        static const char *const no[] = {"no", "false", "off", "0"};
+        for (size_t i = 0; i < 4; i++) {
+            if (strcmp(value, yes[i]) == 0) {
+                *(int *)field = 1;
+                return 0;
+            }
+            if (strcmp(value, no[i]) == 0) {
+                *(int *)field = 0;
+                return 0;
+            }
+        }
+        snprintf(msg, msglen, "'%s' is not a boolean: expected yes or no", value);
+        return -1;
+    }
+    default:
+        snprintf(msg, msglen, "parameter has an unknown kind %d", (int)p->kind);
+        return -1;
+    }
+}
+
+static void set_default(const chute_param *p, void *field)
+{
+    if (p->kind == CHUTE_PARAM_REAL)
+        *(double *)field = p->need == CHUTE_PARAM_OPTIONAL ? NAN : p->default_value;
+    else
+        *(int *)field = (int)p->default_value;
+}
+
+static int reject_unknown_keys(ini_doc *d, const char *section, const chute_param *table);
+
+/* Fill `base` from [section] through a parameter table. */
+static int fill_table(ini_doc *d, units *u, const char *section, const chute_param *table,
+                      void *base, const char *owner)
+{
+    const section_rec *sec = doc_section(d, section);
+    for (const chute_param *p = table; p->key; p++) {
+        void *field = (char *)base + p->offset;
+        entry *e = doc_get(d, section, p->key);
+        if (!e) {
+            if (p->need == CHUTE_PARAM_REQUIRED) {
+                if (sec)
+                    doc_fail(d, sec->line, "[%s] missing required key '%s' (%s)", section,
+                             p->key, p->help);
+                else
+                    doc_fail(d, 0, "missing section [%s]: %s requires '%s' (%s)", section,
+                             owner, p->key, p->help);
+                return -1;
+            }
+            set_default(p, field);
+            continue;
+        }
+        char msg[512];
+        if (parse_param_value(u, p, e->value, field, msg, sizeof msg) != 0) {
+            doc_fail(d, e->line, "[%s] '%s': %s", section, p->key, msg);
+            return -1;
+        }
+    }
+    return reject_unknown_keys(d, section, table);
+}
+
+/* Any key of [section] that the table does not declare is an error. */
+static int reject_unknown_keys(ini_doc *d, const char *section, const chute_param *table)
+{
+    for (size_t i = 0; i < d->n_entries; i++) {
+        entry *e = &d->entries[i];
+        int known = 0;
+        for (const chute_param *p = table; p->key; p++)
+            known |= strcmp(p->key, e->key) == 0;
+        if (strcmp(e->section, section) != 0 || known)
+            continue;
+        const char *best = NULL;
+        for (const chute_param *p = table; p->key; p++)
+            best = suggest_better(e->key, p->key, best);
+        if (best)
+            doc_fail(d, e->line, "[%s] unknown key '%s' (did you mean '%s'?)", section, e->key,
+                     best);
+        else
+            doc_fail(d, e->line, "[%s] unknown key '%s' (see 'chuteperf describe %s')", section,
+                     e->key, section);
+        return -1;
+    }
+    return 0;
+}
+
+int config_parse_list(units *u, const char *text, chute_dimension dim, double min,
+                      double max, double *out, size_t cap, char *err, size_t errlen)
+{
+    size_t n = 0;
+    const char *s = text;
+    char lo[64], hi[64];
+    format_si(lo, sizeof lo, min, dim);
+    format_si(hi, sizeof hi, max, dim);
+    for (;;) {
+        const char *comma = strchr(s, ',');
+        size_t len = comma ? (size_t)(comma - s) : strlen(s);
+        char item[256];
+        while (len && (*s == ' ' || *s == '\t')) {
+            s++;
+            len--;
+        }
+        while (len && (s[len - 1] == ' ' || s[len - 1] == '\t'))
+            len--;
+        if (len == 0) {
+            snprintf(err, errlen, "empty item %zu in the list '%s'", n + 1, text);
+            return -1;
+        }
+        if (len >= sizeof item) {
+            snprintf(err, errlen, "item %zu of the list is too long", n + 1);
+            return -1;
+        }
+        if (n == cap) {
+            snprintf(err, errlen, "the list has more than %zu items", cap);
+            return -1;
+        }
+        memcpy(item, s, len);
+        item[len] = '\0';
+        double v;
+        if (units_parse_quantity(u, item, dim, &v, err, errlen) != 0)
+            return -1;
+        if (v < min) {
+            snprintf(err, errlen, "'%s' is below the minimum %s", item, lo);
+            return -1;
+        }
+        if (v > max) {
+            snprintf(err, errlen, "'%s' is above the maximum %s", item, hi);
+            return -1;
+        }
+        out[n++] = v;
+        if (!comma)
+            break;
+        s = comma + 1;
+    }
+    return (int)n;
+}
+
+/* ---- The system --------------------------------------------------------- */
+
+static entry *require(ini_doc *d, const char *section, const char *key)
+{
+    entry *e = doc_get(d, section, key);
+    if (!e) {
+        const section_rec *sec = doc_section(d, section);
+        const chute_param *t = config_host_table(section);
+        const char *help = "";
+        for (; t && t->key; t++)
+            if (strcmp(t->key, key) == 0)
+                help = t->help;
+        if (sec)
+            doc_fail(d, sec->line, "[%s] missing required key '%s' (%s)", section, key, help);
+        else
+            doc_fail(d, 0, "missing section [%s] with '%s' (%s)", section, key, help);
+    }
+    return e;
+}
+
+static int parse_list_entry(ini_doc *d, units *u, const char *section, const char *key,
+                            double *out, size_t *n)
+{
+    const chute_param *p = NULL;
+    for (const chute_param *t = config_host_table(section); t->key; t++)
+        if (strcmp(t->key, key) == 0)
+            p = t;
+    entry *e = require(d, section, key);
+    if (!e)
+        return -1;
+    char msg[512];
+    int k = config_parse_list(u, e->value, p->dim, p->min, p->max, out, CONFIG_MAX_LIST, msg,
+                              sizeof msg);
+    if (k < 0) {
+        doc_fail(d, e->line, "[%s] '%s': %s", section, key, msg);
+        return -1;
+    }
+    *n = (size_t)k;
+    return 0;
+}
+
+static int parse_chain(ini_doc *d, loader *ld, config_system *cs)
+{
+    entry *e = require(d, "system", "chain");
+    if (!e)
+        return -1;
+    const char *s = e->value;
+    for (;;) {
+        const char *comma = strchr(s, ',');
+        size_t len = comma ? (size_t)(comma - s) : strlen(s);
+        while (len && (*s == ' ' || *s == '\t')) {
+            s++;
+            len--;
+        }
+        while (len && (s[len - 1] == ' ' || s[len - 1] == '\t'))
+            len--;
+        if (len == 0) {
+            doc_fail(d, e->line, "[system] 'chain': empty item %zu in '%s'", cs->n_stages + 1,
+                     e->value);
+            return -1;
+        }
+        if (cs->n_stages == CONFIG_MAX_CHAIN) {
+            doc_fail(d, e->line, "[system] 'chain': more than %d stages", CONFIG_MAX_CHAIN);
+            return -1;
+        }
+        config_stage *st = &cs->stages[cs->n_stages];
+        if (len >= sizeof st->id) {
+            doc_fail(d, e->line, "[system] 'chain': '%.20s...' is not a method id: too long", s);
+            return -1;
+        }
+        memcpy(st->id, s, len);
+        st->id[len] = '\0';
+        st->line = e->line;
+        if (!loader_valid_id(st->id)) {
+            doc_fail(d, e->line,
+                     "[system] 'chain': '%s' is not a method id: an id is [a-z0-9_]+, never a path",
+                     st->id);
+            return -1;
+        }
+        for (size_t i = 0; i < cs->n_stages; i++)
+            if (strcmp(cs->stages[i].id, st->id) == 0) {
+                doc_fail(d, e->line, "[system] 'chain': '%s' appears twice", st->id);
+                return -1;
+            }
+        char msg[1024];
+        if (loader_find(ld, st->id, &st->plugin, msg, sizeof msg) != 0) {
+            doc_fail(d, e->line, "[system] 'chain': %s", msg);
+            return -1;
+        }
+        cs->n_stages++;
+        if (!comma)
+            break;
+        s = comma + 1;
+    }
+    return 0;
+}
+
+/* Every section must be a host section or a stage of the chain. */
+static int check_sections(ini_doc *d, loader *ld, const config_system *cs)
+{
+    for (size_t i = 0; i < d->n_sections; i++) {
+        const char *name = d->sections[i].name;
+        if (config_host_table(name))
+            continue;
+        int in_chain = 0;
+        for (size_t k = 0; k < cs->n_stages; k++)
+            if (strcmp(cs->stages[k].id, name) == 0)
+                in_chain = 1;
+        if (in_chain)
+            continue;
+        const char *best = NULL;
+        for (size_t k = 0; k < N_HOST_SECTIONS; k++)
+            best = suggest_better(name, host_sections[k].name, best);
+        for (size_t k = 0; k < cs->n_stages; k++)
+            best = suggest_better(name, cs->stages[k].id, best);
+        const char *method = loader_valid_id(name) ? loader_suggest(ld, name) : NULL;
+        if (method && strcmp(method, name) == 0)
+            doc_fail(d, d->sections[i].line,
+                     "section [%s] configures a method that is not in the chain", name);
+        else if (best)
+            doc_fail(d, d->sections[i].line, "unknown section [%s] (did you mean [%s]?)", name,
+                     best);
+        else
+            doc_fail(d, d->sections[i].line,
+                     "unknown section [%s]: expected [system], [conditions], [load], [canopy], "
+                     "[lines] or a stage of the chain", name);
+        return -1;
+    }
+    return 0;
+}
+
+config_system *config_load(const char *path, units *u, loader *ld, char *err, size_t errlen)
+{
+    ini_doc d = {0};
+    d.path = path;
+    d.err = err;
+    d.errlen = errlen;
+    err[0] = '\0';
+    config_system *cs = calloc(1, sizeof *cs);
+    if (!cs) {
+        snprintf(err, errlen, "%s: out of memory", path);
+        return NULL;
+    }
+    if (doc_read(&d) != 0)
+        goto fail;
+    cs->path = xstrdup(path);
+    entry *name = require(&d, "system", "name");
+    if (!name)
+        goto fail;
+    if (!*name->value) {
+        doc_fail(&d, name->line, "[system] 'name': no value given");
+        goto fail;
+    }
+    cs->name = xstrdup(name->value);
+    if (parse_chain(&d, ld, cs) != 0)
+        goto fail;
+    if (check_sections(&d, ld, cs) != 0)
+        goto fail;
+    if (reject_unknown_keys(&d, "system", system_table) != 0)
+        goto fail;
+    if (parse_list_entry(&d, u, "conditions", "release_altitudes", cs->release_altitudes_m,
+                         &cs->n_altitudes) != 0 ||
+        parse_list_entry(&d, u, "conditions", "speeds", cs->speeds_ms, &cs->n_speeds) != 0)
+        goto fail;
+    {
+        entry *h = require(&d, "conditions", "height_above_ground");
+        if (!h)
+            goto fail;
+        char msg[512];
+        const chute_param *p = &conditions_table[1];
+        if (parse_param_value(u, p, h->value, &cs->height_above_ground_m, msg, sizeof msg) != 0) {
+            doc_fail(&d, h->line, "[conditions] 'height_above_ground': %s", msg);
+            goto fail;
+        }
+        for (size_t i = 0; i < cs->n_altitudes; i++)
+            if (cs->release_altitudes_m[i] - cs->height_above_ground_m < CHUTE_ATMOSPHERE_MIN_M) {
+                doc_fail(&d, h->line,
+                         "[conditions] 'height_above_ground': the landing zone would be below "
+                         "%g m, the bottom of the atmosphere model", CHUTE_ATMOSPHERE_MIN_M);
+                goto fail;
+            }
+    }
+    if (reject_unknown_keys(&d, "conditions", conditions_table) != 0)
+        goto fail;
+    chute_system *sys = &cs->system;
+    sys->hdr = (chute_abi_header)CHUTE_ABI_HEADER(chute_system);
+    sys->name = cs->name;
+    sys->file = cs->path;
+    if (fill_table(&d, u, "load", load_table, sys, "every system") != 0 ||
+        fill_table(&d, u, "canopy", canopy_table, sys, "every system") != 0 ||
+        fill_table(&d, u, "lines", lines_table, sys, "every system") != 0)
+        goto fail;
+    if (sys->canopy_mass_kg > sys->parachute_mass_kg) {
+        entry *e = doc_get(&d, "canopy", "canopy_weight");
+        doc_fail(&d, e ? e->line : 0,
+                 "[canopy] 'canopy_weight': the canopy cannot weigh more than the complete "
+                 "parachute ('parachute_weight')");
+        goto fail;
+    }
+    for (size_t i = 0; i < cs->n_stages; i++) {
+        config_stage *st = &cs->stages[i];
+        st->config = calloc(1, st->plugin->config_size ? st->plugin->config_size : 1);
+        if (!st->config) {
+            doc_fail(&d, st->line, "out of memory");
+            goto fail;
+        }
+        char owner[128];
+        snprintf(owner, sizeof owner, "the method '%s'", st->id);
+        if (fill_table(&d, u, st->id, st->plugin->params, st->config, owner) != 0)
+            goto fail;
+    }
+    doc_free(&d);
+    return cs;
+fail:
+    if (!d.failed)
+        snprintf(err, errlen, "%s: out of memory", path);
+    doc_free(&d);
+    config_free(cs);
+    return NULL;
+}
+
+void config_free(config_system *cs)
+{
+    if (!cs)
+        return;
+    for (size_t i = 0; i < cs->n_stages; i++)
+        free(cs->stages[i].config);
+    free(cs->path);
+    free(cs->name);
+    free(cs);
+}
+
+/* ---- describe ----------------------------------------------------------- */
+
+void config_describe(FILE *out, const char *section, const char *summary,
+                     const chute_param *params)
+{
+    fprintf(out, "[%s]\n", section);
+    if (summary)
+        fprintf(out, "; %s\n", summary);
+    for (const chute_param *p = params; p->key; p++) {
+        char range[160] = "";
+        char lo[64], hi[64];
+        if (p->kind == CHUTE_PARAM_REAL || p->kind == CHUTE_PARAM_INT) {
+            format_si(lo, sizeof lo, p->min, p->dim);
+            format_si(hi, sizeof hi, p->max, p->dim);
+            snprintf(range, sizeof range, "%s%s, from %s to %s",
+                     p->kind == CHUTE_PARAM_INT ? "whole number" : units_dimension_name(p->dim),
+                     "", lo, hi);
+        } else if (p->kind == CHUTE_PARAM_ENUM) {
+            size_t n = (size_t)snprintf(range, sizeof range, "one of:");
+            for (int i = 0; p->choices[i] && n < sizeof range; i++)
+                n += (size_t)snprintf(range + n, sizeof range - n, "%s %s", i ? "," : "",
+                                      p->choices[i]);
+        } else {
+            snprintf(range, sizeof range, "yes or no");
+        }
+        const char *need = p->need == CHUTE_PARAM_REQUIRED   ? "required"
+                           : p->need == CHUTE_PARAM_OPTIONAL ? "optional"
+                                                             : "default below";
+        fprintf(out, "; %s\n;   (%s; %s)\n", p->help, range, need);
+        char def[96];
+        if (p->need != CHUTE_PARAM_DEFAULT)
+            def[0] = '\0';
+        else if (p->kind == CHUTE_PARAM_ENUM)
+            snprintf(def, sizeof def, "%s", p->choices[(int)p->default_value]);
+        else if (p->kind == CHUTE_PARAM_BOOL)
+            snprintf(def, sizeof def, "%s", p->default_value != 0 ? "yes" : "no");
+        else
+            format_si(def, sizeof def, p->default_value, p->dim);
+        fprintf(out, "%s%s = %s\n", p->need == CHUTE_PARAM_DEFAULT ? "" : "", p->key, def);
+    }
+}

@@ -1,0 +1,55 @@
+/* System files: INI text -> a validated, SI-converted system description.
+ * Every diagnostic is "file:line: message" (file alone where no line is at
+ * fault, such as a missing section). */
+#ifndef CHUTEPERF_CONFIG_H
+#define CHUTEPERF_CONFIG_H
+
+#include "chuteperf/plugin.h"
+#include "loader.h"
+#include "units.h"
+
+#include <stddef.h>
+#include <stdio.h>
+
+#define CONFIG_MAX_LIST 64   /* altitudes or speeds in one list */
+#define CONFIG_MAX_CHAIN 16  /* stages in one chain */
+#define CONFIG_MAX_LINE 4096 /* characters on one line of a system file */
+
+typedef struct config_stage {
+    char id[72];
+    const chute_plugin *plugin;
+    void *config;  /* config_size bytes, filled from [<id>] */
+    int line;      /* line of the chain key, for messages */
+} config_stage;
+
+typedef struct config_system {
+    char *path;
+    char *name;
+    chute_system system;
+    double release_altitudes_m[CONFIG_MAX_LIST];
+    size_t n_altitudes;
+    double height_above_ground_m; /* release altitude minus landing zone */
+    double speeds_ms[CONFIG_MAX_LIST];
+    size_t n_speeds;
+    config_stage stages[CONFIG_MAX_CHAIN];
+    size_t n_stages;
+} config_system;
+
+/* Read, parse and validate one system file.  Returns NULL with the message in
+ * err on any problem. */
+config_system *config_load(const char *path, units *u, loader *ld, char *err, size_t errlen);
+void config_free(config_system *cs);
+
+/* Parse a comma-separated list of quantities of one dimension ("60 kt, 90 kt").
+ * Returns the count, or -1 with err. */
+int config_parse_list(units *u, const char *text, chute_dimension dim, double min,
+                      double max, double *out, size_t cap, char *err, size_t errlen);
+
+/* Print an INI template for a section from its parameter table. */
+void config_describe(FILE *out, const char *section, const char *summary,
+                     const chute_param *params);
+
+/* The host's own sections, for `describe` and the README. */
+const chute_param *config_host_table(const char *section);
+
+#endif

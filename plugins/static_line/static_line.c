@@ -1,0 +1,124 @@
+/* Deployment method `static_line`: a static line anchored to the aircraft
+ * pulls the pack open (AFFDL-TR-66-103, Eqns 1, 1a, 2).
+ *
+ * Two forms, as the report uses them:
+ *  - bag_on_load: the bag stays with the jumper (T-10, Section II).  The
+ *    jumper travels L_1 + L_s + D_o/2 under his own drag and gravity
+ *    (Eqn 1a); that ends at line stretch with V_s = V_I,2 from Eqn 2a.  The
+ *    snatch force is neglected (Section II-D, Assumption 1).
+ *  - canopy_first: the static line pulls the canopy out first (T-7A, G-13,
+ *    Sections VI and VII).  Eqn 1 over L_1 gives t_1 and Eqn 2 the
+ *    deployment speed V_d; the suspension-line deployment that follows is
+ *    the `line_deployment` stage's.
+ * J_1 = rho (C_D S)_b / (2 m_{b+c}), m_{b+c} the load plus the complete
+ * parachute (Appendix, Eqn 1).
+ */
+#include <chuteperf/physics.h>
+#include <chuteperf/plugin.h>
+
+#include <stddef.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+enum { MODE_BAG_ON_LOAD = 0, MODE_CANOPY_FIRST = 1 };
+
+typedef struct static_line_config {
+    double length_m; /* L_1 */
+    int mode;
+} static_line_config;
+
+static const char *const modes[] = {"bag_on_load", "canopy_first", NULL};
+
+static const chute_param params[] = {
+    {"length", "static line length, L_1", CHUTE_PARAM_REAL, CHUTE_DIM_LENGTH,
+     CHUTE_PARAM_REQUIRED, 0.01, 1000, 0, NULL, offsetof(static_line_config, length_m)},
+    {"mode",
+     "bag_on_load: the bag stays with the load, Eqn 1a to line stretch (T-10); "
+     "canopy_first: Eqn 1 over L_1, then line deployment (T-7A, G-13)",
+     CHUTE_PARAM_ENUM, CHUTE_DIM_NONE, CHUTE_PARAM_REQUIRED, 0, 1, 0, modes,
+     offsetof(static_line_config, mode)},
+    CHUTE_PARAM_END};
+
+typedef struct static_line {
+    chute_workspace *ws;
+    int mode;
+    double path_m;        /* distance to cover: L_1, or L_1 + L_s + D_o/2 */
+    double mass_kg;       /* m_{b+c} */
+    double load_cds_m2;   /* (C_D S)_b */
+    double pack_cds_m2;   /* (C_D S)_c */
+    double pack_mass_kg;  /* W_p / g: what the lines deploy */
+} static_line;
+
+static int sl_create(const chute_host *host, const chute_system *sys, const void *config,
+                     void **self, char *err, size_t errlen)
+{
+    (void)host;
+    const static_line_config *c = config;
+    static_line *s = calloc(1, sizeof *s);
+    if (!s || !(s->ws = chute_workspace_new())) {
+        free(s);
+        snprintf(err, errlen, "out of memory");
+        return CHUTE_ERR_MEMORY;
+    }
+    s->mode = c->mode;
+    /* Eqn 1a: L_1 + L_s + D_o/2 for the bag that stays with the jumper. */
+    s->path_m = c->mode == MODE_BAG_ON_LOAD
+                    ? c->length_m + sys->line_length_m + sys->nominal_diameter_m / 2.0
+                    : c->length_m;
+    s->mass_kg = sys->load_mass_kg + sys->parachute_mass_kg;
+    s->load_cds_m2 = sys->load_drag_area_m2;
+    s->pack_cds_m2 = sys->pack_drag_area_m2;
+    s->pack_mass_kg = sys->parachute_mass_kg;
+    *self = s;
+    return CHUTE_OK;
+}
+
+static int sl_run(void *self, chute_state *st, char *err, size_t errlen)
+{
+    const static_line *s = self;
+    if (st->phase != CHUTE_PHASE_RELEASED) {
+        snprintf(err, errlen, "the static line acts at release: it must come first in the chain");
+        return CHUTE_ERR_INPUT;
+    }
+    double j1 = chute_ballistic_j(st->rho_kgm3, s->load_cds_m2, s->mass_kg);
+    double t;
+    int rc = chute_eqn1_time(s->ws, s->path_m, st->v0_ms, j1, CHUTE_G0, &t, err, errlen);
+    if (rc != CHUTE_OK)
+        return rc;
+    double v = chute_decelerated_speed(st->v0_ms, j1, t); /* Eqn 2 / 2a */
+    st->t_s = t;
+    st->v_load_ms = v;
+    if (s->mode == MODE_BAG_ON_LOAD) {
+        st->t_dt_s = t;
+        st->v_s_ms = v;
+        st->v_pack_ms = v;
+        st->phase = CHUTE_PHASE_LINE_STRETCH;
+        st->have |= CHUTE_HAVE_T_DT | CHUTE_HAVE_V_S; /* F_s neglected */
+    } else {
+        st->v_pack_ms = v;
+        st->v_deploy_ms = v; /* V_d = V_I,1 = V_II,1 */
+        st->pack_drag_area_m2 = s->pack_cds_m2;
+        st->pack_mass_kg = s->pack_mass_kg;
+        st->phase = CHUTE_PHASE_DEPLOYING;
+    }
+    return CHUTE_OK;
+}
+
+static void sl_destroy(void *self)
+{
+    static_line *s = self;
+    if (!s)
+        return;
+    chute_workspace_free(s->ws);
+    free(s);
+}
+
+CHUTE_EXPORT const chute_plugin CHUTE_PLUGIN_ENTRY = {
+    CHUTE_ABI_HEADER(chute_plugin),
+    "static_line",
+    "static line from the aircraft: Eqn 1a to line stretch (bag on load) or Eqn 1 over L_1",
+    params,
+    sizeof(static_line_config),
+    sl_create,
+    sl_run,
+    sl_destroy};

@@ -1,0 +1,39 @@
+# libchuteperf: the report's equations, the atmosphere and the numerics,
+# shared by the host and every plugin.
+add_library(chuteperf SHARED src/atmosphere.c src/equations.c src/numerics.c)
+target_include_directories(chuteperf PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(chuteperf PRIVATE PkgConfig::GSL m)
+set_target_properties(chuteperf PROPERTIES
+  VERSION ${PROJECT_VERSION} SOVERSION 1 C_VISIBILITY_PRESET default)
+if(NOT CHUTEPERF_SANITIZE)
+  target_link_options(chuteperf PRIVATE -Wl,-z,defs)
+endif()
+
+# chute_add_plugin(<id> sources...): one MODULE per deployment method, named
+# <id>.so in build/plugins, exporting only chute_plugin_entry_v1.
+function(chute_add_plugin id)
+  add_library(${id} MODULE ${ARGN})
+  target_link_libraries(${id} PRIVATE chuteperf m)
+  set_target_properties(${id} PROPERTIES
+    PREFIX "" OUTPUT_NAME ${id}
+    LIBRARY_OUTPUT_DIRECTORY "${CHUTEPERF_PLUGIN_BUILD_DIR}"
+    C_VISIBILITY_PRESET hidden
+    INSTALL_RPATH "$ORIGIN/../..")
+  target_link_options(${id} PRIVATE
+    "-Wl,--version-script=${PROJECT_SOURCE_DIR}/sdk/plugin.map")
+  if(NOT CHUTEPERF_SANITIZE)
+    target_link_options(${id} PRIVATE -Wl,-z,defs)
+  endif()
+  install(TARGETS ${id} LIBRARY DESTINATION ${CHUTEPERF_PLUGIN_RELDIR})
+endfunction()
+
+configure_file(chuteperf-sdk.pc.in chuteperf-sdk.pc @ONLY)
+
+install(TARGETS chuteperf LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/chuteperf DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/chuteperf-sdk.pc
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+install(FILES plugin.map DESTINATION ${CMAKE_INSTALL_DATADIR}/chuteperf)
+install(DIRECTORY examples/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/examples)

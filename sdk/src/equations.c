@@ -1,0 +1,211 @@
+/* The report's equations as small pure functions.  Equation numbers are those
+ * of AFFDL-TR-66-103; corrected forms follow the project's method notes
+ * (docs/method-notes.md). */
+#include "chuteperf/physics.h"
+#include "chuteperf/plugin.h"
+
+#include <math.h>
+#include <stdio.h>
+
+double chute_ballistic_j(double rho_kgm3, double drag_area_m2, double mass_kg)
+{
+    /* Appendix, Eqn 1: J = rho (C_D S) / (2 m) */
+    return rho_kgm3 * drag_area_m2 / (2.0 * mass_kg);
+}
+
+double chute_decelerated_speed(double v0_ms, double j_per_m, double t_s)
+{
+    /* Eqn 2: V = V_o / (J V_o t + 1) */
+    return v0_ms / (j_per_m * v0_ms * t_s + 1.0);
+}
+
+double chute_drag_distance(double v0_ms, double j_per_m, double t_s)
+{
+    /* Eqns 1 and 9: distance ln(1 + J V t) / J flown in time t by a body
+     * decelerated by its own drag; the limit V t for J = 0 (an aircraft, a
+     * body of infinite mass: method notes, Eqn 9-13). */
+    double u = j_per_m * v0_ms * t_s;
+    if (u == 0.0)
+        return v0_ms * t_s;
+    return v0_ms * t_s * (log1p(u) / u);
+}
+
+/* V t - ln(1 + J V t) / J: how far a drag-decelerated body falls behind one
+ * that keeps its speed (the aircraft, in Eqn 1).  For small u = J V t the
+ * difference cancels every digit; the series of 1 - ln(1+u)/u keeps them. */
+static double drag_lag(double v0_ms, double j_per_m, double t_s)
+{
+    double u = j_per_m * v0_ms * t_s;
+    double vt = v0_ms * t_s;
+    if (fabs(u) < 1e-3)
+        return vt * u * (0.5 - u * (1.0 / 3.0 - u * (0.25 - u * (0.2 - u / 6.0))));
+    return vt - log1p(u) / j_per_m;
+}
+
+double chute_eqn1_distance(double v0_ms, double j_per_m, double g_ms2, double t_s)
+{
+    /* Eqn 1: { (g t^2/2)^2 + [V_o t - ln(1 + J V_o t)/J]^2 }^(1/2) */
+    return hypot(0.5 * g_ms2 * t_s * t_s, drag_lag(v0_ms, j_per_m, t_s));
+}
+
+struct eqn1_params {
+    double length, v0, j, g;
+};
+
+static double eqn1_residual(double t, void *p)
+{
+    const struct eqn1_params *e = p;
+    return chute_eqn1_distance(e->v0, e->j, e->g, t) - e->length;
+}
+
+int chute_eqn1_time(chute_workspace *ws, double length_m, double v0_ms,
+                    double j_per_m, double g_ms2, double *t_s, char *err,
+                    size_t errlen)
+{
+    if (!(length_m > 0.0) || !(g_ms2 > 0.0) || !(v0_ms >= 0.0) || !(j_per_m >= 0.0)) {
+        snprintf(err, errlen, "Eqn 1: needs a positive length and gravity, got L = %g m, g = %g m/s^2",
+                 length_m, g_ms2);
+        return CHUTE_ERR_INPUT;
+    }
+    /* The distance rises monotonically from 0; free fall alone covers the
+     * length by sqrt(2 L / g), so [0, that] always brackets the root. */
+    struct eqn1_params p = {length_m, v0_ms, j_per_m, g_ms2};
+    double hi = sqrt(2.0 * length_m / g_ms2);
+    int rc = chute_solve_bracketed(ws, eqn1_residual, &p, 0.0, hi, 1e-12, 1e-12,
+                                   200, t_s, err, errlen);
+    if (rc != CHUTE_OK) {
+        char inner[160];
+        snprintf(inner, sizeof inner, "%s", err);
+        snprintf(err, errlen, "Eqn 1: %s", inner);
+    }
+    return rc;
+}
+
+/* ---- Eqns 3 and 18 ---- */
+
+const chute_filling_model chute_filling_eqn3 = {
+    "Eqn 3", 5.271, 2.597, 0.2587, 0.25, 0.009169, 0.00006478, 0.00647, 0.1445};
+
+const chute_filling_model chute_filling_eqn18 = {
+    "Eqn 18", 1.873, 2.96, 0.0886, 0.3, 0.020624, 0.0000264, 0.003733, 0.12237};
+
+void chute_filling_prepare(const chute_workspace *ws, const chute_filling_model *m,
+                           double total_mass_kg, double rho_kgm3, double d_o_m,
+                           double cds_max_m2, double cds_load_m2, double v_s_ms,
+                           chute_filling_case *c)
+{
+    double air = rho_kgm3 * d_o_m * d_o_m * d_o_m; /* rho D_o^3, kg */
+    double n = m->k_n * air;                       /* N */
+    double r = total_mass_kg + m->k_0 * air;       /* R = M at T = 0 */
+    double p = m->p_coeff * cds_max_m2 + cds_load_m2; /* P */
+    double s = m->s_coeff * cds_max_m2;            /* S */
+    c->d_o_m = d_o_m;
+    for (size_t i = 0; i < CHUTE_GL_POINTS; i++) {
+        double t, w;
+        chute_gauss_legendre_point(ws, 0.0, m->t_end, i, &t, &w);
+        double mm = total_mass_kg + air * (m->k_n * t + m->k_0); /* M(T) */
+        c->num[i] = w * ((m->a2 * t + m->a1) * t + m->a0);
+        c->den0[i] = mm / (r * v_s_ms);
+        /* rho/2 { S/N (M/N ln(M/R) - T) + P T / R }, the factor of t_f */
+        c->den1[i] = 0.5 * rho_kgm3 *
+                     (s / n * (mm / n * log(mm / r) - t) + p * t / r);
+    }
+}
+
+double chute_filling_residual(const chute_filling_case *c, double t_f_s)
+{
+    double sum = 0.0;
+    for (size_t i = 0; i < CHUTE_GL_POINTS; i++)
+        sum += c->num[i] / (c->den0[i] + t_f_s * c->den1[i]);
+    return t_f_s * sum - c->d_o_m;
+}
+
+static double filling_residual_cb(double t_f, void *p)
+{
+    return chute_filling_residual(p, t_f);
+}
+
+int chute_filling_time(chute_workspace *ws, const chute_filling_model *m,
+                       double total_mass_kg, double rho_kgm3, double d_o_m,
+                       double cds_max_m2, double cds_load_m2, double v_s_ms,
+                       double *t_f_s, char *err, size_t errlen)
+{
+    if (!(total_mass_kg > 0.0 && rho_kgm3 > 0.0 && d_o_m > 0.0 && cds_max_m2 > 0.0 &&
+          cds_load_m2 >= 0.0 && v_s_ms > 0.0)) {
+        snprintf(err, errlen, "%s: needs positive mass, density, D_o, drag area and V_s (V_s = %g m/s)",
+                 m->equation, v_s_ms);
+        return CHUTE_ERR_INPUT;
+    }
+    chute_filling_case c;
+    chute_filling_prepare(ws, m, total_mass_kg, rho_kgm3, d_o_m, cds_max_m2,
+                          cds_load_m2, v_s_ms, &c);
+    /* As t_f grows the right side tends to sum(num/den1): if that does not
+     * exceed D_o, no filling time satisfies the equation. */
+    double limit = 0.0;
+    for (size_t i = 0; i < CHUTE_GL_POINTS; i++)
+        limit += c.num[i] / c.den1[i];
+    if (!(limit > d_o_m)) {
+        snprintf(err, errlen,
+                 "%s has no root: the canopy (D_o = %.4g m) is larger than any filling time "
+                 "can fill (limit %.4g m)", m->equation, d_o_m, limit);
+        return CHUTE_ERR_PHYSICS;
+    }
+    double hi = 1.0;
+    int grow = 0;
+    while (chute_filling_residual(&c, hi) <= 0.0) {
+        hi *= 2.0;
+        if (++grow > 200) {
+            snprintf(err, errlen, "%s: no bracket for t_f below %g s", m->equation, hi);
+            return CHUTE_ERR_NUMERIC;
+        }
+    }
+    char inner[160];
+    int rc = chute_solve_bracketed(ws, filling_residual_cb, &c, 0.0, hi, 1e-12, 1e-12,
+                                   200, t_f_s, inner, sizeof inner);
+    if (rc != CHUTE_OK)
+        snprintf(err, errlen, "%s: %s", m->equation, inner);
+    return rc;
+}
+
+/* ---- Eqn 4 ---- */
+
+double chute_ballistic_parameter(double mass_kg, double rho_kgm3,
+                                 double cds_max_m2, double v_s_ms, double t_f_s)
+{
+    return 2.0 * mass_kg / (rho_kgm3 * cds_max_m2 * v_s_ms * t_f_s);
+}
+
+double chute_pflanz_x(double n, double a)
+{
+    if (!(n > 0.0) || !(a > 0.0))
+        return NAN;
+    double tau = pow((n + 1.0) * n * a / (n + 2.0), 1.0 / (n + 1.0));
+    if (tau <= 1.0) {
+        double f = (n + 2.0) / (2.0 * n + 2.0);
+        return pow(tau, n) * f * f;
+    }
+    double d = 1.0 + 1.0 / ((n + 1.0) * a);
+    return 1.0 / (d * d);
+}
+
+double chute_opening_force(double cds_max_m2, double rho_kgm3, double v_s_ms,
+                           double x, double k)
+{
+    /* Eqn 4 with q_s = rho V_s^2 / 2 */
+    return cds_max_m2 * 0.5 * rho_kgm3 * v_s_ms * v_s_ms * x * k;
+}
+
+/* ---- Eqns 6 and 7 ---- */
+
+double chute_descent_velocity(double weight_n, double d_o_m, double cd0,
+                              double rho_ave_kgm3)
+{
+    /* Eqn 6 */
+    return 2.0 / d_o_m * sqrt(2.0 * weight_n / (CHUTE_PI * cd0 * rho_ave_kgm3));
+}
+
+double chute_time_down(double t_o_s, double height_m, double v_e_ms)
+{
+    /* Eqn 7, with the height between release and landing zone */
+    return t_o_s + height_m / v_e_ms;
+}
