@@ -6,7 +6,7 @@ target_include_directories(chuteperf PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(chuteperf PRIVATE PkgConfig::GSL m)
 set_target_properties(chuteperf PROPERTIES
-  VERSION ${PROJECT_VERSION} SOVERSION 1 C_VISIBILITY_PRESET default)
+  VERSION 1.0.0 SOVERSION 1 C_VISIBILITY_PRESET default)
 if(NOT CHUTEPERF_SANITIZE)
   target_link_options(chuteperf PRIVATE -Wl,-z,defs)
 endif()
@@ -29,6 +29,10 @@ function(chute_add_plugin id)
   install(TARGETS ${id} LIBRARY DESTINATION ${CHUTEPERF_PLUGIN_RELDIR})
 endfunction()
 
+# The .pc file locates the prefix relative to itself, so an SDK installed
+# with `cmake --install --prefix DIR` works from DIR.
+file(RELATIVE_PATH CHUTEPERF_PC_TO_PREFIX "/p/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/p")
+string(REGEX REPLACE "/$" "" CHUTEPERF_PC_TO_PREFIX "${CHUTEPERF_PC_TO_PREFIX}")
 configure_file(chuteperf-sdk.pc.in chuteperf-sdk.pc @ONLY)
 
 install(TARGETS chuteperf LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

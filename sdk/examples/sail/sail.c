@@ -1,0 +1,94 @@
+/* Example chuteperf plugin: `sail`, a delay between line stretch and the
+ * start of filling.
+ *
+ * The report neglects "a short period of time ... from when the canopy is
+ * first out of the bag in the 'sail' shape until it aligns itself along the
+ * trajectory" (AFFDL-TR-66-103, Section II-E-1).  This stage puts that
+ * period back as a given duration: the load keeps decelerating under its own
+ * drag (Eqn 2, with the load plus the parachute as the mass) and the canopy
+ * begins to fill later and slower.  Chain it between the stage that ends at
+ * line stretch and `inflation`:
+ *
+ *     [system]
+ *     chain = static_line, sail, inflation, descent
+ *     [sail]
+ *     duration = 0.3 s
+ *
+ * Build it against the installed SDK with the Makefile beside this file.
+ */
+#include <chuteperf/physics.h>
+#include <chuteperf/plugin.h>
+
+#include <stddef.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+/* The config struct the host fills from [sail]: one field per parameter. */
+typedef struct sail_config {
+    double duration_s;
+} sail_config;
+
+/* The parameter table: key, help, kind, dimension, need, range (SI),
+ * default, enum choices, offset.  The host parses and checks the INI value
+ * ("0.3 s", "300 ms") and writes it, in seconds, at the offset. */
+static const chute_param sail_params[] = {
+    {"duration", "time from line stretch until the canopy starts to fill", CHUTE_PARAM_REAL,
+     CHUTE_DIM_TIME, CHUTE_PARAM_DEFAULT, 0, 10, 0.2, NULL, offsetof(sail_config, duration_s)},
+    CHUTE_PARAM_END};
+
+/* The instance: everything that depends only on the system is computed once
+ * here, in create. */
+typedef struct sail {
+    double duration_s;
+    double mass_kg;     /* load plus complete parachute */
+    double drag_m2;     /* drag area of the load */
+} sail;
+
+static int sail_create(const chute_host *host, const chute_system *sys, const void *config,
+                       void **self, char *err, size_t errlen)
+{
+    const sail_config *c = config;
+    sail *s = malloc(sizeof *s);
+    if (!s) {
+        snprintf(err, errlen, "out of memory");
+        return CHUTE_ERR_MEMORY;
+    }
+    s->duration_s = c->duration_s;
+    s->mass_kg = sys->load_mass_kg + sys->parachute_mass_kg;
+    s->drag_m2 = sys->load_drag_area_m2;
+    if (c->duration_s > 2.0)
+        host->log(host->ctx, CHUTE_LOG_WARNING, "a sail period over 2 s is unusual");
+    *self = s;
+    return CHUTE_OK;
+}
+
+/* Once per case: no allocation, no printing. */
+static int sail_run(void *self, chute_state *st, char *err, size_t errlen)
+{
+    const sail *s = self;
+    if (st->phase != CHUTE_PHASE_LINE_STRETCH) {
+        snprintf(err, errlen, "sail follows line stretch: put it after the deployment stages");
+        return CHUTE_ERR_INPUT;
+    }
+    double j = chute_ballistic_j(st->rho_kgm3, s->drag_m2, s->mass_kg);
+    st->v_load_ms = chute_decelerated_speed(st->v_load_ms, j, s->duration_s); /* Eqn 2 */
+    st->v_pack_ms = st->v_load_ms;
+    st->t_s += s->duration_s;
+    return CHUTE_OK;
+}
+
+static void sail_destroy(void *self)
+{
+    free(self);
+}
+
+/* The one exported symbol. */
+CHUTE_EXPORT const chute_plugin CHUTE_PLUGIN_ENTRY = {
+    CHUTE_ABI_HEADER(chute_plugin),
+    "sail",
+    "example: a sail period between line stretch and filling (Section II-E)",
+    sail_params,
+    sizeof(sail_config),
+    sail_create,
+    sail_run,
+    sail_destroy};

@@ -1,0 +1,198 @@
+/* Unit tests of libchuteperf's equations against hand values.
+ *
+ * The reference values are the "checkpoints from an independent
+ * implementation of the text" in docs/method-notes.md (T-10 at 60 kt and
+ * 6,500 ft; T-10 reserve, Eqn 18), in the report's units, computed with
+ * 1 kt = 1.689 ft/s as the report rounds it.  They are converted to SI here
+ * with exact factors; each function gets the checkpoint's own inputs. */
+#include "check.h"
+
+#include <chuteperf/physics.h>
+#include <chuteperf/plugin.h>
+
+#define FT 0.3048
+#define LBF 4.4482216152605
+#define SLUG_FT3 515.378818 /* kg/m^3 per slug/ft^3 */
+#define G_FT 32.174
+
+static double slug_from_lbf(double w)
+{
+    return w / G_FT * 14.5939029; /* slug -> kg */
+}
+
+static void test_atmosphere(void)
+{
+    /* method-notes.md, "Constants and atmosphere": slug/ft^3 */
+    static const double alt_ft[] = {0, 5000, 6500, 10000, 11500, 18500, 20000};
+    static const double rho[] = {0.0023769, 0.0020482, 0.0019567, 0.0017555,
+                                 0.0016744, 0.0013329, 0.0012673};
+    for (size_t i = 0; i < sizeof rho / sizeof rho[0]; i++) {
+        char what[64];
+        snprintf(what, sizeof what, "density at %.0f ft", alt_ft[i]);
+        /* the notes print 5 significant figures */
+        CHECK_REL(chute_density_ussa1976(alt_ft[i] * FT) / SLUG_FT3, rho[i], 5e-5, what);
+    }
+    /* 1976 standard, above the troposphere: 1.2250 at 0; 0.088035 at 20 km
+     * geopotential (published table value for 20 063 m geometric) */
+    CHECK_REL(chute_density_ussa1976(0.0), 1.2250, 1e-4, "sea-level density");
+    CHECK_REL(chute_density_ussa1976(20063.1), 0.088035, 5e-4, "density at 20 km");
+    CHECK(isnan(chute_density_ussa1976(90000.0)), "density above the model is NaN");
+    CHECK(isnan(chute_density_ussa1976(NAN)), "density of NaN is NaN");
+}
+
+static void test_ballistics(void)
+{
+    double rho = 0.00195673 * SLUG_FT3;
+    double m = slug_from_lbf(264.13);
+    double j = chute_ballistic_j(rho, 6.0 * FT * FT, m);
+    CHECK_REL(j * FT, 0.000715055, 1e-5, "J_1 (load + parachute), 1/ft");
+
+    /* Eqn 2 by hand: 100 / (0.01 * 100 * 2 + 1) = 33.33 */
+    CHECK_REL(chute_decelerated_speed(100.0, 0.01, 2.0), 100.0 / 3.0, 1e-15, "Eqn 2");
+    /* A body of infinite mass keeps its speed and flies V t. */
+    CHECK_REL(chute_drag_distance(50.0, 0.0, 3.0), 150.0, 1e-15, "distance at J = 0");
+    /* ln(1 + 0.01*100*2)/0.01 = 100 ln 3 */
+    CHECK_REL(chute_drag_distance(100.0, 0.01, 2.0), 100.0 * log(3.0), 1e-14,
+              "distance ln(1+JVt)/J");
+    /* The drag lag V t - ln(1 + J V t)/J, on both sides of the switch to its
+     * series near u = J V t = 1e-3, against the same difference in long
+     * double. */
+    for (double u = 0.5e-3; u < 2e-3; u *= 1.1) {
+        long double vt = 10.0L, jl = (long double)u / vt;
+        double want = (double)(vt - log1pl((long double)u) / jl);
+        char what[64];
+        snprintf(what, sizeof what, "Eqn 1 drag lag at u = %.3g", u);
+        CHECK_REL(chute_eqn1_distance(10.0, u / 10.0, 0.0, 1.0), want, 1e-9, what);
+    }
+    /* Vertical part alone: J = 0 keeps pace with the aircraft. */
+    CHECK_REL(chute_eqn1_distance(50.0, 0.0, 9.8, 2.0), 0.5 * 9.8 * 4.0, 1e-15,
+              "Eqn 1 at J = 0 is the free fall");
+
+    chute_workspace *ws = chute_workspace_new();
+    char err[256];
+    double t = 0;
+    int rc = chute_eqn1_time(ws, 58.0 * FT, 60 * 1.689 * FT, j, G_FT * FT, &t, err, sizeof err);
+    CHECK(rc == CHUTE_OK, "Eqn 1a solved: %s", err);
+    CHECK_REL(t, 1.87852, 2e-6, "t_Dt (Eqn 1a, T-10 60 kt 6500 ft)");
+    CHECK_REL(chute_decelerated_speed(60 * 1.689 * FT, j, t) / FT, 89.198, 2e-5,
+              "V_s (Eqn 2a)");
+    rc = chute_eqn1_time(ws, -1.0, 10.0, j, 9.8, &t, err, sizeof err);
+    CHECK(rc == CHUTE_ERR_INPUT, "Eqn 1 refuses a negative length");
+    chute_workspace_free(ws);
+}
+
+static void test_filling(void)
+{
+    chute_workspace *ws = chute_workspace_new();
+    char err[256] = "";
+    double t_f = 0;
+    /* T-10, Eqn 3 */
+    double rho = 0.00195673 * SLUG_FT3;
+    double cds_max = 0.7 * CHUTE_PI * 35.0 * 35.0 / 4.0;
+    CHECK_REL(cds_max, 673.479, 1e-6, "(C_D S)_max of the T-10, ft^2");
+    int rc = chute_filling_time(ws, &chute_filling_eqn3, slug_from_lbf(264.13), rho, 35.0 * FT,
+                                cds_max * FT * FT, 6.0 * FT * FT, 89.198 * FT, &t_f, err,
+                                sizeof err);
+    CHECK(rc == CHUTE_OK, "Eqn 3 solved: %s", err);
+    CHECK_REL(t_f, 2.46866, 2e-5, "t_f (Eqn 3, T-10 60 kt 6500 ft)");
+
+    /* T-10 reserve, Eqn 18: W_total = 250 + 8.06 lb, D_o = 24 ft, C_Do 0.75 */
+    double cds18 = 0.75 * CHUTE_PI * 24.0 * 24.0 / 4.0;
+    rc = chute_filling_time(ws, &chute_filling_eqn18, slug_from_lbf(258.06), rho, 24.0 * FT,
+                            cds18 * FT * FT, 6.0 * FT * FT, 94.5425 * FT, &t_f, err, sizeof err);
+    CHECK(rc == CHUTE_OK, "Eqn 18 solved: %s", err);
+    CHECK_REL(t_f, 1.51393, 2e-5, "t_f (Eqn 18, T-10 reserve 60 kt 6500 ft)");
+
+    /* The residual rises strictly with t_f (method notes: unique root). */
+    chute_filling_case c;
+    chute_filling_prepare(ws, &chute_filling_eqn3, slug_from_lbf(264.13), rho, 35.0 * FT,
+                          cds_max * FT * FT, 6.0 * FT * FT, 89.198 * FT, &c);
+    double prev = chute_filling_residual(&c, 0.0);
+    CHECK_REL(prev, -35.0 * FT, 1e-15, "residual at t_f = 0 is -D_o");
+    int rising = 1;
+    for (double tf = 0.05; tf < 100.0; tf *= 1.3) {
+        double r = chute_filling_residual(&c, tf);
+        rising &= r > prev;
+        prev = r;
+    }
+    CHECK(rising, "Eqn 3 residual rises with t_f");
+
+    /* No root: a 1 kg load under a 60 m canopy can never fill it as modelled
+     * (the right side tends to a limit below D_o). */
+    rc = chute_filling_time(ws, &chute_filling_eqn3, 1.0, 1.2, 60.0, 1500.0, 0.1, 100.0, &t_f,
+                            err, sizeof err);
+    CHECK(rc == CHUTE_ERR_PHYSICS, "Eqn 3 with no root is a physics error (rc %d)", rc);
+    CHECK_CONTAINS(err, "no root", "no-root message");
+    rc = chute_filling_time(ws, &chute_filling_eqn3, 100.0, 1.2, 10.0, 50.0, 0.5, -3.0, &t_f,
+                            err, sizeof err);
+    CHECK(rc == CHUTE_ERR_INPUT, "Eqn 3 refuses a negative V_s");
+    chute_workspace_free(ws);
+}
+
+static void test_opening_force(void)
+{
+    double a = chute_ballistic_parameter(264.13 / G_FT, 0.00195673, 673.479, 89.198, 2.46866);
+    CHECK_REL(a, 0.0565812, 1e-5, "ballistic parameter A");
+    double x = chute_pflanz_x(2.0, 0.0565812);
+    CHECK_REL(x, 0.085834, 1e-5, "Pflanz x, n = 2");
+    /* By hand at tau = 1 (A = (n+2)/(n(n+1)) = 2/3): both branches give 4/9. */
+    CHECK_REL(chute_pflanz_x(2.0, 2.0 / 3.0), 4.0 / 9.0, 1e-12, "Pflanz x at tau = 1");
+    CHECK_REL(chute_pflanz_x(2.0, 2.0 / 3.0 * 1.0000001), 4.0 / 9.0, 1e-6,
+              "Pflanz x just past tau = 1");
+    /* Large A (infinite-mass limit): x -> 1 */
+    CHECK_REL(chute_pflanz_x(2.0, 1e9), 1.0, 1e-8, "Pflanz x at infinite mass");
+    CHECK(isnan(chute_pflanz_x(2.0, -1.0)), "Pflanz x of a negative A is NaN");
+    /* Eqn 4 in the report's units (lbf) with the checkpoint's x and K = 1.3 */
+    double f = chute_opening_force(673.479, 0.00195673, 89.198, 0.085834, 1.3);
+    CHECK_REL(f, 584.975, 1e-5, "F_o (Eqn 4), lbf");
+}
+
+static void test_descent(void)
+{
+    double v = chute_descent_velocity(264.13 * LBF, 35.0 * FT, 0.7, 0.00200245 * SLUG_FT3);
+    CHECK_REL(v / FT, 19.7916, 1e-5, "V_e (Eqn 6)");
+    CHECK_REL(chute_time_down(1.87852 + 2.46866, 1500.0 * FT, 19.7916 * FT), 80.1369, 1e-5,
+              "t_T (Eqn 7)");
+}
+
+static double cubic(double x, void *p)
+{
+    (void)p;
+    return x * x * x - 2.0;
+}
+
+static void test_solver(void)
+{
+    chute_workspace *ws = chute_workspace_new();
+    char err[256] = "";
+    double r = 0;
+    int rc = chute_solve_bracketed(ws, cubic, NULL, 0.0, 2.0, 1e-14, 1e-14, 100, &r, err,
+                                   sizeof err);
+    CHECK(rc == CHUTE_OK, "cube root of 2 solved: %s", err);
+    CHECK_REL(r, cbrt(2.0), 1e-13, "cube root of 2");
+    rc = chute_solve_bracketed(ws, cubic, NULL, 2.0, 3.0, 1e-14, 1e-14, 100, &r, err, sizeof err);
+    CHECK(rc == CHUTE_ERR_PHYSICS, "a bracket without a sign change is refused");
+    rc = chute_solve_bracketed(ws, cubic, NULL, 0.0, 2.0, 1e-300, 0.0, 2, &r, err, sizeof err);
+    CHECK(rc == CHUTE_ERR_NUMERIC, "two iterations do not converge");
+    CHECK_CONTAINS(err, "did not converge", "non-convergence message");
+    /* Gauss-Legendre: integral of x^5 on [0, 1] is exact with 24 points */
+    double sum = 0;
+    for (size_t i = 0; i < CHUTE_GL_POINTS; i++) {
+        double x, w;
+        chute_gauss_legendre_point(ws, 0.0, 1.0, i, &x, &w);
+        sum += w * pow(x, 5);
+    }
+    CHECK_REL(sum, 1.0 / 6.0, 1e-14, "24-point Gauss-Legendre of x^5");
+    chute_workspace_free(ws);
+}
+
+int main(void)
+{
+    test_atmosphere();
+    test_ballistics();
+    test_filling();
+    test_opening_force();
+    test_descent();
+    test_solver();
+    return check_summary("test_equations");
+}
