@@ -440,6 +440,9 @@ static int fill_table(ini_doc *d, units *u, const char *section, const chute_par
                       void *base, const char *owner)
 {
     const section_rec *sec = doc_section(d, section);
+    /* A misspelt key is reported before the required key it leaves out. */
+    if (reject_unknown_keys(d, section, table) != 0)
+        return -1;
     for (const chute_param *p = table; p->key; p++) {
         void *field = (char *)base + p->offset;
         entry *e = doc_get(d, section, p->key);
@@ -462,7 +465,7 @@ static int fill_table(ini_doc *d, units *u, const char *section, const chute_par
             return -1;
         }
     }
-    return reject_unknown_keys(d, section, table);
+    return 0;
 }
 
 /* Any key of [section] that the table does not declare is an error. */

@@ -13,3 +13,54 @@ foreach(table I)
            COMMAND validate_tables ${table} ${PROJECT_SOURCE_DIR})
   set_tests_properties(validate_table_${table} PROPERTIES ENVIRONMENT "${CHUTE_TEST_ENV}")
 endforeach()
+
+# Deliberately broken plugins (tests/plugins/broken.c), one per defect, in
+# build/tests/broken/.  `good` is the same source without a defect.
+set(BROKEN_DIR "${CMAKE_CURRENT_BINARY_DIR}/broken")
+set(BROKEN_PLUGINS
+  "good|"
+  "no_entry|DEFECT_NO_ENTRY"
+  "v2_symbol|DEFECT_V2_SYMBOL"
+  "wrong_major|PLUGIN_MAJOR=2"
+  "newer_minor|PLUGIN_MINOR=1"
+  "size_too_small|PLUGIN_SIZE=8"
+  "no_run|DEFECT_NO_RUN"
+  "dup_key|DEFECT_DUP_KEY"
+  "bad_default|DEFECT_BAD_DEFAULT"
+  "bad_enum_default|DEFECT_BAD_ENUM_DEFAULT"
+  "bad_offset|DEFECT_BAD_OFFSET"
+  "wrong_id|DEFECT_WRONG_ID"
+  "inflation|"
+  "run_error|DEFECT_RUN_ERROR"
+  "writes_nan|DEFECT_WRITES_NAN"
+  "create_error|DEFECT_CREATE_ERROR")
+foreach(spec ${BROKEN_PLUGINS})
+  string(REPLACE "|" ";" parts "${spec}")
+  list(GET parts 0 name)
+  list(GET parts 1 defect)
+  add_library(broken_${name} MODULE plugins/broken.c)
+  target_link_libraries(broken_${name} PRIVATE chuteperf)
+  set_target_properties(broken_${name} PROPERTIES PREFIX "" OUTPUT_NAME ${name}
+    LIBRARY_OUTPUT_DIRECTORY "${BROKEN_DIR}" C_VISIBILITY_PRESET hidden)
+  target_compile_definitions(broken_${name} PRIVATE PLUGIN_ID="${name}")
+  if(defect)
+    target_compile_definitions(broken_${name} PRIVATE ${defect})
+  endif()
+endforeach()
+
+add_executable(test_loader test_loader.c)
+target_link_libraries(test_loader PRIVATE chuteperf_core)
+add_test(NAME loader COMMAND test_loader ${BROKEN_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(loader PROPERTIES ENVIRONMENT "${CHUTE_TEST_ENV}")
+
+# Command-line catalogues (POSIX shell).
+add_test(NAME bad_input COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/bad_input.sh
+         $<TARGET_FILE:chuteperf_exe> ${PROJECT_SOURCE_DIR})
+add_test(NAME cli COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli.sh
+         $<TARGET_FILE:chuteperf_exe> ${PROJECT_SOURCE_DIR})
+# Install, build the SDK example out of tree, run it.  Skipped in sanitizer
+# builds: the example is built without the sanitizer runtime.
+if(NOT CHUTEPERF_SANITIZE)
+  add_test(NAME install_sdk_example COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/install.sh
+           ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+endif()

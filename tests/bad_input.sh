@@ -1,0 +1,93 @@
+#!/bin/sh
+# Bad system files: each case edits tests/conf/base.ini (a valid system) with
+# sed, runs `chuteperf run` on the result and asserts exit status 2, nothing
+# on stdout, and the expected "file:line: message" on stderr.
+#
+# usage: bad_input.sh CHUTEPERF REPO_ROOT
+set -u
+exe=$1
+root=$2
+base=$root/tests/conf/base.ini
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+pass=0
+fail=0
+
+# expect NAME MESSAGE: run the prepared $work/NAME.ini
+expect() {
+    name=$1 want=$2
+    file=$work/$name.ini
+    "$exe" run "$file" >"$work/out" 2>"$work/err"
+    rc=$?
+    msg=$(cat "$work/err")
+    if [ "$rc" -ne 2 ]; then
+        echo "FAIL $name: exit status $rc, want 2 ($msg)"; fail=$((fail + 1)); return
+    fi
+    if [ -s "$work/out" ]; then
+        echo "FAIL $name: stdout is not empty"; fail=$((fail + 1)); return
+    fi
+    case $msg in
+    *"$file$want"*) echo "ok   $name: $msg"; pass=$((pass + 1)) ;;
+    *) echo "FAIL $name: stderr '$msg' lacks '$file$want'"; fail=$((fail + 1)) ;;
+    esac
+}
+
+# edit NAME SED-SCRIPT MESSAGE: base.ini through sed, then expect
+edit() {
+    sed "$2" "$base" >"$work/$1.ini"
+    expect "$1" "$3"
+}
+
+# The base itself is valid.
+"$exe" check "$base" >/dev/null 2>&1 || { echo "FAIL base.ini does not pass check"; fail=$((fail + 1)); }
+
+edit unknown_section 's/^\[load\]/[laod]/' ':8: unknown section [laod] (did you mean [load]?)'
+edit unknown_section_far 's/^\[load\]/[zzzzzz]/' ':8: unknown section [zzzzzz]: expected [system]'
+edit unknown_key 's/^nominal_diameter/nominal_diamter/' ":13: [canopy] unknown key 'nominal_diamter' (did you mean 'nominal_diameter'?)"
+edit unknown_key_far 's/^count = 30/colour = 30/' ":20: [lines] unknown key 'colour'"
+edit missing_key '/^drag_coefficient/d' ":11: [canopy] missing required key 'drag_coefficient'"
+edit missing_section '/^\[static_line\]/,$d' ": missing section [static_line]: the method 'static_line' requires 'length'"
+edit no_unit 's/^nominal_diameter = 35 ft/nominal_diameter = 35/' ":13: [canopy] 'nominal_diameter': '35' has no unit; a length needs one"
+edit wrong_dimension 's/^nominal_diameter = 35 ft/nominal_diameter = 35 lbf/' ":13: [canopy] 'nominal_diameter': '35 lbf': 'lbf' is not a unit of length"
+edit unknown_unit 's/^weight = 250 lb/weight = 250 lbs/' ":9: [load] 'weight': '250 lbs': unknown unit 'lbs'"
+edit out_of_range 's/^nominal_diameter = 35 ft/nominal_diameter = -35 ft/' ":13: [canopy] 'nominal_diameter': '-35 ft' is below the minimum 0.01 m"
+edit above_range 's/^elongation = 32 %/elongation = 320 %/' ":23: [lines] 'elongation': '320 %' is above the maximum 2"
+edit malformed_number 's/^drag_area = 6.0 ft^2/drag_area = 6..0 ft^2/' ":10: [load] 'drag_area': '6..0 ft^2': expected one number followed by a unit"
+edit not_a_number 's/^k_factor = 1.3/k_factor = high/' ":15: [canopy] 'k_factor': 'high' is not a number"
+edit nan_value 's/^k_factor = 1.3/k_factor = nan/' ":15: [canopy] 'k_factor': 'nan' is not a number"
+edit inf_value 's/^k_factor = 1.3/k_factor = inf/' ":15: [canopy] 'k_factor': 'inf' is not a number"
+edit overflow 's/^k_factor = 1.3/k_factor = 1e999/' ":15: [canopy] 'k_factor': '1e999' is out of the range of a number"
+edit not_whole 's/^count = 30/count = 30.5/' ":20: [lines] 'count': '30.5' is not a whole number"
+edit bad_enum 's/^type = extended_skirt/type = extended_skrit/' ":12: [canopy] 'type': 'extended_skrit' is not one of: extended_skirt, flat_circular, hemispherical (did you mean 'extended_skirt'?)"
+edit duplicate_key '/^k_factor/a k_factor = 1.4' ":16: [canopy] duplicate key 'k_factor' (first given at line 15)"
+edit duplicate_section '$a [load]' ":27: duplicate section [load] (first at line 8)"
+edit unknown_method 's/^chain = .*/chain = static_lnie, inflation, descent/' ":3: [system] 'chain': unknown method 'static_lnie': not built in, and no static_lnie.so in"
+edit path_method 's|^chain = .*|chain = ../evil, inflation, descent|' ":3: [system] 'chain': '../evil' is not a method id: an id is [a-z0-9_]+, never a path"
+edit abs_path_method 's|^chain = .*|chain = /tmp/evil.so, inflation|' ":3: [system] 'chain': '/tmp/evil.so' is not a method id"
+edit empty_chain 's/^chain = .*/chain =/' ":3: [system] 'chain': empty item 1"
+edit empty_chain_item 's/^chain = .*/chain = static_line,, descent/' ":3: [system] 'chain': empty item 2"
+edit twice_in_chain 's/^chain = .*/chain = static_line, inflation, inflation/' ":3: [system] 'chain': 'inflation' appears twice"
+edit section_not_in_chain 's/^chain = .*/chain = static_line, inflation/; $a [descent]' ":27: section [descent] configures a method that is not in the chain"
+edit key_outside_section '1i stray = 1' ":1: 'stray' is outside any section"
+edit syntax_error 's/^drag_area = 6.0 ft^2/drag_area 6.0 ft^2/' ":10: syntax error: expected '[section]', 'key = value' or a comment"
+edit empty_list_item 's/^speeds = .*/speeds = 60 kt,, 90 kt/' ":7: [conditions] 'speeds': empty item 2 in the list"
+edit list_no_unit 's/^speeds = .*/speeds = 60 kt, 90/' ":7: [conditions] 'speeds': '90' has no unit; a speed needs one"
+edit empty_value 's/^drag_area = .*/drag_area =/' ":10: [load] 'drag_area': no value given"
+edit canopy_heavier 's/^canopy_weight = .*/canopy_weight = 20 lb/' ":16: [canopy] 'canopy_weight': the canopy cannot weigh more than the complete parachute"
+edit landing_below_model 's/^height_above_ground = .*/height_above_ground = 30000 ft/' ":6: [conditions] 'height_above_ground': the landing zone would be below"
+
+# Files that are not system files at all.
+: >"$work/empty.ini"
+expect empty ": no sections: not a system file"
+printf '[system]\nname = x\0y\n' >"$work/nul.ini"
+expect nul ":2: NUL byte in the file"
+{ printf '[system]\nname = '; head -c 5000 /dev/zero | tr '\0' a; printf '\n'; } >"$work/long_line.ini"
+expect long_line ":2: line is longer than 4096 characters"
+{ printf '['; head -c 60 /dev/zero | tr '\0' s; printf ']\n'; } >"$work/long_section.ini"
+expect long_section ":1: section name is longer than 48 characters"
+mkdir "$work/directory.ini"
+expect directory ": is a directory, not a system file"
+expect missing_file ": cannot open: No such file or directory"
+
+echo "bad_input: $pass passed, $fail failed"
+[ "$fail" -eq 0 ]

@@ -1,0 +1,93 @@
+#!/bin/sh
+# End-to-end tests of the chuteperf command line: every command, the CSV
+# contract, output files, exit statuses, and every system in conf/systems.
+#
+# usage: cli.sh CHUTEPERF REPO_ROOT
+set -u
+exe=$1
+root=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+pass=0
+fail=0
+ok() { echo "ok   $1"; pass=$((pass + 1)); }
+bad() { echo "FAIL $1"; fail=$((fail + 1)); }
+
+# run WANT_STATUS ARGS...: stdout to $work/out, stderr to $work/err
+run() {
+    want=$1
+    shift
+    "$exe" "$@" >"$work/out" 2>"$work/err"
+    rc=$?
+    if [ "$rc" -eq "$want" ]; then return 0; fi
+    echo "     chuteperf $*: exit $rc, want $want; stderr: $(cat "$work/err")"
+    return 1
+}
+has() { grep -q -- "$2" "$work/$1"; }
+
+t10=$root/conf/systems/t10.ini
+
+run 0 --help && has out "usage: chuteperf" && has out "describe SECTION" && ok "--help" || bad "--help"
+run 0 -V && has out "chuteperf .* (plugin ABI 1.0)" && ok "--version" || bad "--version"
+run 2 && has err "no command given" && ok "no command" || bad "no command"
+run 2 --frobnicate run "$t10" && has err "unknown option '--frobnicate'" && [ ! -s "$work/out" ] && ok "unknown option" || bad "unknown option"
+run 2 frobnicate && has err "unknown command 'frobnicate'" && ok "unknown command" || bad "unknown command"
+run 2 run && has err "run: no system file given" && ok "run without a file" || bad "run without a file"
+run 2 --format xml run "$t10" && has err "'xml' is not one of: table, csv" && ok "bad --format" || bad "bad --format"
+run 2 --units furlongs run "$t10" && has err "'furlongs' is not one of: imperial, si" && ok "bad --units" || bad "bad --units"
+
+# The CSV contract: exact column names, one row per case, altitude then speed.
+run 0 run "$t10" --format csv --units imperial &&
+    head -n 1 "$work/out" | grep -q '^system,release_altitude_ft,landing_altitude_ft,v0_fts,v_s_fts,v_e_fts,t_dt_s,t_f_s,t_o_s,t_t_s,f_s_lbf,f_o_lbf' &&
+    [ "$(wc -l <"$work/out")" -eq 13 ] &&
+    [ "$(sed -n 2p "$work/out" | cut -d, -f2,4)" = "6500,101.2685914" ] &&
+    [ "$(sed -n 13p "$work/out" | cut -d, -f2,3)" = "20000,18500" ] &&
+    [ "$(sed -n 2p "$work/out" | cut -d, -f11)" = "" ] &&
+    ok "CSV imperial: header, 12 rows in order, F_s empty" || bad "CSV imperial"
+run 0 run "$t10" --format csv --units si &&
+    head -n 1 "$work/out" | grep -q '^system,release_altitude_m,landing_altitude_m,v0_ms,v_s_ms,v_e_ms,t_dt_s,t_f_s,t_o_s,t_t_s,f_s_n,f_o_n' &&
+    [ "$(sed -n 2p "$work/out" | cut -d, -f2)" = "1981.2" ] &&
+    ok "CSV SI header and units" || bad "CSV SI"
+run 0 run "$t10" && has out "Release altitude 11500 ft, landing zone 10000 ft" && has out "V_o kt" &&
+    has out "not computed by this chain" && ok "table grouped by altitude" || bad "table"
+run 0 run "$t10" --units si && has out "Release altitude 1981 m" && has out "F_o N" && ok "table in SI" || bad "table SI"
+run 0 run "$t10" --format csv --altitudes "2000 m" --speeds "40 m/s, 50 m/s" &&
+    [ "$(wc -l <"$work/out")" -eq 3 ] && ok "--altitudes and --speeds override the file" || bad "--altitudes/--speeds"
+run 2 run "$t10" --speeds "40" && has err "speeds: '40' has no unit" && [ ! -s "$work/out" ] && ok "bad --speeds" || bad "bad --speeds"
+
+run 0 check "$t10" && has out "ok: T-10 personnel parachute; chain 3 stages; 12 cases" && ok "check" || bad "check"
+run 0 list && has out "^static_line  *plugin" && has out "^inflation  *built-in" && has out "^descent  *built-in" && ok "list" || bad "list"
+run 0 describe static_line && has out "^\[static_line\]" && has out "^length = $" && has out "one of: bag_on_load, canopy_first" && ok "describe static_line" || bad "describe static_line"
+run 0 describe canopy && has out "^nominal_diameter = $" && ok "describe canopy" || bad "describe canopy"
+run 0 describe inflation && has out "^pflanz_n = 2$" && ok "describe inflation (defaults)" || bad "describe inflation"
+run 2 describe parachute_nope && has err "unknown method 'parachute_nope'" && ok "describe unknown" || bad "describe unknown"
+
+# A template from describe, filled in, is a valid section.
+{ sed -n '/^\[system\]/,/^\[static_line\]/p' "$root/tests/conf/base.ini" | sed '$d'
+  "$exe" describe static_line | sed 's/^length = $/length = 15 ft/; s/^mode = $/mode = bag_on_load/'; } >"$work/described.ini"
+run 0 check "$work/described.ini" && ok "describe's template parses" || bad "describe's template parses"
+
+# -o writes the file atomically and keeps the old one on failure.
+run 0 run "$t10" --format csv -o "$work/result.csv" && [ ! -s "$work/out" ] &&
+    [ "$(wc -l <"$work/result.csv")" -eq 13 ] && ok "-o writes the file" || bad "-o writes"
+cp "$work/result.csv" "$work/before.csv"
+sed 's/^k_factor = 1.3/k_factor = x/' "$root/tests/conf/base.ini" >"$work/broken.ini"
+run 2 run "$work/broken.ini" -o "$work/result.csv" && cmp -s "$work/result.csv" "$work/before.csv" &&
+    [ -z "$(ls "$work" | grep tmp)" ] && ok "-o keeps the previous file on bad input" || bad "-o on bad input"
+run 3 run "$t10" -o "$work/no/such/dir/x.csv" && has err "cannot create a temporary file" && ok "-o into a missing directory" || bad "-o missing dir"
+
+# A case that cannot be computed: exit 1, the error named, the rest printed.
+sed 's/^mode = bag_on_load/mode = canopy_first/' "$root/tests/conf/base.ini" >"$work/no_stretch.ini"
+run 1 run "$work/no_stretch.ini" && has err "case 6500 ft, 60 kt: inflation: the canopy can fill only after line stretch" &&
+    has out "error: inflation" && ok "a failing case exits 1 and is named" || bad "failing case"
+run 1 run "$work/no_stretch.ini" --format csv && [ "$(wc -l <"$work/out")" -eq 5 ] &&
+    sed -n 2p "$work/out" | grep -q "the canopy can fill only after line stretch" && ok "a failing case in CSV" || bad "failing case CSV"
+
+# Every shipped system runs.
+for f in "$root"/conf/systems/*.ini; do
+    run 0 run "$f" --format csv && [ "$(wc -l <"$work/out")" -gt 1 ] && ok "run $(basename "$f")" || bad "run $(basename "$f")"
+done
+run 0 run "$root"/conf/systems/*.ini && ok "run conf/systems/*.ini together" || bad "run all"
+
+echo "cli: $pass passed, $fail failed"
+[ "$fail" -eq 0 ]
