@@ -5,6 +5,7 @@
 
 #include "chuteperf/plugin.h"
 
+extern const chute_plugin builtin_line_deployment;
 extern const chute_plugin builtin_inflation;
 extern const chute_plugin builtin_descent;
 

@@ -21,6 +21,10 @@ static int descent_create(const chute_host *host, const chute_system *sys, const
                           void **self, char *err, size_t errlen)
 {
     (void)config;
+    if (isnan(sys->load_mass_kg)) {
+        snprintf(err, errlen, "the descent needs the load's weight: the file has no [load]");
+        return CHUTE_ERR_INPUT;
+    }
     descent *s = calloc(1, sizeof *s);
     if (!s) {
         snprintf(err, errlen, "out of memory");

@@ -1,6 +1,12 @@
-/* Built-in stage `inflation`: canopy filling under finite-mass conditions
- * (Eqn 3 for the 10 % extended skirt and the G-13 hemispherical canopy,
- * Eqn 18 for the circular flat canopy) and the opening force (Eqn 4). */
+/* Built-in stage `inflation`: the canopy fills and the opening force peaks.
+ *  - finite mass (personnel and cargo canopies): t_f from Eqn 3 (10 %
+ *    extended skirt, and the G-13 hemispherical canopy as Section VII does)
+ *    or Eqn 18 (circular flat), F_o from Eqn 4 with the Pflanz x unless x is
+ *    given;
+ *  - infinite mass (extraction chutes, Section XI): t_f = 8 D_o (rho/rho_0)
+ *    / V_s^0.9 in ft and ft/s, F_o from Eqn 4 with a given x K.
+ * t_o = t_Dt + t_f (Eqn 5), counting any stage between line stretch and the
+ * start of filling. */
 #include "builtin.h"
 
 #include "chuteperf/physics.h"
@@ -10,30 +16,51 @@
 #include <stdio.h>
 #include <stdlib.h>
 
+enum { MASS_FINITE = 0, MASS_INFINITE = 1 };
+
 typedef struct inflation_config {
-    double x;        /* given x of Eqn 4, NaN to compute the Pflanz x */
-    double pflanz_n; /* exponent of the drag-area growth (t/t_f)^n */
+    int mass;
+    double x;           /* given x of Eqn 4, NaN to compute the Pflanz x */
+    double pflanz_n;    /* exponent of the drag-area growth (t/t_f)^n */
+    double xk;          /* x K for infinite mass */
+    double d_eff_m;     /* effective diameter of a reefed canopy, NaN if none */
 } inflation_config;
 
+static const char *const mass_choices[] = {"finite", "infinite", NULL};
+
 static const chute_param inflation_params[] = {
-    {"x", "opening-force reduction factor x of Eqn 4; when absent, the Pflanz x is computed",
+    {"mass", "finite: the load slows during filling (Eqns 3, 18); infinite: it does not "
+             "(extraction chutes, Section XI)",
+     CHUTE_PARAM_ENUM, CHUTE_DIM_NONE, CHUTE_PARAM_DEFAULT, 0, 1, MASS_FINITE, mass_choices,
+     offsetof(inflation_config, mass)},
+    {"x", "finite mass: opening-force reduction factor x of Eqn 4; when absent, the Pflanz x",
      CHUTE_PARAM_REAL, CHUTE_DIM_NONE, CHUTE_PARAM_OPTIONAL, 1e-4, 2, 0, NULL,
      offsetof(inflation_config, x)},
-    {"pflanz_n", "exponent n of the drag-area growth (t/t_f)^n for the Pflanz x (2: solid cloth)",
+    {"pflanz_n", "finite mass: exponent n of the drag-area growth (t/t_f)^n for the Pflanz x "
+                 "(2: solid cloth)",
      CHUTE_PARAM_REAL, CHUTE_DIM_NONE, CHUTE_PARAM_DEFAULT, 0.5, 10, 2, NULL,
      offsetof(inflation_config, pflanz_n)},
+    {"xk", "infinite mass: the product x K of Eqn 4 (1.05 for ringslot extraction chutes)",
+     CHUTE_PARAM_REAL, CHUTE_DIM_NONE, CHUTE_PARAM_OPTIONAL, 1e-3, 5, 0, NULL,
+     offsetof(inflation_config, xk)},
+    {"effective_diameter", "infinite mass: effective D_o of a reefed canopy, for t_f and the "
+                           "drag area (12 ft for the 15 ft chute at L_r = 260 in)",
+     CHUTE_PARAM_REAL, CHUTE_DIM_LENGTH, CHUTE_PARAM_OPTIONAL, 0.01, 1000, 0, NULL,
+     offsetof(inflation_config, d_eff_m)},
     CHUTE_PARAM_END};
 
 typedef struct inflation {
     chute_workspace *ws;
     const chute_filling_model *model;
+    int mass;
     double total_mass_kg; /* W_total / g = load plus complete parachute */
-    double d_o_m;
+    double d_o_m;         /* D_o, or the effective diameter */
     double cds_max_m2;    /* C_Do pi D_o^2 / 4 */
     double cds_load_m2;
     double k;
     double x_given;
     double n;
+    double xk;
 } inflation;
 
 static int inflation_create(const chute_host *host, const chute_system *sys, const void *config,
@@ -41,6 +68,27 @@ static int inflation_create(const chute_host *host, const chute_system *sys, con
 {
     (void)host;
     const inflation_config *c = config;
+    if (c->mass == MASS_INFINITE) {
+        if (isnan(c->xk)) {
+            snprintf(err, errlen, "[inflation] 'xk': required when mass = infinite");
+            return CHUTE_ERR_INPUT;
+        }
+        if (!isnan(c->x)) {
+            snprintf(err, errlen, "[inflation] 'x': for mass = infinite give 'xk', the product x K");
+            return CHUTE_ERR_INPUT;
+        }
+    } else {
+        if (!isnan(c->xk) || !isnan(c->d_eff_m)) {
+            snprintf(err, errlen, "[inflation] '%s': applies to mass = infinite only",
+                     isnan(c->xk) ? "effective_diameter" : "xk");
+            return CHUTE_ERR_INPUT;
+        }
+        const char *why = chute_finite_mass_refusal(sys);
+        if (why) {
+            snprintf(err, errlen, "%s", why);
+            return CHUTE_ERR_INPUT;
+        }
+    }
     inflation *s = calloc(1, sizeof *s);
     if (!s || !(s->ws = chute_workspace_new())) {
         free(s);
@@ -49,13 +97,15 @@ static int inflation_create(const chute_host *host, const chute_system *sys, con
     }
     s->model = sys->canopy_type == CHUTE_CANOPY_FLAT_CIRCULAR ? &chute_filling_eqn18
                                                               : &chute_filling_eqn3;
+    s->mass = c->mass;
     s->total_mass_kg = sys->load_mass_kg + sys->parachute_mass_kg;
-    s->d_o_m = sys->nominal_diameter_m;
-    s->cds_max_m2 = sys->cd0 * CHUTE_PI * sys->nominal_diameter_m * sys->nominal_diameter_m / 4.0;
+    s->d_o_m = isnan(c->d_eff_m) ? sys->nominal_diameter_m : c->d_eff_m;
+    s->cds_max_m2 = sys->cd0 * CHUTE_PI * s->d_o_m * s->d_o_m / 4.0;
     s->cds_load_m2 = sys->load_drag_area_m2;
     s->k = sys->k_factor;
     s->x_given = c->x;
     s->n = c->pflanz_n;
+    s->xk = c->xk;
     *self = s;
     return CHUTE_OK;
 }
@@ -69,21 +119,22 @@ static int inflation_run(void *self, chute_state *st, char *err, size_t errlen)
         return CHUTE_ERR_INPUT;
     }
     /* Section II-E: the load's speed at line stretch is the speed at the
-     * beginning of the filling process. */
+     * beginning of the filling process (the aircraft's, for an extraction
+     * chute: Section XI-D-5). */
     double v = st->v_load_ms;
-    double t_f;
-    int rc = chute_filling_time(s->ws, s->model, s->total_mass_kg, st->rho_kgm3, s->d_o_m,
-                                s->cds_max_m2, s->cds_load_m2, v, &t_f, err, errlen);
-    if (rc != CHUTE_OK)
-        return rc;
-    double x = s->x_given;
-    if (isnan(x))
-        x = chute_pflanz_x(s->n, chute_ballistic_parameter(s->total_mass_kg, st->rho_kgm3,
-                                                            s->cds_max_m2, v, t_f));
-    st->t_f_s = t_f;
-    st->x_factor = x;
-    st->f_o_n = chute_opening_force(s->cds_max_m2, st->rho_kgm3, v, x, s->k); /* Eqn 4 */
-    st->t_o_s = st->t_s + t_f;                                            /* Eqn 5 */
+    if (s->mass == MASS_INFINITE) {
+        st->t_f_s = chute_filling_time_infinite_mass(s->d_o_m, st->rho_kgm3, v);
+        st->x_factor = s->xk; /* x K, K included */
+        st->f_o_n = chute_opening_force(s->cds_max_m2, st->rho_kgm3, v, s->xk, 1.0);
+    } else {
+        int rc = chute_finite_mass_opening(s->ws, s->model, s->total_mass_kg, st->rho_kgm3,
+                                           s->d_o_m, s->cds_max_m2, s->cds_load_m2, v, s->n,
+                                           s->x_given, s->k, &st->t_f_s, &st->x_factor,
+                                           &st->f_o_n, err, errlen);
+        if (rc != CHUTE_OK)
+            return rc;
+    }
+    st->t_o_s = st->t_s + st->t_f_s; /* Eqn 5 */
     st->t_s = st->t_o_s;
     st->phase = CHUTE_PHASE_OPEN;
     st->have |= CHUTE_HAVE_T_F | CHUTE_HAVE_F_O | CHUTE_HAVE_T_O;
@@ -102,7 +153,8 @@ static void inflation_destroy(void *self)
 const chute_plugin builtin_inflation = {
     CHUTE_ABI_HEADER(chute_plugin),
     "inflation",
-    "canopy filling time (Eqn 3 or 18, finite mass) and opening force (Eqn 4)",
+    "canopy filling time and opening force: finite mass (Eqn 3 or 18, Eqn 4) or infinite mass "
+    "(Section XI)",
     inflation_params,
     sizeof(inflation_config),
     inflation_create,

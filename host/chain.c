@@ -93,6 +93,8 @@ static const char *first_non_finite(const chute_state *st)
              {"v_deploy_ms", st->v_deploy_ms, 0},
              {"pack_drag_area_m2", st->pack_drag_area_m2, 0},
              {"pack_mass_kg", st->pack_mass_kg, 0},
+             {"primary_drag_area_m2", st->primary_drag_area_m2, 0},
+             {"primary_mass_kg", st->primary_mass_kg, 0},
              {"t_dt_s", st->t_dt_s, CHUTE_HAVE_T_DT},
              {"v_s_ms", st->v_s_ms, CHUTE_HAVE_V_S},
              {"f_s_n", st->f_s_n, CHUTE_HAVE_F_S},

@@ -156,6 +156,12 @@ static int override_conditions(const options *o, units *u, config_system *cs)
         }
         cs->n_speeds = (size_t)n;
     }
+    if (cs->paired && cs->n_altitudes != cs->n_speeds) {
+        fprintf(stderr, "chuteperf: %s pairs altitudes with speeds ([conditions] combine = "
+                        "paired): give as many speeds as altitudes (%zu and %zu)\n",
+                cs->path, cs->n_speeds, cs->n_altitudes);
+        return -1;
+    }
     return 0;
 }
 
@@ -211,35 +217,30 @@ static int cmd_run(const options *o, int nfiles, char **files, int check_only)
         for (int i = 0; i < nfiles; i++)
             fprintf(out, "%s: ok: %s; chain %zu stages; %zu cases\n", files[i],
                     systems[i]->name, systems[i]->n_stages,
-                    systems[i]->n_altitudes * systems[i]->n_speeds);
+                    config_case_count(systems[i]));
     } else {
         if (o->format == REPORT_CSV)
             report_csv_header(out, o->units);
         for (int i = 0; i < nfiles; i++) {
             config_system *cs = systems[i];
-            size_t n = cs->n_altitudes * cs->n_speeds;
+            size_t n = config_case_count(cs);
             report_case *cases = calloc(n, sizeof *cases);
             if (!cases) {
                 status = CLI_IO_ERROR;
                 goto done;
             }
-            for (size_t a = 0; a < cs->n_altitudes; a++)
-                for (size_t s = 0; s < cs->n_speeds; s++) {
-                    report_case *c = &cases[a * cs->n_speeds + s];
-                    c->release_altitude_m = cs->release_altitudes_m[a];
-                    c->landing_altitude_m = cs->release_altitudes_m[a] - cs->height_above_ground_m;
-                    c->v0_ms = cs->speeds_ms[s];
-                    c->status = chain_run(chains[i], c->release_altitude_m,
-                                          c->landing_altitude_m, c->v0_ms, &c->st, c->error,
-                                          sizeof c->error);
-                    if (c->status != CHUTE_OK) {
-                        char name[96];
-                        report_case_name(name, sizeof name, o->units, c);
-                        fprintf(stderr, "chuteperf: %s: case %s: %s\n", cs->path, name,
-                                c->error);
-                        status = CLI_CASE_FAILED;
-                    }
+            for (size_t k = 0; k < n; k++) {
+                report_case *c = &cases[k];
+                config_case_at(cs, k, &c->release_altitude_m, &c->landing_altitude_m, &c->v0_ms);
+                c->status = chain_run(chains[i], c->release_altitude_m, c->landing_altitude_m,
+                                      c->v0_ms, &c->st, c->error, sizeof c->error);
+                if (c->status != CHUTE_OK) {
+                    char name[96];
+                    report_case_name(name, sizeof name, o->units, c);
+                    fprintf(stderr, "chuteperf: %s: case %s: %s\n", cs->path, name, c->error);
+                    status = CLI_CASE_FAILED;
                 }
+            }
             if (o->format == REPORT_CSV)
                 report_csv_rows(out, o->units, cs, cases, n);
             else

@@ -16,7 +16,7 @@
 #define SYS_OFF(field) offsetof(chute_system, field)
 
 static const char *const canopy_types[] = {"extended_skirt", "flat_circular",
-                                           "hemispherical", NULL};
+                                           "hemispherical", "ringslot", NULL};
 
 static const chute_param load_table[] = {
     {"weight", "weight of the suspended load, W_b (a mass: lb, kg; or a force: lbf, N)",
@@ -27,8 +27,10 @@ static const chute_param load_table[] = {
     CHUTE_PARAM_END};
 
 static const chute_param canopy_table[] = {
-    {"type", "canopy type: selects the filling equation (Eqn 3 or Eqn 18)", CHUTE_PARAM_ENUM,
-     CHUTE_DIM_NONE, CHUTE_PARAM_REQUIRED, 0, 2, 0, canopy_types, SYS_OFF(canopy_type)},
+    {"type", "canopy type: selects the finite-mass filling equation (extended_skirt and "
+             "hemispherical: Eqn 3; flat_circular: Eqn 18; ringslot: none, infinite mass only)",
+     CHUTE_PARAM_ENUM, CHUTE_DIM_NONE, CHUTE_PARAM_REQUIRED, 0, 3, 0, canopy_types,
+     SYS_OFF(canopy_type)},
     {"nominal_diameter", "nominal canopy diameter, D_o = sqrt(4 S_o / pi)", CHUTE_PARAM_REAL,
      CHUTE_DIM_LENGTH, CHUTE_PARAM_REQUIRED, 0.01, 1000, 0, NULL, SYS_OFF(nominal_diameter_m)},
     {"drag_coefficient", "drag coefficient on the surface area S_o, C_Do", CHUTE_PARAM_REAL,
@@ -40,8 +42,10 @@ static const chute_param canopy_table[] = {
     {"pack_drag_area", "drag area of the deployment bag or uninflated canopy, (C_D S)_c",
      CHUTE_PARAM_REAL, CHUTE_DIM_AREA, CHUTE_PARAM_REQUIRED, 0, 1e4, 0, NULL,
      SYS_OFF(pack_drag_area_m2)},
-    {"k_factor", "dimensionless factor K of the opening force, Eqn 4", CHUTE_PARAM_REAL,
-     CHUTE_DIM_NONE, CHUTE_PARAM_REQUIRED, 0.01, 10, 0, NULL, SYS_OFF(k_factor)},
+    {"k_factor", "dimensionless factor K of the opening force, Eqn 4 (finite mass; an "
+                 "extraction chute gives x K in [inflation])",
+     CHUTE_PARAM_REAL, CHUTE_DIM_NONE, CHUTE_PARAM_OPTIONAL, 0.01, 10, 0, NULL,
+     SYS_OFF(k_factor)},
     CHUTE_PARAM_END};
 
 static const chute_param lines_table[] = {
@@ -57,7 +61,12 @@ static const chute_param lines_table[] = {
     {"riser_length", "riser length L_R, added to the lines during deployment",
      CHUTE_PARAM_REAL, CHUTE_DIM_LENGTH, CHUTE_PARAM_DEFAULT, 0, 1000, 0, NULL,
      SYS_OFF(riser_length_m)},
+    {"riser_elongation", "elongation of the risers at their rated strength, xi'_riser",
+     CHUTE_PARAM_REAL, CHUTE_DIM_NONE, CHUTE_PARAM_OPTIONAL, 1e-4, 2, 0, NULL,
+     SYS_OFF(riser_elongation)},
     CHUTE_PARAM_END};
+
+static const char *const combine_choices[] = {"cross", "paired", NULL};
 
 /* [system] and [conditions] hold strings and lists: parsed by hand below,
  * described by these tables. */
@@ -75,6 +84,10 @@ static const chute_param conditions_table[] = {
      CHUTE_PARAM_REAL, CHUTE_DIM_LENGTH, CHUTE_PARAM_REQUIRED, 0, 80000, 0, NULL, 0},
     {"speeds", "launch speeds V_o (true airspeed), a comma-separated list", CHUTE_PARAM_REAL,
      CHUTE_DIM_SPEED, CHUTE_PARAM_REQUIRED, 0.1, 2000, 0, NULL, 0},
+    {"combine", "cross: every altitude with every speed; paired: the n-th altitude with the "
+                "n-th speed (a free fall's terminal velocity per opening altitude)",
+     CHUTE_PARAM_ENUM, CHUTE_DIM_NONE, CHUTE_PARAM_DEFAULT, 0, 1, 0, combine_choices,
+     offsetof(config_system, paired)},
     CHUTE_PARAM_END};
 
 static const struct {
@@ -403,6 +416,15 @@ static int parse_param_value(units *u, const chute_param *p, const char *value, 
             snprintf(msg + n, msglen - n, " (did you mean '%s'?)", best);
         return -1;
     }
+    case CHUTE_PARAM_LIST: {
+        chute_list *l = field;
+        int n = config_parse_list(u, value, p->dim, p->min, p->max, l->v, CHUTE_LIST_MAX, msg,
+                                  msglen);
+        if (n < 0)
+            return -1;
+        l->n = n;
+        return 0;
+    }
     case CHUTE_PARAM_BOOL: {
         static const char *const yes[] = {"yes", "true", "on", "1"};
         static const char *const no[] = {"no", "false", "off", "0"};
@@ -427,7 +449,9 @@ static int parse_param_value(units *u, const chute_param *p, const char *value, 
 
 static void set_default(const chute_param *p, void *field)
 {
-    if (p->kind == CHUTE_PARAM_REAL)
+    if (p->kind == CHUTE_PARAM_LIST)
+        ((chute_list *)field)->n = 0;
+    else if (p->kind == CHUTE_PARAM_REAL)
         *(double *)field = p->need == CHUTE_PARAM_OPTIONAL ? NAN : p->default_value;
     else
         *(int *)field = (int)p->default_value;
@@ -727,11 +751,34 @@ config_system *config_load(const char *path, units *u, loader *ld, char *err, si
     }
     if (reject_unknown_keys(&d, "conditions", conditions_table) != 0)
         goto fail;
+    {
+        entry *e = doc_get(&d, "conditions", "combine");
+        char msg[512];
+        if (e && parse_param_value(u, &conditions_table[3], e->value, &cs->paired, msg,
+                                   sizeof msg) != 0) {
+            doc_fail(&d, e->line, "[conditions] 'combine': %s", msg);
+            goto fail;
+        }
+        if (cs->paired && cs->n_altitudes != cs->n_speeds) {
+            doc_fail(&d, e->line,
+                     "[conditions] 'combine': paired needs as many speeds as release altitudes "
+                     "(%zu speeds, %zu altitudes)", cs->n_speeds, cs->n_altitudes);
+            goto fail;
+        }
+    }
     chute_system *sys = &cs->system;
     sys->hdr = (chute_abi_header)CHUTE_ABI_HEADER(chute_system);
     sys->name = cs->name;
     sys->file = cs->path;
-    if (fill_table(&d, u, "load", load_table, sys, "every system") != 0 ||
+    /* [load] may be absent (an extraction chute's primary body is the
+     * aircraft); when present, its keys are required. */
+    if (!doc_section(&d, "load")) {
+        sys->load_mass_kg = NAN;
+        sys->load_drag_area_m2 = NAN;
+    } else if (fill_table(&d, u, "load", load_table, sys, "every system") != 0) {
+        goto fail;
+    }
+    if (
         fill_table(&d, u, "canopy", canopy_table, sys, "every system") != 0 ||
         fill_table(&d, u, "lines", lines_table, sys, "every system") != 0)
         goto fail;
@@ -764,6 +811,21 @@ fail:
     return NULL;
 }
 
+size_t config_case_count(const config_system *cs)
+{
+    return cs->paired ? cs->n_altitudes : cs->n_altitudes * cs->n_speeds;
+}
+
+void config_case_at(const config_system *cs, size_t i, double *release_altitude_m,
+                    double *landing_altitude_m, double *v0_ms)
+{
+    size_t a = cs->paired ? i : i / cs->n_speeds;
+    size_t v = cs->paired ? i : i % cs->n_speeds;
+    *release_altitude_m = cs->release_altitudes_m[a];
+    *landing_altitude_m = cs->release_altitudes_m[a] - cs->height_above_ground_m;
+    *v0_ms = cs->speeds_ms[v];
+}
+
 void config_free(config_system *cs)
 {
     if (!cs)
@@ -784,14 +846,15 @@ void config_describe(FILE *out, const char *section, const char *summary,
     if (summary)
         fprintf(out, "; %s\n", summary);
     for (const chute_param *p = params; p->key; p++) {
-        char range[160] = "";
+        char range[320] = "";
         char lo[64], hi[64];
-        if (p->kind == CHUTE_PARAM_REAL || p->kind == CHUTE_PARAM_INT) {
+        if (p->kind == CHUTE_PARAM_REAL || p->kind == CHUTE_PARAM_INT ||
+            p->kind == CHUTE_PARAM_LIST) {
             format_si(lo, sizeof lo, p->min, p->dim);
             format_si(hi, sizeof hi, p->max, p->dim);
             snprintf(range, sizeof range, "%s%s, from %s to %s",
                      p->kind == CHUTE_PARAM_INT ? "whole number" : units_dimension_name(p->dim),
-                     "", lo, hi);
+                     p->kind == CHUTE_PARAM_LIST ? " list, each" : "", lo, hi);
         } else if (p->kind == CHUTE_PARAM_ENUM) {
             size_t n = (size_t)snprintf(range, sizeof range, "one of:");
             for (int i = 0; p->choices[i] && n < sizeof range; i++)

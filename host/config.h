@@ -31,6 +31,7 @@ typedef struct config_system {
     double height_above_ground_m; /* release altitude minus landing zone */
     double speeds_ms[CONFIG_MAX_LIST];
     size_t n_speeds;
+    int paired; /* 0: every altitude with every speed; 1: pairwise */
     config_stage stages[CONFIG_MAX_CHAIN];
     size_t n_stages;
 } config_system;
@@ -39,6 +40,12 @@ typedef struct config_system {
  * err on any problem. */
 config_system *config_load(const char *path, units *u, loader *ld, char *err, size_t errlen);
 void config_free(config_system *cs);
+
+/* The cases of a system, in the order altitude then speed (or pairwise with
+ * combine = paired). */
+size_t config_case_count(const config_system *cs);
+void config_case_at(const config_system *cs, size_t i, double *release_altitude_m,
+                    double *landing_altitude_m, double *v0_ms);
 
 /* Parse a comma-separated list of quantities of one dimension ("60 kt, 90 kt").
  * Returns the count, or -1 with err. */

@@ -37,7 +37,8 @@ struct loader {
     char suggestion[72];
 };
 
-static const chute_plugin *const builtins[] = {&builtin_inflation, &builtin_descent};
+static const chute_plugin *const builtins[] = {&builtin_line_deployment, &builtin_inflation,
+                                              &builtin_descent};
 #define N_BUILTINS (sizeof builtins / sizeof builtins[0])
 
 size_t loader_builtin_count(void)
@@ -188,12 +189,21 @@ static int check_header(const chute_abi_header *h, size_t min_size, const char *
 
 static size_t field_size(chute_param_kind kind)
 {
-    return kind == CHUTE_PARAM_REAL ? sizeof(double) : sizeof(int);
+    return kind == CHUTE_PARAM_REAL   ? sizeof(double)
+           : kind == CHUTE_PARAM_LIST ? sizeof(chute_list)
+                                      : sizeof(int);
 }
 
 static size_t field_align(chute_param_kind kind)
 {
-    return kind == CHUTE_PARAM_REAL ? alignof(double) : alignof(int);
+    return kind == CHUTE_PARAM_REAL   ? alignof(double)
+           : kind == CHUTE_PARAM_LIST ? alignof(chute_list)
+                                      : alignof(int);
+}
+
+static const char *field_type(chute_param_kind kind)
+{
+    return kind == CHUTE_PARAM_REAL ? "double" : kind == CHUTE_PARAM_LIST ? "chute_list" : "int";
 }
 
 static int check_param(const chute_plugin *p, const chute_param *q, const char *what,
@@ -214,11 +224,14 @@ static int check_param(const chute_plugin *p, const chute_param *q, const char *
         BAD("unknown dimension %d", (int)q->dim);
     if ((unsigned)q->need > CHUTE_PARAM_OPTIONAL)
         BAD("unknown requirement %d", (int)q->need);
-    if (q->need == CHUTE_PARAM_OPTIONAL && q->kind != CHUTE_PARAM_REAL)
-        BAD("only a real parameter may be optional without a default");
-    if (q->kind != CHUTE_PARAM_REAL && q->dim != CHUTE_DIM_NONE)
-        BAD("only a real parameter may have a dimension");
-    if (q->kind == CHUTE_PARAM_REAL || q->kind == CHUTE_PARAM_INT) {
+    if (q->need == CHUTE_PARAM_OPTIONAL && q->kind != CHUTE_PARAM_REAL &&
+        q->kind != CHUTE_PARAM_LIST)
+        BAD("only a real or list parameter may be optional without a default");
+    if (q->kind == CHUTE_PARAM_LIST && q->need == CHUTE_PARAM_DEFAULT)
+        BAD("a list parameter has no default: make it required or optional");
+    if (q->kind != CHUTE_PARAM_REAL && q->kind != CHUTE_PARAM_LIST && q->dim != CHUTE_DIM_NONE)
+        BAD("only a real or list parameter may have a dimension");
+    if (q->kind == CHUTE_PARAM_REAL || q->kind == CHUTE_PARAM_INT || q->kind == CHUTE_PARAM_LIST) {
         if (!isfinite(q->min) || !isfinite(q->max) || q->min > q->max)
             BAD("range [%g, %g] is empty or not finite", q->min, q->max);
         if (q->need == CHUTE_PARAM_DEFAULT &&
@@ -246,7 +259,7 @@ static int check_param(const chute_plugin *p, const chute_param *q, const char *
     if (q->offset % field_align(q->kind) != 0 || q->offset > p->config_size ||
         p->config_size - q->offset < field_size(q->kind))
         BAD("offset %zu does not fit a %s in the %zu-byte config", q->offset,
-            q->kind == CHUTE_PARAM_REAL ? "double" : "int", p->config_size);
+            field_type(q->kind), p->config_size);
     return 0;
 #undef BAD
 }

@@ -1,1 +1,4 @@
-chute_add_plugin(static_line static_line/static_line.c)
+# One MODULE per deployment method: plugins/<id>/<id>.c -> build/plugins/<id>.so
+foreach(id static_line pilot_chute free_fall extraction reefed)
+  chute_add_plugin(${id} ${id}/${id}.c)
+endforeach()

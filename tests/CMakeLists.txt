@@ -8,11 +8,16 @@ set(CHUTE_TEST_ENV "CHUTEPERF_PLUGIN_PATH=${CHUTEPERF_PLUGIN_BUILD_DIR}")
 
 add_executable(validate_tables validate_tables.c)
 target_link_libraries(validate_tables PRIVATE chuteperf_core)
-foreach(table I)
+foreach(table I II III V VII IX X XI XIII)
   add_test(NAME validate_table_${table}
            COMMAND validate_tables ${table} ${PROJECT_SOURCE_DIR})
   set_tests_properties(validate_table_${table} PROPERTIES ENVIRONMENT "${CHUTE_TEST_ENV}")
 endforeach()
+# docs/validation.md must be what the program generates now.
+add_test(NAME validation_doc COMMAND sh -c
+  "\"$1\" --markdown \"$2\" validation.md >/dev/null && diff -u \"$2/docs/validation.md\" validation.md && echo 'validation_doc: 1 passed, 0 failed'"
+  sh $<TARGET_FILE:validate_tables> ${PROJECT_SOURCE_DIR})
+set_tests_properties(validation_doc PROPERTIES ENVIRONMENT "${CHUTE_TEST_ENV}")
 
 # Deliberately broken plugins (tests/plugins/broken.c), one per defect, in
 # build/tests/broken/.  `good` is the same source without a defect.
@@ -64,3 +69,8 @@ if(NOT CHUTEPERF_SANITIZE)
   add_test(NAME install_sdk_example COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/install.sh
            ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 endif()
+
+add_executable(test_extraction test_extraction.c)
+target_link_libraries(test_extraction PRIVATE chuteperf_core)
+add_test(NAME extraction_hand_calculation COMMAND test_extraction ${PROJECT_SOURCE_DIR})
+set_tests_properties(extraction_hand_calculation PROPERTIES ENVIRONMENT "${CHUTE_TEST_ENV}")

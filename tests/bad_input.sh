@@ -58,7 +58,7 @@ edit nan_value 's/^k_factor = 1.3/k_factor = nan/' ":15: [canopy] 'k_factor': 'n
 edit inf_value 's/^k_factor = 1.3/k_factor = inf/' ":15: [canopy] 'k_factor': 'inf' is not a number"
 edit overflow 's/^k_factor = 1.3/k_factor = 1e999/' ":15: [canopy] 'k_factor': '1e999' is out of the range of a number"
 edit not_whole 's/^count = 30/count = 30.5/' ":20: [lines] 'count': '30.5' is not a whole number"
-edit bad_enum 's/^type = extended_skirt/type = extended_skrit/' ":12: [canopy] 'type': 'extended_skrit' is not one of: extended_skirt, flat_circular, hemispherical (did you mean 'extended_skirt'?)"
+edit bad_enum 's/^type = extended_skirt/type = extended_skrit/' ":12: [canopy] 'type': 'extended_skrit' is not one of: extended_skirt, flat_circular, hemispherical, ringslot (did you mean 'extended_skirt'?)"
 edit duplicate_key '/^k_factor/a k_factor = 1.4' ":16: [canopy] duplicate key 'k_factor' (first given at line 15)"
 edit duplicate_section '$a [load]' ":27: duplicate section [load] (first at line 8)"
 edit unknown_method 's/^chain = .*/chain = static_lnie, inflation, descent/' ":3: [system] 'chain': unknown method 'static_lnie': not built in, and no static_lnie.so in"
@@ -74,6 +74,8 @@ edit empty_list_item 's/^speeds = .*/speeds = 60 kt,, 90 kt/' ":7: [conditions] 
 edit list_no_unit 's/^speeds = .*/speeds = 60 kt, 90/' ":7: [conditions] 'speeds': '90' has no unit; a speed needs one"
 edit empty_value 's/^drag_area = .*/drag_area =/' ":10: [load] 'drag_area': no value given"
 edit canopy_heavier 's/^canopy_weight = .*/canopy_weight = 20 lb/' ":16: [canopy] 'canopy_weight': the canopy cannot weigh more than the complete parachute"
+edit paired_mismatch 's/^speeds = .*/speeds = 60 kt, 90 kt, 150 kt/; /^speeds = /a combine = paired' ":8: [conditions] 'combine': paired needs as many speeds as release altitudes (3 speeds, 2 altitudes)"
+edit bad_combine '/^speeds = /a combine = zip' ":8: [conditions] 'combine': 'zip' is not one of: cross, paired"
 edit landing_below_model 's/^height_above_ground = .*/height_above_ground = 30000 ft/' ":6: [conditions] 'height_above_ground': the landing zone would be below"
 
 # Files that are not system files at all.

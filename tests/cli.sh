@@ -83,6 +83,28 @@ run 1 run "$work/no_stretch.ini" && has err "case 6500 ft, 60 kt: inflation: the
 run 1 run "$work/no_stretch.ini" --format csv && [ "$(wc -l <"$work/out")" -eq 5 ] &&
     sed -n 2p "$work/out" | grep -q "the canopy can fill only after line stretch" && ok "a failing case in CSV" || bad "failing case CSV"
 
+# Deployments that cannot happen as modelled: an error for the case, named.
+sed 's/^pack_drag_area = 3 ft^2/pack_drag_area = 0.01 ft^2/' "$root/conf/systems/t7a.ini" >"$work/never_stretch.ini"
+run 1 run "$work/never_stretch.ini" --format csv &&
+    has err "case 6500 ft, 60 kt: line_deployment: Eqn 9 has no root: the pack decelerates no faster than the load" &&
+    [ "$(wc -l <"$work/out")" -eq 13 ] && ok "lines that never stretch: exit 1, reason per case" || bad "lines never stretch"
+sed 's/^weight = 250 lb/weight = 0.5 lb/; s/^nominal_diameter = 35 ft/nominal_diameter = 300 ft/' "$root/tests/conf/base.ini" >"$work/no_root.ini"
+run 1 run "$work/no_root.ini" && has err "inflation: Eqn 3 has no root: the canopy (D_o = 91.44 m) is larger than any filling time can fill" &&
+    ok "a filling equation with no root: exit 1, reason" || bad "filling no root"
+
+# Every method is listed and described.
+run 0 list || bad "list"
+for m in static_line pilot_chute free_fall extraction reefed line_deployment inflation descent; do
+    grep -q "^$m " "$work/out" && "$exe" describe "$m" >"$work/describe" 2>&1 && grep -q "^\[$m\]" "$work/describe" &&
+        ok "list and describe $m" || bad "list and describe $m"
+done
+
+# Paired conditions: one case per altitude.
+run 0 run "$root/conf/systems/halo.ini" --format csv && [ "$(wc -l <"$work/out")" -eq 4 ] &&
+    sed -n 2p "$work/out" | grep -q ",9000,5000,125," && sed -n 4p "$work/out" | grep -q ",19000,15000,155.4," && ok "paired conditions" || bad "paired conditions"
+run 2 run "$root/conf/systems/halo.ini" --speeds "125 ft/s" && has err "give as many speeds as altitudes" &&
+    ok "paired conditions refuse a --speeds of another length" || bad "paired --speeds"
+
 # Every shipped system runs.
 for f in "$root"/conf/systems/*.ini; do
     run 0 run "$f" --format csv && [ "$(wc -l <"$work/out")" -gt 1 ] && ok "run $(basename "$f")" || bad "run $(basename "$f")"

@@ -155,6 +155,67 @@ static void test_descent(void)
               "t_T (Eqn 7)");
 }
 
+/* The T-10 reserve checkpoint of docs/method-notes.md (60 kt, 6,500 ft,
+ * C = 0.07, pilot chute drag not in J_c), in the report's units: every
+ * function here is unit-consistent. */
+static void test_line_deployment(void)
+{
+    double rho = 0.00195673, v0 = 60 * 1.689;
+    double t_fp = chute_pilot_filling_time(3.0, v0, 0.07);
+    CHECK_REL(t_fp, 0.0596934, 1e-5, "t_fp (Eqn 8)");
+    CHECK(isnan(chute_pilot_filling_time(3.0, v0, 0.5)), "Eqn 8 without a positive value is NaN");
+    double j1 = chute_ballistic_j(rho, 6.0, 258.06 / G_FT);
+    double v_d = chute_decelerated_speed(v0, j1, t_fp);
+    CHECK_REL(v_d, 100.893, 1e-5, "V_d (Eqn 2)");
+    double j_b = chute_ballistic_j(rho, 6.0, 250.0 / G_FT);
+    double j_c = chute_ballistic_j(rho, 2.2, 8.06 / G_FT);
+    CHECK_REL(j_b, 0.000755469, 1e-5, "J_b, 1/ft");
+    CHECK_REL(j_c, 0.00859198, 1e-5, "J_c, 1/ft");
+    chute_workspace *ws = chute_workspace_new();
+    char err[256] = "";
+    double t2 = 0;
+    int rc = chute_eqn9_time(ws, 20.0, v_d, j_b, v_d, j_c, &t2, err, sizeof err);
+    CHECK(rc == CHUTE_OK, "Eqn 9 solved: %s", err);
+    CHECK_REL(t2, 0.881299, 1e-5, "t_2 (Eqn 9)");
+    double v_i2 = chute_decelerated_speed(v_d, j_b, t2);
+    double v_ii2 = chute_decelerated_speed(v_d, j_c, t2);
+    CHECK_REL(v_i2, 94.5425, 1e-5, "V_I,2 = V_s (Eqn 10)");
+    CHECK_REL(v_ii2, 57.1966, 1e-5, "V_II,2 (Eqn 11 with t_2)");
+    double p = chute_snatch_tractive_force(8.06 / G_FT, v_i2 - v_ii2, 24 * 550.0, 20.0 * 0.35);
+    double f_c = chute_snatch_canopy_drag(rho, 2.2, v_ii2, v_i2);
+    CHECK_REL(p, 811.701, 1e-5, "P (Eqn 16), lbf");
+    CHECK_REL(f_c, 13.1401, 1e-5, "F_c (Eqn 15), lbf");
+    /* The pack decelerating no faster than the load: the lines never stretch. */
+    rc = chute_eqn9_time(ws, 20.0, v_d, j_c, v_d, j_b, &t2, err, sizeof err);
+    CHECK(rc == CHUTE_ERR_PHYSICS, "Eqn 9 with J_c <= J_b is a physics error");
+    CHECK_CONTAINS(err, "the lines never stretch", "Eqn 9 no-root message");
+    /* Against a body at constant speed (J_b = 0, V_o = 100, J_c = 0.01): the
+     * root satisfies 100 t - ln(1 + t) / 0.01 = 20. */
+    rc = chute_eqn9_time(ws, 20.0, 100.0, 0.0, 100.0, 0.01, &t2, err, sizeof err);
+    CHECK(rc == CHUTE_OK, "Eqn 9 against the aircraft: %s", err);
+    CHECK_REL(100.0 * t2 - log1p(t2) / 0.01, 20.0, 1e-9, "Eqn 9 root against the aircraft");
+    chute_workspace_free(ws);
+}
+
+static void test_infinite_mass(void)
+{
+    /* 15 ft ringslot extraction chute, 60 kt, 6,500 ft (method notes) */
+    double rho = 0.00195673 * SLUG_FT3, v = 60 * 1.689 * FT;
+    CHECK_REL(chute_filling_time_infinite_mass(15.0 * FT, rho, v), 1.54703, 1e-4,
+              "t_f = 8 D_o (rho/rho_0) / V_s^0.9");
+    double cds = 0.55 * CHUTE_PI * 15.0 * 15.0 / 4.0 * FT * FT;
+    CHECK_REL(chute_opening_force(cds, rho, v, 1.05, 1.0) / LBF, 1025.38, 1e-5,
+              "F_o (x K = 1.05), lbf");
+    /* V_T by hand: sqrt(2 x 1000 N / (1.0 kg/m^3 x 2 m^2)) = sqrt(1000) */
+    CHECK_REL(chute_terminal_velocity(1000.0, 1.0, 2.0), sqrt(1000.0), 1e-15, "V_T");
+    double x[] = {0.0, 0.5, 1.0}, y[] = {0.0, 0.1, 1.0}, out = 0;
+    char err[128];
+    CHECK(chute_interpolate(x, y, 3, 0.75, &out, err, sizeof err) == CHUTE_OK, "interpolate");
+    CHECK_REL(out, 0.55, 1e-15, "interpolated value");
+    CHECK(chute_interpolate(x, y, 3, 1.5, &out, err, sizeof err) == CHUTE_ERR_INPUT,
+          "no extrapolation");
+}
+
 static double cubic(double x, void *p)
 {
     (void)p;
@@ -193,6 +254,8 @@ int main(void)
     test_filling();
     test_opening_force();
     test_descent();
+    test_line_deployment();
+    test_infinite_mass();
     test_solver();
     return check_summary("test_equations");
 }

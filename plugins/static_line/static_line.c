@@ -47,6 +47,7 @@ typedef struct static_line {
     double load_cds_m2;   /* (C_D S)_b */
     double pack_cds_m2;   /* (C_D S)_c */
     double pack_mass_kg;  /* W_p / g: what the lines deploy */
+    double load_mass_kg;  /* W_b / g: the primary body of line deployment */
 } static_line;
 
 static int sl_create(const chute_host *host, const chute_system *sys, const void *config,
@@ -54,6 +55,10 @@ static int sl_create(const chute_host *host, const chute_system *sys, const void
 {
     (void)host;
     const static_line_config *c = config;
+    if (sys->load_mass_kg != sys->load_mass_kg) { /* NaN: no [load] */
+        snprintf(err, errlen, "the static line pulls from a load: the file has no [load]");
+        return CHUTE_ERR_INPUT;
+    }
     static_line *s = calloc(1, sizeof *s);
     if (!s || !(s->ws = chute_workspace_new())) {
         free(s);
@@ -69,6 +74,7 @@ static int sl_create(const chute_host *host, const chute_system *sys, const void
     s->load_cds_m2 = sys->load_drag_area_m2;
     s->pack_cds_m2 = sys->pack_drag_area_m2;
     s->pack_mass_kg = sys->parachute_mass_kg;
+    s->load_mass_kg = sys->load_mass_kg;
     *self = s;
     return CHUTE_OK;
 }
@@ -95,10 +101,15 @@ static int sl_run(void *self, chute_state *st, char *err, size_t errlen)
         st->phase = CHUTE_PHASE_LINE_STRETCH;
         st->have |= CHUTE_HAVE_T_DT | CHUTE_HAVE_V_S; /* F_s neglected */
     } else {
+        /* The canopy leaves the pack: line deployment (Eqn 9) separates the
+         * load, J_b on the load alone (Appendix, Eqn 9: m_b), from the
+         * parachute, J_c on (C_D S)_c and W_p. */
         st->v_pack_ms = v;
         st->v_deploy_ms = v; /* V_d = V_I,1 = V_II,1 */
         st->pack_drag_area_m2 = s->pack_cds_m2;
         st->pack_mass_kg = s->pack_mass_kg;
+        st->primary_drag_area_m2 = s->load_cds_m2;
+        st->primary_mass_kg = s->load_mass_kg;
         st->phase = CHUTE_PHASE_DEPLOYING;
     }
     return CHUTE_OK;

@@ -209,3 +209,140 @@ double chute_time_down(double t_o_s, double height_m, double v_e_ms)
     /* Eqn 7, with the height between release and landing zone */
     return t_o_s + height_m / v_e_ms;
 }
+
+/* ---- Section V ---- */
+
+double chute_terminal_velocity(double weight_n, double rho_kgm3, double drag_area_m2)
+{
+    return sqrt(2.0 * weight_n / (rho_kgm3 * drag_area_m2));
+}
+
+int chute_interpolate(const double *x, const double *y, int n, double xq, double *yq,
+                      char *err, size_t errlen)
+{
+    if (n < 1 || !(xq >= x[0] && xq <= x[n - 1])) {
+        snprintf(err, errlen, "%g is outside the table's range [%g, %g]", xq, n ? x[0] : NAN,
+                 n ? x[n - 1] : NAN);
+        return CHUTE_ERR_INPUT;
+    }
+    int i = 0;
+    while (i < n - 1 && xq > x[i + 1])
+        i++;
+    if (i == n - 1 || x[i + 1] == x[i]) {
+        *yq = y[i];
+        return CHUTE_OK;
+    }
+    double f = (xq - x[i]) / (x[i + 1] - x[i]);
+    *yq = y[i] + f * (y[i + 1] - y[i]);
+    return CHUTE_OK;
+}
+
+/* ---- Eqn 8 ---- */
+
+double chute_pilot_filling_time(double d_o_m, double v0_ms, double porosity)
+{
+    double k = 9.0 / 70.0 - porosity / 3.0;
+    if (!(k > 0.0) || !(v0_ms > 0.0))
+        return NAN;
+    return 2.0 * d_o_m / (3.0 * CHUTE_PI * v0_ms * k);
+}
+
+/* ---- Eqns 9-16 ---- */
+
+struct eqn9_params {
+    double length, v1, jb, v2, jc;
+};
+
+static double eqn9_residual(double t, void *p)
+{
+    const struct eqn9_params *e = p;
+    return chute_drag_distance(e->v1, e->jb, t) - chute_drag_distance(e->v2, e->jc, t) -
+           e->length;
+}
+
+int chute_eqn9_time(chute_workspace *ws, double length_m, double v1_ms, double j_b,
+                    double v2_ms, double j_c, double *t2_s, char *err, size_t errlen)
+{
+    if (!(length_m > 0.0) || !(v1_ms > 0.0) || !(v2_ms > 0.0) || !(j_b >= 0.0) ||
+        !(j_c >= 0.0)) {
+        snprintf(err, errlen, "Eqn 9: needs a positive line length and speeds, got L = %g m, "
+                              "V = %g and %g m/s", length_m, v1_ms, v2_ms);
+        return CHUTE_ERR_INPUT;
+    }
+    /* The separation grows without bound only if the pack falls behind: with
+     * equal starting speeds that needs J_c > J_b (method notes, Eqn 9-13). */
+    if (v2_ms >= v1_ms && j_c <= j_b) {
+        snprintf(err, errlen,
+                 "Eqn 9 has no root: the pack decelerates no faster than the load "
+                 "(J_c = %.4g 1/m <= J_b = %.4g 1/m), so the lines never stretch", j_c, j_b);
+        return CHUTE_ERR_PHYSICS;
+    }
+    struct eqn9_params p = {length_m, v1_ms, j_b, v2_ms, j_c};
+    double hi = length_m / v1_ms;
+    int grow = 0;
+    while (eqn9_residual(hi, &p) <= 0.0) {
+        hi *= 2.0;
+        if (++grow > 60) {
+            snprintf(err, errlen, "Eqn 9 has no root below %.3g s: the lines never stretch", hi);
+            return CHUTE_ERR_PHYSICS;
+        }
+    }
+    char inner[160];
+    int rc = chute_solve_bracketed(ws, eqn9_residual, &p, 0.0, hi, 1e-12, 1e-12, 200, t2_s,
+                                   inner, sizeof inner);
+    if (rc != CHUTE_OK)
+        snprintf(err, errlen, "Eqn 9: %s", inner);
+    return rc;
+}
+
+double chute_snatch_tractive_force(double m_c_kg, double v_rel_ms, double total_strength_n,
+                                   double stretch_m)
+{
+    /* Eqn 16, xi' as a fraction and Z P' the total strength (method notes) */
+    return sqrt(m_c_kg * v_rel_ms * v_rel_ms * total_strength_n / stretch_m);
+}
+
+double chute_snatch_canopy_drag(double rho_kgm3, double cds_c_m2, double v_ii2_ms,
+                                double v_ii3_ms)
+{
+    /* Eqn 15 */
+    return 0.5 * rho_kgm3 * cds_c_m2 * 0.5 * (v_ii2_ms * v_ii2_ms + v_ii3_ms * v_ii3_ms);
+}
+
+/* ---- Section XI ---- */
+
+double chute_filling_time_infinite_mass(double d_o_m, double rho_kgm3, double v_s_ms)
+{
+    double d_ft = d_o_m / 0.3048, v_fts = v_s_ms / 0.3048;
+    return 8.0 * d_ft * (rho_kgm3 / CHUTE_RHO0) / pow(v_fts, 0.9);
+}
+
+int chute_finite_mass_opening(chute_workspace *ws, const chute_filling_model *m,
+                              double total_mass_kg, double rho_kgm3, double d_o_m,
+                              double cds_max_m2, double cds_load_m2, double v_s_ms,
+                              double pflanz_n, double x_given, double k, double *t_f_s,
+                              double *x, double *f_o_n, char *err, size_t errlen)
+{
+    int rc = chute_filling_time(ws, m, total_mass_kg, rho_kgm3, d_o_m, cds_max_m2, cds_load_m2,
+                                v_s_ms, t_f_s, err, errlen);
+    if (rc != CHUTE_OK)
+        return rc;
+    *x = isnan(x_given) ? chute_pflanz_x(pflanz_n, chute_ballistic_parameter(
+                                                        total_mass_kg, rho_kgm3, cds_max_m2,
+                                                        v_s_ms, *t_f_s))
+                        : x_given;
+    *f_o_n = chute_opening_force(cds_max_m2, rho_kgm3, v_s_ms, *x, k); /* Eqn 4 */
+    return CHUTE_OK;
+}
+
+const char *chute_finite_mass_refusal(const struct chute_system *sys)
+{
+    if (isnan(sys->load_mass_kg))
+        return "finite-mass filling needs the load: the file has no [load]";
+    if (isnan(sys->k_factor))
+        return "[canopy] 'k_factor': K of Eqn 4 is required for finite-mass filling";
+    if (sys->canopy_type == CHUTE_CANOPY_RINGSLOT)
+        return "[canopy] 'type': the report has no finite-mass filling equation for a ringslot "
+               "canopy (use inflation with mass = infinite)";
+    return NULL;
+}

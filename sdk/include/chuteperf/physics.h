@@ -80,6 +80,48 @@ int chute_eqn1_time(chute_workspace *ws, double length_m, double v0_ms,
                     double j_per_m, double g_ms2, double *t_s, char *err,
                     size_t errlen);
 
+/* Terminal velocity of a body falling under its own drag: V_T =
+ * sqrt(2 W / (rho (C_D S))), W in N (Section V: the free-fall load). */
+double chute_terminal_velocity(double weight_n, double rho_kgm3, double drag_area_m2);
+
+/* Piecewise-linear interpolation in a table x[0..n-1] (strictly increasing)
+ * of y.  CHUTE_ERR_INPUT, with the range in err, when xq lies outside
+ * [x[0], x[n-1]]: a table is never extrapolated. */
+int chute_interpolate(const double *x, const double *y, int n, double xq, double *yq,
+                      char *err, size_t errlen);
+
+/* ---- Pilot parachute (Eqn 8) -------------------------------------------- */
+
+/* Eqn 8: t_fp = 2 D_o / (3 pi V_o (9/70 - C/3)), the filling time of a pilot
+ * parachute of nominal diameter D_o and effective porosity C (Ref 7).  NaN
+ * when C >= 27/70, where the formula has no positive value. */
+double chute_pilot_filling_time(double d_o_m, double v0_ms, double porosity);
+
+/* ---- Suspension-line deployment (Eqns 9-16) ----------------------------- */
+
+/* Eqn 9 solved for t_2: the primary body (speed v1, J_b) and the deploying
+ * pack (speed v2, J_c) separate by `length_m`:
+ *   L = ln(1 + J_b v1 t)/J_b - ln(1 + J_c v2 t)/J_c.
+ * With v1 = v2 = V_d this is the report's Eqn 9; a primary body at constant
+ * speed (the aircraft, Section XI) has J_b = 0 and v1 = V_o.
+ * CHUTE_ERR_PHYSICS when the pack never falls `length_m` behind (it
+ * decelerates no faster than the primary body): the lines never stretch. */
+int chute_eqn9_time(chute_workspace *ws, double length_m, double v1_ms, double j_b,
+                    double v2_ms, double j_c, double *t2_s, char *err, size_t errlen);
+
+/* Eqn 16: tractive force in the lines at line stretch,
+ * P = sqrt(m_c V_rel^2 Z P' / (L_s xi')), with Z P' the total line strength
+ * (N) and L_s xi' the stretch of the lines at their rated strength (m): the
+ * line length times the elongation at P' as a fraction (plus, where risers
+ * are in series, their length times their own elongation). */
+double chute_snatch_tractive_force(double m_c_kg, double v_rel_ms, double total_strength_n,
+                                   double stretch_m);
+
+/* Eqn 15: mean drag of the uninflated canopy during the snatch,
+ * F_c = rho/2 (C_D S)_c (V_II,2^2 + V_II,3^2) / 2. */
+double chute_snatch_canopy_drag(double rho_kgm3, double cds_c_m2, double v_ii2_ms,
+                                double v_ii3_ms);
+
 /* ---- Filling under finite-mass conditions (Eqns 3 and 18) --------------- */
 
 /* The constants of one canopy type's filling equation (Ref 3): the drag area
@@ -128,6 +170,16 @@ int chute_filling_time(chute_workspace *ws, const chute_filling_model *m,
                        double cds_max_m2, double cds_load_m2, double v_s_ms,
                        double *t_f_s, char *err, size_t errlen);
 
+/* ---- Filling under infinite-mass conditions (Section XI) --------------- */
+
+/* Sea-level density of the standard atmosphere, kg/m^3 (rho_0 of Section XI). */
+#define CHUTE_RHO0 1.225
+
+/* t_f = 8 D_o (rho / rho_0) / V_s^0.9 (Ref 4), the extraction chute's filling
+ * time.  The law is dimensional, in ft and ft/s: it is evaluated in those
+ * units whatever the caller's; D_o in m, V_s in m/s in, seconds out. */
+double chute_filling_time_infinite_mass(double d_o_m, double rho_kgm3, double v_s_ms);
+
 /* ---- Opening force (Eqn 4) ---------------------------------------------- */
 
 /* Ballistic parameter A = 2 m / (rho (C_D S)_max V_s t_f) of the Pflanz
@@ -145,6 +197,22 @@ double chute_pflanz_x(double n, double a);
  * extra rho is a print error). */
 double chute_opening_force(double cds_max_m2, double rho_kgm3, double v_s_ms,
                            double x, double k);
+
+/* Why a system cannot fill under finite-mass conditions (no [load], no K,
+ * a canopy type without a finite-mass filling equation), or NULL if it can.
+ * For a stage's create(). */
+struct chute_system;
+const char *chute_finite_mass_refusal(const struct chute_system *sys);
+
+/* A finite-mass opening at snatch velocity v_s: t_f from `m` (Eqn 3 or 18),
+ * x (the Pflanz x with exponent n, or x_given when that is not NaN), and F_o
+ * from Eqn 4 with factor K.  Shared by every stage that fills a canopy under
+ * finite-mass conditions. */
+int chute_finite_mass_opening(chute_workspace *ws, const chute_filling_model *m,
+                              double total_mass_kg, double rho_kgm3, double d_o_m,
+                              double cds_max_m2, double cds_load_m2, double v_s_ms,
+                              double pflanz_n, double x_given, double k, double *t_f_s,
+                              double *x, double *f_o_n, char *err, size_t errlen);
 
 /* ---- Descent (Eqns 5-7) ------------------------------------------------- */
 

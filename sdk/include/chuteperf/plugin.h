@@ -80,13 +80,24 @@ typedef enum chute_param_kind {
     CHUTE_PARAM_INT,      /* int at offset; min/max apply; dim must be NONE */
     CHUTE_PARAM_ENUM,     /* int at offset: index into `choices` */
     CHUTE_PARAM_BOOL,     /* int at offset: 0 or 1 ("yes"/"no", "true"/"false") */
+    CHUTE_PARAM_LIST,     /* chute_list at offset: comma-separated values of `dim`,
+                             each within [min, max]; REQUIRED or OPTIONAL (n = 0) */
     CHUTE_PARAM_KIND_COUNT_
 } chute_param_kind;
+
+/* Most values a LIST parameter holds. */
+#define CHUTE_LIST_MAX 32
+
+/* The field of a LIST parameter. */
+typedef struct chute_list {
+    int n;                     /* number of values */
+    double v[CHUTE_LIST_MAX];  /* in SI */
+} chute_list;
 
 typedef enum chute_param_need {
     CHUTE_PARAM_REQUIRED = 0, /* the INI must give it */
     CHUTE_PARAM_DEFAULT,      /* `default_value` when absent */
-    CHUTE_PARAM_OPTIONAL      /* REAL only: NaN when absent (test with isnan) */
+    CHUTE_PARAM_OPTIONAL      /* REAL: NaN when absent (test with isnan); LIST: n = 0 */
 } chute_param_need;
 
 /* One INI key of a method's section.  A table is an array of these ended by
@@ -112,7 +123,8 @@ typedef struct chute_param {
 typedef enum chute_canopy_type {
     CHUTE_CANOPY_EXTENDED_SKIRT = 0, /* 10 % flat extended skirt: Eqn 3 */
     CHUTE_CANOPY_FLAT_CIRCULAR = 1,  /* circular flat: Eqn 18 */
-    CHUTE_CANOPY_HEMISPHERICAL = 2   /* filled by Eqn 3, as Section VII does */
+    CHUTE_CANOPY_HEMISPHERICAL = 2,  /* filled by Eqn 3, as Section VII does */
+    CHUTE_CANOPY_RINGSLOT = 3        /* extraction chutes: infinite mass only */
 } chute_canopy_type;
 
 /* Read-only description of the whole system, shared by every stage.  All
@@ -121,7 +133,9 @@ typedef struct chute_system {
     chute_abi_header hdr;
     const char *name;           /* the system's name, from [system] name */
     const char *file;           /* path of the system file */
-    /* [load]: the suspended load (primary body) */
+    /* [load]: the suspended load (primary body).  NaN when the file gives
+     * no [load] (an extraction chute, whose primary body is the aircraft):
+     * a stage that needs them refuses the system in create. */
     double load_mass_kg;        /* W_b / g */
     double load_drag_area_m2;   /* (C_D S)_b */
     /* [canopy] */
@@ -131,13 +145,15 @@ typedef struct chute_system {
     double canopy_mass_kg;      /* W_c / g, canopy only */
     double parachute_mass_kg;   /* W_p / g, complete parachute */
     double pack_drag_area_m2;   /* (C_D S)_c: deployment bag or uninflated canopy */
-    double k_factor;            /* K of Eqn 4 */
+    double k_factor;            /* K of Eqn 4; NaN if not given (infinite mass
+                                   gives x K as one number) */
     /* [lines] */
     int line_count;             /* Z */
     double line_strength_n;     /* P', breaking strength of one line */
     double line_length_m;       /* L_s */
     double line_elongation;     /* xi' at P', as a fraction (0.32) */
     double riser_length_m;      /* L_R, 0 where the system has none */
+    double riser_elongation;    /* xi'_riser as a fraction, NaN if not given */
 } chute_system;
 
 /* ---- The state of one case ---------------------------------------------- */
@@ -178,8 +194,12 @@ typedef struct chute_state {
     double v_load_ms;           /* speed of the load (primary body) */
     double v_pack_ms;           /* speed of the deploying pack (secondary body) */
     double v_deploy_ms;         /* V_d: speed when line deployment began */
-    double pack_drag_area_m2;   /* drag area of the deploying pack, m^2 */
-    double pack_mass_kg;        /* mass of what is being deployed, kg */
+    double pack_drag_area_m2;   /* drag area of the deploying pack (J_c), m^2 */
+    double pack_mass_kg;        /* mass of what is being deployed (J_c), kg */
+    double primary_drag_area_m2; /* drag area of the primary body (J_b), m^2 */
+    double primary_mass_kg;     /* mass of the primary body (J_b), kg */
+    int primary_constant_speed; /* 1: the primary body is the aircraft, at V_o
+                                   (J_b = 0, infinite mass: Section XI) */
     /* Results: valid where the matching CHUTE_HAVE_* bit is set. */
     unsigned have;
     double t_dt_s;              /* t_Dt: release to line stretch */

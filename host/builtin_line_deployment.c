@@ -1,0 +1,146 @@
+/* Built-in stage `line_deployment`: the two-body suspension-line deployment
+ * and the snatch force (AFFDL-TR-66-103, Appendix, Eqns 9-17).
+ *
+ * The stage before it leaves the state at the start of deployment: the
+ * speeds of the primary body (the load, or the aircraft at V_o for an
+ * extraction chute) and of the deploying pack, and the drag areas and masses
+ * behind J_b and J_c.  Lines and risers pay out over L_s + L_R (Section X:
+ * "the term L_s includes the riser line length"; Section XI: the adapter web,
+ * given as the riser).  The snatch force is P + F_c (Eqns 14-16). */
+#include "builtin.h"
+
+#include "chuteperf/physics.h"
+
+#include <math.h>
+#include <stddef.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+enum { SNATCH_MASS_PARACHUTE = 0, SNATCH_MASS_CANOPY = 1 };
+enum { STRETCH_LINES = 0, STRETCH_LINES_AND_RISERS = 1 };
+
+typedef struct line_deployment_config {
+    int snatch_force;
+    int snatch_mass;
+    int snatch_stretch;
+} line_deployment_config;
+
+static const char *const snatch_mass_choices[] = {"complete_parachute", "canopy", NULL};
+static const char *const stretch_choices[] = {"lines", "lines_and_risers", NULL};
+
+static const chute_param line_deployment_params[] = {
+    {"snatch_force", "compute the snatch force, Eqns 14-16 (no where the method neglects it: "
+                     "T-7A, G-13)",
+     CHUTE_PARAM_BOOL, CHUTE_DIM_NONE, CHUTE_PARAM_DEFAULT, 0, 1, 1, NULL,
+     offsetof(line_deployment_config, snatch_force)},
+    {"snatch_mass", "m_c of Eqn 16: complete_parachute (W_p) or canopy (W_c); the report's "
+                    "tables use W_p for the T-10 reserve, W_c for the G-12D",
+     CHUTE_PARAM_ENUM, CHUTE_DIM_NONE, CHUTE_PARAM_DEFAULT, 0, 1, SNATCH_MASS_PARACHUTE,
+     snatch_mass_choices, offsetof(line_deployment_config, snatch_mass)},
+    {"snatch_stretch", "L_s xi' of Eqn 16: lines (L_s xi'), or lines_and_risers in series "
+                       "(L_s xi' + L_R xi'_riser, Section X-D-2: L_s includes the risers)",
+     CHUTE_PARAM_ENUM, CHUTE_DIM_NONE, CHUTE_PARAM_DEFAULT, 0, 1, STRETCH_LINES,
+     stretch_choices, offsetof(line_deployment_config, snatch_stretch)},
+    CHUTE_PARAM_END};
+
+typedef struct line_deployment {
+    chute_workspace *ws;
+    int snatch_force;
+    double length_m;       /* L_s + L_R */
+    double stretch_m;      /* L_s xi' of Eqn 16 (with the risers' where they count) */
+    double strength_n;     /* Z P' */
+    double snatch_mass_kg; /* m_c of Eqn 16 */
+    double pack_cds_m2;    /* (C_D S)_c of Eqn 15 */
+} line_deployment;
+
+static int ld_create(const chute_host *host, const chute_system *sys, const void *config,
+                     void **self, char *err, size_t errlen)
+{
+    (void)host;
+    const line_deployment_config *c = config;
+    if (c->snatch_stretch == STRETCH_LINES_AND_RISERS &&
+        (isnan(sys->riser_elongation) || !(sys->riser_length_m > 0.0))) {
+        snprintf(err, errlen, "[line_deployment] 'snatch_stretch': lines_and_risers needs "
+                              "[lines] 'riser_length' and 'riser_elongation'");
+        return CHUTE_ERR_INPUT;
+    }
+    line_deployment *s = calloc(1, sizeof *s);
+    if (!s || !(s->ws = chute_workspace_new())) {
+        free(s);
+        snprintf(err, errlen, "out of memory");
+        return CHUTE_ERR_MEMORY;
+    }
+    s->snatch_force = c->snatch_force;
+    s->length_m = sys->line_length_m + sys->riser_length_m;
+    s->stretch_m = sys->line_length_m * sys->line_elongation;
+    if (c->snatch_stretch == STRETCH_LINES_AND_RISERS)
+        s->stretch_m += sys->riser_length_m * sys->riser_elongation;
+    s->strength_n = sys->line_count * sys->line_strength_n;
+    s->snatch_mass_kg =
+        c->snatch_mass == SNATCH_MASS_CANOPY ? sys->canopy_mass_kg : sys->parachute_mass_kg;
+    s->pack_cds_m2 = sys->pack_drag_area_m2;
+    *self = s;
+    return CHUTE_OK;
+}
+
+static int ld_run(void *self, chute_state *st, char *err, size_t errlen)
+{
+    const line_deployment *s = self;
+    if (st->phase != CHUTE_PHASE_DEPLOYING) {
+        snprintf(err, errlen, "line deployment starts when the pack leaves the load: put a "
+                              "deployment method (static_line canopy_first, pilot_chute, "
+                              "extraction) before it in the chain");
+        return CHUTE_ERR_INPUT;
+    }
+    if (!(st->pack_mass_kg > 0.0) || !(st->primary_constant_speed || st->primary_mass_kg > 0.0)) {
+        snprintf(err, errlen, "the stage before left no masses for J_b and J_c");
+        return CHUTE_ERR_INPUT;
+    }
+    double j_b = st->primary_constant_speed
+                     ? 0.0
+                     : chute_ballistic_j(st->rho_kgm3, st->primary_drag_area_m2,
+                                         st->primary_mass_kg);
+    double j_c = chute_ballistic_j(st->rho_kgm3, st->pack_drag_area_m2, st->pack_mass_kg);
+    double v1 = st->v_load_ms, v2 = st->v_pack_ms;
+    double t2;
+    int rc = chute_eqn9_time(s->ws, s->length_m, v1, j_b, v2, j_c, &t2, err, errlen);
+    if (rc != CHUTE_OK)
+        return rc;
+    double v_i2 = chute_decelerated_speed(v1, j_b, t2);  /* Eqn 10 */
+    double v_ii2 = chute_decelerated_speed(v2, j_c, t2); /* Eqn 11, with t_2 */
+    st->v_s_ms = v_i2;                                   /* Eqn 13 */
+    st->t_dt_s = st->t_s + t2;                           /* Eqn 17 */
+    if (s->snatch_force) {
+        double v_rel = v_i2 - v_ii2; /* Eqn 12 */
+        double p = chute_snatch_tractive_force(s->snatch_mass_kg, v_rel, s->strength_n,
+                                               s->stretch_m); /* Eqn 16 */
+        double f_c = chute_snatch_canopy_drag(st->rho_kgm3, s->pack_cds_m2, v_ii2, v_i2);
+        st->f_s_n = p + f_c; /* Eqn 14 */
+        st->have |= CHUTE_HAVE_F_S;
+    }
+    st->t_s = st->t_dt_s;
+    st->v_load_ms = v_i2;
+    st->v_pack_ms = v_i2; /* Eqn 13: V_I,3 = V_II,3 = V_s */
+    st->phase = CHUTE_PHASE_LINE_STRETCH;
+    st->have |= CHUTE_HAVE_T_DT | CHUTE_HAVE_V_S;
+    return CHUTE_OK;
+}
+
+static void ld_destroy(void *self)
+{
+    line_deployment *s = self;
+    if (!s)
+        return;
+    chute_workspace_free(s->ws);
+    free(s);
+}
+
+const chute_plugin builtin_line_deployment = {
+    CHUTE_ABI_HEADER(chute_plugin),
+    "line_deployment",
+    "suspension-line deployment (Eqns 9-13, 17) and snatch force (Eqns 14-16)",
+    line_deployment_params,
+    sizeof(line_deployment_config),
+    ld_create,
+    ld_run,
+    ld_destroy};

@@ -1,0 +1,96 @@
+/* Deployment method `free_fall`: the load falls at its terminal velocity to
+ * the opening altitude (AFFDL-TR-66-103, Section V, the HALO parachute).
+ *
+ * The case's release altitude is the opening altitude (Table IV's "release
+ * altitude, h = 9,000 ft" for an aircraft at 11,000 ft) and time 0 is the
+ * ripcord pull.  The speed there is the terminal velocity: either the case's
+ * launch speed, as the report's Table IV prints V_T in its V_o column (give
+ * the terminal velocities as the speeds of a `combine = paired` condition),
+ * or computed from the load's drag area and the total weight at the opening
+ * altitude, V_T = sqrt(2 W / (rho (C_D S)_b)). */
+#include <chuteperf/physics.h>
+#include <chuteperf/plugin.h>
+
+#include <math.h>
+#include <stddef.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+enum { VT_FROM_CONDITIONS = 0, VT_COMPUTED = 1 };
+
+typedef struct free_fall_config {
+    int terminal_velocity;
+} free_fall_config;
+
+static const char *const vt_choices[] = {"from_conditions", "computed", NULL};
+
+static const chute_param params[] = {
+    {"terminal_velocity",
+     "from_conditions: the case's speed is the terminal velocity (Section V-B); computed: "
+     "sqrt(2 W / (rho (C_D S)_b)) at the opening altitude",
+     CHUTE_PARAM_ENUM, CHUTE_DIM_NONE, CHUTE_PARAM_REQUIRED, 0, 1, 0, vt_choices,
+     offsetof(free_fall_config, terminal_velocity)},
+    CHUTE_PARAM_END};
+
+typedef struct free_fall {
+    int mode;
+    double weight_n;
+    double drag_area_m2;
+} free_fall;
+
+static int ff_create(const chute_host *host, const chute_system *sys, const void *config,
+                     void **self, char *err, size_t errlen)
+{
+    (void)host;
+    const free_fall_config *c = config;
+    if (isnan(sys->load_mass_kg)) {
+        snprintf(err, errlen, "a free fall needs the load: the file has no [load]");
+        return CHUTE_ERR_INPUT;
+    }
+    if (c->terminal_velocity == VT_COMPUTED && !(sys->load_drag_area_m2 > 0.0)) {
+        snprintf(err, errlen, "[load] 'drag_area': a computed terminal velocity needs a "
+                              "positive drag area");
+        return CHUTE_ERR_INPUT;
+    }
+    free_fall *s = calloc(1, sizeof *s);
+    if (!s) {
+        snprintf(err, errlen, "out of memory");
+        return CHUTE_ERR_MEMORY;
+    }
+    s->mode = c->terminal_velocity;
+    s->weight_n = (sys->load_mass_kg + sys->parachute_mass_kg) * CHUTE_G0;
+    s->drag_area_m2 = sys->load_drag_area_m2;
+    *self = s;
+    return CHUTE_OK;
+}
+
+static int ff_run(void *self, chute_state *st, char *err, size_t errlen)
+{
+    const free_fall *s = self;
+    if (st->phase != CHUTE_PHASE_RELEASED) {
+        snprintf(err, errlen, "the free fall comes first in the chain");
+        return CHUTE_ERR_INPUT;
+    }
+    double v = s->mode == VT_COMPUTED
+                   ? chute_terminal_velocity(s->weight_n, st->rho_kgm3, s->drag_area_m2)
+                   : st->v0_ms;
+    st->v_load_ms = v;
+    st->v_pack_ms = v;
+    st->v_deploy_ms = v;
+    return CHUTE_OK;
+}
+
+static void ff_destroy(void *self)
+{
+    free(self);
+}
+
+CHUTE_EXPORT const chute_plugin CHUTE_PLUGIN_ENTRY = {
+    CHUTE_ABI_HEADER(chute_plugin),
+    "free_fall",
+    "free fall at terminal velocity to the opening altitude (Section V)",
+    params,
+    sizeof(free_fall_config),
+    ff_create,
+    ff_run,
+    ff_destroy};

@@ -1,0 +1,151 @@
+/* Deployment method `pilot_chute`: a pilot parachute fills (Eqn 8) and pulls
+ * the main canopy's pack off the load (AFFDL-TR-66-103, Sections III, V, IX).
+ *
+ * At release (T-10 reserve, Section III) or after free fall (HALO, Section V)
+ * the pilot chute fills in t_fp (Eqn 8) while the load slows by Eqn 2; its
+ * end is the deployment speed V_d = V_I,1 = V_II,1 of the main canopy.  After
+ * a static line (G-12D with the A-22, Section IX) the pilot chute's filling
+ * may be neglected ("neglects the small velocity change and time increment
+ * during the filling time of the pilot chute").
+ *
+ * The effective porosity C of Eqn 8 is not printed in the report: it is a
+ * required parameter (Table II's times imply C = 0.07).  Whether the pilot
+ * chute's drag area joins the deploying pack's in J_c is a parameter too:
+ * Section III says it does, but Table II is reproduced only without it
+ * (method notes, Eqn 8). */
+#include <chuteperf/physics.h>
+#include <chuteperf/plugin.h>
+
+#include <math.h>
+#include <stddef.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+enum { FILL_EQN8 = 0, FILL_NEGLECTED = 1 };
+
+typedef struct pilot_config {
+    double diameter_m;
+    double cd0;
+    double porosity;
+    int filling_time;
+    int drag_joins_pack;
+} pilot_config;
+
+static const char *const filling_choices[] = {"eqn8", "neglected", NULL};
+
+static const chute_param params[] = {
+    {"diameter", "nominal diameter D_o of the pilot parachute", CHUTE_PARAM_REAL,
+     CHUTE_DIM_LENGTH, CHUTE_PARAM_REQUIRED, 0.01, 100, 0, NULL,
+     offsetof(pilot_config, diameter_m)},
+    {"drag_coefficient", "drag coefficient C_Do of the pilot parachute (needed when its drag "
+                         "joins the pack's)",
+     CHUTE_PARAM_REAL, CHUTE_DIM_NONE, CHUTE_PARAM_OPTIONAL, 0.01, 3, 0, NULL,
+     offsetof(pilot_config, cd0)},
+    {"porosity", "effective porosity C of Eqn 8 (not printed in the report; Table II implies "
+                 "0.07)",
+     CHUTE_PARAM_REAL, CHUTE_DIM_NONE, CHUTE_PARAM_OPTIONAL, 0, 0.38, 0, NULL,
+     offsetof(pilot_config, porosity)},
+    {"filling_time", "eqn8: the pilot chute fills in t_fp of Eqn 8; neglected: no time passes "
+                     "(Section IX)",
+     CHUTE_PARAM_ENUM, CHUTE_DIM_NONE, CHUTE_PARAM_DEFAULT, 0, 1, FILL_EQN8, filling_choices,
+     offsetof(pilot_config, filling_time)},
+    {"drag_joins_pack", "yes: the pilot chute's drag area is added to the pack's in J_c during "
+                        "line deployment (Sections III, IX); no: it is not (reproduces Table II)",
+     CHUTE_PARAM_BOOL, CHUTE_DIM_NONE, CHUTE_PARAM_REQUIRED, 0, 1, 0, NULL,
+     offsetof(pilot_config, drag_joins_pack)},
+    CHUTE_PARAM_END};
+
+typedef struct pilot {
+    int filling_time;
+    double diameter_m, porosity;
+    double pilot_cds_m2;  /* C_Do pi D_o^2 / 4 if it joins J_c, else 0 */
+    double mass_kg;       /* m_{b+c} of Eqn 2 */
+    double load_cds_m2, load_mass_kg;
+    double pack_cds_m2, pack_mass_kg;
+} pilot;
+
+static int pc_create(const chute_host *host, const chute_system *sys, const void *config,
+                     void **self, char *err, size_t errlen)
+{
+    (void)host;
+    const pilot_config *c = config;
+    if (c->filling_time == FILL_EQN8 && isnan(c->porosity)) {
+        snprintf(err, errlen, "[pilot_chute] 'porosity': required for filling_time = eqn8 "
+                              "(the effective porosity C of Eqn 8)");
+        return CHUTE_ERR_INPUT;
+    }
+    if (c->drag_joins_pack && isnan(c->cd0)) {
+        snprintf(err, errlen, "[pilot_chute] 'drag_coefficient': required for "
+                              "drag_joins_pack = yes");
+        return CHUTE_ERR_INPUT;
+    }
+    if (isnan(sys->load_mass_kg)) {
+        snprintf(err, errlen, "the pilot chute deploys from a load: the file has no [load]");
+        return CHUTE_ERR_INPUT;
+    }
+    pilot *s = calloc(1, sizeof *s);
+    if (!s) {
+        snprintf(err, errlen, "out of memory");
+        return CHUTE_ERR_MEMORY;
+    }
+    s->filling_time = c->filling_time;
+    s->diameter_m = c->diameter_m;
+    s->porosity = c->porosity;
+    s->pilot_cds_m2 =
+        c->drag_joins_pack ? c->cd0 * CHUTE_PI * c->diameter_m * c->diameter_m / 4.0 : 0.0;
+    s->mass_kg = sys->load_mass_kg + sys->parachute_mass_kg;
+    s->load_cds_m2 = sys->load_drag_area_m2;
+    s->load_mass_kg = sys->load_mass_kg;
+    s->pack_cds_m2 = sys->pack_drag_area_m2;
+    s->pack_mass_kg = sys->parachute_mass_kg;
+    *self = s;
+    return CHUTE_OK;
+}
+
+static int pc_run(void *self, chute_state *st, char *err, size_t errlen)
+{
+    const pilot *s = self;
+    if (st->phase != CHUTE_PHASE_RELEASED && st->phase != CHUTE_PHASE_DEPLOYING) {
+        snprintf(err, errlen, "the pilot chute must act before line stretch");
+        return CHUTE_ERR_INPUT;
+    }
+    if (st->phase == CHUTE_PHASE_RELEASED) {
+        /* The pilot chute opens the pack: the load and the parachute separate. */
+        st->pack_drag_area_m2 = s->pack_cds_m2;
+        st->pack_mass_kg = s->pack_mass_kg;
+        st->primary_drag_area_m2 = s->load_cds_m2;
+        st->primary_mass_kg = s->load_mass_kg;
+    }
+    if (s->filling_time == FILL_EQN8) {
+        double v0 = st->v_load_ms;
+        double t_fp = chute_pilot_filling_time(s->diameter_m, v0, s->porosity); /* Eqn 8 */
+        if (!(t_fp > 0.0)) {
+            snprintf(err, errlen, "Eqn 8 has no positive filling time at %g m/s", v0);
+            return CHUTE_ERR_PHYSICS;
+        }
+        double j1 = chute_ballistic_j(st->rho_kgm3, s->load_cds_m2, s->mass_kg);
+        double v_d = chute_decelerated_speed(v0, j1, t_fp); /* Eqn 2 */
+        st->t_s += t_fp;
+        st->v_load_ms = v_d;
+        st->v_pack_ms = v_d;
+        st->v_deploy_ms = v_d;
+    }
+    st->pack_drag_area_m2 += s->pilot_cds_m2;
+    st->phase = CHUTE_PHASE_DEPLOYING;
+    return CHUTE_OK;
+}
+
+static void pc_destroy(void *self)
+{
+    free(self);
+}
+
+CHUTE_EXPORT const chute_plugin CHUTE_PLUGIN_ENTRY = {
+    CHUTE_ABI_HEADER(chute_plugin),
+    "pilot_chute",
+    "pilot parachute: fills in t_fp (Eqn 8) and pulls the pack off; V_d from Eqn 2",
+    params,
+    sizeof(pilot_config),
+    pc_create,
+    pc_run,
+    pc_destroy};

@@ -1,0 +1,168 @@
+/* Deployment method `reefed`: the inflation phase of a reefed canopy
+ * (AFFDL-TR-66-103, Section X, the G-11A).  It stands in the chain where
+ * `inflation` would.
+ *
+ * Section X-D-5: the unreefed canopy's filling time t_f,u comes from the
+ * finite-mass equation (Eqn 18 for the circular flat G-11A).  The canopy
+ * fills to the reefed inlet S_i = pi D_r^2 / 4, with D_r = L_r / pi from the
+ * reefing line; the cutters, armed at about line stretch, sever the line
+ * after `delay`; from the reefed inlet to full open the canopy fills as an
+ * unreefed one does over the same part of its filling.  So
+ *     t_f = delay + (1 - T_r) t_f,u,
+ * with T_r the dimensionless time at which the inlet area of the unreefed
+ * canopy reaches S_i / S_o, read from the inlet-area curve (the report's
+ * Fig 10).  Fig 10 is not reproduced in the report's text: the curve is a
+ * table in the system file, and the shipped G-11A file says how its points
+ * were fitted.
+ *
+ * F_o: Eqn 4 at the snatch velocity (Section X-D-6), with the Pflanz x for
+ * the whole filling time t_f, line stretch to full open, unless x is given. */
+#include <chuteperf/physics.h>
+#include <chuteperf/plugin.h>
+
+#include <math.h>
+#include <stddef.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+typedef struct reefed_config {
+    double reefing_line_m;
+    double delay_s;
+    chute_list curve_t;
+    chute_list curve_area;
+    double x;
+    double pflanz_n;
+} reefed_config;
+
+static const chute_param params[] = {
+    {"reefing_line_length", "reefing line length L_r; the reefed inlet diameter is L_r / pi",
+     CHUTE_PARAM_REAL, CHUTE_DIM_LENGTH, CHUTE_PARAM_REQUIRED, 0.01, 1000, 0, NULL,
+     offsetof(reefed_config, reefing_line_m)},
+    {"delay", "reefing cutter delay, from line stretch to disreef", CHUTE_PARAM_REAL,
+     CHUTE_DIM_TIME, CHUTE_PARAM_REQUIRED, 0, 60, 0, NULL, offsetof(reefed_config, delay_s)},
+    {"inlet_curve_time", "dimensionless times T = t/t_f of the inlet-area curve (Fig 10), "
+                         "rising from 0 to 1",
+     CHUTE_PARAM_LIST, CHUTE_DIM_NONE, CHUTE_PARAM_REQUIRED, 0, 1, 0, NULL,
+     offsetof(reefed_config, curve_t)},
+    {"inlet_curve_area", "inlet area over total area S_i/S_o at those times, rising",
+     CHUTE_PARAM_LIST, CHUTE_DIM_NONE, CHUTE_PARAM_REQUIRED, 0, 1, 0, NULL,
+     offsetof(reefed_config, curve_area)},
+    {"x", "opening-force reduction factor x of Eqn 4; when absent, the Pflanz x",
+     CHUTE_PARAM_REAL, CHUTE_DIM_NONE, CHUTE_PARAM_OPTIONAL, 1e-4, 2, 0, NULL,
+     offsetof(reefed_config, x)},
+    {"pflanz_n", "exponent n of the drag-area growth (t/t_f)^n for the Pflanz x",
+     CHUTE_PARAM_REAL, CHUTE_DIM_NONE, CHUTE_PARAM_DEFAULT, 0.5, 10, 2, NULL,
+     offsetof(reefed_config, pflanz_n)},
+    CHUTE_PARAM_END};
+
+typedef struct reefed {
+    chute_workspace *ws;
+    const chute_filling_model *model;
+    double t_reefed;        /* T_r: share of the unreefed filling before the reefed inlet */
+    double delay_s;
+    double total_mass_kg, d_o_m, cds_max_m2, cds_load_m2, k, x_given, n;
+} reefed;
+
+static int rf_create(const chute_host *host, const chute_system *sys, const void *config,
+                     void **self, char *err, size_t errlen)
+{
+    (void)host;
+    const reefed_config *c = config;
+    const chute_list *t = &c->curve_t, *a = &c->curve_area;
+    if (t->n != a->n || t->n < 2) {
+        snprintf(err, errlen, "[reefed] 'inlet_curve_time' and 'inlet_curve_area': need the "
+                              "same number of points, at least 2 (got %d and %d)", t->n, a->n);
+        return CHUTE_ERR_INPUT;
+    }
+    for (int i = 1; i < t->n; i++)
+        if (!(t->v[i] > t->v[i - 1]) || !(a->v[i] > a->v[i - 1])) {
+            snprintf(err, errlen, "[reefed] 'inlet_curve_%s': point %d does not rise",
+                     t->v[i] > t->v[i - 1] ? "area" : "time", i + 1);
+            return CHUTE_ERR_INPUT;
+        }
+    const char *why = chute_finite_mass_refusal(sys);
+    if (why) {
+        snprintf(err, errlen, "%s", why);
+        return CHUTE_ERR_INPUT;
+    }
+    /* The reefed inlet's share of the canopy's area: (D_r / D_o)^2. */
+    double d_r = c->reefing_line_m / CHUTE_PI;
+    double ratio = (d_r / sys->nominal_diameter_m) * (d_r / sys->nominal_diameter_m);
+    double t_r;
+    char msg[160];
+    /* The curve gives area against time: read it the other way round. */
+    if (chute_interpolate(a->v, t->v, a->n, ratio, &t_r, msg, sizeof msg) != CHUTE_OK) {
+        snprintf(err, errlen, "[reefed] 'inlet_curve_area': the reefed inlet ratio (L_r/pi/D_o)^2 "
+                              "= %.5g is not covered: %s", ratio, msg);
+        return CHUTE_ERR_INPUT;
+    }
+    reefed *s = calloc(1, sizeof *s);
+    if (!s || !(s->ws = chute_workspace_new())) {
+        free(s);
+        snprintf(err, errlen, "out of memory");
+        return CHUTE_ERR_MEMORY;
+    }
+    s->model = sys->canopy_type == CHUTE_CANOPY_FLAT_CIRCULAR ? &chute_filling_eqn18
+                                                              : &chute_filling_eqn3;
+    s->t_reefed = t_r;
+    s->delay_s = c->delay_s;
+    s->total_mass_kg = sys->load_mass_kg + sys->parachute_mass_kg;
+    s->d_o_m = sys->nominal_diameter_m;
+    s->cds_max_m2 = sys->cd0 * CHUTE_PI * s->d_o_m * s->d_o_m / 4.0;
+    s->cds_load_m2 = sys->load_drag_area_m2;
+    s->k = sys->k_factor;
+    s->x_given = c->x;
+    s->n = c->pflanz_n;
+    *self = s;
+    return CHUTE_OK;
+}
+
+static int rf_run(void *self, chute_state *st, char *err, size_t errlen)
+{
+    const reefed *s = self;
+    if (st->phase != CHUTE_PHASE_LINE_STRETCH) {
+        snprintf(err, errlen, "the reefed canopy fills after line stretch: put it after "
+                              "line_deployment in the chain");
+        return CHUTE_ERR_INPUT;
+    }
+    double v = st->v_load_ms;
+    double t_fu;
+    int rc = chute_filling_time(s->ws, s->model, s->total_mass_kg, st->rho_kgm3, s->d_o_m,
+                                s->cds_max_m2, s->cds_load_m2, v, &t_fu, err, errlen);
+    if (rc != CHUTE_OK)
+        return rc;
+    double t_f = s->delay_s + (1.0 - s->t_reefed) * t_fu; /* Section X-D-5 */
+    /* The drag area grows from line stretch to full open over the whole t_f:
+     * that is the filling time of the Pflanz ballistic parameter. */
+    double x = isnan(s->x_given)
+                   ? chute_pflanz_x(s->n, chute_ballistic_parameter(s->total_mass_kg, st->rho_kgm3,
+                                                                    s->cds_max_m2, v, t_f))
+                   : s->x_given;
+    st->t_f_s = t_f;
+    st->x_factor = x;
+    st->f_o_n = chute_opening_force(s->cds_max_m2, st->rho_kgm3, v, x, s->k); /* Eqn 4 */
+    st->t_o_s = st->t_s + st->t_f_s; /* Eqn 5 */
+    st->t_s = st->t_o_s;
+    st->phase = CHUTE_PHASE_OPEN;
+    st->have |= CHUTE_HAVE_T_F | CHUTE_HAVE_F_O | CHUTE_HAVE_T_O;
+    return CHUTE_OK;
+}
+
+static void rf_destroy(void *self)
+{
+    reefed *s = self;
+    if (!s)
+        return;
+    chute_workspace_free(s->ws);
+    free(s);
+}
+
+CHUTE_EXPORT const chute_plugin CHUTE_PLUGIN_ENTRY = {
+    CHUTE_ABI_HEADER(chute_plugin),
+    "reefed",
+    "reefed canopy inflation: to the reefed inlet, cutter delay, disreef, full open (Section X)",
+    params,
+    sizeof(reefed_config),
+    rf_create,
+    rf_run,
+    rf_destroy};
