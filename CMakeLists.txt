@@ -13,6 +13,15 @@ include(GNUInstallDirs)
 
 option(CHUTEPERF_WERROR "Treat warnings as errors" ON)
 option(CHUTEPERF_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(CHUTEPERF_FUZZ "Build the libFuzzer targets (clang; implies CHUTEPERF_SANITIZE)" OFF)
+if(CHUTEPERF_FUZZ)
+  if(NOT CMAKE_C_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "CHUTEPERF_FUZZ needs clang: -DCMAKE_C_COMPILER=clang")
+  endif()
+  set(CHUTEPERF_SANITIZE ON)
+  # Coverage for libFuzzer everywhere; the fuzzer's main only in the targets.
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GSL REQUIRED IMPORTED_TARGET gsl)

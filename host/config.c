@@ -241,6 +241,10 @@ static int doc_handler(void *user, const char *section, const char *key, const c
     ini_doc *d = user;
     if (d->failed)
         return 0;
+    if (!*key) {
+        doc_fail(d, d->line, "a key is missing before '='");
+        return 0;
+    }
     if (!*section) {
         doc_fail(d, d->line, "'%s' is outside any section: start the file with [system]", key);
         return 0;
@@ -294,30 +298,15 @@ static void doc_free(ini_doc *d)
     free(d->sections);
 }
 
+/* Parse d->f (already open) into entries and sections. */
 static int doc_read(ini_doc *d)
 {
-    struct stat st;
-    if (stat(d->path, &st) != 0) {
-        doc_fail(d, 0, "cannot open: %s", strerror(errno));
-        return -1;
-    }
-    if (S_ISDIR(st.st_mode)) {
-        doc_fail(d, 0, "is a directory, not a system file");
-        return -1;
-    }
-    d->f = fopen(d->path, "rb");
-    if (!d->f) {
-        doc_fail(d, 0, "cannot open: %s", strerror(errno));
-        return -1;
-    }
     /* inih's options are process-wide variables in Debian's build. */
     ini_allow_multiline = false;     /* an indented line is not a continuation */
     ini_stop_on_first_error = true;
     ini_max_line = CONFIG_MAX_LINE + 3; /* room for "\r\n\0" */
     ini_inline_comment_prefixes = (char *)";#";
     int rc = ini_parse_stream(doc_reader, d, doc_handler, d);
-    fclose(d->f);
-    d->f = NULL;
     if (d->failed)
         return -1;
     if (rc > 0) {
@@ -372,13 +361,13 @@ static int parse_param_value(units *u, const chute_param *p, const char *value, 
 {
     char lo[64], hi[64];
     double v = 0;
+    if (*value == '\0') {
+        snprintf(msg, msglen, "no value given");
+        return -1;
+    }
     switch (p->kind) {
     case CHUTE_PARAM_REAL:
     case CHUTE_PARAM_INT:
-        if (*value == '\0') {
-            snprintf(msg, msglen, "no value given");
-            return -1;
-        }
         if (units_parse_quantity(u, value, p->dim, &v, msg, msglen) != 0)
             return -1;
         if (p->kind == CHUTE_PARAM_INT && v != floor(v)) {
@@ -614,6 +603,14 @@ static int parse_chain(ini_doc *d, loader *ld, config_system *cs)
     if (!e)
         return -1;
     const char *s = e->value;
+    size_t items = 1;
+    for (const char *c = s; *c; c++)
+        items += *c == ',';
+    if (items > CONFIG_MAX_CHAIN) {
+        doc_fail(d, e->line, "[system] 'chain': %zu stages, more than the %d a chain may have",
+                 items, CONFIG_MAX_CHAIN);
+        return -1;
+    }
     for (;;) {
         const char *comma = strchr(s, ',');
         size_t len = comma ? (size_t)(comma - s) : strlen(s);
@@ -626,10 +623,6 @@ static int parse_chain(ini_doc *d, loader *ld, config_system *cs)
         if (len == 0) {
             doc_fail(d, e->line, "[system] 'chain': empty item %zu in '%s'", cs->n_stages + 1,
                      e->value);
-            return -1;
-        }
-        if (cs->n_stages == CONFIG_MAX_CHAIN) {
-            doc_fail(d, e->line, "[system] 'chain': more than %d stages", CONFIG_MAX_CHAIN);
             return -1;
         }
         config_stage *st = &cs->stages[cs->n_stages];
@@ -700,8 +693,31 @@ static int check_sections(ini_doc *d, loader *ld, const config_system *cs)
 
 config_system *config_load(const char *path, units *u, loader *ld, char *err, size_t errlen)
 {
+    struct stat st;
+    if (stat(path, &st) != 0) {
+        snprintf(err, errlen, "%s: cannot open: %s", path, strerror(errno));
+        return NULL;
+    }
+    if (S_ISDIR(st.st_mode)) {
+        snprintf(err, errlen, "%s: is a directory, not a system file", path);
+        return NULL;
+    }
+    FILE *f = fopen(path, "rb");
+    if (!f) {
+        snprintf(err, errlen, "%s: cannot open: %s", path, strerror(errno));
+        return NULL;
+    }
+    config_system *cs = config_load_stream(path, f, u, ld, err, errlen);
+    fclose(f);
+    return cs;
+}
+
+config_system *config_load_stream(const char *path, FILE *f, units *u, loader *ld, char *err,
+                                  size_t errlen)
+{
     ini_doc d = {0};
     d.path = path;
+    d.f = f;
     d.err = err;
     d.errlen = errlen;
     err[0] = '\0';

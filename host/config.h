@@ -39,6 +39,10 @@ typedef struct config_system {
 /* Read, parse and validate one system file.  Returns NULL with the message in
  * err on any problem. */
 config_system *config_load(const char *path, units *u, loader *ld, char *err, size_t errlen);
+
+/* The same from an open stream; `path` names it in messages. */
+config_system *config_load_stream(const char *path, FILE *f, units *u, loader *ld, char *err,
+                                  size_t errlen);
 void config_free(config_system *cs);
 
 /* The cases of a system, in the order altitude then speed (or pairwise with

@@ -60,7 +60,7 @@ set_tests_properties(loader PROPERTIES ENVIRONMENT "${CHUTE_TEST_ENV}")
 
 # Command-line catalogues (POSIX shell).
 add_test(NAME bad_input COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/bad_input.sh
-         $<TARGET_FILE:chuteperf_exe> ${PROJECT_SOURCE_DIR})
+         $<TARGET_FILE:chuteperf_exe> ${PROJECT_SOURCE_DIR} ${BROKEN_DIR})
 add_test(NAME cli COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli.sh
          $<TARGET_FILE:chuteperf_exe> ${PROJECT_SOURCE_DIR})
 # Install, build the SDK example out of tree, run it.  Skipped in sanitizer
@@ -74,3 +74,41 @@ add_executable(test_extraction test_extraction.c)
 target_link_libraries(test_extraction PRIVATE chuteperf_core)
 add_test(NAME extraction_hand_calculation COMMAND test_extraction ${PROJECT_SOURCE_DIR})
 set_tests_properties(extraction_hand_calculation PROPERTIES ENVIRONMENT "${CHUTE_TEST_ENV}")
+
+add_executable(test_properties test_properties.c)
+target_link_libraries(test_properties PRIVATE chuteperf_core)
+add_test(NAME properties COMMAND test_properties)
+set_tests_properties(properties PROPERTIES ENVIRONMENT "${CHUTE_TEST_ENV}")
+
+# libFuzzer targets (CHUTEPERF_FUZZ=ON, clang).  Each CTest runs a target for
+# a bounded number of inputs from the seeds in conf/ (new inputs go to
+# build/tests/fuzz-corpus/<target>); scripts/fuzz.sh runs long campaigns.
+if(CHUTEPERF_FUZZ)
+  set(FUZZ_RUNS 20000 CACHE STRING "inputs per fuzz target in the CTest runs")
+  foreach(target config value case)
+    add_executable(fuzz_${target} fuzz/fuzz_${target}.c)
+    target_link_libraries(fuzz_${target} PRIVATE chuteperf_core)
+    target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
+    set(corpus "${CMAKE_CURRENT_BINARY_DIR}/fuzz-corpus/${target}")
+    file(MAKE_DIRECTORY "${corpus}")
+    set(seeds "")
+    if(target STREQUAL "config")
+      set(seeds "${PROJECT_SOURCE_DIR}/conf/systems" "${CMAKE_CURRENT_SOURCE_DIR}/conf")
+    endif()
+    add_test(NAME fuzz_${target}
+             COMMAND fuzz_${target} -runs=${FUZZ_RUNS} -max_len=8192 -print_final_stats=1
+                     -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/fuzz-crash-${target}-
+                     "${corpus}" ${seeds})
+    set_tests_properties(fuzz_${target} PROPERTIES TIMEOUT 300 ENVIRONMENT
+      "${CHUTE_TEST_ENV};LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/fuzz/lsan.supp")
+  endforeach()
+endif()
+
+# valgrind memcheck over the end-to-end runs (not in sanitizer builds: the
+# two do not mix).
+find_program(VALGRIND valgrind)
+if(VALGRIND AND NOT CHUTEPERF_SANITIZE)
+  add_test(NAME memcheck COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/memcheck.sh
+           $<TARGET_FILE:chuteperf_exe> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(memcheck PROPERTIES TIMEOUT 900)
+endif()

@@ -3,10 +3,11 @@
 # sed, runs `chuteperf run` on the result and asserts exit status 2, nothing
 # on stdout, and the expected "file:line: message" on stderr.
 #
-# usage: bad_input.sh CHUTEPERF REPO_ROOT
+# usage: bad_input.sh CHUTEPERF REPO_ROOT BROKEN_PLUGIN_DIR
 set -u
 exe=$1
 root=$2
+broken=$3
 base=$root/tests/conf/base.ini
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
@@ -78,6 +79,50 @@ edit paired_mismatch 's/^speeds = .*/speeds = 60 kt, 90 kt, 150 kt/; /^speeds = 
 edit bad_combine '/^speeds = /a combine = zip' ":8: [conditions] 'combine': 'zip' is not one of: cross, paired"
 edit landing_below_model 's/^height_above_ground = .*/height_above_ground = 30000 ft/' ":6: [conditions] 'height_above_ground': the landing zone would be below"
 
+edit empty_key '1a = 5' ":2: a key is missing before '='"
+edit unterminated_section 's/^\[load\]/[load/' ":8: syntax error: expected '[section]', 'key = value' or a comment"
+edit long_list "s/^speeds = .*/speeds = $(printf '60 kt, %.0s' $(seq 64))60 kt/" ":7: [conditions] 'speeds': the list has more than 64 items"
+edit long_chain "s/^chain = .*/chain = $(printf 'x, %.0s' $(seq 16))x/" ":3: [system] 'chain': 17 stages, more than the 16 a chain may have"
+edit underflow 's/^k_factor = 1.3/k_factor = 1e-999/' ":15: [canopy] 'k_factor': '1e-999' is too small to represent"
+edit hex_number 's/^k_factor = 1.3/k_factor = 0x10/' ":15: [canopy] 'k_factor': '0x10': unknown unit 'x10'"
+edit offset_unit 's/^weight = 250 lb/weight = 250 degC/' ":9: [load] 'weight': '250 degC': 'degC' is not a unit of mass"
+edit number_as_unit 's/^weight = 250 lb/weight = 250 2/' ":9: [load] 'weight': '250 2': expected one number followed by a unit"
+edit empty_enum 's/^mode = bag_on_load/mode =/' ":26: [static_line] 'mode': no value given"
+edit negative_count 's/^count = 30/count = -30/' ":20: [lines] 'count': '-30' is below the minimum 1"
+edit bad_boolean 's/^chain = .*/chain = static_line, line_deployment, inflation/; s/^mode = bag_on_load/mode = canopy_first/; $a [line_deployment]\nsnatch_force = maybe' ":28: [line_deployment] 'snatch_force': 'maybe' is not a boolean: expected yes or no"
+edit bad_list_item 's/^release_altitudes = .*/release_altitudes = 6500 ft, high/' ":5: [conditions] 'release_altitudes': 'high' is not a number"
+
+# Broken plugins named by a chain: refused, naming the file and the reason.
+plugin_case() {
+    name=$1 want=$2
+    sed "s/^chain = .*/chain = $name, inflation, descent/" "$base" >"$work/$name.ini"
+    CHUTEPERF_PLUGIN_PATH=$broken "$exe" run "$work/$name.ini" >"$work/out" 2>"$work/err"
+    rc=$?
+    msg=$(cat "$work/err")
+    if [ "$rc" -eq 2 ] && [ ! -s "$work/out" ]; then
+        case $msg in
+        *":3: [system] 'chain': "*"'$broken/$name.so'"*"$want"*) echo "ok   plugin $name: $msg"; pass=$((pass + 1)); return ;;
+        esac
+    fi
+    echo "FAIL plugin $name: exit $rc, stderr '$msg' lacks '$want'"; fail=$((fail + 1))
+}
+plugin_case no_entry "is not a chuteperf plugin: no symbol 'chute_plugin_entry_v1'"
+plugin_case wrong_major "needs plugin ABI 2.0; this host provides 1.0"
+plugin_case newer_minor "needs plugin ABI 1.1; this host provides 1.0"
+plugin_case size_too_small "smaller than the"
+plugin_case no_run "missing mandatory callback 'run'"
+plugin_case dup_key "duplicate parameter key 'a'"
+plugin_case bad_default "default 50 is outside its range"
+plugin_case wrong_id "declares the id 'another_id'"
+
+# A relative directory in CHUTEPERF_PLUGIN_PATH is refused.
+CHUTEPERF_PLUGIN_PATH=relative/dir "$exe" run "$base" >"$work/out" 2>"$work/err"
+if [ $? -eq 2 ] && [ ! -s "$work/out" ] && grep -q "CHUTEPERF_PLUGIN_PATH: 'relative/dir' is a relative directory" "$work/err"; then
+    echo "ok   relative plugin path"; pass=$((pass + 1))
+else
+    echo "FAIL relative plugin path: $(cat "$work/err")"; fail=$((fail + 1))
+fi
+
 # Files that are not system files at all.
 : >"$work/empty.ini"
 expect empty ": no sections: not a system file"
@@ -90,6 +135,29 @@ expect long_section ":1: section name is longer than 48 characters"
 mkdir "$work/directory.ini"
 expect directory ": is a directory, not a system file"
 expect missing_file ": cannot open: No such file or directory"
+head -c 4096 /dev/urandom | tr -d '\000' >"$work/binary.ini"
+"$exe" run "$work/binary.ini" >"$work/out" 2>"$work/err"
+if [ $? -eq 2 ] && [ ! -s "$work/out" ] && grep -q "^$work/binary.ini:[0-9]*: " "$work/err"; then
+    echo "ok   binary: $(cat "$work/err")"; pass=$((pass + 1))
+else
+    echo "FAIL binary: $(cat "$work/err")"; fail=$((fail + 1))
+fi
+# Unreadable: a file whose read fails (root reads any file, so chmod 000 does
+# not do here; /proc/self/mem refuses a read at offset 0 with EIO).
+"$exe" run /proc/self/mem >"$work/out" 2>"$work/err"
+if [ $? -eq 2 ] && [ ! -s "$work/out" ] && grep -q "^/proc/self/mem: read error: " "$work/err"; then
+    echo "ok   unreadable: $(cat "$work/err")"; pass=$((pass + 1))
+else
+    echo "FAIL unreadable: $(cat "$work/err")"; fail=$((fail + 1))
+fi
+# Valid despite appearances: a UTF-8 byte-order mark, CRLF line ends, and a
+# comment after a value.
+printf '\357\273\277' | cat - "$base" | sed 's/$/\r/; s/^k_factor = 1.3/k_factor = 1.3 ; K of Eqn 4/' >"$work/bom_crlf.ini"
+if "$exe" check "$work/bom_crlf.ini" >/dev/null 2>"$work/err"; then
+    echo "ok   BOM, CRLF and inline comment accepted"; pass=$((pass + 1))
+else
+    echo "FAIL BOM, CRLF and inline comment: $(cat "$work/err")"; fail=$((fail + 1))
+fi
 
 echo "bad_input: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]

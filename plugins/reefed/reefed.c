@@ -87,6 +87,12 @@ static int rf_create(const chute_host *host, const chute_system *sys, const void
     }
     /* The reefed inlet's share of the canopy's area: (D_r / D_o)^2. */
     double d_r = c->reefing_line_m / CHUTE_PI;
+    if (!(d_r < sys->nominal_diameter_m)) {
+        snprintf(err, errlen, "[reefed] 'reefing_line_length': %g m reefs to an inlet %g m "
+                              "across, no smaller than the canopy (D_o = %g m)",
+                 c->reefing_line_m, d_r, sys->nominal_diameter_m);
+        return CHUTE_ERR_INPUT;
+    }
     double ratio = (d_r / sys->nominal_diameter_m) * (d_r / sys->nominal_diameter_m);
     double t_r;
     char msg[160];

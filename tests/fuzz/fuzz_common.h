@@ -1,0 +1,92 @@
+/* Shared set-up of the fuzz targets: the unit database and the plugin loader
+ * are opened once per process (CHUTEPERF_PLUGIN_PATH must name the build
+ * tree's plugins), as the program opens them once per run. */
+#ifndef CHUTEPERF_FUZZ_COMMON_H
+#define CHUTEPERF_FUZZ_COMMON_H
+
+#include "chain.h"
+#include "config.h"
+#include "loader.h"
+#include "units.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+static units *fuzz_units;
+static loader *fuzz_loader;
+
+static inline void fuzz_setup(void)
+{
+    if (fuzz_units)
+        return;
+    char err[2048];
+    fuzz_units = units_open(err, sizeof err);
+    fuzz_loader = fuzz_units ? loader_new(NULL, err, sizeof err) : NULL;
+    if (!fuzz_loader) {
+        fprintf(stderr, "fuzz: %s\n", err);
+        abort();
+    }
+}
+
+/* A violated property: stop with a message, so libFuzzer keeps the input. */
+#define FUZZ_ASSERT(cond, ...)                                                    \
+    do {                                                                          \
+        if (!(cond)) {                                                            \
+            fprintf(stderr, "fuzz: property violated at %s:%d: ", __FILE__, __LINE__); \
+            fprintf(stderr, __VA_ARGS__);                                         \
+            fprintf(stderr, "\n");                                                \
+            abort();                                                              \
+        }                                                                         \
+    } while (0)
+
+/* Every result a run reports is finite; a failure has a message. */
+static inline void fuzz_check_run(int rc, const chute_state *st, const char *err)
+{
+    if (rc != CHUTE_OK) {
+        FUZZ_ASSERT(err[0] != '\0', "a failed case without a message (status %d)", rc);
+        return;
+    }
+    const double v[] = {st->t_dt_s, st->v_s_ms, st->f_s_n, st->t_f_s, st->f_o_n,
+                        st->t_o_s,  st->v_e_ms, st->t_t_s, st->x_factor};
+    const unsigned bits[] = {CHUTE_HAVE_T_DT, CHUTE_HAVE_V_S, CHUTE_HAVE_F_S,
+                             CHUTE_HAVE_T_F,  CHUTE_HAVE_F_O, CHUTE_HAVE_T_O,
+                             CHUTE_HAVE_V_E,  CHUTE_HAVE_T_T, CHUTE_HAVE_F_O};
+    for (size_t i = 0; i < sizeof v / sizeof v[0]; i++)
+        if (st->have & bits[i])
+            FUZZ_ASSERT(isfinite(v[i]), "result %zu is %g", i, v[i]);
+}
+
+/* Parse a system file held in memory, create its chain, run its cases. */
+static inline void fuzz_system_text(const char *text, size_t len, int max_cases)
+{
+    char err[2048] = "";
+    FILE *f = fmemopen((void *)text, len, "rb");
+    if (!f)
+        return;
+    config_system *cs = config_load_stream("fuzz.ini", f, fuzz_units, fuzz_loader, err, sizeof err);
+    fclose(f);
+    if (!cs) {
+        FUZZ_ASSERT(err[0] != '\0', "a refused system without a message");
+        return;
+    }
+    chain *c = chain_new(cs, err, sizeof err);
+    if (!c) {
+        FUZZ_ASSERT(err[0] != '\0', "a refused chain without a message");
+        config_free(cs);
+        return;
+    }
+    size_t n = config_case_count(cs);
+    for (size_t i = 0; i < n && (int)i < max_cases; i++) {
+        double alt, landing, v0;
+        config_case_at(cs, i, &alt, &landing, &v0);
+        chute_state st;
+        err[0] = '\0';
+        int rc = chain_run(c, alt, landing, v0, &st, err, sizeof err);
+        fuzz_check_run(rc, &st, err);
+    }
+    chain_free(c);
+    config_free(cs);
+}
+
+#endif
