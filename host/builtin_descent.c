@@ -57,6 +57,7 @@ static int descent_run(void *self, chute_state *st, char *err, size_t errlen)
     st->t_t_s = chute_time_down(st->t_o_s, st->release_altitude_m - st->landing_altitude_m,
                                 st->v_e_ms);
     st->v_load_ms = st->v_e_ms;
+    chute_record_event(st, "touchdown", st->t_t_s, st->v_e_ms, st->v_e_ms, NAN);
     st->t_s = st->t_t_s;
     st->phase = CHUTE_PHASE_DOWN;
     st->have |= CHUTE_HAVE_V_E | CHUTE_HAVE_T_T;

@@ -135,6 +135,9 @@ static int inflation_run(void *self, chute_state *st, char *err, size_t errlen)
             return rc;
     }
     st->t_o_s = st->t_s + st->t_f_s; /* Eqn 5 */
+    /* The filling models give the peak force, not the speeds at full open. */
+    chute_record_event(st, "canopy fully open (F_o: the peak of the filling)", st->t_o_s, NAN,
+                       NAN, st->f_o_n);
     st->t_s = st->t_o_s;
     st->phase = CHUTE_PHASE_OPEN;
     st->have |= CHUTE_HAVE_T_F | CHUTE_HAVE_F_O | CHUTE_HAVE_T_O;

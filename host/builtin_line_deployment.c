@@ -118,6 +118,8 @@ static int ld_run(void *self, chute_state *st, char *err, size_t errlen)
         st->f_s_n = p + f_c; /* Eqn 14 */
         st->have |= CHUTE_HAVE_F_S;
     }
+    chute_record_event(st, "lines stretched (snatch)", st->t_dt_s, v_i2, v_ii2,
+                       s->snatch_force ? st->f_s_n : NAN);
     st->t_s = st->t_dt_s;
     st->v_load_ms = v_i2;
     st->v_pack_ms = v_i2; /* Eqn 13: V_I,3 = V_II,3 = V_s */

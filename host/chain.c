@@ -107,6 +107,15 @@ static const char *first_non_finite(const chute_state *st)
     for (size_t i = 0; i < sizeof f / sizeof f[0]; i++)
         if ((f[i].bit == 0 || (st->have & f[i].bit)) && !isfinite(f[i].v))
             return f[i].name;
+    /* Events: a time, a name; speeds and force finite or NaN (not modelled). */
+    if (st->n_events < 0 || st->n_events > CHUTE_MAX_EVENTS)
+        return "n_events";
+    for (int i = 0; i < st->n_events; i++) {
+        const chute_event *e = &st->events[i];
+        if (!e->what || !isfinite(e->t_s) || isinf(e->v_load_ms) || isinf(e->v_canopy_ms) ||
+            isinf(e->force_n))
+            return "event";
+    }
     return NULL;
 }
 
@@ -127,6 +136,7 @@ int chain_run(const chain *c, double release_altitude_m, double landing_altitude
         snprintf(err, errlen, "no air density at %g m", release_altitude_m);
         return CHUTE_ERR_INPUT;
     }
+    chute_record_event(st, "release", 0.0, v0_ms, v0_ms, NAN);
     for (size_t i = 0; i < c->n; i++) {
         const stage *s = &c->st[i];
         char msg[512] = "";

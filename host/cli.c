@@ -11,6 +11,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #ifndef CHUTEPERF_VERSION
@@ -30,10 +31,18 @@ static const char usage_text[] =
     "                     nothing\n"
     "  list               list the deployment methods found, with their summaries\n"
     "  describe SECTION   print an INI template for a method (static_line, ...) or a\n"
-    "                     host section (system, conditions, load, canopy, lines)\n"
+    "                     host section (system, conditions, load, canopy, lines,\n"
+    "                     strength)\n"
+    "  timeline FILE      the events of one case in order, with times, speeds and\n"
+    "                     forces (--altitude, --speed; default the file's first case)\n"
+    "  plot FILE -o F.svg|F.png\n"
+    "                     chart of F_o and F_s against launch speed, one curve per\n"
+    "                     release altitude, with the line strength; with --timeline,\n"
+    "                     the speeds of load and canopy against time for one case\n"
+    "                     (needs gnuplot: Debian package gnuplot-nox)\n"
     "\n"
     "Options:\n"
-    "  --format table|csv     output format of run (default: table)\n"
+    "  --format table|csv|json  output format of run and timeline (default: table)\n"
     "  --units imperial|si    output units (default: imperial: ft, ft/s, s, lbf;\n"
     "                         si: m, m/s, s, N)\n"
     "  -o, --output FILE      write the results to FILE instead of standard output;\n"
@@ -42,6 +51,9 @@ static const char usage_text[] =
     "                         (e.g. \"6500 ft, 11500 ft\")\n"
     "  --speeds LIST          launch speeds for run, overriding [conditions]\n"
     "                         (e.g. \"60 kt, 90 kt\")\n"
+    "  --altitude H           release altitude of the timeline's case (\"6500 ft\")\n"
+    "  --speed V              launch speed of the timeline's case (\"90 kt\")\n"
+    "  --timeline             plot the timeline of one case instead of the forces\n"
     "  -h, --help             show this help\n"
     "  -V, --version          show the version\n"
     "\n"
@@ -57,6 +69,9 @@ typedef struct options {
     const char *output;
     const char *altitudes;
     const char *speeds;
+    const char *altitude; /* timeline, plot --timeline: one case */
+    const char *speed;
+    int timeline;         /* plot --timeline */
 } options;
 
 static int usage_error(const char *fmt, const char *arg)
@@ -88,6 +103,24 @@ static loader *open_loader(void)
     return ld;
 }
 
+/* A temporary file beside `path` ("path.tmpXXXXXX" in tmp), with the mode a
+ * new file gets under the umask (mkstemp's is 0600).  Returns the fd or -1. */
+static int temp_beside(const char *path, char *tmp, size_t len)
+{
+    snprintf(tmp, len, "%s.tmpXXXXXX", path);
+    int fd = mkstemp(tmp);
+    if (fd < 0)
+        return -1;
+    mode_t mask = umask(0);
+    umask(mask);
+    if (fchmod(fd, 0666 & ~mask) != 0) {
+        close(fd);
+        unlink(tmp);
+        return -1;
+    }
+    return fd;
+}
+
 /* Write the buffer to the output: stdout, or FILE through a temporary file in
  * its directory renamed over it, so that FILE is never left partial. */
 static int emit(const options *o, const char *data, size_t len)
@@ -103,8 +136,7 @@ static int emit(const options *o, const char *data, size_t len)
     char *tmp = malloc(n + 16);
     if (!tmp)
         return CLI_IO_ERROR;
-    snprintf(tmp, n + 16, "%s.tmpXXXXXX", o->output);
-    int fd = mkstemp(tmp);
+    int fd = temp_beside(o->output, tmp, n + 16);
     if (fd < 0) {
         fprintf(stderr, "chuteperf: '%s': cannot create a temporary file beside it: %s\n",
                 o->output, strerror(errno));
@@ -221,6 +253,8 @@ static int cmd_run(const options *o, int nfiles, char **files, int check_only)
     } else {
         if (o->format == REPORT_CSV)
             report_csv_header(out, o->units);
+        else if (o->format == REPORT_JSON)
+            report_json_begin(out, o->units);
         for (int i = 0; i < nfiles; i++) {
             config_system *cs = systems[i];
             size_t n = config_case_count(cs);
@@ -234,6 +268,7 @@ static int cmd_run(const options *o, int nfiles, char **files, int check_only)
                 config_case_at(cs, k, &c->release_altitude_m, &c->landing_altitude_m, &c->v0_ms);
                 c->status = chain_run(chains[i], c->release_altitude_m, c->landing_altitude_m,
                                       c->v0_ms, &c->st, c->error, sizeof c->error);
+                margin_compute(cs, &c->st, &c->margin);
                 if (c->status != CHUTE_OK) {
                     char name[96];
                     report_case_name(name, sizeof name, o->units, c);
@@ -243,11 +278,19 @@ static int cmd_run(const options *o, int nfiles, char **files, int check_only)
             }
             if (o->format == REPORT_CSV)
                 report_csv_rows(out, o->units, cs, cases, n);
+            else if (o->format == REPORT_JSON)
+                report_json_system(out, o->units, cs, cases, n, i == 0);
             else
                 report_table(out, o->units, cs, cases, n);
+            /* The table carries its warnings; for CSV and JSON they go to
+             * stderr (the document holds the margins). */
+            if (o->format != REPORT_TABLE)
+                report_margin_warnings(stderr, "chuteperf: ", o->units, cs, cases, n);
             free(cases);
         }
     }
+    if (!check_only && o->format == REPORT_JSON)
+        report_json_end(out);
     if (fclose(out) != 0) {
         out = NULL;
         status = CLI_IO_ERROR;
@@ -274,6 +317,255 @@ done:
     loader_free(ld); /* after every instance is destroyed */
     units_close(u);
     return status;
+}
+
+/* One system and its chain, for timeline and plot. */
+typedef struct one_system {
+    units *u;
+    loader *ld;
+    config_system *cs;
+    chain *ch;
+} one_system;
+
+static void one_close(one_system *x)
+{
+    chain_free(x->ch);
+    config_free(x->cs);
+    loader_free(x->ld); /* after the chain's instances */
+    units_close(x->u);
+}
+
+static int one_open(const options *o, const char *file, one_system *x)
+{
+    char err[2048];
+    memset(x, 0, sizeof *x);
+    x->u = units_open(err, sizeof err);
+    if (!x->u) {
+        fprintf(stderr, "chuteperf: %s\n", err);
+        return CLI_BAD_INPUT;
+    }
+    x->ld = open_loader();
+    if (!x->ld) {
+        one_close(x);
+        return CLI_BAD_INPUT;
+    }
+    x->cs = config_load(file, x->u, x->ld, err, sizeof err);
+    if (!x->cs || override_conditions(o, x->u, x->cs) != 0 ||
+        !(x->ch = chain_new(x->cs, err, sizeof err))) {
+        if (!x->cs || !x->ch)
+            fprintf(stderr, "%s\n", err);
+        one_close(x);
+        return CLI_BAD_INPUT;
+    }
+    return CLI_OK;
+}
+
+/* The case of --altitude and --speed (default: the file's first case). */
+static int one_case(const options *o, one_system *x, report_case *c)
+{
+    char msg[512];
+    const config_system *cs = x->cs;
+    memset(c, 0, sizeof *c);
+    config_case_at(cs, 0, &c->release_altitude_m, &c->landing_altitude_m, &c->v0_ms);
+    const chute_param *t = config_host_table("conditions");
+    if (o->altitude) {
+        if (units_parse_quantity(x->u, o->altitude, CHUTE_DIM_LENGTH, &c->release_altitude_m, msg,
+                                 sizeof msg) != 0 ||
+            (c->release_altitude_m < t[0].min &&
+             snprintf(msg, sizeof msg, "'%s' is below the minimum %g m", o->altitude, t[0].min)) ||
+            (c->release_altitude_m > t[0].max &&
+             snprintf(msg, sizeof msg, "'%s' is above the maximum %g m", o->altitude, t[0].max))) {
+            fprintf(stderr, "chuteperf: --altitude: %s\n", msg);
+            return CLI_BAD_INPUT;
+        }
+        c->landing_altitude_m = c->release_altitude_m - cs->height_above_ground_m;
+    }
+    if (o->speed) {
+        if (units_parse_quantity(x->u, o->speed, CHUTE_DIM_SPEED, &c->v0_ms, msg, sizeof msg) != 0 ||
+            (!(c->v0_ms >= t[2].min && c->v0_ms <= t[2].max) &&
+             snprintf(msg, sizeof msg, "'%s' is outside [%g, %g] m/s", o->speed, t[2].min,
+                      t[2].max))) {
+            fprintf(stderr, "chuteperf: --speed: %s\n", msg);
+            return CLI_BAD_INPUT;
+        }
+    }
+    c->status = chain_run(x->ch, c->release_altitude_m, c->landing_altitude_m, c->v0_ms, &c->st,
+                          c->error, sizeof c->error);
+    margin_compute(cs, &c->st, &c->margin);
+    if (c->status != CHUTE_OK) {
+        char name[96];
+        report_case_name(name, sizeof name, o->units, c);
+        fprintf(stderr, "chuteperf: %s: case %s: %s\n", cs->path, name, c->error);
+    }
+    return CLI_OK;
+}
+
+static int cmd_timeline(const options *o, const char *file)
+{
+    one_system x;
+    int rc = one_open(o, file, &x);
+    if (rc != CLI_OK)
+        return rc;
+    report_case c;
+    rc = one_case(o, &x, &c);
+    if (rc == CLI_OK) {
+        char *buf = NULL;
+        size_t len = 0;
+        FILE *out = open_memstream(&buf, &len);
+        if (!out) {
+            rc = CLI_IO_ERROR;
+        } else {
+            report_timeline(out, o->format, o->units, x.cs, &c);
+            fclose(out);
+            rc = emit(o, buf, len);
+            if (rc == CLI_OK && c.status != CHUTE_OK)
+                rc = CLI_CASE_FAILED;
+        }
+        free(buf);
+    }
+    one_close(&x);
+    return rc;
+}
+
+/* gnuplot on the PATH, or NULL. */
+static int have_program(const char *name)
+{
+    const char *path = getenv("PATH");
+    if (!path)
+        return 0;
+    char dir[4096];
+    while (*path) {
+        const char *colon = strchr(path, ':');
+        size_t len = colon ? (size_t)(colon - path) : strlen(path);
+        if (len > 0 && len < sizeof dir - 64) {
+            memcpy(dir, path, len);
+            snprintf(dir + len, sizeof dir - len, "/%s", name);
+            if (access(dir, X_OK) == 0)
+                return 1;
+        }
+        if (!colon)
+            break;
+        path = colon + 1;
+    }
+    return 0;
+}
+
+static int cmd_plot(const options *o, const char *file)
+{
+    if (!o->output) {
+        fprintf(stderr, "chuteperf: plot: give the chart's file with -o (chart.svg or chart.png)\n");
+        return CLI_BAD_INPUT;
+    }
+    const char *dot = strrchr(o->output, '.');
+    int png = dot && !strcmp(dot, ".png");
+    if (!dot || (!png && strcmp(dot, ".svg") != 0)) {
+        fprintf(stderr, "chuteperf: plot: '%s': the chart's file name ends in .svg or .png\n",
+                o->output);
+        return CLI_BAD_INPUT;
+    }
+    if (strpbrk(o->output, "'\n\r")) {
+        fprintf(stderr, "chuteperf: plot: '%s': a chart's file name may not hold a quote or a "
+                        "line break\n", o->output);
+        return CLI_BAD_INPUT;
+    }
+    if (!have_program("gnuplot")) {
+        fprintf(stderr, "chuteperf: plot: gnuplot is not installed (Debian: apt-get install "
+                        "gnuplot-nox)\n");
+        return CLI_IO_ERROR;
+    }
+    one_system x;
+    int rc = one_open(o, file, &x);
+    if (rc != CLI_OK)
+        return rc;
+    size_t n = strlen(o->output);
+    char *tmp = malloc(n + 24);
+    if (!tmp) {
+        one_close(&x);
+        return CLI_IO_ERROR;
+    }
+    /* gnuplot writes a temporary file beside the chart; it is renamed over
+     * the chart only when gnuplot succeeded. */
+    int fd = temp_beside(o->output, tmp, n + 24);
+    if (fd < 0) {
+        fprintf(stderr, "chuteperf: '%s': cannot create a temporary file beside it: %s\n",
+                o->output, strerror(errno));
+        free(tmp);
+        one_close(&x);
+        return CLI_IO_ERROR;
+    }
+    close(fd);
+    char *script = NULL;
+    size_t len = 0;
+    FILE *sf = open_memstream(&script, &len);
+    int case_failed = 0;
+    if (!sf) {
+        rc = CLI_IO_ERROR;
+    } else if (o->timeline) {
+        report_case c;
+        rc = one_case(o, &x, &c);
+        case_failed = c.status != CHUTE_OK;
+        if (rc == CLI_OK)
+            report_gnuplot_timeline(sf, png, tmp, o->units, x.cs, &c);
+        fclose(sf);
+    } else {
+        /* The forces are drawn over the file's speed range, more finely than
+         * its list: PLOT_SPEEDS speeds per release altitude. */
+        enum { PLOT_SPEEDS = 31 };
+        const config_system *cfg = x.cs;
+        double lo = cfg->speeds_ms[0], hi = lo;
+        for (size_t i = 1; i < cfg->n_speeds; i++) {
+            lo = cfg->speeds_ms[i] < lo ? cfg->speeds_ms[i] : lo;
+            hi = cfg->speeds_ms[i] > hi ? cfg->speeds_ms[i] : hi;
+        }
+        size_t ns = hi > lo ? PLOT_SPEEDS : 1, na = cfg->n_altitudes;
+        report_case *cases = calloc(na * ns, sizeof *cases);
+        if (!cases) {
+            rc = CLI_IO_ERROR;
+        } else {
+            for (size_t a = 0; a < na; a++)
+                for (size_t k = 0; k < ns; k++) {
+                    report_case *c = &cases[a * ns + k];
+                    c->release_altitude_m = cfg->release_altitudes_m[a];
+                    c->landing_altitude_m = c->release_altitude_m - cfg->height_above_ground_m;
+                    c->v0_ms = ns > 1 ? lo + (hi - lo) * (double)k / (double)(ns - 1) : lo;
+                    c->status = chain_run(x.ch, c->release_altitude_m, c->landing_altitude_m,
+                                          c->v0_ms, &c->st, c->error, sizeof c->error);
+                    if (c->status != CHUTE_OK && !case_failed) {
+                        char name[96];
+                        report_case_name(name, sizeof name, o->units, c);
+                        fprintf(stderr, "chuteperf: %s: case %s: %s (left out of the chart)\n",
+                                cfg->path, name, c->error);
+                    }
+                    case_failed |= c->status != CHUTE_OK;
+                }
+            report_gnuplot_forces(sf, png, tmp, o->units, cfg, cases, na, ns);
+        }
+        free(cases);
+        fclose(sf);
+    }
+    if (rc == CLI_OK) {
+        FILE *gp = popen("gnuplot", "w");
+        int ok = gp && fwrite(script, 1, len, gp) == len;
+        int st = gp ? pclose(gp) : -1;
+        struct stat sb;
+        if (!ok || st != 0 || stat(tmp, &sb) != 0 || sb.st_size == 0) {
+            fprintf(stderr, "chuteperf: plot: gnuplot failed (status %d); '%s' not written\n", st,
+                    o->output);
+            rc = CLI_IO_ERROR;
+        } else if (rename(tmp, o->output) != 0) {
+            fprintf(stderr, "chuteperf: '%s': cannot write the chart: %s\n", o->output,
+                    strerror(errno));
+            rc = CLI_IO_ERROR;
+        }
+    }
+    if (rc != CLI_OK || access(tmp, F_OK) == 0)
+        unlink(tmp);
+    free(script);
+    free(tmp);
+    one_close(&x);
+    if (rc == CLI_OK && case_failed)
+        rc = CLI_CASE_FAILED;
+    return rc;
 }
 
 struct list_ctx {
@@ -354,7 +646,7 @@ static int cmd_describe(const options *o, const char *name)
 
 int cli_main(int argc, char **argv)
 {
-    options o = {REPORT_TABLE, UNITS_IMPERIAL, NULL, NULL, NULL};
+    options o = {REPORT_TABLE, UNITS_IMPERIAL, NULL, NULL, NULL, NULL, NULL, 0};
     char **args = calloc((size_t)argc + 1, sizeof *args);
     int nargs = 0;
     if (!args)
@@ -375,7 +667,8 @@ int cli_main(int argc, char **argv)
         }
         int takes = !strcmp(name, "--format") || !strcmp(name, "--units") ||
                     !strcmp(name, "-o") || !strcmp(name, "--output") ||
-                    !strcmp(name, "--altitudes") || !strcmp(name, "--speeds");
+                    !strcmp(name, "--altitudes") || !strcmp(name, "--speeds") ||
+                    !strcmp(name, "--altitude") || !strcmp(name, "--speed");
         if (takes && !val) {
             if (i + 1 >= argc) {
                 rc = usage_error("option '%s' needs a value", name);
@@ -397,8 +690,10 @@ int cli_main(int argc, char **argv)
                 o.format = REPORT_TABLE;
             else if (!strcmp(val, "csv"))
                 o.format = REPORT_CSV;
+            else if (!strcmp(val, "json"))
+                o.format = REPORT_JSON;
             else {
-                rc = usage_error("--format: '%s' is not one of: table, csv", val);
+                rc = usage_error("--format: '%s' is not one of: table, csv, json", val);
                 goto out;
             }
         } else if (!strcmp(name, "--units")) {
@@ -420,6 +715,12 @@ int cli_main(int argc, char **argv)
             o.altitudes = val;
         } else if (!strcmp(name, "--speeds")) {
             o.speeds = val;
+        } else if (!strcmp(name, "--altitude")) {
+            o.altitude = val;
+        } else if (!strcmp(name, "--speed")) {
+            o.speed = val;
+        } else if (!strcmp(name, "--timeline")) {
+            o.timeline = 1;
         } else if (a[0] == '-' && a[1] != '\0') {
             rc = usage_error("unknown option '%s'", a);
             goto out;
@@ -444,6 +745,18 @@ int cli_main(int argc, char **argv)
             goto out;
         }
         rc = cmd_list(&o);
+    } else if (!strcmp(cmd, "timeline")) {
+        if (nargs != 2) {
+            rc = usage_error("%s", "timeline takes one system file");
+            goto out;
+        }
+        rc = cmd_timeline(&o, args[1]);
+    } else if (!strcmp(cmd, "plot")) {
+        if (nargs != 2) {
+            rc = usage_error("%s", "plot takes one system file");
+            goto out;
+        }
+        rc = cmd_plot(&o, args[1]);
     } else if (!strcmp(cmd, "describe")) {
         if (nargs != 2) {
             rc = usage_error("%s", "describe takes one method or section name");

@@ -90,12 +90,25 @@ static const chute_param conditions_table[] = {
      offsetof(config_system, paired)},
     CHUTE_PARAM_END};
 
+#define CS_OFF(field) offsetof(config_system, field)
+
+static const chute_param strength_table[] = {
+    {"design_factor", "design factor of the margins of safety, MS = strength / (factor x load) - 1",
+     CHUTE_PARAM_REAL, CHUTE_DIM_NONE, CHUTE_PARAM_REQUIRED, 1, 20, 0, NULL,
+     CS_OFF(design_factor)},
+    {"riser_strength", "breaking strength of all the risers together", CHUTE_PARAM_REAL,
+     CHUTE_DIM_FORCE, CHUTE_PARAM_OPTIONAL, 1e-3, 1e9, 0, NULL, CS_OFF(riser_strength_n)},
+    {"extraction_line_strength", "breaking strength of the extraction line", CHUTE_PARAM_REAL,
+     CHUTE_DIM_FORCE, CHUTE_PARAM_OPTIONAL, 1e-3, 1e9, 0, NULL,
+     CS_OFF(extraction_line_strength_n)},
+    CHUTE_PARAM_END};
+
 static const struct {
     const char *name;
     const chute_param *table;
 } host_sections[] = {
     {"system", system_table}, {"conditions", conditions_table}, {"load", load_table},
-    {"canopy", canopy_table}, {"lines", lines_table}};
+    {"canopy", canopy_table}, {"lines", lines_table},  {"strength", strength_table}};
 #define N_HOST_SECTIONS (sizeof host_sections / sizeof host_sections[0])
 
 const chute_param *config_host_table(const char *section)
@@ -685,7 +698,7 @@ static int check_sections(ini_doc *d, loader *ld, const config_system *cs)
         else
             doc_fail(d, d->sections[i].line,
                      "unknown section [%s]: expected [system], [conditions], [load], [canopy], "
-                     "[lines] or a stage of the chain", name);
+                     "[lines], [strength] or a stage of the chain", name);
         return -1;
     }
     return 0;
@@ -798,6 +811,14 @@ config_system *config_load_stream(const char *path, FILE *f, units *u, loader *l
         fill_table(&d, u, "canopy", canopy_table, sys, "every system") != 0 ||
         fill_table(&d, u, "lines", lines_table, sys, "every system") != 0)
         goto fail;
+    /* [strength] is optional: without it no margins are computed. */
+    if (!doc_section(&d, "strength")) {
+        cs->design_factor = NAN;
+        cs->riser_strength_n = NAN;
+        cs->extraction_line_strength_n = NAN;
+    } else if (fill_table(&d, u, "strength", strength_table, cs, "the margins") != 0) {
+        goto fail;
+    }
     if (sys->canopy_mass_kg > sys->parachute_mass_kg) {
         entry *e = doc_get(&d, "canopy", "canopy_weight");
         doc_fail(&d, e ? e->line : 0,

@@ -34,6 +34,10 @@ typedef struct config_system {
     int paired; /* 0: every altitude with every speed; 1: pairwise */
     config_stage stages[CONFIG_MAX_CHAIN];
     size_t n_stages;
+    /* [strength]: the structural margins (NaN where not given) */
+    double design_factor;
+    double riser_strength_n;           /* all risers together */
+    double extraction_line_strength_n;
 } config_system;
 
 /* Read, parse and validate one system file.  Returns NULL with the message in

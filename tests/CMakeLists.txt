@@ -112,3 +112,13 @@ if(VALGRIND AND NOT CHUTEPERF_SANITIZE)
            $<TARGET_FILE:chuteperf_exe> ${PROJECT_SOURCE_DIR})
   set_tests_properties(memcheck PROPERTIES TIMEOUT 900)
 endif()
+
+# The JSON output against the CSV of the same runs (jansson parses it).
+pkg_check_modules(JANSSON REQUIRED IMPORTED_TARGET jansson)
+add_executable(test_json test_json.c)
+target_link_libraries(test_json PRIVATE PkgConfig::JANSSON m)
+file(GLOB SHIPPED_SYSTEMS "${PROJECT_SOURCE_DIR}/conf/systems/*.ini")
+add_test(NAME json_matches_csv COMMAND test_json $<TARGET_FILE:chuteperf_exe> ${SHIPPED_SYSTEMS})
+
+add_test(NAME man_page COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/man.sh
+         $<TARGET_FILE:chuteperf_exe> ${CMAKE_BINARY_DIR}/chuteperf.1)

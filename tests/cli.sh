@@ -105,6 +105,56 @@ run 0 run "$root/conf/systems/halo.ini" --format csv && [ "$(wc -l <"$work/out")
 run 2 run "$root/conf/systems/halo.ini" --speeds "125 ft/s" && has err "give as many speeds as altitudes" &&
     ok "paired conditions refuse a --speeds of another length" || bad "paired --speeds"
 
+# Structural margins: lines too weak for the opening force are flagged.
+sed 's/^count = 30/count = 2/; s/^strength = 375 lbf/strength = 100 lbf/' "$root/tests/conf/base.ini" >"$work/weak.ini"
+printf '[strength]\ndesign_factor = 2\n' >>"$work/weak.ini"
+run 0 run "$work/weak.ini" && grep -q "^ *60 .* -0\.[0-9][0-9]!" "$work/out" &&
+    has out "warning: $work/weak.ini: case 6500 ft, 60 kt: F_o .* lbf x design factor 2 exceeds the suspension lines' strength 200 lbf (margin of safety -0" &&
+    has out "design factor 2 x force" && ok "negative margins: marker and warning in the table" || bad "negative margins table"
+run 0 run "$work/weak.ini" --format csv && has err "chuteperf: warning: $work/weak.ini: case 6500 ft, 60 kt: F_o" &&
+    head -n 1 "$work/out" | grep -q ',line_strength_lbf,margin_f_s,margin_f_o,' &&
+    awk -F, 'NR > 1 { ms = $13 / (2 * $12) - 1; d = ms - $15; if ($13 != 200 || $14 != "" || d > 1e-8 || d < -1e-8 || $15 >= 0) bad = 1 }
+             END { exit bad }' "$work/out" && ok "negative margins in CSV: values = Z P' / (2 F_o) - 1" || bad "negative margins CSV"
+run 0 run "$work/weak.ini" --format csv --units si && head -n 1 "$work/out" | grep -q ',line_strength_n,margin_f_s,margin_f_o,' &&
+    ok "margins in SI CSV" || bad "margins SI CSV"
+run 0 run "$root/tests/conf/base.ini" && has out "no \[strength\] section: margins of safety not computed" &&
+    ok "no [strength]: margins not computed, said so" || bad "no strength"
+
+# Timeline of one case.
+run 0 timeline "$root/conf/systems/t10-reserve.ini" --altitude 6500ft --speed 90kt &&
+    has out "case 6500 ft, 90 kt" && has out "pilot chute open" && has out "lines stretched (snatch)" &&
+    has out "canopy fully open" && has out "touchdown" && ok "timeline" || bad "timeline"
+run 0 timeline "$root/conf/systems/g11a.ini" --format csv &&
+    [ "$(cut -d, -f2 "$work/out" | tr '\n' '|')" = "event|release|lines stretched (snatch)|reefed inflation begins|disreef (reefing cutters fire)|canopy fully open (F_o: the peak of the filling)|touchdown|" ] &&
+    ok "timeline CSV, events in order" || bad "timeline CSV"
+run 2 timeline "$root/conf/systems/t10.ini" --speed 90 && has err "speed: '90' has no unit" && ok "timeline bad --speed" || bad "timeline bad --speed"
+
+# Charts: valid, non-empty SVG and PNG; without -o a clear error.
+if command -v gnuplot >/dev/null 2>&1; then
+    run 0 plot "$root/conf/systems/t10-reserve.ini" -o "$work/chart.svg" && [ -s "$work/chart.svg" ] &&
+        head -c 400 "$work/chart.svg" | grep -q "<svg" && tail -c 20 "$work/chart.svg" | grep -q "</svg>" &&
+        grep -q "T-10 reserve parachute: opening and snatch forces" "$work/chart.svg" &&
+        grep -q "line strength Z P" "$work/chart.svg" && ok "plot SVG" || bad "plot SVG"
+    run 0 plot "$root/conf/systems/t10.ini" -o "$work/chart.png" && [ -s "$work/chart.png" ] &&
+        [ "$(head -c 8 "$work/chart.png" | od -An -tx1 | tr -d ' \n')" = "89504e470d0a1a0a" ] &&
+        ok "plot PNG" || bad "plot PNG"
+    run 0 plot "$root/conf/systems/g11a.ini" --timeline --speed 120kt -o "$work/timeline.svg" &&
+        grep -q "speeds of load and canopy" "$work/timeline.svg" && ok "plot --timeline" || bad "plot --timeline"
+    [ -z "$(ls "$work" | grep tmp)" ] && ok "plot leaves no temporary file" || bad "plot temporary file"
+else
+    bad "gnuplot is not installed: the chart tests cannot run"
+fi
+run 2 plot "$root/conf/systems/t10.ini" && has err "give the chart's file with -o" && ok "plot without -o" || bad "plot without -o"
+run 2 plot "$root/conf/systems/t10.ini" -o "$work/chart.pdf" && has err "ends in .svg or .png" && ok "plot to .pdf refused" || bad "plot .pdf"
+env PATH=/nonexistent "$exe" plot "$root/conf/systems/t10.ini" -o "$work/c.svg" >"$work/out" 2>"$work/err"
+[ $? -eq 3 ] && has err "gnuplot is not installed (Debian: apt-get install gnuplot-nox)" && [ ! -e "$work/c.svg" ] &&
+    ok "plot without gnuplot names the package" || bad "plot without gnuplot"
+
+# JSON: a document per run (its numbers are checked against the CSV by test_json).
+run 0 run "$root/conf/systems/t10.ini" "$root/conf/systems/halo.ini" --format json &&
+    [ "$(head -c 1 "$work/out")" = "{" ] && has out '"atmosphere": "US Standard Atmosphere 1976' &&
+    [ "$(grep -c '"chain": ' "$work/out")" -eq 2 ] && ok "JSON: one document for two systems" || bad "JSON document"
+
 # Every shipped system runs.
 for f in "$root"/conf/systems/*.ini; do
     run 0 run "$f" --format csv && [ "$(wc -l <"$work/out")" -gt 1 ] && ok "run $(basename "$f")" || bad "run $(basename "$f")"

@@ -138,6 +138,7 @@ static int ex_run(void *self, chute_state *st, char *err, size_t errlen)
         st->primary_constant_speed = 1;
         st->primary_drag_area_m2 = 0.0;
         st->primary_mass_kg = 0.0;
+        chute_record_event(st, "extraction line taut", t1, st->v0_ms, v_ii1, NAN);
     } else {
         /* Sections VIII-D-1, X-D-3: t_1 = 0 and V_d = V_o. */
         st->t_s = 0.0;

@@ -77,6 +77,7 @@ static int ff_run(void *self, chute_state *st, char *err, size_t errlen)
     st->v_load_ms = v;
     st->v_pack_ms = v;
     st->v_deploy_ms = v;
+    chute_record_event(st, "ripcord pulled at terminal velocity", st->t_s, v, v, NAN);
     return CHUTE_OK;
 }
 

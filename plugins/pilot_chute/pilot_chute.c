@@ -132,6 +132,10 @@ static int pc_run(void *self, chute_state *st, char *err, size_t errlen)
     }
     st->pack_drag_area_m2 += s->pilot_cds_m2;
     st->phase = CHUTE_PHASE_DEPLOYING;
+    chute_record_event(st,
+                       s->filling_time == FILL_EQN8 ? "pilot chute open"
+                                                    : "pilot chute open (its filling neglected)",
+                       st->t_s, st->v_load_ms, st->v_pack_ms, NAN);
     return CHUTE_OK;
 }
 

@@ -148,6 +148,10 @@ static int rf_run(void *self, chute_state *st, char *err, size_t errlen)
     st->x_factor = x;
     st->f_o_n = chute_opening_force(s->cds_max_m2, st->rho_kgm3, v, x, s->k); /* Eqn 4 */
     st->t_o_s = st->t_s + st->t_f_s; /* Eqn 5 */
+    chute_record_event(st, "reefed inflation begins", st->t_s, v, v, NAN);
+    chute_record_event(st, "disreef (reefing cutters fire)", st->t_s + s->delay_s, NAN, NAN, NAN);
+    chute_record_event(st, "canopy fully open (F_o: the peak of the filling)", st->t_o_s, NAN,
+                       NAN, st->f_o_n);
     st->t_s = st->t_o_s;
     st->phase = CHUTE_PHASE_OPEN;
     st->have |= CHUTE_HAVE_T_F | CHUTE_HAVE_F_O | CHUTE_HAVE_T_O;

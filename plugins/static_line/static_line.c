@@ -16,6 +16,7 @@
 #include <chuteperf/physics.h>
 #include <chuteperf/plugin.h>
 
+#include <math.h>
 #include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -55,7 +56,7 @@ static int sl_create(const chute_host *host, const chute_system *sys, const void
 {
     (void)host;
     const static_line_config *c = config;
-    if (sys->load_mass_kg != sys->load_mass_kg) { /* NaN: no [load] */
+    if (isnan(sys->load_mass_kg)) { /* no [load] */
         snprintf(err, errlen, "the static line pulls from a load: the file has no [load]");
         return CHUTE_ERR_INPUT;
     }
@@ -100,6 +101,7 @@ static int sl_run(void *self, chute_state *st, char *err, size_t errlen)
         st->v_pack_ms = v;
         st->phase = CHUTE_PHASE_LINE_STRETCH;
         st->have |= CHUTE_HAVE_T_DT | CHUTE_HAVE_V_S; /* F_s neglected */
+        chute_record_event(st, "lines stretched (snatch force neglected)", t, v, v, NAN);
     } else {
         /* The canopy leaves the pack: line deployment (Eqn 9) separates the
          * load, J_b on the load alone (Appendix, Eqn 9: m_b), from the
@@ -111,6 +113,7 @@ static int sl_run(void *self, chute_state *st, char *err, size_t errlen)
         st->primary_drag_area_m2 = s->load_cds_m2;
         st->primary_mass_kg = s->load_mass_kg;
         st->phase = CHUTE_PHASE_DEPLOYING;
+        chute_record_event(st, "static line taut", t, v, v, NAN);
     }
     return CHUTE_OK;
 }

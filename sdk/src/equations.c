@@ -346,3 +346,16 @@ const char *chute_finite_mass_refusal(const struct chute_system *sys)
                "canopy (use inflation with mass = infinite)";
     return NULL;
 }
+
+void chute_record_event(struct chute_state *st, const char *what, double t_s,
+                        double v_load_ms, double v_canopy_ms, double force_n)
+{
+    if (st->n_events >= CHUTE_MAX_EVENTS)
+        return;
+    chute_event *e = &st->events[st->n_events++];
+    e->what = what;
+    e->t_s = t_s;
+    e->v_load_ms = v_load_ms;
+    e->v_canopy_ms = v_canopy_ms;
+    e->force_n = force_n;
+}

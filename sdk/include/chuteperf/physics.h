@@ -223,6 +223,15 @@ double chute_descent_velocity(double weight_n, double d_o_m, double cd0,
 /* Eqn 7: t_T = t_o + height / V_e. */
 double chute_time_down(double t_o_s, double height_m, double v_e_ms);
 
+/* ---- Events ------------------------------------------------------------ */
+
+/* Record an event of the sequence at time t_s: `what` must be a string that
+ * outlives the state (a literal); speeds and force are NaN where the method
+ * does not model them.  Beyond CHUTE_MAX_EVENTS the event is dropped. */
+struct chute_state;
+void chute_record_event(struct chute_state *st, const char *what, double t_s,
+                        double v_load_ms, double v_canopy_ms, double force_n);
+
 #ifdef __cplusplus
 }
 #endif

@@ -179,6 +179,19 @@ typedef enum chute_phase {
     CHUTE_PHASE_DOWN = 4          /* on the ground */
 } chute_phase;
 
+/* Most events one case records. */
+#define CHUTE_MAX_EVENTS 16
+
+/* One event of the deployment sequence, for `chuteperf timeline`.  A value
+ * the method does not model at that instant is NaN (shown as not modelled). */
+typedef struct chute_event {
+    const char *what;    /* a static string: "lines stretched (snatch)" */
+    double t_s;          /* time since release */
+    double v_load_ms;    /* speed of the load (primary body) */
+    double v_canopy_ms;  /* speed of the pack or canopy (secondary body) */
+    double force_n;      /* force in the suspension lines */
+} chute_event;
+
 /* The two bodies of the method (load, deploying pack/canopy) and the results.
  * The host builds a fresh one per case; stages read and advance it. */
 typedef struct chute_state {
@@ -211,6 +224,9 @@ typedef struct chute_state {
     double v_e_ms;              /* V_e: rate of descent */
     double t_t_s;               /* t_T: total time down */
     double x_factor;            /* x of Eqn 4 as used (computed or given) */
+    /* The events of the sequence, in order (chute_record_event). */
+    int n_events;
+    chute_event events[CHUTE_MAX_EVENTS];
 } chute_state;
 
 /* ---- Host services ------------------------------------------------------ */

@@ -1,0 +1,29 @@
+/* Structural margins: the snatch and opening forces of a case against the
+ * strength of the suspension lines (Z P'), and of the risers and the
+ * extraction line where the system file gives them:
+ *     MS = strength / (design factor x load) - 1. */
+#ifndef CHUTEPERF_MARGIN_H
+#define CHUTEPERF_MARGIN_H
+
+#include "chuteperf/plugin.h"
+#include "config.h"
+
+enum { MARGIN_LINES = 0, MARGIN_RISERS = 1, MARGIN_EXTRACTION_LINE = 2, MARGIN_MEMBERS = 3 };
+
+typedef struct margin_result {
+    int computed;                    /* the file has a [strength] section */
+    double design_factor;
+    double strength_n[MARGIN_MEMBERS]; /* NaN where not given */
+    double on_f_s[MARGIN_MEMBERS];   /* MS against F_s, NaN where not computed */
+    double on_f_o[MARGIN_MEMBERS];   /* MS against F_o */
+    double min_f_s, min_f_o;         /* smallest over the members, NaN if none */
+    int negative;                    /* some margin is below zero */
+} margin_result;
+
+/* Margins of one computed case. */
+void margin_compute(const config_system *cs, const chute_state *st, margin_result *m);
+
+/* "suspension lines", "risers", "extraction line" */
+const char *margin_member_name(int member);
+
+#endif
