@@ -51,13 +51,8 @@ static const chute_param inflation_params[] = {
 
 typedef struct inflation {
     chute_workspace *ws;
-    const chute_filling_model *model;
     int mass;
-    double total_mass_kg; /* W_total / g = load plus complete parachute */
-    double d_o_m;         /* D_o, or the effective diameter */
-    double cds_max_m2;    /* C_Do pi D_o^2 / 4 */
-    double cds_load_m2;
-    double k;
+    chute_canopy_fill fill; /* the canopy, with the effective D_o if given */
     double x_given;
     double n;
     double xk;
@@ -95,14 +90,12 @@ static int inflation_create(const chute_host *host, const chute_system *sys, con
         snprintf(err, errlen, "out of memory");
         return CHUTE_ERR_MEMORY;
     }
-    s->model = sys->canopy_type == CHUTE_CANOPY_FLAT_CIRCULAR ? &chute_filling_eqn18
-                                                              : &chute_filling_eqn3;
     s->mass = c->mass;
-    s->total_mass_kg = sys->load_mass_kg + sys->parachute_mass_kg;
-    s->d_o_m = isnan(c->d_eff_m) ? sys->nominal_diameter_m : c->d_eff_m;
-    s->cds_max_m2 = sys->cd0 * CHUTE_PI * s->d_o_m * s->d_o_m / 4.0;
-    s->cds_load_m2 = sys->load_drag_area_m2;
-    s->k = sys->k_factor;
+    chute_canopy_fill_init(&s->fill, sys);
+    if (!isnan(c->d_eff_m)) { /* a reefed extraction chute: D_o,eff for t_f and the area */
+        s->fill.d_o_m = c->d_eff_m;
+        s->fill.cds_max_m2 = sys->cd0 * CHUTE_PI * c->d_eff_m * c->d_eff_m / 4.0;
+    }
     s->x_given = c->x;
     s->n = c->pflanz_n;
     s->xk = c->xk;
@@ -122,25 +115,19 @@ static int inflation_run(void *self, chute_state *st, char *err, size_t errlen)
      * beginning of the filling process (the aircraft's, for an extraction
      * chute: Section XI-D-5). */
     double v = st->v_load_ms;
+    const chute_canopy_fill *f = &s->fill;
     if (s->mass == MASS_INFINITE) {
-        st->t_f_s = chute_filling_time_infinite_mass(s->d_o_m, st->rho_kgm3, v);
-        st->x_factor = s->xk; /* x K, K included */
-        st->f_o_n = chute_opening_force(s->cds_max_m2, st->rho_kgm3, v, s->xk, 1.0);
-    } else {
-        int rc = chute_finite_mass_opening(s->ws, s->model, s->total_mass_kg, st->rho_kgm3,
-                                           s->d_o_m, s->cds_max_m2, s->cds_load_m2, v, s->n,
-                                           s->x_given, s->k, &st->t_f_s, &st->x_factor,
-                                           &st->f_o_n, err, errlen);
-        if (rc != CHUTE_OK)
-            return rc;
+        /* Section XI-D-6, -7: x K given, K included */
+        chute_canopy_opened(st, chute_filling_time_infinite_mass(f->d_o_m, st->rho_kgm3, v), s->xk,
+                            chute_opening_force(f->cds_max_m2, st->rho_kgm3, v, s->xk, 1.0));
+        return CHUTE_OK;
     }
-    st->t_o_s = st->t_s + st->t_f_s; /* Eqn 5 */
-    /* The filling models give the peak force, not the speeds at full open. */
-    chute_record_event(st, "canopy fully open (F_o: the peak of the filling)", st->t_o_s, NAN,
-                       NAN, st->f_o_n);
-    st->t_s = st->t_o_s;
-    st->phase = CHUTE_PHASE_OPEN;
-    st->have |= CHUTE_HAVE_T_F | CHUTE_HAVE_F_O | CHUTE_HAVE_T_O;
+    double t_f;
+    int rc = chute_canopy_filling_time(s->ws, f, st->rho_kgm3, v, &t_f, err, errlen);
+    if (rc != CHUTE_OK)
+        return rc;
+    double x = chute_canopy_x(f, st->rho_kgm3, v, t_f, s->n, s->x_given);
+    chute_canopy_opened(st, t_f, x, chute_opening_force(f->cds_max_m2, st->rho_kgm3, v, x, f->k));
     return CHUTE_OK;
 }
 

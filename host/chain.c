@@ -61,8 +61,8 @@ chain *chain_new(const config_system *cs, char *err, size_t errlen)
         int rc = s->p->create(&s->host, &cs->system, cs->stages[i].config, &s->self, msg,
                               sizeof msg);
         if (rc != CHUTE_OK) {
-            snprintf(err, errlen, "%s: stage '%s' refused the system: %s", cs->path, s->p->id,
-                     msg[0] ? msg : "no reason given");
+            snprintf(err, errlen, "%s:%d: stage '%s' refused the system: %s", cs->path,
+                     cs->stages[i].section_line, s->p->id, msg[0] ? msg : "no reason given");
             chain_free(c);
             return NULL;
         }

@@ -518,6 +518,28 @@ static int reject_unknown_keys(ini_doc *d, const char *section, const chute_para
     return 0;
 }
 
+/* The next item of a comma-separated value, blanks trimmed: *item and *len
+ * (0 for an empty item); *s moves past its comma.  Returns 0 after the last
+ * item. */
+static int next_item(const char **s, const char **item, size_t *len)
+{
+    if (!*s)
+        return 0;
+    const char *p = *s;
+    const char *comma = strchr(p, ',');
+    size_t n = comma ? (size_t)(comma - p) : strlen(p);
+    while (n && (*p == ' ' || *p == '\t')) {
+        p++;
+        n--;
+    }
+    while (n && (p[n - 1] == ' ' || p[n - 1] == '\t'))
+        n--;
+    *item = p;
+    *len = n;
+    *s = comma ? comma + 1 : NULL;
+    return 1;
+}
+
 int config_parse_list(units *u, const char *text, chute_dimension dim, double min,
                       double max, double *out, size_t cap, char *err, size_t errlen)
 {
@@ -526,16 +548,10 @@ int config_parse_list(units *u, const char *text, chute_dimension dim, double mi
     char lo[64], hi[64];
     format_si(lo, sizeof lo, min, dim);
     format_si(hi, sizeof hi, max, dim);
-    for (;;) {
-        const char *comma = strchr(s, ',');
-        size_t len = comma ? (size_t)(comma - s) : strlen(s);
+    const char *it;
+    size_t len;
+    while (next_item(&s, &it, &len)) {
         char item[256];
-        while (len && (*s == ' ' || *s == '\t')) {
-            s++;
-            len--;
-        }
-        while (len && (s[len - 1] == ' ' || s[len - 1] == '\t'))
-            len--;
         if (len == 0) {
             snprintf(err, errlen, "empty item %zu in the list '%s'", n + 1, text);
             return -1;
@@ -548,7 +564,7 @@ int config_parse_list(units *u, const char *text, chute_dimension dim, double mi
             snprintf(err, errlen, "the list has more than %zu items", cap);
             return -1;
         }
-        memcpy(item, s, len);
+        memcpy(item, it, len);
         item[len] = '\0';
         double v;
         if (units_parse_quantity(u, item, dim, &v, err, errlen) != 0)
@@ -562,9 +578,6 @@ int config_parse_list(units *u, const char *text, chute_dimension dim, double mi
             return -1;
         }
         out[n++] = v;
-        if (!comma)
-            break;
-        s = comma + 1;
     }
     return (int)n;
 }
@@ -624,15 +637,9 @@ static int parse_chain(ini_doc *d, loader *ld, config_system *cs)
                  items, CONFIG_MAX_CHAIN);
         return -1;
     }
-    for (;;) {
-        const char *comma = strchr(s, ',');
-        size_t len = comma ? (size_t)(comma - s) : strlen(s);
-        while (len && (*s == ' ' || *s == '\t')) {
-            s++;
-            len--;
-        }
-        while (len && (s[len - 1] == ' ' || s[len - 1] == '\t'))
-            len--;
+    const char *it;
+    size_t len;
+    while (next_item(&s, &it, &len)) {
         if (len == 0) {
             doc_fail(d, e->line, "[system] 'chain': empty item %zu in '%s'", cs->n_stages + 1,
                      e->value);
@@ -640,10 +647,10 @@ static int parse_chain(ini_doc *d, loader *ld, config_system *cs)
         }
         config_stage *st = &cs->stages[cs->n_stages];
         if (len >= sizeof st->id) {
-            doc_fail(d, e->line, "[system] 'chain': '%.20s...' is not a method id: too long", s);
+            doc_fail(d, e->line, "[system] 'chain': '%.20s...' is not a method id: too long", it);
             return -1;
         }
-        memcpy(st->id, s, len);
+        memcpy(st->id, it, len);
         st->id[len] = '\0';
         st->line = e->line;
         if (!loader_valid_id(st->id)) {
@@ -663,9 +670,6 @@ static int parse_chain(ini_doc *d, loader *ld, config_system *cs)
             return -1;
         }
         cs->n_stages++;
-        if (!comma)
-            break;
-        s = comma + 1;
     }
     return 0;
 }
@@ -833,6 +837,8 @@ config_system *config_load_stream(const char *path, FILE *f, units *u, loader *l
             doc_fail(&d, st->line, "out of memory");
             goto fail;
         }
+        const section_rec *sec = doc_section(&d, st->id);
+        st->section_line = sec ? sec->line : st->line;
         char owner[128];
         snprintf(owner, sizeof owner, "the method '%s'", st->id);
         if (fill_table(&d, u, st->id, st->plugin->params, st->config, owner) != 0)

@@ -20,6 +20,7 @@ typedef struct config_stage {
     const chute_plugin *plugin;
     void *config;  /* config_size bytes, filled from [<id>] */
     int line;      /* line of the chain key, for messages */
+    int section_line; /* line of its [id] section, or of the chain key if none */
 } config_stage;
 
 typedef struct config_system {

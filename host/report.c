@@ -228,6 +228,15 @@ static void json_string(FILE *out, const char *s)
     fputc('"', out);
 }
 
+/* A number, or null where it is NaN (not computed). */
+static void json_number(FILE *out, double v)
+{
+    if (isnan(v))
+        fputs("null", out);
+    else
+        fprintf(out, "%.10g", v);
+}
+
 /* {"value": v, "unit": "u"}, or null where v is NaN (not computed). */
 static void json_quantity(FILE *out, double v, const char *unit)
 {
@@ -376,24 +385,25 @@ void report_json_system(FILE *out, units_system us, const config_system *cs,
             fputs("null", out);
         else
             json_string(out, c->error);
-        fputs(",\n         \"results\": {\"v_s\": ", out);
-        json_quantity(out, have(st, CHUTE_HAVE_V_S, st->v_s_ms * fv), uv);
-        fputs(", \"v_e\": ", out);
-        json_quantity(out, have(st, CHUTE_HAVE_V_E, st->v_e_ms * fv), uv);
-        fputs(", \"t_dt\": ", out);
-        json_quantity(out, have(st, CHUTE_HAVE_T_DT, st->t_dt_s), "s");
-        fputs(", \"t_f\": ", out);
-        json_quantity(out, have(st, CHUTE_HAVE_T_F, st->t_f_s), "s");
-        fputs(", \"t_o\": ", out);
-        json_quantity(out, have(st, CHUTE_HAVE_T_O, st->t_o_s), "s");
-        fputs(", \"t_t\": ", out);
-        json_quantity(out, have(st, CHUTE_HAVE_T_T, st->t_t_s), "s");
-        fputs(", \"f_s\": ", out);
-        json_quantity(out, have(st, CHUTE_HAVE_F_S, st->f_s_n * ff), uf);
-        fputs(", \"f_o\": ", out);
-        json_quantity(out, have(st, CHUTE_HAVE_F_O, st->f_o_n * ff), uf);
-        fputs(", \"x\": ", out);
-        json_quantity(out, have(st, CHUTE_HAVE_F_O, st->x_factor), "");
+        const struct {
+            const char *name;
+            unsigned bit;
+            double value;
+            const char *unit;
+        } res[] = {{"v_s", CHUTE_HAVE_V_S, st->v_s_ms * fv, uv},
+                   {"v_e", CHUTE_HAVE_V_E, st->v_e_ms * fv, uv},
+                   {"t_dt", CHUTE_HAVE_T_DT, st->t_dt_s, "s"},
+                   {"t_f", CHUTE_HAVE_T_F, st->t_f_s, "s"},
+                   {"t_o", CHUTE_HAVE_T_O, st->t_o_s, "s"},
+                   {"t_t", CHUTE_HAVE_T_T, st->t_t_s, "s"},
+                   {"f_s", CHUTE_HAVE_F_S, st->f_s_n * ff, uf},
+                   {"f_o", CHUTE_HAVE_F_O, st->f_o_n * ff, uf},
+                   {"x", CHUTE_HAVE_F_O, st->x_factor, ""}};
+        fputs(",\n         \"results\": {", out);
+        for (size_t k = 0; k < sizeof res / sizeof res[0]; k++) {
+            fprintf(out, "%s\"%s\": ", k ? ", " : "", res[k].name);
+            json_quantity(out, have(st, res[k].bit, res[k].value), res[k].unit);
+        }
         fputs("},\n         \"margins\": ", out);
         const margin_result *m = &c->margin;
         if (!ok || !m->computed) {
@@ -409,15 +419,9 @@ void report_json_system(FILE *out, units_system us, const config_system *cs,
                 fprintf(out, ", \"%s\": {\"strength\": ", members[k]);
                 json_quantity(out, m->strength_n[k] * ff, uf);
                 fputs(", \"f_s\": ", out);
-                if (isnan(m->on_f_s[k]))
-                    fputs("null", out);
-                else
-                    fprintf(out, "%.10g", m->on_f_s[k]);
+                json_number(out, m->on_f_s[k]);
                 fputs(", \"f_o\": ", out);
-                if (isnan(m->on_f_o[k]))
-                    fputs("null", out);
-                else
-                    fprintf(out, "%.10g", m->on_f_o[k]);
+                json_number(out, m->on_f_o[k]);
                 fputc('}', out);
             }
             fprintf(out, ", \"negative\": %s}", m->negative ? "true" : "false");

@@ -57,10 +57,10 @@ static const chute_param params[] = {
 
 typedef struct reefed {
     chute_workspace *ws;
-    const chute_filling_model *model;
-    double t_reefed;        /* T_r: share of the unreefed filling before the reefed inlet */
+    chute_canopy_fill fill;
+    double t_reefed; /* T_r: share of the unreefed filling before the reefed inlet */
     double delay_s;
-    double total_mass_kg, d_o_m, cds_max_m2, cds_load_m2, k, x_given, n;
+    double x_given, n;
 } reefed;
 
 static int rf_create(const chute_host *host, const chute_system *sys, const void *config,
@@ -108,15 +108,9 @@ static int rf_create(const chute_host *host, const chute_system *sys, const void
         snprintf(err, errlen, "out of memory");
         return CHUTE_ERR_MEMORY;
     }
-    s->model = sys->canopy_type == CHUTE_CANOPY_FLAT_CIRCULAR ? &chute_filling_eqn18
-                                                              : &chute_filling_eqn3;
+    chute_canopy_fill_init(&s->fill, sys);
     s->t_reefed = t_r;
     s->delay_s = c->delay_s;
-    s->total_mass_kg = sys->load_mass_kg + sys->parachute_mass_kg;
-    s->d_o_m = sys->nominal_diameter_m;
-    s->cds_max_m2 = sys->cd0 * CHUTE_PI * s->d_o_m * s->d_o_m / 4.0;
-    s->cds_load_m2 = sys->load_drag_area_m2;
-    s->k = sys->k_factor;
     s->x_given = c->x;
     s->n = c->pflanz_n;
     *self = s;
@@ -132,29 +126,18 @@ static int rf_run(void *self, chute_state *st, char *err, size_t errlen)
         return CHUTE_ERR_INPUT;
     }
     double v = st->v_load_ms;
+    const chute_canopy_fill *f = &s->fill;
     double t_fu;
-    int rc = chute_filling_time(s->ws, s->model, s->total_mass_kg, st->rho_kgm3, s->d_o_m,
-                                s->cds_max_m2, s->cds_load_m2, v, &t_fu, err, errlen);
+    int rc = chute_canopy_filling_time(s->ws, f, st->rho_kgm3, v, &t_fu, err, errlen);
     if (rc != CHUTE_OK)
         return rc;
     double t_f = s->delay_s + (1.0 - s->t_reefed) * t_fu; /* Section X-D-5 */
     /* The drag area grows from line stretch to full open over the whole t_f:
      * that is the filling time of the Pflanz ballistic parameter. */
-    double x = isnan(s->x_given)
-                   ? chute_pflanz_x(s->n, chute_ballistic_parameter(s->total_mass_kg, st->rho_kgm3,
-                                                                    s->cds_max_m2, v, t_f))
-                   : s->x_given;
-    st->t_f_s = t_f;
-    st->x_factor = x;
-    st->f_o_n = chute_opening_force(s->cds_max_m2, st->rho_kgm3, v, x, s->k); /* Eqn 4 */
-    st->t_o_s = st->t_s + st->t_f_s; /* Eqn 5 */
+    double x = chute_canopy_x(f, st->rho_kgm3, v, t_f, s->n, s->x_given);
     chute_record_event(st, "reefed inflation begins", st->t_s, v, v, NAN);
     chute_record_event(st, "disreef (reefing cutters fire)", st->t_s + s->delay_s, NAN, NAN, NAN);
-    chute_record_event(st, "canopy fully open (F_o: the peak of the filling)", st->t_o_s, NAN,
-                       NAN, st->f_o_n);
-    st->t_s = st->t_o_s;
-    st->phase = CHUTE_PHASE_OPEN;
-    st->have |= CHUTE_HAVE_T_F | CHUTE_HAVE_F_O | CHUTE_HAVE_T_O;
+    chute_canopy_opened(st, t_f, x, chute_opening_force(f->cds_max_m2, st->rho_kgm3, v, x, f->k));
     return CHUTE_OK;
 }
 

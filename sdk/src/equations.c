@@ -317,22 +317,46 @@ double chute_filling_time_infinite_mass(double d_o_m, double rho_kgm3, double v_
     return 8.0 * d_ft * (rho_kgm3 / CHUTE_RHO0) / pow(v_fts, 0.9);
 }
 
-int chute_finite_mass_opening(chute_workspace *ws, const chute_filling_model *m,
-                              double total_mass_kg, double rho_kgm3, double d_o_m,
-                              double cds_max_m2, double cds_load_m2, double v_s_ms,
-                              double pflanz_n, double x_given, double k, double *t_f_s,
-                              double *x, double *f_o_n, char *err, size_t errlen)
+void chute_canopy_fill_init(chute_canopy_fill *f, const struct chute_system *sys)
 {
-    int rc = chute_filling_time(ws, m, total_mass_kg, rho_kgm3, d_o_m, cds_max_m2, cds_load_m2,
-                                v_s_ms, t_f_s, err, errlen);
-    if (rc != CHUTE_OK)
-        return rc;
-    *x = isnan(x_given) ? chute_pflanz_x(pflanz_n, chute_ballistic_parameter(
-                                                        total_mass_kg, rho_kgm3, cds_max_m2,
-                                                        v_s_ms, *t_f_s))
-                        : x_given;
-    *f_o_n = chute_opening_force(cds_max_m2, rho_kgm3, v_s_ms, *x, k); /* Eqn 4 */
-    return CHUTE_OK;
+    f->model = sys->canopy_type == CHUTE_CANOPY_FLAT_CIRCULAR ? &chute_filling_eqn18
+                                                              : &chute_filling_eqn3;
+    f->total_mass_kg = sys->load_mass_kg + sys->parachute_mass_kg; /* W_total / g */
+    f->d_o_m = sys->nominal_diameter_m;
+    f->cds_max_m2 = sys->cd0 * CHUTE_PI * f->d_o_m * f->d_o_m / 4.0;
+    f->cds_load_m2 = sys->load_drag_area_m2;
+    f->k = sys->k_factor;
+}
+
+int chute_canopy_filling_time(chute_workspace *ws, const chute_canopy_fill *f,
+                              double rho_kgm3, double v_s_ms, double *t_f_s, char *err,
+                              size_t errlen)
+{
+    return chute_filling_time(ws, f->model, f->total_mass_kg, rho_kgm3, f->d_o_m, f->cds_max_m2,
+                              f->cds_load_m2, v_s_ms, t_f_s, err, errlen);
+}
+
+double chute_canopy_x(const chute_canopy_fill *f, double rho_kgm3, double v_s_ms, double t_f_s,
+                      double pflanz_n, double x_given)
+{
+    if (!isnan(x_given))
+        return x_given;
+    return chute_pflanz_x(pflanz_n, chute_ballistic_parameter(f->total_mass_kg, rho_kgm3,
+                                                              f->cds_max_m2, v_s_ms, t_f_s));
+}
+
+void chute_canopy_opened(struct chute_state *st, double t_f_s, double x, double f_o_n)
+{
+    st->t_f_s = t_f_s;
+    st->x_factor = x;
+    st->f_o_n = f_o_n;
+    st->t_o_s = st->t_s + t_f_s; /* Eqn 5 */
+    /* The filling models give the peak force, not the speeds at full open. */
+    chute_record_event(st, "canopy fully open (F_o: the peak of the filling)", st->t_o_s, NAN,
+                       NAN, f_o_n);
+    st->t_s = st->t_o_s;
+    st->phase = CHUTE_PHASE_OPEN;
+    st->have |= CHUTE_HAVE_T_F | CHUTE_HAVE_F_O | CHUTE_HAVE_T_O;
 }
 
 const char *chute_finite_mass_refusal(const struct chute_system *sys)

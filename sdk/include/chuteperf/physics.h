@@ -204,15 +204,35 @@ double chute_opening_force(double cds_max_m2, double rho_kgm3, double v_s_ms,
 struct chute_system;
 const char *chute_finite_mass_refusal(const struct chute_system *sys);
 
-/* A finite-mass opening at snatch velocity v_s: t_f from `m` (Eqn 3 or 18),
- * x (the Pflanz x with exponent n, or x_given when that is not NaN), and F_o
- * from Eqn 4 with factor K.  Shared by every stage that fills a canopy under
- * finite-mass conditions. */
-int chute_finite_mass_opening(chute_workspace *ws, const chute_filling_model *m,
-                              double total_mass_kg, double rho_kgm3, double d_o_m,
-                              double cds_max_m2, double cds_load_m2, double v_s_ms,
-                              double pflanz_n, double x_given, double k, double *t_f_s,
-                              double *x, double *f_o_n, char *err, size_t errlen);
+/* What a finite-mass filling needs of a system, worked out once in create:
+ * the filling equation of its canopy type, W_total / g, D_o, (C_D S)_max,
+ * (C_D S)_b and K. */
+typedef struct chute_canopy_fill {
+    const chute_filling_model *model; /* Eqn 3, or Eqn 18 for a flat circular canopy */
+    double total_mass_kg;             /* load plus complete parachute */
+    double d_o_m;                     /* D_o */
+    double cds_max_m2;                /* C_Do pi D_o^2 / 4 */
+    double cds_load_m2;               /* (C_D S)_b */
+    double k;                         /* K of Eqn 4 */
+} chute_canopy_fill;
+
+void chute_canopy_fill_init(chute_canopy_fill *f, const struct chute_system *sys);
+
+/* t_f of Eqn 3 or 18 for the canopy at density rho and snatch velocity v_s. */
+int chute_canopy_filling_time(chute_workspace *ws, const chute_canopy_fill *f,
+                              double rho_kgm3, double v_s_ms, double *t_f_s, char *err,
+                              size_t errlen);
+
+/* x of Eqn 4 for a filling time t_f: x_given where it is not NaN, else the
+ * Pflanz x with exponent n. */
+double chute_canopy_x(const chute_canopy_fill *f, double rho_kgm3, double v_s_ms, double t_f_s,
+                      double pflanz_n, double x_given);
+
+/* The canopy is open: t_f, x and F_o recorded, t_o = t_Dt + t_f (Eqn 5)
+ * counted from the state's time, the full-open event, the phase.  For every
+ * inflation stage. */
+struct chute_state;
+void chute_canopy_opened(struct chute_state *st, double t_f_s, double x, double f_o_n);
 
 /* ---- Descent (Eqns 5-7) ------------------------------------------------- */
 
