@@ -96,10 +96,21 @@ void report_margin_warnings(FILE *out, const char *prefix, units_system us,
 {
     double ff = units_out_factor(us, CHUTE_DIM_FORCE);
     const char *uf = units_out_symbol(us, CHUTE_DIM_FORCE);
+    /* A line per negative margin, for the first MAX_WARNED cases: a sweep
+     * may have thousands; the margins themselves are all in the output. */
+    enum { MAX_WARNED = 20 };
+    size_t warned = 0, more = 0;
     for (size_t i = 0; i < n; i++) {
         const report_case *c = &cases[i];
         if (c->status != CHUTE_OK || !c->margin.negative)
             continue;
+        if (warned++ == MAX_WARNED) {
+            for (size_t j = i; j < n; j++)
+                more += cases[j].status == CHUTE_OK && cases[j].margin.negative;
+            fprintf(out, "%swarning: %s: %zu more cases with a negative margin of safety\n",
+                    prefix, cs->path, more);
+            break;
+        }
         char name[96];
         report_case_name(name, sizeof name, us, c);
         for (int k = 0; k < MARGIN_MEMBERS; k++)
@@ -109,8 +120,8 @@ void report_margin_warnings(FILE *out, const char *prefix, units_system us,
                     continue;
                 double f = which ? c->st.f_o_n : c->st.f_s_n;
                 fprintf(out,
-                        "%swarning: %s: case %s: %s %.0f %s x design factor %g exceeds the %s' "
-                        "strength %.0f %s (margin of safety %+.3f)\n",
+                        "%swarning: %s: case %s: %s %.0f %s x design factor %g exceeds the "
+                        "strength of the %s, %.0f %s (margin of safety %+.3f)\n",
                         prefix, cs->path, name, which ? "F_o" : "F_s", f * ff, uf,
                         c->margin.design_factor, margin_member_name(k),
                         c->margin.strength_n[k] * ff, uf, ms);

@@ -109,7 +109,7 @@ run 2 run "$root/conf/systems/halo.ini" --speeds "125 ft/s" && has err "give as 
 sed 's/^count = 30/count = 2/; s/^strength = 375 lbf/strength = 100 lbf/' "$root/tests/conf/base.ini" >"$work/weak.ini"
 printf '[strength]\ndesign_factor = 2\n' >>"$work/weak.ini"
 run 0 run "$work/weak.ini" && grep -q "^ *60 .* -0\.[0-9][0-9]!" "$work/out" &&
-    has out "warning: $work/weak.ini: case 6500 ft, 60 kt: F_o .* lbf x design factor 2 exceeds the suspension lines' strength 200 lbf (margin of safety -0" &&
+    has out "warning: $work/weak.ini: case 6500 ft, 60 kt: F_o .* lbf x design factor 2 exceeds the strength of the suspension lines, 200 lbf (margin of safety -0" &&
     has out "design factor 2 x force" && ok "negative margins: marker and warning in the table" || bad "negative margins table"
 run 0 run "$work/weak.ini" --format csv && has err "chuteperf: warning: $work/weak.ini: case 6500 ft, 60 kt: F_o" &&
     head -n 1 "$work/out" | grep -q ',line_strength_lbf,margin_f_s,margin_f_o,' &&
