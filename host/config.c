@@ -68,21 +68,25 @@ static const chute_param lines_table[] = {
 
 static const char *const combine_choices[] = {"cross", "paired", NULL};
 
+/* Host-only kind of the [system] table: free text, parsed by hand.  Outside
+ * the ABI's enumeration on purpose: no plugin can declare it. */
+#define CONFIG_PARAM_TEXT ((chute_param_kind)100)
+
 /* [system] and [conditions] hold strings and lists: parsed by hand below,
  * described by these tables. */
 static const chute_param system_table[] = {
-    {"name", "the system's name, as the report names it", CHUTE_PARAM_REAL, CHUTE_DIM_NONE,
+    {"name", "the system's name, as the report names it", CONFIG_PARAM_TEXT, CHUTE_DIM_NONE,
      CHUTE_PARAM_REQUIRED, 0, 0, 0, NULL, 0},
-    {"chain", "the stages in deployment order, comma-separated method ids", CHUTE_PARAM_REAL,
-     CHUTE_DIM_NONE, CHUTE_PARAM_REQUIRED, 0, 0, 0, NULL, 0},
+    {"chain", "the stages in deployment order, comma-separated method ids ([a-z0-9_]+)",
+     CONFIG_PARAM_TEXT, CHUTE_DIM_NONE, CHUTE_PARAM_REQUIRED, 0, 0, 0, NULL, 0},
     CHUTE_PARAM_END};
 
 static const chute_param conditions_table[] = {
-    {"release_altitudes", "release altitudes above mean sea level, a comma-separated list",
-     CHUTE_PARAM_REAL, CHUTE_DIM_LENGTH, CHUTE_PARAM_REQUIRED, -1000, 80000, 0, NULL, 0},
+    {"release_altitudes", "release altitudes above mean sea level",
+     CHUTE_PARAM_LIST, CHUTE_DIM_LENGTH, CHUTE_PARAM_REQUIRED, -1000, 80000, 0, NULL, 0},
     {"height_above_ground", "height of release above the landing zone (1500 ft in the report)",
      CHUTE_PARAM_REAL, CHUTE_DIM_LENGTH, CHUTE_PARAM_REQUIRED, 0, 80000, 0, NULL, 0},
-    {"speeds", "launch speeds V_o (true airspeed), a comma-separated list", CHUTE_PARAM_REAL,
+    {"speeds", "launch speeds V_o (true airspeed)", CHUTE_PARAM_LIST,
      CHUTE_DIM_SPEED, CHUTE_PARAM_REQUIRED, 0.1, 2000, 0, NULL, 0},
     {"combine", "cross: every altitude with every speed; paired: the n-th altitude with the "
                 "n-th speed (a free fall's terminal velocity per opening altitude)",
@@ -124,7 +128,6 @@ const chute_param *config_host_table(const char *section)
 typedef struct entry {
     char *section, *key, *value;
     int line;
-    int used;
 } entry;
 
 typedef struct section_rec {
@@ -289,7 +292,6 @@ static int doc_handler(void *user, const char *section, const char *key, const c
     e->key = xstrdup(key);
     e->value = xstrdup(value);
     e->line = d->line;
-    e->used = 0;
     d->n_entries++;
     if (!e->section || !e->key || !e->value) {
         doc_fail(d, d->line, "out of memory");
@@ -349,10 +351,8 @@ static entry *doc_get(ini_doc *d, const char *section, const char *key)
 {
     for (size_t i = 0; i < d->n_entries; i++) {
         entry *e = &d->entries[i];
-        if (strcmp(e->section, section) == 0 && strcmp(e->key, key) == 0) {
-            e->used = 1;
+        if (strcmp(e->section, section) == 0 && strcmp(e->key, key) == 0)
             return e;
-        }
     }
     return NULL;
 }
@@ -895,14 +895,21 @@ void config_describe(FILE *out, const char *section, const char *summary,
             p->kind == CHUTE_PARAM_LIST) {
             format_si(lo, sizeof lo, p->min, p->dim);
             format_si(hi, sizeof hi, p->max, p->dim);
-            snprintf(range, sizeof range, "%s%s, from %s to %s",
-                     p->kind == CHUTE_PARAM_INT ? "whole number" : units_dimension_name(p->dim),
-                     p->kind == CHUTE_PARAM_LIST ? " list, each" : "", lo, hi);
+            if (p->kind == CHUTE_PARAM_LIST)
+                snprintf(range, sizeof range, "comma-separated list of %s values, each from %s "
+                                              "to %s", units_dimension_name(p->dim), lo, hi);
+            else
+                snprintf(range, sizeof range, "%s, from %s to %s",
+                         p->kind == CHUTE_PARAM_INT ? "whole number"
+                                                    : units_dimension_name(p->dim),
+                         lo, hi);
         } else if (p->kind == CHUTE_PARAM_ENUM) {
             size_t n = (size_t)snprintf(range, sizeof range, "one of:");
             for (int i = 0; p->choices[i] && n < sizeof range; i++)
                 n += (size_t)snprintf(range + n, sizeof range - n, "%s %s", i ? "," : "",
                                       p->choices[i]);
+        } else if (p->kind == CONFIG_PARAM_TEXT) {
+            snprintf(range, sizeof range, "text");
         } else {
             snprintf(range, sizeof range, "yes or no");
         }
