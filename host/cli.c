@@ -1,6 +1,7 @@
 #include "cli.h"
 
 #include "chain.h"
+#include "chuteperf/physics.h"
 #include "config.h"
 #include "loader.h"
 #include "report.h"
@@ -178,6 +179,13 @@ static int override_conditions(const options *o, units *u, config_system *cs)
             return -1;
         }
         cs->n_altitudes = (size_t)n;
+        for (size_t i = 0; i < cs->n_altitudes; i++)
+            if (cs->release_altitudes_m[i] - cs->height_above_ground_m < CHUTE_ATMOSPHERE_MIN_M) {
+                fprintf(stderr, "chuteperf: --altitudes: %g m puts the landing zone below %g m, "
+                                "the bottom of the atmosphere model\n",
+                        cs->release_altitudes_m[i], CHUTE_ATMOSPHERE_MIN_M);
+                return -1;
+            }
     }
     if (o->speeds) {
         int n = config_parse_list(u, o->speeds, CHUTE_DIM_SPEED, t[2].min, t[2].max,
@@ -367,27 +375,25 @@ static int one_case(const options *o, one_system *x, report_case *c)
     const config_system *cs = x->cs;
     memset(c, 0, sizeof *c);
     config_case_at(cs, 0, &c->release_altitude_m, &c->landing_altitude_m, &c->v0_ms);
+    /* The same parsing and range checks as the file's lists, one item. */
     const chute_param *t = config_host_table("conditions");
     if (o->altitude) {
-        if (units_parse_quantity(x->u, o->altitude, CHUTE_DIM_LENGTH, &c->release_altitude_m, msg,
-                                 sizeof msg) != 0 ||
-            (c->release_altitude_m < t[0].min &&
-             snprintf(msg, sizeof msg, "'%s' is below the minimum %g m", o->altitude, t[0].min)) ||
-            (c->release_altitude_m > t[0].max &&
-             snprintf(msg, sizeof msg, "'%s' is above the maximum %g m", o->altitude, t[0].max))) {
+        if (config_parse_list(x->u, o->altitude, CHUTE_DIM_LENGTH, t[0].min, t[0].max,
+                              &c->release_altitude_m, 1, msg, sizeof msg) < 0) {
             fprintf(stderr, "chuteperf: --altitude: %s\n", msg);
             return CLI_BAD_INPUT;
         }
         c->landing_altitude_m = c->release_altitude_m - cs->height_above_ground_m;
-    }
-    if (o->speed) {
-        if (units_parse_quantity(x->u, o->speed, CHUTE_DIM_SPEED, &c->v0_ms, msg, sizeof msg) != 0 ||
-            (!(c->v0_ms >= t[2].min && c->v0_ms <= t[2].max) &&
-             snprintf(msg, sizeof msg, "'%s' is outside [%g, %g] m/s", o->speed, t[2].min,
-                      t[2].max))) {
-            fprintf(stderr, "chuteperf: --speed: %s\n", msg);
+        if (c->landing_altitude_m < CHUTE_ATMOSPHERE_MIN_M) {
+            fprintf(stderr, "chuteperf: --altitude: '%s' puts the landing zone below %g m, the "
+                            "bottom of the atmosphere model\n", o->altitude, CHUTE_ATMOSPHERE_MIN_M);
             return CLI_BAD_INPUT;
         }
+    }
+    if (o->speed && config_parse_list(x->u, o->speed, CHUTE_DIM_SPEED, t[2].min, t[2].max,
+                                      &c->v0_ms, 1, msg, sizeof msg) < 0) {
+        fprintf(stderr, "chuteperf: --speed: %s\n", msg);
+        return CLI_BAD_INPUT;
     }
     c->status = chain_run(x->ch, c->release_altitude_m, c->landing_altitude_m, c->v0_ms, &c->st,
                           c->error, sizeof c->error);
