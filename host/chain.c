@@ -21,6 +21,7 @@ typedef struct stage {
 
 struct chain {
     size_t n;
+    loader *ld; /* counts the instances, so it never unloads a plugin under one */
     stage st[CONFIG_MAX_CHAIN];
 };
 
@@ -57,6 +58,7 @@ chain *chain_new(const config_system *cs, char *err, size_t errlen)
         s->ctx.file = cs->path;
         s->ctx.id = s->p->id;
         s->host = (chute_host){CHUTE_ABI_HEADER(chute_host), &s->ctx, host_log, host_density};
+        c->ld = cs->loader;
         char msg[512] = "";
         int rc = s->p->create(&s->host, &cs->system, cs->stages[i].config, &s->self, msg,
                               sizeof msg);
@@ -67,6 +69,7 @@ chain *chain_new(const config_system *cs, char *err, size_t errlen)
             return NULL;
         }
         c->n = i + 1;
+        loader_instance_created(c->ld);
     }
     return c;
 }
@@ -75,8 +78,10 @@ void chain_free(chain *c)
 {
     if (!c)
         return;
-    for (size_t i = c->n; i-- > 0;)
+    for (size_t i = c->n; i-- > 0;) {
         c->st[i].p->destroy(c->st[i].self);
+        loader_instance_destroyed(c->ld);
+    }
     free(c);
 }
 

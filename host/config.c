@@ -745,6 +745,7 @@ config_system *config_load_stream(const char *path, FILE *f, units *u, loader *l
     }
     if (doc_read(&d) != 0)
         goto fail;
+    cs->loader = ld;
     cs->path = xstrdup(path);
     entry *name = require(&d, "system", "name");
     if (!name)

@@ -39,6 +39,7 @@ typedef struct config_system {
     double design_factor;
     double riser_strength_n;           /* all risers together */
     double extraction_line_strength_n;
+    loader *loader; /* that loaded the chain's plugins: it counts their instances */
 } config_system;
 
 /* Read, parse and validate one system file.  Returns NULL with the message in

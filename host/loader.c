@@ -34,6 +34,7 @@ struct loader {
     size_t n_dirs;
     loaded *items;
     size_t n_items, cap_items;
+    size_t live; /* instances of its methods not yet destroyed */
     char suggestion[72];
 };
 
@@ -145,10 +146,25 @@ oom:
     return NULL;
 }
 
-void loader_free(loader *ld)
+void loader_instance_created(loader *ld)
+{
+    ld->live++;
+}
+
+void loader_instance_destroyed(loader *ld)
+{
+    ld->live--;
+}
+
+int loader_free(loader *ld)
 {
     if (!ld)
-        return;
+        return 0;
+    if (ld->live > 0) {
+        fprintf(stderr, "chuteperf: internal error: %zu plugin instances still live; plugins "
+                        "not unloaded\n", ld->live);
+        return -1;
+    }
     for (size_t i = 0; i < ld->n_items; i++) {
         free(ld->items[i].path);
         if (ld->items[i].handle)
@@ -159,6 +175,7 @@ void loader_free(loader *ld)
         free(ld->dirs[i]);
     free(ld->dirs);
     free(ld);
+    return 0;
 }
 
 size_t loader_dir_count(const loader *ld)

@@ -14,8 +14,15 @@ typedef struct loader loader;
  * and refuses a relative entry in it.  Returns NULL with err filled. */
 loader *loader_new(const char *exe_dir, char *err, size_t errlen);
 
-/* Unloads every plugin: call only when no instance of any of them lives. */
-void loader_free(loader *ld);
+/* Unloads every plugin and frees the loader.  Refused (returns -1, nothing
+ * freed) while an instance of one of its methods lives: a plugin is never
+ * unloaded under an instance.  0 once freed. */
+int loader_free(loader *ld);
+
+/* Instances: chain_new counts each stage it creates, chain_free each it
+ * destroys. */
+void loader_instance_created(loader *ld);
+void loader_instance_destroyed(loader *ld);
 
 /* The method with this id: a built-in stage, or <dir>/<id>.so from the first
  * search directory that has it.  Loaded once, then cached.  Returns 0, or -1

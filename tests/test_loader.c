@@ -119,11 +119,15 @@ static void run_with(const char *root, const char *stage, const char *want)
             CHECK(rc != CHUTE_OK, "%s: the case failed", stage);
             CHECK_CONTAINS(err, want, stage);
             printf("%-18s -> %s\n", stage, err);
+            /* No plugin is unloaded while an instance of it lives. */
+            CHECK(loader_free(ld) == -1, "%s: the loader was freed under a live instance", stage);
+            rc = c ? chain_run(c, 2000.0, 1500.0, 50.0, &st, err, sizeof err) : -1;
+            CHECK(rc != CHUTE_OK && strstr(err, stage), "%s: the plugin still runs", stage);
         }
         chain_free(c);
         config_free(cs);
     }
-    loader_free(ld);
+    CHECK(loader_free(ld) == 0, "%s: the loader is freed once no instance lives", stage);
     units_close(u);
 }
 
