@@ -6,7 +6,8 @@
  * extraction chute) and of the deploying pack, and the drag areas and masses
  * behind J_b and J_c.  Lines and risers pay out over L_s + L_R (Section X:
  * "the term L_s includes the riser line length"; Section XI: the adapter web,
- * given as the riser).  The snatch force is P + F_c (Eqns 14-16). */
+ * given as the riser), or the lines alone over L_s (`payout = lines`: the
+ * A-22's pilot chute extracts the lines from the bag, Section IX-B).  The snatch force is P + F_c (Eqns 14-16). */
 #include "builtin.h"
 
 #include "chuteperf/physics.h"
@@ -18,15 +19,18 @@
 
 enum { SNATCH_MASS_PARACHUTE = 0, SNATCH_MASS_CANOPY = 1 };
 enum { STRETCH_LINES = 0, STRETCH_LINES_AND_RISERS = 1 };
+enum { PAYOUT_LINES_AND_RISERS = 0, PAYOUT_LINES = 1 };
 
 typedef struct line_deployment_config {
     int snatch_force;
     int snatch_mass;
     int snatch_stretch;
+    int payout;
 } line_deployment_config;
 
 static const char *const snatch_mass_choices[] = {"complete_parachute", "canopy", NULL};
 static const char *const stretch_choices[] = {"lines", "lines_and_risers", NULL};
+static const char *const payout_choices[] = {"lines_and_risers", "lines", NULL};
 
 static const chute_param line_deployment_params[] = {
     {"snatch_force", "compute the snatch force, Eqns 14-16 (no where the method neglects it: "
@@ -41,12 +45,17 @@ static const chute_param line_deployment_params[] = {
                        "(L_s xi' + L_R xi'_riser, Section X-D-2: L_s includes the risers)",
      CHUTE_PARAM_ENUM, CHUTE_DIM_NONE, CHUTE_PARAM_DEFAULT, 0, 1, STRETCH_LINES,
      stretch_choices, offsetof(line_deployment_config, snatch_stretch)},
+    {"payout", "length of Eqn 9: lines_and_risers, L_s + L_R (a bag pulled off a platform, "
+               "Section X-D-2: L_s includes the risers), or lines, L_s alone (the A-22's pilot "
+               "chute extracts the suspension lines from the bag, Section IX-B)",
+     CHUTE_PARAM_ENUM, CHUTE_DIM_NONE, CHUTE_PARAM_DEFAULT, 0, 1, PAYOUT_LINES_AND_RISERS,
+     payout_choices, offsetof(line_deployment_config, payout)},
     CHUTE_PARAM_END};
 
 typedef struct line_deployment {
     chute_workspace *ws;
     int snatch_force;
-    double length_m;       /* L_s + L_R */
+    double length_m;       /* L_s + L_R, or L_s alone */
     double stretch_m;      /* L_s xi' of Eqn 16 (with the risers' where they count) */
     double strength_n;     /* Z P' */
     double snatch_mass_kg; /* m_c of Eqn 16 */
@@ -71,7 +80,7 @@ static int ld_create(const chute_host *host, const chute_system *sys, const void
         return CHUTE_ERR_MEMORY;
     }
     s->snatch_force = c->snatch_force;
-    s->length_m = sys->line_length_m + sys->riser_length_m;
+    s->length_m = sys->line_length_m + (c->payout == PAYOUT_LINES ? 0.0 : sys->riser_length_m);
     s->stretch_m = sys->line_length_m * sys->line_elongation;
     if (c->snatch_stretch == STRETCH_LINES_AND_RISERS)
         s->stretch_m += sys->riser_length_m * sys->riser_elongation;

@@ -12,7 +12,19 @@
  * required parameter (Table II's times imply C = 0.07).  Whether the pilot
  * chute's drag area joins the deploying pack's in J_c is a parameter too:
  * Section III says it does, but Table II is reproduced only without it
- * (method notes, Eqn 8). */
+ * (method notes, Eqn 8).
+ *
+ * Which masses the two bodies of line deployment carry is the parameter
+ * `deploying_mass`.  complete_parachute (the default): J_c on W_p and J_b on
+ * the load W_b, as Table II is reproduced (T-10 reserve, HALO); after a
+ * static line the static line's masses (the same) stand.  canopy: the pilot
+ * chute pulls the main canopy's bag as the extraction chute does on a
+ * platform (Section VIII), so J_c holds the canopy's mass (Appendix: m_c,
+ * "mass of parachute canopy", W_c) plus the pilot chute's weight if given
+ * (Section X-D-2 writes the sum out: J_c = [(C_D S)_c + (C_Do S_o)_ext] /
+ * 2 (m_c + m_ext)), and J_b the load with the parachute, W_b + W_p, as
+ * Table VII is reproduced (G-12D with the A-22, Section IX; method notes,
+ * A-22 container). */
 #include <chuteperf/physics.h>
 #include <chuteperf/plugin.h>
 
@@ -22,6 +34,7 @@
 #include <stdlib.h>
 
 enum { FILL_EQN8 = 0, FILL_NEGLECTED = 1 };
+enum { MASS_COMPLETE_PARACHUTE = 0, MASS_CANOPY = 1 };
 
 typedef struct pilot_config {
     double diameter_m;
@@ -29,9 +42,12 @@ typedef struct pilot_config {
     double porosity;
     int filling_time;
     int drag_joins_pack;
+    int deploying_mass;
+    double weight_kg;
 } pilot_config;
 
 static const char *const filling_choices[] = {"eqn8", "neglected", NULL};
+static const char *const mass_choices[] = {"complete_parachute", "canopy", NULL};
 
 static const chute_param params[] = {
     {"diameter", "nominal diameter D_o of the pilot parachute", CHUTE_PARAM_REAL,
@@ -53,6 +69,15 @@ static const chute_param params[] = {
                         "line deployment (Sections III, IX); no: it is not (reproduces Table II)",
      CHUTE_PARAM_BOOL, CHUTE_DIM_NONE, CHUTE_PARAM_REQUIRED, 0, 1, 0, NULL,
      offsetof(pilot_config, drag_joins_pack)},
+    {"deploying_mass", "complete_parachute: J_c on W_p, J_b on W_b (Table II); canopy: J_c on "
+                       "W_c plus the pilot chute's weight, J_b on W_b + W_p, as on a platform "
+                       "(Sections VIII, IX)",
+     CHUTE_PARAM_ENUM, CHUTE_DIM_NONE, CHUTE_PARAM_DEFAULT, 0, 1, MASS_COMPLETE_PARACHUTE,
+     mass_choices, offsetof(pilot_config, deploying_mass)},
+    {"weight", "deploying_mass = canopy: weight of the pilot parachute, joining W_c in J_c "
+               "(none when absent)",
+     CHUTE_PARAM_REAL, CHUTE_DIM_MASS, CHUTE_PARAM_OPTIONAL, 0, 1e5, 0, NULL,
+     offsetof(pilot_config, weight_kg)},
     CHUTE_PARAM_END};
 
 typedef struct pilot {
@@ -62,6 +87,8 @@ typedef struct pilot {
     double mass_kg;       /* m_{b+c} of Eqn 2 */
     double load_cds_m2, load_mass_kg;
     double pack_cds_m2, pack_mass_kg;
+    int canopy_masses;    /* deploying_mass = canopy: set the two masses below */
+    double canopy_pack_mass_kg, canopy_primary_mass_kg; /* W_c + pilot, W_b + W_p */
 } pilot;
 
 static int pc_create(const chute_host *host, const chute_system *sys, const void *config,
@@ -77,6 +104,11 @@ static int pc_create(const chute_host *host, const chute_system *sys, const void
     if (c->drag_joins_pack && isnan(c->cd0)) {
         snprintf(err, errlen, "[pilot_chute] 'drag_coefficient': required for "
                               "drag_joins_pack = yes");
+        return CHUTE_ERR_INPUT;
+    }
+    if (c->deploying_mass == MASS_COMPLETE_PARACHUTE && !isnan(c->weight_kg)) {
+        snprintf(err, errlen, "[pilot_chute] 'weight': does not apply to deploying_mass = "
+                              "complete_parachute (W_p is the whole parachute)");
         return CHUTE_ERR_INPUT;
     }
     if (isnan(sys->load_mass_kg)) {
@@ -98,6 +130,14 @@ static int pc_create(const chute_host *host, const chute_system *sys, const void
     s->load_mass_kg = sys->load_mass_kg;
     s->pack_cds_m2 = sys->pack_drag_area_m2;
     s->pack_mass_kg = sys->parachute_mass_kg;
+    if (c->deploying_mass == MASS_CANOPY) {
+        /* Section VIII's reading (extraction, role = platform): the bag carries
+         * the canopy and its puller, the load carries the parachute. */
+        s->canopy_masses = 1;
+        s->canopy_pack_mass_kg =
+            sys->canopy_mass_kg + (isnan(c->weight_kg) ? 0.0 : c->weight_kg);
+        s->canopy_primary_mass_kg = sys->load_mass_kg + sys->parachute_mass_kg;
+    }
     *self = s;
     return CHUTE_OK;
 }
@@ -115,6 +155,11 @@ static int pc_run(void *self, chute_state *st, char *err, size_t errlen)
         st->pack_mass_kg = s->pack_mass_kg;
         st->primary_drag_area_m2 = s->load_cds_m2;
         st->primary_mass_kg = s->load_mass_kg;
+    }
+    if (s->canopy_masses) {
+        /* In either phase: after a static line too (Section IX). */
+        st->pack_mass_kg = s->canopy_pack_mass_kg;
+        st->primary_mass_kg = s->canopy_primary_mass_kg;
     }
     if (s->filling_time == FILL_EQN8) {
         double v0 = st->v_load_ms;
