@@ -13,14 +13,34 @@ typedef struct units units;
 units *units_open(char *err, size_t errlen);
 void units_close(units *u);
 
-/* Parse "35 ft", "1.925 ft^2", "32 %", "0.7" into SI for `dim`.  A value of
- * a dimension other than NONE must carry a unit.  Returns 0, or -1 with a
- * message (without file or key: the caller adds those) in err. */
+/* Parse one quantity into SI for `dim`: a number, then one unit (the grammar
+ * is in the README, "System files"):
+ *   - a value of a dimension other than NONE must carry a unit: names or
+ *     symbols of udunits2 (with a prefix), or a field spelling (lbs, kn,
+ *     kts, knots, fps, mph, sq ft, sq in, ...), each with an optional
+ *     integer power from -4 to 4 (^2, **2, ²); a product by blank, '*', '.'
+ *     or '·'; at most one '/'.  No numbers, constants, offsets ('@', degC),
+ *     logarithms, angles or percentages in the unit.  A MASS may be given as
+ *     a force (divided by g0).
+ *   - a NONE value is a plain number, or a percentage ("32 %", "32
+ *     percent"), never an angle.
+ * Returns 0, or -1 with a message (without file or key: the caller adds
+ * those) in err.  A value of a CHUTE_PARAM_INT parameter goes to
+ * units_parse_count instead. */
 int units_parse_quantity(units *u, const char *text, chute_dimension dim,
                          double *si, char *err, size_t errlen);
 
 /* Parse a plain number (no unit) with the same strict grammar. */
 int units_parse_number(const char *text, double *value, char *err, size_t errlen);
+
+/* Parse a count (CHUTE_PARAM_INT): a plain whole number, with no unit and no
+ * percentage ("3000 %" is refused).  The range is the caller's to check.
+ * On error err gets "'30.5' is not a whole number" and the like. */
+int units_parse_count(const char *text, double *value, char *err, size_t errlen);
+
+/* The units engineers use for a dimension, for messages and help:
+ * "ft, in, yd, mi, nmi, m, cm, mm, km", ... */
+const char *units_common(chute_dimension dim);
 
 /* "length", "area", ... and the SI symbol "m", "m^2", ... of a dimension. */
 const char *units_dimension_name(chute_dimension dim);

@@ -39,7 +39,7 @@ check 0 describe static_line
 check 0 describe canopy
 check 0 --help
 check 0 run "$root/conf/systems/t10.ini" --format csv -o "$work/out.csv"
-sed 's/^weight = 250 lb/weight = 250 lbs/' "$root/tests/conf/base.ini" >"$work/bad_unit.ini"
+sed 's/^weight = 250 lb/weight = 250 lbz/' "$root/tests/conf/base.ini" >"$work/bad_unit.ini"
 check 2 run "$work/bad_unit.ini"
 sed 's/^drag_area = 6.0 ft^2/drag_area 6.0/' "$root/tests/conf/base.ini" >"$work/syntax.ini"
 check 2 run "$work/syntax.ini"
