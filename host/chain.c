@@ -1,6 +1,7 @@
 #include "chain.h"
 
 #include "chuteperf/physics.h"
+#include "text.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -23,7 +24,26 @@ struct chain {
     size_t n;
     loader *ld; /* counts the instances, so it never unloads a plugin under one */
     stage st[CONFIG_MAX_CHAIN];
+    /* For the checks that a case is one the method describes */
+    double d_o_m;      /* D_o, of the fill distance */
+    double weight_n;   /* W_b + W_p, of Eqn 6; NaN without a [load] */
+    double cd0;
 };
+
+/* The largest fill distance n = V_s t_f / D_o a case may have.  Published
+ * values lie between about 4 and 15 (Knacke, Parachute Recovery Systems
+ * Design Manual, Sec. 5.6); 50 is far outside any canopy's data, so a case
+ * beyond it is a filling no opening the method describes. */
+#define CHAIN_MAX_FILL_DISTANCE 50.0
+
+/* A message a plugin wrote into a buffer of errlen bytes: ended by the host
+ * (a plugin may leave it unterminated) and cleaned of control characters and
+ * bytes that are not UTF-8 before it reaches a terminal or a JSON file. */
+static void clean_message(char *msg, size_t len)
+{
+    msg[len - 1] = '\0';
+    text_sanitize(msg, 0);
+}
 
 double chain_density(double altitude_m)
 {
@@ -35,8 +55,17 @@ static void host_log(void *ctx, int level, const char *message)
     static const char *const names[] = {"error", "warning", "info", "debug"};
     const stage_ctx *c = ctx;
     const char *lv = level >= 0 && level <= CHUTE_LOG_DEBUG ? names[level] : "note";
-    if (level <= CHUTE_LOG_WARNING)
-        fprintf(stderr, "chuteperf: %s: %s: %s: %s\n", c->file, c->id, lv, message);
+    if (level > CHUTE_LOG_WARNING || !message)
+        return;
+    /* At most a line's worth of the plugin's text, ended and cleaned here. */
+    char line[1024];
+    size_t n = strnlen(message, sizeof line - 1);
+    memcpy(line, message, n);
+    line[n] = '\0';
+    text_sanitize(line, 0);
+    fputs("chuteperf: ", stderr);
+    text_fputs_clean(c->file, stderr);
+    fprintf(stderr, ": %s: %s: %s\n", c->id, lv, line);
 }
 
 static double host_density(void *ctx, double altitude_m)
@@ -62,6 +91,7 @@ chain *chain_new(const config_system *cs, char *err, size_t errlen)
         char msg[512] = "";
         int rc = s->p->create(&s->host, &cs->system, cs->stages[i].config, &s->self, msg,
                               sizeof msg);
+        clean_message(msg, sizeof msg);
         if (rc != CHUTE_OK) {
             snprintf(err, errlen, "%s:%d: stage '%s' refused the system: %s", cs->path,
                      cs->stages[i].section_line, s->p->id, msg[0] ? msg : "no reason given");
@@ -71,6 +101,9 @@ chain *chain_new(const config_system *cs, char *err, size_t errlen)
         c->n = i + 1;
         loader_instance_created(c->ld);
     }
+    c->d_o_m = cs->system.nominal_diameter_m;
+    c->weight_n = (cs->system.load_mass_kg + cs->system.parachute_mass_kg) * CHUTE_G0;
+    c->cd0 = cs->system.cd0;
     return c;
 }
 
@@ -85,13 +118,16 @@ void chain_free(chain *c)
     free(c);
 }
 
-/* Every number a stage may have written must be finite. */
-static const char *first_non_finite(const chute_state *st)
+/* Every number a stage may have written must be finite, and physical: no
+ * time, speed, drag area or mass below zero, no computed result (a time, a
+ * speed, a force, a rate of descent, x) at or below zero, and the times in
+ * their order.  Returns the offending field, or NULL. */
+static const char *first_unphysical(const chute_state *st, const char **why)
 {
     struct {
         const char *name;
         double v;
-        unsigned bit;
+        unsigned bit; /* 0: always set; a result: set with its bit */
     } f[] = {{"t_s", st->t_s, 0},
              {"v_load_ms", st->v_load_ms, 0},
              {"v_pack_ms", st->v_pack_ms, 0},
@@ -109,23 +145,55 @@ static const char *first_non_finite(const chute_state *st)
              {"v_e_ms", st->v_e_ms, CHUTE_HAVE_V_E},
              {"t_t_s", st->t_t_s, CHUTE_HAVE_T_T},
              {"x_factor", st->x_factor, CHUTE_HAVE_F_O}};
-    for (size_t i = 0; i < sizeof f / sizeof f[0]; i++)
-        if ((f[i].bit == 0 || (st->have & f[i].bit)) && !isfinite(f[i].v))
+    for (size_t i = 0; i < sizeof f / sizeof f[0]; i++) {
+        if (f[i].bit != 0 && !(st->have & f[i].bit))
+            continue;
+        if (!isfinite(f[i].v)) {
+            *why = "a non-finite";
             return f[i].name;
-    /* Events: a time, a name; speeds and force finite or NaN (not modelled). */
+        }
+        if (f[i].bit == 0 ? f[i].v < 0.0 : !(f[i].v > 0.0)) {
+            *why = f[i].bit == 0 ? "a negative" : "a zero or negative";
+            return f[i].name;
+        }
+    }
+    const unsigned dt_o = CHUTE_HAVE_T_DT | CHUTE_HAVE_T_O, o_t = CHUTE_HAVE_T_O | CHUTE_HAVE_T_T;
+    *why = "an out-of-order";
+    if ((st->have & dt_o) == dt_o && !(st->t_o_s > st->t_dt_s))
+        return "t_o_s (not after t_dt_s)";
+    if ((st->have & o_t) == o_t && !(st->t_t_s > st->t_o_s))
+        return "t_t_s (not after t_o_s)";
+    /* Events: a name and a time, in order; speeds and force at or above
+     * zero, or NaN (not modelled). */
+    *why = "a bad";
     if (st->n_events < 0 || st->n_events > CHUTE_MAX_EVENTS)
         return "n_events";
     for (int i = 0; i < st->n_events; i++) {
         const chute_event *e = &st->events[i];
-        if (!e->what || !isfinite(e->t_s) || isinf(e->v_load_ms) || isinf(e->v_canopy_ms) ||
-            isinf(e->force_n))
+        if (!e->what || !isfinite(e->t_s) || e->t_s < 0 || isinf(e->v_load_ms) ||
+            isinf(e->v_canopy_ms) || isinf(e->force_n) || e->v_load_ms < 0 ||
+            e->v_canopy_ms < 0 || e->force_n < 0 || (i > 0 && e->t_s < e[-1].t_s))
             return "event";
     }
     return NULL;
 }
 
+static int run_stages(const chain *c, double release_altitude_m, double landing_altitude_m,
+                      double v0_ms, chute_state *st, char *err, size_t errlen);
+
 int chain_run(const chain *c, double release_altitude_m, double landing_altitude_m,
               double v0_ms, chute_state *st, char *err, size_t errlen)
+{
+    int rc = run_stages(c, release_altitude_m, landing_altitude_m, v0_ms, st, err, errlen);
+    /* A failed case has no results: what the stages computed before the
+     * failure is no number to print (its events stay, for the timeline). */
+    if (rc != CHUTE_OK)
+        st->have = 0;
+    return rc;
+}
+
+static int run_stages(const chain *c, double release_altitude_m, double landing_altitude_m,
+                      double v0_ms, chute_state *st, char *err, size_t errlen)
 {
     memset(st, 0, sizeof *st);
     st->hdr = (chute_abi_header)CHUTE_ABI_HEADER(chute_state);
@@ -145,16 +213,49 @@ int chain_run(const chain *c, double release_altitude_m, double landing_altitude
     for (size_t i = 0; i < c->n; i++) {
         const stage *s = &c->st[i];
         char msg[512] = "";
+        unsigned had = st->have;
         int rc = s->p->run(s->self, st, msg, sizeof msg);
+        clean_message(msg, sizeof msg);
         if (rc != CHUTE_OK) {
             snprintf(err, errlen, "%s: %s", s->p->id, msg[0] ? msg : "failed, giving no reason");
             return rc;
         }
-        const char *bad = first_non_finite(st);
+        const char *why = NULL;
+        const char *bad = first_unphysical(st, &why);
         if (bad) {
-            snprintf(err, errlen, "%s: the stage left a non-finite %s in the state", s->p->id,
-                     bad);
-            return CHUTE_ERR_NUMERIC;
+            snprintf(err, errlen, "%s: the stage left %s %s in the state", s->p->id, why, bad);
+            return strcmp(why, "a non-finite") == 0 ? CHUTE_ERR_NUMERIC : CHUTE_ERR_PHYSICS;
+        }
+        /* A filling far longer than any canopy's: V_s t_f / D_o beyond the
+         * bound (the T-10 just inside Eqn 3's limit fills in 1e16 s). */
+        if ((st->have & CHUTE_HAVE_T_F) && !(had & CHUTE_HAVE_T_F) &&
+            (st->have & CHUTE_HAVE_V_S)) {
+            double n = st->v_s_ms * st->t_f_s / c->d_o_m;
+            if (!(n <= CHAIN_MAX_FILL_DISTANCE)) {
+                snprintf(err, errlen,
+                         "%s: the canopy would fill over n = V_s t_f / D_o = %.4g diameters "
+                         "(t_f = %.4g s at V_s = %.4g m/s), beyond %g: published fill "
+                         "distances lie between about 4 and 15, so this is no opening the "
+                         "method describes", s->p->id, n, st->t_f_s, st->v_s_ms,
+                         CHAIN_MAX_FILL_DISTANCE);
+                return CHUTE_ERR_PHYSICS;
+            }
+        }
+    }
+    /* Eqn 2 and the filling equations carry no gravity: they describe a
+     * system that drag slows, not one slower than its own rate of descent,
+     * whose speed gravity sets (the T-10 at 0.2 kt). */
+    if ((st->have & CHUTE_HAVE_V_S) && !isnan(c->weight_n)) {
+        double v_e = (st->have & CHUTE_HAVE_V_E)
+                         ? st->v_e_ms
+                         : chute_descent_velocity(c->weight_n, c->d_o_m, c->cd0, st->rho_kgm3);
+        if (st->v_s_ms < v_e) {
+            snprintf(err, errlen,
+                     "the snatch velocity V_s = %.4g m/s is below the rate of descent V_e = "
+                     "%.4g m/s: gravity, not drag, sets the speed of such a deployment, and "
+                     "the method's deceleration model (Eqn 2 and the filling equations carry "
+                     "no gravity) does not apply", st->v_s_ms, v_e);
+            return CHUTE_ERR_PHYSICS;
         }
     }
     return CHUTE_OK;

@@ -14,7 +14,8 @@ chain *chain_new(const config_system *cs, char *err, size_t errlen);
 void chain_free(chain *c);
 
 /* Run one case through the chain.  On failure returns the status and err
- * names the stage; the state's results are then partial. */
+ * names the stage; the state then holds no results (have = 0), only the
+ * events recorded before the failure. */
 int chain_run(const chain *c, double release_altitude_m, double landing_altitude_m,
               double v0_ms, chute_state *st, char *err, size_t errlen);
 

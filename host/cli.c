@@ -4,16 +4,26 @@
 #include "chuteperf/physics.h"
 #include "config.h"
 #include "loader.h"
+#include "output.h"
 #include "report.h"
+#include "text.h"
 #include "units.h"
 
 #include <errno.h>
+#include <fcntl.h>
 #include <libgen.h>
+#include <math.h>
+#include <poll.h>
+#include <signal.h>
+#include <spawn.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
+
+extern char **environ;
 
 #ifndef CHUTEPERF_VERSION
 #define CHUTEPERF_VERSION "0.0.0"
@@ -47,7 +57,9 @@ static const char usage_text[] =
     "  --units imperial|si    output units (default: imperial: ft, ft/s, s, lbf;\n"
     "                         si: m, m/s, s, N)\n"
     "  -o, --output FILE      write the results to FILE instead of standard output;\n"
-    "                         FILE is replaced only when the run succeeds\n"
+    "                         a regular FILE is replaced once all is written (also\n"
+    "                         when a case failed: its row has the error); a device\n"
+    "                         or FIFO is written through; an input file is refused\n"
     "  --altitudes LIST       release altitudes for run, overriding [conditions]\n"
     "                         (e.g. \"6500 ft, 11500 ft\")\n"
     "  --speeds LIST          launch speeds for run, overriding [conditions]\n"
@@ -104,66 +116,46 @@ static loader *open_loader(void)
     return ld;
 }
 
-/* A temporary file beside `path` ("path.tmpXXXXXX" in tmp), with the mode a
- * new file gets under the umask (mkstemp's is 0600).  Returns the fd or -1. */
-static int temp_beside(const char *path, char *tmp, size_t len)
+/* A message on stderr, cleaned of control characters and bytes that are not
+ * UTF-8 (file names from the command line may hold anything). */
+static void print_error(const char *msg)
 {
-    snprintf(tmp, len, "%s.tmpXXXXXX", path);
-    int fd = mkstemp(tmp);
-    if (fd < 0)
-        return -1;
-    mode_t mask = umask(0);
-    umask(mask);
-    if (fchmod(fd, 0666 & ~mask) != 0) {
-        close(fd);
-        unlink(tmp);
-        return -1;
-    }
-    return fd;
+    text_fputs_clean(msg, stderr);
+    fputc('\n', stderr);
 }
 
-/* Write the buffer to the output: stdout, or FILE through a temporary file in
- * its directory renamed over it, so that FILE is never left partial. */
+/* Open -o (or standard output) once the inputs are known to be good. */
+static int open_output(const options *o, char *const *inputs, size_t n_inputs, output **out)
+{
+    char err[4400];
+    int rc = output_open(out, o->output, inputs, n_inputs, err, sizeof err);
+    if (rc != 0) {
+        fputs("chuteperf: ", stderr);
+        print_error(err);
+    }
+    return rc;
+}
+
+static int close_output(output *out)
+{
+    char err[4400];
+    int rc = output_commit(out, err, sizeof err);
+    if (rc != 0) {
+        fputs("chuteperf: ", stderr);
+        print_error(err);
+    }
+    return rc;
+}
+
+/* Write a finished buffer (list, describe) to the output. */
 static int emit(const options *o, const char *data, size_t len)
 {
-    if (!o->output) {
-        if (fwrite(data, 1, len, stdout) != len || fflush(stdout) != 0) {
-            fprintf(stderr, "chuteperf: cannot write the results: %s\n", strerror(errno));
-            return CLI_IO_ERROR;
-        }
-        return CLI_OK;
-    }
-    size_t n = strlen(o->output);
-    char *tmp = malloc(n + 16);
-    if (!tmp)
-        return CLI_IO_ERROR;
-    int fd = temp_beside(o->output, tmp, n + 16);
-    if (fd < 0) {
-        fprintf(stderr, "chuteperf: '%s': cannot create a temporary file beside it: %s\n",
-                o->output, strerror(errno));
-        free(tmp);
-        return CLI_IO_ERROR;
-    }
-    FILE *f = fdopen(fd, "wb");
-    int ok = f && fwrite(data, 1, len, f) == len && fflush(f) == 0 && fsync(fd) == 0;
-    int saved = errno;
-    if (f)
-        ok = (fclose(f) == 0) && ok;
-    else
-        close(fd);
-    if (ok && rename(tmp, o->output) != 0) {
-        saved = errno;
-        ok = 0;
-    }
-    if (!ok) {
-        fprintf(stderr, "chuteperf: '%s': cannot write the results: %s\n", o->output,
-                strerror(saved));
-        unlink(tmp);
-        free(tmp);
-        return CLI_IO_ERROR;
-    }
-    free(tmp);
-    return CLI_OK;
+    output *out;
+    int rc = open_output(o, NULL, 0, &out);
+    if (rc != 0)
+        return rc;
+    fwrite(data, 1, len, output_stream(out));
+    return close_output(out);
 }
 
 /* Apply --altitudes / --speeds. */
@@ -180,10 +172,9 @@ static int override_conditions(const options *o, units *u, config_system *cs)
         }
         cs->n_altitudes = (size_t)n;
         for (size_t i = 0; i < cs->n_altitudes; i++)
-            if (cs->release_altitudes_m[i] - cs->height_above_ground_m < CHUTE_ATMOSPHERE_MIN_M) {
-                fprintf(stderr, "chuteperf: --altitudes: %g m puts the landing zone below %g m, "
-                                "the bottom of the atmosphere model\n",
-                        cs->release_altitudes_m[i], CHUTE_ATMOSPHERE_MIN_M);
+            if (config_check_landing(cs->release_altitudes_m[i], cs->height_above_ground_m, msg,
+                                     sizeof msg) != 0) {
+                fprintf(stderr, "chuteperf: --altitudes: item %zu: %s\n", i + 1, msg);
                 return -1;
             }
     }
@@ -197,12 +188,29 @@ static int override_conditions(const options *o, units *u, config_system *cs)
         cs->n_speeds = (size_t)n;
     }
     if (cs->paired && cs->n_altitudes != cs->n_speeds) {
-        fprintf(stderr, "chuteperf: %s pairs altitudes with speeds ([conditions] combine = "
+        fputs("chuteperf: ", stderr);
+        text_fputs_clean(cs->path, stderr);
+        fprintf(stderr, " pairs altitudes with speeds ([conditions] combine = "
                         "paired): give as many speeds as altitudes (%zu and %zu)\n",
-                cs->path, cs->n_speeds, cs->n_altitudes);
+                cs->n_speeds, cs->n_altitudes);
         return -1;
     }
     return 0;
+}
+
+/* One case through the chain, its margins, and its failure on stderr. */
+static void compute_case(const options *o, const config_system *cs, const chain *ch,
+                         report_case *c)
+{
+    c->status = chain_run(ch, c->release_altitude_m, c->landing_altitude_m, c->v0_ms, &c->st,
+                          c->error, sizeof c->error);
+    margin_compute(cs, &c->st, &c->margin);
+    if (c->status != CHUTE_OK) {
+        char name[96], msg[1200];
+        report_case_name(name, sizeof name, o->units, c);
+        snprintf(msg, sizeof msg, "chuteperf: %s: case %s: %s", cs->path, name, c->error);
+        print_error(msg);
+    }
 }
 
 static int cmd_run(const options *o, int nfiles, char **files, int check_only)
@@ -221,19 +229,18 @@ static int cmd_run(const options *o, int nfiles, char **files, int check_only)
     int status = CLI_OK;
     config_system **systems = calloc((size_t)nfiles, sizeof *systems);
     chain **chains = calloc((size_t)nfiles, sizeof *chains);
-    char *buf = NULL;
-    size_t buflen = 0;
-    FILE *out = NULL;
+    output *out = NULL;
     if (!systems || !chains) {
         status = CLI_IO_ERROR;
         goto done;
     }
     /* Every file is parsed and every stage created before anything is
-     * computed: bad input never leaves partial output. */
+     * computed: bad input never leaves partial output.  What is kept per
+     * file is its parsed system and its chain; the cases are streamed. */
     for (int i = 0; i < nfiles; i++) {
         systems[i] = config_load(files[i], u, ld, err, sizeof err);
         if (!systems[i]) {
-            fprintf(stderr, "%s\n", err);
+            print_error(err);
             status = CLI_BAD_INPUT;
             goto done;
         }
@@ -243,77 +250,55 @@ static int cmd_run(const options *o, int nfiles, char **files, int check_only)
         }
         chains[i] = chain_new(systems[i], err, sizeof err);
         if (!chains[i]) {
-            fprintf(stderr, "%s\n", err);
+            print_error(err);
             status = CLI_BAD_INPUT;
             goto done;
         }
     }
-    out = open_memstream(&buf, &buflen);
-    if (!out) {
-        status = CLI_IO_ERROR;
+    status = open_output(o, files, (size_t)nfiles, &out);
+    if (status != CLI_OK)
         goto done;
-    }
+    FILE *f = output_stream(out);
     if (check_only) {
-        for (int i = 0; i < nfiles; i++)
-            fprintf(out, "%s: ok: %s; chain %zu stages; %zu cases\n", files[i],
-                    systems[i]->name, systems[i]->n_stages,
-                    config_case_count(systems[i]));
-    } else {
-        if (o->format == REPORT_CSV)
-            report_csv_header(out, o->units);
-        else if (o->format == REPORT_JSON)
-            report_json_begin(out, o->units);
         for (int i = 0; i < nfiles; i++) {
-            config_system *cs = systems[i];
-            size_t n = config_case_count(cs);
-            report_case *cases = calloc(n, sizeof *cases);
-            if (!cases) {
-                status = CLI_IO_ERROR;
-                goto done;
-            }
-            for (size_t k = 0; k < n; k++) {
-                report_case *c = &cases[k];
-                config_case_at(cs, k, &c->release_altitude_m, &c->landing_altitude_m, &c->v0_ms);
-                c->status = chain_run(chains[i], c->release_altitude_m, c->landing_altitude_m,
-                                      c->v0_ms, &c->st, c->error, sizeof c->error);
-                margin_compute(cs, &c->st, &c->margin);
-                if (c->status != CHUTE_OK) {
-                    char name[96];
-                    report_case_name(name, sizeof name, o->units, c);
-                    fprintf(stderr, "chuteperf: %s: case %s: %s\n", cs->path, name, c->error);
-                    status = CLI_CASE_FAILED;
-                }
-            }
-            if (o->format == REPORT_CSV)
-                report_csv_rows(out, o->units, cs, cases, n);
-            else if (o->format == REPORT_JSON)
-                report_json_system(out, o->units, cs, cases, n, i == 0);
-            else
-                report_table(out, o->units, cs, cases, n);
-            /* The table carries its warnings; for CSV and JSON they go to
-             * stderr (the document holds the margins). */
-            if (o->format != REPORT_TABLE)
-                report_margin_warnings(stderr, "chuteperf: ", o->units, cs, cases, n);
-            free(cases);
+            text_fputs_clean(files[i], f);
+            fputs(": ok: ", f);
+            text_fputs_clean(systems[i]->name, f);
+            fprintf(f, "; chain %zu stages; %zu cases\n", systems[i]->n_stages,
+                    config_case_count(systems[i]));
         }
+    } else {
+        report *r = report_begin(f, stderr, o->format, o->units);
+        if (!r) {
+            status = CLI_IO_ERROR;
+            goto done;
+        }
+        for (int i = 0; i < nfiles; i++) {
+            const config_system *cs = systems[i];
+            report_system_begin(r, cs);
+            size_t n = config_case_count(cs);
+            for (size_t k = 0; k < n; k++) {
+                report_case c;
+                config_case_at(cs, k, &c.release_altitude_m, &c.landing_altitude_m, &c.v0_ms);
+                compute_case(o, cs, chains[i], &c);
+                if (c.status != CHUTE_OK)
+                    status = CLI_CASE_FAILED;
+                report_case_row(r, &c);
+            }
+            report_system_end(r);
+        }
+        report_end(r);
     }
-    if (!check_only && o->format == REPORT_JSON)
-        report_json_end(out);
-    if (fclose(out) != 0) {
-        out = NULL;
-        status = CLI_IO_ERROR;
-        goto done;
-    }
-    out = NULL;
     {
-        int rc = emit(o, buf, buflen);
+        /* A failed case still leaves the output complete: its row carries
+         * the error (exit 1); a write error is exit 3. */
+        int rc = close_output(out);
+        out = NULL;
         if (rc != CLI_OK)
             status = rc;
     }
 done:
-    if (out)
-        fclose(out);
-    free(buf);
+    output_abort(out);
     for (int i = 0; i < nfiles; i++) {
         if (chains)
             chain_free(chains[i]);
@@ -361,14 +346,15 @@ static int one_open(const options *o, const char *file, one_system *x)
     if (!x->cs || override_conditions(o, x->u, x->cs) != 0 ||
         !(x->ch = chain_new(x->cs, err, sizeof err))) {
         if (!x->cs || !x->ch)
-            fprintf(stderr, "%s\n", err);
+            print_error(err);
         one_close(x);
         return CLI_BAD_INPUT;
     }
     return CLI_OK;
 }
 
-/* The case of --altitude and --speed (default: the file's first case). */
+/* The case of --altitude and --speed (default: the file's first case),
+ * computed. */
 static int one_case(const options *o, one_system *x, report_case *c)
 {
     char msg[512];
@@ -383,26 +369,19 @@ static int one_case(const options *o, one_system *x, report_case *c)
             fprintf(stderr, "chuteperf: --altitude: %s\n", msg);
             return CLI_BAD_INPUT;
         }
-        c->landing_altitude_m = c->release_altitude_m - cs->height_above_ground_m;
-        if (c->landing_altitude_m < CHUTE_ATMOSPHERE_MIN_M) {
-            fprintf(stderr, "chuteperf: --altitude: '%s' puts the landing zone below %g m, the "
-                            "bottom of the atmosphere model\n", o->altitude, CHUTE_ATMOSPHERE_MIN_M);
+        if (config_check_landing(c->release_altitude_m, cs->height_above_ground_m, msg,
+                                 sizeof msg) != 0) {
+            fprintf(stderr, "chuteperf: --altitude: %s\n", msg);
             return CLI_BAD_INPUT;
         }
+        c->landing_altitude_m = c->release_altitude_m - cs->height_above_ground_m;
     }
     if (o->speed && config_parse_list(x->u, o->speed, CHUTE_DIM_SPEED, t[2].min, t[2].max,
                                       &c->v0_ms, 1, msg, sizeof msg) < 0) {
         fprintf(stderr, "chuteperf: --speed: %s\n", msg);
         return CLI_BAD_INPUT;
     }
-    c->status = chain_run(x->ch, c->release_altitude_m, c->landing_altitude_m, c->v0_ms, &c->st,
-                          c->error, sizeof c->error);
-    margin_compute(cs, &c->st, &c->margin);
-    if (c->status != CHUTE_OK) {
-        char name[96];
-        report_case_name(name, sizeof name, o->units, c);
-        fprintf(stderr, "chuteperf: %s: case %s: %s\n", cs->path, name, c->error);
-    }
+    compute_case(o, cs, x->ch, c);
     return CLI_OK;
 }
 
@@ -413,27 +392,22 @@ static int cmd_timeline(const options *o, const char *file)
     if (rc != CLI_OK)
         return rc;
     report_case c;
+    output *out = NULL;
+    char *inputs[] = {(char *)file};
     rc = one_case(o, &x, &c);
+    if (rc == CLI_OK)
+        rc = open_output(o, inputs, 1, &out);
     if (rc == CLI_OK) {
-        char *buf = NULL;
-        size_t len = 0;
-        FILE *out = open_memstream(&buf, &len);
-        if (!out) {
-            rc = CLI_IO_ERROR;
-        } else {
-            report_timeline(out, o->format, o->units, x.cs, &c);
-            fclose(out);
-            rc = emit(o, buf, len);
-            if (rc == CLI_OK && c.status != CHUTE_OK)
-                rc = CLI_CASE_FAILED;
-        }
-        free(buf);
+        report_timeline(output_stream(out), o->format, o->units, x.cs, &c);
+        rc = close_output(out);
+        if (rc == CLI_OK && c.status != CHUTE_OK)
+            rc = CLI_CASE_FAILED;
     }
     one_close(&x);
     return rc;
 }
 
-/* gnuplot on the PATH, or NULL. */
+/* 1 if `name` is an executable on the PATH. */
 static int have_program(const char *name)
 {
     const char *path = getenv("PATH");
@@ -456,6 +430,114 @@ static int have_program(const char *name)
     return 0;
 }
 
+/* Run gnuplot on `script` and copy the chart it writes on its standard
+ * output into `out`.  gnuplot is started directly (no shell), with its
+ * default settings (-d: no initialisation file), and is given no file name:
+ * the script holds no text that gnuplot could execute (report.h), and the
+ * chart reaches its file through the same output rules as every result.
+ * Returns 0, or -1 with the reason printed. */
+static int run_gnuplot(const char *script, size_t len, FILE *out)
+{
+    int in[2], from[2];
+    if (pipe(in) != 0)
+        return perror("chuteperf: plot: pipe"), -1;
+    if (pipe(from) != 0) {
+        perror("chuteperf: plot: pipe");
+        close(in[0]);
+        close(in[1]);
+        return -1;
+    }
+    /* gnuplot gets its standard input and output (dup2 clears the flag on
+     * the copies) and no other end of either pipe. */
+    for (int i = 0; i < 2; i++) {
+        fcntl(in[i], F_SETFD, FD_CLOEXEC);
+        fcntl(from[i], F_SETFD, FD_CLOEXEC);
+    }
+    posix_spawn_file_actions_t fa;
+    posix_spawn_file_actions_init(&fa);
+    posix_spawn_file_actions_adddup2(&fa, in[0], 0);
+    posix_spawn_file_actions_adddup2(&fa, from[1], 1);
+    posix_spawnattr_t attr;
+    posix_spawnattr_init(&attr);
+    sigset_t dfl;
+    sigemptyset(&dfl);
+    sigaddset(&dfl, SIGPIPE);
+    posix_spawnattr_setsigdefault(&attr, &dfl);
+    posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGDEF);
+    char *argv[] = {"gnuplot", "-d", NULL};
+    pid_t pid;
+    int rc = posix_spawnp(&pid, "gnuplot", &fa, &attr, argv, environ);
+    posix_spawn_file_actions_destroy(&fa);
+    posix_spawnattr_destroy(&attr);
+    close(in[0]);
+    close(from[1]);
+    if (rc != 0) {
+        fprintf(stderr, "chuteperf: plot: cannot start gnuplot: %s\n", strerror(rc));
+        close(in[1]);
+        close(from[0]);
+        return -1;
+    }
+    /* Feed the script and read the chart at once, so that neither pipe can
+     * fill while the other waits.  A gnuplot that dies early gives EPIPE,
+     * not a SIGPIPE that would end this process. */
+    struct sigaction ign, old;
+    memset(&ign, 0, sizeof ign);
+    ign.sa_handler = SIG_IGN;
+    sigaction(SIGPIPE, &ign, &old);
+    size_t sent = 0, got = 0;
+    int writing = 1, ok = 1;
+    if (len == 0) {
+        close(in[1]);
+        writing = 0;
+    }
+    for (;;) {
+        struct pollfd pf[2] = {{from[0], POLLIN, 0}, {writing ? in[1] : -1, POLLOUT, 0}};
+        if (poll(pf, 2, -1) < 0) {
+            if (errno == EINTR)
+                continue;
+            ok = 0;
+            break;
+        }
+        if (writing && (pf[1].revents & (POLLOUT | POLLERR | POLLHUP))) {
+            ssize_t n = write(in[1], script + sent, len - sent);
+            if (n > 0)
+                sent += (size_t)n;
+            if (n < 0 && errno != EINTR && errno != EAGAIN) {
+                ok = 0;
+                sent = len;
+            }
+            if (sent == len) {
+                close(in[1]);
+                writing = 0;
+            }
+        }
+        if (pf[0].revents & (POLLIN | POLLHUP | POLLERR)) {
+            char buf[65536];
+            ssize_t n = read(from[0], buf, sizeof buf);
+            if (n > 0) {
+                fwrite(buf, 1, (size_t)n, out);
+                got += (size_t)n;
+            } else if (n == 0 || errno != EINTR) {
+                break; /* gnuplot closed its output */
+            }
+        }
+    }
+    if (writing)
+        close(in[1]);
+    close(from[0]);
+    sigaction(SIGPIPE, &old, NULL);
+    int wst;
+    while (waitpid(pid, &wst, 0) < 0 && errno == EINTR)
+        ;
+    if (!ok || !WIFEXITED(wst) || WEXITSTATUS(wst) != 0 || got == 0) {
+        fprintf(stderr, "chuteperf: plot: gnuplot failed (%s %d)\n",
+                WIFEXITED(wst) ? "exit status" : "signal",
+                WIFEXITED(wst) ? WEXITSTATUS(wst) : WTERMSIG(wst));
+        return -1;
+    }
+    return 0;
+}
+
 static int cmd_plot(const options *o, const char *file)
 {
     if (!o->output) {
@@ -465,13 +547,9 @@ static int cmd_plot(const options *o, const char *file)
     const char *dot = strrchr(o->output, '.');
     int png = dot && !strcmp(dot, ".png");
     if (!dot || (!png && strcmp(dot, ".svg") != 0)) {
-        fprintf(stderr, "chuteperf: plot: '%s': the chart's file name ends in .svg or .png\n",
-                o->output);
-        return CLI_BAD_INPUT;
-    }
-    if (strpbrk(o->output, "'\n\r")) {
-        fprintf(stderr, "chuteperf: plot: '%s': a chart's file name may not hold a quote or a "
-                        "line break\n", o->output);
+        fputs("chuteperf: plot: '", stderr);
+        text_fputs_clean(o->output, stderr);
+        fputs("': the chart's file name ends in .svg or .png\n", stderr);
         return CLI_BAD_INPUT;
     }
     if (!have_program("gnuplot")) {
@@ -483,23 +561,6 @@ static int cmd_plot(const options *o, const char *file)
     int rc = one_open(o, file, &x);
     if (rc != CLI_OK)
         return rc;
-    size_t n = strlen(o->output);
-    char *tmp = malloc(n + 24);
-    if (!tmp) {
-        one_close(&x);
-        return CLI_IO_ERROR;
-    }
-    /* gnuplot writes a temporary file beside the chart; it is renamed over
-     * the chart only when gnuplot succeeded. */
-    int fd = temp_beside(o->output, tmp, n + 24);
-    if (fd < 0) {
-        fprintf(stderr, "chuteperf: '%s': cannot create a temporary file beside it: %s\n",
-                o->output, strerror(errno));
-        free(tmp);
-        one_close(&x);
-        return CLI_IO_ERROR;
-    }
-    close(fd);
     char *script = NULL;
     size_t len = 0;
     FILE *sf = open_memstream(&script, &len);
@@ -511,8 +572,7 @@ static int cmd_plot(const options *o, const char *file)
         rc = one_case(o, &x, &c);
         case_failed = c.status != CHUTE_OK;
         if (rc == CLI_OK)
-            report_gnuplot_timeline(sf, png, tmp, o->units, x.cs, &c);
-        fclose(sf);
+            report_gnuplot_timeline(sf, png, o->units, x.cs, &c);
     } else {
         /* The forces are drawn over the file's speed range, more finely than
          * its list: PLOT_SPEEDS speeds per release altitude. */
@@ -524,50 +584,54 @@ static int cmd_plot(const options *o, const char *file)
             hi = cfg->speeds_ms[i] > hi ? cfg->speeds_ms[i] : hi;
         }
         size_t ns = hi > lo ? PLOT_SPEEDS : 1, na = cfg->n_altitudes;
-        report_case *cases = calloc(na * ns, sizeof *cases);
-        if (!cases) {
+        report_point *points = calloc(na * ns, sizeof *points);
+        if (!points) {
             rc = CLI_IO_ERROR;
         } else {
             for (size_t a = 0; a < na; a++)
                 for (size_t k = 0; k < ns; k++) {
-                    report_case *c = &cases[a * ns + k];
-                    c->release_altitude_m = cfg->release_altitudes_m[a];
-                    c->landing_altitude_m = c->release_altitude_m - cfg->height_above_ground_m;
-                    c->v0_ms = ns > 1 ? lo + (hi - lo) * (double)k / (double)(ns - 1) : lo;
-                    c->status = chain_run(x.ch, c->release_altitude_m, c->landing_altitude_m,
-                                          c->v0_ms, &c->st, c->error, sizeof c->error);
-                    if (c->status != CHUTE_OK && !case_failed) {
-                        char name[96];
-                        report_case_name(name, sizeof name, o->units, c);
-                        fprintf(stderr, "chuteperf: %s: case %s: %s (left out of the chart)\n",
-                                cfg->path, name, c->error);
+                    report_case c;
+                    c.release_altitude_m = cfg->release_altitudes_m[a];
+                    c.landing_altitude_m = c.release_altitude_m - cfg->height_above_ground_m;
+                    c.v0_ms = ns > 1 ? lo + (hi - lo) * (double)k / (double)(ns - 1) : lo;
+                    c.status = chain_run(x.ch, c.release_altitude_m, c.landing_altitude_m,
+                                         c.v0_ms, &c.st, c.error, sizeof c.error);
+                    if (c.status != CHUTE_OK && !case_failed) {
+                        char name[96], msg[1300];
+                        report_case_name(name, sizeof name, o->units, &c);
+                        snprintf(msg, sizeof msg, "chuteperf: %s: case %s: %s (left out of the "
+                                 "chart)", cfg->path, name, c.error);
+                        print_error(msg);
                     }
-                    case_failed |= c->status != CHUTE_OK;
+                    case_failed |= c.status != CHUTE_OK;
+                    int ok = c.status == CHUTE_OK;
+                    points[a * ns + k] = (report_point){
+                        c.release_altitude_m, c.v0_ms,
+                        ok && (c.st.have & CHUTE_HAVE_F_O) ? c.st.f_o_n : NAN,
+                        ok && (c.st.have & CHUTE_HAVE_F_S) ? c.st.f_s_n : NAN};
                 }
-            report_gnuplot_forces(sf, png, tmp, o->units, cfg, cases, na, ns);
+            report_gnuplot_forces(sf, png, o->units, cfg, points, na, ns);
         }
-        free(cases);
-        fclose(sf);
+        free(points);
     }
+    if (sf && fclose(sf) != 0 && rc == CLI_OK)
+        rc = CLI_IO_ERROR;
+    output *out = NULL;
+    char *inputs[] = {(char *)file};
+    if (rc == CLI_OK)
+        rc = open_output(o, inputs, 1, &out);
     if (rc == CLI_OK) {
-        FILE *gp = popen("gnuplot", "w");
-        int ok = gp && fwrite(script, 1, len, gp) == len;
-        int st = gp ? pclose(gp) : -1;
-        struct stat sb;
-        if (!ok || st != 0 || stat(tmp, &sb) != 0 || sb.st_size == 0) {
-            fprintf(stderr, "chuteperf: plot: gnuplot failed (status %d); '%s' not written\n", st,
-                    o->output);
+        if (run_gnuplot(script, len, output_stream(out)) != 0) {
+            output_abort(out);
+            fputs("chuteperf: plot: '", stderr);
+            text_fputs_clean(o->output, stderr);
+            fputs("' not written\n", stderr);
             rc = CLI_IO_ERROR;
-        } else if (rename(tmp, o->output) != 0) {
-            fprintf(stderr, "chuteperf: '%s': cannot write the chart: %s\n", o->output,
-                    strerror(errno));
-            rc = CLI_IO_ERROR;
+        } else {
+            rc = close_output(out);
         }
     }
-    if (rc != CLI_OK || access(tmp, F_OK) == 0)
-        unlink(tmp);
     free(script);
-    free(tmp);
     one_close(&x);
     if (rc == CLI_OK && case_failed)
         rc = CLI_CASE_FAILED;
@@ -579,18 +643,50 @@ struct list_ctx {
     int broken;
 };
 
-static void list_cb(void *ctx, const char *id, const chute_plugin *p, const char *path,
-                    const char *error)
+/* What `list` gathers besides the table: which search directories were
+ * skipped, to mark them in its "searched:" line. */
+struct list_scan {
+    struct list_ctx l;
+    unsigned char *dir_skipped; /* one per search directory */
+    size_t n_dirs;
+};
+
+/* One line per method id found, and per file that has an id but is not what
+ * loader_find uses for it (refused, shadowed), so that `list` says why a
+ * plugin one installed is not used.  Files and directories passed over as
+ * untrusted or not regular are warnings only: they are not plugins. */
+static void list_cb(void *ctx, const loader_entry *e)
 {
-    struct list_ctx *l = ctx;
-    if (!p) {
-        fprintf(stderr, "chuteperf: warning: %s\n", error);
-        l->broken = 1;
-        return;
+    struct list_scan *s = ctx;
+    FILE *out = s->l.out;
+    switch (e->kind) {
+    case LOADER_ENTRY_BUILTIN:
+    case LOADER_ENTRY_PLUGIN:
+        fprintf(out, "%-16s %-9s %s\n", e->id,
+                e->kind == LOADER_ENTRY_PLUGIN ? "plugin" : "built-in", e->plugin->summary);
+        break;
+    case LOADER_ENTRY_REFUSED:
+        fprintf(out, "%-16s %-9s %s\n", e->id, "refused", e->reason);
+        fprintf(stderr, "chuteperf: warning: %s\n", e->reason);
+        s->l.broken = 1;
+        break;
+    case LOADER_ENTRY_SHADOWED:
+        fprintf(out, "%-16s %-9s '%s' is shadowed by '%s'\n", e->id, "shadowed", e->path,
+                e->winner);
+        break;
+    case LOADER_ENTRY_SKIPPED:
+        fprintf(stderr, "chuteperf: warning: %s; skipped\n", e->reason);
+        break;
+    case LOADER_ENTRY_DIR_SKIPPED:
+        fprintf(stderr, "chuteperf: warning: %s; skipped\n", e->reason);
+        if (e->dir < s->n_dirs)
+            s->dir_skipped[e->dir] = 1;
+        break;
     }
-    fprintf(l->out, "%-16s %-9s %s\n", id, path ? "plugin" : "built-in", p->summary);
 }
 
+/* Exit status 0 whatever it finds: a broken plugin is a finding of `list`,
+ * not a failure of it. */
 static int cmd_list(const options *o)
 {
     loader *ld = open_loader();
@@ -598,20 +694,25 @@ static int cmd_list(const options *o)
         return CLI_BAD_INPUT;
     char *buf = NULL;
     size_t len = 0;
-    FILE *out = open_memstream(&buf, &len);
+    size_t n_dirs = loader_dir_count(ld);
+    unsigned char *skipped = calloc(n_dirs ? n_dirs : 1, 1);
+    FILE *out = skipped ? open_memstream(&buf, &len) : NULL;
     if (!out) {
+        free(skipped);
         loader_free(ld);
         return CLI_IO_ERROR;
     }
-    struct list_ctx l = {out, 0};
-    loader_each(ld, list_cb, &l);
+    struct list_scan s = {{out, 0}, skipped, n_dirs};
+    loader_scan(ld, list_cb, &s);
     fprintf(out, "\nsearched:");
-    for (size_t i = 0; i < loader_dir_count(ld); i++)
-        fprintf(out, "%s %s", i ? "," : "", loader_dir(ld, i));
+    for (size_t i = 0; i < n_dirs; i++)
+        fprintf(out, "%s %s%s", i ? "," : "", loader_dir(ld, i),
+                skipped[i] ? " (skipped)" : "");
     fputc('\n', out);
     fclose(out);
     int rc = emit(o, buf, len);
     free(buf);
+    free(skipped);
     loader_free(ld);
     return rc;
 }

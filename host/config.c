@@ -2,11 +2,13 @@
 
 #include "chuteperf/physics.h"
 #include "suggest.h"
+#include "text.h"
 
 #include <errno.h>
 #include <ini.h>
 #include <math.h>
 #include <stdio.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
@@ -135,6 +137,25 @@ typedef struct section_rec {
     int line;
 } section_rec;
 
+/* Open-addressing doc_index of strings (entries by "section\0key", sections by
+ * name), so that parsing stays linear however many keys a file holds: the
+ * duplicate checks and every look-up are one probe sequence, not a scan. */
+typedef struct doc_index {
+    size_t *slot; /* position + 1 in the entries or sections, 0 = empty */
+    size_t cap;   /* a power of two, at least twice the count */
+} doc_index;
+
+static uint64_t hash_pair(const char *a, const char *b)
+{
+    uint64_t h = 1469598103934665603ull; /* FNV-1a */
+    for (const unsigned char *p = (const unsigned char *)a; *p; p++)
+        h = (h ^ *p) * 1099511628211ull;
+    h = (h ^ 0xFF) * 1099511628211ull; /* a byte no text holds separates the two */
+    for (const unsigned char *p = (const unsigned char *)b; b && *p; p++)
+        h = (h ^ *p) * 1099511628211ull;
+    return h;
+}
+
 typedef struct ini_doc {
     const char *path;
     FILE *f;
@@ -146,6 +167,7 @@ typedef struct ini_doc {
     size_t n_entries, cap_entries;
     section_rec *sections;
     size_t n_sections, cap_sections;
+    doc_index by_key, by_section;
 } ini_doc;
 
 static char *xstrdup(const char *s)
@@ -176,6 +198,56 @@ static void doc_fail(ini_doc *d, int line, const char *fmt, ...)
     va_end(ap);
 }
 
+/* The slot of (a, b) in ix: where it is, or the empty slot where it would
+ * go.  `at` gives the pair of the item in a slot. */
+static size_t *doc_index_find(const doc_index *ix, const char *a, const char *b,
+                          void (*at)(const ini_doc *, size_t, const char **, const char **),
+                          const ini_doc *d)
+{
+    size_t mask = ix->cap - 1;
+    for (size_t i = (size_t)hash_pair(a, b) & mask;; i = (i + 1) & mask) {
+        size_t *slot = &ix->slot[i];
+        if (!*slot)
+            return slot;
+        const char *x, *y;
+        at(d, *slot - 1, &x, &y);
+        if (strcmp(x, a) == 0 && (!b || strcmp(y, b) == 0))
+            return slot;
+    }
+}
+
+static void entry_pair(const ini_doc *d, size_t i, const char **a, const char **b)
+{
+    *a = d->entries[i].section;
+    *b = d->entries[i].key;
+}
+
+static void section_pair(const ini_doc *d, size_t i, const char **a, const char **b)
+{
+    *a = d->sections[i].name;
+    *b = NULL;
+}
+
+/* Room for one more item: grow (and rehash the n items) at half full. */
+static int doc_index_reserve(doc_index *ix, size_t n, const ini_doc *d,
+                         void (*at)(const ini_doc *, size_t, const char **, const char **))
+{
+    if (2 * (n + 1) <= ix->cap)
+        return 0;
+    doc_index grown = {NULL, ix->cap ? 2 * ix->cap : 64};
+    grown.slot = calloc(grown.cap, sizeof *grown.slot);
+    if (!grown.slot)
+        return -1;
+    for (size_t i = 0; i < n; i++) {
+        const char *a, *b;
+        at(d, i, &a, &b);
+        *doc_index_find(&grown, a, b, at, d) = i + 1;
+    }
+    free(ix->slot);
+    *ix = grown;
+    return 0;
+}
+
 static const char *trim_left(const char *s)
 {
     while (*s == ' ' || *s == '\t')
@@ -183,10 +255,39 @@ static const char *trim_left(const char *s)
     return s;
 }
 
+/* What a line may hold: valid UTF-8 without control characters (a tab is
+ * a blank; CR only as part of a CRLF line end).  Returns 0, or -1 with the
+ * failure recorded. */
+static int check_text(ini_doc *d, const char *str, int len)
+{
+    const unsigned char *p = (const unsigned char *)str;
+    int end = len;
+    while (end > 0 && (p[end - 1] == '\n' || p[end - 1] == '\r'))
+        end--;
+    for (int i = 0; i < end;) {
+        size_t n = text_utf8_length(p + i, (size_t)(end - i));
+        if (n == 0) {
+            doc_fail(d, d->line, "byte 0x%02X at column %d is not UTF-8: a system file is "
+                                 "UTF-8 text", p[i], i + 1);
+            return -1;
+        }
+        unsigned long code = text_utf8_code(p + i, n);
+        if (text_is_control(code) && code != '\t') {
+            doc_fail(d, d->line, "control character U+%04lX at column %d: a system file is "
+                                 "text", code, i + 1);
+            return -1;
+        }
+        i += (int)n;
+    }
+    return 0;
+}
+
 /* The line-counting reader that gives inih's handler its line numbers (the
  * packaged inih passes none).  It also catches what inih would let through
- * silently: NUL bytes, overlong lines (inih would split them), overlong or
- * duplicate section names (inih truncates them). */
+ * silently: NUL bytes, text that is not UTF-8 or holds control characters,
+ * overlong lines (inih would split them), overlong or duplicate section
+ * names (inih truncates them), and more lines than a system file has (inih
+ * counts lines in an int). */
 static char *doc_reader(char *str, int num, void *stream)
 {
     ini_doc *d = stream;
@@ -208,6 +309,10 @@ static char *doc_reader(char *str, int num, void *stream)
         return NULL;
     }
     str[i] = '\0';
+    if (d->line == CONFIG_MAX_LINES) {
+        doc_fail(d, 0, "more than %d lines: not a system file", CONFIG_MAX_LINES);
+        return NULL;
+    }
     d->line++;
     if (str[i - 1] != '\n' && i == num - 1) {
         int next = getc(d->f);
@@ -216,6 +321,8 @@ static char *doc_reader(char *str, int num, void *stream)
             return NULL;
         }
     }
+    if (check_text(d, str, i) != 0)
+        return NULL;
     const char *s = trim_left(str);
     if (*s == '[') {
         const char *end = strchr(s, ']');
@@ -228,12 +335,16 @@ static char *doc_reader(char *str, int num, void *stream)
             char name[64];
             memcpy(name, s + 1, len);
             name[len] = '\0';
-            for (size_t k = 0; k < d->n_sections; k++)
-                if (strcmp(d->sections[k].name, name) == 0) {
-                    doc_fail(d, d->line, "duplicate section [%s] (first at line %d)", name,
-                             d->sections[k].line);
-                    return NULL;
-                }
+            if (doc_index_reserve(&d->by_section, d->n_sections, d, section_pair) != 0) {
+                doc_fail(d, d->line, "out of memory");
+                return NULL;
+            }
+            size_t *slot = doc_index_find(&d->by_section, name, NULL, section_pair, d);
+            if (*slot) {
+                doc_fail(d, d->line, "duplicate section [%s] (first at line %d)", name,
+                         d->sections[*slot - 1].line);
+                return NULL;
+            }
             if (d->n_sections == d->cap_sections) {
                 size_t cap = d->cap_sections ? 2 * d->cap_sections : 16;
                 section_rec *ns = realloc(d->sections, cap * sizeof *ns);
@@ -246,7 +357,11 @@ static char *doc_reader(char *str, int num, void *stream)
             }
             d->sections[d->n_sections].name = xstrdup(name);
             d->sections[d->n_sections].line = d->line;
-            d->n_sections++;
+            if (!d->sections[d->n_sections].name) {
+                doc_fail(d, d->line, "out of memory");
+                return NULL;
+            }
+            *slot = ++d->n_sections;
         }
     }
     return str;
@@ -269,13 +384,15 @@ static int doc_handler(void *user, const char *section, const char *key, const c
         doc_fail(d, d->line, "[%s] key '%.20s...' is longer than 64 characters", section, key);
         return 0;
     }
-    for (size_t i = 0; i < d->n_entries; i++) {
-        entry *e = &d->entries[i];
-        if (strcmp(e->section, section) == 0 && strcmp(e->key, key) == 0) {
-            doc_fail(d, d->line, "[%s] duplicate key '%s' (first given at line %d)", section,
-                     key, e->line);
-            return 0;
-        }
+    if (doc_index_reserve(&d->by_key, d->n_entries, d, entry_pair) != 0) {
+        doc_fail(d, d->line, "out of memory");
+        return 0;
+    }
+    size_t *slot = doc_index_find(&d->by_key, section, key, entry_pair, d);
+    if (*slot) {
+        doc_fail(d, d->line, "[%s] duplicate key '%s' (first given at line %d)", section, key,
+                 d->entries[*slot - 1].line);
+        return 0;
     }
     if (d->n_entries == d->cap_entries) {
         size_t cap = d->cap_entries ? 2 * d->cap_entries : 32;
@@ -297,6 +414,7 @@ static int doc_handler(void *user, const char *section, const char *key, const c
         doc_fail(d, d->line, "out of memory");
         return 0;
     }
+    *slot = d->n_entries;
     return 1;
 }
 
@@ -311,6 +429,8 @@ static void doc_free(ini_doc *d)
     for (size_t i = 0; i < d->n_sections; i++)
         free(d->sections[i].name);
     free(d->sections);
+    free(d->by_key.slot);
+    free(d->by_section.slot);
 }
 
 /* Parse d->f (already open) into entries and sections. */
@@ -325,7 +445,9 @@ static int doc_read(ini_doc *d)
     if (d->failed)
         return -1;
     if (rc > 0) {
-        doc_fail(d, rc, "syntax error: expected '[section]', 'key = value' or a comment");
+        /* inih stops at the first error, the line the reader gave it last;
+         * its own count is an int, so ours names the line. */
+        doc_fail(d, d->line, "syntax error: expected '[section]', 'key = value' or a comment");
         return -1;
     }
     if (rc < 0) {
@@ -341,20 +463,18 @@ static int doc_read(ini_doc *d)
 
 static const section_rec *doc_section(const ini_doc *d, const char *name)
 {
-    for (size_t i = 0; i < d->n_sections; i++)
-        if (strcmp(d->sections[i].name, name) == 0)
-            return &d->sections[i];
-    return NULL;
+    if (!d->by_section.cap)
+        return NULL;
+    size_t *slot = doc_index_find(&d->by_section, name, NULL, section_pair, d);
+    return *slot ? &d->sections[*slot - 1] : NULL;
 }
 
 static entry *doc_get(ini_doc *d, const char *section, const char *key)
 {
-    for (size_t i = 0; i < d->n_entries; i++) {
-        entry *e = &d->entries[i];
-        if (strcmp(e->section, section) == 0 && strcmp(e->key, key) == 0)
-            return e;
-    }
-    return NULL;
+    if (!d->by_key.cap)
+        return NULL;
+    size_t *slot = doc_index_find(&d->by_key, section, key, entry_pair, d);
+    return *slot ? &d->entries[*slot - 1] : NULL;
 }
 
 /* ---- Values ------------------------------------------------------------- */
@@ -381,12 +501,11 @@ static int parse_param_value(units *u, const chute_param *p, const char *value, 
     switch (p->kind) {
     case CHUTE_PARAM_REAL:
     case CHUTE_PARAM_INT:
-        if (units_parse_quantity(u, value, p->dim, &v, msg, msglen) != 0)
+        /* A count is a plain whole number: no unit, no percentage. */
+        if ((p->kind == CHUTE_PARAM_INT
+                 ? units_parse_count(value, &v, msg, msglen)
+                 : units_parse_quantity(u, value, p->dim, &v, msg, msglen)) != 0)
             return -1;
-        if (p->kind == CHUTE_PARAM_INT && v != floor(v)) {
-            snprintf(msg, msglen, "'%s' is not a whole number", value);
-            return -1;
-        }
         format_si(lo, sizeof lo, p->min, p->dim);
         format_si(hi, sizeof hi, p->max, p->dim);
         if (v < p->min) {
@@ -776,10 +895,9 @@ config_system *config_load_stream(const char *path, FILE *f, units *u, loader *l
             goto fail;
         }
         for (size_t i = 0; i < cs->n_altitudes; i++)
-            if (cs->release_altitudes_m[i] - cs->height_above_ground_m < CHUTE_ATMOSPHERE_MIN_M) {
-                doc_fail(&d, h->line,
-                         "[conditions] 'height_above_ground': the landing zone would be below "
-                         "%g m, the bottom of the atmosphere model", CHUTE_ATMOSPHERE_MIN_M);
+            if (config_check_landing(cs->release_altitudes_m[i], cs->height_above_ground_m, msg,
+                                     sizeof msg) != 0) {
+                doc_fail(&d, h->line, "[conditions] 'height_above_ground': %s", msg);
                 goto fail;
             }
     }
@@ -853,6 +971,24 @@ fail:
     doc_free(&d);
     config_free(cs);
     return NULL;
+}
+
+int config_check_landing(double release_altitude_m, double height_above_ground_m, char *err,
+                         size_t errlen)
+{
+    if (!(height_above_ground_m > 0.0)) {
+        snprintf(err, errlen, "the height of release above the landing zone must be above "
+                              "zero (got %g m)", height_above_ground_m);
+        return -1;
+    }
+    double landing = release_altitude_m - height_above_ground_m;
+    if (landing < CONFIG_LOWEST_LAND_M) {
+        snprintf(err, errlen, "a release at %g m MSL puts the landing zone at %g m, below the "
+                              "lowest land on Earth (%g m, the Dead Sea shore)",
+                 release_altitude_m, landing, CONFIG_LOWEST_LAND_M);
+        return -1;
+    }
+    return 0;
 }
 
 size_t config_case_count(const config_system *cs)

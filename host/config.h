@@ -14,6 +14,10 @@
 #define CONFIG_MAX_LIST 64   /* altitudes or speeds in one list */
 #define CONFIG_MAX_CHAIN 16  /* stages in one chain */
 #define CONFIG_MAX_LINE 4096 /* characters on one line of a system file */
+#define CONFIG_MAX_LINES 1000000 /* lines of a system file */
+/* The lowest land on Earth, the shore of the Dead Sea (about -430 m): no
+ * landing zone lies below it. */
+#define CONFIG_LOWEST_LAND_M (-430.0)
 
 typedef struct config_stage {
     char id[72];
@@ -61,6 +65,12 @@ void config_case_at(const config_system *cs, size_t i, double *release_altitude_
  * Returns the count, or -1 with err. */
 int config_parse_list(units *u, const char *text, chute_dimension dim, double min,
                       double max, double *out, size_t cap, char *err, size_t errlen);
+
+/* Whether a release altitude and a height of release above the landing zone
+ * describe a landing zone on Earth: the height positive, the landing zone
+ * not below CONFIG_LOWEST_LAND_M.  Returns 0, or -1 with the reason. */
+int config_check_landing(double release_altitude_m, double height_above_ground_m, char *err,
+                         size_t errlen);
 
 /* Print an INI template for a section from its parameter table. */
 void config_describe(FILE *out, const char *section, const char *summary,

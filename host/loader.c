@@ -1,16 +1,28 @@
+/* _GNU_SOURCE: dladdr1 (RTLD_DL_SYMENT, RTLD_DL_LINKMAP), dlinfo and
+ * dl_iterate_phdr, with which a plugin's entry symbol and the pointers it
+ * holds are checked against the object that holds them before any is
+ * followed. */
+#define _GNU_SOURCE
+
 #include "loader.h"
 
 #include "builtin.h"
+#include "config.h"
 #include "suggest.h"
 
 #include <dirent.h>
 #include <dlfcn.h>
+#include <elf.h>
 #include <errno.h>
+#include <fcntl.h>
+#include <link.h>
 #include <math.h>
 #include <stdalign.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #ifndef CHUTEPERF_PLUGIN_DIR
@@ -21,6 +33,26 @@
 #endif
 
 #define MAX_PARAMS 256
+#define MAX_CHOICES 256
+/* Far above what any parameter table fills (256 lists of 264 bytes): a
+ * config_size beyond it is garbage, not a struct. */
+#define MAX_CONFIG_SIZE (1u << 20)
+/* Loadable segments of one object; a real one has four or five. */
+#define MAX_SEGMENTS 32
+
+#define ENTRY_SYMBOL "chute_plugin_entry_v1"
+
+/* Reading a hostile plugin's bytes under AddressSanitizer: the bytes are
+ * mapped (checked against the segments first) but may be a global's redzone,
+ * which is not an error of the host. */
+#if defined(__has_attribute)
+#if __has_attribute(no_sanitize_address)
+#define NO_ASAN __attribute__((no_sanitize_address))
+#endif
+#endif
+#ifndef NO_ASAN
+#define NO_ASAN
+#endif
 
 typedef struct loaded {
     char id[72];
@@ -188,6 +220,237 @@ const char *loader_dir(const loader *ld, size_t i)
     return i < ld->n_dirs ? ld->dirs[i] : NULL;
 }
 
+/* ---- Text that reaches the terminal or JSON ------------------------------ */
+
+/* Why text is not fit to print: a control character (C0, DEL, C1), a
+ * bidirectional or line-separator format character (they reorder or break
+ * what the terminal shows), or invalid UTF-8 (overlong, surrogate, beyond
+ * U+10FFFF, truncated).  NULL when it is fit; else the reason, in buf. */
+static const char *text_problem(const char *text, char *buf, size_t len)
+{
+    const unsigned char *s = (const unsigned char *)text;
+    for (size_t i = 0; s[i];) {
+        unsigned c = s[i];
+        if (c < 0x20 || c == 0x7f) {
+            snprintf(buf, len, "has a control character (0x%02x) at byte %zu", c, i);
+            return buf;
+        }
+        if (c < 0x80) {
+            i++;
+            continue;
+        }
+        size_t n;
+        unsigned cp, min;
+        if (c >= 0xc2 && c <= 0xdf)
+            n = 1, cp = c & 0x1f, min = 0x80;
+        else if (c >= 0xe0 && c <= 0xef)
+            n = 2, cp = c & 0x0f, min = 0x800;
+        else if (c >= 0xf0 && c <= 0xf4)
+            n = 3, cp = c & 0x07, min = 0x10000;
+        else
+            goto invalid;
+        /* A NUL ends the loop here too: it is not a continuation byte. */
+        for (size_t k = 1; k <= n; k++) {
+            if ((s[i + k] & 0xc0) != 0x80)
+                goto invalid;
+            cp = cp << 6 | (s[i + k] & 0x3f);
+        }
+        if (cp < min || cp > 0x10ffff || (cp >= 0xd800 && cp <= 0xdfff))
+            goto invalid;
+        if (cp <= 0x9f) {
+            snprintf(buf, len, "has a control character (U+%04X) at byte %zu", cp, i);
+            return buf;
+        }
+        if ((cp >= 0x202a && cp <= 0x202e) || (cp >= 0x2066 && cp <= 0x2069) || cp == 0x200e ||
+            cp == 0x200f || cp == 0x2028 || cp == 0x2029) {
+            snprintf(buf, len, "has a format character (U+%04X) at byte %zu", cp, i);
+            return buf;
+        }
+        i += n + 1;
+        continue;
+    invalid:
+        snprintf(buf, len, "is not valid UTF-8 at byte %zu (0x%02x)", i, c);
+        return buf;
+    }
+    return NULL;
+}
+
+/* s quoted into a message: at most 40 bytes, anything but printable ASCII
+ * as \xNN, so that a refused string cannot reach the terminal raw. */
+static const char *show(char *buf, size_t len, const char *s)
+{
+    size_t o = 0, i = 0;
+    for (; s[i] && i < 40 && o + 5 < len; i++) {
+        unsigned char c = (unsigned char)s[i];
+        if (c >= 0x20 && c < 0x7f) {
+            buf[o++] = (char)c;
+        } else {
+            snprintf(buf + o, len - o, "\\x%02x", c);
+            o += 4;
+        }
+    }
+    if (s[i] && o + 4 < len) {
+        memcpy(buf + o, "...", 3);
+        o += 3;
+    }
+    buf[o] = '\0';
+    return buf;
+}
+
+/* Replaces, in place, what text_problem would refuse by '?': for messages
+ * that quote what a plugin file made dlopen say (a symbol name, a
+ * dependency's path). */
+static void clean_text(char *s)
+{
+    char why[8];
+    for (size_t i = 0; s[i]; i++) {
+        unsigned char c = (unsigned char)s[i];
+        if (c >= 0x20 && c < 0x7f)
+            continue;
+        /* Test the one character at i: copy it, at most 4 bytes. */
+        char one[5] = {0};
+        size_t n = c >= 0xf0 ? 4 : c >= 0xe0 ? 3 : c >= 0xc0 ? 2 : 1;
+        size_t k = 0;
+        while (k < n && s[i + k]) {
+            one[k] = s[i + k];
+            k++;
+        }
+        if (k == n && !text_problem(one, why, sizeof why))
+            i += n - 1;
+        else
+            s[i] = '?';
+    }
+}
+
+/* ---- Where a plugin's pointers may point -------------------------------- */
+
+typedef struct segment {
+    uintptr_t start, end;
+    int readable, executable;
+} segment;
+
+/* The loadable segments of one dlopen()ed object, as mapped. */
+typedef struct objmap {
+    segment seg[MAX_SEGMENTS];
+    size_t n;
+} objmap;
+
+struct phdr_search {
+    uintptr_t base;
+    const char *name;
+    objmap *map;
+    int found, too_many;
+};
+
+static int phdr_cb(struct dl_phdr_info *info, size_t size, void *data)
+{
+    (void)size;
+    struct phdr_search *s = data;
+    if ((uintptr_t)info->dlpi_addr != s->base || !info->dlpi_name ||
+        strcmp(info->dlpi_name, s->name) != 0)
+        return 0;
+    s->found = 1;
+    for (size_t i = 0; i < info->dlpi_phnum; i++) {
+        const ElfW(Phdr) *ph = &info->dlpi_phdr[i];
+        if (ph->p_type != PT_LOAD || ph->p_memsz == 0)
+            continue;
+        if (s->map->n == MAX_SEGMENTS) {
+            s->too_many = 1;
+            break;
+        }
+        uintptr_t start = s->base + (uintptr_t)ph->p_vaddr;
+        uintptr_t end = start + (uintptr_t)ph->p_memsz;
+        if (end < start)
+            continue;
+        segment *g = &s->map->seg[s->map->n++];
+        g->start = start;
+        g->end = end;
+        g->readable = (ph->p_flags & PF_R) != 0;
+        g->executable = (ph->p_flags & PF_X) != 0;
+    }
+    return 1;
+}
+
+/* The segments of the object `lm` (matched by its load address and name). */
+static int object_map(const struct link_map *lm, objmap *m)
+{
+    struct phdr_search s = {(uintptr_t)lm->l_addr, lm->l_name ? lm->l_name : "", m, 0, 0};
+    m->n = 0;
+    dl_iterate_phdr(phdr_cb, &s);
+    return s.found && !s.too_many && m->n > 0 ? 0 : -1;
+}
+
+/* The segment of m that holds all of [addr, addr + len), readable (or
+ * executable when exec), or NULL. */
+static const segment *segment_of(const objmap *m, uintptr_t addr, size_t len, int exec)
+{
+    for (size_t i = 0; i < m->n; i++) {
+        const segment *g = &m->seg[i];
+        if ((exec ? g->executable : g->readable) && addr >= g->start && addr < g->end &&
+            len <= g->end - addr)
+            return g;
+    }
+    return NULL;
+}
+
+/* Why [ptr, ptr + len) may not be read as an object of that alignment: it
+ * must lie in a readable segment of m, aligned.  NULL when it may; always
+ * for m NULL, memory the host holds itself. */
+static const char *region_problem(const objmap *m, const void *ptr, size_t len, size_t align)
+{
+    if (!m)
+        return NULL;
+    uintptr_t a = (uintptr_t)ptr;
+    if (!segment_of(m, a, len, 0))
+        return "points outside the plugin's mapped segments";
+    if (a % align != 0)
+        return "is misaligned";
+    return NULL;
+}
+
+/* Volatile, and not instrumented: the bytes may be another global's redzone
+ * under AddressSanitizer, and the loop must not become a memchr that reads
+ * the whole segment. */
+NO_ASAN static int has_nul(const char *s, size_t n)
+{
+    const volatile unsigned char *c = (const volatile unsigned char *)s;
+    for (size_t i = 0; i < n; i++)
+        if (c[i] == 0)
+            return 1;
+    return 0;
+}
+
+/* Why the string s cannot be read (NULL when it can): it must start in a
+ * readable segment of m and end with a NUL in that segment. */
+static const char *string_problem(const objmap *m, const char *s)
+{
+    if (!s)
+        return "is NULL";
+    if (!m)
+        return NULL;
+    const segment *g = segment_of(m, (uintptr_t)s, 1, 0);
+    if (!g)
+        return "points outside the plugin's mapped segments";
+    if (!has_nul(s, g->end - (uintptr_t)s))
+        return "runs to the end of its segment without a terminating NUL";
+    return NULL;
+}
+
+/* Why a callback cannot be called (NULL when it can): it must point into an
+ * executable segment of m. */
+static const char *code_problem(const objmap *m, uintptr_t fn)
+{
+    if (!m)
+        return NULL;
+    if (segment_of(m, fn, 1, 1))
+        return NULL;
+    if (segment_of(m, fn, 1, 0))
+        return "points at data, not code";
+    return "points outside the plugin's mapped segments";
+}
+
+/* ---- The checks ---------------------------------------------------------- */
+
 static int check_header(const chute_abi_header *h, size_t min_size, const char *what,
                         const char *structure, char *err, size_t errlen)
 {
@@ -223,8 +486,9 @@ static const char *field_type(chute_param_kind kind)
     return kind == CHUTE_PARAM_REAL ? "double" : kind == CHUTE_PARAM_LIST ? "chute_list" : "int";
 }
 
-static int check_param(const chute_plugin *p, const chute_param *q, const char *what,
-                       char *err, size_t errlen)
+/* q->key has been checked; everything else of q is checked here. */
+static int check_param(const chute_plugin *p, const chute_param *q, const objmap *m,
+                       const char *what, char *err, size_t errlen)
 {
 #define BAD(...)                                                              \
     do {                                                                      \
@@ -233,8 +497,16 @@ static int check_param(const chute_plugin *p, const chute_param *q, const char *
             snprintf(err + n_, errlen - (size_t)n_, __VA_ARGS__);             \
         return -1;                                                            \
     } while (0)
-    if (!q->help || !*q->help)
+    char why[96], shown[200];
+    const char *bad;
+    if (!q->help)
         BAD("no help text");
+    if ((bad = string_problem(m, q->help)))
+        BAD("its help text (%p) %s", (const void *)q->help, bad);
+    if (!*q->help)
+        BAD("no help text");
+    if ((bad = text_problem(q->help, why, sizeof why)))
+        BAD("its help text %s", bad);
     if ((unsigned)q->kind >= CHUTE_PARAM_KIND_COUNT_)
         BAD("unknown kind %d", (int)q->kind);
     if ((unsigned)q->dim >= CHUTE_DIM_COUNT_)
@@ -257,17 +529,36 @@ static int check_param(const chute_plugin *p, const chute_param *q, const char *
         if (q->kind == CHUTE_PARAM_INT && (q->min < -1e9 || q->max > 1e9))
             BAD("range [%g, %g] does not fit an int", q->min, q->max);
     }
-    if (q->kind == CHUTE_PARAM_ENUM) {
-        if (!q->choices || !q->choices[0])
-            BAD("an enumeration without choices");
+    /* Choices are read only for an enumeration, but a pointer the table
+     * holds is checked whatever its kind. */
+    if (q->kind == CHUTE_PARAM_ENUM && !q->choices)
+        BAD("an enumeration without choices");
+    if (q->choices) {
         int n = 0;
-        while (q->choices[n]) {
-            if (!loader_valid_id(q->choices[n]))
-                BAD("choice '%s' is not [a-z0-9_]+", q->choices[n]);
-            n++;
+        for (;; n++) {
+            const char *const *slot = (const char *const *)((uintptr_t)q->choices +
+                                                           (uintptr_t)n * sizeof *slot);
+            if ((bad = region_problem(m, slot, sizeof *slot, alignof(const char *)))) {
+                if (n == 0)
+                    BAD("its choices array (%p) %s", (const void *)q->choices, bad);
+                BAD("its choices array runs outside the plugin's mapped segments after %d "
+                    "choices (is its NULL missing?)", n);
+            }
+            const char *c = *slot;
+            if (!c)
+                break;
+            if (n == MAX_CHOICES)
+                BAD("more than %d choices (is the list's NULL missing?)", MAX_CHOICES);
+            if ((bad = string_problem(m, c)))
+                BAD("choice %d (%p) %s", n + 1, (const void *)c, bad);
+            if (!loader_valid_id(c))
+                BAD("choice '%s' is not [a-z0-9_]+", show(shown, sizeof shown, c));
         }
-        if (q->need == CHUTE_PARAM_DEFAULT &&
-            !(q->default_value >= 0 && q->default_value < n && q->default_value == floor(q->default_value)))
+        if (q->kind == CHUTE_PARAM_ENUM && n == 0)
+            BAD("an enumeration without choices");
+        if (q->kind == CHUTE_PARAM_ENUM && q->need == CHUTE_PARAM_DEFAULT &&
+            !(q->default_value >= 0 && q->default_value < n &&
+              q->default_value == floor(q->default_value)))
             BAD("default %g is not one of its %d choices", q->default_value, n);
     }
     if (q->kind == CHUTE_PARAM_BOOL && q->need == CHUTE_PARAM_DEFAULT &&
@@ -281,16 +572,46 @@ static int check_param(const chute_plugin *p, const chute_param *q, const char *
 #undef BAD
 }
 
-int loader_check_plugin(const chute_plugin *p, const char *what, char *err, size_t errlen)
+/* The struct's fields (header checked, hdr.size bytes readable).  m: the
+ * plugin's segments, every pointer checked against them before it is
+ * followed; NULL for a struct of the host's own. */
+static int check_plugin(const chute_plugin *p, const objmap *m, const char *what, char *err,
+                        size_t errlen)
 {
-    if (check_header(&p->hdr, sizeof(chute_plugin), what, "plugin struct", err, errlen) != 0)
-        return -1;
-    if (!p->id || !loader_valid_id(p->id)) {
-        snprintf(err, errlen, "%s: its id '%s' is not [a-z0-9_]+", what, p->id ? p->id : "(null)");
+    char why[96], shown[200];
+    const char *bad;
+    if (!p->id) {
+        snprintf(err, errlen, "%s: no id", what);
         return -1;
     }
-    if (!p->summary || !*p->summary) {
+    if ((bad = string_problem(m, p->id))) {
+        snprintf(err, errlen, "%s: its id (%p) %s", what, (const void *)p->id, bad);
+        return -1;
+    }
+    if (!loader_valid_id(p->id)) {
+        snprintf(err, errlen, "%s: its id '%s' is not [a-z0-9_]+", what,
+                 show(shown, sizeof shown, p->id));
+        return -1;
+    }
+    if (config_host_table(p->id)) {
+        snprintf(err, errlen, "%s: the id '%s' is the name of a host section; choose another",
+                 what, p->id);
+        return -1;
+    }
+    if (!p->summary) {
         snprintf(err, errlen, "%s: no summary", what);
+        return -1;
+    }
+    if ((bad = string_problem(m, p->summary))) {
+        snprintf(err, errlen, "%s: its summary (%p) %s", what, (const void *)p->summary, bad);
+        return -1;
+    }
+    if (!*p->summary) {
+        snprintf(err, errlen, "%s: no summary", what);
+        return -1;
+    }
+    if ((bad = text_problem(p->summary, why, sizeof why))) {
+        snprintf(err, errlen, "%s: its summary %s", what, bad);
         return -1;
     }
     const char *missing = !p->create ? "create" : !p->run ? "run" : !p->destroy ? "destroy" : NULL;
@@ -298,20 +619,57 @@ int loader_check_plugin(const chute_plugin *p, const char *what, char *err, size
         snprintf(err, errlen, "%s: missing mandatory callback '%s'", what, missing);
         return -1;
     }
+    const struct {
+        const char *name;
+        uintptr_t addr;
+    } callbacks[] = {{"create", (uintptr_t)p->create},
+                     {"run", (uintptr_t)p->run},
+                     {"destroy", (uintptr_t)p->destroy}};
+    for (size_t i = 0; i < sizeof callbacks / sizeof callbacks[0]; i++)
+        if ((bad = code_problem(m, callbacks[i].addr))) {
+            snprintf(err, errlen, "%s: its callback '%s' (%#jx) %s", what, callbacks[i].name,
+                     (uintmax_t)callbacks[i].addr, bad);
+            return -1;
+        }
+    if (p->config_size > MAX_CONFIG_SIZE) {
+        snprintf(err, errlen, "%s: its config_size %zu is more than the %u bytes a config may have",
+                 what, p->config_size, MAX_CONFIG_SIZE);
+        return -1;
+    }
     if (!p->params) {
         snprintf(err, errlen, "%s: no parameter table (an empty one is just CHUTE_PARAM_END)",
                  what);
         return -1;
     }
-    size_t n = 0;
-    for (const chute_param *q = p->params; q->key; q++, n++) {
+    for (size_t n = 0;; n++) {
+        /* Integer arithmetic: the table's address is not trusted yet. */
+        const chute_param *q =
+            (const chute_param *)((uintptr_t)p->params + (uintptr_t)n * sizeof *q);
+        if ((bad = region_problem(m, q, sizeof *q, alignof(chute_param)))) {
+            if (n == 0)
+                snprintf(err, errlen, "%s: its parameter table (%p) %s", what,
+                         (const void *)p->params, bad);
+            else
+                snprintf(err, errlen,
+                         "%s: its parameter table runs outside the plugin's mapped segments "
+                         "after %zu entries (is the table's end missing?)", what, n);
+            return -1;
+        }
+        if (!q->key)
+            break;
         if (n == MAX_PARAMS) {
             snprintf(err, errlen, "%s: more than %d parameters (is the table's end missing?)",
                      what, MAX_PARAMS);
             return -1;
         }
+        if ((bad = string_problem(m, q->key))) {
+            snprintf(err, errlen, "%s: parameter %zu: its key (%p) %s", what, n + 1,
+                     (const void *)q->key, bad);
+            return -1;
+        }
         if (!loader_valid_id(q->key)) {
-            snprintf(err, errlen, "%s: parameter key '%s' is not [a-z0-9_]+", what, q->key);
+            snprintf(err, errlen, "%s: parameter key '%s' is not [a-z0-9_]+", what,
+                     show(shown, sizeof shown, q->key));
             return -1;
         }
         for (const chute_param *r = p->params; r != q; r++)
@@ -319,16 +677,290 @@ int loader_check_plugin(const chute_plugin *p, const char *what, char *err, size
                 snprintf(err, errlen, "%s: duplicate parameter key '%s'", what, q->key);
                 return -1;
             }
-        if (check_param(p, q, what, err, errlen) != 0)
+        if (check_param(p, q, m, what, err, errlen) != 0)
             return -1;
     }
     return 0;
 }
 
+int loader_check_plugin(const chute_plugin *p, const char *what, char *err, size_t errlen)
+{
+    if (check_header(&p->hdr, sizeof(chute_plugin), what, "plugin struct", err, errlen) != 0)
+        return -1;
+    return check_plugin(p, NULL, what, err, errlen);
+}
+
+/* The entry symbol at addr (from dlsym on the object lm): defined by that
+ * object itself, a data object at least min_size bytes (its ELF size in
+ * *size), aligned, and inside a readable segment of m.  Nothing at addr is
+ * read here. */
+static int check_entry_symbol(const void *addr, const char *name, const struct link_map *lm,
+                              const objmap *m, size_t min_size, size_t align, size_t *size,
+                              const char *what, char *err, size_t errlen)
+{
+    Dl_info info;
+    struct link_map *owner = NULL;
+    if (!dladdr1(addr, &info, (void **)&owner, RTLD_DL_LINKMAP) || !owner) {
+        snprintf(err, errlen, "%s: its entry symbol '%s' (%p) is not inside any loaded object",
+                 what, name, addr);
+        return -1;
+    }
+    if (owner != lm) {
+        /* The main program's link map has an empty name. */
+        char other[1024] = "the program";
+        if (owner->l_name && *owner->l_name) {
+            snprintf(other, sizeof other, "'%s'", owner->l_name);
+            clean_text(other);
+        }
+        snprintf(err, errlen, "%s: its entry symbol '%s' is defined in %s, not in the plugin",
+                 what, name, other);
+        return -1;
+    }
+    const ElfW(Sym) *sym = NULL;
+    if (!dladdr1(addr, &info, (void **)&sym, RTLD_DL_SYMENT) || !sym) {
+        snprintf(err, errlen, "%s: its entry symbol '%s' has no entry in its symbol table", what,
+                 name);
+        return -1;
+    }
+    if (info.dli_saddr != addr) {
+        snprintf(err, errlen, "%s: its entry symbol '%s' lies inside another symbol", what, name);
+        return -1;
+    }
+    /* ELF32_ST_TYPE and ELF64_ST_TYPE are the same: the low four bits. */
+    unsigned type = ELF64_ST_TYPE(sym->st_info);
+    if (type != STT_OBJECT) {
+        if (type == STT_FUNC)
+            snprintf(err, errlen, "%s: its entry symbol '%s' is a function, not a data object",
+                     what, name);
+        else
+            snprintf(err, errlen,
+                     "%s: its entry symbol '%s' is not a data object (ELF symbol type %u)", what,
+                     name, type);
+        return -1;
+    }
+    *size = (size_t)sym->st_size;
+    if (*size < min_size) {
+        snprintf(err, errlen, "%s: its entry symbol '%s' is %zu bytes, smaller than a plugin header",
+                 what, name, *size);
+        return -1;
+    }
+    if ((uintptr_t)addr % align != 0) {
+        snprintf(err, errlen, "%s: its entry symbol '%s' (%p) is misaligned", what, name, addr);
+        return -1;
+    }
+    if (region_problem(m, addr, *size, 1)) {
+        snprintf(err, errlen,
+                 "%s: its entry symbol '%s' lies outside the plugin's readable segments", what,
+                 name);
+        return -1;
+    }
+    return 0;
+}
+
+/* ---- Files and directories ----------------------------------------------- */
+
 static const char *base_name(const char *path)
 {
     const char *slash = strrchr(path, '/');
     return slash ? slash + 1 : path;
+}
+
+static const char *file_type(mode_t mode)
+{
+    return S_ISDIR(mode)    ? "a directory"
+           : S_ISFIFO(mode) ? "a FIFO"
+           : S_ISCHR(mode)  ? "a character device"
+           : S_ISBLK(mode)  ? "a block device"
+           : S_ISSOCK(mode) ? "a socket"
+                            : "not a file";
+}
+
+/* Why st lets a user other than root or us replace what it is or holds (as
+ * ssh distrusts such key files), into why; 0 when it does not.  A directory
+ * with the sticky bit may be writable by others: they cannot replace files
+ * they do not own. */
+static int distrust(const struct stat *st, int dir, char *why, size_t len)
+{
+    uid_t me = geteuid();
+    if (st->st_uid != 0 && st->st_uid != me) {
+        snprintf(why, len, "owned by uid %ju, neither root nor the effective user (uid %ju)",
+                 (uintmax_t)st->st_uid, (uintmax_t)me);
+        return 1;
+    }
+    mode_t w = st->st_mode & (S_IWGRP | S_IWOTH);
+    if (w && !(dir && (st->st_mode & S_ISVTX))) {
+        snprintf(why, len, "writable by %s%s (mode %04o)",
+                 w == (S_IWGRP | S_IWOTH) ? "group and others" : w == S_IWGRP ? "group" : "others",
+                 dir ? " without the sticky bit" : "", (unsigned)(st->st_mode & 07777));
+        return 1;
+    }
+    return 0;
+}
+
+/* A search directory: 0 to search it, 1 to pass it over silently (it does
+ * not exist), -1 to pass it over with the reason in why. */
+static int check_dir(const char *dir, char *why, size_t len)
+{
+    struct stat st;
+    char how[160];
+    if (stat(dir, &st) != 0) {
+        if (errno == ENOENT || errno == ENOTDIR)
+            return 1;
+        snprintf(why, len, "plugin directory '%s': %s", dir, strerror(errno));
+        return -1;
+    }
+    if (!S_ISDIR(st.st_mode)) {
+        snprintf(why, len, "plugin directory '%s' is not a directory", dir);
+        return -1;
+    }
+    if (distrust(&st, 1, how, sizeof how)) {
+        snprintf(why, len, "plugin directory '%s' is not trusted: %s", dir, how);
+        return -1;
+    }
+    return 0;
+}
+
+/* The directory part of path ("." for none), into buf. */
+static void dir_name(const char *path, char *buf, size_t len)
+{
+    const char *slash = strrchr(path, '/');
+    if (!slash)
+        snprintf(buf, len, ".");
+    else if (slash == path)
+        snprintf(buf, len, "/");
+    else
+        snprintf(buf, len, "%.*s", (int)(slash - path), path);
+}
+
+/* A directory that holds a plugin: 0 trusted, else -1 with why. */
+static int check_parent(const char *path, const char *dir, char *why, size_t len)
+{
+    struct stat st;
+    char how[160];
+    if (stat(dir, &st) != 0) {
+        snprintf(why, len, "cannot load '%s': its directory '%s': %s", path, dir,
+                 strerror(errno));
+        return -1;
+    }
+    if (distrust(&st, 1, how, sizeof how)) {
+        snprintf(why, len, "'%s' is not trusted: its directory '%s' is %s", path, dir, how);
+        return -1;
+    }
+    return 0;
+}
+
+/* A plugin file before it is opened: 0 when it is a regular file that no one
+ * but root or us can replace (see loader.h), with its stat in *st; 1 when it
+ * does not exist; -1 otherwise.  why says which in a message either way. */
+static int check_file(const char *path, struct stat *st, char *why, size_t len)
+{
+    char how[160], dir[4200];
+    if (stat(path, st) != 0) {
+        int e = errno;
+        snprintf(why, len, "cannot load '%s': %s", path, strerror(e));
+        return e == ENOENT || e == ENOTDIR ? 1 : -1;
+    }
+    /* Opening a FIFO blocks, a device may act on open: stat first. */
+    if (!S_ISREG(st->st_mode)) {
+        snprintf(why, len, "'%s' is not a regular file but %s", path, file_type(st->st_mode));
+        return -1;
+    }
+    if (distrust(st, 0, how, sizeof how)) {
+        snprintf(why, len, "'%s' is not trusted: it is %s", path, how);
+        return -1;
+    }
+    dir_name(path, dir, sizeof dir);
+    if (check_parent(path, dir, why, len) != 0)
+        return -1;
+    /* Through a symbolic link, the directory that really holds it. */
+    char real[4096], real_dir[4200];
+    if (!realpath(path, real)) {
+        snprintf(why, len, "cannot load '%s': %s", path, strerror(errno));
+        return -1;
+    }
+    dir_name(real, real_dir, sizeof real_dir);
+    if (strcmp(real_dir, dir) != 0 && check_parent(path, real_dir, why, len) != 0)
+        return -1;
+    return 0;
+}
+
+/* ---- Loading --------------------------------------------------------------- */
+
+/* The other majors' entry symbols, for a precise refusal. */
+static void other_major(void *h, const struct link_map *lm, const objmap *m, const char *what,
+                        char *err, size_t errlen)
+{
+    char sym[64], ignored[256];
+    for (int major = 2; major < 10; major++) {
+        snprintf(sym, sizeof sym, "chute_plugin_entry_v%d", major);
+        dlerror();
+        const chute_abi_header *other = dlsym(h, sym);
+        if (!other || dlerror())
+            continue;
+        size_t size;
+        /* Its minor is read only from a header that can be read. */
+        if (check_entry_symbol(other, sym, lm, m, sizeof *other, alignof(chute_abi_header), &size,
+                               what, ignored, sizeof ignored) == 0)
+            snprintf(err, errlen, "%s needs plugin ABI %d.%u; this host provides %d.%d", what,
+                     major, other->minor, CHUTE_ABI_MAJOR, CHUTE_ABI_MINOR);
+        else
+            snprintf(err, errlen, "%s needs plugin ABI %d (it exports '%s'); this host "
+                                  "provides %d.%d", what, major, sym, CHUTE_ABI_MAJOR,
+                     CHUTE_ABI_MINOR);
+        return;
+    }
+    snprintf(err, errlen, "%s is not a chuteperf plugin: no symbol '" ENTRY_SYMBOL "'", what);
+}
+
+/* dlopen()s path (checked by the caller) and checks its entry: 0 with the
+ * handle and entry, or -1 with err (nothing left loaded). */
+static int load_checked(const char *path, const char *what, void **handle,
+                        const chute_plugin **out, char *err, size_t errlen)
+{
+    void *h = dlopen(path, RTLD_NOW | RTLD_LOCAL);
+    if (!h) {
+        const char *e = dlerror();
+        char msg[1024];
+        snprintf(msg, sizeof msg, "%s", e ? e : "unknown error");
+        clean_text(msg);
+        snprintf(err, errlen, "cannot load %s: %s", what, msg);
+        return -1;
+    }
+    struct link_map *lm = NULL;
+    objmap m;
+    if (dlinfo(h, RTLD_DI_LINKMAP, &lm) != 0 || !lm || object_map(lm, &m) != 0) {
+        snprintf(err, errlen, "%s: cannot find the segments it is loaded in", what);
+        goto fail;
+    }
+    dlerror();
+    const chute_plugin *p = dlsym(h, ENTRY_SYMBOL);
+    const char *e = dlerror();
+    if (e || !p) {
+        other_major(h, lm, &m, what, err, errlen);
+        goto fail;
+    }
+    size_t size;
+    if (check_entry_symbol(p, ENTRY_SYMBOL, lm, &m, sizeof(chute_abi_header),
+                           alignof(chute_plugin), &size, what, err, errlen) != 0)
+        goto fail;
+    if (check_header(&p->hdr, sizeof(chute_plugin), what, "plugin struct", err, errlen) != 0)
+        goto fail;
+    /* Only now is the rest of the struct read: as far as its header says,
+     * and no further than its symbol reaches. */
+    if (size < p->hdr.size) {
+        snprintf(err, errlen,
+                 "%s: its entry symbol '" ENTRY_SYMBOL "' is %zu bytes, smaller than the %u its "
+                 "header declares", what, size, p->hdr.size);
+        goto fail;
+    }
+    if (check_plugin(p, &m, what, err, errlen) != 0)
+        goto fail;
+    *handle = h;
+    *out = p;
+    return 0;
+fail:
+    dlclose(h);
+    return -1;
 }
 
 int loader_open_file(loader *ld, const char *path, const chute_plugin **out, char *err,
@@ -347,47 +979,47 @@ int loader_open_file(loader *ld, const char *path, const chute_plugin **out, cha
         snprintf(err, errlen, "%s: a plugin file ends in .so", what);
         return -1;
     }
-    void *h = dlopen(path, RTLD_NOW | RTLD_LOCAL);
-    if (!h) {
-        const char *e = dlerror();
-        snprintf(err, errlen, "cannot load %s: %s", what, e ? e : "unknown error");
+    /* Ids no plugin may have are refused by the file's name, before any of
+     * its code (constructors) runs. */
+    char name_id[72] = "";
+    if (len - 3 < sizeof name_id)
+        snprintf(name_id, sizeof name_id, "%.*s", (int)(len - 3), file);
+    if (loader_valid_id(name_id) && find_builtin(name_id)) {
+        snprintf(err, errlen, "%s: the id '%s' is a built-in stage's; choose another", what,
+                 name_id);
         return -1;
     }
-    dlerror();
-    const chute_plugin *p = dlsym(h, "chute_plugin_entry_v1");
-    const char *e = dlerror();
-    if (e || !p) {
-        /* A plugin of another major exports another name: say which. */
-        char sym[64];
-        for (int major = 2; major < 10; major++) {
-            snprintf(sym, sizeof sym, "chute_plugin_entry_v%d", major);
-            dlerror();
-            const chute_abi_header *other = dlsym(h, sym);
-            if (other && !dlerror()) {
-                snprintf(err, errlen, "%s needs plugin ABI %d.%u; this host provides %d.%d", what,
-                         major, other->minor, CHUTE_ABI_MAJOR, CHUTE_ABI_MINOR);
-                dlclose(h);
-                return -1;
-            }
-        }
-        snprintf(err, errlen, "%s is not a chuteperf plugin: no symbol 'chute_plugin_entry_v1'",
-                 what);
-        dlclose(h);
+    if (loader_valid_id(name_id) && config_host_table(name_id)) {
+        snprintf(err, errlen, "%s: the id '%s' is the name of a host section; choose another",
+                 what, name_id);
         return -1;
     }
-    if (loader_check_plugin(p, what, err, errlen) != 0) {
-        dlclose(h);
+    struct stat st, fst;
+    if (check_file(path, &st, err, errlen) != 0)
+        return -1;
+    /* Non-blocking, in case it became a FIFO since the stat; then it must
+     * still be the file that was checked. */
+    int fd = open(path, O_RDONLY | O_NONBLOCK | O_NOCTTY | O_CLOEXEC);
+    if (fd < 0) {
+        snprintf(err, errlen, "cannot load %s: %s", what, strerror(errno));
         return -1;
     }
+    int same = fstat(fd, &fst) == 0 && S_ISREG(fst.st_mode) && fst.st_dev == st.st_dev &&
+               fst.st_ino == st.st_ino;
+    if (!same) {
+        close(fd);
+        snprintf(err, errlen, "%s changed while it was checked; not loading it", what);
+        return -1;
+    }
+    void *h = NULL;
+    const chute_plugin *p = NULL;
+    int rc = load_checked(path, what, &h, &p, err, errlen);
+    close(fd);
+    if (rc != 0)
+        return -1;
     if (strncmp(file, p->id, len - 3) != 0 || strlen(p->id) != len - 3) {
         snprintf(err, errlen, "%s declares the id '%s'; a plugin's id must match its file name",
                  what, p->id);
-        dlclose(h);
-        return -1;
-    }
-    if (find_builtin(p->id)) {
-        snprintf(err, errlen, "%s: the id '%s' is a built-in stage's; choose another", what,
-                 p->id);
         dlclose(h);
         return -1;
     }
@@ -440,11 +1072,27 @@ int loader_find(loader *ld, const char *id, const chute_plugin **out, char *err,
             *out = ld->items[i].p;
             return 0;
         }
+    /* The first directory with a usable <id>.so wins; one that is not a
+     * regular file, or not trusted, is passed over, and its reason is the
+     * error if no later directory has the id. */
+    char first[2048] = "";
     for (size_t i = 0; i < ld->n_dirs; i++) {
-        char path[4200];
+        char path[4200], why[2048];
+        struct stat st;
         snprintf(path, sizeof path, "%s/%s.so", ld->dirs[i], id);
-        if (access(path, F_OK) == 0)
+        int rc = check_file(path, &st, why, sizeof why);
+        if (rc == 0)
             return loader_open_file(ld, path, out, err, errlen);
+        if (rc < 0 && !first[0])
+            snprintf(first, sizeof first, "%s", why);
+    }
+    if (first[0]) {
+        snprintf(err, errlen, "%s", first);
+        return -1;
+    }
+    if (config_host_table(id)) {
+        snprintf(err, errlen, "'%s' is a host section, not a method", id);
+        return -1;
     }
     size_t n = (size_t)snprintf(err, errlen, "unknown method '%s': not built in, and no %s.so in",
                                 id, id);
@@ -456,16 +1104,38 @@ int loader_find(loader *ld, const char *id, const chute_plugin **out, char *err,
     return -1;
 }
 
-/* Calls fn(ctx, id, path) for each <id>.so in the search directories, the
- * first directory of an id only. */
-static void scan_dirs(loader *ld, void (*fn)(void *, const char *, const char *), void *ctx)
+/* ---- Scanning the search directories ------------------------------------- */
+
+static int by_name(const void *a, const void *b)
 {
-    char seen[256][72];
-    size_t n_seen = 0;
+    return strcmp(*(char *const *)a, *(char *const *)b);
+}
+
+/* Calls fn(ctx, dir, id, path, why) for each <id>.so of the search
+ * directories, in order, sorted by name within a directory: why NULL for a
+ * trusted regular file, else the reason it is passed over.  A directory that
+ * is passed over is reported with id NULL. */
+static void walk_dirs(loader *ld,
+                      void (*fn)(void *, size_t, const char *, const char *, const char *),
+                      void *ctx)
+{
     for (size_t i = 0; i < ld->n_dirs; i++) {
-        DIR *dir = opendir(ld->dirs[i]);
-        if (!dir)
+        char why[2048];
+        int rc = check_dir(ld->dirs[i], why, sizeof why);
+        if (rc > 0)
             continue;
+        if (rc < 0) {
+            fn(ctx, i, NULL, ld->dirs[i], why);
+            continue;
+        }
+        DIR *dir = opendir(ld->dirs[i]);
+        if (!dir) {
+            snprintf(why, sizeof why, "plugin directory '%s': %s", ld->dirs[i], strerror(errno));
+            fn(ctx, i, NULL, ld->dirs[i], why);
+            continue;
+        }
+        char **names = NULL;
+        size_t n = 0, cap = 0;
         struct dirent *de;
         while ((de = readdir(dir)) != NULL) {
             size_t len = strlen(de->d_name);
@@ -476,18 +1146,106 @@ static void scan_dirs(loader *ld, void (*fn)(void *, const char *, const char *)
             id[len - 3] = '\0';
             if (!loader_valid_id(id))
                 continue;
-            int dup = 0;
-            for (size_t k = 0; k < n_seen; k++)
-                dup |= strcmp(seen[k], id) == 0;
-            if (dup || n_seen == 256)
-                continue;
-            memcpy(seen[n_seen++], id, sizeof id);
-            char path[4200];
-            snprintf(path, sizeof path, "%s/%s", ld->dirs[i], de->d_name);
-            fn(ctx, id, path);
+            if (n == cap) {
+                size_t nc = cap ? 2 * cap : 16;
+                char **nn = realloc(names, nc * sizeof *nn);
+                if (!nn)
+                    break;
+                names = nn;
+                cap = nc;
+            }
+            if (!(names[n] = strdup(de->d_name)))
+                break;
+            n++;
         }
         closedir(dir);
+        if (n)
+            qsort(names, n, sizeof *names, by_name);
+        for (size_t k = 0; k < n; k++) {
+            char path[4200], id[72];
+            struct stat st;
+            snprintf(path, sizeof path, "%s/%s", ld->dirs[i], names[k]);
+            snprintf(id, sizeof id, "%.*s", (int)(strlen(names[k]) - 3), names[k]);
+            int frc = check_file(path, &st, why, sizeof why);
+            if (frc <= 0) /* > 0: gone since readdir */
+                fn(ctx, i, id, path, frc == 0 ? NULL : why);
+            free(names[k]);
+        }
+        free(names);
     }
+}
+
+struct winner {
+    char id[72];
+    char *path;
+};
+
+struct scan_ctx {
+    loader *ld;
+    void (*fn)(void *, const loader_entry *);
+    void *ctx;
+    struct winner *won;
+    size_t n_won, cap_won;
+};
+
+static void scan_cb(void *c, size_t dir, const char *id, const char *path, const char *why)
+{
+    struct scan_ctx *s = c;
+    loader_entry e = {LOADER_ENTRY_SKIPPED, id, NULL, path, NULL, why, dir};
+    if (!id) {
+        e.kind = LOADER_ENTRY_DIR_SKIPPED;
+        s->fn(s->ctx, &e);
+        return;
+    }
+    if (why) {
+        s->fn(s->ctx, &e);
+        return;
+    }
+    for (size_t k = 0; k < s->n_won; k++)
+        if (strcmp(s->won[k].id, id) == 0) {
+            e.kind = LOADER_ENTRY_SHADOWED;
+            e.winner = s->won[k].path;
+            s->fn(s->ctx, &e);
+            return;
+        }
+    if (s->n_won == s->cap_won) {
+        size_t cap = s->cap_won ? 2 * s->cap_won : 16;
+        struct winner *nw = realloc(s->won, cap * sizeof *nw);
+        if (nw) {
+            s->won = nw;
+            s->cap_won = cap;
+        }
+    }
+    char *copy = s->n_won < s->cap_won ? strdup(path) : NULL;
+    if (copy) {
+        snprintf(s->won[s->n_won].id, sizeof s->won[s->n_won].id, "%s", id);
+        s->won[s->n_won++].path = copy;
+    }
+    char err[2048];
+    const chute_plugin *p = NULL;
+    if (loader_open_file(s->ld, path, &p, err, sizeof err) != 0) {
+        e.kind = LOADER_ENTRY_REFUSED;
+        e.reason = err;
+    } else {
+        e.kind = LOADER_ENTRY_PLUGIN;
+        e.plugin = p;
+        e.reason = NULL;
+    }
+    s->fn(s->ctx, &e);
+}
+
+void loader_scan(loader *ld, void (*fn)(void *ctx, const loader_entry *e), void *ctx)
+{
+    for (size_t i = 0; i < N_BUILTINS; i++) {
+        loader_entry e = {LOADER_ENTRY_BUILTIN, builtins[i]->id, builtins[i], NULL, NULL, NULL,
+                          0};
+        fn(ctx, &e);
+    }
+    struct scan_ctx s = {ld, fn, ctx, NULL, 0, 0};
+    walk_dirs(ld, scan_cb, &s);
+    for (size_t k = 0; k < s.n_won; k++)
+        free(s.won[k].path);
+    free(s.won);
 }
 
 struct suggest_ctx {
@@ -496,10 +1254,13 @@ struct suggest_ctx {
     char buf[72];
 };
 
-static void suggest_cb(void *c, const char *id, const char *path)
+static void suggest_cb(void *c, size_t dir, const char *id, const char *path, const char *why)
 {
+    (void)dir;
     (void)path;
     struct suggest_ctx *s = c;
+    if (!id || why)
+        return;
     if (suggest_better(s->word, id, s->best) == id || strcmp(s->word, id) == 0) {
         snprintf(s->buf, sizeof s->buf, "%s", id);
         s->best = s->buf;
@@ -518,37 +1279,9 @@ const char *loader_suggest(loader *ld, const char *id)
         snprintf(s.buf, sizeof s.buf, "%s", s.best);
         s.best = s.buf;
     }
-    scan_dirs(ld, suggest_cb, &s);
+    walk_dirs(ld, suggest_cb, &s);
     if (!s.best)
         return NULL;
     snprintf(ld->suggestion, sizeof ld->suggestion, "%s", s.best);
     return ld->suggestion;
-}
-
-struct each_ctx {
-    loader *ld;
-    void (*fn)(void *, const char *, const chute_plugin *, const char *, const char *);
-    void *ctx;
-};
-
-static void each_cb(void *c, const char *id, const char *path)
-{
-    struct each_ctx *e = c;
-    const chute_plugin *p = NULL;
-    char err[1024];
-    if (loader_open_file(e->ld, path, &p, err, sizeof err) != 0)
-        e->fn(e->ctx, id, NULL, path, err);
-    else
-        e->fn(e->ctx, id, p, path, NULL);
-}
-
-void loader_each(loader *ld,
-                 void (*fn)(void *ctx, const char *id, const chute_plugin *p, const char *path,
-                            const char *error),
-                 void *ctx)
-{
-    for (size_t i = 0; i < N_BUILTINS; i++)
-        fn(ctx, builtins[i]->id, builtins[i], NULL, NULL);
-    struct each_ctx e = {ld, fn, ctx};
-    scan_dirs(ld, each_cb, &e);
 }

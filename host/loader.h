@@ -25,21 +25,38 @@ void loader_instance_created(loader *ld);
 void loader_instance_destroyed(loader *ld);
 
 /* The method with this id: a built-in stage, or <dir>/<id>.so from the first
- * search directory that has it.  Loaded once, then cached.  Returns 0, or -1
- * with the reason in err. */
+ * search directory that has it as a trusted regular file (see below).  A
+ * <id>.so that is not a regular file, or that is not trusted, is passed over
+ * for a later directory; when no directory has a usable one, the first
+ * such file's reason is the error.  An id equal to a host section's name
+ * (config_host_table) is refused.  Loaded once, then cached.  Returns 0, or
+ * -1 with the reason in err.
+ *
+ * Trusted: the file, and the directory holding it (both as named and after
+ * symbolic links are resolved), are owned by root or the effective user and
+ * are not writable by group or others; a directory with the sticky bit may
+ * be.  Anyone who can replace a plugin can run code in this process. */
 int loader_find(loader *ld, const char *id, const chute_plugin **out, char *err,
                 size_t errlen);
 
-/* Load one plugin file by path (the tests use it); `expect_id` NULL to take
- * the id from the file name. */
+/* Load one plugin file by path (the tests use it); its id is its file name
+ * without ".so".  The same checks as loader_find, before anything is
+ * loaded: a regular file, trusted, not named like a built-in stage or a host
+ * section.  Then its entry symbol must be a data object of this file at
+ * least as large as its header says, and every pointer in it (strings,
+ * parameter table, choices) must point into the file's own readable
+ * segments, strings terminated there, callbacks into its executable ones. */
 int loader_open_file(loader *ld, const char *path, const chute_plugin **out,
                      char *err, size_t errlen);
 
 /* 1 if id is a valid method id ([a-z0-9_]{1,64}). */
 int loader_valid_id(const char *id);
 
-/* Check a plugin's header, callbacks and parameter table.  `what` names it in
- * messages (a file name, or "built-in stage 'x'"). */
+/* Check a plugin's header, callbacks and parameter table, and that its id,
+ * summary and parameter strings are valid UTF-8 without control characters.
+ * `what` names it in messages (a file name, or "built-in stage 'x'").  No
+ * check of where its pointers point: for a struct the host itself holds
+ * (built-in stages); loader_open_file checks that for plugin files. */
 int loader_check_plugin(const chute_plugin *p, const char *what, char *err, size_t errlen);
 
 /* Search directories in order, for messages and `list`. */
@@ -50,12 +67,34 @@ const char *loader_dir(const loader *ld, size_t i);
 size_t loader_builtin_count(void);
 const chute_plugin *loader_builtin(size_t i);
 
-/* Calls fn for every method found: built-ins first, then each <id>.so of the
- * search directories (the first of an id wins).  A file that fails to load
- * is reported through fn with p NULL and the reason. */
-void loader_each(loader *ld, void (*fn)(void *ctx, const char *id, const chute_plugin *p,
-                                        const char *path, const char *error),
-                 void *ctx);
+/* What loader_scan found.  Every <id>.so of a search directory is reported
+ * once, in search order, the files of one directory sorted by name. */
+typedef enum loader_entry_kind {
+    LOADER_ENTRY_BUILTIN,     /* a built-in stage: `plugin` */
+    LOADER_ENTRY_PLUGIN,      /* `path` loaded and checked: loader_find gives it for `id` */
+    LOADER_ENTRY_REFUSED,     /* `path` has `id` but fails to load or check: `reason` */
+    LOADER_ENTRY_SHADOWED,    /* `path` is not looked at: `winner`, earlier, has the id */
+    LOADER_ENTRY_SKIPPED,     /* `path` is passed over: not a regular file, or not
+                                 trusted (`reason`); a later file may have the id */
+    LOADER_ENTRY_DIR_SKIPPED  /* the search directory `path` is not searched: not
+                                 trusted, or unreadable (`reason`); `id` NULL */
+} loader_entry_kind;
+
+typedef struct loader_entry {
+    loader_entry_kind kind;
+    const char *id;             /* the method id; NULL for DIR_SKIPPED */
+    const chute_plugin *plugin; /* BUILTIN and PLUGIN, else NULL */
+    const char *path;           /* the file (directory for DIR_SKIPPED); NULL for BUILTIN */
+    const char *winner;         /* SHADOWED: the file that has the id */
+    const char *reason;         /* REFUSED, SKIPPED, DIR_SKIPPED: why, a whole message */
+    size_t dir;                 /* index of the search directory (loader_dir); 0 for BUILTIN */
+} loader_entry;
+
+/* Calls fn for every built-in stage, then for every search directory that is
+ * skipped and every <id>.so found, loading the one of each id that
+ * loader_find would load.  The entry and its strings are valid during the
+ * call only. */
+void loader_scan(loader *ld, void (*fn)(void *ctx, const loader_entry *e), void *ctx);
 
 /* The closest known id to `id` (built-ins and plugin files), or NULL. */
 const char *loader_suggest(loader *ld, const char *id);

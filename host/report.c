@@ -1,6 +1,9 @@
 #include "report.h"
 
+#include "text.h"
+
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 #define KNOT_MS (1852.0 / 3600.0)
@@ -8,24 +11,150 @@
 #ifndef CHUTEPERF_VERSION
 #define CHUTEPERF_VERSION "0.0.0"
 #endif
-#define CHUTEPERF_VERSION_STRING CHUTEPERF_VERSION
 
+/* The lines of one case's warnings: up to two forces on each member. */
+enum { WARN_LINE = 320, WARN_LINES = REPORT_MAX_WARNED * 2 * MARGIN_MEMBERS };
+
+struct report {
+    FILE *out;
+    FILE *warn;
+    report_format fmt;
+    units_system us;
+    size_t n_systems;
+    /* The system being written */
+    const config_system *cs;
+    size_t n_cases;
+    double last_alt;     /* table: the block being written */
+    int neglected_f_s;   /* table: a computed case without F_s */
+    size_t warned, more; /* cases with a negative margin: warned of, and beyond */
+    size_t n_lines;      /* table: warning lines kept for the system's end */
+    char lines[WARN_LINES][WARN_LINE];
+};
+
+/* ---- Text ------------------------------------------------------------ */
+
+/* A CSV field, quoted where it holds a comma or a quote; control characters
+ * and bytes that are not UTF-8 become '?' (a line break included, so a row
+ * is always one line). */
 static void csv_string(FILE *out, const char *s)
 {
-    if (!strpbrk(s, ",\"\n\r")) {
-        fputs(s, out);
-        return;
+    int quote = strpbrk(s, ",\"") != NULL;
+    if (quote)
+        fputc('"', out);
+    const unsigned char *p = (const unsigned char *)s;
+    size_t avail = strlen(s);
+    while (*p) {
+        size_t n = text_utf8_length(p, avail);
+        if (n == 0 || text_is_control(text_utf8_code(p, n))) {
+            fputc('?', out);
+            n = 1;
+        } else {
+            if (*p == '"')
+                fputc('"', out);
+            fwrite(p, 1, n, out);
+        }
+        p += n;
+        avail -= n;
     }
+    if (quote)
+        fputc('"', out);
+}
+
+static void json_string(FILE *out, const char *s)
+{
     fputc('"', out);
-    for (; *s; s++) {
-        if (*s == '"')
-            fputc('"', out);
-        fputc(*s, out);
+    const unsigned char *p = (const unsigned char *)s;
+    size_t avail = strlen(s);
+    while (*p) {
+        size_t n = text_utf8_length(p, avail);
+        if (n == 0) {
+            fputs("\\ufffd", out); /* not UTF-8: the replacement character */
+            n = 1;
+        } else if (*p == '"' || *p == '\\') {
+            fprintf(out, "\\%c", *p);
+        } else if (text_is_control(text_utf8_code(p, n))) {
+            fprintf(out, "\\u%04lx", text_utf8_code(p, n)); /* C0, DEL and C1 */
+        } else {
+            fwrite(p, 1, n, out);
+        }
+        p += n;
+        avail -= n;
     }
     fputc('"', out);
 }
 
-void report_csv_header(FILE *out, units_system us)
+void report_case_name(char *buf, size_t len, units_system us, const report_case *c)
+{
+    if (us == UNITS_SI)
+        snprintf(buf, len, "%g m, %g m/s", c->release_altitude_m, c->v0_ms);
+    else
+        snprintf(buf, len, "%.0f ft, %.4g kt", c->release_altitude_m / 0.3048,
+                 c->v0_ms / KNOT_MS);
+}
+
+/* ---- Margin warnings ------------------------------------------------- */
+
+static void warn_line(report *r, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+
+#include <stdarg.h>
+static void warn_line(report *r, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    if (r->fmt == REPORT_TABLE) {
+        if (r->n_lines < WARN_LINES)
+            vsnprintf(r->lines[r->n_lines++], WARN_LINE, fmt, ap);
+    } else {
+        char line[WARN_LINE];
+        vsnprintf(line, sizeof line, fmt, ap);
+        fputs("chuteperf: ", r->warn);
+        text_fputs_clean(line, r->warn);
+        fputc('\n', r->warn);
+    }
+    va_end(ap);
+}
+
+/* A line per negative margin, for the first REPORT_MAX_WARNED cases of a
+ * system; the rest are counted (a sweep may have thousands; the margins
+ * themselves are all in the output). */
+static void warn_margins(report *r, const report_case *c)
+{
+    if (c->status != CHUTE_OK || !c->margin.negative)
+        return;
+    if (r->warned == REPORT_MAX_WARNED) {
+        r->more++;
+        return;
+    }
+    r->warned++;
+    double ff = units_out_factor(r->us, CHUTE_DIM_FORCE);
+    const char *uf = units_out_symbol(r->us, CHUTE_DIM_FORCE);
+    char name[96];
+    report_case_name(name, sizeof name, r->us, c);
+    for (int k = 0; k < MARGIN_MEMBERS; k++)
+        for (int which = 0; which < 2; which++) {
+            double ms = which ? c->margin.on_f_o[k] : c->margin.on_f_s[k];
+            if (!(ms < 0))
+                continue;
+            double f = which ? c->st.f_o_n : c->st.f_s_n;
+            warn_line(r,
+                      "warning: %s: case %s: %s %.0f %s x design factor %g exceeds the "
+                      "strength of the %s, %.0f %s (margin of safety %+.3f)",
+                      r->cs->path, name, which ? "F_o" : "F_s", f * ff, uf,
+                      c->margin.design_factor, margin_member_name(k),
+                      c->margin.strength_n[k] * ff, uf, ms);
+        }
+}
+
+static void warn_end(report *r)
+{
+    if (r->more)
+        warn_line(r, "warning: %s: %zu more cases with a negative margin of safety", r->cs->path,
+                  r->more);
+}
+
+/* ---- CSV ------------------------------------------------------------- */
+
+static void csv_header(FILE *out, units_system us)
 {
     const int si = us == UNITS_SI;
     fprintf(out,
@@ -53,90 +182,43 @@ static void csv_value(FILE *out, const chute_state *st, unsigned bit, double v, 
         fprintf(out, "%.10g", v * factor);
 }
 
-void report_csv_rows(FILE *out, units_system us, const config_system *cs,
-                     const report_case *cases, size_t n)
+static void csv_row(const report *r, const report_case *c)
 {
-    double fl = units_out_factor(us, CHUTE_DIM_LENGTH);
-    double fv = units_out_factor(us, CHUTE_DIM_SPEED);
-    double ff = units_out_factor(us, CHUTE_DIM_FORCE);
-    for (size_t i = 0; i < n; i++) {
-        const report_case *c = &cases[i];
-        const chute_state *st = &c->st;
-        csv_string(out, cs->name);
-        fprintf(out, ",%.10g,%.10g,%.10g", c->release_altitude_m * fl,
-                c->landing_altitude_m * fl, c->v0_ms * fv);
-        csv_value(out, st, CHUTE_HAVE_V_S, st->v_s_ms, fv);
-        csv_value(out, st, CHUTE_HAVE_V_E, st->v_e_ms, fv);
-        csv_value(out, st, CHUTE_HAVE_T_DT, st->t_dt_s, 1.0);
-        csv_value(out, st, CHUTE_HAVE_T_F, st->t_f_s, 1.0);
-        csv_value(out, st, CHUTE_HAVE_T_O, st->t_o_s, 1.0);
-        csv_value(out, st, CHUTE_HAVE_T_T, st->t_t_s, 1.0);
-        csv_value(out, st, CHUTE_HAVE_F_S, st->f_s_n, ff);
-        csv_value(out, st, CHUTE_HAVE_F_O, st->f_o_n, ff);
-        const margin_result *m = &c->margin;
-        int ok = c->status == CHUTE_OK;
-        csv_number(out, ok ? m->strength_n[MARGIN_LINES] * ff : NAN);
-        for (int k = 0; k < MARGIN_MEMBERS; k++) {
-            csv_number(out, ok ? m->on_f_s[k] : NAN);
-            csv_number(out, ok ? m->on_f_o[k] : NAN);
-        }
-        csv_number(out, m->design_factor);
-        csv_value(out, st, CHUTE_HAVE_F_O, st->x_factor, 1.0);
-        fputc(',', out);
-        csv_string(out, cs->path);
-        fputc(',', out);
-        if (c->status != CHUTE_OK)
-            csv_string(out, c->error);
-        fputc('\n', out);
+    FILE *out = r->out;
+    const config_system *cs = r->cs;
+    double fl = units_out_factor(r->us, CHUTE_DIM_LENGTH);
+    double fv = units_out_factor(r->us, CHUTE_DIM_SPEED);
+    double ff = units_out_factor(r->us, CHUTE_DIM_FORCE);
+    const chute_state *st = &c->st;
+    csv_string(out, cs->name);
+    fprintf(out, ",%.10g,%.10g,%.10g", c->release_altitude_m * fl, c->landing_altitude_m * fl,
+            c->v0_ms * fv);
+    csv_value(out, st, CHUTE_HAVE_V_S, st->v_s_ms, fv);
+    csv_value(out, st, CHUTE_HAVE_V_E, st->v_e_ms, fv);
+    csv_value(out, st, CHUTE_HAVE_T_DT, st->t_dt_s, 1.0);
+    csv_value(out, st, CHUTE_HAVE_T_F, st->t_f_s, 1.0);
+    csv_value(out, st, CHUTE_HAVE_T_O, st->t_o_s, 1.0);
+    csv_value(out, st, CHUTE_HAVE_T_T, st->t_t_s, 1.0);
+    csv_value(out, st, CHUTE_HAVE_F_S, st->f_s_n, ff);
+    csv_value(out, st, CHUTE_HAVE_F_O, st->f_o_n, ff);
+    const margin_result *m = &c->margin;
+    int ok = c->status == CHUTE_OK;
+    csv_number(out, ok ? m->strength_n[MARGIN_LINES] * ff : NAN);
+    for (int k = 0; k < MARGIN_MEMBERS; k++) {
+        csv_number(out, ok ? m->on_f_s[k] : NAN);
+        csv_number(out, ok ? m->on_f_o[k] : NAN);
     }
+    csv_number(out, m->design_factor);
+    csv_value(out, st, CHUTE_HAVE_F_O, st->x_factor, 1.0);
+    fputc(',', out);
+    csv_string(out, cs->path);
+    fputc(',', out);
+    if (c->status != CHUTE_OK)
+        csv_string(out, c->error);
+    fputc('\n', out);
 }
 
-void report_margin_warnings(FILE *out, const char *prefix, units_system us,
-                            const config_system *cs, const report_case *cases, size_t n)
-{
-    double ff = units_out_factor(us, CHUTE_DIM_FORCE);
-    const char *uf = units_out_symbol(us, CHUTE_DIM_FORCE);
-    /* A line per negative margin, for the first MAX_WARNED cases: a sweep
-     * may have thousands; the margins themselves are all in the output. */
-    enum { MAX_WARNED = 20 };
-    size_t warned = 0, more = 0;
-    for (size_t i = 0; i < n; i++) {
-        const report_case *c = &cases[i];
-        if (c->status != CHUTE_OK || !c->margin.negative)
-            continue;
-        if (warned++ == MAX_WARNED) {
-            for (size_t j = i; j < n; j++)
-                more += cases[j].status == CHUTE_OK && cases[j].margin.negative;
-            fprintf(out, "%swarning: %s: %zu more cases with a negative margin of safety\n",
-                    prefix, cs->path, more);
-            break;
-        }
-        char name[96];
-        report_case_name(name, sizeof name, us, c);
-        for (int k = 0; k < MARGIN_MEMBERS; k++)
-            for (int which = 0; which < 2; which++) {
-                double ms = which ? c->margin.on_f_o[k] : c->margin.on_f_s[k];
-                if (!(ms < 0))
-                    continue;
-                double f = which ? c->st.f_o_n : c->st.f_s_n;
-                fprintf(out,
-                        "%swarning: %s: case %s: %s %.0f %s x design factor %g exceeds the "
-                        "strength of the %s, %.0f %s (margin of safety %+.3f)\n",
-                        prefix, cs->path, name, which ? "F_o" : "F_s", f * ff, uf,
-                        c->margin.design_factor, margin_member_name(k),
-                        c->margin.strength_n[k] * ff, uf, ms);
-            }
-    }
-}
-
-void report_case_name(char *buf, size_t len, units_system us, const report_case *c)
-{
-    if (us == UNITS_SI)
-        snprintf(buf, len, "%g m, %g m/s", c->release_altitude_m, c->v0_ms);
-    else
-        snprintf(buf, len, "%.0f ft, %.4g kt", c->release_altitude_m / 0.3048,
-                 c->v0_ms / KNOT_MS);
-}
+/* ---- Table ----------------------------------------------------------- */
 
 static void table_cell(FILE *out, const chute_state *st, unsigned bit, double v, int width,
                        int prec)
@@ -147,97 +229,94 @@ static void table_cell(FILE *out, const chute_state *st, unsigned bit, double v,
         fprintf(out, " %*s", width, "-");
 }
 
-void report_table(FILE *out, units_system us, const config_system *cs,
-                  const report_case *cases, size_t n)
+static void table_begin(FILE *out, const config_system *cs)
 {
-    double fl = units_out_factor(us, CHUTE_DIM_LENGTH);
-    double fv = units_out_factor(us, CHUTE_DIM_SPEED);
-    double ff = units_out_factor(us, CHUTE_DIM_FORCE);
-    const char *ul = units_out_symbol(us, CHUTE_DIM_LENGTH);
-    const char *uv = units_out_symbol(us, CHUTE_DIM_SPEED);
-    const char *uf = units_out_symbol(us, CHUTE_DIM_FORCE);
-    const char *u0 = us == UNITS_SI ? "m/s" : "kt";
-    double f0 = us == UNITS_SI ? 1.0 : 1.0 / KNOT_MS;
-    fprintf(out, "%s (%s)\n", cs->name, cs->path);
-    fprintf(out, "chain: ");
+    text_fputs_clean(cs->name, out);
+    fputs(" (", out);
+    text_fputs_clean(cs->path, out);
+    fputs(")\nchain: ", out);
     for (size_t i = 0; i < cs->n_stages; i++)
         fprintf(out, "%s%s", i ? ", " : "", cs->stages[i].id);
     fputc('\n', out);
-    double last_alt = NAN;
-    for (size_t i = 0; i < n; i++) {
-        const report_case *c = &cases[i];
-        const chute_state *st = &c->st;
-        if (c->release_altitude_m != last_alt) {
-            last_alt = c->release_altitude_m;
-            fprintf(out, "\nRelease altitude %.0f %s, landing zone %.0f %s\n",
-                    c->release_altitude_m * fl, ul, c->landing_altitude_m * fl, ul);
-            char h[8][16];
-            snprintf(h[0], 16, "V_o %s", u0);
-            snprintf(h[1], 16, "V_s %s", uv);
-            snprintf(h[2], 16, "V_e %s", uv);
-            snprintf(h[3], 16, "F_s %s", uf);
-            snprintf(h[4], 16, "F_o %s", uf);
-            fprintf(out, "%9s %10s %10s %8s %8s %8s %8s %9s %9s", h[0], h[1], h[2], "t_Dt s",
-                    "t_f s", "t_o s", "t_T s", h[3], h[4]);
-            if (cs->design_factor == cs->design_factor) /* margins computed */
-                fprintf(out, " %8s %8s", "MS F_s", "MS F_o");
-            fputc('\n', out);
-        }
-        fprintf(out, "%9.4g", c->v0_ms * f0);
-        if (c->status != CHUTE_OK) {
-            fprintf(out, "  error: %s\n", c->error);
-            continue;
-        }
-        table_cell(out, st, CHUTE_HAVE_V_S, st->v_s_ms * fv, 10, 1);
-        table_cell(out, st, CHUTE_HAVE_V_E, st->v_e_ms * fv, 10, 1);
-        table_cell(out, st, CHUTE_HAVE_T_DT, st->t_dt_s, 8, 3);
-        table_cell(out, st, CHUTE_HAVE_T_F, st->t_f_s, 8, 2);
-        table_cell(out, st, CHUTE_HAVE_T_O, st->t_o_s, 8, 2);
-        table_cell(out, st, CHUTE_HAVE_T_T, st->t_t_s, 8, 2);
-        table_cell(out, st, CHUTE_HAVE_F_S, st->f_s_n * ff, 9, 0);
-        table_cell(out, st, CHUTE_HAVE_F_O, st->f_o_n * ff, 9, 0);
-        if (c->margin.computed) {
-            double m2[2] = {c->margin.min_f_s, c->margin.min_f_o};
-            for (int k = 0; k < 2; k++) {
-                if (isnan(m2[k]))
-                    fprintf(out, " %8s", "-");
-                else
-                    fprintf(out, " %7.2f%c", m2[k], m2[k] < 0 ? '!' : ' ');
-            }
-        }
+}
+
+static void table_row(report *r, const report_case *c)
+{
+    FILE *out = r->out;
+    const config_system *cs = r->cs;
+    units_system us = r->us;
+    double fl = units_out_factor(us, CHUTE_DIM_LENGTH);
+    double fv = units_out_factor(us, CHUTE_DIM_SPEED);
+    double ff = units_out_factor(us, CHUTE_DIM_FORCE);
+    const char *u0 = us == UNITS_SI ? "m/s" : "kt";
+    double f0 = us == UNITS_SI ? 1.0 : 1.0 / KNOT_MS;
+    const chute_state *st = &c->st;
+    if (r->n_cases == 0 || c->release_altitude_m != r->last_alt) {
+        r->last_alt = c->release_altitude_m;
+        const char *ul = units_out_symbol(us, CHUTE_DIM_LENGTH);
+        fprintf(out, "\nRelease altitude %.0f %s, landing zone %.0f %s\n",
+                c->release_altitude_m * fl, ul, c->landing_altitude_m * fl, ul);
+        char h[5][16];
+        snprintf(h[0], 16, "V_o %s", u0);
+        snprintf(h[1], 16, "V_s %s", units_out_symbol(us, CHUTE_DIM_SPEED));
+        snprintf(h[2], 16, "V_e %s", units_out_symbol(us, CHUTE_DIM_SPEED));
+        snprintf(h[3], 16, "F_s %s", units_out_symbol(us, CHUTE_DIM_FORCE));
+        snprintf(h[4], 16, "F_o %s", units_out_symbol(us, CHUTE_DIM_FORCE));
+        fprintf(out, "%9s %10s %10s %8s %8s %8s %8s %9s %9s", h[0], h[1], h[2], "t_Dt s",
+                "t_f s", "t_o s", "t_T s", h[3], h[4]);
+        if (!isnan(cs->design_factor)) /* margins computed */
+            fprintf(out, " %8s %8s", "MS F_s", "MS F_o");
         fputc('\n', out);
     }
-    int neglected = 0;
-    for (size_t i = 0; i < n; i++)
-        neglected |= cases[i].status == CHUTE_OK && !(cases[i].st.have & CHUTE_HAVE_F_S);
-    if (neglected)
+    fprintf(out, "%9.4g", c->v0_ms * f0);
+    if (c->status != CHUTE_OK) {
+        fputs("  error: ", out);
+        text_fputs_clean(c->error, out);
+        fputc('\n', out);
+        return;
+    }
+    r->neglected_f_s |= !(st->have & CHUTE_HAVE_F_S);
+    table_cell(out, st, CHUTE_HAVE_V_S, st->v_s_ms * fv, 10, 1);
+    table_cell(out, st, CHUTE_HAVE_V_E, st->v_e_ms * fv, 10, 1);
+    table_cell(out, st, CHUTE_HAVE_T_DT, st->t_dt_s, 8, 3);
+    table_cell(out, st, CHUTE_HAVE_T_F, st->t_f_s, 8, 2);
+    table_cell(out, st, CHUTE_HAVE_T_O, st->t_o_s, 8, 2);
+    table_cell(out, st, CHUTE_HAVE_T_T, st->t_t_s, 8, 2);
+    table_cell(out, st, CHUTE_HAVE_F_S, st->f_s_n * ff, 9, 0);
+    table_cell(out, st, CHUTE_HAVE_F_O, st->f_o_n * ff, 9, 0);
+    if (c->margin.computed) {
+        double m2[2] = {c->margin.min_f_s, c->margin.min_f_o};
+        for (int k = 0; k < 2; k++) {
+            if (isnan(m2[k]))
+                fprintf(out, " %8s", "-");
+            else
+                fprintf(out, " %7.2f%c", m2[k], m2[k] < 0 ? '!' : ' ');
+        }
+    }
+    fputc('\n', out);
+}
+
+static void table_end(report *r)
+{
+    FILE *out = r->out;
+    const config_system *cs = r->cs;
+    if (r->neglected_f_s)
         fputs("F_s '-': not computed by this chain (the method neglects it)\n", out);
-    if (cs->design_factor == cs->design_factor) {
+    if (!isnan(cs->design_factor)) {
         fprintf(out, "MS: margin of safety of the weakest member given ([strength]) = strength / "
                      "(design factor %g x force) - 1; '!' marks a negative margin\n",
                 cs->design_factor);
-        report_margin_warnings(out, "", us, cs, cases, n);
+        for (size_t i = 0; i < r->n_lines; i++) {
+            text_fputs_clean(r->lines[i], out);
+            fputc('\n', out);
+        }
     } else {
         fputs("no [strength] section: margins of safety not computed\n", out);
     }
     fputc('\n', out);
 }
 
-/* ---- JSON ---------------------------------------------------------------- */
-
-static void json_string(FILE *out, const char *s)
-{
-    fputc('"', out);
-    for (const unsigned char *p = (const unsigned char *)s; *p; p++) {
-        if (*p == '"' || *p == '\\')
-            fprintf(out, "\\%c", *p);
-        else if (*p < 0x20)
-            fprintf(out, "\\u%04x", *p);
-        else
-            fputc(*p, out);
-    }
-    fputc('"', out);
-}
+/* ---- JSON ------------------------------------------------------------ */
 
 /* A number, or null where it is NaN (not computed). */
 static void json_number(FILE *out, double v)
@@ -260,10 +339,10 @@ static void json_quantity(FILE *out, double v, const char *unit)
     fputc('}', out);
 }
 
-void report_json_begin(FILE *out, units_system us)
+static void json_begin(FILE *out, units_system us)
 {
     fprintf(out, "{\n  \"program\": \"chuteperf\",\n  \"version\": ");
-    json_string(out, CHUTEPERF_VERSION_STRING);
+    json_string(out, CHUTEPERF_VERSION);
     fprintf(out, ",\n  \"method\": \"E. L. Haak, AFFDL-TR-66-103 (1966)\",\n"
                  "  \"atmosphere\": \"US Standard Atmosphere 1976, density at geometric "
                  "altitude\",\n  \"units\": {\"length\": ");
@@ -275,7 +354,7 @@ void report_json_begin(FILE *out, units_system us)
     fprintf(out, ", \"parameters\": \"SI, as resolved\"},\n  \"systems\": [");
 }
 
-void report_json_end(FILE *out)
+static void json_end(FILE *out)
 {
     fputs("\n  ]\n}\n", out);
 }
@@ -335,15 +414,8 @@ static double have(const chute_state *st, unsigned bit, double v)
     return st->have & bit ? v : NAN;
 }
 
-void report_json_system(FILE *out, units_system us, const config_system *cs,
-                        const report_case *cases, size_t n, int first)
+static void json_system_begin(FILE *out, const config_system *cs, int first)
 {
-    double fl = units_out_factor(us, CHUTE_DIM_LENGTH);
-    double fv = units_out_factor(us, CHUTE_DIM_SPEED);
-    double ff = units_out_factor(us, CHUTE_DIM_FORCE);
-    const char *ul = units_out_symbol(us, CHUTE_DIM_LENGTH);
-    const char *uv = units_out_symbol(us, CHUTE_DIM_SPEED);
-    const char *uf = units_out_symbol(us, CHUTE_DIM_FORCE);
     fprintf(out, "%s\n    {\n      \"name\": ", first ? "" : ",");
     json_string(out, cs->name);
     fputs(",\n      \"file\": ", out);
@@ -370,7 +442,8 @@ void report_json_system(FILE *out, units_system us, const config_system *cs,
         fprintf(out, "%s\n        ", any++ ? "," : "");
         json_string(out, host[i]);
         fputs(": ", out);
-        json_params(out, config_host_table(host[i]), i == 3 ? (const void *)cs : (const void *)&cs->system);
+        json_params(out, config_host_table(host[i]),
+                    i == 3 ? (const void *)cs : (const void *)&cs->system);
     }
     for (size_t i = 0; i < cs->n_stages; i++) {
         if (!cs->stages[i].plugin->params[0].key)
@@ -381,81 +454,153 @@ void report_json_system(FILE *out, units_system us, const config_system *cs,
         json_params(out, cs->stages[i].plugin->params, cs->stages[i].config);
     }
     fputs("\n      },\n      \"cases\": [", out);
-    for (size_t i = 0; i < n; i++) {
-        const report_case *c = &cases[i];
-        const chute_state *st = &c->st;
-        int ok = c->status == CHUTE_OK;
-        fprintf(out, "%s\n        {\"release_altitude\": ", i ? "," : "");
-        json_quantity(out, c->release_altitude_m * fl, ul);
-        fputs(", \"landing_altitude\": ", out);
-        json_quantity(out, c->landing_altitude_m * fl, ul);
-        fputs(", \"v0\": ", out);
-        json_quantity(out, c->v0_ms * fv, uv);
-        fprintf(out, ",\n         \"status\": \"%s\", \"error\": ", ok ? "ok" : "failed");
-        if (ok)
-            fputs("null", out);
-        else
-            json_string(out, c->error);
-        const struct {
-            const char *name;
-            unsigned bit;
-            double value;
-            const char *unit;
-        } res[] = {{"v_s", CHUTE_HAVE_V_S, st->v_s_ms * fv, uv},
-                   {"v_e", CHUTE_HAVE_V_E, st->v_e_ms * fv, uv},
-                   {"t_dt", CHUTE_HAVE_T_DT, st->t_dt_s, "s"},
-                   {"t_f", CHUTE_HAVE_T_F, st->t_f_s, "s"},
-                   {"t_o", CHUTE_HAVE_T_O, st->t_o_s, "s"},
-                   {"t_t", CHUTE_HAVE_T_T, st->t_t_s, "s"},
-                   {"f_s", CHUTE_HAVE_F_S, st->f_s_n * ff, uf},
-                   {"f_o", CHUTE_HAVE_F_O, st->f_o_n * ff, uf},
-                   {"x", CHUTE_HAVE_F_O, st->x_factor, ""}};
-        fputs(",\n         \"results\": {", out);
-        for (size_t k = 0; k < sizeof res / sizeof res[0]; k++) {
-            fprintf(out, "%s\"%s\": ", k ? ", " : "", res[k].name);
-            json_quantity(out, have(st, res[k].bit, res[k].value), res[k].unit);
-        }
-        fputs("},\n         \"margins\": ", out);
-        const margin_result *m = &c->margin;
-        if (!ok || !m->computed) {
-            fputs("null", out);
-        } else {
-            fprintf(out, "{\"design_factor\": %.10g, \"line_strength\": ", m->design_factor);
-            json_quantity(out, m->strength_n[MARGIN_LINES] * ff, uf);
-            static const char *const members[MARGIN_MEMBERS] = {"lines", "risers",
-                                                                "extraction_line"};
-            for (int k = 0; k < MARGIN_MEMBERS; k++) {
-                if (isnan(m->strength_n[k]))
-                    continue;
-                fprintf(out, ", \"%s\": {\"strength\": ", members[k]);
-                json_quantity(out, m->strength_n[k] * ff, uf);
-                fputs(", \"f_s\": ", out);
-                json_number(out, m->on_f_s[k]);
-                fputs(", \"f_o\": ", out);
-                json_number(out, m->on_f_o[k]);
-                fputc('}', out);
-            }
-            fprintf(out, ", \"negative\": %s}", m->negative ? "true" : "false");
-        }
-        fputs(",\n         \"events\": [", out);
-        for (int e = 0; e < st->n_events; e++) {
-            const chute_event *ev = &st->events[e];
-            fputs(e ? ", " : "", out);
-            fputs("{\"what\": ", out);
-            json_string(out, ev->what);
-            fputs(", \"t\": ", out);
-            json_quantity(out, ev->t_s, "s");
-            fputs(", \"v_load\": ", out);
-            json_quantity(out, ev->v_load_ms * fv, uv);
-            fputs(", \"v_canopy\": ", out);
-            json_quantity(out, ev->v_canopy_ms * fv, uv);
-            fputs(", \"force\": ", out);
-            json_quantity(out, ev->force_n * ff, uf);
+}
+
+static void json_case(FILE *out, units_system us, const report_case *c, int first)
+{
+    double fl = units_out_factor(us, CHUTE_DIM_LENGTH);
+    double fv = units_out_factor(us, CHUTE_DIM_SPEED);
+    double ff = units_out_factor(us, CHUTE_DIM_FORCE);
+    const char *ul = units_out_symbol(us, CHUTE_DIM_LENGTH);
+    const char *uv = units_out_symbol(us, CHUTE_DIM_SPEED);
+    const char *uf = units_out_symbol(us, CHUTE_DIM_FORCE);
+    const chute_state *st = &c->st;
+    int ok = c->status == CHUTE_OK;
+    fprintf(out, "%s\n        {\"release_altitude\": ", first ? "" : ",");
+    json_quantity(out, c->release_altitude_m * fl, ul);
+    fputs(", \"landing_altitude\": ", out);
+    json_quantity(out, c->landing_altitude_m * fl, ul);
+    fputs(", \"v0\": ", out);
+    json_quantity(out, c->v0_ms * fv, uv);
+    fprintf(out, ",\n         \"status\": \"%s\", \"error\": ", ok ? "ok" : "failed");
+    if (ok)
+        fputs("null", out);
+    else
+        json_string(out, c->error);
+    const struct {
+        const char *name;
+        unsigned bit;
+        double value;
+        const char *unit;
+    } res[] = {{"v_s", CHUTE_HAVE_V_S, st->v_s_ms * fv, uv},
+               {"v_e", CHUTE_HAVE_V_E, st->v_e_ms * fv, uv},
+               {"t_dt", CHUTE_HAVE_T_DT, st->t_dt_s, "s"},
+               {"t_f", CHUTE_HAVE_T_F, st->t_f_s, "s"},
+               {"t_o", CHUTE_HAVE_T_O, st->t_o_s, "s"},
+               {"t_t", CHUTE_HAVE_T_T, st->t_t_s, "s"},
+               {"f_s", CHUTE_HAVE_F_S, st->f_s_n * ff, uf},
+               {"f_o", CHUTE_HAVE_F_O, st->f_o_n * ff, uf},
+               {"x", CHUTE_HAVE_F_O, st->x_factor, ""}};
+    fputs(",\n         \"results\": {", out);
+    for (size_t k = 0; k < sizeof res / sizeof res[0]; k++) {
+        fprintf(out, "%s\"%s\": ", k ? ", " : "", res[k].name);
+        json_quantity(out, have(st, res[k].bit, res[k].value), res[k].unit);
+    }
+    fputs("},\n         \"margins\": ", out);
+    const margin_result *m = &c->margin;
+    if (!ok || !m->computed) {
+        fputs("null", out);
+    } else {
+        fprintf(out, "{\"design_factor\": %.10g, \"line_strength\": ", m->design_factor);
+        json_quantity(out, m->strength_n[MARGIN_LINES] * ff, uf);
+        static const char *const members[MARGIN_MEMBERS] = {"lines", "risers",
+                                                            "extraction_line"};
+        for (int k = 0; k < MARGIN_MEMBERS; k++) {
+            if (isnan(m->strength_n[k]))
+                continue;
+            fprintf(out, ", \"%s\": {\"strength\": ", members[k]);
+            json_quantity(out, m->strength_n[k] * ff, uf);
+            fputs(", \"f_s\": ", out);
+            json_number(out, m->on_f_s[k]);
+            fputs(", \"f_o\": ", out);
+            json_number(out, m->on_f_o[k]);
             fputc('}', out);
         }
-        fputs("]}", out);
+        fprintf(out, ", \"negative\": %s}", m->negative ? "true" : "false");
     }
+    fputs(",\n         \"events\": [", out);
+    for (int e = 0; e < st->n_events; e++) {
+        const chute_event *ev = &st->events[e];
+        fputs(e ? ", " : "", out);
+        fputs("{\"what\": ", out);
+        json_string(out, ev->what);
+        fputs(", \"t\": ", out);
+        json_quantity(out, ev->t_s, "s");
+        fputs(", \"v_load\": ", out);
+        json_quantity(out, ev->v_load_ms * fv, uv);
+        fputs(", \"v_canopy\": ", out);
+        json_quantity(out, ev->v_canopy_ms * fv, uv);
+        fputs(", \"force\": ", out);
+        json_quantity(out, ev->force_n * ff, uf);
+        fputc('}', out);
+    }
+    fputs("]}", out);
+}
+
+static void json_system_end(FILE *out)
+{
     fputs("\n      ]\n    }", out);
+}
+
+/* ---- The streamed report --------------------------------------------- */
+
+report *report_begin(FILE *out, FILE *warn, report_format fmt, units_system us)
+{
+    report *r = calloc(1, sizeof *r);
+    if (!r)
+        return NULL;
+    r->out = out;
+    r->warn = warn;
+    r->fmt = fmt;
+    r->us = us;
+    if (fmt == REPORT_CSV)
+        csv_header(out, us);
+    else if (fmt == REPORT_JSON)
+        json_begin(out, us);
+    return r;
+}
+
+void report_system_begin(report *r, const config_system *cs)
+{
+    r->cs = cs;
+    r->n_cases = 0;
+    r->neglected_f_s = 0;
+    r->warned = r->more = r->n_lines = 0;
+    if (r->fmt == REPORT_TABLE)
+        table_begin(r->out, cs);
+    else if (r->fmt == REPORT_JSON)
+        json_system_begin(r->out, cs, r->n_systems == 0);
+}
+
+void report_case_row(report *r, const report_case *c)
+{
+    if (r->fmt == REPORT_TABLE)
+        table_row(r, c);
+    else if (r->fmt == REPORT_CSV)
+        csv_row(r, c);
+    else
+        json_case(r->out, r->us, c, r->n_cases == 0);
+    warn_margins(r, c);
+    r->n_cases++;
+}
+
+void report_system_end(report *r)
+{
+    warn_end(r);
+    if (r->fmt == REPORT_TABLE)
+        table_end(r);
+    else if (r->fmt == REPORT_JSON)
+        json_system_end(r->out);
+    r->n_systems++;
+}
+
+void report_end(report *r)
+{
+    if (!r)
+        return;
+    if (r->fmt == REPORT_JSON)
+        json_end(r->out);
+    free(r);
 }
 
 /* ---- Timeline ------------------------------------------------------------ */
@@ -478,9 +623,11 @@ void report_timeline(FILE *out, report_format fmt, units_system us, const config
     const chute_state *st = &c->st;
     if (fmt == REPORT_JSON) {
         /* The run document, with this one case. */
-        report_json_begin(out, us);
-        report_json_system(out, us, cs, c, 1, 1);
-        report_json_end(out);
+        json_begin(out, us);
+        json_system_begin(out, cs, 1);
+        json_case(out, us, c, 1);
+        json_system_end(out);
+        json_end(out);
         return;
     }
     if (fmt == REPORT_CSV) {
@@ -502,7 +649,10 @@ void report_timeline(FILE *out, report_format fmt, units_system us, const config
     }
     char name[96];
     report_case_name(name, sizeof name, us, c);
-    fprintf(out, "%s (%s)\ncase %s, landing zone %.0f %s\n\n", cs->name, cs->path, name,
+    text_fputs_clean(cs->name, out);
+    fputs(" (", out);
+    text_fputs_clean(cs->path, out);
+    fprintf(out, ")\ncase %s, landing zone %.0f %s\n\n", name,
             c->landing_altitude_m * units_out_factor(us, CHUTE_DIM_LENGTH),
             units_out_symbol(us, CHUTE_DIM_LENGTH));
     char hl[24], hc[24], hf[24];
@@ -512,44 +662,72 @@ void report_timeline(FILE *out, report_format fmt, units_system us, const config
     fprintf(out, "%9s  %-50s %14s %16s %12s\n", "t s", "event", hl, hc, hf);
     for (int i = 0; i < st->n_events; i++) {
         const chute_event *e = &st->events[i];
-        fprintf(out, "%9.3f  %-50s", e->t_s, e->what);
+        char what[128];
+        snprintf(what, sizeof what, "%s", e->what);
+        text_sanitize(what, 0);
+        fprintf(out, "%9.3f  %-50s", e->t_s, what);
         cell_or_dash(out, e->v_load_ms * fv, 14, 1);
         cell_or_dash(out, e->v_canopy_ms * fv, 16, 1);
         cell_or_dash(out, e->force_n * ff, 12, 0);
         fputc('\n', out);
     }
-    if (c->status != CHUTE_OK)
-        fprintf(out, "error: %s\n", c->error);
+    if (c->status != CHUTE_OK) {
+        fputs("error: ", out);
+        text_fputs_clean(c->error, out);
+        fputc('\n', out);
+    }
     fputs("'-': not modelled by the method at that instant\n", out);
 }
 
 /* ---- gnuplot ------------------------------------------------------------- */
 
-static void gp_string(FILE *out, const char *s)
+/* gnuplot substitutes backquotes (a shell command) and @macros, and reads
+ * backslash escapes, inside double-quoted strings; a single-quoted string is
+ * taken literally.  Its own escape for a quote, two quotes, fails when two
+ * such pairs follow each other (gnuplot 5.4 ends the string there), and a
+ * line break cannot stand in one at all; so each quote and line break is
+ * joined in as a double-quoted string of that one character, "'" or "\n",
+ * with gnuplot's string concatenation '.': 'it'."'".'s'.  Other control
+ * characters never reach here (system files are checked); they are
+ * replaced, to be safe.  Terminals are noenhanced, so _ ^ @ & { } print as
+ * themselves. */
+void report_gnuplot_string(FILE *out, const char *s)
 {
-    /* gnuplot's double-quoted strings: escape backslash and quote; enhanced
-     * text mode treats _ ^ @ & { } specially, so titles are printed noenhanced. */
-    fputc('"', out);
+    fputc('\'', out);
     for (; *s; s++) {
-        if (*s == '"' || *s == '\\')
-            fputc('\\', out);
-        fputc(*s, out);
+        unsigned char ch = (unsigned char)*s;
+        if (ch == '\'')
+            fputs("'.\"'\".'", out);
+        else if (ch == '\n')
+            fputs("'.\"\\n\".'", out);
+        else if (ch < 0x20 || ch == 0x7F)
+            fputc('?', out);
+        else
+            fputc(ch, out);
     }
-    fputc('"', out);
+    fputc('\'', out);
 }
 
-static void gp_terminal(FILE *out, int png, const char *path)
+static void gp_terminal(FILE *out, int png)
 {
+    /* No `set output`: the chart goes to gnuplot's standard output, which
+     * the host reads; gnuplot is given no file name at all. */
     if (png)
         fputs("set terminal pngcairo size 1000,650 font 'DejaVu Sans,11' noenhanced\n", out);
     else
         fputs("set terminal svg size 1000,650 font 'DejaVu Sans,11' noenhanced\n", out);
-    fprintf(out, "set output '%s'\nset grid\nset key left top box opaque\n", path);
+    fputs("set grid\nset key left top box opaque\n", out);
 }
 
-void report_gnuplot_forces(FILE *out, int png, const char *path, units_system us,
-                           const config_system *cs, const report_case *cases, size_t n_alt,
-                           size_t n_speed)
+static void gp_set(FILE *out, const char *what, const char *text)
+{
+    fprintf(out, "set %s ", what);
+    report_gnuplot_string(out, text);
+    fputc('\n', out);
+}
+
+void report_gnuplot_forces(FILE *out, int png, units_system us, const config_system *cs,
+                           const report_point *points, size_t n_alt, size_t n_speed)
 {
     double fl = units_out_factor(us, CHUTE_DIM_LENGTH);
     double ff = units_out_factor(us, CHUTE_DIM_FORCE);
@@ -557,59 +735,65 @@ void report_gnuplot_forces(FILE *out, int png, const char *path, units_system us
     const char *uf = units_out_symbol(us, CHUTE_DIM_FORCE);
     double f0 = us == UNITS_SI ? 1.0 : 1.0 / KNOT_MS;
     const char *u0 = us == UNITS_SI ? "m/s" : "kt";
-    gp_terminal(out, png, path);
-    char title[512];
-    snprintf(title, sizeof title, "%s: opening and snatch forces", cs->name);
-    fputs("set title ", out);
-    gp_string(out, title);
-    fprintf(out, "\nset xlabel 'launch speed V_o (%s, true airspeed)'\n", u0);
-    fprintf(out, "set ylabel 'force (%s)'\nset yrange [0:*]\n", uf);
+    gp_terminal(out, png);
+    char text[640];
+    snprintf(text, sizeof text, "%s: opening and snatch forces", cs->name);
+    gp_set(out, "title", text);
+    snprintf(text, sizeof text, "launch speed V_o (%s, true airspeed)", u0);
+    gp_set(out, "xlabel", text);
+    snprintf(text, sizeof text, "force (%s)", uf);
+    gp_set(out, "ylabel", text);
+    fputs("set yrange [0:*]\n", out);
     /* One data block per release altitude: speed, F_o, F_s (NaN = gap). */
     int any_fs = 0;
     for (size_t a = 0; a < n_alt; a++) {
         fprintf(out, "$alt%zu << EOD\n", a);
         for (size_t k = 0; k < n_speed; k++) {
-            const report_case *c = &cases[a * n_speed + k];
-            int ok = c->status == CHUTE_OK;
-            double fo = ok && (c->st.have & CHUTE_HAVE_F_O) ? c->st.f_o_n * ff : NAN;
-            double fs = ok && (c->st.have & CHUTE_HAVE_F_S) ? c->st.f_s_n * ff : NAN;
-            any_fs |= !isnan(fs);
-            fprintf(out, "%.8g %.8g %.8g\n", c->v0_ms * f0, fo, fs);
+            const report_point *p = &points[a * n_speed + k];
+            any_fs |= !isnan(p->f_s_n);
+            fprintf(out, "%.8g %.8g %.8g\n", p->v0_ms * f0, p->f_o_n * ff, p->f_s_n * ff);
         }
         fputs("EOD\n", out);
     }
     double strength = cs->system.line_count * cs->system.line_strength_n * ff;
     fputs("plot ", out);
     for (size_t a = 0; a < n_alt; a++) {
-        double alt = cases[a * n_speed].release_altitude_m * fl;
-        fprintf(out, "%s$alt%zu using 1:2 with lines lw 2 lc %zu title 'F_o, release at %.0f %s'",
-                a ? ", " : "", a, a + 1, alt, ul);
-        if (any_fs)
-            fprintf(out, ", $alt%zu using 1:3 with lines lw 2 dt 2 lc %zu title 'F_s, release at "
-                         "%.0f %s'", a, a + 1, alt, ul);
+        double alt = points[a * n_speed].release_altitude_m * fl;
+        fprintf(out, "%s$alt%zu using 1:2 with lines lw 2 lc %zu title ", a ? ", " : "", a, a + 1);
+        snprintf(text, sizeof text, "F_o, release at %.0f %s", alt, ul);
+        report_gnuplot_string(out, text);
+        if (any_fs) {
+            fprintf(out, ", $alt%zu using 1:3 with lines lw 2 dt 2 lc %zu title ", a, a + 1);
+            snprintf(text, sizeof text, "F_s, release at %.0f %s", alt, ul);
+            report_gnuplot_string(out, text);
+        }
     }
-    fprintf(out, ", %.8g with lines lw 2 lc rgb 'black' title 'line strength Z P'' = %.0f %s'",
-            strength, strength, uf);
-    if (cs->design_factor == cs->design_factor)
-        fprintf(out, ", %.8g with lines lw 1 dt 3 lc rgb 'black' title 'Z P'' / design factor %g'",
-                strength / cs->design_factor, cs->design_factor);
+    fprintf(out, ", %.8g with lines lw 2 lc rgb 'black' title ", strength);
+    snprintf(text, sizeof text, "line strength Z P' = %.0f %s", strength, uf);
+    report_gnuplot_string(out, text);
+    if (!isnan(cs->design_factor)) {
+        fprintf(out, ", %.8g with lines lw 1 dt 3 lc rgb 'black' title ",
+                strength / cs->design_factor);
+        snprintf(text, sizeof text, "Z P' / design factor %g", cs->design_factor);
+        report_gnuplot_string(out, text);
+    }
     fputs("\n", out);
 }
 
-void report_gnuplot_timeline(FILE *out, int png, const char *path, units_system us,
-                             const config_system *cs, const report_case *c)
+void report_gnuplot_timeline(FILE *out, int png, units_system us, const config_system *cs,
+                             const report_case *c)
 {
     double fv = units_out_factor(us, CHUTE_DIM_SPEED);
     const char *uv = units_out_symbol(us, CHUTE_DIM_SPEED);
-    gp_terminal(out, png, path);
-    char name[96], title[640];
+    gp_terminal(out, png);
+    char name[96], text[640];
     report_case_name(name, sizeof name, us, c);
-    snprintf(title, sizeof title, "%s: speeds of load and canopy, case %s", cs->name, name);
-    fputs("set title ", out);
-    gp_string(out, title);
-    fprintf(out, "\nset xlabel 'time since release (s)'\nset ylabel 'speed (%s)'\n"
-                 "set yrange [0:*]\n",
-            uv);
+    snprintf(text, sizeof text, "%s: speeds of load and canopy, case %s", cs->name, name);
+    gp_set(out, "title", text);
+    gp_set(out, "xlabel", "time since release (s)");
+    snprintf(text, sizeof text, "speed (%s)", uv);
+    gp_set(out, "ylabel", text);
+    fputs("set yrange [0:*]\n", out);
     /* The events where the method gives the speeds; a marker at each. */
     fputs("$events << EOD\n", out);
     for (int i = 0; i < c->st.n_events; i++) {

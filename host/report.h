@@ -1,5 +1,10 @@
 /* Formatting computed cases: an aligned table grouped by release altitude,
- * like the report's, or CSV.  Stages never print; only this module does. */
+ * like the report's, CSV or JSON.  Stages never print; only this module does.
+ *
+ * Output is streamed: a run is begun, then each system is begun, each case
+ * written as soon as it is computed, the system ended; memory does not grow
+ * with the number of cases.  The margin warnings of a system are counted;
+ * only the first REPORT_MAX_WARNED cases' lines are kept, for the table. */
 #ifndef CHUTEPERF_REPORT_H
 #define CHUTEPERF_REPORT_H
 
@@ -22,42 +27,45 @@ typedef struct report_case {
     margin_result margin; /* of a computed case */
 } report_case;
 
-/* CSV: one header line per run, then one row per case. */
-void report_csv_header(FILE *out, units_system us);
-void report_csv_rows(FILE *out, units_system us, const config_system *cs,
-                     const report_case *cases, size_t n);
+/* Negative-margin warnings printed per system: this many cases, then a count. */
+#define REPORT_MAX_WARNED 20
 
-/* JSON: one document per run, self-describing: begin, one call per system
- * (the system's name, file, chain, every parameter as resolved, the cases
- * with their units), end. */
-void report_json_begin(FILE *out, units_system us);
-void report_json_system(FILE *out, units_system us, const config_system *cs,
-                        const report_case *cases, size_t n, int first);
-void report_json_end(FILE *out);
+typedef struct report report;
 
-/* Warnings for the cases whose margins are negative, one line each,
- * "warning: FILE: case ...: F_o ... x 1.5 exceeds the suspension lines'
- * strength ... (MS -0.12)". */
-void report_margin_warnings(FILE *out, const char *prefix, units_system us,
-                            const config_system *cs, const report_case *cases, size_t n);
+/* A run's report into `out`: the CSV header or the JSON document's head.
+ * Warnings of CSV and JSON go to `warn` (stderr), prefixed "chuteperf: ";
+ * the table carries its own.  NULL when out of memory. */
+report *report_begin(FILE *out, FILE *warn, report_format fmt, units_system us);
+void report_system_begin(report *r, const config_system *cs);
+void report_case_row(report *r, const report_case *c);
+void report_system_end(report *r);
+/* The JSON document's end; frees r. */
+void report_end(report *r);
 
 /* The events of one case: table (or CSV, or JSON). */
 void report_timeline(FILE *out, report_format fmt, units_system us, const config_system *cs,
                      const report_case *c);
 
-/* gnuplot scripts writing `path` (SVG, or PNG when png): the forces of the
- * cases (n_alt blocks of n_speed speeds) against launch speed, one curve
- * per release altitude, with the lines' strength as a reference; or the
- * speeds of load and canopy at the events of one case against time. */
-void report_gnuplot_forces(FILE *out, int png, const char *path, units_system us,
-                           const config_system *cs, const report_case *cases, size_t n_alt,
-                           size_t n_speed);
-void report_gnuplot_timeline(FILE *out, int png, const char *path, units_system us,
-                             const config_system *cs, const report_case *c);
+/* One point of the forces chart: a case's speed and forces (NaN where not
+ * computed). */
+typedef struct report_point {
+    double release_altitude_m;
+    double v0_ms;
+    double f_o_n, f_s_n;
+} report_point;
 
-/* Table: a title per system, a block per release altitude. */
-void report_table(FILE *out, units_system us, const config_system *cs,
-                  const report_case *cases, size_t n);
+/* gnuplot scripts for a chart written to gnuplot's standard output (SVG, or
+ * PNG when png): the forces of the points (n_alt blocks of n_speed speeds)
+ * against launch speed, one curve per release altitude, with the lines'
+ * strength as a reference; or the speeds of load and canopy at the events
+ * of one case against time.  Every text is passed as a single-quoted
+ * gnuplot string, so nothing in it is substituted or executed. */
+void report_gnuplot_forces(FILE *out, int png, units_system us, const config_system *cs,
+                           const report_point *points, size_t n_alt, size_t n_speed);
+void report_gnuplot_timeline(FILE *out, int png, units_system us, const config_system *cs,
+                             const report_case *c);
+/* s as a gnuplot string expression that gnuplot takes literally. */
+void report_gnuplot_string(FILE *out, const char *s);
 
 /* "6500 ft, 60 kt" (imperial) or "1981.2 m, 30.9 m/s" (SI): names a case. */
 void report_case_name(char *buf, size_t len, units_system us, const report_case *c);

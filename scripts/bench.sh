@@ -1,25 +1,64 @@
 #!/bin/sh
-# Throughput of the per-case path: every shipped system over a sweep of 64
-# release altitudes x 64 launch speeds (4,096 cases each), CSV to /dev/null.
-# Prints cases per second (start-up included) and peak memory per system.
-# Run after setup.sh.
+# Figures, printed, never asserted (run by hand, after setup.sh):
+#  1. throughput of the per-case path: every shipped system over a sweep of
+#     64 release altitudes x 64 launch speeds (4,096 cases each), CSV to
+#     /dev/null, cases per second (start-up included) and peak memory;
+#  2. streamed output: peak memory of a JSON run of 131,072 cases (32 files
+#     of 4,096) and of 200 files, which must not grow with the cases;
+#  3. linear parsing: the time to refuse a file of 80,000 keys and one of
+#     80,000 sections.
 set -eu
 cd "$(dirname "$0")/.."
 exe=build/chuteperf
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
 alts=$(i=0; while [ $i -lt 64 ]; do printf '%s%d ft' "${sep:-}" $((1000 + 500 * i)); sep=', '; i=$((i + 1)); done)
 speeds=$(i=0; while [ $i -lt 64 ]; do printf '%s%d kt' "${sep:-}" $((40 + 5 * i)); sep=', '; i=$((i + 1)); done)
-for f in conf/systems/*.ini; do
-    case $f in *halo.ini) continue ;; esac # paired conditions: one speed per altitude
-    rss=unknown
+
+# measure LABEL COMMAND...: whole-process time and peak resident memory
+measure() {
+    label=$1
+    shift
     start=$(date +%s.%N)
     if [ -x /usr/bin/time ]; then # Debian package "time"
-        /usr/bin/time -f "%M" -o /tmp/chuteperf-bench.rss "$exe" run "$f" --altitudes "$alts" \
-            --speeds "$speeds" --format csv >/dev/null 2>&1 || true
-        rss="$(cat /tmp/chuteperf-bench.rss) KiB"
+        /usr/bin/time -f "%M" -o "$work/rss" "$@" >/dev/null 2>&1 || true
+        rss="$(tail -n 1 "$work/rss") KiB"
     else
-        "$exe" run "$f" --altitudes "$alts" --speeds "$speeds" --format csv >/dev/null 2>&1 || true
+        "$@" >/dev/null 2>&1 || true
+        rss=unknown
     fi
     end=$(date +%s.%N)
-    awk -v s="$start" -v e="$end" -v f="$f" -v rss="$rss" \
-        'BEGIN { printf "%-40s 4096 cases in %.3f s (whole process): %6.0f cases/s, peak RSS %s\n", f, e - s, 4096 / (e - s), rss }'
+    awk -v s="$start" -v e="$end" -v l="$label" -v rss="$rss" \
+        'BEGIN { printf "%-58s %8.3f s, peak RSS %s\n", l, e - s, rss }'
+}
+
+echo "== 1. 4,096 cases per system, CSV"
+for f in conf/systems/*.ini; do
+    case $f in *halo.ini) continue ;; esac # paired conditions: one speed per altitude
+    start=$(date +%s.%N)
+    measure "$f" "$exe" run "$f" --altitudes "$alts" --speeds "$speeds" --format csv
+    end=$(date +%s.%N)
+    awk -v s="$start" -v e="$end" 'BEGIN { printf "%58s %8.0f cases/s\n", "", 4096 / (e - s) }'
 done
+
+echo "== 2. streamed output: memory does not grow with the cases"
+one="conf/systems/t10.ini"
+files32=$(i=0; while [ $i -lt 32 ]; do printf '%s ' "$one"; i=$((i + 1)); done)
+files200=$(i=0; while [ $i -lt 200 ]; do printf '%s ' "$one"; i=$((i + 1)); done)
+# shellcheck disable=SC2086
+measure "JSON, 1 file x 4,096 cases" "$exe" run $one --altitudes "$alts" --speeds "$speeds" --format json
+# shellcheck disable=SC2086
+measure "JSON, 32 files x 4,096 cases (131,072)" "$exe" run $files32 --altitudes "$alts" --speeds "$speeds" --format json
+# shellcheck disable=SC2086
+measure "JSON, 200 files x 4,096 cases (819,200)" "$exe" run $files200 --altitudes "$alts" --speeds "$speeds" --format json
+# shellcheck disable=SC2086
+measure "table, 200 files x 4,096 cases" "$exe" run $files200 --altitudes "$alts" --speeds "$speeds"
+
+echo "== 3. linear parsing: large files refused"
+awk 'BEGIN { print "[system]\nname = x\nchain = inflation"; for (i = 0; i < 80000; i++) printf "k%d = %d\n", i, i }' >"$work/keys.ini"
+measure "80,000 keys (unknown): refused" "$exe" run "$work/keys.ini"
+awk 'BEGIN { print "[system]"; for (i = 0; i < 80000; i++) printf "k%d = %d\n", i, i; print "k79999 = 1" }' >"$work/dup.ini"
+measure "80,000 keys, the last a duplicate: refused" "$exe" run "$work/dup.ini"
+awk 'BEGIN { for (i = 0; i < 80000; i++) printf "[s%d]\n", i; print "[s0]" }' >"$work/sections.ini"
+measure "80,000 sections, the last a duplicate: refused" "$exe" run "$work/sections.ini"
+ls -l "$work/keys.ini" | awk '{ printf "(the file of 80,000 keys is %d bytes)\n", $5 }'

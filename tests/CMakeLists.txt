@@ -19,44 +19,120 @@ add_test(NAME validation_doc COMMAND sh -c
   sh $<TARGET_FILE:validate_tables> ${PROJECT_SOURCE_DIR})
 set_tests_properties(validation_doc PROPERTIES ENVIRONMENT "${CHUTE_TEST_ENV}")
 
-# Deliberately broken plugins (tests/plugins/broken.c), one per defect, in
-# build/tests/broken/.  `good` is the same source without a defect.
+# Deliberately broken plugins, one per defect, in build/tests/broken/:
+# "name|definition|source" (source tests/plugins/broken.c when not given;
+# DECLARED_ID=x becomes the string "x").  `good` is broken.c without a defect.
 set(BROKEN_DIR "${CMAKE_CURRENT_BINARY_DIR}/broken")
 set(BROKEN_PLUGINS
   "good|"
   "no_entry|DEFECT_NO_ENTRY"
   "v2_symbol|DEFECT_V2_SYMBOL"
   "wrong_major|PLUGIN_MAJOR=2"
+  "major_zero|PLUGIN_MAJOR=0"
   "newer_minor|PLUGIN_MINOR=1"
   "size_too_small|PLUGIN_SIZE=8"
+  "size_overstated|PLUGIN_SIZE=4096"
   "no_run|DEFECT_NO_RUN"
   "dup_key|DEFECT_DUP_KEY"
   "bad_default|DEFECT_BAD_DEFAULT"
   "bad_enum_default|DEFECT_BAD_ENUM_DEFAULT"
   "bad_offset|DEFECT_BAD_OFFSET"
   "wrong_id|DEFECT_WRONG_ID"
+  "short_id|DECLARED_ID=short_i"
+  "long_id|DECLARED_ID=long_idx"
   "inflation|"
+  "canopy|"
+  "strength|"
   "run_error|DEFECT_RUN_ERROR"
   "writes_nan|DEFECT_WRITES_NAN"
-  "create_error|DEFECT_CREATE_ERROR")
+  "create_error|DEFECT_CREATE_ERROR"
+  # Pointers the host must not follow.
+  "id_outside|DEFECT_ID_OUTSIDE"
+  "id_binary|DEFECT_ID_BINARY"
+  "summary_libc|DEFECT_SUMMARY_LIBC"
+  "params_outside|DEFECT_PARAMS_OUTSIDE"
+  "params_libc|DEFECT_PARAMS_LIBC"
+  "params_misaligned|DEFECT_PARAMS_MISALIGNED"
+  "key_outside|DEFECT_KEY_OUTSIDE"
+  "help_outside|DEFECT_HELP_OUTSIDE"
+  "choices_outside|DEFECT_CHOICES_OUTSIDE"
+  "choices_libc|DEFECT_CHOICES_LIBC"
+  "choices_misaligned|DEFECT_CHOICES_MISALIGNED"
+  "choice_outside|DEFECT_CHOICE_OUTSIDE"
+  "create_libc|DEFECT_CREATE_LIBC"
+  "create_small|DEFECT_CREATE_SMALL"
+  "run_data|DEFECT_RUN_DATA"
+  "destroy_free|DEFECT_DESTROY_FREE"
+  "config_huge|DEFECT_CONFIG_HUGE"
+  # Text that must not reach a terminal or JSON.
+  "summary_escape|DEFECT_SUMMARY_ESCAPE"
+  "summary_tab|DEFECT_SUMMARY_TAB"
+  "summary_del|DEFECT_SUMMARY_DEL"
+  "summary_c1|DEFECT_SUMMARY_C1"
+  "summary_bad_utf8|DEFECT_SUMMARY_BAD_UTF8"
+  "summary_overlong|DEFECT_SUMMARY_OVERLONG"
+  "summary_surrogate|DEFECT_SUMMARY_SURROGATE"
+  "summary_bidi|DEFECT_SUMMARY_BIDI"
+  "help_newline|DEFECT_HELP_NEWLINE"
+  "help_escape|DEFECT_HELP_ESCAPE"
+  "help_truncated_utf8|DEFECT_HELP_TRUNCATED_UTF8"
+  "key_escape|DEFECT_KEY_ESCAPE"
+  "choice_escape|DEFECT_CHOICE_ESCAPE"
+  "utf8_ok|DEFECT_UTF8_OK"
+  # The entry symbol itself (tests/plugins/entry_symbol.c).
+  "garbage|ENTRY_GARBAGE|entry_symbol.c"
+  "garbage_body|ENTRY_GARBAGE_BODY|entry_symbol.c"
+  "tiny_entry|ENTRY_TINY|entry_symbol.c"
+  "header_only|ENTRY_HEADER_ONLY|entry_symbol.c"
+  "function_entry|ENTRY_FUNCTION|entry_symbol.c"
+  "tls_entry|ENTRY_TLS|entry_symbol.c"
+  "unterminated||unterminated.c"
+  "entry_in_dep||entry_dep.c")
 foreach(spec ${BROKEN_PLUGINS})
   string(REPLACE "|" ";" parts "${spec}")
+  list(LENGTH parts n_parts)
   list(GET parts 0 name)
   list(GET parts 1 defect)
-  add_library(broken_${name} MODULE plugins/broken.c)
+  set(source broken.c)
+  if(n_parts GREATER 2)
+    list(GET parts 2 source)
+  endif()
+  add_library(broken_${name} MODULE plugins/${source})
   target_link_libraries(broken_${name} PRIVATE chuteperf)
   set_target_properties(broken_${name} PROPERTIES PREFIX "" OUTPUT_NAME ${name}
     LIBRARY_OUTPUT_DIRECTORY "${BROKEN_DIR}" C_VISIBILITY_PRESET hidden)
   target_compile_definitions(broken_${name} PRIVATE PLUGIN_ID="${name}")
-  if(defect)
+  # The ELF size of the entry symbol is what these test: AddressSanitizer
+  # would pad the global, and the padding would count in its size.
+  if(source STREQUAL "entry_symbol.c" AND CHUTEPERF_SANITIZE)
+    target_compile_options(broken_${name} PRIVATE -fno-sanitize=address)
+  endif()
+  if(defect MATCHES "^DECLARED_ID=(.*)$")
+    target_compile_definitions(broken_${name} PRIVATE DECLARED_ID="${CMAKE_MATCH_1}")
+  elseif(defect)
     target_compile_definitions(broken_${name} PRIVATE ${defect})
   endif()
 endforeach()
+# COMMON symbols go after all of .bss: see unterminated.c.
+target_compile_options(broken_unterminated PRIVATE -fcommon)
+# The library that holds entry_in_dep's entry symbol, out of the way of the
+# scans of build/tests/broken.
+add_library(broken_entry_dep_lib SHARED plugins/entry_dep.c)
+target_link_libraries(broken_entry_dep_lib PRIVATE chuteperf)
+target_compile_definitions(broken_entry_dep_lib PRIVATE ENTRY_DEP_LIBRARY)
+set_target_properties(broken_entry_dep_lib PROPERTIES OUTPUT_NAME entry_dep
+  LIBRARY_OUTPUT_DIRECTORY "${BROKEN_DIR}/deps" C_VISIBILITY_PRESET hidden)
+target_link_libraries(broken_entry_in_dep PRIVATE broken_entry_dep_lib)
 
 add_executable(test_loader test_loader.c)
 target_link_libraries(test_loader PRIVATE chuteperf_core)
 add_test(NAME loader COMMAND test_loader ${BROKEN_DIR} ${PROJECT_SOURCE_DIR})
-set_tests_properties(loader PROPERTIES ENVIRONMENT "${CHUTE_TEST_ENV}")
+# A timeout: a FIFO named like a plugin would hang a careless loader.
+set_tests_properties(loader PROPERTIES ENVIRONMENT "${CHUTE_TEST_ENV}" TIMEOUT 180)
+# The same through the program: list and chains over hostile directories.
+add_test(NAME plugin_trust COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/plugin_trust.sh
+         $<TARGET_FILE:chuteperf_exe> ${PROJECT_SOURCE_DIR} ${BROKEN_DIR})
+set_tests_properties(plugin_trust PROPERTIES TIMEOUT 300)
 
 # Command-line catalogues (POSIX shell).
 add_test(NAME bad_input COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/bad_input.sh
@@ -70,15 +146,67 @@ if(NOT CHUTEPERF_SANITIZE)
            ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 endif()
 
+# What -o may replace (devices, FIFOs, links, modes, owners, inputs), and the
+# temporary file removed on a signal.
+add_test(NAME output COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/output.sh
+         $<TARGET_FILE:chuteperf_exe> ${PROJECT_SOURCE_DIR})
+add_executable(test_output test_output.c)
+target_link_libraries(test_output PRIVATE chuteperf_core)
+add_test(NAME output_signals COMMAND test_output)
+
+# Data never executes: hostile names through `chuteperf plot`, and the
+# gnuplot string writer against gnuplot (line breaks included).
+add_test(NAME plot_hostile_names COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/plot.sh
+         $<TARGET_FILE:chuteperf_exe> ${PROJECT_SOURCE_DIR})
+add_executable(test_plot test_plot.c)
+target_link_libraries(test_plot PRIVATE chuteperf_core)
+add_test(NAME plot_strings COMMAND test_plot)
+
+# Results are physical: impossible openings are case errors, Eqn 1 always
+# brackets its root, a reefing delay of 0 s fills no faster than no reefing.
+add_test(NAME physical COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/physical.sh
+         $<TARGET_FILE:chuteperf_exe> ${PROJECT_SOURCE_DIR})
+
+# Stages that leave an unphysical state or an unterminated or unclean
+# message (tests/plugins/unphysical.c), one defect each, in
+# build/tests/unphysical/.
+set(UNPHYSICAL_DIR "${CMAKE_CURRENT_BINARY_DIR}/unphysical")
+foreach(defect NEGATIVE_TIME NEGATIVE_SPEED ZERO_V_S NEGATIVE_FORCE ZERO_RATE_OF_DESCENT
+               NEGATIVE_MASS EVENT_BACKWARDS T_O_BEFORE_T_DT UNTERMINATED_ERROR
+               CONTROL_ERROR UNTERMINATED_CREATE_ERROR)
+  string(TOLOWER ${defect} name)
+  add_library(unphysical_${name} MODULE plugins/unphysical.c)
+  target_link_libraries(unphysical_${name} PRIVATE chuteperf)
+  set_target_properties(unphysical_${name} PROPERTIES PREFIX "" OUTPUT_NAME ${name}
+    LIBRARY_OUTPUT_DIRECTORY "${UNPHYSICAL_DIR}" C_VISIBILITY_PRESET hidden)
+  target_compile_definitions(unphysical_${name} PRIVATE PLUGIN_ID="${name}" WRITES_${defect})
+endforeach()
+add_executable(test_unphysical test_unphysical.c)
+target_link_libraries(test_unphysical PRIVATE chuteperf_core)
+add_test(NAME unphysical_stages COMMAND test_unphysical ${UNPHYSICAL_DIR})
+
 add_executable(test_extraction test_extraction.c)
 target_link_libraries(test_extraction PRIVATE chuteperf_core)
 add_test(NAME extraction_hand_calculation COMMAND test_extraction ${PROJECT_SOURCE_DIR})
 set_tests_properties(extraction_hand_calculation PROPERTIES ENVIRONMENT "${CHUTE_TEST_ENV}")
 
+# The G-12D with the A-22 (Table VIII withheld): the chain against a hand
+# calculation of the reading in conf/systems/g12d-a22.ini.
+add_executable(test_a22 test_a22.c)
+target_link_libraries(test_a22 PRIVATE chuteperf_core)
+add_test(NAME a22_hand_calculation COMMAND test_a22 ${PROJECT_SOURCE_DIR})
+set_tests_properties(a22_hand_calculation PROPERTIES ENVIRONMENT "${CHUTE_TEST_ENV}")
+
 add_executable(test_properties test_properties.c)
 target_link_libraries(test_properties PRIVATE chuteperf_core)
 add_test(NAME properties COMMAND test_properties)
 set_tests_properties(properties PROPERTIES ENVIRONMENT "${CHUTE_TEST_ENV}")
+
+# The grammar of a value: every accepted spelling to its SI value, every
+# refused class with its message.
+add_executable(test_units test_units.c)
+target_link_libraries(test_units PRIVATE chuteperf_core)
+add_test(NAME units COMMAND test_units)
 
 # libFuzzer targets (CHUTEPERF_FUZZ=ON, clang).  Each CTest runs a target for
 # a bounded number of inputs from the seeds in conf/ (new inputs go to

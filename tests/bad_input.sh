@@ -50,7 +50,7 @@ edit missing_key '/^drag_coefficient/d' ":11: [canopy] missing required key 'dra
 edit missing_section '/^\[static_line\]/,$d' ": missing section [static_line]: the method 'static_line' requires 'length'"
 edit no_unit 's/^nominal_diameter = 35 ft/nominal_diameter = 35/' ":13: [canopy] 'nominal_diameter': '35' has no unit; a length needs one"
 edit wrong_dimension 's/^nominal_diameter = 35 ft/nominal_diameter = 35 lbf/' ":13: [canopy] 'nominal_diameter': '35 lbf': 'lbf' is not a unit of length"
-edit unknown_unit 's/^weight = 250 lb/weight = 250 lbs/' ":9: [load] 'weight': '250 lbs': unknown unit 'lbs'"
+edit unknown_unit 's/^weight = 250 lb/weight = 250 lbz/' ":9: [load] 'weight': '250 lbz': unknown unit 'lbz' (did you mean 'lb'?)"
 edit out_of_range 's/^nominal_diameter = 35 ft/nominal_diameter = -35 ft/' ":13: [canopy] 'nominal_diameter': '-35 ft' is below the minimum 0.01 m"
 edit above_range 's/^elongation = 32 %/elongation = 320 %/' ":23: [lines] 'elongation': '320 %' is above the maximum 2"
 edit malformed_number 's/^drag_area = 6.0 ft^2/drag_area = 6..0 ft^2/' ":10: [load] 'drag_area': '6..0 ft^2': expected one number followed by a unit"
@@ -77,20 +77,47 @@ edit empty_value 's/^drag_area = .*/drag_area =/' ":10: [load] 'drag_area': no v
 edit canopy_heavier 's/^canopy_weight = .*/canopy_weight = 20 lb/' ":16: [canopy] 'canopy_weight': the canopy cannot weigh more than the complete parachute"
 edit paired_mismatch 's/^speeds = .*/speeds = 60 kt, 90 kt, 150 kt/; /^speeds = /a combine = paired' ":8: [conditions] 'combine': paired needs as many speeds as release altitudes (3 speeds, 2 altitudes)"
 edit bad_combine '/^speeds = /a combine = zip' ":8: [conditions] 'combine': 'zip' is not one of: cross, paired"
-edit landing_below_model 's/^height_above_ground = .*/height_above_ground = 30000 ft/' ":6: [conditions] 'height_above_ground': the landing zone would be below"
+edit landing_below_model 's/^height_above_ground = .*/height_above_ground = 30000 ft/' ":6: [conditions] 'height_above_ground': a release at 1981.2 m MSL puts the landing zone at -7162.8 m, below the lowest land on Earth (-430 m"
 
 edit empty_key '1a = 5' ":2: a key is missing before '='"
 edit unterminated_section 's/^\[load\]/[load/' ":8: syntax error: expected '[section]', 'key = value' or a comment"
 edit long_list "s/^speeds = .*/speeds = $(printf '60 kt, %.0s' $(seq 64))60 kt/" ":7: [conditions] 'speeds': the list has more than 64 items"
 edit long_chain "s/^chain = .*/chain = $(printf 'x, %.0s' $(seq 16))x/" ":3: [system] 'chain': 17 stages, more than the 16 a chain may have"
 edit underflow 's/^k_factor = 1.3/k_factor = 1e-999/' ":15: [canopy] 'k_factor': '1e-999' is too small to represent"
-edit hex_number 's/^k_factor = 1.3/k_factor = 0x10/' ":15: [canopy] 'k_factor': '0x10': unknown unit 'x10'"
-edit offset_unit 's/^weight = 250 lb/weight = 250 degC/' ":9: [load] 'weight': '250 degC': 'degC' is not a unit of mass"
+edit hex_number 's/^k_factor = 1.3/k_factor = 0x10/' ":15: [canopy] 'k_factor': '0x10' is a hexadecimal number"
+edit offset_unit 's/^weight = 250 lb/weight = 250 degC/' ":9: [load] 'weight': '250 degC': 'degC' is not a unit of mass: it is a unit with an offset"
 edit number_as_unit 's/^weight = 250 lb/weight = 250 2/' ":9: [load] 'weight': '250 2': expected one number followed by a unit"
 edit empty_enum 's/^mode = bag_on_load/mode =/' ":26: [static_line] 'mode': no value given"
 edit negative_count 's/^count = 30/count = -30/' ":20: [lines] 'count': '-30' is below the minimum 1"
 edit bad_boolean 's/^chain = .*/chain = static_line, line_deployment, inflation/; s/^mode = bag_on_load/mode = canopy_first/; $a [line_deployment]\nsnatch_force = maybe' ":28: [line_deployment] 'snatch_force': 'maybe' is not a boolean: expected yes or no"
 edit bad_list_item 's/^release_altitudes = .*/release_altitudes = 6500 ft, high/' ":5: [conditions] 'release_altitudes': 'high' is not a number"
+
+# A value is a number and one unit: no arithmetic, constants, offsets,
+# logarithms or angles in the unit; the common slips named.
+edit unit_scale_factor 's/^nominal_diameter = 35 ft/nominal_diameter = 35 ft 2/' ":13: [canopy] 'nominal_diameter': '35 ft 2': a number after the unit ('2')"
+edit unit_at_offset 's/^nominal_diameter = 35 ft/nominal_diameter = 25 ft @ 10/' ":13: [canopy] 'nominal_diameter': '25 ft @ 10': '@ 10' is an offset"
+edit unit_constant 's/^nominal_diameter = 35 ft/nominal_diameter = 35 pi ft/' ":13: [canopy] 'nominal_diameter': '35 pi ft': 'pi' is a pure number, not a unit"
+edit unit_logarithm 's/^nominal_diameter = 35 ft/nominal_diameter = 3 lg(re 1 m)/' ":13: [canopy] 'nominal_diameter': '3 lg(re 1 m)': 'lg(re 1 m)' is a logarithm"
+edit unit_huge_power 's/^weight = 250 lb/weight = 250 lb^4294967297/' ":9: [load] 'weight': '250 lb^4294967297': the power in 'lb^4294967297' is out of range"
+edit unit_zero_power 's/^drag_area = 6.0 ft^2/drag_area = 6.0 ft^0/' ":10: [load] 'drag_area': '6.0 ft^0': the power in 'ft^0' is out of range"
+edit unit_number_inside 's/^drag_area = 6.0 ft^2/drag_area = 6.0 ft2/' ":10: [load] 'drag_area': '6.0 ft2': a number inside the unit ('ft2'): a power is written 'ft^2'"
+edit unit_parentheses 's/^weight = 250 lb/weight = 250 (lb)/' ":9: [load] 'weight': '250 (lb)': '(lb)': parentheses are not part of a unit"
+edit unit_second_slash 's|^speeds = .*|speeds = 60 kt, 101 ft/s/s|' ":7: [conditions] 'speeds': '101 ft/s/s': a second '/' ('/s')"
+edit unit_trailing_operator 's|^nominal_diameter = 35 ft|nominal_diameter = 35 ft/|' ":13: [canopy] 'nominal_diameter': '35 ft/': the unit ends in '/'"
+edit unit_offset_degF 's/^height_above_ground = 1500 ft/height_above_ground = 1500 degF/' ":6: [conditions] 'height_above_ground': '1500 degF': 'degF' is not a unit of length: it is a unit with an offset"
+edit angle_dimensionless 's/^drag_coefficient = 0.70/drag_coefficient = 40 degree/' ":14: [canopy] 'drag_coefficient': '40 degree': 'degree' is an angular unit: a dimensionless value is a plain number or a percentage"
+edit angle_in_length 's/^nominal_diameter = 35 ft/nominal_diameter = 35 ft rad/' ":13: [canopy] 'nominal_diameter': '35 ft rad': 'rad' is an angular unit, never part of a length"
+edit unit_dimensionless 's/^k_factor = 1.3/k_factor = 1.3 ft/' ":15: [canopy] 'k_factor': '1.3 ft': a dimensionless value takes no unit ('ft')"
+edit count_percent 's/^count = 30/count = 3000 %/' ":20: [lines] 'count': '3000 %': a count is a plain whole number, never a percentage"
+edit count_unit 's/^count = 30/count = 30 lines/' ":20: [lines] 'count': '30 lines': a count is a plain whole number, without a unit ('lines')"
+edit comment_no_blank 's/^length = 15 ft/length = 15 ft;note/' ":25: [static_line] 'length': '15 ft;note': ';note' looks like a comment without a blank before its ';'"
+edit comment_no_blank_hash 's/^k_factor = 1.3/k_factor = 1.3#K/' ":15: [canopy] 'k_factor': '1.3#K': '#K' looks like a comment without a blank before its '#'"
+edit list_missing_comma 's/^release_altitudes = .*/release_altitudes = 1000 ft 2000 ft/' ":5: [conditions] 'release_altitudes': '1000 ft 2000 ft': two values, '1000 ft' and '2000 ft': is a comma missing?"
+edit decimal_comma 's/^nominal_diameter = 35 ft/nominal_diameter = 35,5 ft/' ":13: [canopy] 'nominal_diameter': '35,5 ft': a comma in a single value (',5 ft')"
+edit unit_case_slip 's/^nominal_diameter = 35 ft/nominal_diameter = 35 FT/' ":13: [canopy] 'nominal_diameter': '35 FT': unknown unit 'FT' (did you mean 'ft'?)"
+edit unit_unknown_far 's/^strength = 375 lbf/strength = 375 zzz/' ":21: [lines] 'strength': '375 zzz': unknown unit 'zzz' (units of force: lbf, kip, N, kN, daN, kgf)"
+edit mass_as_force 's/^strength = 375 lbf/strength = 375 lbs/' ":21: [lines] 'strength': '375 lbs': 'lbs' is not a unit of force but of mass (did you mean 'lbf'?)"
+edit mph_as_length 's/^nominal_diameter = 35 ft/nominal_diameter = 35 mph/' ":13: [canopy] 'nominal_diameter': '35 mph': 'mph' is not a unit of length but of speed"
 
 # Broken plugins named by a chain: refused, naming the file and the reason.
 plugin_case() {
@@ -158,6 +185,70 @@ if "$exe" check "$work/bom_crlf.ini" >/dev/null 2>"$work/err"; then
 else
     echo "FAIL BOM, CRLF and inline comment: $(cat "$work/err")"; fail=$((fail + 1))
 fi
+
+# A landing zone on Earth: above zero height, not below the Dead Sea shore.
+edit zero_height 's/^height_above_ground = .*/height_above_ground = 0 ft/' ":6: [conditions] 'height_above_ground': the height of release above the landing zone must be above zero (got 0 m)"
+edit negative_height 's/^height_above_ground = .*/height_above_ground = -10 m/' ":6: [conditions] 'height_above_ground': '-10 m' is below the minimum 0 m"
+edit landing_below_dead_sea 's/^release_altitudes = .*/release_altitudes = 100 m/; s/^height_above_ground = .*/height_above_ground = 531 m/' ":6: [conditions] 'height_above_ground': a release at 100 m MSL puts the landing zone at -431 m, below the lowest land on Earth"
+sed 's/^release_altitudes = .*/release_altitudes = 100 m/; s/^height_above_ground = .*/height_above_ground = 530 m/' "$base" >"$work/dead_sea.ini"
+if "$exe" check "$work/dead_sea.ini" >/dev/null 2>"$work/err"; then
+    echo "ok   a landing zone at -430 m is accepted"; pass=$((pass + 1))
+else
+    echo "FAIL a landing zone at -430 m: $(cat "$work/err")"; fail=$((fail + 1))
+fi
+# The same limits on the command line.
+"$exe" run "$base" --altitudes "1000 ft, 0 m" >"$work/out" 2>"$work/err"
+if [ $? -eq 2 ] && [ ! -s "$work/out" ] && grep -q "^chuteperf: --altitudes: item 2: a release at 0 m MSL puts the landing zone at -457.2 m, below the lowest land" "$work/err"; then
+    echo "ok   --altitudes below the lowest land"; pass=$((pass + 1))
+else
+    echo "FAIL --altitudes below the lowest land: $(cat "$work/err")"; fail=$((fail + 1))
+fi
+
+# Text a system file may not hold: bytes that are not UTF-8, control characters.
+printf '[system]\nname = caf\351\n' >"$work/latin1.ini"
+expect latin1 ":2: byte 0xE9 at column 11 is not UTF-8: a system file is UTF-8 text"
+printf '[system]\nname = \357\277\275 ok \300\200\n' >"$work/overlong.ini"
+expect overlong ":2: byte 0xC0 at column 15 is not UTF-8"
+printf '[system]\nname = a\033[31mred\n' >"$work/escape.ini"
+expect escape ":2: control character U+001B at column 9: a system file is text"
+printf '[system]\nname = a\302\233b\n' >"$work/c1.ini"
+expect c1 ":2: control character U+009B at column 9"
+printf '[system]\nname = a\rb\n' >"$work/bare_cr.ini"
+expect bare_cr ":2: control character U+000D at column 9"
+utf8=$(printf 'caf\303\251 \342\200\224 \360\237\252\202')
+sed "s/^name = .*/name = T-10, $utf8/" "$base" >"$work/utf8.ini"
+if "$exe" check "$work/utf8.ini" >"$work/out" 2>"$work/err" && grep -q "T-10, $utf8; chain" "$work/out"; then
+    echo "ok   UTF-8 text accepted"; pass=$((pass + 1))
+else
+    echo "FAIL UTF-8 text: $(cat "$work/err")"; fail=$((fail + 1))
+fi
+
+# More lines than a system file has: refused after the limit, however many
+# more follow (2^31 and beyond would overflow inih's count).
+yes ';' | head -n 2147483650 | "$exe" run /dev/stdin >"$work/out" 2>"$work/err"
+rc=$?
+if [ $rc -eq 2 ] && [ ! -s "$work/out" ] && grep -q "^/dev/stdin: more than 1000000 lines: not a system file" "$work/err"; then
+    echo "ok   2^31 lines: $(cat "$work/err")"; pass=$((pass + 1))
+else
+    echo "FAIL 2^31 lines: exit $rc: $(cat "$work/err")"; fail=$((fail + 1))
+fi
+{ cat "$base"; yes ';' | head -n 999000; } >"$work/long_file.ini"
+if "$exe" check "$work/long_file.ini" >/dev/null 2>"$work/err"; then
+    echo "ok   a file of 999,026 lines is accepted"; pass=$((pass + 1))
+else
+    echo "FAIL a long file: $(cat "$work/err")"; fail=$((fail + 1))
+fi
+
+# Parsing is linear: 80,000 distinct keys are refused (at the first unknown
+# key) as fast as a small file; 80,000 duplicate-free keys in sections of
+# the chain's stages are checked without comparing every pair.
+{ sed '/^\[static_line\]/,$d' "$base"; echo '[static_line]'; echo 'length = 15 ft'; echo 'mode = bag_on_load';
+  i=0; while [ $i -lt 80000 ]; do echo "[s$i]"; i=$((i + 1)); done; } >"$work/many_sections.ini"
+expect many_sections ":27: unknown section [s0]"
+awk 'BEGIN { print "[system]\nname = x\nchain = inflation"; for (i = 0; i < 80000; i++) printf "k%d = %d\n", i, i }' >"$work/many_keys.ini"
+expect many_keys ":4: [system] unknown key 'k0'"
+awk 'BEGIN { print "[system]"; for (i = 0; i < 80000; i++) printf "k%d = %d\n", i, i; print "k79999 = again" }' >"$work/duplicate_after_80000.ini"
+expect duplicate_after_80000 ":80002: [system] duplicate key 'k79999' (first given at line 80001)"
 
 echo "bad_input: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]

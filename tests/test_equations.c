@@ -247,8 +247,54 @@ static void test_solver(void)
     chute_workspace_free(ws);
 }
 
+/* Eqn 1's bracket always holds the root: with no drag (J = 0, allowed by a
+ * drag area of 0) the distance is g t^2 / 2 exactly and sqrt(2 L / g) can
+ * fall an ulp short of the root; every length from 1 cm to 1 km, densely,
+ * with and without drag, at several speeds, must solve, to the free-fall
+ * time where J = 0. */
+static void test_eqn1_dense(void)
+{
+    chute_workspace *ws = chute_workspace_new();
+    char err[256];
+    int failed = 0, checked = 0;
+    const double speeds[] = {0.0, 0.1, 30.87, 77.2};
+    const double js[] = {0.0, 1e-6, 7.15e-4 / FT};
+    for (int i = 0; i <= 20000 && failed < 5; i++) {
+        double length = 0.01 * pow(1e5, i / 20000.0);
+        for (size_t v = 0; v < sizeof speeds / sizeof speeds[0]; v++)
+            for (size_t k = 0; k < sizeof js / sizeof js[0]; k++) {
+                double t = 0;
+                int rc = chute_eqn1_time(ws, length, speeds[v], js[k], CHUTE_G0, &t, err,
+                                         sizeof err);
+                checked++;
+                if (rc != CHUTE_OK || !(t > 0)) {
+                    failed++;
+                    CHECK(0, "Eqn 1 at L = %.17g m, V_o = %g m/s, J = %g 1/m: %s", length,
+                          speeds[v], js[k], err);
+                } else if (js[k] == 0.0 && fabs(t - sqrt(2 * length / CHUTE_G0)) >
+                                               1e-9 * sqrt(2 * length / CHUTE_G0)) {
+                    failed++;
+                    CHECK(0, "Eqn 1 without drag at L = %.17g m: t = %.17g s", length, t);
+                }
+            }
+    }
+    /* The lengths the T-7A's report gives, in feet, with no drag area. */
+    const double ft[] = {12, 15.5, 16, 33};
+    for (size_t i = 0; i < sizeof ft / sizeof ft[0]; i++)
+        for (int v = 40; v <= 400; v += 10) {
+            double t;
+            int rc = chute_eqn1_time(ws, ft[i] * FT, v * 1852.0 / 3600.0, 0.0, CHUTE_G0, &t, err,
+                                     sizeof err);
+            CHECK(rc == CHUTE_OK, "Eqn 1 at L_1 = %g ft, %d kt, no drag: %s", ft[i], v, err);
+            checked++;
+        }
+    CHECK(failed == 0, "Eqn 1: %d of %d lengths failed", failed, checked);
+    chute_workspace_free(ws);
+}
+
 int main(void)
 {
+    test_eqn1_dense();
     test_atmosphere();
     test_ballistics();
     test_filling();

@@ -1,10 +1,11 @@
-/* Property tests over wide ranges: load 1-50,000 lbf, canopy 1-200 ft, launch
- * speed 20-400 kt, release altitude 0-40,000 ft, for every shape of chain the
- * shipped systems use.  Each case either gives physically ordered results
+/* Property tests over wide ranges: load 1-50,000 lbf, canopy 1-200 ft (the
+ * canopy's size sets the load it carries, at a rate of descent of 3-9 m/s),
+ * launch speed 20-400 kt, release altitude 1,500-40,000 ft, for every shape
+ * of chain the shipped systems use.  Each case either gives physically ordered results
  * (0 < t_Dt < t_o, V_s > 0, t_f > 0, F_o > 0, F_s > 0 where computed, V_e > 0
  * and t_T > t_o where the chain descends, every number finite) or fails with
  * a status and a message; never a silent NaN.  And at a fixed altitude F_o
- * rises with the launch speed.
+ * rises with the launch speed.  At most 5 % of a shape's cases may fail.
  *
  * The samples come from a fixed-seed generator, so a failure repeats. */
 #include "check.h"
@@ -34,6 +35,10 @@ static double log_uniform(double lo, double hi)
 
 enum { N_SPEEDS = 5 };
 
+/* The most cases of one chain shape that may fail (all of them today come
+ * from 20-30 kt deployments slower than the system's rate of descent). */
+#define MAX_FAILED_FRACTION 0.05
+
 typedef struct shape {
     const char *name;
     const char *chain;
@@ -58,7 +63,7 @@ static const shape shapes[] = {
      "hemispherical", 1, 1},
     {"platform, reefed", "extraction, line_deployment, reefed, descent",
      "[extraction]\nrole = platform\nchute_drag_area = 62.2 ft^2\nchute_weight = 6.06 lb\n"
-     "[reefed]\nreefing_line_length = 0.205 D\ndelay = 2 s\ninlet_curve_time = 0, 0.113, 1\n"
+     "[reefed]\nreefing_line_length = 0.205 D\ndelay = 0.02 D s\ninlet_curve_time = 0, 0.113, 1\n"
      "inlet_curve_area = 0, 0.004258, 1\n",
      "flat_circular", 1, 1},
     {"extraction chute", "extraction, line_deployment, inflation",
@@ -106,9 +111,14 @@ int main(int argc, char **argv)
         const shape *sh = &shapes[k];
         int ok_cases = 0, failed_cases = 0, monotone_checked = 0;
         for (int i = 0; i < samples; i++) {
-            double w_lbf = log_uniform(1, 50000);
+            /* A canopy of 1-200 ft carrying a load it lands at 3-9 m/s (Eqn 6
+             * at sea level), 1-50,000 lbf: a system someone would build.  A
+             * 50,000 lbf load under a 1 ft canopy is no parachute. */
             double d_ft = log_uniform(1, 200);
-            double alt_ft = 40000 * uniform();
+            double v_e = log_uniform(3, 9), d_m = d_ft * 0.3048;
+            double w_lbf = fmin(50000, fmax(1, (v_e * d_m / 2) * (v_e * d_m / 2) * 3.14159265 *
+                                                   0.7 * 1.225 / 2 / 4.4482216152605));
+            double alt_ft = 1500 + 38500 * uniform(); /* the landing zone at or above sea level */
             /* The rest scales with the canopy and the load, as real ones do. */
             double wp = 0.012 * d_ft * d_ft + 0.1, wc = 0.7 * wp;
             double line_strength = fmax(50, 4 * w_lbf / fmax(4, d_ft));
@@ -132,12 +142,19 @@ int main(int argc, char **argv)
                          w_lbf, 0.1 * pow(w_lbf, 2.0 / 3.0));
             char full[4400];
             snprintf(full, sizeof full, "%s%s", ini, load);
-            /* The G-11A's reefing line over its canopy: L_r = 0.205 D_o. */
+            /* The G-11A's reefing line over its canopy, L_r = 0.205 D_o, and
+             * its 2 s cutter delay for its 100 ft, scaled to this canopy. */
             char *mark = strstr(full, "0.205 D\n");
             if (mark) {
                 char tail[200];
                 snprintf(tail, sizeof tail, "%s", mark + 8);
                 snprintf(mark, sizeof full - (size_t)(mark - full), "%.6g ft\n%s", 0.205 * d_ft, tail);
+            }
+            mark = strstr(full, "0.02 D s\n");
+            if (mark) {
+                char tail[200];
+                snprintf(tail, sizeof tail, "%s", mark + 9);
+                snprintf(mark, sizeof full - (size_t)(mark - full), "%.6g s\n%s", 0.02 * d_ft, tail);
             }
             FILE *f = fmemopen(full, strlen(full), "r");
             config_system *cs = config_load_stream("property.ini", f, u, ld, err, sizeof err);
@@ -163,7 +180,7 @@ int main(int argc, char **argv)
                     failed_cases++;
                     all_ok = 0;
                     CHECK(err[0] != '\0', "%s: a failure without a message", sh->name);
-                    if (failed_cases <= 2)
+                    if (getenv("PROPERTY_VERBOSE") || failed_cases <= 2)
                         printf("  %s: W %.4g lbf, D_o %.4g ft, %.0f ft, %.4g kt: %s\n", sh->name,
                                w_lbf, d_ft, alt_ft, kt, err);
                     continue;
@@ -186,6 +203,12 @@ int main(int argc, char **argv)
         }
         printf("%-28s %5d cases computed, %5d reported an error, %5d F_o(V) pairs checked\n",
                sh->name, ok_cases, failed_cases, monotone_checked);
+        /* An error is a right answer for a case the method does not describe
+         * (a deployment slower than the rate of descent), not for the bulk
+         * of realistic systems: a stage that fails every case fails here. */
+        CHECK(failed_cases <= MAX_FAILED_FRACTION * (ok_cases + failed_cases),
+              "%s: %d of %d cases failed, more than %.0f %%", sh->name, failed_cases,
+              ok_cases + failed_cases, 100 * MAX_FAILED_FRACTION);
     }
     loader_free(ld);
     units_close(u);

@@ -8,7 +8,7 @@
  * reefing line; the cutters, armed at about line stretch, sever the line
  * after `delay`; from the reefed inlet to full open the canopy fills as an
  * unreefed one does over the same part of its filling.  So
- *     t_f = delay + (1 - T_r) t_f,u,
+ *     t_f = max(delay, T_r t_f,u) + (1 - T_r) t_f,u,
  * with T_r the dimensionless time at which the inlet area of the unreefed
  * canopy reaches S_i / S_o, read from the inlet-area curve (the report's
  * Fig 10).  Fig 10 is not reproduced in the report's text: the curve is a
@@ -131,12 +131,17 @@ static int rf_run(void *self, chute_state *st, char *err, size_t errlen)
     int rc = chute_canopy_filling_time(s->ws, f, st->rho_kgm3, v, &t_fu, err, errlen);
     if (rc != CHUTE_OK)
         return rc;
-    double t_f = s->delay_s + (1.0 - s->t_reefed) * t_fu; /* Section X-D-5 */
+    /* Section X-D-5: the cutters fire `delay` after line stretch; the canopy
+     * is held at the reefed inlet only if it got there first (at T_r t_f,u).
+     * A shorter delay never lets it fill faster than an unreefed canopy. */
+    double reefed_at = s->t_reefed * t_fu;
+    double disreef = s->delay_s > reefed_at ? s->delay_s : reefed_at;
+    double t_f = disreef + (1.0 - s->t_reefed) * t_fu;
     /* The drag area grows from line stretch to full open over the whole t_f:
      * that is the filling time of the Pflanz ballistic parameter. */
     double x = chute_canopy_x(f, st->rho_kgm3, v, t_f, s->n, s->x_given);
     chute_record_event(st, "reefed inflation begins", st->t_s, v, v, NAN);
-    chute_record_event(st, "disreef (reefing cutters fire)", st->t_s + s->delay_s, NAN, NAN, NAN);
+    chute_record_event(st, "disreef (reefing cutters fire)", st->t_s + disreef, NAN, NAN, NAN);
     chute_canopy_opened(st, t_f, x, chute_opening_force(f->cds_max_m2, st->rho_kgm3, v, x, f->k));
     return CHUTE_OK;
 }

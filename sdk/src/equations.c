@@ -68,9 +68,18 @@ int chute_eqn1_time(chute_workspace *ws, double length_m, double v0_ms,
         return CHUTE_ERR_INPUT;
     }
     /* The distance rises monotonically from 0; free fall alone covers the
-     * length by sqrt(2 L / g), so [0, that] always brackets the root. */
+     * length by sqrt(2 L / g).  In floating point that time can fall an ulp
+     * short of the root (with no drag the distance is g t^2 / 2 exactly), so
+     * the bracket grows until the residual has changed sign. */
     struct eqn1_params p = {length_m, v0_ms, j_per_m, g_ms2};
     double hi = sqrt(2.0 * length_m / g_ms2);
+    for (int grow = 0; eqn1_residual(hi, &p) < 0.0; grow++) {
+        if (grow == 60) {
+            snprintf(err, errlen, "Eqn 1: no bracket for t below %g s", hi);
+            return CHUTE_ERR_NUMERIC;
+        }
+        hi *= 2.0;
+    }
     int rc = chute_solve_bracketed(ws, eqn1_residual, &p, 0.0, hi, 1e-12, 1e-12,
                                    200, t_s, err, errlen);
     if (rc != CHUTE_OK) {

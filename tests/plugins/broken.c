@@ -1,21 +1,74 @@
 /* Deliberately broken plugins for the loader tests: one source, compiled once
- * per defect with -DDEFECT_<NAME> and -DPLUGIN_ID="\"<name>\"". */
+ * per defect with -DDEFECT_<NAME> and -DPLUGIN_ID="\"<name>\"" (and
+ * -DDECLARED_ID="\"<id>\"" to declare another id than the file's).  The
+ * pointer defects point outside the plugin (a small address, or libc's
+ * `environ`) or at the wrong kind of memory; the text defects put what must
+ * not reach a terminal into a string the host prints. */
 #include <chuteperf/plugin.h>
 
 #include <math.h>
 #include <stddef.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
+
+/* Data of libc (or of the program, after a copy relocation): mapped and
+ * readable, but not the plugin's. */
+extern char **environ;
+#define OUTSIDE_DATA ((const void *)&environ)
+
+typedef int (*create_fn)(const chute_host *, const chute_system *, const void *, void **, char *,
+                         size_t);
+typedef int (*run_fn)(void *, chute_state *, char *, size_t);
+
+/* Unused where a defect puts something else in its place. */
+#define MAYBE_UNUSED __attribute__((unused))
 
 typedef struct cfg {
     double a;
     int mode;
 } cfg;
 
-static const char *const choices[] = {"one", "two", NULL};
+#if defined(DEFECT_CHOICE_OUTSIDE)
+MAYBE_UNUSED static const char *const choices[] = {"one", (const char *)0x1000, NULL};
+#elif defined(DEFECT_CHOICE_ESCAPE)
+MAYBE_UNUSED static const char *const choices[] = {"one", "t\x1b]0;pwned\x07", NULL};
+#else
+MAYBE_UNUSED static const char *const choices[] = {"one", "two", NULL};
+#endif
 
-static const chute_param params[] = {
-    {"a", "a length", CHUTE_PARAM_REAL, CHUTE_DIM_LENGTH, CHUTE_PARAM_DEFAULT, 0, 10,
+#if defined(DEFECT_CHOICES_OUTSIDE)
+#define CHOICES ((const char *const *)0x3000)
+#elif defined(DEFECT_CHOICES_LIBC)
+#define CHOICES ((const char *const *)OUTSIDE_DATA)
+#elif defined(DEFECT_CHOICES_MISALIGNED)
+#define CHOICES ((const char *const *)((const char *)choices + 1))
+#else
+#define CHOICES choices
+#endif
+
+#if defined(DEFECT_KEY_OUTSIDE)
+#define KEY_A ((const char *)0x2000)
+#elif defined(DEFECT_KEY_ESCAPE)
+#define KEY_A "a\x1b[2J"
+#else
+#define KEY_A "a"
+#endif
+
+#if defined(DEFECT_HELP_OUTSIDE)
+#define HELP_A ((const char *)OUTSIDE_DATA)
+#elif defined(DEFECT_HELP_NEWLINE)
+#define HELP_A "a length\nsecond line"
+#elif defined(DEFECT_HELP_ESCAPE)
+#define HELP_A "a length \x1b[31mred"
+#elif defined(DEFECT_HELP_TRUNCATED_UTF8)
+#define HELP_A "a length \xe2\x82"
+#else
+#define HELP_A "a length"
+#endif
+
+MAYBE_UNUSED static const chute_param params[] = {
+    {KEY_A, HELP_A, CHUTE_PARAM_REAL, CHUTE_DIM_LENGTH, CHUTE_PARAM_DEFAULT, 0, 10,
 #ifdef DEFECT_BAD_DEFAULT
      50,
 #else
@@ -38,11 +91,11 @@ static const chute_param params[] = {
 #else
      0,
 #endif
-     choices, offsetof(cfg, mode)},
+     CHOICES, offsetof(cfg, mode)},
     CHUTE_PARAM_END};
 
-static int b_create(const chute_host *host, const chute_system *sys, const void *config,
-                    void **self, char *err, size_t errlen)
+MAYBE_UNUSED static int b_create(const chute_host *host, const chute_system *sys,
+                                 const void *config, void **self, char *err, size_t errlen)
 {
     (void)host;
     (void)sys;
@@ -60,7 +113,7 @@ static int b_create(const chute_host *host, const chute_system *sys, const void 
 }
 
 #ifndef DEFECT_NO_RUN
-static int b_run(void *self, chute_state *st, char *err, size_t errlen)
+MAYBE_UNUSED static int b_run(void *self, chute_state *st, char *err, size_t errlen)
 {
     (void)self;
 #if defined(DEFECT_RUN_ERROR)
@@ -81,7 +134,7 @@ static int b_run(void *self, chute_state *st, char *err, size_t errlen)
 }
 #endif
 
-static void b_destroy(void *self)
+MAYBE_UNUSED static void b_destroy(void *self)
 {
     free(self);
 }
@@ -104,20 +157,91 @@ static void b_destroy(void *self)
 #define PLUGIN_SIZE sizeof(chute_plugin)
 #endif
 
+#if defined(DEFECT_WRONG_ID)
+#define ID "another_id"
+#elif defined(DECLARED_ID)
+#define ID DECLARED_ID
+#elif defined(DEFECT_ID_OUTSIDE)
+#define ID ((const char *)0x1000)
+#elif defined(DEFECT_ID_BINARY)
+/* In the plugin and terminated, but no id: and not to be printed raw. */
+static const unsigned char binary_id[] = {0x1b, '[', '2', 'J', 0xff, 'x', 0};
+#define ID ((const char *)binary_id)
+#else
+#define ID PLUGIN_ID
+#endif
+
+#if defined(DEFECT_SUMMARY_LIBC)
+#define SUMMARY ((const char *)OUTSIDE_DATA)
+#elif defined(DEFECT_SUMMARY_ESCAPE)
+#define SUMMARY "a summary that clears the screen \x1b[2J"
+#elif defined(DEFECT_SUMMARY_TAB)
+#define SUMMARY "a summary\twith a tab"
+#elif defined(DEFECT_SUMMARY_DEL)
+#define SUMMARY "a summary with DEL \x7f"
+#elif defined(DEFECT_SUMMARY_C1)
+#define SUMMARY "a summary with CSI \xc2\x9b"
+#elif defined(DEFECT_SUMMARY_BAD_UTF8)
+#define SUMMARY "a summary in Latin-1: caf\xe9"
+#elif defined(DEFECT_SUMMARY_OVERLONG)
+#define SUMMARY "an overlong slash \xc0\xaf"
+#elif defined(DEFECT_SUMMARY_SURROGATE)
+#define SUMMARY "a surrogate \xed\xa0\x80"
+#elif defined(DEFECT_SUMMARY_BIDI)
+#define SUMMARY "a summary that reverses \xe2\x80\xae what follows"
+#elif defined(DEFECT_UTF8_OK)
+/* Not a defect: UTF-8 the checks must let through. */
+#define SUMMARY "valid UTF-8: 10 % flat \xe2\x80\x94 Haak \xc2\xa7 4, \xc2\xbd ft, \xf0\x9f\xaa\x82"
+#else
+#define SUMMARY "a deliberately broken plugin for the loader tests"
+#endif
+
+#if defined(DEFECT_PARAMS_OUTSIDE)
+#define PARAMS ((const chute_param *)0x1000)
+#elif defined(DEFECT_PARAMS_LIBC)
+#define PARAMS ((const chute_param *)OUTSIDE_DATA)
+#elif defined(DEFECT_PARAMS_MISALIGNED)
+#define PARAMS ((const chute_param *)((const char *)params + 4))
+#else
+#define PARAMS params
+#endif
+
+#if defined(DEFECT_CONFIG_HUGE)
+#define CONFIG_SIZE ((size_t)1 << 40)
+#else
+#define CONFIG_SIZE sizeof(cfg)
+#endif
+
+#if defined(DEFECT_CREATE_LIBC)
+#define CREATE ((create_fn)(uintptr_t)OUTSIDE_DATA)
+#elif defined(DEFECT_CREATE_SMALL)
+#define CREATE ((create_fn)(uintptr_t)0x1000)
+#else
+#define CREATE b_create
+#endif
+
+#if defined(DEFECT_NO_RUN)
+#define RUN NULL
+#elif defined(DEFECT_RUN_DATA)
+/* A callback that points at the plugin's own data, not its code. */
+#define RUN ((run_fn)(uintptr_t)params)
+#else
+#define RUN b_run
+#endif
+
+#if defined(DEFECT_DESTROY_FREE)
+/* Code, but libc's: a callback must be the plugin's own. */
+#define DESTROY free
+#else
+#define DESTROY b_destroy
+#endif
+
 CHUTE_EXPORT const chute_plugin ENTRY_NAME = {
     {PLUGIN_MAJOR, PLUGIN_MINOR, (uint32_t)PLUGIN_SIZE},
-#ifdef DEFECT_WRONG_ID
-    "another_id",
-#else
-    PLUGIN_ID,
-#endif
-    "a deliberately broken plugin for the loader tests",
-    params,
-    sizeof(cfg),
-    b_create,
-#ifdef DEFECT_NO_RUN
-    NULL,
-#else
-    b_run,
-#endif
-    b_destroy};
+    ID,
+    SUMMARY,
+    PARAMS,
+    CONFIG_SIZE,
+    CREATE,
+    RUN,
+    DESTROY};

@@ -1,0 +1,80 @@
+#include "text.h"
+
+#include <string.h>
+
+size_t text_utf8_length(const unsigned char *s, size_t avail)
+{
+    if (avail == 0)
+        return 0;
+    unsigned c = s[0];
+    if (c < 0x80)
+        return 1;
+    size_t len;
+    unsigned long min, code;
+    if ((c & 0xE0) == 0xC0) {
+        len = 2, min = 0x80, code = c & 0x1F;
+    } else if ((c & 0xF0) == 0xE0) {
+        len = 3, min = 0x800, code = c & 0x0F;
+    } else if ((c & 0xF8) == 0xF0) {
+        len = 4, min = 0x10000, code = c & 0x07;
+    } else {
+        return 0; /* a continuation byte, or 0xF8-0xFF */
+    }
+    if (avail < len)
+        return 0;
+    for (size_t i = 1; i < len; i++) {
+        if ((s[i] & 0xC0) != 0x80)
+            return 0;
+        code = (code << 6) | (s[i] & 0x3F);
+    }
+    if (code < min || code > 0x10FFFF || (code >= 0xD800 && code <= 0xDFFF))
+        return 0;
+    return len;
+}
+
+unsigned long text_utf8_code(const unsigned char *s, size_t len)
+{
+    if (len == 1)
+        return s[0];
+    unsigned long code = s[0] & (len == 2 ? 0x1F : len == 3 ? 0x0F : 0x07);
+    for (size_t i = 1; i < len; i++)
+        code = (code << 6) | (s[i] & 0x3F);
+    return code;
+}
+
+int text_is_control(unsigned long code)
+{
+    return code < 0x20 || code == 0x7F || (code >= 0x80 && code < 0xA0);
+}
+
+void text_sanitize(char *s, int keep_tab)
+{
+    unsigned char *p = (unsigned char *)s;
+    size_t avail = strlen(s);
+    while (*p) {
+        size_t n = text_utf8_length(p, avail);
+        if (n == 0 || (text_is_control(text_utf8_code(p, n)) && !(keep_tab && *p == '\t'))) {
+            *p = '?';
+            n = 1;
+        }
+        p += n;
+        avail -= n;
+    }
+}
+
+void text_fputs_clean(const char *s, FILE *f)
+{
+    const unsigned char *p = (const unsigned char *)s;
+    size_t avail = strlen(s);
+    while (*p) {
+        size_t n = text_utf8_length(p, avail);
+        if (n == 0 || text_is_control(text_utf8_code(p, n))) {
+            fputc('?', f);
+            n = 1;
+        } else {
+            fwrite(p, 1, n, f);
+        }
+        p += n;
+        avail -= n;
+    }
+}

@@ -1,0 +1,126 @@
+#!/bin/sh
+# What -o may replace, through the real program: devices and FIFOs are
+# written through in place, a symbolic link's target is replaced and the link
+# kept, an existing file keeps its mode and owner, hard links stay linked, an
+# input file is never overwritten, a failed case still writes the file, and
+# no temporary file is left behind.  Every command that writes a file
+# (run, check, timeline, list, describe, plot) goes through the same code.
+#
+# usage: output.sh CHUTEPERF REPO_ROOT
+set -u
+exe=$1
+root=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+pass=0
+fail=0
+ok() { echo "ok   $1"; pass=$((pass + 1)); }
+bad() { echo "FAIL $1"; fail=$((fail + 1)); }
+t10=$root/conf/systems/t10.ini
+cd "$work" || exit 1
+no_temp() { [ -z "$(find "$work" -name '*.tmp??????')" ]; }
+
+# Devices: written through, still devices afterwards.
+"$exe" run "$t10" --format csv -o /dev/null >out 2>err
+[ $? -eq 0 ] && [ -c /dev/null ] && [ ! -s out ] && ok "-o /dev/null: exit 0, still a device" || bad "-o /dev/null: $(cat err)"
+if [ -c /dev/full ]; then
+    "$exe" run "$t10" --format csv -o /dev/full >out 2>err
+    [ $? -eq 3 ] && [ -c /dev/full ] && grep -q "^chuteperf: '/dev/full': cannot write the results: No space left on device" err &&
+        ok "-o /dev/full: exit 3, ENOSPC named, still a device" || bad "-o /dev/full: $(cat err)"
+    for cmd in "check $t10" "timeline $t10" "list" "describe static_line"; do
+        # shellcheck disable=SC2086
+        "$exe" $cmd -o /dev/full >out 2>err
+        [ $? -eq 3 ] && grep -q "No space left on device" err && ok "$cmd -o /dev/full: exit 3" || bad "$cmd -o /dev/full: $(cat err)"
+    done
+fi
+
+# A FIFO: written through to its reader, still a FIFO.
+mkfifo fifo
+cat fifo >from_fifo &
+reader=$!
+"$exe" run "$t10" --format csv -o fifo 2>err
+rc=$?
+wait $reader
+[ $rc -eq 0 ] && [ -p fifo ] && [ "$(wc -l <from_fifo)" -eq 13 ] && ok "-o FIFO: written through, still a FIFO" || bad "-o FIFO: exit $rc $(cat err)"
+
+# A symbolic link: the target is replaced, the link kept; a dangling link
+# creates its target.
+mkdir dir
+echo old >dir/target
+ln -s dir/target link
+"$exe" run "$t10" --format csv -o link 2>err
+[ $? -eq 0 ] && [ -L link ] && [ "$(readlink link)" = dir/target ] && [ "$(wc -l <dir/target)" -eq 13 ] &&
+    ok "-o symlink: target replaced, link kept" || bad "-o symlink: $(cat err)"
+ln -s dir/new dangling
+"$exe" run "$t10" --format csv -o dangling 2>err
+[ $? -eq 0 ] && [ -L dangling ] && [ -f dir/new ] && [ "$(wc -l <dir/new)" -eq 13 ] &&
+    ok "-o dangling symlink: creates its target" || bad "-o dangling symlink: $(cat err)"
+ln -s "$work/link" link2
+"$exe" run "$t10" --format csv --units si -o link2 2>err
+[ $? -eq 0 ] && [ -L link2 ] && [ -L link ] && grep -q '^system,release_altitude_m' dir/target &&
+    ok "-o link to a link: the final target replaced" || bad "-o link to a link: $(cat err)"
+
+# An existing file keeps its mode, and (as root) its owner.
+echo old >private
+chmod 0600 private
+"$exe" run "$t10" -o private 2>err
+[ $? -eq 0 ] && [ "$(stat -c %a private)" = 600 ] && ok "-o keeps mode 0600" || bad "-o mode: $(stat -c %a private) $(cat err)"
+chmod 0640 private
+"$exe" run "$t10" -o private 2>err
+[ "$(stat -c %a private)" = 640 ] && ok "-o keeps mode 0640" || bad "-o mode 0640: $(stat -c %a private)"
+if [ "$(id -u)" -eq 0 ]; then
+    chown 65534:65534 private
+    "$exe" run "$t10" -o private 2>err
+    [ $? -eq 0 ] && [ "$(stat -c %u:%g private)" = 65534:65534 ] && ok "-o keeps the owner (as root)" ||
+        bad "-o owner: $(stat -c %u:%g private) $(cat err)"
+fi
+umask 077
+"$exe" run "$t10" -o new_file 2>err
+[ "$(stat -c %a new_file)" = 600 ] && ok "a new file gets the umask's mode" || bad "new file mode $(stat -c %a new_file)"
+umask 022
+
+# Hard links stay linked and both see the new content.
+echo old >hard1
+ln hard1 hard2
+"$exe" run "$t10" --format csv -o hard2 2>err
+[ $? -eq 0 ] && [ "$(stat -c %h hard1)" -eq 2 ] && [ "$(wc -l <hard1)" -eq 13 ] && cmp -s hard1 hard2 &&
+    ok "-o hard link: rewritten in place, still linked" || bad "-o hard link: $(cat err)"
+
+# An input file is never the output: refused with exit 2, before anything
+# is written, whichever name reaches it.
+cp "$t10" input.ini
+cp input.ini input.orig
+ln -s input.ini input_link
+ln input.ini input_hard
+for target in input.ini input_link input_hard "./input.ini"; do
+    "$exe" run "$t10" input.ini -o "$target" >out 2>err
+    [ $? -eq 2 ] && cmp -s input.ini input.orig && [ ! -s out ] &&
+        grep -q "^chuteperf: '$target' is the input file 'input.ini': refusing to write the results over it" err &&
+        ok "-o $target (the input): exit 2, untouched" || bad "-o $target: $(cat err)"
+done
+"$exe" timeline input.ini -o input_link >out 2>err
+[ $? -eq 2 ] && cmp -s input.ini input.orig && ok "timeline -o the input: exit 2" || bad "timeline -o input: $(cat err)"
+if command -v gnuplot >/dev/null 2>&1; then
+    cp input.ini chart.svg
+    "$exe" plot chart.svg -o chart.svg >out 2>err
+    [ $? -eq 2 ] && cmp -s chart.svg input.orig && ok "plot -o the input: exit 2" || bad "plot -o input: $(cat err)"
+fi
+
+# Exit 1 (a case failed): the file is written, the failed cases carry their
+# error.
+sed 's/^mode = bag_on_load/mode = canopy_first/' "$root/tests/conf/base.ini" >no_stretch.ini
+echo old >partial.csv
+"$exe" run no_stretch.ini --format csv -o partial.csv 2>err
+[ $? -eq 1 ] && [ "$(wc -l <partial.csv)" -eq 5 ] && [ "$(grep -c 'the canopy can fill only after line stretch' partial.csv)" -eq 4 ] &&
+    ok "exit 1: the file is written, each failed row with its error" || bad "exit 1 output: $(cat err)"
+
+# Not a file: a directory; a missing directory.
+"$exe" run "$t10" -o dir >out 2>err
+[ $? -eq 3 ] && grep -q "'dir': is a directory" err && [ -d dir ] && ok "-o a directory: exit 3" || bad "-o dir: $(cat err)"
+"$exe" run "$t10" -o no/such/file >out 2>err
+[ $? -eq 3 ] && grep -q "cannot create a temporary file beside it: No such file or directory" err && ok "-o in a missing directory: exit 3" || bad "-o missing dir: $(cat err)"
+
+no_temp && ok "no temporary file is left" || bad "temporary files left: $(find "$work" -name '*.tmp*')"
+
+echo "output: $pass passed, $fail failed"
+[ "$fail" -eq 0 ]

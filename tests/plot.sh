@@ -1,0 +1,76 @@
+#!/bin/sh
+# Data never executes: system names (and chart file names) holding backquotes,
+# quotes, backslashes, $(...), semicolons, gnuplot macros and commands are
+# plotted; nothing runs, nothing but the chart is written, and the chart's
+# title shows the name literally.  (A name with a line break cannot come from
+# an INI file; test_plot checks that through the script writer itself.)
+#
+# usage: plot.sh CHUTEPERF REPO_ROOT
+set -u
+exe=$1
+root=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+pass=0
+fail=0
+ok() { echo "ok   $1"; pass=$((pass + 1)); }
+bad() { echo "FAIL $1"; fail=$((fail + 1)); }
+if ! command -v gnuplot >/dev/null 2>&1; then
+    echo "FAIL gnuplot is not installed: the chart tests cannot run"
+    exit 1
+fi
+cd "$work" || exit 1
+base=$root/tests/conf/base.ini
+
+# The title as the SVG shows it, entities decoded.
+svg_title() {
+    grep -o "<text>[^<]*: opening and snatch forces</text>" "$1" | sed 's/^<text>//; s/<\/text>$//' |
+        sed 's/&lt;/</g; s/&gt;/>/g; s/&quot;/"/g; s/&apos;/'"'"'/g; s/&amp;/\&/g'
+}
+
+n=0
+while IFS= read -r name; do
+    n=$((n + 1))
+    mkdir "case$n"
+    # The name goes into the file as it is (through the environment: awk's
+    # -v would read its backslashes).
+    NAME=$name awk '/^name = / { print "name = " ENVIRON["NAME"]; next } { print }' "$base" >"case$n/system.ini"
+    (cd "case$n" && "$exe" plot system.ini -o chart.svg >out 2>err)
+    rc=$?
+    title=$(svg_title "case$n/chart.svg")
+    files=$(cd "case$n" && ls | tr '\n' ' ')
+    if [ $rc -eq 0 ] && [ "$title" = "$name: opening and snatch forces" ] &&
+        [ "$files" = "chart.svg err out system.ini " ] && [ ! -e "$work/pwned" ] && [ ! -e /tmp/chuteperf-pwned ]; then
+        ok "plot shows the name literally and runs nothing: $name"
+    else
+        bad "plot of '$name': exit $rc, title '$title', files '$files' $(cat "case$n/err")"
+    fi
+done <<'EOF'
+x `touch pwned` `touch /tmp/chuteperf-pwned` y
+$(touch pwned) and ${HOME} and $((1+1))
+it's a 'quoted' "name" with '' and ""
+back\slash \n \" \\ \' \`touch pwned\`
+semi;colon;system("touch pwned");!touch pwned
+@GPVAL_TERM @ARG0 and macros @x
+set output 'evil.svg';plot 1;unset output;print "x"
+load 'evil.gp';call 'x';shell;exit gnuplot
+& <b>bold</b> {braces} ^sup _sub ~tilde %s %n
+EOF
+
+# The chart's own file name is never given to gnuplot: any name works.
+mkdir names
+for chart in "q'uote.svg" "back\`touch pwned\`tick.svg" 'dollar$(touch pwned).svg' 'semi;colon.png'; do
+    (cd names && "$exe" plot "$base" -o "$chart" >out 2>err)
+    [ $? -eq 0 ] && [ -s "names/$chart" ] && [ ! -e names/pwned ] && [ ! -e pwned ] &&
+        ok "chart file name '$chart'" || bad "chart file name '$chart': $(cat names/err)"
+done
+[ -z "$(find "$work" -name '*.tmp??????')" ] && ok "no temporary file left" || bad "temporary files left"
+
+# Timeline charts carry the name too.
+awk '/^name = / { print "name = t `touch pwned` $(touch pwned) '"'"'q'"'"'"; next } { print }' "$base" >tl.ini
+"$exe" plot tl.ini --timeline -o tl.svg >out 2>err
+[ $? -eq 0 ] && grep -q "t \`touch pwned\` \$(touch pwned) 'q': speeds of load and canopy" tl.svg && [ ! -e pwned ] &&
+    ok "timeline chart: the name literally" || bad "timeline chart: $(cat err)"
+
+echo "plot: $pass passed, $fail failed"
+[ "$fail" -eq 0 ]

@@ -1,0 +1,81 @@
+/* Stages that leave numbers no deployment can have, or messages no terminal
+ * should get, one defect per build (-DWRITES_<NAME>): the host must refuse
+ * each number, naming the stage and the field, instead of printing it, and
+ * end and clean each message itself. */
+#include <chuteperf/physics.h>
+#include <chuteperf/plugin.h>
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+static const chute_param params[] = {CHUTE_PARAM_END};
+
+static int u_create(const chute_host *host, const chute_system *sys, const void *config,
+                    void **self, char *err, size_t errlen)
+{
+    (void)host;
+    (void)sys;
+    (void)config;
+#if defined(WRITES_UNTERMINATED_CREATE_ERROR)
+    (void)self;
+    for (size_t i = 0; i < errlen; i++)
+        err[i] = 'c'; /* every byte, no NUL */
+    return CHUTE_ERR_INPUT;
+#endif
+    (void)err;
+    (void)errlen;
+    *self = malloc(1);
+    return *self ? CHUTE_OK : CHUTE_ERR_MEMORY;
+}
+
+static int u_run(void *self, chute_state *st, char *err, size_t errlen)
+{
+    (void)self;
+    (void)st;
+#if defined(WRITES_UNTERMINATED_ERROR)
+    for (size_t i = 0; i < errlen; i++)
+        err[i] = 'x'; /* every byte, no NUL */
+    (void)st;
+    return CHUTE_ERR_PHYSICS;
+#elif defined(WRITES_CONTROL_ERROR)
+    snprintf(err, errlen, "bad \033[31mred\033[0m \377 text\nsecond line");
+    (void)st;
+    return CHUTE_ERR_PHYSICS;
+#endif
+    (void)err;
+    (void)errlen;
+#if defined(WRITES_NEGATIVE_TIME)
+    st->t_s = -0.5;
+#elif defined(WRITES_NEGATIVE_SPEED)
+    st->v_load_ms = -3.0;
+#elif defined(WRITES_ZERO_V_S)
+    st->v_s_ms = 0.0;
+    st->have |= CHUTE_HAVE_V_S;
+#elif defined(WRITES_NEGATIVE_FORCE)
+    st->f_o_n = -100.0;
+    st->have |= CHUTE_HAVE_F_O;
+    st->x_factor = 0.1;
+#elif defined(WRITES_ZERO_RATE_OF_DESCENT)
+    st->v_e_ms = 0.0;
+    st->have |= CHUTE_HAVE_V_E;
+#elif defined(WRITES_NEGATIVE_MASS)
+    st->pack_mass_kg = -1.0;
+#elif defined(WRITES_EVENT_BACKWARDS)
+    chute_record_event(st, "before release", -1.0, NAN, NAN, NAN);
+#elif defined(WRITES_T_O_BEFORE_T_DT)
+    st->t_dt_s = 3.0;
+    st->t_o_s = 2.0;
+    st->have |= CHUTE_HAVE_T_DT | CHUTE_HAVE_T_O;
+#endif
+    return CHUTE_OK;
+}
+
+static void u_destroy(void *self)
+{
+    free(self);
+}
+
+CHUTE_EXPORT const chute_plugin CHUTE_PLUGIN_ENTRY = {
+    CHUTE_ABI_HEADER(chute_plugin), PLUGIN_ID, "a stage that leaves an unphysical state",
+    params, 0, u_create, u_run, u_destroy};

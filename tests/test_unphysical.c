@@ -1,0 +1,88 @@
+/* A stage that writes a negative or zero time, speed, force, mass or rate of
+ * descent where none can be, or times out of order, is an error of the case
+ * that names the stage and the field (tests/plugins/unphysical.c). */
+#include "check.h"
+
+#include "chain.h"
+#include "config.h"
+#include "loader.h"
+#include "units.h"
+
+#include <stdlib.h>
+
+static const struct {
+    const char *id, *want;
+} cases[] = {
+    {"negative_time", "negative_time: the stage left a negative t_s in the state"},
+    {"negative_speed", "negative_speed: the stage left a negative v_load_ms in the state"},
+    {"zero_v_s", "zero_v_s: the stage left a zero or negative v_s_ms in the state"},
+    {"negative_force", "negative_force: the stage left a zero or negative f_o_n in the state"},
+    {"zero_rate_of_descent", "zero_rate_of_descent: the stage left a zero or negative v_e_ms"},
+    {"negative_mass", "negative_mass: the stage left a negative pack_mass_kg in the state"},
+    {"event_backwards", "event_backwards: the stage left a bad event in the state"},
+    {"t_o_before_t_dt", "t_o_before_t_dt: the stage left an out-of-order t_o_s (not after t_dt_s)"},
+    {"unterminated_error", "unterminated_error: xxxxxxxx"},
+    {"control_error", "control_error: bad ?[31mred?[0m ? text?second line"},
+    {"unterminated_create_error", "stage 'unterminated_create_error' refused the system: ccccc"},
+};
+
+int main(int argc, char **argv)
+{
+    if (argc != 2) {
+        fprintf(stderr, "usage: test_unphysical PLUGIN_DIR\n");
+        return 2;
+    }
+    setenv("CHUTEPERF_PLUGIN_PATH", argv[1], 1);
+    char err[2048];
+    units *u = units_open(err, sizeof err);
+    loader *ld = u ? loader_new(NULL, err, sizeof err) : NULL;
+    if (!ld) {
+        fprintf(stderr, "test_unphysical: %s\n", err);
+        return 2;
+    }
+    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+        char ini[1024];
+        snprintf(ini, sizeof ini,
+                 "[system]\nname = unphysical\nchain = %s\n"
+                 "[conditions]\nrelease_altitudes = 6500 ft\nheight_above_ground = 1500 ft\n"
+                 "speeds = 60 kt\n[load]\nweight = 250 lb\ndrag_area = 6 ft^2\n"
+                 "[canopy]\ntype = extended_skirt\nnominal_diameter = 35 ft\n"
+                 "drag_coefficient = 0.7\nk_factor = 1.3\ncanopy_weight = 11.7 lb\n"
+                 "parachute_weight = 14.13 lb\npack_drag_area = 1.925 ft^2\n"
+                 "[lines]\ncount = 30\nstrength = 375 lbf\nlength = 25.5 ft\nelongation = 32 %%\n",
+                 cases[i].id);
+        FILE *f = fmemopen(ini, strlen(ini), "r");
+        config_system *cs = config_load_stream("unphysical.ini", f, u, ld, err, sizeof err);
+        fclose(f);
+        CHECK(cs != NULL, "%s: %s", cases[i].id, err);
+        chain *c = cs ? chain_new(cs, err, sizeof err) : NULL;
+        if (strstr(cases[i].id, "create")) {
+            /* The plugin's 512-byte buffer, every byte written: the host
+             * ends it, so the message is 511 of them after the prefix. */
+            CHECK(c == NULL, "%s: refused", cases[i].id);
+            CHECK_CONTAINS(err, cases[i].want, cases[i].id);
+            const char *m = strstr(err, ": ccc");
+            CHECK(m && strlen(m + 2) == 511, "%s: the message ends at the buffer", cases[i].id);
+            config_free(cs);
+            continue;
+        }
+        CHECK(c != NULL, "%s: chain: %s", cases[i].id, err);
+        if (c) {
+            chute_state st;
+            int rc = chain_run(c, 1981.2, 1524.0, 30.87, &st, err, sizeof err);
+            CHECK(rc == CHUTE_ERR_PHYSICS, "%s: refused as unphysical (status %d)", cases[i].id, rc);
+            CHECK_CONTAINS(err, cases[i].want, cases[i].id);
+            CHECK(st.have == 0, "%s: a refused case keeps no results", cases[i].id);
+            if (!strcmp(cases[i].id, "unterminated_error")) {
+                const char *m = strstr(err, ": xxx");
+                CHECK(m && strlen(m + 2) == 511, "%s: the message ends at the buffer", cases[i].id);
+            }
+            printf("%-22s -> %.100s\n", cases[i].id, err);
+        }
+        chain_free(c);
+        config_free(cs);
+    }
+    loader_free(ld);
+    units_close(u);
+    return check_summary("test_unphysical");
+}
