@@ -568,6 +568,12 @@ static int parse_param_value(units *u, const chute_param *p, const char *value, 
     }
 }
 
+int config_parse_param(units *u, const chute_param *p, const char *value, void *field,
+                       char *msg, size_t msglen)
+{
+    return parse_param_value(u, p, value, field, msg, msglen);
+}
+
 static void set_default(const chute_param *p, void *field)
 {
     if (p->kind == CHUTE_PARAM_LIST)

@@ -66,6 +66,12 @@ void config_case_at(const config_system *cs, size_t i, double *release_altitude_
 int config_parse_list(units *u, const char *text, chute_dimension dim, double min,
                       double max, double *out, size_t cap, char *err, size_t errlen);
 
+/* Convert one value of a parameter (the text after "key =") into its field,
+ * checking its unit and range as the file's value is.  Returns 0, or -1
+ * with the reason (without file or key) in msg. */
+int config_parse_param(units *u, const chute_param *p, const char *value, void *field,
+                       char *msg, size_t msglen);
+
 /* Whether a release altitude and a height of release above the landing zone
  * describe a landing zone on Earth: the height positive, the landing zone
  * not below CONFIG_LOWEST_LAND_M.  Returns 0, or -1 with the reason. */

@@ -197,6 +197,12 @@ target_link_libraries(test_a22 PRIVATE chuteperf_core)
 add_test(NAME a22_hand_calculation COMMAND test_a22 ${PROJECT_SOURCE_DIR})
 set_tests_properties(a22_hand_calculation PROPERTIES ENVIRONMENT "${CHUTE_TEST_ENV}")
 
+# Every parameter of every table at its declared bounds and just beyond.
+add_executable(test_boundaries test_boundaries.c)
+target_link_libraries(test_boundaries PRIVATE chuteperf_core)
+add_test(NAME boundaries COMMAND test_boundaries)
+set_tests_properties(boundaries PROPERTIES ENVIRONMENT "${CHUTE_TEST_ENV}")
+
 add_executable(test_properties test_properties.c)
 target_link_libraries(test_properties PRIVATE chuteperf_core)
 add_test(NAME properties COMMAND test_properties)
@@ -247,6 +253,17 @@ add_executable(test_json test_json.c)
 target_link_libraries(test_json PRIVATE PkgConfig::JANSSON m)
 file(GLOB SHIPPED_SYSTEMS "${PROJECT_SOURCE_DIR}/conf/systems/*.ini")
 add_test(NAME json_matches_csv COMMAND test_json $<TARGET_FILE:chuteperf_exe> ${SHIPPED_SYSTEMS})
+# Every number of the imperial outputs converted into the SI ones (CSV, JSON,
+# and the table against the CSV).
+add_executable(test_conversion test_conversion.c)
+target_link_libraries(test_conversion PRIVATE PkgConfig::JANSSON m)
+add_test(NAME units_of_every_output COMMAND test_conversion $<TARGET_FILE:chuteperf_exe>
+         ${SHIPPED_SYSTEMS} ${PROJECT_SOURCE_DIR}/tests/conf/base.ini)
+
+# Golden outputs of every shipped and test system (tests/golden.sh says how
+# to regenerate them).
+add_test(NAME golden COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/golden.sh $<TARGET_FILE:chuteperf_exe>
+         ${PROJECT_SOURCE_DIR} ${BROKEN_DIR})
 
 add_test(NAME man_page COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/man.sh
          $<TARGET_FILE:chuteperf_exe> ${CMAKE_BINARY_DIR}/chuteperf.1)

@@ -38,6 +38,41 @@ static void test_atmosphere(void)
     CHECK_REL(chute_density_ussa1976(20063.1), 0.088035, 5e-4, "density at 20 km");
     CHECK(isnan(chute_density_ussa1976(90000.0)), "density above the model is NaN");
     CHECK(isnan(chute_density_ussa1976(NAN)), "density of NaN is NaN");
+
+    /* Each layer's base and top up to the ceiling, against the published
+     * USSA 1976 densities (kg/m^3, 5 significant figures): at the layer
+     * bases, given in geopotential altitude H (geometric z = r0 H / (r0 -
+     * H), r0 = 6,356,766 m), and inside the layers at round geometric
+     * altitudes; 86 km geometric is the model's ceiling (H = 84,852 m). */
+    static const struct {
+        double h_geopotential, z_geometric, rho;
+    } table[] = {{0, -1, 1.2250},        {11000, -1, 0.36392},   {20000, -1, 0.088035},
+                 {32000, -1, 0.013225},  {47000, -1, 0.0014275}, {51000, -1, 8.6160e-4},
+                 {71000, -1, 6.4211e-5}, {84852, -1, 6.9578e-6}, {-1, 5000, 0.73643},
+                 {-1, 10000, 0.41351},   {-1, 15000, 0.19476},   {-1, 25000, 0.040084},
+                 {-1, 30000, 0.018410},  {-1, 40000, 0.0039957}, {-1, 50000, 0.0010269},
+                 {-1, 60000, 3.0968e-4}, {-1, 70000, 8.2829e-5}, {-1, 86000, 6.958e-6}};
+    const double r0 = 6356766.0;
+    for (size_t i = 0; i < sizeof table / sizeof table[0]; i++) {
+        double h = table[i].h_geopotential;
+        double z = h >= 0 ? r0 * h / (r0 - h) : table[i].z_geometric;
+        char what[96];
+        snprintf(what, sizeof what, "USSA 1976 density at %.1f m geometric", z);
+        CHECK_REL(chute_density_ussa1976(z), table[i].rho, 5e-5, what);
+        if (h > 0 && h < 84852) {
+            /* No jump at a layer base: the layers below and above meet. */
+            double below = chute_density_ussa1976(z * (1 - 1e-12));
+            double above = chute_density_ussa1976(z * (1 + 1e-12));
+            snprintf(what, sizeof what, "density continuous at H = %.0f m", h);
+            CHECK_REL(above, below, 1e-9, what);
+        }
+    }
+    CHECK(!isnan(chute_density_ussa1976(CHUTE_ATMOSPHERE_MAX_M)), "density at the ceiling");
+    CHECK(isnan(chute_density_ussa1976(nextafter(CHUTE_ATMOSPHERE_MAX_M, INFINITY))),
+          "density just above the ceiling is NaN");
+    CHECK(!isnan(chute_density_ussa1976(CHUTE_ATMOSPHERE_MIN_M)), "density at the floor");
+    CHECK(isnan(chute_density_ussa1976(nextafter(CHUTE_ATMOSPHERE_MIN_M, -INFINITY))),
+          "density just below the floor is NaN");
 }
 
 static void test_ballistics(void)
@@ -116,6 +151,29 @@ static void test_filling(void)
         prev = r;
     }
     CHECK(rising, "Eqn 3 residual rises with t_f");
+
+    /* The solve's tolerance: t_f is the root to 1e-12 relative, so the
+     * residual there is zero to the same order (a looser tolerance, such as
+     * 1e-3 s, leaves a residual of 1e-4 m and more), at both equations and
+     * over speeds and canopies. */
+    static const chute_filling_model *const models[] = {&chute_filling_eqn3,
+                                                        &chute_filling_eqn18};
+    for (int m = 0; m < 2; m++)
+        for (double d = 5.0; d <= 100.0; d *= 2.0)
+            for (double v = 15.0; v <= 150.0; v *= 1.7) {
+                double cds = 0.7 * CHUTE_PI * d * d / 4.0, w = 0.02 * d * d * d;
+                rc = chute_filling_time(ws, models[m], w, 1.1, d, cds, 0.5, v, &t_f, err,
+                                        sizeof err);
+                if (rc != CHUTE_OK)
+                    continue;
+                chute_filling_prepare(ws, models[m], w, 1.1, d, cds, 0.5, v, &c);
+                double slope = (chute_filling_residual(&c, t_f * (1 + 1e-6)) -
+                                chute_filling_residual(&c, t_f * (1 - 1e-6))) /
+                               (2e-6 * t_f);
+                CHECK(fabs(chute_filling_residual(&c, t_f)) <= 1e-10 * slope * t_f + 1e-12 * d,
+                      "%s at D_o %g m, V_s %g m/s: residual %g m at t_f %.15g s",
+                      models[m]->equation, d, v, chute_filling_residual(&c, t_f), t_f);
+            }
 
     /* No root: a 1 kg load under a 60 m canopy can never fill it as modelled
      * (the right side tends to a limit below D_o). */
@@ -222,6 +280,21 @@ static double cubic(double x, void *p)
     return x * x * x - 2.0;
 }
 
+static double minus_two(double x, void *p)
+{
+    (void)p;
+    return x - 2.0;
+}
+
+static int evaluations;
+
+static double counted_cubic(double x, void *p)
+{
+    (void)p;
+    evaluations++;
+    return x * x * x - 2.0;
+}
+
 static void test_solver(void)
 {
     chute_workspace *ws = chute_workspace_new();
@@ -244,6 +317,52 @@ static void test_solver(void)
         sum += w * pow(x, 5);
     }
     CHECK_REL(sum, 1.0 / 6.0, 1e-14, "24-point Gauss-Legendre of x^5");
+
+    /* A root at either end of the bracket is that end, exactly. */
+    rc = chute_solve_bracketed(ws, minus_two, NULL, 2.0, 3.0, 1e-14, 1e-14, 100, &r, err,
+                               sizeof err);
+    CHECK(rc == CHUTE_OK && r == 2.0, "a root at the lower end: %.17g", r);
+    rc = chute_solve_bracketed(ws, minus_two, NULL, 1.0, 2.0, 1e-14, 1e-14, 100, &r, err,
+                               sizeof err);
+    CHECK(rc == CHUTE_OK && r == 2.0, "a root at the upper end: %.17g", r);
+
+    /* The iteration limit is the number of solver iterations, exactly:
+     * each iterate evaluates f once (GSL's Brent skips the evaluation only
+     * once the bracket has converged), besides the 2 of the wrapper and the
+     * 2 of GSL's set-up.  So a solve that does not converge within a limit
+     * of n has evaluated f exactly n + 4 times: one iteration more than the
+     * limit shows as n + 5. */
+    for (int limit = 1; limit <= 7; limit++) {
+        evaluations = 0;
+        rc = chute_solve_bracketed(ws, counted_cubic, NULL, 0.0, 2.0, 1e-10, 0.0, limit, &r,
+                                   err, sizeof err);
+        CHECK(rc == CHUTE_ERR_NUMERIC && evaluations == limit + 4,
+              "a limit of %d iterations: status %d after %d evaluations", limit, rc,
+              evaluations);
+    }
+    rc = chute_solve_bracketed(ws, counted_cubic, NULL, 0.0, 2.0, 1e-10, 0.0, 8, &r, err,
+                               sizeof err);
+    CHECK(rc == CHUTE_OK && fabs(r - cbrt(2.0)) < 1e-10, "8 iterations converge: %s", err);
+    chute_workspace_free(ws);
+}
+
+/* Eqn 9 at J_c = J_b: the lines never stretch (refused); a pack that
+ * decelerates faster stretches them. */
+static void test_eqn9_edges(void)
+{
+    chute_workspace *ws = chute_workspace_new();
+    char err[256] = "";
+    double t = 0;
+    int rc = chute_eqn9_time(ws, 15.0, 30.0, 1e-3, 30.0, 1e-3, &t, err, sizeof err);
+    CHECK(rc == CHUTE_ERR_PHYSICS, "J_c = J_b refused (status %d)", rc);
+    CHECK_CONTAINS(err, "the pack decelerates no faster than the load", "J_c = J_b message");
+    rc = chute_eqn9_time(ws, 15.0, 30.0, 1e-3, 30.0, 2e-3, &t, err, sizeof err);
+    CHECK(rc == CHUTE_OK && t > 0, "J_c = 2 J_b stretches the lines: %s", err);
+    /* The root satisfies Eqn 9 to the solver's tolerance. */
+    double sep = chute_drag_distance(30.0, 1e-3, t) - chute_drag_distance(30.0, 2e-3, t);
+    CHECK_REL(sep, 15.0, 1e-10, "Eqn 9's separation at its root");
+    rc = chute_eqn9_time(ws, 15.0, 30.0, 2e-3, 30.0, 1e-3, &t, err, sizeof err);
+    CHECK(rc == CHUTE_ERR_PHYSICS, "J_c < J_b refused");
     chute_workspace_free(ws);
 }
 
@@ -303,5 +422,6 @@ int main(void)
     test_line_deployment();
     test_infinite_mass();
     test_solver();
+    test_eqn9_edges();
     return check_summary("test_equations");
 }

@@ -1,0 +1,192 @@
+#!/usr/bin/env python3
+"""Mutation testing of chuteperf: does the test suite notice a bug?
+
+Plants seeded single-token bugs, one at a time, in a copy of the source
+tree (sdk/src, plugins, host): a relational operator swapped (< <= > >= ==
+!=), an arithmetic one (+ - * /), a logical one (&& ||), a numeric constant
+changed.  Each mutant is built incrementally and the tests run (all but
+valgrind, the fuzzers and the install test); a mutant is killed when a test
+fails, survives when all pass, and is left out when it does not compile.
+Prints every mutant, the kill rate and the survivors with file:line.
+
+    sh scripts/mutate.sh [--seed S] [--count N] [--keep]
+
+Run by hand (an hour for 150 mutants on 2 cores), not in CI.
+"""
+import argparse
+import os
+import random
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+
+ROOTS = ("sdk/src", "plugins", "host")
+
+RELATIONAL = {"<": ["<=", ">"], "<=": ["<", ">="], ">": [">=", "<"], ">=": [">", "<="],
+              "==": ["!="], "!=": ["=="]}
+ARITHMETIC = {"+": ["-"], "-": ["+"], "*": ["/"], "/": ["*"]}
+LOGICAL = {"&&": ["||"], "||": ["&&"]}
+
+# A binary operator, written with a blank on each side as the project's
+# style does (so unary minus, pointer stars and casts are never taken).
+OPERATOR = re.compile(r"(?<= )(<=|>=|==|!=|&&|\|\||<|>|\+|-|\*|/)(?= )")
+NUMBER = re.compile(r"(?<![\w.])(\d+\.\d*(?:[eE][+-]?\d+)?|\d*\.\d+(?:[eE][+-]?\d+)?|"
+                    r"\d+[eE][+-]?\d+|\d+)(?![\w.])")
+
+
+def code_only(line, in_comment):
+    """The line with comments and string and character literals blanked
+    (same length, so columns stay), and whether a comment stays open."""
+    out = []
+    i = 0
+    while i < len(line):
+        if in_comment:
+            end = line.find("*/", i)
+            if end < 0:
+                out.append(" " * (len(line) - i))
+                return "".join(out), True
+            out.append(" " * (end + 2 - i))
+            i = end + 2
+            in_comment = False
+            continue
+        c = line[i]
+        if line.startswith("/*", i):
+            in_comment = True
+            continue
+        if line.startswith("//", i):
+            out.append(" " * (len(line) - i))
+            break
+        if c in "\"'":
+            j = i + 1
+            while j < len(line) and line[j] != c:
+                j += 2 if line[j] == "\\" else 1
+            out.append(" " * (min(j + 1, len(line)) - i))
+            i = j + 1
+            continue
+        out.append(c)
+        i += 1
+    return "".join(out), in_comment
+
+
+def sites(root):
+    """Every (file, line number, column, token, replacement) of the tree."""
+    found = []
+    for top in ROOTS:
+        for dirpath, _, files in os.walk(os.path.join(root, top)):
+            for name in sorted(files):
+                if not name.endswith(".c"):
+                    continue
+                path = os.path.join(dirpath, name)
+                rel = os.path.relpath(path, root)
+                in_comment = False
+                with open(path, encoding="utf-8") as f:
+                    for n, line in enumerate(f, 1):
+                        code, in_comment = code_only(line.rstrip("\n"), in_comment)
+                        if code.lstrip().startswith("#include"):
+                            continue
+                        for m in OPERATOR.finditer(code):
+                            tok = m.group(1)
+                            for table in (RELATIONAL, ARITHMETIC, LOGICAL):
+                                for rep in table.get(tok, []):
+                                    found.append((rel, n, m.start(1), tok, rep))
+                        for m in NUMBER.finditer(code):
+                            tok = m.group(1)
+                            # The size of a buffer in its declaration (char
+                            # msg[512]) is left alone: one byte more is the
+                            # same program.
+                            before = code[:m.start(1)].rstrip()
+                            after = code[m.end(1):].lstrip()
+                            if before.endswith("[") and after.startswith("]") and \
+                                    re.search(r"\w\s*\[$", before) and \
+                                    re.match(r"\s*(static\s+)?(const\s+)?(unsigned\s+)?\w+\s+\**\w+\s*\[$",
+                                             before):
+                                continue
+                            if "." in tok or "e" in tok.lower():
+                                value = float(tok)
+                                rep = repr(value * 1.5) if value != 0 else "1.0"
+                            else:
+                                rep = str(int(tok) + 1)
+                            found.append((rel, n, m.start(1), tok, rep))
+    return found
+
+
+def run(cmd, cwd, timeout):
+    try:
+        return subprocess.run(cmd, cwd=cwd, stdout=subprocess.DEVNULL,
+                              stderr=subprocess.DEVNULL, timeout=timeout).returncode
+    except subprocess.TimeoutExpired:
+        return -1
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--count", type=int, default=150, help="mutants to try")
+    ap.add_argument("--keep", action="store_true", help="keep the work tree")
+    args = ap.parse_args()
+    repo = subprocess.run(["git", "rev-parse", "--show-toplevel"], capture_output=True,
+                          text=True, check=True).stdout.strip()
+    work = tempfile.mkdtemp(prefix="chuteperf-mutate-")
+    # The working tree as it is, tracked files only.
+    files = subprocess.run(["git", "ls-files", "-z"], cwd=repo, capture_output=True,
+                           check=True).stdout.decode().split("\0")
+    for rel in filter(None, files):
+        dst = os.path.join(work, rel)
+        os.makedirs(os.path.dirname(dst), exist_ok=True)
+        shutil.copy2(os.path.join(repo, rel), dst)
+    build = os.path.join(work, "build")
+    print(f"mutate: seed {args.seed}, work tree {work}", flush=True)
+    # -Werror off: a mutant that only draws a warning still counts as one.
+    if run(["cmake", "-S", work, "-B", build, "-DCHUTEPERF_WERROR=OFF",
+            "-DCMAKE_BUILD_TYPE=RelWithDebInfo"], work, 600) != 0 or \
+            run(["cmake", "--build", build, "-j2"], work, 1800) != 0:
+        sys.exit("mutate: the unmutated tree does not build")
+    tests = ["ctest", "-E", "memcheck|fuzz_|install", "-j2", "--timeout", "300",
+             "--stop-on-failure"]
+    if run(tests, build, 1800) != 0:
+        sys.exit("mutate: the unmutated tree fails its tests")
+    candidates = sites(work)
+    rng = random.Random(args.seed)
+    rng.shuffle(candidates)
+    killed, survived, broken = [], [], 0
+    start = time.time()
+    for k, (rel, n, col, tok, rep) in enumerate(candidates[:args.count], 1):
+        path = os.path.join(work, rel)
+        with open(path, encoding="utf-8") as f:
+            original = f.read()
+        lines = original.split("\n")
+        line = lines[n - 1]
+        lines[n - 1] = line[:col] + rep + line[col + len(tok):]
+        with open(path, "w", encoding="utf-8") as f:
+            f.write("\n".join(lines))
+        where = f"{rel}:{n}: '{tok}' -> '{rep}': {line.strip()[:70]}"
+        if run(["cmake", "--build", build, "-j2"], work, 900) != 0:
+            broken += 1
+            verdict = "no-compile"
+        elif run(tests, build, 1800) != 0:
+            killed.append(where)
+            verdict = "killed"
+        else:
+            survived.append(where)
+            verdict = "SURVIVED"
+        with open(path, "w", encoding="utf-8") as f:
+            f.write(original)
+        print(f"[{k:3d}] {verdict:10s} {where}", flush=True)
+    run(["cmake", "--build", build, "-j2"], work, 900)
+    total = len(killed) + len(survived)
+    print(f"\nmutate: seed {args.seed}: {total} compiling mutants ({broken} did not compile), "
+          f"{len(killed)} killed, {len(survived)} survived: kill rate "
+          f"{100.0 * len(killed) / total if total else 0:.1f} % "
+          f"({time.time() - start:.0f} s)")
+    for s in survived:
+        print(f"  survivor {s}")
+    if not args.keep:
+        shutil.rmtree(work)
+    sys.exit(0)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,93 @@
+#!/bin/sh
+# Golden outputs: every shipped system file (conf/systems/, conf/examples/)
+# and the test systems (tests/conf/) run as a table, CSV and JSON, in both
+# unit systems, and every section's `describe`, compared byte for byte with
+# tests/golden/.  Any number that
+# moves -- in a system whose report table is withheld as much as in any
+# other -- fails this test until the goldens are regenerated, in the same
+# commit, whose message says why the numbers moved:
+#
+#   sh tests/golden.sh build/chuteperf . build/tests/broken --update
+#
+# usage: golden.sh CHUTEPERF REPO_ROOT BROKEN_PLUGIN_DIR [--update]
+set -u
+exe=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
+root=$2
+broken=$(cd "$3" && pwd)
+update=${4:-}
+cd "$root" || exit 2
+golden=tests/golden
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+pass=0
+fail=0
+[ "$update" = --update ] && mkdir -p "$golden"
+
+# The test systems' broken stages live beside the other test plugins.
+plugins=$(dirname "$exe")/plugins:$broken
+files=$(ls conf/systems/*.ini conf/examples/*.ini tests/conf/*.ini 2>/dev/null)
+[ -n "$files" ] || { echo "FAIL no system files found under $root"; exit 1; }
+for f in $files; do
+    stem=$(echo "$f" | sed 's|\.ini$||; s|/|-|g')
+    for units in imperial si; do
+        for fmt in table csv json; do
+            name=$stem.$units.$fmt
+            # Paths are relative to the repository, so the 'file' fields are
+            # the same on every machine; the exit status and the messages on
+            # stderr (warnings, errors) are part of the golden output.
+            CHUTEPERF_PLUGIN_PATH=$plugins "$exe" run "$f" --format "$fmt" --units "$units" \
+                >"$work/$name" 2>"$work/$name.err"
+            { echo "exit $?"; echo "--- stderr"; cat "$work/$name.err"; } >>"$work/$name"
+            if [ "$update" = --update ]; then
+                cp "$work/$name" "$golden/$name"
+                continue
+            fi
+            if [ ! -f "$golden/$name" ]; then
+                echo "FAIL $name: no golden output (regenerate: see tests/golden.sh)"
+                fail=$((fail + 1))
+            elif cmp -s "$work/$name" "$golden/$name"; then
+                pass=$((pass + 1))
+            else
+                echo "FAIL $name differs from $golden/$name:"
+                diff -u "$golden/$name" "$work/$name" | sed -n '3,14p'
+                fail=$((fail + 1))
+            fi
+        done
+    done
+done
+# Every section's parameter table as `describe` prints it: keys, help,
+# dimensions, ranges and defaults are part of what a user relies on.
+for section in system conditions load canopy lines strength line_deployment inflation descent \
+    static_line pilot_chute free_fall extraction reefed; do
+    name=describe-$section.txt
+    CHUTEPERF_PLUGIN_PATH=$plugins "$exe" describe "$section" >"$work/$name" 2>&1
+    echo "exit $?" >>"$work/$name"
+    if [ "$update" = --update ]; then
+        cp "$work/$name" "$golden/$name"
+    elif cmp -s "$work/$name" "$golden/$name"; then
+        pass=$((pass + 1))
+    else
+        echo "FAIL $name differs from $golden/$name:"
+        diff -u "$golden/$name" "$work/$name" 2>&1 | sed -n '3,14p'
+        fail=$((fail + 1))
+    fi
+done
+if [ "$update" = --update ]; then
+    echo "golden: regenerated $(ls "$golden" | wc -l) files in $golden"
+    exit 0
+fi
+# No golden output without its system file.
+for g in "$golden"/*; do
+    case $g in */describe-*) continue ;; esac
+    stem=$(basename "$g" | sed 's/\.\(imperial\|si\)\.\(table\|csv\|json\)$//')
+    src=$(echo "$stem" | sed 's|-|/|; s|-|/|').ini
+    case $stem in tests-conf-*) src=tests/conf/$(echo "$stem" | sed 's/^tests-conf-//').ini ;; esac
+    case $stem in conf-systems-*) src=conf/systems/$(echo "$stem" | sed 's/^conf-systems-//').ini ;; esac
+    case $stem in conf-examples-*) src=conf/examples/$(echo "$stem" | sed 's/^conf-examples-//').ini ;; esac
+    if [ ! -f "$src" ]; then
+        echo "FAIL $g: its system file $src is gone (regenerate)"
+        fail=$((fail + 1))
+    fi
+done
+echo "golden: $pass passed, $fail failed"
+[ "$fail" -eq 0 ]

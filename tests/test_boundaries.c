@@ -1,0 +1,186 @@
+/* Every declared boundary: each parameter of every table (the host's
+ * sections, the built-in stages, every shipped plugin) at exactly its
+ * minimum and maximum (accepted, the value exact) and just outside (the next
+ * double beyond, refused with the bound named); every enumeration's choices
+ * and a near miss; the booleans; integer counts one beyond their range.
+ * The values are written in the SI unit, whose conversion is exact, so a
+ * bound moved by one ulp, or made exclusive, fails here.
+ *
+ * usage: test_boundaries (CHUTEPERF_PLUGIN_PATH names the built plugins) */
+#include "check.h"
+
+#include "config.h"
+#include "loader.h"
+#include "units.h"
+
+#include <float.h>
+#include <stdlib.h>
+
+static units *u;
+static int n_params;
+
+/* Write v in the SI unit of dim, with every digit. */
+static void si_text(char *buf, size_t len, double v, chute_dimension dim)
+{
+    if (dim == CHUTE_DIM_NONE)
+        snprintf(buf, len, "%.17g", v);
+    else
+        snprintf(buf, len, "%.17g %s", v, units_si_symbol(dim));
+}
+
+/* Just outside a bound: the next double beyond it (for 0, the smallest
+ * normal number, so the text stays an ordinary number). */
+static double beyond(double bound, double direction)
+{
+    if (bound == 0.0)
+        return direction * DBL_MIN;
+    return nextafter(bound, direction * INFINITY);
+}
+
+static void real_bounds(const char *where, const chute_param *p)
+{
+    double field[4096 / sizeof(double)];
+    char text[128], msg[512];
+    const double at[2] = {p->min, p->max};
+    for (int k = 0; k < 2; k++) {
+        si_text(text, sizeof text, at[k], p->dim);
+        memset(field, 0, sizeof field);
+        int rc = config_parse_param(u, p, text, field, msg, sizeof msg);
+        CHECK(rc == 0, "%s '%s' = '%s' (its %s) refused: %s", where, p->key, text,
+              k ? "maximum" : "minimum", msg);
+        if (rc == 0 && p->kind == CHUTE_PARAM_REAL)
+            CHECK(field[0] == at[k], "%s '%s' = '%s' gave %.17g", where, p->key, text, field[0]);
+        if (rc == 0 && p->kind == CHUTE_PARAM_LIST) {
+            const chute_list *l = (const chute_list *)field;
+            CHECK(l->n == 1 && l->v[0] == at[k], "%s '%s' = '%s' gave %d items", where, p->key,
+                  text, l->n);
+        }
+        double out = beyond(at[k], k ? 1.0 : -1.0);
+        si_text(text, sizeof text, out, p->dim);
+        rc = config_parse_param(u, p, text, field, msg, sizeof msg);
+        CHECK(rc != 0, "%s '%s' = '%s' (beyond its %s) accepted", where, p->key, text,
+              k ? "maximum" : "minimum");
+        if (rc != 0)
+            CHECK_CONTAINS(msg, k ? "is above the maximum" : "is below the minimum", p->key);
+    }
+    /* A list: the bounds as items among others. */
+    if (p->kind == CHUTE_PARAM_LIST) {
+        char list[400], lo[128], hi[128];
+        si_text(lo, sizeof lo, p->min, p->dim);
+        si_text(hi, sizeof hi, p->max, p->dim);
+        snprintf(list, sizeof list, "%s, %s, %s", lo, hi, lo);
+        CHECK(config_parse_param(u, p, list, field, msg, sizeof msg) == 0,
+              "%s '%s' = '%s' refused: %s", where, p->key, list, msg);
+        si_text(hi, sizeof hi, beyond(p->max, 1.0), p->dim);
+        snprintf(list, sizeof list, "%s, %s", lo, hi);
+        CHECK(config_parse_param(u, p, list, field, msg, sizeof msg) != 0,
+              "%s '%s' = '%s' accepted", where, p->key, list);
+    }
+}
+
+static void int_bounds(const char *where, const chute_param *p)
+{
+    int field[64];
+    char text[64], msg[512];
+    const double at[4] = {p->min, p->max, p->min - 1, p->max + 1};
+    for (int k = 0; k < 4; k++) {
+        snprintf(text, sizeof text, "%.0f", at[k]);
+        int rc = config_parse_param(u, p, text, field, msg, sizeof msg);
+        if (k < 2)
+            CHECK(rc == 0 && field[0] == (int)at[k], "%s '%s' = '%s' (a bound): %s", where,
+                  p->key, text, msg);
+        else
+            CHECK(rc != 0 && strstr(msg, k == 2 ? "below the minimum" : "above the maximum"),
+                  "%s '%s' = '%s' (beyond a bound) accepted", where, p->key, text);
+    }
+}
+
+static void enum_choices(const char *where, const chute_param *p)
+{
+    int field[64];
+    char msg[512], near[96];
+    for (int i = 0; p->choices[i]; i++) {
+        CHECK(config_parse_param(u, p, p->choices[i], field, msg, sizeof msg) == 0 &&
+                  field[0] == i,
+              "%s '%s' = '%s': %s", where, p->key, p->choices[i], msg);
+        snprintf(near, sizeof near, "%sx", p->choices[i]);
+        CHECK(config_parse_param(u, p, near, field, msg, sizeof msg) != 0, "%s '%s' = '%s' accepted",
+              where, p->key, near);
+    }
+}
+
+static void bool_values(const char *where, const chute_param *p)
+{
+    static const char *const yes[] = {"yes", "true", "on", "1"};
+    static const char *const no[] = {"no", "false", "off", "0"};
+    int field[64];
+    char msg[512];
+    for (int i = 0; i < 4; i++) {
+        CHECK(config_parse_param(u, p, yes[i], field, msg, sizeof msg) == 0 && field[0] == 1,
+              "%s '%s' = '%s'", where, p->key, yes[i]);
+        CHECK(config_parse_param(u, p, no[i], field, msg, sizeof msg) == 0 && field[0] == 0,
+              "%s '%s' = '%s'", where, p->key, no[i]);
+    }
+    CHECK(config_parse_param(u, p, "2", field, msg, sizeof msg) != 0, "%s '%s' = '2' accepted",
+          where, p->key);
+}
+
+static void table(const char *where, const chute_param *t)
+{
+    for (const chute_param *p = t; p->key; p++) {
+        switch (p->kind) {
+        case CHUTE_PARAM_REAL:
+        case CHUTE_PARAM_LIST:
+            real_bounds(where, p);
+            break;
+        case CHUTE_PARAM_INT:
+            int_bounds(where, p);
+            break;
+        case CHUTE_PARAM_ENUM:
+            enum_choices(where, p);
+            break;
+        case CHUTE_PARAM_BOOL:
+            bool_values(where, p);
+            break;
+        default:
+            continue; /* [system]'s free text */
+        }
+        n_params++;
+    }
+}
+
+int main(void)
+{
+    char err[2048];
+    u = units_open(err, sizeof err);
+    loader *ld = u ? loader_new(NULL, err, sizeof err) : NULL;
+    if (!ld) {
+        fprintf(stderr, "test_boundaries: %s\n", err);
+        return 2;
+    }
+    static const char *const host[] = {"system", "conditions", "load", "canopy", "lines",
+                                       "strength"};
+    for (size_t i = 0; i < sizeof host / sizeof host[0]; i++) {
+        char where[64];
+        snprintf(where, sizeof where, "[%s]", host[i]);
+        table(where, config_host_table(host[i]));
+    }
+    static const char *const methods[] = {"line_deployment", "inflation", "descent",
+                                          "static_line", "pilot_chute", "free_fall",
+                                          "extraction", "reefed"};
+    for (size_t i = 0; i < sizeof methods / sizeof methods[0]; i++) {
+        const chute_plugin *p = NULL;
+        int rc = loader_find(ld, methods[i], &p, err, sizeof err);
+        CHECK(rc == 0, "method %s: %s", methods[i], err);
+        if (rc == 0) {
+            char where[64];
+            snprintf(where, sizeof where, "[%s]", methods[i]);
+            table(where, p->params);
+        }
+    }
+    printf("%d parameters checked at their boundaries\n", n_params);
+    CHECK(n_params >= 40, "only %d parameters found", n_params);
+    loader_free(ld);
+    units_close(u);
+    return check_summary("test_boundaries");
+}
