@@ -163,17 +163,43 @@ static const char *first_unphysical(const chute_state *st, const char **why)
         return "t_o_s (not after t_dt_s)";
     if ((st->have & o_t) == o_t && !(st->t_t_s > st->t_o_s))
         return "t_t_s (not after t_o_s)";
-    /* Events: a name and a time, in order; speeds and force at or above
-     * zero, or NaN (not modelled). */
-    *why = "a bad";
-    if (st->n_events < 0 || st->n_events > CHUTE_MAX_EVENTS)
-        return "n_events";
+    return NULL;
+}
+
+/* The events a stage leaves, checked whether it succeeded or not (a failed
+ * case's events still reach the timeline): as many as the array holds; the
+ * ones recorded before the stage unchanged; each new one named by a string
+ * in the stage's own object or libchuteperf's, at a time in order, speeds
+ * and force at or above zero or NaN (not modelled).  On a bad one the
+ * events are cut before it, so that nothing unchecked is printed.  Returns
+ * the reason, or NULL. */
+static const char *check_events(const chain *c, const stage *s, chute_state *st,
+                                const char *const *known, int n_known, char *why, size_t len)
+{
+    if (st->n_events < n_known || st->n_events > CHUTE_MAX_EVENTS) {
+        snprintf(why, len, "n_events = %d (between %d and %d)", st->n_events, n_known,
+                 CHUTE_MAX_EVENTS);
+        st->n_events = 0;
+        return why;
+    }
     for (int i = 0; i < st->n_events; i++) {
         const chute_event *e = &st->events[i];
-        if (!e->what || !isfinite(e->t_s) || e->t_s < 0 || isinf(e->v_load_ms) ||
-            isinf(e->v_canopy_ms) || isinf(e->force_n) || e->v_load_ms < 0 ||
-            e->v_canopy_ms < 0 || e->force_n < 0 || (i > 0 && e->t_s < e[-1].t_s))
-            return "event";
+        const char *problem = NULL;
+        if (i < n_known ? e->what != known[i]
+                        : (problem = loader_text_problem(c->ld, s->p, e->what)) != NULL) {
+            snprintf(why, len, "event %d: its name %s", i + 1,
+                     problem ? problem : "was changed by a later stage");
+        } else if (!isfinite(e->t_s) || e->t_s < 0 || (i > 0 && e->t_s < e[-1].t_s)) {
+            snprintf(why, len, "event %d: its time %g s is negative, not finite or before the "
+                               "one before it", i + 1, e->t_s);
+        } else if (isinf(e->v_load_ms) || isinf(e->v_canopy_ms) || isinf(e->force_n) ||
+                   e->v_load_ms < 0 || e->v_canopy_ms < 0 || e->force_n < 0) {
+            snprintf(why, len, "event %d: a speed or force is negative or infinite", i + 1);
+        } else {
+            continue;
+        }
+        st->n_events = i;
+        return why;
     }
     return NULL;
 }
@@ -210,12 +236,22 @@ static int run_stages(const chain *c, double release_altitude_m, double landing_
         return CHUTE_ERR_INPUT;
     }
     chute_record_event(st, "release", 0.0, v0_ms, v0_ms, NAN);
+    const char *known[CHUTE_MAX_EVENTS]; /* the names of the events checked */
     for (size_t i = 0; i < c->n; i++) {
         const stage *s = &c->st[i];
         char msg[512] = "";
         unsigned had = st->have;
+        int n_known = st->n_events;
+        for (int k = 0; k < n_known; k++)
+            known[k] = st->events[k].what;
         int rc = s->p->run(s->self, st, msg, sizeof msg);
         clean_message(msg, sizeof msg);
+        char event_why[160];
+        if (check_events(c, s, st, known, n_known, event_why, sizeof event_why)) {
+            snprintf(err, errlen, "%s: the stage left a bad event in the state: %s", s->p->id,
+                     event_why);
+            return CHUTE_ERR_PHYSICS;
+        }
         if (rc != CHUTE_OK) {
             snprintf(err, errlen, "%s: %s", s->p->id, msg[0] ? msg : "failed, giving no reason");
             return rc;

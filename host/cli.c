@@ -124,11 +124,28 @@ static void print_error(const char *msg)
     fputc('\n', stderr);
 }
 
-/* Open -o (or standard output) once the inputs are known to be good. */
-static int open_output(const options *o, char *const *inputs, size_t n_inputs, output **out)
+/* Open -o (or standard output) once the inputs are known to be good.  What
+ * the command reads may not be written over: its input files, and the
+ * program itself, libchuteperf and every plugin it has loaded. */
+static int open_output(const options *o, char *const *inputs, size_t n_inputs, const loader *ld,
+                       output **out)
 {
     char err[4400];
-    int rc = output_open(out, o->output, inputs, n_inputs, err, sizeof err);
+    size_t n_plugins = ld ? loader_file_count(ld) : 0, n = 0;
+    char **all = calloc(n_inputs + n_plugins + 2, sizeof *all);
+    if (!all) {
+        fputs("chuteperf: out of memory\n", stderr);
+        return CLI_IO_ERROR;
+    }
+    for (size_t i = 0; i < n_inputs; i++)
+        all[n++] = inputs[i];
+    for (size_t i = 0; i < n_plugins; i++)
+        all[n++] = (char *)loader_file(ld, i);
+    all[n++] = "/proc/self/exe";
+    if (loader_library_file())
+        all[n++] = (char *)loader_library_file();
+    int rc = output_open(out, o->output, all, n, err, sizeof err);
+    free(all);
     if (rc != 0) {
         fputs("chuteperf: ", stderr);
         print_error(err);
@@ -148,10 +165,10 @@ static int close_output(output *out)
 }
 
 /* Write a finished buffer (list, describe) to the output. */
-static int emit(const options *o, const char *data, size_t len)
+static int emit(const options *o, const loader *ld, const char *data, size_t len)
 {
     output *out;
-    int rc = open_output(o, NULL, 0, &out);
+    int rc = open_output(o, NULL, 0, ld, &out);
     if (rc != 0)
         return rc;
     fwrite(data, 1, len, output_stream(out));
@@ -255,7 +272,7 @@ static int cmd_run(const options *o, int nfiles, char **files, int check_only)
             goto done;
         }
     }
-    status = open_output(o, files, (size_t)nfiles, &out);
+    status = open_output(o, files, (size_t)nfiles, ld, &out);
     if (status != CLI_OK)
         goto done;
     FILE *f = output_stream(out);
@@ -396,7 +413,7 @@ static int cmd_timeline(const options *o, const char *file)
     char *inputs[] = {(char *)file};
     rc = one_case(o, &x, &c);
     if (rc == CLI_OK)
-        rc = open_output(o, inputs, 1, &out);
+        rc = open_output(o, inputs, 1, x.ld, &out);
     if (rc == CLI_OK) {
         report_timeline(output_stream(out), o->format, o->units, x.cs, &c);
         rc = close_output(out);
@@ -436,7 +453,48 @@ static int have_program(const char *name)
  * the script holds no text that gnuplot could execute (report.h), and the
  * chart reaches its file through the same output rules as every result.
  * Returns 0, or -1 with the reason printed. */
-static int run_gnuplot(const char *script, size_t len, FILE *out)
+static int gnuplot_to(const char *script, size_t len, FILE *out);
+
+/* gnuplot's SVG escapes < and & in text, not '>': a name holding "]]>"
+ * would end no CDATA section yet make the document ill-formed XML.  Every
+ * "]]>" outside a CDATA section becomes "]]&gt;". */
+static void write_svg(const char *svg, size_t len, FILE *out)
+{
+    int in_cdata = 0;
+    for (size_t i = 0; i < len; i++) {
+        if (!in_cdata && len - i >= 9 && memcmp(svg + i, "<![CDATA[", 9) == 0) {
+            in_cdata = 1;
+            fwrite(svg + i, 1, 9, out);
+            i += 8;
+        } else if (len - i >= 3 && memcmp(svg + i, "]]>", 3) == 0) {
+            fputs(in_cdata ? "]]>" : "]]&gt;", out);
+            in_cdata = 0;
+            i += 2;
+        } else {
+            fputc(svg[i], out);
+        }
+    }
+}
+
+static int run_gnuplot(const char *script, size_t len, int png, FILE *chart)
+{
+    /* An SVG is kept whole (a chart is small) to be made well-formed. */
+    char *svg = NULL;
+    size_t svg_len = 0;
+    FILE *out = png ? chart : open_memstream(&svg, &svg_len);
+    if (!out)
+        return perror("chuteperf: plot"), -1;
+    int rc = gnuplot_to(script, len, out);
+    if (!png) {
+        fclose(out);
+        if (rc == 0)
+            write_svg(svg, svg_len, chart);
+        free(svg);
+    }
+    return rc;
+}
+
+static int gnuplot_to(const char *script, size_t len, FILE *out)
 {
     int in[2], from[2];
     if (pipe(in) != 0)
@@ -619,9 +677,9 @@ static int cmd_plot(const options *o, const char *file)
     output *out = NULL;
     char *inputs[] = {(char *)file};
     if (rc == CLI_OK)
-        rc = open_output(o, inputs, 1, &out);
+        rc = open_output(o, inputs, 1, x.ld, &out);
     if (rc == CLI_OK) {
-        if (run_gnuplot(script, len, output_stream(out)) != 0) {
+        if (run_gnuplot(script, len, png, output_stream(out)) != 0) {
             output_abort(out);
             fputs("chuteperf: plot: '", stderr);
             text_fputs_clean(o->output, stderr);
@@ -710,7 +768,7 @@ static int cmd_list(const options *o)
                 skipped[i] ? " (skipped)" : "");
     fputc('\n', out);
     fclose(out);
-    int rc = emit(o, buf, len);
+    int rc = emit(o, ld, buf, len);
     free(buf);
     free(skipped);
     loader_free(ld);
@@ -745,7 +803,7 @@ static int cmd_describe(const options *o, const char *name)
     else
         config_describe(out, p->id, p->summary, p->params);
     fclose(out);
-    int rc = emit(o, buf, len);
+    int rc = emit(o, ld, buf, len);
     free(buf);
     loader_free(ld);
     return rc;

@@ -168,6 +168,8 @@ typedef struct ini_doc {
     section_rec *sections;
     size_t n_sections, cap_sections;
     doc_index by_key, by_section;
+    size_t text_bytes;     /* of the entries stored */
+    size_t stage_sections; /* sections that are not the host's */
 } ini_doc;
 
 static char *xstrdup(const char *s)
@@ -272,9 +274,10 @@ static int check_text(ini_doc *d, const char *str, int len)
             return -1;
         }
         unsigned long code = text_utf8_code(p + i, n);
-        if (text_is_control(code) && code != '\t') {
-            doc_fail(d, d->line, "control character U+%04lX at column %d: a system file is "
-                                 "text", code, i + 1);
+        /* A tab is a blank; a byte-order mark may open the file. */
+        if (text_is_control(code) && code != '\t' && !(code == 0xFEFF && d->line == 1 && i == 0)) {
+            doc_fail(d, d->line, "%s character U+%04lX at column %d: a system file is text",
+                     code < 0x100 ? "control" : "invisible formatting", code, i + 1);
             return -1;
         }
         i += (int)n;
@@ -345,6 +348,14 @@ static char *doc_reader(char *str, int num, void *stream)
                          d->sections[*slot - 1].line);
                 return NULL;
             }
+            /* Besides the host's, a section configures a stage of the chain:
+             * a file has no more of them than a chain has stages. */
+            if (!config_host_table(name) && ++d->stage_sections > CONFIG_MAX_CHAIN) {
+                doc_fail(d, d->line, "section [%s]: more than %d sections besides the host's "
+                                     "(one per stage of a chain at most)", name,
+                         CONFIG_MAX_CHAIN);
+                return NULL;
+            }
             if (d->n_sections == d->cap_sections) {
                 size_t cap = d->cap_sections ? 2 * d->cap_sections : 16;
                 section_rec *ns = realloc(d->sections, cap * sizeof *ns);
@@ -367,6 +378,27 @@ static char *doc_reader(char *str, int num, void *stream)
     return str;
 }
 
+static int known_key(const chute_param *table, const char *key)
+{
+    for (const chute_param *p = table; p->key; p++)
+        if (strcmp(p->key, key) == 0)
+            return 1;
+    return 0;
+}
+
+static void fail_unknown_key(ini_doc *d, int line, const char *section, const char *key,
+                             const chute_param *table)
+{
+    const char *best = NULL;
+    for (const chute_param *p = table; p->key; p++)
+        best = suggest_better(key, p->key, best);
+    if (best)
+        doc_fail(d, line, "[%s] unknown key '%s' (did you mean '%s'?)", section, key, best);
+    else
+        doc_fail(d, line, "[%s] unknown key '%s' (see 'chuteperf describe %s')", section, key,
+                 section);
+}
+
 static int doc_handler(void *user, const char *section, const char *key, const char *value)
 {
     ini_doc *d = user;
@@ -382,6 +414,21 @@ static int doc_handler(void *user, const char *section, const char *key, const c
     }
     if (strlen(key) > 64) {
         doc_fail(d, d->line, "[%s] key '%.20s...' is longer than 64 characters", section, key);
+        return 0;
+    }
+    /* What a file may hold is bounded as it is read, not after: a key that
+     * a host section does not have is refused at once, and the keys and
+     * values stored (those of the stages' sections, whose tables are known
+     * only once the chain is) are at most CONFIG_MAX_TEXT bytes. */
+    const chute_param *host = config_host_table(section);
+    if (host && !known_key(host, key)) {
+        fail_unknown_key(d, d->line, section, key, host);
+        return 0;
+    }
+    d->text_bytes += strlen(section) + strlen(key) + strlen(value) + 3;
+    if (d->text_bytes > CONFIG_MAX_TEXT) {
+        doc_fail(d, d->line, "the keys and values up to here exceed %d MiB: not a system file",
+                 CONFIG_MAX_TEXT >> 20);
         return 0;
     }
     if (doc_index_reserve(&d->by_key, d->n_entries, d, entry_pair) != 0) {
@@ -624,21 +671,10 @@ static int reject_unknown_keys(ini_doc *d, const char *section, const chute_para
 {
     for (size_t i = 0; i < d->n_entries; i++) {
         entry *e = &d->entries[i];
-        int known = 0;
-        for (const chute_param *p = table; p->key; p++)
-            known |= strcmp(p->key, e->key) == 0;
-        if (strcmp(e->section, section) != 0 || known)
-            continue;
-        const char *best = NULL;
-        for (const chute_param *p = table; p->key; p++)
-            best = suggest_better(e->key, p->key, best);
-        if (best)
-            doc_fail(d, e->line, "[%s] unknown key '%s' (did you mean '%s'?)", section, e->key,
-                     best);
-        else
-            doc_fail(d, e->line, "[%s] unknown key '%s' (see 'chuteperf describe %s')", section,
-                     e->key, section);
-        return -1;
+        if (strcmp(e->section, section) == 0 && !known_key(table, e->key)) {
+            fail_unknown_key(d, e->line, section, e->key, table);
+            return -1;
+        }
     }
     return 0;
 }

@@ -15,6 +15,7 @@
 #define CONFIG_MAX_CHAIN 16  /* stages in one chain */
 #define CONFIG_MAX_LINE 4096 /* characters on one line of a system file */
 #define CONFIG_MAX_LINES 1000000 /* lines of a system file */
+#define CONFIG_MAX_TEXT (16 << 20) /* bytes of keys and values a file stores */
 /* The lowest land on Earth, the shore of the Dead Sea (about -430 m): no
  * landing zone lies below it. */
 #define CONFIG_LOWEST_LAND_M (-430.0)

@@ -6,6 +6,8 @@
 
 #include "loader.h"
 
+#include "chuteperf/physics.h"
+
 #include "builtin.h"
 #include "config.h"
 #include "suggest.h"
@@ -54,11 +56,24 @@
 #define NO_ASAN
 #endif
 
+
+typedef struct segment {
+    uintptr_t start, end;
+    int readable, executable;
+} segment;
+
+/* The loadable segments of one dlopen()ed object, as mapped. */
+typedef struct objmap {
+    segment seg[MAX_SEGMENTS];
+    size_t n;
+} objmap;
+
 typedef struct loaded {
     char id[72];
     char *path;
     void *handle;
     const chute_plugin *p;
+    objmap map; /* its segments, for the text it hands the host later */
 } loaded;
 
 struct loader {
@@ -68,6 +83,8 @@ struct loader {
     size_t n_items, cap_items;
     size_t live; /* instances of its methods not yet destroyed */
     char suggestion[72];
+    objmap library; /* libchuteperf's segments: its helpers record events too */
+    int library_mapped;
 };
 
 static const chute_plugin *const builtins[] = {&builtin_line_deployment, &builtin_inflation,
@@ -324,16 +341,6 @@ static void clean_text(char *s)
 
 /* ---- Where a plugin's pointers may point -------------------------------- */
 
-typedef struct segment {
-    uintptr_t start, end;
-    int readable, executable;
-} segment;
-
-/* The loadable segments of one dlopen()ed object, as mapped. */
-typedef struct objmap {
-    segment seg[MAX_SEGMENTS];
-    size_t n;
-} objmap;
 
 struct phdr_search {
     uintptr_t base;
@@ -370,6 +377,7 @@ static int phdr_cb(struct dl_phdr_info *info, size_t size, void *data)
     }
     return 1;
 }
+
 
 /* The segments of the object `lm` (matched by its load address and name). */
 static int object_map(const struct link_map *lm, objmap *m)
@@ -915,7 +923,7 @@ static void other_major(void *h, const struct link_map *lm, const objmap *m, con
 /* dlopen()s path (checked by the caller) and checks its entry: 0 with the
  * handle and entry, or -1 with err (nothing left loaded). */
 static int load_checked(const char *path, const char *what, void **handle,
-                        const chute_plugin **out, char *err, size_t errlen)
+                        const chute_plugin **out, objmap *map, char *err, size_t errlen)
 {
     void *h = dlopen(path, RTLD_NOW | RTLD_LOCAL);
     if (!h) {
@@ -957,6 +965,7 @@ static int load_checked(const char *path, const char *what, void **handle,
         goto fail;
     *handle = h;
     *out = p;
+    *map = m;
     return 0;
 fail:
     dlclose(h);
@@ -1013,7 +1022,8 @@ int loader_open_file(loader *ld, const char *path, const chute_plugin **out, cha
     }
     void *h = NULL;
     const chute_plugin *p = NULL;
-    int rc = load_checked(path, what, &h, &p, err, errlen);
+    objmap map;
+    int rc = load_checked(path, what, &h, &p, &map, err, errlen);
     close(fd);
     if (rc != 0)
         return -1;
@@ -1051,9 +1061,62 @@ int loader_open_file(loader *ld, const char *path, const chute_plugin **out, cha
     }
     it->handle = h;
     it->p = p;
+    it->map = map;
     ld->n_items++;
     *out = p;
     return 0;
+}
+
+/* libchuteperf's segments, found through one of its functions. */
+static int map_library(loader *ld)
+{
+    if (ld->library_mapped)
+        return ld->library_mapped > 0 ? 0 : -1;
+    Dl_info info;
+    struct link_map *lm = NULL;
+    ld->library_mapped = -1;
+    if (dladdr1((const void *)(uintptr_t)chute_record_event, &info, (void **)&lm,
+                RTLD_DL_LINKMAP) != 0 &&
+        lm && object_map(lm, &ld->library) == 0)
+        ld->library_mapped = 1;
+    return ld->library_mapped > 0 ? 0 : -1;
+}
+
+size_t loader_file_count(const loader *ld)
+{
+    return ld->n_items;
+}
+
+const char *loader_file(const loader *ld, size_t i)
+{
+    return i < ld->n_items ? ld->items[i].path : NULL;
+}
+
+const char *loader_library_file(void)
+{
+    Dl_info info;
+    if (dladdr((const void *)(uintptr_t)chute_record_event, &info) == 0)
+        return NULL;
+    return info.dli_fname;
+}
+
+const char *loader_text_problem(loader *ld, const chute_plugin *p, const char *s)
+{
+    if (!s)
+        return "is NULL";
+    if (find_builtin(p->id) == p)
+        return NULL; /* the host's own */
+    const objmap *own = NULL;
+    for (size_t i = 0; i < ld->n_items && !own; i++)
+        if (ld->items[i].p == p)
+            own = &ld->items[i].map;
+    if (!own)
+        return "comes from a stage the loader does not know";
+    if (!string_problem(own, s))
+        return NULL;
+    if (map_library(ld) == 0 && !string_problem(&ld->library, s))
+        return NULL; /* a literal of libchuteperf's helpers (chute_canopy_opened) */
+    return string_problem(own, s);
 }
 
 int loader_find(loader *ld, const char *id, const chute_plugin **out, char *err, size_t errlen)

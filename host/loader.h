@@ -59,6 +59,18 @@ int loader_valid_id(const char *id);
  * (built-in stages); loader_open_file checks that for plugin files. */
 int loader_check_plugin(const chute_plugin *p, const char *what, char *err, size_t errlen);
 
+/* Why the text s that the stage p handed the host (an event's name) cannot
+ * be read, or NULL when it can: it must be a NUL-terminated string in the
+ * plugin's own mapped segments or libchuteperf's (whose helpers record
+ * events with their literals).  A built-in's text is the host's own. */
+const char *loader_text_problem(loader *ld, const chute_plugin *p, const char *s);
+
+/* The plugin files loaded so far (a command never writes its output over
+ * one), and the file of libchuteperf itself (NULL if unknown). */
+size_t loader_file_count(const loader *ld);
+const char *loader_file(const loader *ld, size_t i);
+const char *loader_library_file(void);
+
 /* Search directories in order, for messages and `list`. */
 size_t loader_dir_count(const loader *ld);
 const char *loader_dir(const loader *ld, size_t i);

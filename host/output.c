@@ -16,6 +16,9 @@
 #define PATH_MAX 4096
 #endif
 
+/* The temporary file's name in the destination's directory. */
+#define OUTPUT_TEMP_PREFIX ".chuteperf-"
+
 struct output {
     FILE *f;
     int to_stdout;
@@ -73,19 +76,24 @@ static void block_signals(sigset_t *old)
     sigprocmask(SIG_BLOCK, &set, old);
 }
 
-/* mkstemp "dest.tmpXXXXXX" into a free slot, registered before any signal
- * can see it half made.  Returns the fd, or -1 with errno. */
+/* mkstemp "DIR/.chuteperf-XXXXXX" in the destination's directory (a name of
+ * its own length, so a destination whose name is as long as the file system
+ * allows still gets one) into a free slot, registered before any signal can
+ * see it half made.  Returns the fd, or -1 with errno. */
 static int temp_create(const char *dest, int *slot)
 {
     install_handlers();
     sigset_t old;
     block_signals(&old);
     int fd = -1, s = 0;
+    const char *slash = strrchr(dest, '/');
+    int dir_len = slash ? (int)(slash - dest) + 1 : 0;
     while (s < MAX_TEMPS && temp_used[s])
         s++;
     if (s == MAX_TEMPS) {
         errno = EMFILE;
-    } else if ((size_t)snprintf(temp_path[s], PATH_MAX, "%s.tmpXXXXXX", dest) >= PATH_MAX) {
+    } else if ((size_t)snprintf(temp_path[s], PATH_MAX, "%.*s" OUTPUT_TEMP_PREFIX "XXXXXX",
+                                dir_len, dest) >= PATH_MAX) {
         errno = ENAMETOOLONG;
     } else if ((fd = mkstemp(temp_path[s])) >= 0) {
         temp_used[s] = 1;
@@ -201,6 +209,48 @@ static int fail(output *o, int status, char *err, size_t errlen, const char *fmt
     return status;
 }
 
+/* The descriptor a path names when it is one of the process's own:
+ * /dev/stdout, /dev/stderr, /dev/stdin, /dev/fd/N, /proc/self/fd/N; or -1. */
+static int own_descriptor(const char *path)
+{
+    if (strcmp(path, "/dev/stdin") == 0)
+        return 0;
+    if (strcmp(path, "/dev/stdout") == 0)
+        return 1;
+    if (strcmp(path, "/dev/stderr") == 0)
+        return 2;
+    const char *n = strncmp(path, "/dev/fd/", 8) == 0          ? path + 8
+                    : strncmp(path, "/proc/self/fd/", 14) == 0 ? path + 14
+                                                               : NULL;
+    if (!n || !*n || strspn(n, "0123456789") != strlen(n) || strlen(n) > 9)
+        return -1;
+    return atoi(n);
+}
+
+/* 1 if st is the regular file of one of the inputs. */
+static const char *input_at(const struct stat *st, char *const *inputs, size_t n_inputs)
+{
+    if (!S_ISREG(st->st_mode))
+        return NULL;
+    for (size_t i = 0; i < n_inputs; i++) {
+        struct stat in;
+        if (inputs[i] && stat(inputs[i], &in) == 0 && S_ISREG(in.st_mode) &&
+            in.st_dev == st->st_dev && in.st_ino == st->st_ino)
+            return inputs[i];
+    }
+    return NULL;
+}
+
+static int refuse_input(output *o, const char *path, const char *input, char *err,
+                        size_t errlen)
+{
+    if (strcmp(input, "/proc/self/exe") == 0)
+        input = "the program itself";
+    return fail(o, 2, err, errlen,
+                "'%s' is the input file '%s': refusing to write the results over it", path,
+                input);
+}
+
 int output_open(output **out, const char *path, char *const *inputs, size_t n_inputs,
                 char *err, size_t errlen)
 {
@@ -218,30 +268,40 @@ int output_open(output **out, const char *path, char *const *inputs, size_t n_in
         return 0;
     }
     o->name = path;
-    o->dest = resolve_links(path);
-    if (!o->dest)
-        return fail(o, 3, err, errlen, "'%s': cannot follow the link: %s", path, strerror(errno));
     struct stat st;
-    int exists = stat(o->dest, &st) == 0;
+    /* One of the process's own descriptors (-o /dev/stdout, whatever it is
+     * connected to: a pipe, a terminal, a file opened for appending) is
+     * written through that descriptor, as the shell set it up. */
+    int own = own_descriptor(path);
+    if (own >= 0) {
+        if (fstat(own, &st) != 0)
+            return fail(o, 3, err, errlen, "'%s': descriptor %d is not open", path, own);
+        const char *input = input_at(&st, inputs, n_inputs);
+        if (input)
+            return refuse_input(o, path, input, err, errlen);
+        int fd = dup(own);
+        if (fd < 0 || !(o->f = fdopen(fd, "w"))) {
+            int saved = errno;
+            if (fd >= 0)
+                close(fd);
+            return fail(o, 3, err, errlen, "'%s': %s", path, strerror(saved));
+        }
+        *out = o;
+        return 0;
+    }
+    size_t len = strlen(path);
+    if (len == 0 || path[len - 1] == '/')
+        return fail(o, 3, err, errlen, "'%s': not a file name (it ends in '/')", path);
+    int exists = stat(path, &st) == 0;
     if (!exists && errno != ENOENT)
         return fail(o, 3, err, errlen, "'%s': %s", path, strerror(errno));
     if (exists && S_ISDIR(st.st_mode))
         return fail(o, 3, err, errlen, "'%s': is a directory; give a file name", path);
-    if (exists && S_ISREG(st.st_mode)) {
-        for (size_t i = 0; i < n_inputs; i++) {
-            struct stat in;
-            if (stat(inputs[i], &in) == 0 && S_ISREG(in.st_mode) && in.st_dev == st.st_dev &&
-                in.st_ino == st.st_ino)
-                return fail(o, 2, err, errlen,
-                            "'%s' is the input file '%s': refusing to write the results over it",
-                            path, inputs[i]);
-        }
-    }
     if (exists && !S_ISREG(st.st_mode)) {
         /* A device, FIFO, socket or terminal: written through in place (a
          * rename would put a regular file where the device was). */
-        int fd = S_ISSOCK(st.st_mode) ? connect_socket(o->dest)
-                                      : open(o->dest, O_WRONLY | O_NOCTTY | O_CLOEXEC);
+        int fd = S_ISSOCK(st.st_mode) ? connect_socket(path)
+                                      : open(path, O_WRONLY | O_NOCTTY | O_CLOEXEC);
         if (fd < 0 || !(o->f = fdopen(fd, "w"))) {
             int saved = errno;
             if (fd >= 0)
@@ -252,8 +312,18 @@ int output_open(output **out, const char *path, char *const *inputs, size_t n_in
         *out = o;
         return 0;
     }
-    /* A regular file, or none yet: a temporary file in the same directory,
-     * so that the rename is atomic and never crosses a file system. */
+    if (exists) {
+        const char *input = input_at(&st, inputs, n_inputs);
+        if (input)
+            return refuse_input(o, path, input, err, errlen);
+    }
+    /* A regular file, or none yet (perhaps through a dangling link): the
+     * link's target is what is replaced, through a temporary file in its
+     * directory, so that the rename is atomic and never crosses a file
+     * system. */
+    o->dest = resolve_links(path);
+    if (!o->dest)
+        return fail(o, 3, err, errlen, "'%s': %s", path, strerror(errno));
     int fd = temp_create(o->dest, &o->slot);
     if (fd < 0)
         return fail(o, 3, err, errlen, "'%s': cannot create a temporary file beside it: %s",
@@ -299,40 +369,57 @@ FILE *output_stream(output *o)
     return o->f;
 }
 
-/* Copy the finished temporary file into the hard-linked destination. */
+/* Copy the finished temporary file into the hard-linked destination, in
+ * place (every link then sees it).  The space is reserved first, so that a
+ * full disk fails before a byte of the old content is touched, and the
+ * signals that would end the process wait until the copy is whole. */
 static int copy_into(const char *from, const char *to)
 {
     int in = open(from, O_RDONLY | O_CLOEXEC);
     if (in < 0)
         return -1;
-    int outfd = open(to, O_WRONLY | O_TRUNC | O_CLOEXEC);
+    struct stat st;
+    int outfd = fstat(in, &st) == 0 ? open(to, O_WRONLY | O_CLOEXEC) : -1;
     if (outfd < 0) {
         int saved = errno;
         close(in);
         errno = saved;
         return -1;
     }
+    int rc = 0, saved = 0;
+    int fa = st.st_size > 0 ? posix_fallocate(outfd, 0, st.st_size) : 0;
+    if (fa != 0 && fa != EOPNOTSUPP && fa != EINVAL) {
+        rc = -1; /* ENOSPC, EFBIG, EIO: nothing written yet */
+        saved = fa;
+    }
+    sigset_t old;
+    block_signals(&old);
     char buf[65536];
-    ssize_t n;
-    int rc = 0;
-    while ((n = read(in, buf, sizeof buf)) > 0) {
+    ssize_t n = 0;
+    off_t at = 0;
+    while (rc == 0 && (n = read(in, buf, sizeof buf)) > 0) {
         for (ssize_t done = 0; done < n;) {
-            ssize_t w = write(outfd, buf + done, (size_t)(n - done));
+            ssize_t w = pwrite(outfd, buf + done, (size_t)(n - done), at);
             if (w < 0) {
                 if (errno == EINTR)
                     continue;
                 rc = -1;
+                saved = errno;
                 break;
             }
             done += w;
+            at += w;
         }
-        if (rc)
-            break;
     }
-    if (n < 0)
+    if (rc == 0 && n < 0) {
         rc = -1;
-    int saved = errno;
-    if (fsync(outfd) != 0 && rc == 0) {
+        saved = errno;
+    }
+    if (rc == 0 && ftruncate(outfd, st.st_size) != 0) {
+        rc = -1;
+        saved = errno;
+    }
+    if (rc == 0 && fsync(outfd) != 0) {
         rc = -1;
         saved = errno;
     }
@@ -341,6 +428,7 @@ static int copy_into(const char *from, const char *to)
         rc = -1;
         saved = errno;
     }
+    sigprocmask(SIG_SETMASK, &old, NULL);
     errno = saved;
     return rc;
 }

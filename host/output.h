@@ -1,13 +1,17 @@
 /* Where results go: standard output, or the file of -o.  Every command that
  * writes a file goes through here, so one set of rules holds for all:
  *   - a regular file (new, or existing) is written through a temporary file
- *     beside it and renamed over it only when everything was written; an
+ *     beside it (.chuteperf-XXXXXX) and renamed over it only when
+ *     everything was written; an
  *     existing file keeps its mode and, where the process may, its owner;
  *   - a regular file with several hard links is rewritten in place once the
- *     output is complete (in the temporary file), so every link sees it;
+ *     output is complete (in the temporary file), so every link sees it:
+ *     its space reserved first, signals held until the copy is whole;
  *   - a symbolic link is followed: its target is replaced, the link kept;
  *   - anything else (a character or block device, a FIFO, a socket, a
- *     terminal) is written through in place;
+ *     terminal) is written through in place, and one of the process's own
+ *     descriptors (/dev/stdout, /dev/stderr, /dev/fd/N, /proc/self/fd/N)
+ *     through a copy of it, with the mode and offset the shell gave it;
  *   - a destination that is one of the input files is refused before
  *     anything is written;
  *   - SIGINT, SIGTERM and SIGHUP remove the temporary file before the

@@ -726,6 +726,17 @@ static void gp_set(FILE *out, const char *what, const char *text)
     fputc('\n', out);
 }
 
+/* A title that starts with the system's name: the name joined whole (it may
+ * be as long as a line of the file) to the rest. */
+static void gp_title(FILE *out, const char *name, const char *rest)
+{
+    fputs("set title ", out);
+    report_gnuplot_string(out, name);
+    fputc('.', out);
+    report_gnuplot_string(out, rest);
+    fputc('\n', out);
+}
+
 void report_gnuplot_forces(FILE *out, int png, units_system us, const config_system *cs,
                            const report_point *points, size_t n_alt, size_t n_speed)
 {
@@ -736,9 +747,8 @@ void report_gnuplot_forces(FILE *out, int png, units_system us, const config_sys
     double f0 = us == UNITS_SI ? 1.0 : 1.0 / KNOT_MS;
     const char *u0 = us == UNITS_SI ? "m/s" : "kt";
     gp_terminal(out, png);
-    char text[640];
-    snprintf(text, sizeof text, "%s: opening and snatch forces", cs->name);
-    gp_set(out, "title", text);
+    char text[160];
+    gp_title(out, cs->name, ": opening and snatch forces");
     snprintf(text, sizeof text, "launch speed V_o (%s, true airspeed)", u0);
     gp_set(out, "xlabel", text);
     snprintf(text, sizeof text, "force (%s)", uf);
@@ -786,10 +796,10 @@ void report_gnuplot_timeline(FILE *out, int png, units_system us, const config_s
     double fv = units_out_factor(us, CHUTE_DIM_SPEED);
     const char *uv = units_out_symbol(us, CHUTE_DIM_SPEED);
     gp_terminal(out, png);
-    char name[96], text[640];
+    char name[96], text[160];
     report_case_name(name, sizeof name, us, c);
-    snprintf(text, sizeof text, "%s: speeds of load and canopy, case %s", cs->name, name);
-    gp_set(out, "title", text);
+    snprintf(text, sizeof text, ": speeds of load and canopy, case %s", name);
+    gp_title(out, cs->name, text);
     gp_set(out, "xlabel", "time since release (s)");
     snprintf(text, sizeof text, "speed (%s)", uv);
     gp_set(out, "ylabel", text);

@@ -44,7 +44,13 @@ unsigned long text_utf8_code(const unsigned char *s, size_t len)
 
 int text_is_control(unsigned long code)
 {
-    return code < 0x20 || code == 0x7F || (code >= 0x80 && code < 0xA0);
+    return code < 0x20 || code == 0x7F || (code >= 0x80 && code < 0xA0) ||
+           /* invisible formatting: zero-width and direction marks, line and
+            * paragraph separators, bidirectional embeddings, overrides and
+            * isolates (which reorder what a terminal shows), word joiners,
+            * the byte-order mark inside text */
+           (code >= 0x200B && code <= 0x200F) || (code >= 0x2028 && code <= 0x202E) ||
+           (code >= 0x2060 && code <= 0x206F) || code == 0xFEFF;
 }
 
 void text_sanitize(char *s, int keep_tab)

@@ -17,7 +17,10 @@ size_t text_utf8_length(const unsigned char *s, size_t avail);
 /* The code point of a valid sequence of that length. */
 unsigned long text_utf8_code(const unsigned char *s, size_t len);
 
-/* 1 for a control character: C0 (tab included), DEL and C1. */
+/* 1 for a control character: C0 (tab included), DEL and C1, and the
+ * invisible formatting characters that change what a terminal shows
+ * (bidirectional overrides and isolates, zero-width characters, line and
+ * paragraph separators, U+FEFF). */
 int text_is_control(unsigned long code);
 
 /* Replace in place every control character and every byte of invalid UTF-8

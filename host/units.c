@@ -769,11 +769,22 @@ static int check_name(units *u, value *v, const factor *x, chute_dimension dim)
     return 0;
 }
 
+/* Whether two units measure the same dimension.  Not ut_are_convertible:
+ * udunits2 also converts a unit into its reciprocal (ft^-1 "into" m gives
+ * 1/x), which would turn '25 ft^-1' into a length of 0.012 m. */
+static int same_dimension(const ut_unit *a, const ut_unit *b)
+{
+    ut_unit *q = ut_divide(a, b);
+    int same = q && ut_is_dimensionless(q);
+    ut_free(q);
+    return same;
+}
+
 /* The dimension of a unit among the program's, or -1. */
 static int dimension_of(units *u, const ut_unit *given)
 {
     for (int d = 1; d < CHUTE_DIM_COUNT_; d++)
-        if (ut_are_convertible(given, u->si[d]))
+        if (same_dimension(given, u->si[d]))
             return d;
     return -1;
 }
@@ -874,9 +885,9 @@ int units_parse_quantity(units *u, const char *text, chute_dimension dim,
     excerpt(ut_text, sizeof ut_text, unit_text, ul);
     ut_unit *target = u->si[dim];
     double scale = 1.0;
-    if (!ut_are_convertible(given, target)) {
+    if (!same_dimension(given, target)) {
         /* A weight given as a force: m = W / g0, exact by definition. */
-        if (dim == CHUTE_DIM_MASS && ut_are_convertible(given, u->newton)) {
+        if (dim == CHUTE_DIM_MASS && same_dimension(given, u->newton)) {
             target = u->newton;
             scale = 1.0 / CHUTE_G0;
         } else {

@@ -173,7 +173,8 @@ add_test(NAME physical COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/physical.sh
 set(UNPHYSICAL_DIR "${CMAKE_CURRENT_BINARY_DIR}/unphysical")
 foreach(defect NEGATIVE_TIME NEGATIVE_SPEED ZERO_V_S NEGATIVE_FORCE ZERO_RATE_OF_DESCENT
                NEGATIVE_MASS EVENT_BACKWARDS T_O_BEFORE_T_DT UNTERMINATED_ERROR
-               CONTROL_ERROR UNTERMINATED_CREATE_ERROR)
+               CONTROL_ERROR UNTERMINATED_CREATE_ERROR EVENT_BAD_NAME EVENT_HEAP_NAME
+               EVENTS_OVERFLOW_ON_ERROR EVENT_INF_ON_ERROR EVENT_RENAMED)
   string(TOLOWER ${defect} name)
   add_library(unphysical_${name} MODULE plugins/unphysical.c)
   target_link_libraries(unphysical_${name} PRIVATE chuteperf)

@@ -215,7 +215,13 @@ printf '[system]\nname = a\302\233b\n' >"$work/c1.ini"
 expect c1 ":2: control character U+009B at column 9"
 printf '[system]\nname = a\rb\n' >"$work/bare_cr.ini"
 expect bare_cr ":2: control character U+000D at column 9"
-utf8=$(printf 'caf\303\251 \342\200\224 \360\237\252\202')
+printf '[system]\nname = abc\342\200\256fed\n' >"$work/bidi.ini"
+expect bidi ":2: invisible formatting character U+202E at column 11: a system file is text"
+printf '[system]\nname = zero\342\200\213width\n' >"$work/zero_width.ini"
+expect zero_width ":2: invisible formatting character U+200B at column 12"
+printf '[system]\nname = x\n\357\273\277y = 1\n' >"$work/bom_inside.ini"
+expect bom_inside ":3: invisible formatting character U+FEFF at column 1"
+utf8=$(printf 'caf\303\251 \316\251 \320\224 \337\277 \342\200\224 \360\237\252\202')  # e-acute, Omega, De, U+07FF, dash, parachute
 sed "s/^name = .*/name = T-10, $utf8/" "$base" >"$work/utf8.ini"
 if "$exe" check "$work/utf8.ini" >"$work/out" 2>"$work/err" && grep -q "T-10, $utf8; chain" "$work/out"; then
     echo "ok   UTF-8 text accepted"; pass=$((pass + 1))
@@ -244,11 +250,18 @@ fi
 # the chain's stages are checked without comparing every pair.
 { sed '/^\[static_line\]/,$d' "$base"; echo '[static_line]'; echo 'length = 15 ft'; echo 'mode = bag_on_load';
   i=0; while [ $i -lt 80000 ]; do echo "[s$i]"; i=$((i + 1)); done; } >"$work/many_sections.ini"
-expect many_sections ":27: unknown section [s0]"
+expect many_sections ":42: section [s15]: more than 16 sections besides the host's (one per stage of a chain at most)"
 awk 'BEGIN { print "[system]\nname = x\nchain = inflation"; for (i = 0; i < 80000; i++) printf "k%d = %d\n", i, i }' >"$work/many_keys.ini"
 expect many_keys ":4: [system] unknown key 'k0'"
-awk 'BEGIN { print "[system]"; for (i = 0; i < 80000; i++) printf "k%d = %d\n", i, i; print "k79999 = again" }' >"$work/duplicate_after_80000.ini"
-expect duplicate_after_80000 ":80002: [system] duplicate key 'k79999' (first given at line 80001)"
+{ cat "$base"; awk 'BEGIN { for (i = 0; i < 80000; i++) printf "k%d = %d\n", i, i; print "k79999 = again" }'; } >"$work/duplicate_after_80000.ini"
+n=$(wc -l <"$base")
+expect duplicate_after_80000 ":$((n + 80001)): [static_line] duplicate key 'k79999' (first given at line $((n + 80000)))"
+# A host section's unknown key is refused as it is read, not after the rest
+# of the file is stored; what a stage's sections store is bounded.
+{ sed '/^\[load\]/q' "$base"; awk 'BEGIN { for (i = 0; i < 200000; i++) printf "k%d = %d\n", i, i }'; } >"$work/host_key_early.ini"
+expect host_key_early ":9: [load] unknown key 'k0'"
+{ cat "$base"; awk 'BEGIN { v = "x"; for (i = 0; i < 12; i++) v = v v; for (i = 0; i < 5000; i++) printf "k%d = %s\n", i, substr(v, 1, 4000) }'; } >"$work/text_bound.ini"
+expect text_bound ":4201: the keys and values up to here exceed 16 MiB: not a system file"
 
 echo "bad_input: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]

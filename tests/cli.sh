@@ -73,7 +73,7 @@ run 0 run "$t10" --format csv -o "$work/result.csv" && [ ! -s "$work/out" ] &&
 cp "$work/result.csv" "$work/before.csv"
 sed 's/^k_factor = 1.3/k_factor = x/' "$root/tests/conf/base.ini" >"$work/broken.ini"
 run 2 run "$work/broken.ini" -o "$work/result.csv" && cmp -s "$work/result.csv" "$work/before.csv" &&
-    [ -z "$(ls "$work" | grep tmp)" ] && ok "-o keeps the previous file on bad input" || bad "-o on bad input"
+    [ -z "$(ls -A "$work" | grep chuteperf-)" ] && ok "-o keeps the previous file on bad input" || bad "-o on bad input"
 run 3 run "$t10" -o "$work/no/such/dir/x.csv" && has err "cannot create a temporary file" && ok "-o into a missing directory" || bad "-o missing dir"
 
 # A case that cannot be computed: exit 1, the error named, the rest printed.
@@ -140,7 +140,7 @@ if command -v gnuplot >/dev/null 2>&1; then
         ok "plot PNG" || bad "plot PNG"
     run 0 plot "$root/conf/systems/g11a.ini" --timeline --speed 120kt -o "$work/timeline.svg" &&
         grep -q "speeds of load and canopy" "$work/timeline.svg" && ok "plot --timeline" || bad "plot --timeline"
-    [ -z "$(ls "$work" | grep tmp)" ] && ok "plot leaves no temporary file" || bad "plot temporary file"
+    [ -z "$(ls -A "$work" | grep chuteperf-)" ] && ok "plot leaves no temporary file" || bad "plot temporary file"
 else
     bad "gnuplot is not installed: the chart tests cannot run"
 fi

@@ -18,7 +18,7 @@ ok() { echo "ok   $1"; pass=$((pass + 1)); }
 bad() { echo "FAIL $1"; fail=$((fail + 1)); }
 t10=$root/conf/systems/t10.ini
 cd "$work" || exit 1
-no_temp() { [ -z "$(find "$work" -name '*.tmp??????')" ]; }
+no_temp() { [ -z "$(find "$work" -name '.chuteperf-*')" ]; }
 
 # Devices: written through, still devices afterwards.
 "$exe" run "$t10" --format csv -o /dev/null >out 2>err
@@ -120,7 +120,48 @@ echo old >partial.csv
 "$exe" run "$t10" -o no/such/file >out 2>err
 [ $? -eq 3 ] && grep -q "cannot create a temporary file beside it: No such file or directory" err && ok "-o in a missing directory: exit 3" || bad "-o missing dir: $(cat err)"
 
-no_temp && ok "no temporary file is left" || bad "temporary files left: $(find "$work" -name '*.tmp*')"
+# The process's own descriptors: written through, as the shell set them up.
+"$exe" run "$t10" --format csv -o /dev/stdout 2>err | cat >piped
+[ "$(wc -l <piped)" -eq 13 ] && ok "-o /dev/stdout into a pipe" || bad "-o /dev/stdout | cat: $(cat err)"
+echo PREVIOUS >log.txt
+"$exe" check "$t10" -o /dev/stdout >>log.txt 2>err
+[ $? -eq 0 ] && [ "$(head -n 1 log.txt)" = PREVIOUS ] && [ "$(wc -l <log.txt)" -eq 2 ] &&
+    ok "-o /dev/stdout >> log: appended, not replaced" || bad "-o /dev/stdout >> log: $(cat log.txt) $(cat err)"
+"$exe" check "$t10" -o /dev/fd/3 3>>log.txt 2>err
+[ $? -eq 0 ] && [ "$(wc -l <log.txt)" -eq 3 ] && ok "-o /dev/fd/3 3>>log: appended" || bad "-o /dev/fd/3: $(cat err)"
+"$exe" check "$t10" -o /proc/self/fd/7 2>err
+[ $? -eq 3 ] && grep -q "'/proc/self/fd/7': descriptor 7 is not open" err && ok "-o a closed descriptor: exit 3" || bad "closed fd: $(cat err)"
+cp "$t10" own.ini
+"$exe" run own.ini -o /dev/stdout >>own.ini 2>err
+[ $? -eq 2 ] && cmp -s own.ini "$t10" && ok "-o /dev/stdout >> the input: refused" || bad "-o /dev/stdout >> input: $(cat err)"
+
+# What the program runs is never the output: a plugin it loads, itself.
+plugin_dir=$(dirname "$exe")/plugins
+if [ -f "$plugin_dir/static_line.so" ]; then
+    cp "$plugin_dir/static_line.so" plugin.before
+    "$exe" run "$root/tests/conf/base.ini" -o "$plugin_dir/static_line.so" >out 2>err
+    [ $? -eq 2 ] && cmp -s plugin.before "$plugin_dir/static_line.so" &&
+        grep -q "is the input file '.*static_line.so'" err && ok "-o a plugin the chain loads: exit 2" ||
+        bad "-o a loaded plugin: $(cat err)"
+    "$exe" describe static_line -o "$plugin_dir/static_line.so" >out 2>err
+    [ $? -eq 2 ] && cmp -s plugin.before "$plugin_dir/static_line.so" && ok "describe -o its plugin: exit 2" ||
+        bad "describe -o its plugin: $(cat err)"
+fi
+cp "$exe" exe.before
+"$exe" run "$t10" -o "$exe" >out 2>err
+[ $? -eq 2 ] && cmp -s exe.before "$exe" && grep -q "is the input file 'the program itself'" err &&
+    ok "-o the program itself: exit 2" || bad "-o the program: $(cat err)"
+
+# Names: as long as the file system allows; messages that say what is wrong.
+long=$(printf 'a%.0s' $(seq 250)).csv
+"$exe" run "$t10" --format csv -o "$long" 2>err
+[ $? -eq 0 ] && [ "$(wc -l <"$long")" -eq 13 ] && ok "a 254-byte file name" || bad "long name: $(cat err)"
+"$exe" run "$t10" -o input.ini/x >out 2>err
+[ $? -eq 3 ] && grep -q "^chuteperf: 'input.ini/x': Not a directory" err && ok "-o FILE/x: 'Not a directory'" || bad "-o FILE/x: $(cat err)"
+"$exe" run "$t10" -o new.csv/ >out 2>err
+[ $? -eq 3 ] && grep -q "'new.csv/': not a file name (it ends in '/')" err && ok "-o NAME/: refused" || bad "-o NAME/: $(cat err)"
+
+no_temp && ok "no temporary file is left" || bad "temporary files left: $(find "$work" -name '.chuteperf-*')"
 
 echo "output: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]

@@ -55,7 +55,21 @@ semi;colon;system("touch pwned");!touch pwned
 set output 'evil.svg';plot 1;unset output;print "x"
 load 'evil.gp';call 'x';shell;exit gnuplot
 & <b>bold</b> {braces} ^sup _sub ~tilde %s %n
+<script>x</script> ]]> <![CDATA[ ]]> "q" &amp;
 EOF
+# (svg_title decodes &gt;; a raw "]]>" would make the SVG ill-formed XML.)
+for d in case*; do
+    if grep -q ']]>' "$d/chart.svg" 2>/dev/null; then
+        bad "$d/chart.svg holds ']]>' outside CDATA: not well-formed XML"
+    fi
+done
+
+# A name as long as a line may be, in multi-byte UTF-8: the title whole.
+long=$(awk 'BEGIN { s = "a"; for (i = 0; i < 400; i++) s = s "\344\270\255"; print s }')
+NAME=$long awk '/^name = / { print "name = " ENVIRON["NAME"]; next } { print }' "$base" >long.ini
+"$exe" plot long.ini -o long.svg >out 2>err
+[ $? -eq 0 ] && [ "$(svg_title long.svg)" = "$long: opening and snatch forces" ] &&
+    ok "a 1,201-byte UTF-8 name: the title whole" || bad "long UTF-8 name: $(cat err)"
 
 # The chart's own file name is never given to gnuplot: any name works.
 mkdir names
@@ -64,7 +78,7 @@ for chart in "q'uote.svg" "back\`touch pwned\`tick.svg" 'dollar$(touch pwned).sv
     [ $? -eq 0 ] && [ -s "names/$chart" ] && [ ! -e names/pwned ] && [ ! -e pwned ] &&
         ok "chart file name '$chart'" || bad "chart file name '$chart': $(cat names/err)"
 done
-[ -z "$(find "$work" -name '*.tmp??????')" ] && ok "no temporary file left" || bad "temporary files left"
+[ -z "$(find "$work" -name '.chuteperf-*')" ] && ok "no temporary file left" || bad "temporary files left"
 
 # Timeline charts carry the name too.
 awk '/^name = / { print "name = t `touch pwned` $(touch pwned) '"'"'q'"'"'"; next } { print }' "$base" >tl.ini

@@ -24,7 +24,7 @@ static int temps_in_dir(void)
     int n = 0;
     struct dirent *e;
     while (d && (e = readdir(d)))
-        n += strstr(e->d_name, ".tmp") != NULL;
+        n += strncmp(e->d_name, ".chuteperf-", 11) == 0;
     if (d)
         closedir(d);
     return n;

@@ -144,6 +144,15 @@ typedef struct refused {
 } refused;
 
 static const refused refused_values[] = {
+    /* reciprocals: udunits2 converts a unit into its inverse */
+    {"25 ft^-1", CHUTE_DIM_LENGTH, "'ft^-1' is not a unit of length"},
+    {"25 ft/ft*ft", CHUTE_DIM_LENGTH, "'ft/ft*ft' is not a unit of length"},
+    {"0.01 s/m", CHUTE_DIM_SPEED, "'s/m' is not a unit of speed"},
+    {"0.5 Hz", CHUTE_DIM_TIME, "'Hz' is not a unit of time"},
+    {"2 m^-2", CHUTE_DIM_AREA, "'m^-2' is not a unit of area"},
+    {"0.01 kg^-1", CHUTE_DIM_MASS, "'kg^-1' is not a unit of mass"},
+    {"0.01 N^-1", CHUTE_DIM_MASS, "'N^-1' is not a unit of mass"},
+    {"3 lbf^-1", CHUTE_DIM_FORCE, "'lbf^-1' is not a unit of force"},
     /* numbers */
     {"high", CHUTE_DIM_NONE, "'high' is not a number"},
     {"nan", CHUTE_DIM_NONE, "'nan' is not a number"},

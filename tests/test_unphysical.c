@@ -21,6 +21,16 @@ static const struct {
     {"negative_mass", "negative_mass: the stage left a negative pack_mass_kg in the state"},
     {"event_backwards", "event_backwards: the stage left a bad event in the state"},
     {"t_o_before_t_dt", "t_o_before_t_dt: the stage left an out-of-order t_o_s (not after t_dt_s)"},
+    {"event_bad_name", "event_bad_name: the stage left a bad event in the state: event 2: its "
+                       "name points outside the plugin's mapped segments"},
+    {"event_heap_name", "event_heap_name: the stage left a bad event in the state: event 2: its "
+                        "name points outside the plugin's mapped segments"},
+    {"events_overflow_on_error", "events_overflow_on_error: the stage left a bad event in the "
+                                 "state: n_events = 100000 (between 1 and 16)"},
+    {"event_inf_on_error", "event_inf_on_error: the stage left a bad event in the state: event 1: "
+                           "its time -1 s"},
+    {"event_renamed", "event_renamed: the stage left a bad event in the state: event 1: its name "
+                      "was changed by a later stage"},
     {"unterminated_error", "unterminated_error: xxxxxxxx"},
     {"control_error", "control_error: bad ?[31mred?[0m ? text?second line"},
     {"unterminated_create_error", "stage 'unterminated_create_error' refused the system: ccccc"},
@@ -73,6 +83,9 @@ int main(int argc, char **argv)
             CHECK(rc == CHUTE_ERR_PHYSICS, "%s: refused as unphysical (status %d)", cases[i].id, rc);
             CHECK_CONTAINS(err, cases[i].want, cases[i].id);
             CHECK(st.have == 0, "%s: a refused case keeps no results", cases[i].id);
+            CHECK(st.n_events >= 0 && st.n_events <= CHUTE_MAX_EVENTS &&
+                      (strncmp(cases[i].id, "event", 5) != 0 || st.n_events <= 1),
+                  "%s: only checked events are left (%d)", cases[i].id, st.n_events);
             if (!strcmp(cases[i].id, "unterminated_error")) {
                 const char *m = strstr(err, ": xxx");
                 CHECK(m && strlen(m + 2) == 511, "%s: the message ends at the buffer", cases[i].id);

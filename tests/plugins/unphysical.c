@@ -8,6 +8,7 @@
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 static const chute_param params[] = {CHUTE_PARAM_END};
 
@@ -25,7 +26,7 @@ static int u_create(const chute_host *host, const chute_system *sys, const void 
 #endif
     (void)err;
     (void)errlen;
-    *self = malloc(1);
+    *self = malloc(32);
     return *self ? CHUTE_OK : CHUTE_ERR_MEMORY;
 }
 
@@ -38,6 +39,25 @@ static int u_run(void *self, chute_state *st, char *err, size_t errlen)
         err[i] = 'x'; /* every byte, no NUL */
     (void)st;
     return CHUTE_ERR_PHYSICS;
+#elif defined(WRITES_EVENT_BAD_NAME)
+    chute_record_event(st, (const char *)0x10, 0.5, NAN, NAN, NAN);
+    return CHUTE_OK;
+#elif defined(WRITES_EVENT_HEAP_NAME)
+    memcpy(self, "from the heap", 14); /* self is heap memory (create) */
+    chute_record_event(st, self, 0.5, NAN, NAN, NAN);
+    return CHUTE_OK;
+#elif defined(WRITES_EVENTS_OVERFLOW_ON_ERROR)
+    st->n_events = 100000;
+    snprintf(err, errlen, "failing with a garbage event count");
+    return CHUTE_ERR_PHYSICS;
+#elif defined(WRITES_EVENT_INF_ON_ERROR)
+    st->events[0].t_s = -1.0;
+    st->events[0].v_load_ms = -INFINITY;
+    snprintf(err, errlen, "failing with a garbage event");
+    return CHUTE_ERR_PHYSICS;
+#elif defined(WRITES_EVENT_RENAMED)
+    st->events[0].what = "renamed";
+    return CHUTE_OK;
 #elif defined(WRITES_CONTROL_ERROR)
     snprintf(err, errlen, "bad \033[31mred\033[0m \377 text\nsecond line");
     (void)st;
