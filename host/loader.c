@@ -1207,8 +1207,15 @@ static void walk_dirs(loader *ld,
             char id[72];
             memcpy(id, de->d_name, len - 3);
             id[len - 3] = '\0';
-            if (!loader_valid_id(id))
+            if (!loader_valid_id(id)) {
+                /* Never a plugin (no chain can name it): said, not loaded. */
+                char shown[160];
+                snprintf(why, sizeof why, "'%s/%s': its name is not <id>.so with an id of "
+                                          "[a-z0-9_]+, so no chain can name it",
+                         ld->dirs[i], show(shown, sizeof shown, de->d_name));
+                fn(ctx, i, "", ld->dirs[i], why);
                 continue;
+            }
             if (n == cap) {
                 size_t nc = cap ? 2 * cap : 16;
                 char **nn = realloc(names, nc * sizeof *nn);

@@ -49,6 +49,21 @@ check 2 run "$work/method.ini"
 sed 's/^mode = bag_on_load/mode = canopy_first/' "$root/tests/conf/base.ini" >"$work/no_stretch.ini"
 check 1 run "$work/no_stretch.ini"
 check 2 frobnicate
+# The output paths and the charts.
+check 0 run "$root/conf/systems/g11a.ini" --format json -o /dev/null
+check 3 run "$root/conf/systems/t10.ini" -o /dev/full
+cp "$root/conf/systems/t10.ini" "$work/input.ini"
+check 2 run "$work/input.ini" -o "$work/input.ini"
+ln -s "$work/out.csv" "$work/link.csv"
+check 0 run "$root/conf/systems/t10.ini" --format csv -o "$work/link.csv"
+check 1 run "$work/no_stretch.ini" --format csv -o "$work/failed.csv"
+check 0 timeline "$root/conf/systems/g11a.ini" --format json
+if command -v gnuplot >/dev/null 2>&1; then
+    check 0 plot "$root/conf/systems/t10.ini" -o "$work/chart.svg"
+    check 0 plot "$root/conf/systems/g11a.ini" --timeline -o "$work/timeline.png"
+fi
+yes ';' | head -n 1000001 >"$work/long.ini"
+check 2 run "$work/long.ini"
 
 echo "memcheck: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]

@@ -56,6 +56,8 @@ mkfifo "$work/mixed/x.so" && chmod 0644 "$work/mixed/x.so"
 head -c 4096 /dev/urandom >"$work/mixed/noise.so" && chmod 0644 "$work/mixed/noise.so"
 : >"$work/mixed/empty.so" && chmod 0644 "$work/mixed/empty.so"
 mkdir "$work/mixed/y.so" && chmod 0755 "$work/mixed/y.so"
+put good mixed UPPER
+put good mixed "a b"
 mkd open 0777
 put good open
 mkd sticky 01777
@@ -73,6 +75,11 @@ mkdir "$work/dirso/y.so" && chmod 0755 "$work/dirso/y.so"
 m=$work/mixed
 
 # -- list ---------------------------------------------------------------------
+
+# A .so whose name is no id: never loaded, and said so.
+run 0 "$m" list && has err "'$m/UPPER.so': its name is not <id>.so with an id of \[a-z0-9_\]+" &&
+    has err "'$m/a b.so': its name is not <id>.so" && lacks out "UPPER" &&
+    ok "list: a .so named UPPER.so or 'a b.so' is a warning, not a plugin" || bad "list: ids of bad names"
 
 # Bad files among good ones: the good are listed, the bad refused with why,
 # the non-regular skipped with a warning; exit 0, and nothing raw on stdout.
