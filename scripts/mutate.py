@@ -4,7 +4,7 @@
 Plants seeded single-token bugs, one at a time, in a copy of the source
 tree (sdk/src, plugins, host): a relational operator swapped (< <= > >= ==
 !=), an arithmetic one (+ - * /), a logical one (&& ||), a numeric constant
-changed.  Each mutant is built incrementally and the tests run (all but
+changed (0 and 1 swapped, other whole numbers + 1, reals x 1.5).  Each mutant is built incrementally and the tests run (all but
 valgrind, the fuzzers and the install test); a mutant is killed when a test
 fails, survives when all pass, and is left out when it does not compile.
 Prints every mutant, the kill rate and the survivors with file:line.
@@ -104,11 +104,14 @@ def sites(root):
                                     re.match(r"\s*(static\s+)?(const\s+)?(unsigned\s+)?\w+\s+\**\w+\s*\[$",
                                              before):
                                 continue
+                            # 0 and 1 swap (flags, first elements, empty
+                            # results), other whole numbers grow by one,
+                            # reals by half.
                             if "." in tok or "e" in tok.lower():
                                 value = float(tok)
                                 rep = repr(value * 1.5) if value != 0 else "1.0"
                             else:
-                                rep = str(int(tok) + 1)
+                                rep = {"0": "1", "1": "0"}.get(tok, str(int(tok) + 1))
                             found.append((rel, n, m.start(1), tok, rep))
     return found
 
