@@ -7,6 +7,9 @@ tree (sdk/src, plugins, host): a relational operator swapped (< <= > >= ==
 changed (0 and 1 swapped, other whole numbers + 1, reals x 1.5).  Each mutant is built incrementally and the tests run (all but
 valgrind, the fuzzers and the install test); a mutant is killed when a test
 fails, survives when all pass, and is left out when it does not compile.
+The copy is built with gcc and the sanitizers (ASan, UBSan, LSan), as the
+suite's sanitizer build runs, so a mutant that overruns a buffer or leaks
+is caught as it would be there.
 Prints every mutant, the kill rate and the survivors with file:line.
 
     sh scripts/mutate.sh [--seed S] [--count N] [--keep]
@@ -143,8 +146,13 @@ def main():
     build = os.path.join(work, "build")
     print(f"mutate: seed {args.seed}, work tree {work}", flush=True)
     # -Werror off: a mutant that only draws a warning still counts as one.
+    # AddressSanitizer, UndefinedBehaviorSanitizer and LeakSanitizer (gcc,
+    # optimised): a bug that overruns a buffer or leaks is a bug the suite
+    # catches in its sanitizer build.
+    os.environ["ASAN_OPTIONS"] = "detect_leaks=1"
+    os.environ["LSAN_OPTIONS"] = "suppressions=" + os.path.join(work, "tests/fuzz/lsan.supp")
     if run(["cmake", "-S", work, "-B", build, "-DCHUTEPERF_WERROR=OFF",
-            "-DCMAKE_BUILD_TYPE=RelWithDebInfo"], work, 600) != 0 or \
+            "-DCHUTEPERF_SANITIZE=ON", "-DCMAKE_BUILD_TYPE=RelWithDebInfo"], work, 600) != 0 or \
             run(["cmake", "--build", build, "-j2"], work, 1800) != 0:
         sys.exit("mutate: the unmutated tree does not build")
     tests = ["ctest", "-E", "memcheck|fuzz_|install", "-j2", "--timeout", "300",

@@ -149,6 +149,26 @@ static void test_terminal(void)
     close(m);
 }
 
+/* At most four outputs are open at once (the signal handler's table): a
+ * fifth is refused, not given descriptor 0. */
+static void test_too_many(void)
+{
+    output *o[5] = {0};
+    char err[512], path[256];
+    for (int i = 0; i < 5; i++) {
+        snprintf(path, sizeof path, "%s/many-%d.csv", dir, i);
+        int rc = output_open(&o[i], path, NULL, 0, err, sizeof err);
+        if (i < 4)
+            CHECK(rc == 0, "output %d of 4 opened: %s", i + 1, err);
+        else
+            CHECK(rc == 3 && o[i] == NULL && strstr(err, "cannot create a temporary file"),
+                  "a fifth output refused (status %d): %s", rc, err);
+    }
+    for (int i = 0; i < 5; i++)
+        output_abort(o[i]);
+    CHECK(temps_in_dir() == 0, "the four temporary files removed");
+}
+
 int main(void)
 {
     if (!mkdtemp(dir)) {
@@ -161,6 +181,7 @@ int main(void)
     test_ignored_hup();
     test_socket();
     test_terminal();
+    test_too_many();
     char cmd[300];
     snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
     if (system(cmd) != 0)

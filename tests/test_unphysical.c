@@ -9,6 +9,7 @@
 #include "units.h"
 
 #include <stdlib.h>
+#include <unistd.h>
 
 static const struct {
     const char *id, *want;
@@ -32,7 +33,7 @@ static const struct {
     {"event_renamed", "event_renamed: the stage left a bad event in the state: event 1: its name "
                       "was changed by a later stage"},
     {"unterminated_error", "unterminated_error: xxxxxxxx"},
-    {"control_error", "control_error: bad ?[31mred?[0m ? text?second line"},
+    {"control_error", "control_error: bad ?[31mred?[0m ? text?second?line"},
     {"unterminated_create_error", "stage 'unterminated_create_error' refused the system: ccccc"},
 };
 
@@ -92,6 +93,44 @@ int main(int argc, char **argv)
             }
             printf("%-22s -> %.100s\n", cases[i].id, err);
         }
+        chain_free(c);
+        config_free(cs);
+    }
+    /* A warning a plugin logs from create: one line, at most 1,023 bytes of
+     * its text, control characters and tabs cleaned. */
+    {
+        char ini[1024];
+        snprintf(ini, sizeof ini,
+                 "[system]\nname = log\nchain = control_log\n[conditions]\n"
+                 "release_altitudes = 6500 ft\nheight_above_ground = 1500 ft\nspeeds = 60 kt\n"
+                 "[load]\nweight = 250 lb\ndrag_area = 6 ft^2\n[canopy]\ntype = extended_skirt\n"
+                 "nominal_diameter = 35 ft\ndrag_coefficient = 0.7\nk_factor = 1.3\n"
+                 "canopy_weight = 11.7 lb\nparachute_weight = 14.13 lb\n"
+                 "pack_drag_area = 1.925 ft^2\n[lines]\ncount = 30\nstrength = 375 lbf\n"
+                 "length = 25.5 ft\nelongation = 32 %%\n");
+        FILE *f = fmemopen(ini, strlen(ini), "r");
+        config_system *cs = config_load_stream("log.ini", f, u, ld, err, sizeof err);
+        fclose(f);
+        CHECK(cs != NULL, "log system: %s", err);
+        FILE *capture = tmpfile();
+        fflush(stderr);
+        int saved = dup(2);
+        dup2(fileno(capture), 2);
+        chain *c = cs ? chain_new(cs, err, sizeof err) : NULL;
+        fflush(stderr);
+        dup2(saved, 2);
+        close(saved);
+        char line[4096] = "";
+        rewind(capture);
+        size_t n = fread(line, 1, sizeof line - 1, capture);
+        line[n] = '\0';
+        fclose(capture);
+        CHECK_CONTAINS(line, "chuteperf: log.ini: control_log: warning: tab?here ?[31mwww", "log");
+        char *nl = strchr(line, '\n');
+        CHECK(nl && nl[1] == '\0', "the warning is one line: '%s'", line);
+        const char *text = strstr(line, "tab?here");
+        CHECK(text && nl && nl - text == 1023, "the warning holds 1,023 bytes of the text (%ld)",
+              text && nl ? (long)(nl - text) : -1L);
         chain_free(c);
         config_free(cs);
     }

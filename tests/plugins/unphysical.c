@@ -15,6 +15,14 @@ static const chute_param params[] = {CHUTE_PARAM_END};
 static int u_create(const chute_host *host, const chute_system *sys, const void *config,
                     void **self, char *err, size_t errlen)
 {
+#if defined(WRITES_CONTROL_LOG)
+    /* A warning with a tab, an escape sequence and no end within a line:
+     * the host ends and cleans it. */
+    static char long_text[2000];
+    memset(long_text, 'w', sizeof long_text - 1);
+    memcpy(long_text, "tab\there \033[31m", 14);
+    host->log(host->ctx, CHUTE_LOG_WARNING, long_text);
+#endif
     (void)host;
     (void)sys;
     (void)config;
@@ -59,7 +67,7 @@ static int u_run(void *self, chute_state *st, char *err, size_t errlen)
     st->events[0].what = "renamed";
     return CHUTE_OK;
 #elif defined(WRITES_CONTROL_ERROR)
-    snprintf(err, errlen, "bad \033[31mred\033[0m \377 text\nsecond line");
+    snprintf(err, errlen, "bad \033[31mred\033[0m \377 text\nsecond\tline");
     (void)st;
     return CHUTE_ERR_PHYSICS;
 #endif
