@@ -40,12 +40,9 @@ static int descent_create(const chute_host *host, const chute_system *sys, const
 
 static int descent_run(void *self, chute_state *st, char *err, size_t errlen)
 {
+    (void)err;
+    (void)errlen;
     const descent *s = self;
-    if (st->phase != CHUTE_PHASE_OPEN) {
-        snprintf(err, errlen, "the descent begins when the canopy is open: put 'inflation' (or "
-                              "another inflation stage) before 'descent' in the chain");
-        return CHUTE_ERR_INPUT;
-    }
     /* Eqn 6: rho_ave is the mean of the densities at the release altitude
      * and the landing zone (method notes; the density at mid-height differs
      * by under 0.1 %). */
@@ -69,12 +66,24 @@ static void descent_destroy(void *self)
     free(self);
 }
 
+/* From full open (its contract: the host checks the chain) to the ground. */
+static int descent_contract(void *self, chute_contract *out)
+{
+    (void)self;
+    out->accepts = CHUTE_PHASE_BIT(CHUTE_PHASE_OPEN);
+    out->leaves = CHUTE_PHASE_DOWN;
+    out->needs = CHUTE_HAVE_T_O;
+    out->provides = CHUTE_HAVE_V_E | CHUTE_HAVE_T_T;
+    return CHUTE_OK;
+}
+
 const chute_plugin builtin_descent = {
-    CHUTE_ABI_HEADER(chute_plugin),
-    "descent",
-    "rate of descent (Eqn 6) and total time down (Eqn 7)",
-    descent_params,
-    0,
-    descent_create,
-    descent_run,
-    descent_destroy};
+    .hdr = CHUTE_ABI_HEADER(chute_plugin),
+    .id = "descent",
+    .summary = "rate of descent (Eqn 6) and total time down (Eqn 7)",
+    .params = descent_params,
+    .config_size = 0,
+    .create = descent_create,
+    .run = descent_run,
+    .destroy = descent_destroy,
+    .contract = descent_contract};

@@ -106,11 +106,6 @@ static int inflation_create(const chute_host *host, const chute_system *sys, con
 static int inflation_run(void *self, chute_state *st, char *err, size_t errlen)
 {
     const inflation *s = self;
-    if (st->phase != CHUTE_PHASE_LINE_STRETCH) {
-        snprintf(err, errlen, "the canopy can fill only after line stretch: put a stage that "
-                              "ends at line stretch before 'inflation' in the chain");
-        return CHUTE_ERR_INPUT;
-    }
     /* Section II-E: the load's speed at line stretch is the speed at the
      * beginning of the filling process (the aircraft's, for an extraction
      * chute: Section XI-D-5). */
@@ -140,13 +135,25 @@ static void inflation_destroy(void *self)
     free(s);
 }
 
+/* From line stretch (V_s known) to full open. */
+static int inflation_contract(void *self, chute_contract *out)
+{
+    (void)self;
+    out->accepts = CHUTE_PHASE_BIT(CHUTE_PHASE_LINE_STRETCH);
+    out->leaves = CHUTE_PHASE_OPEN;
+    out->needs = CHUTE_HAVE_V_S;
+    out->provides = CHUTE_HAVE_T_F | CHUTE_HAVE_F_O | CHUTE_HAVE_T_O;
+    return CHUTE_OK;
+}
+
 const chute_plugin builtin_inflation = {
-    CHUTE_ABI_HEADER(chute_plugin),
-    "inflation",
-    "canopy filling time and opening force: finite mass (Eqn 3 or 18, Eqn 4) or infinite mass "
-    "(Section XI)",
-    inflation_params,
-    sizeof(inflation_config),
-    inflation_create,
-    inflation_run,
-    inflation_destroy};
+    .hdr = CHUTE_ABI_HEADER(chute_plugin),
+    .id = "inflation",
+    .summary = "canopy filling time and opening force: finite mass (Eqn 3 or 18, Eqn 4) or "
+               "infinite mass (Section XI)",
+    .params = inflation_params,
+    .config_size = sizeof(inflation_config),
+    .create = inflation_create,
+    .run = inflation_run,
+    .destroy = inflation_destroy,
+    .contract = inflation_contract};

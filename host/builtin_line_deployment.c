@@ -95,12 +95,6 @@ static int ld_create(const chute_host *host, const chute_system *sys, const void
 static int ld_run(void *self, chute_state *st, char *err, size_t errlen)
 {
     const line_deployment *s = self;
-    if (st->phase != CHUTE_PHASE_DEPLOYING) {
-        snprintf(err, errlen, "line deployment starts when the pack leaves the load: put a "
-                              "deployment method (static_line canopy_first, pilot_chute, "
-                              "extraction) before it in the chain");
-        return CHUTE_ERR_INPUT;
-    }
     if (!(st->pack_mass_kg > 0.0) || !(st->primary_constant_speed || st->primary_mass_kg > 0.0)) {
         snprintf(err, errlen, "the stage before left no masses for J_b and J_c");
         return CHUTE_ERR_INPUT;
@@ -146,12 +140,25 @@ static void ld_destroy(void *self)
     free(s);
 }
 
+/* From the pack leaving the load (the hand-off block of chute_state, which
+ * the deployment stage before it leaves) to line stretch. */
+static int ld_contract(void *self, chute_contract *out)
+{
+    const line_deployment *s = self;
+    out->accepts = CHUTE_PHASE_BIT(CHUTE_PHASE_DEPLOYING);
+    out->leaves = CHUTE_PHASE_LINE_STRETCH;
+    out->needs = 0;
+    out->provides = CHUTE_HAVE_T_DT | CHUTE_HAVE_V_S | (s->snatch_force ? CHUTE_HAVE_F_S : 0);
+    return CHUTE_OK;
+}
+
 const chute_plugin builtin_line_deployment = {
-    CHUTE_ABI_HEADER(chute_plugin),
-    "line_deployment",
-    "suspension-line deployment (Eqns 9-13, 17) and snatch force (Eqns 14-16)",
-    line_deployment_params,
-    sizeof(line_deployment_config),
-    ld_create,
-    ld_run,
-    ld_destroy};
+    .hdr = CHUTE_ABI_HEADER(chute_plugin),
+    .id = "line_deployment",
+    .summary = "suspension-line deployment (Eqns 9-13, 17) and snatch force (Eqns 14-16)",
+    .params = line_deployment_params,
+    .config_size = sizeof(line_deployment_config),
+    .create = ld_create,
+    .run = ld_run,
+    .destroy = ld_destroy,
+    .contract = ld_contract};

@@ -4,30 +4,48 @@
 #include "text.h"
 
 #include <math.h>
+#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-typedef struct stage_ctx {
-    const char *file;
-    const char *id;
-} stage_ctx;
+struct chain;
 
+/* What the host gives one stage: its context is the stage itself. */
 typedef struct stage {
     const chute_plugin *p;
     void *self;
-    stage_ctx ctx;
+    struct chain *c;
+    const config_stage *cfg;
     chute_host host;
+    size_t first_declared, n_declared; /* its results among the chain's */
+    const char *refused_key;           /* refuse_key from create */
+    int has_contract;
+    chute_contract contract;
 } stage;
 
 struct chain {
     size_t n;
     loader *ld; /* counts the instances, so it never unloads a plugin under one */
+    const config_system *cs;
     stage st[CONFIG_MAX_CHAIN];
+    chain_declared declared[CHAIN_MAX_DECLARED];
+    size_t n_declared;
+    char declare_error[256]; /* a declaration refused, for chain_new */
+    unsigned provides;
     /* For the checks that a case is one the method describes */
     double d_o_m;      /* D_o, of the fill distance */
     double weight_n;   /* W_b + W_p, of Eqn 6; NaN without a [load] */
     double cd0;
+    /* The case being run: its stage, events and declared values. */
+    const stage *current;
+    chute_event *events;
+    char (*names)[CHAIN_EVENT_NAME];
+    size_t n_events, cap_events;
+    const char *event_error; /* why the events are bad: the case fails */
+    char event_why[200];
+    double values[CHAIN_MAX_DECLARED];
+    uint64_t values_have;
 };
 
 /* The largest fill distance n = V_s t_f / D_o a case may have.  Published
@@ -50,10 +68,12 @@ double chain_density(double altitude_m)
     return chute_density_ussa1976(altitude_m);
 }
 
+/* ---- Host services ------------------------------------------------------- */
+
 static void host_log(void *ctx, int level, const char *message)
 {
     static const char *const names[] = {"error", "warning", "info", "debug"};
-    const stage_ctx *c = ctx;
+    const stage *s = ctx;
     const char *lv = level >= 0 && level <= CHUTE_LOG_DEBUG ? names[level] : "note";
     if (level > CHUTE_LOG_WARNING || !message)
         return;
@@ -64,8 +84,8 @@ static void host_log(void *ctx, int level, const char *message)
     line[n] = '\0';
     text_sanitize(line, 0);
     fputs("chuteperf: ", stderr);
-    text_fputs_clean(c->file, stderr);
-    fprintf(stderr, ": %s: %s: %s\n", c->id, lv, line);
+    text_fputs_clean(s->c->cs->path, stderr);
+    fprintf(stderr, ": %s: %s: %s\n", s->p->id, lv, line);
 }
 
 static double host_density(void *ctx, double altitude_m)
@@ -74,6 +94,255 @@ static double host_density(void *ctx, double altitude_m)
     return chain_density(altitude_m);
 }
 
+/* A text of the plugin's, read safely (it must lie in the plugin's object,
+ * ended there) and copied, at most len - 1 bytes. */
+static const char *copy_text(const stage *s, const char *text, char *out, size_t len)
+{
+    const char *why = loader_text_problem(s->c->ld, s->p, text);
+    if (why)
+        return why;
+    snprintf(out, len, "%s", text);
+    text_sanitize(out, 0);
+    return NULL;
+}
+
+static int declare_fail(stage *s, char *err, size_t errlen, const char *fmt, ...)
+    __attribute__((format(printf, 4, 5)));
+
+static int declare_fail(stage *s, char *err, size_t errlen, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(s->c->declare_error, sizeof s->c->declare_error, fmt, ap);
+    va_end(ap);
+    if (err && errlen)
+        snprintf(err, errlen, "%s", s->c->declare_error);
+    return -1;
+}
+
+static int host_declare_result(void *ctx, const chute_result_decl *d, char *err, size_t errlen)
+{
+    stage *s = ctx;
+    struct chain *c = s->c;
+    if (!d || d->hdr.major != CHUTE_ABI_MAJOR || d->hdr.size < CHUTE_RESULT_DECL_SIZE_1_1)
+        return declare_fail(s, err, errlen, "a result declared without a chute_result_decl "
+                                             "header of ABI %d.1", CHUTE_ABI_MAJOR);
+    if (s->p->hdr.minor < 1 || !c)
+        return declare_fail(s, err, errlen, "declare_result outside create");
+    chain_declared r;
+    memset(&r, 0, sizeof r);
+    const char *why = copy_text(s, d->name, r.name, sizeof r.name);
+    if (why || !loader_valid_id(r.name))
+        return declare_fail(s, err, errlen, "a declared result's name %s", why ? why
+                                                                               : "is not [a-z0-9_]+");
+    for (int k = 0; k < CHUTE_RESULT_COUNT; k++) {
+        static const char *const builtin[] = {
+#define X(id, name, symbol, dim, field, column, help) #name,
+            CHUTE_RESULTS(X)
+#undef X
+        };
+        if (strcmp(builtin[k], r.name) == 0 || strcmp(r.name, "x") == 0)
+            return declare_fail(s, err, errlen, "result '%s' is a built-in result's name",
+                                r.name);
+    }
+    for (size_t k = 0; k < c->n_declared; k++)
+        if (strcmp(c->declared[k].name, r.name) == 0)
+            return declare_fail(s, err, errlen, "result '%s' is declared by stage '%s' "
+                                                 "already", r.name, c->declared[k].stage);
+    if ((unsigned)d->dim >= CHUTE_DIM_COUNT_)
+        return declare_fail(s, err, errlen, "result '%s': unknown dimension %d", r.name,
+                            (int)d->dim);
+    if (d->member < CHUTE_MEMBER_NONE || d->member > CHUTE_MEMBER_OTHER ||
+        (d->member != CHUTE_MEMBER_NONE && d->dim != CHUTE_DIM_FORCE))
+        return declare_fail(s, err, errlen, "result '%s': a load on a member is a force",
+                            r.name);
+    if (d->symbol && (why = copy_text(s, d->symbol, r.symbol, sizeof r.symbol)) != NULL)
+        return declare_fail(s, err, errlen, "result '%s': its symbol %s", r.name, why);
+    if (!d->symbol)
+        snprintf(r.symbol, sizeof r.symbol, "%s", r.name);
+    if ((why = copy_text(s, d->help ? d->help : "", r.help, sizeof r.help)) != NULL ||
+        !r.help[0])
+        return declare_fail(s, err, errlen, "result '%s': its help %s", r.name,
+                            why ? why : "is empty");
+    if (d->member == CHUTE_MEMBER_OTHER &&
+        ((why = copy_text(s, d->member_name, r.member_name, sizeof r.member_name)) != NULL ||
+         !loader_valid_id(r.member_name)))
+        return declare_fail(s, err, errlen, "result '%s': its member's name %s", r.name,
+                            why ? why : "is not [a-z0-9_]+");
+    if (c->n_declared == CHAIN_MAX_DECLARED)
+        return declare_fail(s, err, errlen, "more than %d results declared in one chain",
+                            CHAIN_MAX_DECLARED);
+    r.dim = d->dim;
+    r.member = d->member;
+    r.stage = s->p->id;
+    if (s->n_declared == 0)
+        s->first_declared = c->n_declared;
+    s->n_declared++;
+    c->declared[c->n_declared] = r;
+    return (int)c->n_declared++;
+}
+
+static void host_set_result(void *ctx, int handle, double value)
+{
+    stage *s = ctx;
+    struct chain *c = s->c;
+    /* Only a stage's own results, only while it runs. */
+    if (c->current != s || handle < (int)s->first_declared ||
+        handle >= (int)(s->first_declared + s->n_declared))
+        return;
+    c->values[handle] = value;
+    c->values_have |= (uint64_t)1 << handle;
+}
+
+static void host_refuse_key(void *ctx, const char *key)
+{
+    stage *s = ctx;
+    char name[72];
+    if (copy_text(s, key, name, sizeof name) == NULL)
+        for (size_t i = 0; i < s->cfg->n_keys; i++)
+            if (strcmp(s->cfg->keys[i].key, name) == 0)
+                s->refused_key = s->cfg->keys[i].key;
+}
+
+/* The sink of chute_record_event: every event, copied (its name must be a
+ * string in the recording stage's object or libchuteperf's), checked as it
+ * arrives; a bad one fails the case after the stage. */
+static void host_event(void *ctx, const chute_event *e)
+{
+    struct chain *c = ctx;
+    if (c->event_error)
+        return;
+    if (c->n_events == CHAIN_MAX_EVENTS) {
+        snprintf(c->event_why, sizeof c->event_why, "more than %d events in one case",
+                 CHAIN_MAX_EVENTS);
+        c->event_error = c->event_why;
+        return;
+    }
+    if (c->n_events == c->cap_events) {
+        size_t cap = c->cap_events ? 2 * c->cap_events : 32;
+        chute_event *ne = realloc(c->events, cap * sizeof *ne);
+        if (ne)
+            c->events = ne;
+        char(*nn)[CHAIN_EVENT_NAME] = ne ? realloc(c->names, cap * sizeof *nn) : NULL;
+        if (!ne || !nn) {
+            c->event_error = "out of memory for its events";
+            return;
+        }
+        c->names = nn;
+        c->cap_events = cap;
+        for (size_t i = 0; i < c->n_events; i++)
+            c->events[i].what = c->names[i];
+    }
+    const char *problem = c->current ? loader_text_problem(c->ld, c->current->p, e->what) : NULL;
+    size_t i = c->n_events;
+    if (problem) {
+        snprintf(c->event_why, sizeof c->event_why, "event %zu: its name %s", i + 1, problem);
+    } else if (!isfinite(e->t_s) || e->t_s < 0 || (i > 0 && e->t_s < c->events[i - 1].t_s)) {
+        snprintf(c->event_why, sizeof c->event_why, "event %zu: its time %g s is negative, not "
+                 "finite or before the one before it", i + 1, e->t_s);
+    } else if (isinf(e->v_load_ms) || isinf(e->v_canopy_ms) || isinf(e->force_n) ||
+               e->v_load_ms < 0 || e->v_canopy_ms < 0 || e->force_n < 0) {
+        snprintf(c->event_why, sizeof c->event_why,
+                 "event %zu: a speed or force is negative or infinite", i + 1);
+    } else {
+        snprintf(c->names[i], CHAIN_EVENT_NAME, "%s", e->what);
+        text_sanitize(c->names[i], 0);
+        c->events[i] = *e;
+        c->events[i].what = c->names[i];
+        c->n_events++;
+        return;
+    }
+    c->event_error = c->event_why;
+}
+
+/* ---- Contracts ---------------------------------------------------------- */
+
+static const char *phase_name(int phase)
+{
+    static const char *const names[] = {"release", "line deployment (the pack off the load)",
+                                        "line stretch", "full open", "the ground"};
+    return phase >= 0 && phase <= CHUTE_PHASE_DOWN ? names[phase] : "an unknown phase";
+}
+
+static void phases_text(char *buf, size_t len, unsigned bits)
+{
+    size_t n = 0;
+    buf[0] = '\0';
+    for (int p = 0; p <= CHUTE_PHASE_DOWN && n < len; p++)
+        if (bits & CHUTE_PHASE_BIT(p))
+            n += (size_t)snprintf(buf + n, len - n, "%s%s", n ? " or " : "", phase_name(p));
+}
+
+static void results_text(char *buf, size_t len, unsigned bits)
+{
+    static const char *const symbols[] = {
+#define X(id, name, symbol, dim, field, column, help) symbol,
+        CHUTE_RESULTS(X)
+#undef X
+    };
+    size_t n = 0;
+    buf[0] = '\0';
+    for (int k = 0; k < CHUTE_RESULT_COUNT && n < len; k++)
+        if (bits & (1u << k))
+            n += (size_t)snprintf(buf + n, len - n, "%s%s", n ? ", " : "", symbols[k]);
+}
+
+/* The stages' contracts must join: each starts from a phase the one before
+ * leaves and finds the results it needs.  A stage without a contract (ABI
+ * 1.0) leaves the phase unknown: the next ones are checked as they run. */
+static int check_contracts(chain *c, const config_system *cs, char *err, size_t errlen)
+{
+    int phase = CHUTE_PHASE_RELEASED, known = 1;
+    unsigned have = 0;
+    const char *before = NULL;
+    c->provides = 0;
+    for (size_t i = 0; i < c->n; i++) {
+        const stage *s = &c->st[i];
+        if (!s->has_contract) {
+            known = 0;
+            c->provides = ~0u;
+            before = s->p->id;
+            continue;
+        }
+        const chute_contract *k = &s->contract;
+        char a[200], b[200];
+        if (known && !(k->accepts & CHUTE_PHASE_BIT(phase))) {
+            phases_text(a, sizeof a, k->accepts);
+            if (before)
+                snprintf(err, errlen, "%s:%d: [system] 'chain': '%s' cannot follow '%s': it "
+                                      "starts from %s, and '%s' leaves %s", cs->path,
+                         cs->stages[i].line, s->p->id, before, a, before, phase_name(phase));
+            else
+                snprintf(err, errlen, "%s:%d: [system] 'chain': '%s' cannot come first: it "
+                                      "starts from %s, and a case starts at release",
+                         cs->path, cs->stages[i].line, s->p->id, a);
+            return -1;
+        }
+        unsigned missing = k->needs & ~have;
+        if (known && missing) {
+            results_text(b, sizeof b, missing);
+            snprintf(err, errlen, "%s:%d: [system] 'chain': '%s' needs %s, which no stage "
+                                  "before it computes", cs->path, cs->stages[i].line,
+                     s->p->id, b);
+            return -1;
+        }
+        if (k->leaves < CHUTE_PHASE_RELEASED || k->leaves > CHUTE_PHASE_DOWN) {
+            snprintf(err, errlen, "%s:%d: [system] 'chain': '%s' states a contract that leaves "
+                                  "phase %d, which is none", cs->path, cs->stages[i].line,
+                     s->p->id, k->leaves);
+            return -1;
+        }
+        phase = k->leaves;
+        have |= k->provides;
+        c->provides |= k->provides;
+        before = s->p->id;
+        known = 1;
+    }
+    return 0;
+}
+
+/* ---- The chain ----------------------------------------------------------- */
+
 chain *chain_new(const config_system *cs, char *err, size_t errlen)
 {
     chain *c = calloc(1, sizeof *c);
@@ -81,25 +350,81 @@ chain *chain_new(const config_system *cs, char *err, size_t errlen)
         snprintf(err, errlen, "out of memory");
         return NULL;
     }
+    c->cs = cs;
+    c->ld = cs->loader;
     for (size_t i = 0; i < cs->n_stages; i++) {
         stage *s = &c->st[i];
         s->p = cs->stages[i].plugin;
-        s->ctx.file = cs->path;
-        s->ctx.id = s->p->id;
-        s->host = (chute_host){CHUTE_ABI_HEADER(chute_host), &s->ctx, host_log, host_density};
-        c->ld = cs->loader;
+        s->c = c;
+        s->cfg = &cs->stages[i];
+        s->host = (chute_host){.hdr = CHUTE_ABI_HEADER(chute_host),
+                               .ctx = s,
+                               .log = host_log,
+                               .density = host_density,
+                               .declare_result = host_declare_result,
+                               .set_result = host_set_result,
+                               .refuse_key = host_refuse_key};
         char msg[512] = "";
+        c->declare_error[0] = '\0';
         int rc = s->p->create(&s->host, &cs->system, cs->stages[i].config, &s->self, msg,
                               sizeof msg);
         clean_message(msg, sizeof msg);
+        if (rc == CHUTE_OK && c->declare_error[0]) {
+            /* A refused declaration refuses the system, whatever create
+             * made of it. */
+            s->p->destroy(s->self);
+            rc = CHUTE_ERR_INPUT;
+            snprintf(msg, sizeof msg, "%s", c->declare_error);
+        }
         if (rc != CHUTE_OK) {
-            snprintf(err, errlen, "%s:%d: stage '%s' refused the system: %s", cs->path,
-                     cs->stages[i].section_line, s->p->id, msg[0] ? msg : "no reason given");
+            int line = cs->stages[i].section_line;
+            const char *key = "";
+            for (size_t k = 0; s->refused_key && k < s->cfg->n_keys; k++)
+                if (s->cfg->keys[k].key == s->refused_key) {
+                    line = s->cfg->keys[k].line;
+                    key = s->refused_key;
+                }
+            if (*key)
+                snprintf(err, errlen, "%s:%d: [%s] '%s': stage '%s' refused the system: %s",
+                         cs->path, line, s->p->id, key, s->p->id,
+                         msg[0] ? msg : "no reason given");
+            else
+                snprintf(err, errlen, "%s:%d: stage '%s' refused the system: %s", cs->path,
+                         line, s->p->id, msg[0] ? msg : "no reason given");
             chain_free(c);
             return NULL;
         }
         c->n = i + 1;
         loader_instance_created(c->ld);
+        /* The contract: from a plugin whose struct reaches the callback. */
+        if (s->p->hdr.minor >= 1 && s->p->hdr.size >= CHUTE_PLUGIN_SIZE_1_1 && s->p->contract) {
+            s->contract = (chute_contract){.hdr = CHUTE_ABI_HEADER(chute_contract)};
+            if (s->p->contract(s->self, &s->contract) != CHUTE_OK) {
+                snprintf(err, errlen, "%s:%d: stage '%s' states no contract", cs->path,
+                         cs->stages[i].line, s->p->id);
+                chain_free(c);
+                return NULL;
+            }
+            s->has_contract = 1;
+        }
+    }
+    /* A member's strength given for a load no stage declares. */
+    for (size_t m = 0; m < cs->n_members; m++) {
+        int found = 0;
+        for (size_t k = 0; k < c->n_declared; k++)
+            found |= c->declared[k].member == CHUTE_MEMBER_OTHER &&
+                     strcmp(c->declared[k].member_name, cs->members[m].name) == 0;
+        if (!found) {
+            snprintf(err, errlen, "%s:%d: [strength] unknown key '%s_strength': no stage of the "
+                                  "chain declares a load on a member '%s'", cs->path,
+                     cs->members[m].line, cs->members[m].name, cs->members[m].name);
+            chain_free(c);
+            return NULL;
+        }
+    }
+    if (check_contracts(c, cs, err, errlen) != 0) {
+        chain_free(c);
+        return NULL;
     }
     c->d_o_m = cs->system.nominal_diameter_m;
     c->weight_n = (cs->system.load_mass_kg + cs->system.parachute_mass_kg) * CHUTE_G0;
@@ -115,14 +440,46 @@ void chain_free(chain *c)
         c->st[i].p->destroy(c->st[i].self);
         loader_instance_destroyed(c->ld);
     }
+    free(c->events);
+    free(c->names);
     free(c);
 }
 
+const chute_event *chain_events(const chain *c, size_t *n)
+{
+    *n = c->n_events;
+    return c->events;
+}
+
+size_t chain_declared_count(const chain *c)
+{
+    return c->n_declared;
+}
+
+const chain_declared *chain_declared_at(const chain *c, size_t i)
+{
+    return i < c->n_declared ? &c->declared[i] : NULL;
+}
+
+const double *chain_declared_values(const chain *c, uint64_t *have)
+{
+    *have = c->values_have;
+    return c->values;
+}
+
+unsigned chain_provides(const chain *c)
+{
+    return c->provides;
+}
+
+/* ---- A case ---------------------------------------------------------------- */
+
 /* Every number a stage may have written must be finite, and physical: no
  * time, speed, drag area or mass below zero, no computed result (a time, a
- * speed, a force, a rate of descent, x) at or below zero, and the times in
- * their order.  Returns the offending field, or NULL. */
-static const char *first_unphysical(const chute_state *st, const char **why)
+ * speed, a force, a rate of descent, x; a declared time, speed or force) at
+ * or below zero, and the times in their order.  Returns the offending field,
+ * or NULL. */
+static const char *first_unphysical(const chain *c, const chute_state *st, const char **why)
 {
     struct {
         const char *name;
@@ -136,14 +493,9 @@ static const char *first_unphysical(const chute_state *st, const char **why)
              {"pack_mass_kg", st->pack_mass_kg, 0},
              {"primary_drag_area_m2", st->primary_drag_area_m2, 0},
              {"primary_mass_kg", st->primary_mass_kg, 0},
-             {"t_dt_s", st->t_dt_s, CHUTE_HAVE_T_DT},
-             {"v_s_ms", st->v_s_ms, CHUTE_HAVE_V_S},
-             {"f_s_n", st->f_s_n, CHUTE_HAVE_F_S},
-             {"t_f_s", st->t_f_s, CHUTE_HAVE_T_F},
-             {"f_o_n", st->f_o_n, CHUTE_HAVE_F_O},
-             {"t_o_s", st->t_o_s, CHUTE_HAVE_T_O},
-             {"v_e_ms", st->v_e_ms, CHUTE_HAVE_V_E},
-             {"t_t_s", st->t_t_s, CHUTE_HAVE_T_T},
+#define X(id, name, symbol, dim, field, column, help) {#field, st->field, CHUTE_HAVE_##id},
+             CHUTE_RESULTS(X)
+#undef X
              {"x_factor", st->x_factor, CHUTE_HAVE_F_O}};
     for (size_t i = 0; i < sizeof f / sizeof f[0]; i++) {
         if (f[i].bit != 0 && !(st->have & f[i].bit))
@@ -163,101 +515,90 @@ static const char *first_unphysical(const chute_state *st, const char **why)
         return "t_o_s (not after t_dt_s)";
     if ((st->have & o_t) == o_t && !(st->t_t_s > st->t_o_s))
         return "t_t_s (not after t_o_s)";
-    return NULL;
-}
-
-/* The events a stage leaves, checked whether it succeeded or not (a failed
- * case's events still reach the timeline): as many as the array holds; the
- * ones recorded before the stage unchanged; each new one named by a string
- * in the stage's own object or libchuteperf's, at a time in order, speeds
- * and force at or above zero or NaN (not modelled).  On a bad one the
- * events are cut before it, so that nothing unchecked is printed.  Returns
- * the reason, or NULL. */
-static const char *check_events(const chain *c, const stage *s, chute_state *st,
-                                const char *const *known, int n_known, char *why, size_t len)
-{
-    if (st->n_events < n_known || st->n_events > CHUTE_MAX_EVENTS) {
-        snprintf(why, len, "n_events = %d (between %d and %d)", st->n_events, n_known,
-                 CHUTE_MAX_EVENTS);
-        st->n_events = 0;
-        return why;
-    }
-    for (int i = 0; i < st->n_events; i++) {
-        const chute_event *e = &st->events[i];
-        const char *problem = NULL;
-        if (i < n_known ? e->what != known[i]
-                        : (problem = loader_text_problem(c->ld, s->p, e->what)) != NULL) {
-            snprintf(why, len, "event %d: its name %s", i + 1,
-                     problem ? problem : "was changed by a later stage");
-        } else if (!isfinite(e->t_s) || e->t_s < 0 || (i > 0 && e->t_s < e[-1].t_s)) {
-            snprintf(why, len, "event %d: its time %g s is negative, not finite or before the "
-                               "one before it", i + 1, e->t_s);
-        } else if (isinf(e->v_load_ms) || isinf(e->v_canopy_ms) || isinf(e->force_n) ||
-                   e->v_load_ms < 0 || e->v_canopy_ms < 0 || e->force_n < 0) {
-            snprintf(why, len, "event %d: a speed or force is negative or infinite", i + 1);
-        } else {
+    for (size_t k = 0; k < c->n_declared; k++) {
+        if (!(c->values_have & ((uint64_t)1 << k)))
             continue;
+        double v = c->values[k];
+        int positive = c->declared[k].dim != CHUTE_DIM_NONE;
+        if (!isfinite(v) || (positive && !(v > 0.0))) {
+            *why = isfinite(v) ? "a zero or negative" : "a non-finite";
+            return c->declared[k].name;
         }
-        st->n_events = i;
-        return why;
     }
     return NULL;
 }
 
-static int run_stages(const chain *c, double release_altitude_m, double landing_altitude_m,
+static int run_stages(chain *c, double release_altitude_m, double landing_altitude_m,
                       double v0_ms, chute_state *st, char *err, size_t errlen);
 
-int chain_run(const chain *c, double release_altitude_m, double landing_altitude_m,
-              double v0_ms, chute_state *st, char *err, size_t errlen)
+int chain_run(chain *c, double release_altitude_m, double landing_altitude_m, double v0_ms,
+              chute_state *st, char *err, size_t errlen)
 {
     int rc = run_stages(c, release_altitude_m, landing_altitude_m, v0_ms, st, err, errlen);
+    c->current = NULL;
     /* A failed case has no results: what the stages computed before the
      * failure is no number to print (its events stay, for the timeline). */
-    if (rc != CHUTE_OK)
+    if (rc != CHUTE_OK) {
         st->have = 0;
+        c->values_have = 0;
+    }
     return rc;
 }
 
-static int run_stages(const chain *c, double release_altitude_m, double landing_altitude_m,
+static int run_stages(chain *c, double release_altitude_m, double landing_altitude_m,
                       double v0_ms, chute_state *st, char *err, size_t errlen)
 {
-    memset(st, 0, sizeof *st);
-    st->hdr = (chute_abi_header)CHUTE_ABI_HEADER(chute_state);
-    st->release_altitude_m = release_altitude_m;
-    st->landing_altitude_m = landing_altitude_m;
-    st->v0_ms = v0_ms;
-    st->rho_kgm3 = chain_density(release_altitude_m);
-    st->phase = CHUTE_PHASE_RELEASED;
-    st->v_load_ms = v0_ms;
-    st->v_pack_ms = v0_ms;
-    st->v_deploy_ms = v0_ms;
+    /* The conditions are const for stages: the state is made whole. */
+    const chute_state fresh = {.hdr = CHUTE_ABI_HEADER(chute_state),
+                               .release_altitude_m = release_altitude_m,
+                               .landing_altitude_m = landing_altitude_m,
+                               .v0_ms = v0_ms,
+                               .rho_kgm3 = chain_density(release_altitude_m),
+                               .phase = CHUTE_PHASE_RELEASED,
+                               .v_load_ms = v0_ms,
+                               .v_pack_ms = v0_ms,
+                               .v_deploy_ms = v0_ms,
+                               .event_sink = host_event,
+                               .event_ctx = c};
+    memcpy(st, &fresh, sizeof fresh);
+    c->n_events = 0;
+    c->event_error = NULL;
+    c->values_have = 0;
+    c->current = NULL;
     if (!(st->rho_kgm3 > 0.0)) {
         snprintf(err, errlen, "no air density at %g m", release_altitude_m);
         return CHUTE_ERR_INPUT;
     }
     chute_record_event(st, "release", 0.0, v0_ms, v0_ms, NAN);
-    const char *known[CHUTE_MAX_EVENTS]; /* the names of the events checked */
     for (size_t i = 0; i < c->n; i++) {
         const stage *s = &c->st[i];
         char msg[512] = "";
         unsigned had = st->have;
-        int n_known = st->n_events;
-        for (int k = 0; k < n_known; k++)
-            known[k] = st->events[k].what;
+        c->current = s;
         int rc = s->p->run(s->self, st, msg, sizeof msg);
+        c->current = NULL;
         clean_message(msg, sizeof msg);
-        char event_why[160];
-        if (check_events(c, s, st, known, n_known, event_why, sizeof event_why)) {
-            snprintf(err, errlen, "%s: the stage left a bad event in the state: %s", s->p->id,
-                     event_why);
+        if (c->event_error) {
+            snprintf(err, errlen, "%s: the stage recorded a bad event: %s", s->p->id,
+                     c->event_error);
             return CHUTE_ERR_PHYSICS;
+        }
+        /* A stage built against ABI 1.0, whose conditions were not const,
+         * may have written them. */
+        if (st->release_altitude_m != fresh.release_altitude_m ||
+            st->landing_altitude_m != fresh.landing_altitude_m || st->v0_ms != fresh.v0_ms ||
+            st->rho_kgm3 != fresh.rho_kgm3 || st->hdr.size != fresh.hdr.size ||
+            st->event_sink != host_event || st->event_ctx != c) {
+            snprintf(err, errlen, "%s: the stage wrote the case's conditions, which are the "
+                                  "host's", s->p->id);
+            return CHUTE_ERR_INPUT;
         }
         if (rc != CHUTE_OK) {
             snprintf(err, errlen, "%s: %s", s->p->id, msg[0] ? msg : "failed, giving no reason");
             return rc;
         }
         const char *why = NULL;
-        const char *bad = first_unphysical(st, &why);
+        const char *bad = first_unphysical(c, st, &why);
         if (bad) {
             snprintf(err, errlen, "%s: the stage left %s %s in the state", s->p->id, why, bad);
             return strcmp(why, "a non-finite") == 0 ? CHUTE_ERR_NUMERIC : CHUTE_ERR_PHYSICS;

@@ -1,4 +1,9 @@
-/* A system's chain of stages: created once per system, run once per case. */
+/* A system's chain of stages: created once per system, run once per case.
+ *
+ * chain_new creates every stage, takes the results they declare and their
+ * contracts, and refuses a chain whose stages do not join before any case
+ * runs.  chain_run runs one case; the case's events and the values of the
+ * declared results are the chain's until the next chain_run. */
 #ifndef CHUTEPERF_CHAIN_H
 #define CHUTEPERF_CHAIN_H
 
@@ -6,18 +11,51 @@
 #include "config.h"
 
 #include <stddef.h>
+#include <stdint.h>
 
 typedef struct chain chain;
 
-/* Create every stage of the system's chain.  Returns NULL with err. */
+/* Results the stages of one chain may declare, and events one case may have
+ * (a stage recording more fails its case, saying so). */
+#define CHAIN_MAX_DECLARED 64
+#define CHAIN_MAX_EVENTS 10000
+/* An event's name is copied into the chain, cut at this many bytes. */
+#define CHAIN_EVENT_NAME 128
+
+/* A result a stage declared (chute_host.declare_result). */
+typedef struct chain_declared {
+    char name[65];
+    char symbol[65];
+    chute_dimension dim;
+    char help[200];
+    int member;            /* chute_member */
+    char member_name[65];  /* CHUTE_MEMBER_OTHER */
+    const char *stage;     /* the id of the stage that declared it */
+} chain_declared;
+
+/* Create every stage of the system's chain.  Returns NULL with err
+ * ("file:line: ..."). */
 chain *chain_new(const config_system *cs, char *err, size_t errlen);
 void chain_free(chain *c);
 
 /* Run one case through the chain.  On failure returns the status and err
- * names the stage; the state then holds no results (have = 0), only the
- * events recorded before the failure. */
-int chain_run(const chain *c, double release_altitude_m, double landing_altitude_m,
-              double v0_ms, chute_state *st, char *err, size_t errlen);
+ * names the stage; the state then holds no results (have = 0) and no
+ * declared value is set, only the events recorded before the failure. */
+int chain_run(chain *c, double release_altitude_m, double landing_altitude_m, double v0_ms,
+              chute_state *st, char *err, size_t errlen);
+
+/* The last case's events, in order. */
+const chute_event *chain_events(const chain *c, size_t *n);
+
+/* The declared results, and the last case's values of them (SI; bit i of
+ * *have set where result i is). */
+size_t chain_declared_count(const chain *c);
+const chain_declared *chain_declared_at(const chain *c, size_t i);
+const double *chain_declared_values(const chain *c, uint64_t *have);
+
+/* The built-in results (CHUTE_HAVE_* bits) the chain's contracts say it
+ * computes; every bit where a stage states no contract (ABI 1.0). */
+unsigned chain_provides(const chain *c);
 
 /* Atmosphere used by the host: US Standard Atmosphere 1976. */
 double chain_density(double altitude_m);

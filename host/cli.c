@@ -181,12 +181,15 @@ static int override_conditions(const options *o, units *u, config_system *cs)
     char msg[512];
     const chute_param *t = config_host_table("conditions");
     if (o->altitudes) {
-        int n = config_parse_list(u, o->altitudes, CHUTE_DIM_LENGTH, t[0].min, t[0].max,
-                                  cs->release_altitudes_m, CONFIG_MAX_LIST, msg, sizeof msg);
+        double *v = NULL;
+        long n = config_parse_list_alloc(u, o->altitudes, CHUTE_DIM_LENGTH, t[0].min, t[0].max,
+                                         CONFIG_MAX_ITEMS, &v, msg, sizeof msg);
         if (n < 0) {
             fprintf(stderr, "chuteperf: --altitudes: %s\n", msg);
             return -1;
         }
+        free(cs->release_altitudes_m);
+        cs->release_altitudes_m = v;
         cs->n_altitudes = (size_t)n;
         for (size_t i = 0; i < cs->n_altitudes; i++)
             if (config_check_landing(cs->release_altitudes_m[i], cs->height_above_ground_m, msg,
@@ -196,12 +199,15 @@ static int override_conditions(const options *o, units *u, config_system *cs)
             }
     }
     if (o->speeds) {
-        int n = config_parse_list(u, o->speeds, CHUTE_DIM_SPEED, t[2].min, t[2].max,
-                                  cs->speeds_ms, CONFIG_MAX_LIST, msg, sizeof msg);
+        double *v = NULL;
+        long n = config_parse_list_alloc(u, o->speeds, CHUTE_DIM_SPEED, t[2].min, t[2].max,
+                                         CONFIG_MAX_ITEMS, &v, msg, sizeof msg);
         if (n < 0) {
             fprintf(stderr, "chuteperf: --speeds: %s\n", msg);
             return -1;
         }
+        free(cs->speeds_ms);
+        cs->speeds_ms = v;
         cs->n_speeds = (size_t)n;
     }
     if (cs->paired && cs->n_altitudes != cs->n_speeds) {
@@ -216,12 +222,13 @@ static int override_conditions(const options *o, units *u, config_system *cs)
 }
 
 /* One case through the chain, its margins, and its failure on stderr. */
-static void compute_case(const options *o, const config_system *cs, const chain *ch,
+static void compute_case(const options *o, const config_system *cs, chain *ch,
                          report_case *c)
 {
     c->status = chain_run(ch, c->release_altitude_m, c->landing_altitude_m, c->v0_ms, &c->st,
                           c->error, sizeof c->error);
-    margin_compute(cs, &c->st, &c->margin);
+    c->ch = ch;
+    margin_compute(cs, ch, &c->st, &c->margin);
     if (c->status != CHUTE_OK) {
         char name[96], msg[1200];
         report_case_name(name, sizeof name, o->units, c);
@@ -285,14 +292,20 @@ static int cmd_run(const options *o, int nfiles, char **files, int check_only)
                     config_case_count(systems[i]));
         }
     } else {
-        report *r = report_begin(f, stderr, o->format, o->units);
+        /* The CSV's header has the declared results of every file. */
+        report_column *cols = NULL;
+        size_t n_cols = 0;
+        for (int i = 0; i < nfiles; i++)
+            n_cols = report_columns_add(&cols, n_cols, chains[i]);
+        report *r = report_begin(f, stderr, o->format, o->units, cols, n_cols);
+        free(cols);
         if (!r) {
             status = CLI_IO_ERROR;
             goto done;
         }
         for (int i = 0; i < nfiles; i++) {
             const config_system *cs = systems[i];
-            report_system_begin(r, cs);
+            report_system_begin(r, cs, chains[i]);
             size_t n = config_case_count(cs);
             for (size_t k = 0; k < n; k++) {
                 report_case c;
@@ -811,6 +824,8 @@ static int cmd_describe(const options *o, const char *name)
 
 int cli_main(int argc, char **argv)
 {
+    /* Once, for the process: GSL's statuses are checked, never aborted on. */
+    chute_numerics_init();
     options o = {REPORT_TABLE, UNITS_IMPERIAL, NULL, NULL, NULL, NULL, NULL, 0};
     char **args = calloc((size_t)argc + 1, sizeof *args);
     int nargs = 0;

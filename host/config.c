@@ -130,6 +130,7 @@ const chute_param *config_host_table(const char *section)
 typedef struct entry {
     char *section, *key, *value;
     int line;
+    int consumed; /* taken by a parser other than its section's table */
 } entry;
 
 typedef struct section_rec {
@@ -378,6 +379,8 @@ static char *doc_reader(char *str, int num, void *stream)
     return str;
 }
 
+static int is_member_key(const char *key);
+
 static int known_key(const chute_param *table, const char *key)
 {
     for (const chute_param *p = table; p->key; p++)
@@ -421,7 +424,8 @@ static int doc_handler(void *user, const char *section, const char *key, const c
      * values stored (those of the stages' sections, whose tables are known
      * only once the chain is) are at most CONFIG_MAX_TEXT bytes. */
     const chute_param *host = config_host_table(section);
-    if (host && !known_key(host, key)) {
+    if (host && !known_key(host, key) &&
+        !(strcmp(section, "strength") == 0 && is_member_key(key))) {
         fail_unknown_key(d, d->line, section, key, host);
         return 0;
     }
@@ -456,6 +460,7 @@ static int doc_handler(void *user, const char *section, const char *key, const c
     e->key = xstrdup(key);
     e->value = xstrdup(value);
     e->line = d->line;
+    e->consumed = 0;
     d->n_entries++;
     if (!e->section || !e->key || !e->value) {
         doc_fail(d, d->line, "out of memory");
@@ -536,8 +541,8 @@ static void format_si(char *buf, size_t len, double v, chute_dimension dim)
 
 /* Convert one value of a parameter and check its range.  msg gets the reason
  * (without position) on failure. */
-static int parse_param_value(units *u, const chute_param *p, const char *value, void *field,
-                             char *msg, size_t msglen)
+static int parse_param_value(units *u, const chute_param *p, int minor, const char *value,
+                             void *field, char *msg, size_t msglen)
 {
     char lo[64], hi[64];
     double v = 0;
@@ -585,12 +590,23 @@ static int parse_param_value(units *u, const chute_param *p, const char *value, 
         return -1;
     }
     case CHUTE_PARAM_LIST: {
-        chute_list *l = field;
-        int n = config_parse_list(u, value, p->dim, p->min, p->max, l->v, CHUTE_LIST_MAX, msg,
-                                  msglen);
+        if (minor == 0) { /* ABI 1.0's list, in place */
+            chute_list_1_0 *l = field;
+            int n = config_parse_list(u, value, p->dim, p->min, p->max, l->v,
+                                      CHUTE_LIST_MAX_1_0, msg, msglen);
+            if (n < 0)
+                return -1;
+            l->n = n;
+            return 0;
+        }
+        double *values = NULL;
+        long n = config_parse_list_alloc(u, value, p->dim, p->min, p->max, CONFIG_MAX_ITEMS,
+                                         &values, msg, msglen);
         if (n < 0)
             return -1;
-        l->n = n;
+        chute_list *l = field;
+        l->n = (int)n;
+        l->v = values;
         return 0;
     }
     case CHUTE_PARAM_BOOL: {
@@ -615,16 +631,16 @@ static int parse_param_value(units *u, const chute_param *p, const char *value, 
     }
 }
 
-int config_parse_param(units *u, const chute_param *p, const char *value, void *field,
-                       char *msg, size_t msglen)
+int config_parse_param(units *u, const chute_param *p, int minor, const char *value,
+                       void *field, char *msg, size_t msglen)
 {
-    return parse_param_value(u, p, value, field, msg, msglen);
+    return parse_param_value(u, p, minor, value, field, msg, msglen);
 }
 
 static void set_default(const chute_param *p, void *field)
 {
     if (p->kind == CHUTE_PARAM_LIST)
-        ((chute_list *)field)->n = 0;
+        ((chute_list *)field)->n = 0; /* n leads both layouts; v is NULL */
     else if (p->kind == CHUTE_PARAM_REAL)
         *(double *)field = p->need == CHUTE_PARAM_OPTIONAL ? NAN : p->default_value;
     else
@@ -633,9 +649,10 @@ static void set_default(const chute_param *p, void *field)
 
 static int reject_unknown_keys(ini_doc *d, const char *section, const chute_param *table);
 
-/* Fill `base` from [section] through a parameter table. */
+/* Fill `base` from [section] through a parameter table; for a stage, record
+ * its keys' lines and own its lists' values. */
 static int fill_table(ini_doc *d, units *u, const char *section, const chute_param *table,
-                      void *base, const char *owner)
+                      void *base, const char *owner, int minor, config_stage *st)
 {
     const section_rec *sec = doc_section(d, section);
     /* A misspelt key is reported before the required key it leaves out. */
@@ -658,9 +675,16 @@ static int fill_table(ini_doc *d, units *u, const char *section, const chute_par
             continue;
         }
         char msg[512];
-        if (parse_param_value(u, p, e->value, field, msg, sizeof msg) != 0) {
+        if (parse_param_value(u, p, minor, e->value, field, msg, sizeof msg) != 0) {
             doc_fail(d, e->line, "[%s] '%s': %s", section, p->key, msg);
             return -1;
+        }
+        if (st) {
+            config_key *k = &st->keys[st->n_keys++];
+            snprintf(k->key, sizeof k->key, "%s", p->key);
+            k->line = e->line;
+            if (p->kind == CHUTE_PARAM_LIST && minor >= 1 && ((chute_list *)field)->v)
+                st->lists[st->n_lists++] = (double *)((chute_list *)field)->v;
         }
     }
     return 0;
@@ -671,7 +695,7 @@ static int reject_unknown_keys(ini_doc *d, const char *section, const chute_para
 {
     for (size_t i = 0; i < d->n_entries; i++) {
         entry *e = &d->entries[i];
-        if (strcmp(e->section, section) == 0 && !known_key(table, e->key)) {
+        if (strcmp(e->section, section) == 0 && !e->consumed && !known_key(table, e->key)) {
             fail_unknown_key(d, e->line, section, e->key, table);
             return -1;
         }
@@ -701,46 +725,80 @@ static int next_item(const char **s, const char **item, size_t *len)
     return 1;
 }
 
-int config_parse_list(units *u, const char *text, chute_dimension dim, double min,
-                      double max, double *out, size_t cap, char *err, size_t errlen)
+/* The items of a list into fixed[0..cap-1], or (grow not NULL) into a new
+ * array *grow of at most cap items.  Returns the count, or -1 with err. */
+static long list_items(units *u, const char *text, chute_dimension dim, double min, double max,
+                       double *fixed, size_t cap, double **grow, char *err, size_t errlen)
 {
-    size_t n = 0;
+    size_t n = 0, room = 0;
+    double *out = fixed;
     const char *s = text;
     char lo[64], hi[64];
     format_si(lo, sizeof lo, min, dim);
     format_si(hi, sizeof hi, max, dim);
     const char *it;
     size_t len;
+    if (grow)
+        *grow = NULL;
     while (next_item(&s, &it, &len)) {
         char item[256];
         if (len == 0) {
-            snprintf(err, errlen, "empty item %zu in the list '%s'", n + 1, text);
-            return -1;
+            snprintf(err, errlen, "empty item %zu in the list '%.60s%s'", n + 1, text,
+                     strlen(text) > 60 ? "..." : "");
+            goto fail;
         }
         if (len >= sizeof item) {
             snprintf(err, errlen, "item %zu of the list is too long", n + 1);
-            return -1;
+            goto fail;
         }
         if (n == cap) {
             snprintf(err, errlen, "the list has more than %zu items", cap);
-            return -1;
+            goto fail;
+        }
+        if (grow && n == room) {
+            room = room ? 2 * room : 16;
+            double *bigger = realloc(out, room * sizeof *bigger);
+            if (!bigger) {
+                snprintf(err, errlen, "out of memory for the list");
+                goto fail;
+            }
+            out = *grow = bigger;
         }
         memcpy(item, it, len);
         item[len] = '\0';
         double v;
         if (units_parse_quantity(u, item, dim, &v, err, errlen) != 0)
-            return -1;
+            goto fail;
         if (v < min) {
             snprintf(err, errlen, "'%s' is below the minimum %s", item, lo);
-            return -1;
+            goto fail;
         }
         if (v > max) {
             snprintf(err, errlen, "'%s' is above the maximum %s", item, hi);
-            return -1;
+            goto fail;
         }
         out[n++] = v;
     }
-    return (int)n;
+    return (long)n;
+fail:
+    if (grow) {
+        free(*grow);
+        *grow = NULL;
+    }
+    return -1;
+}
+
+int config_parse_list(units *u, const char *text, chute_dimension dim, double min,
+                      double max, double *out, size_t cap, char *err, size_t errlen)
+{
+    return (int)list_items(u, text, dim, min, max, out, cap, NULL, err, errlen);
+}
+
+long config_parse_list_alloc(units *u, const char *text, chute_dimension dim, double min,
+                             double max, size_t max_items, double **out, char *err,
+                             size_t errlen)
+{
+    return list_items(u, text, dim, min, max, NULL, max_items, out, err, errlen);
 }
 
 /* ---- The system --------------------------------------------------------- */
@@ -764,7 +822,7 @@ static entry *require(ini_doc *d, const char *section, const char *key)
 }
 
 static int parse_list_entry(ini_doc *d, units *u, const char *section, const char *key,
-                            double *out, size_t *n)
+                            double **out, size_t *n)
 {
     const chute_param *p = NULL;
     for (const chute_param *t = config_host_table(section); t->key; t++)
@@ -774,8 +832,8 @@ static int parse_list_entry(ini_doc *d, units *u, const char *section, const cha
     if (!e)
         return -1;
     char msg[512];
-    int k = config_parse_list(u, e->value, p->dim, p->min, p->max, out, CONFIG_MAX_LIST, msg,
-                              sizeof msg);
+    long k = config_parse_list_alloc(u, e->value, p->dim, p->min, p->max, CONFIG_MAX_ITEMS, out,
+                                     msg, sizeof msg);
     if (k < 0) {
         doc_fail(d, e->line, "[%s] '%s': %s", section, key, msg);
         return -1;
@@ -869,6 +927,51 @@ static int check_sections(ini_doc *d, loader *ld, const config_system *cs)
     return 0;
 }
 
+/* [strength] <member>_strength = FORCE: the strength of a member that a
+ * stage's declared load is on; the chain checks that one is (chain_new). */
+#define MEMBER_SUFFIX "_strength"
+
+static int is_member_key(const char *key)
+{
+    size_t n = strlen(key), k = strlen(MEMBER_SUFFIX);
+    return n > k && strcmp(key + n - k, MEMBER_SUFFIX) == 0 &&
+           !known_key(strength_table, key);
+}
+
+static int parse_members(ini_doc *d, units *u, config_system *cs)
+{
+    static const chute_param member = {"member_strength", "breaking strength of a member",
+                                       CHUTE_PARAM_REAL, CHUTE_DIM_FORCE, CHUTE_PARAM_REQUIRED,
+                                       1e-3, 1e9, 0, NULL, 0};
+    for (size_t i = 0; i < d->n_entries; i++) {
+        entry *e = &d->entries[i];
+        if (strcmp(e->section, "strength") != 0 || !is_member_key(e->key))
+            continue;
+        config_member m = {"", NAN, e->line};
+        snprintf(m.name, sizeof m.name, "%.*s", (int)(strlen(e->key) - strlen(MEMBER_SUFFIX)),
+                 e->key);
+        char msg[512];
+        if (!loader_valid_id(m.name)) {
+            doc_fail(d, e->line, "[strength] '%s': '%s' is not a member's name ([a-z0-9_]+)",
+                     e->key, m.name);
+            return -1;
+        }
+        if (parse_param_value(u, &member, 1, e->value, &m.strength_n, msg, sizeof msg) != 0) {
+            doc_fail(d, e->line, "[strength] '%s': %s", e->key, msg);
+            return -1;
+        }
+        config_member *nm = realloc(cs->members, (cs->n_members + 1) * sizeof *nm);
+        if (!nm) {
+            doc_fail(d, e->line, "out of memory");
+            return -1;
+        }
+        cs->members = nm;
+        cs->members[cs->n_members++] = m;
+        e->consumed = 1;
+    }
+    return 0;
+}
+
 config_system *config_load(const char *path, units *u, loader *ld, char *err, size_t errlen)
 {
     struct stat st;
@@ -922,9 +1025,9 @@ config_system *config_load_stream(const char *path, FILE *f, units *u, loader *l
         goto fail;
     if (reject_unknown_keys(&d, "system", system_table) != 0)
         goto fail;
-    if (parse_list_entry(&d, u, "conditions", "release_altitudes", cs->release_altitudes_m,
+    if (parse_list_entry(&d, u, "conditions", "release_altitudes", &cs->release_altitudes_m,
                          &cs->n_altitudes) != 0 ||
-        parse_list_entry(&d, u, "conditions", "speeds", cs->speeds_ms, &cs->n_speeds) != 0)
+        parse_list_entry(&d, u, "conditions", "speeds", &cs->speeds_ms, &cs->n_speeds) != 0)
         goto fail;
     {
         entry *h = require(&d, "conditions", "height_above_ground");
@@ -932,7 +1035,8 @@ config_system *config_load_stream(const char *path, FILE *f, units *u, loader *l
             goto fail;
         char msg[512];
         const chute_param *p = &conditions_table[1];
-        if (parse_param_value(u, p, h->value, &cs->height_above_ground_m, msg, sizeof msg) != 0) {
+        if (parse_param_value(u, p, 1, h->value, &cs->height_above_ground_m, msg, sizeof msg) !=
+            0) {
             doc_fail(&d, h->line, "[conditions] 'height_above_ground': %s", msg);
             goto fail;
         }
@@ -948,7 +1052,7 @@ config_system *config_load_stream(const char *path, FILE *f, units *u, loader *l
     {
         entry *e = doc_get(&d, "conditions", "combine");
         char msg[512];
-        if (e && parse_param_value(u, &conditions_table[3], e->value, &cs->paired, msg,
+        if (e && parse_param_value(u, &conditions_table[3], 1, e->value, &cs->paired, msg,
                                    sizeof msg) != 0) {
             doc_fail(&d, e->line, "[conditions] 'combine': %s", msg);
             goto fail;
@@ -969,19 +1073,20 @@ config_system *config_load_stream(const char *path, FILE *f, units *u, loader *l
     if (!doc_section(&d, "load")) {
         sys->load_mass_kg = NAN;
         sys->load_drag_area_m2 = NAN;
-    } else if (fill_table(&d, u, "load", load_table, sys, "every system") != 0) {
+    } else if (fill_table(&d, u, "load", load_table, sys, "every system", 1, NULL) != 0) {
         goto fail;
     }
     if (
-        fill_table(&d, u, "canopy", canopy_table, sys, "every system") != 0 ||
-        fill_table(&d, u, "lines", lines_table, sys, "every system") != 0)
+        fill_table(&d, u, "canopy", canopy_table, sys, "every system", 1, NULL) != 0 ||
+        fill_table(&d, u, "lines", lines_table, sys, "every system", 1, NULL) != 0)
         goto fail;
     /* [strength] is optional: without it no margins are computed. */
     if (!doc_section(&d, "strength")) {
         cs->design_factor = NAN;
         cs->riser_strength_n = NAN;
         cs->extraction_line_strength_n = NAN;
-    } else if (fill_table(&d, u, "strength", strength_table, cs, "the margins") != 0) {
+    } else if (parse_members(&d, u, cs) != 0 ||
+               fill_table(&d, u, "strength", strength_table, cs, "the margins", 1, NULL) != 0) {
         goto fail;
     }
     if (sys->canopy_mass_kg > sys->parachute_mass_kg) {
@@ -1002,7 +1107,17 @@ config_system *config_load_stream(const char *path, FILE *f, units *u, loader *l
         st->section_line = sec ? sec->line : st->line;
         char owner[128];
         snprintf(owner, sizeof owner, "the method '%s'", st->id);
-        if (fill_table(&d, u, st->id, st->plugin->params, st->config, owner) != 0)
+        size_t n_params = 0;
+        for (const chute_param *p = st->plugin->params; p->key; p++)
+            n_params++;
+        st->keys = calloc(n_params + 1, sizeof *st->keys);
+        st->lists = calloc(n_params + 1, sizeof *st->lists);
+        if (!st->keys || !st->lists) {
+            doc_fail(&d, st->line, "out of memory");
+            goto fail;
+        }
+        if (fill_table(&d, u, st->id, st->plugin->params, st->config, owner,
+                       st->plugin->hdr.minor, st) != 0)
             goto fail;
     }
     doc_free(&d);
@@ -1052,8 +1167,16 @@ void config_free(config_system *cs)
 {
     if (!cs)
         return;
-    for (size_t i = 0; i < cs->n_stages; i++)
+    for (size_t i = 0; i < cs->n_stages; i++) {
         free(cs->stages[i].config);
+        free(cs->stages[i].keys);
+        for (size_t k = 0; k < cs->stages[i].n_lists; k++)
+            free(cs->stages[i].lists[k]);
+        free(cs->stages[i].lists);
+    }
+    free(cs->release_altitudes_m);
+    free(cs->speeds_ms);
+    free(cs->members);
     free(cs->path);
     free(cs->name);
     free(cs);

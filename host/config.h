@@ -11,14 +11,22 @@
 #include <stddef.h>
 #include <stdio.h>
 
-#define CONFIG_MAX_LIST 64   /* altitudes or speeds in one list */
 #define CONFIG_MAX_CHAIN 16  /* stages in one chain */
-#define CONFIG_MAX_LINE 4096 /* characters on one line of a system file */
+#define CONFIG_MAX_LINE 65536 /* characters on one line of a system file */
 #define CONFIG_MAX_LINES 1000000 /* lines of a system file */
 #define CONFIG_MAX_TEXT (16 << 20) /* bytes of keys and values a file stores */
+/* Items of a list given on the command line (a list in a file holds as many
+ * as its line does). */
+#define CONFIG_MAX_ITEMS 1000000
 /* The lowest land on Earth, the shore of the Dead Sea (about -430 m): no
  * landing zone lies below it. */
 #define CONFIG_LOWEST_LAND_M (-430.0)
+
+/* A key of a stage's section and its line, so that a refusal can point at it. */
+typedef struct config_key {
+    char key[72];
+    int line;
+} config_key;
 
 typedef struct config_stage {
     char id[72];
@@ -26,16 +34,28 @@ typedef struct config_stage {
     void *config;  /* config_size bytes, filled from [<id>] */
     int line;      /* line of the chain key, for messages */
     int section_line; /* line of its [id] section, or of the chain key if none */
+    config_key *keys; /* the keys its section gives */
+    size_t n_keys;
+    double **lists;   /* the values of its LIST parameters (ABI 1.1 lists point here) */
+    size_t n_lists;
 } config_stage;
+
+/* [strength] <member>_strength: the strength of a member a stage's declared
+ * load is on (checked against the declarations once the chain exists). */
+typedef struct config_member {
+    char name[72];
+    double strength_n;
+    int line;
+} config_member;
 
 typedef struct config_system {
     char *path;
     char *name;
     chute_system system;
-    double release_altitudes_m[CONFIG_MAX_LIST];
+    double *release_altitudes_m;
     size_t n_altitudes;
     double height_above_ground_m; /* release altitude minus landing zone */
-    double speeds_ms[CONFIG_MAX_LIST];
+    double *speeds_ms;
     size_t n_speeds;
     int paired; /* 0: every altitude with every speed; 1: pairwise */
     config_stage stages[CONFIG_MAX_CHAIN];
@@ -44,6 +64,8 @@ typedef struct config_system {
     double design_factor;
     double riser_strength_n;           /* all risers together */
     double extraction_line_strength_n;
+    config_member *members;
+    size_t n_members;
     loader *loader; /* that loaded the chain's plugins: it counts their instances */
 } config_system;
 
@@ -62,16 +84,24 @@ size_t config_case_count(const config_system *cs);
 void config_case_at(const config_system *cs, size_t i, double *release_altitude_m,
                     double *landing_altitude_m, double *v0_ms);
 
-/* Parse a comma-separated list of quantities of one dimension ("60 kt, 90 kt").
- * Returns the count, or -1 with err. */
+/* Parse a comma-separated list of quantities of one dimension ("60 kt, 90 kt")
+ * into out[0..cap-1].  Returns the count, or -1 with err. */
 int config_parse_list(units *u, const char *text, chute_dimension dim, double min,
                       double max, double *out, size_t cap, char *err, size_t errlen);
 
+/* The same into a new array (*out, to be freed), of at most max_items
+ * items.  Returns the count, or -1 with err. */
+long config_parse_list_alloc(units *u, const char *text, chute_dimension dim, double min,
+                             double max, size_t max_items, double **out, char *err,
+                             size_t errlen);
+
 /* Convert one value of a parameter (the text after "key =") into its field,
- * checking its unit and range as the file's value is.  Returns 0, or -1
- * with the reason (without file or key) in msg. */
-int config_parse_param(units *u, const chute_param *p, const char *value, void *field,
-                       char *msg, size_t msglen);
+ * checking its unit and range as the file's value is, for a plugin of ABI
+ * minor `minor` (a LIST field of minor 0 is chute_list_1_0; of 1 and later
+ * a chute_list whose values are a new array, which the caller frees).
+ * Returns 0, or -1 with the reason (without file or key) in msg. */
+int config_parse_param(units *u, const chute_param *p, int minor, const char *value,
+                       void *field, char *msg, size_t msglen);
 
 /* Whether a release altitude and a height of release above the landing zone
  * describe a landing zone on Earth: the height positive, the landing zone

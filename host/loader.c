@@ -459,33 +459,46 @@ static const char *code_problem(const objmap *m, uintptr_t fn)
 
 /* ---- The checks ---------------------------------------------------------- */
 
-static int check_header(const chute_abi_header *h, size_t min_size, const char *what,
-                        const char *structure, char *err, size_t errlen)
+/* The frozen size of chute_plugin in each minor of this major: a plugin of
+ * minor m is at least this large (CHUTE_PLUGIN_SIZE_1_0, ...). */
+static size_t plugin_size_of_minor(unsigned minor)
+{
+    return minor == 0 ? CHUTE_PLUGIN_SIZE_1_0 : CHUTE_PLUGIN_SIZE_1_1;
+}
+
+/* The major must be this host's and the minor not newer; the size at least
+ * the frozen size of the minor the struct declares (what it was built
+ * against), never the host's own: a 1.0 plugin is 1.0's size. */
+static int check_header(const chute_abi_header *h, const char *what, const char *structure,
+                        char *err, size_t errlen)
 {
     if (h->major != CHUTE_ABI_MAJOR || h->minor > CHUTE_ABI_MINOR) {
         snprintf(err, errlen, "%s needs plugin ABI %u.%u; this host provides %d.%d", what,
                  h->major, h->minor, CHUTE_ABI_MAJOR, CHUTE_ABI_MINOR);
         return -1;
     }
+    size_t min_size = plugin_size_of_minor(h->minor);
     if (h->size < min_size) {
-        snprintf(err, errlen, "%s: its %s is %u bytes, smaller than the %zu of ABI %d.0", what,
-                 structure, h->size, min_size, CHUTE_ABI_MAJOR);
+        snprintf(err, errlen, "%s: its %s is %u bytes, smaller than the %zu of ABI %d.%u",
+                 what, structure, h->size, min_size, CHUTE_ABI_MAJOR, h->minor);
         return -1;
     }
     return 0;
 }
 
-static size_t field_size(chute_param_kind kind)
+/* A field of kind in a config of a plugin of that minor: the LIST field is
+ * ABI 1.0's in-place chute_list_1_0 for minor 0, a chute_list after. */
+static size_t field_size(chute_param_kind kind, unsigned minor)
 {
     return kind == CHUTE_PARAM_REAL   ? sizeof(double)
-           : kind == CHUTE_PARAM_LIST ? sizeof(chute_list)
+           : kind == CHUTE_PARAM_LIST ? (minor == 0 ? sizeof(chute_list_1_0) : sizeof(chute_list))
                                       : sizeof(int);
 }
 
-static size_t field_align(chute_param_kind kind)
+static size_t field_align(chute_param_kind kind, unsigned minor)
 {
     return kind == CHUTE_PARAM_REAL   ? alignof(double)
-           : kind == CHUTE_PARAM_LIST ? alignof(chute_list)
+           : kind == CHUTE_PARAM_LIST ? (minor == 0 ? alignof(chute_list_1_0) : alignof(chute_list))
                                       : alignof(int);
 }
 
@@ -572,8 +585,8 @@ static int check_param(const chute_plugin *p, const chute_param *q, const objmap
     if (q->kind == CHUTE_PARAM_BOOL && q->need == CHUTE_PARAM_DEFAULT &&
         q->default_value != 0 && q->default_value != 1)
         BAD("boolean default %g is neither 0 nor 1", q->default_value);
-    if (q->offset % field_align(q->kind) != 0 || q->offset > p->config_size ||
-        p->config_size - q->offset < field_size(q->kind))
+    if (q->offset % field_align(q->kind, p->hdr.minor) != 0 || q->offset > p->config_size ||
+        p->config_size - q->offset < field_size(q->kind, p->hdr.minor))
         BAD("offset %zu does not fit a %s in the %zu-byte config", q->offset,
             field_type(q->kind), p->config_size);
     return 0;
@@ -639,6 +652,14 @@ static int check_plugin(const chute_plugin *p, const objmap *m, const char *what
                      (uintmax_t)callbacks[i].addr, bad);
             return -1;
         }
+    /* The callbacks of later minors, where the struct reaches them (a 1.0
+     * plugin's struct ends before: nothing of it is read there). */
+    if (p->hdr.minor >= 1 && p->hdr.size >= CHUTE_PLUGIN_SIZE_1_1 && p->contract &&
+        (bad = code_problem(m, (uintptr_t)p->contract))) {
+        snprintf(err, errlen, "%s: its callback 'contract' (%#jx) %s", what,
+                 (uintmax_t)(uintptr_t)p->contract, bad);
+        return -1;
+    }
     if (p->config_size > MAX_CONFIG_SIZE) {
         snprintf(err, errlen, "%s: its config_size %zu is more than the %u bytes a config may have",
                  what, p->config_size, MAX_CONFIG_SIZE);
@@ -693,7 +714,7 @@ static int check_plugin(const chute_plugin *p, const objmap *m, const char *what
 
 int loader_check_plugin(const chute_plugin *p, const char *what, char *err, size_t errlen)
 {
-    if (check_header(&p->hdr, sizeof(chute_plugin), what, "plugin struct", err, errlen) != 0)
+    if (check_header(&p->hdr, what, "plugin struct", err, errlen) != 0)
         return -1;
     return check_plugin(p, NULL, what, err, errlen);
 }
@@ -951,7 +972,7 @@ static int load_checked(const char *path, const char *what, void **handle,
     if (check_entry_symbol(p, ENTRY_SYMBOL, lm, &m, sizeof(chute_abi_header),
                            alignof(chute_plugin), &size, what, err, errlen) != 0)
         goto fail;
-    if (check_header(&p->hdr, sizeof(chute_plugin), what, "plugin struct", err, errlen) != 0)
+    if (check_header(&p->hdr, what, "plugin struct", err, errlen) != 0)
         goto fail;
     /* Only now is the rest of the struct read: as far as its header says,
      * and no further than its symbol reaches. */

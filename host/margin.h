@@ -1,10 +1,12 @@
 /* Structural margins: the snatch and opening forces of a case against the
  * strength of the suspension lines (Z P'), and of the risers and the
- * extraction line where the system file gives them:
+ * extraction line where the system file gives them, and each load a stage
+ * declares (chute_result_decl.member) against its member's strength:
  *     MS = strength / (design factor x load) - 1. */
 #ifndef CHUTEPERF_MARGIN_H
 #define CHUTEPERF_MARGIN_H
 
+#include "chain.h"
 #include "chuteperf/plugin.h"
 #include "config.h"
 
@@ -16,14 +18,23 @@ typedef struct margin_result {
     double strength_n[MARGIN_MEMBERS]; /* NaN where not given */
     double on_f_s[MARGIN_MEMBERS];   /* MS against F_s, NaN where not computed */
     double on_f_o[MARGIN_MEMBERS];   /* MS against F_o */
+    /* The declared results, by index: the strength of the member a load is
+     * on (NaN where none, or not given) and its margin (NaN where none). */
+    double declared_strength_n[CHAIN_MAX_DECLARED];
+    double on_declared[CHAIN_MAX_DECLARED];
     double min_f_s, min_f_o;         /* smallest over the members, NaN if none */
+    double min_declared;             /* smallest over the declared loads, NaN if none */
     int negative;                    /* some margin is below zero */
 } margin_result;
 
-/* Margins of one computed case. */
-void margin_compute(const config_system *cs, const chute_state *st, margin_result *m);
+/* Margins of one computed case of the chain ch (its declared values). */
+void margin_compute(const config_system *cs, const chain *ch, const chute_state *st,
+                    margin_result *m);
 
 /* "suspension lines", "risers", "extraction line" */
 const char *margin_member_name(int member);
+
+/* The strength of the member a declared result is a load on, NaN if none. */
+double margin_declared_strength(const config_system *cs, const chain_declared *d);
 
 #endif

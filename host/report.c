@@ -12,8 +12,72 @@
 #define CHUTEPERF_VERSION "0.0.0"
 #endif
 
-/* The lines of one case's warnings: up to two forces on each member. */
-enum { WARN_LINE = 320, WARN_LINES = REPORT_MAX_WARNED * 2 * MARGIN_MEMBERS };
+/* The lines of one case's warnings: up to two forces on each member, and
+ * the declared loads. */
+enum {
+    WARN_LINE = 320,
+    WARN_LINES = REPORT_MAX_WARNED * (2 * MARGIN_MEMBERS + CHAIN_MAX_DECLARED)
+};
+
+/* ---- The results, from the table of plugin.h ------------------------- */
+
+typedef struct builtin_result {
+    const char *name, *symbol;
+    chute_dimension dim;
+    size_t offset; /* of its field in chute_state */
+    unsigned bit;
+    int column;    /* its place in the report's columns */
+} builtin_result;
+
+static const builtin_result builtin_table[CHUTE_RESULT_COUNT] = {
+#define X(id, name, symbol, dim, field, column, help) \
+    {#name, symbol, dim, offsetof(chute_state, field), CHUTE_HAVE_##id, column},
+    CHUTE_RESULTS(X)
+#undef X
+};
+
+/* The built-in results in the report's order (V_s, V_e, t_Dt, ...). */
+static const builtin_result *builtin(int column)
+{
+    for (int i = 0; i < CHUTE_RESULT_COUNT; i++)
+        if (builtin_table[i].column == column)
+            return &builtin_table[i];
+    return NULL;
+}
+
+static double builtin_value(const chute_state *st, const builtin_result *b)
+{
+    return *(const double *)((const char *)st + b->offset);
+}
+
+/* The suffix of a column of that dimension: _fts, _ms, _lbf, _n, _s, ... */
+static const char *suffix(units_system us, chute_dimension dim)
+{
+    static const char *const imperial[CHUTE_DIM_COUNT_] = {"", "ft", "ft2", "lb", "lbf", "fts",
+                                                           "s"};
+    static const char *const si[CHUTE_DIM_COUNT_] = {"", "m", "m2", "kg", "n", "ms", "s"};
+    return (unsigned)dim >= CHUTE_DIM_COUNT_ ? "" : us == UNITS_SI ? si[dim] : imperial[dim];
+}
+
+/* The table's width and decimals of a result's cell. */
+static void cell_format(const builtin_result *b, chute_dimension dim, int *width, int *prec)
+{
+    /* The report's own columns: t_Dt to the ms, other times to 10 ms. */
+    static const struct {
+        const char *name;
+        int width, prec;
+    } fixed[] = {{"v_s", 10, 1}, {"v_e", 10, 1}, {"t_dt", 8, 3}, {"t_f", 8, 2},
+                 {"t_o", 8, 2},  {"t_t", 8, 2},  {"f_s", 9, 0},  {"f_o", 9, 0}};
+    for (size_t i = 0; b && i < sizeof fixed / sizeof fixed[0]; i++)
+        if (strcmp(fixed[i].name, b->name) == 0) {
+            *width = fixed[i].width;
+            *prec = fixed[i].prec;
+            return;
+        }
+    *width = dim == CHUTE_DIM_FORCE ? 9 : 10;
+    *prec = dim == CHUTE_DIM_FORCE ? 0 : dim == CHUTE_DIM_TIME ? 2 : dim == CHUTE_DIM_NONE ? 3 : 1;
+}
+
 
 struct report {
     FILE *out;
@@ -21,8 +85,13 @@ struct report {
     report_format fmt;
     units_system us;
     size_t n_systems;
+    /* The CSV's columns of declared results: those of every system of the
+     * run, in the order first seen */
+    report_column *cols;
+    size_t n_cols;
     /* The system being written */
     const config_system *cs;
+    const chain *ch;
     size_t n_cases;
     double last_alt;     /* table: the block being written */
     int neglected_f_s;   /* table: a computed case without F_s */
@@ -30,6 +99,18 @@ struct report {
     size_t n_lines;      /* table: warning lines kept for the system's end */
     char lines[WARN_LINES][WARN_LINE];
 };
+
+/* The declared result of the system being written with the name and
+ * dimension of column k of the run, or -1. */
+static int declared_index(const report *r, const report_column *col)
+{
+    for (size_t i = 0; r->ch && i < chain_declared_count(r->ch); i++) {
+        const chain_declared *d = chain_declared_at(r->ch, i);
+        if (strcmp(d->name, col->name) == 0 && d->dim == col->dim)
+            return (int)i;
+    }
+    return -1;
+}
 
 /* ---- Text ------------------------------------------------------------ */
 
@@ -143,6 +224,22 @@ static void warn_margins(report *r, const report_case *c)
                       c->margin.design_factor, margin_member_name(k),
                       c->margin.strength_n[k] * ff, uf, ms);
         }
+    uint64_t have = 0;
+    const double *values = c->ch ? chain_declared_values(c->ch, &have) : NULL;
+    for (size_t k = 0; c->ch && k < chain_declared_count(c->ch); k++) {
+        double ms = c->margin.on_declared[k];
+        if (!(ms < 0))
+            continue;
+        const chain_declared *d = chain_declared_at(c->ch, k);
+        const char *member = d->member == CHUTE_MEMBER_LINES    ? "suspension lines"
+                             : d->member == CHUTE_MEMBER_RISERS ? "risers"
+                                                                : d->member_name;
+        warn_line(r,
+                  "warning: %s: case %s: %s %.0f %s x design factor %g exceeds the strength "
+                  "of the %s, %.0f %s (margin of safety %+.3f)",
+                  r->cs->path, name, d->symbol, values[k] * ff, uf, c->margin.design_factor,
+                  member, c->margin.declared_strength_n[k] * ff, uf, ms);
+    }
 }
 
 static void warn_end(report *r)
@@ -154,16 +251,28 @@ static void warn_end(report *r)
 
 /* ---- CSV ------------------------------------------------------------- */
 
-static void csv_header(FILE *out, units_system us)
+static void csv_header(const report *r)
 {
-    const int si = us == UNITS_SI;
-    fprintf(out,
-            "system,release_altitude_%s,landing_altitude_%s,v0_%s,v_s_%s,v_e_%s,t_dt_s,t_f_s,"
-            "t_o_s,t_t_s,f_s_%s,f_o_%s,line_strength_%s,margin_f_s,margin_f_o,"
-            "riser_margin_f_s,riser_margin_f_o,extraction_line_margin_f_s,"
-            "extraction_line_margin_f_o,design_factor,x,file,error\n",
-            si ? "m" : "ft", si ? "m" : "ft", si ? "ms" : "fts", si ? "ms" : "fts",
-            si ? "ms" : "fts", si ? "n" : "lbf", si ? "n" : "lbf", si ? "n" : "lbf");
+    FILE *out = r->out;
+    units_system us = r->us;
+    const char *l = suffix(us, CHUTE_DIM_LENGTH), *f = suffix(us, CHUTE_DIM_FORCE);
+    fprintf(out, "system,release_altitude_%s,landing_altitude_%s,v0_%s", l, l,
+            suffix(us, CHUTE_DIM_SPEED));
+    for (int k = 0; k < CHUTE_RESULT_COUNT; k++) {
+        const builtin_result *b = builtin(k);
+        fprintf(out, ",%s%s%s", b->name, b->dim == CHUTE_DIM_NONE ? "" : "_", suffix(us, b->dim));
+    }
+    fprintf(out, ",line_strength_%s,margin_f_s,margin_f_o,riser_margin_f_s,riser_margin_f_o,"
+                 "extraction_line_margin_f_s,extraction_line_margin_f_o,design_factor,x,file,"
+                 "error", f);
+    /* After the contract's columns, the declared results of every system. */
+    for (size_t k = 0; k < r->n_cols; k++) {
+        const report_column *c = &r->cols[k];
+        fprintf(out, ",%s%s%s", c->name, c->dim == CHUTE_DIM_NONE ? "" : "_", suffix(us, c->dim));
+        if (c->member)
+            fprintf(out, ",margin_%s", c->name);
+    }
+    fputc('\n', out);
 }
 
 /* A number or an empty field where it is NaN (not computed). */
@@ -193,14 +302,10 @@ static void csv_row(const report *r, const report_case *c)
     csv_string(out, cs->name);
     fprintf(out, ",%.10g,%.10g,%.10g", c->release_altitude_m * fl, c->landing_altitude_m * fl,
             c->v0_ms * fv);
-    csv_value(out, st, CHUTE_HAVE_V_S, st->v_s_ms, fv);
-    csv_value(out, st, CHUTE_HAVE_V_E, st->v_e_ms, fv);
-    csv_value(out, st, CHUTE_HAVE_T_DT, st->t_dt_s, 1.0);
-    csv_value(out, st, CHUTE_HAVE_T_F, st->t_f_s, 1.0);
-    csv_value(out, st, CHUTE_HAVE_T_O, st->t_o_s, 1.0);
-    csv_value(out, st, CHUTE_HAVE_T_T, st->t_t_s, 1.0);
-    csv_value(out, st, CHUTE_HAVE_F_S, st->f_s_n, ff);
-    csv_value(out, st, CHUTE_HAVE_F_O, st->f_o_n, ff);
+    for (int k = 0; k < CHUTE_RESULT_COUNT; k++) {
+        const builtin_result *b = builtin(k);
+        csv_value(out, st, b->bit, builtin_value(st, b), units_out_factor(r->us, b->dim));
+    }
     const margin_result *m = &c->margin;
     int ok = c->status == CHUTE_OK;
     csv_number(out, ok ? m->strength_n[MARGIN_LINES] * ff : NAN);
@@ -215,15 +320,32 @@ static void csv_row(const report *r, const report_case *c)
     fputc(',', out);
     if (c->status != CHUTE_OK)
         csv_string(out, c->error);
+    uint64_t have = 0;
+    const double *values = r->ch ? chain_declared_values(r->ch, &have) : NULL;
+    for (size_t k = 0; k < r->n_cols; k++) {
+        int i = c->status == CHUTE_OK ? declared_index(r, &r->cols[k]) : -1;
+        int set = i >= 0 && (have & ((uint64_t)1 << i));
+        csv_number(out, set ? values[i] * units_out_factor(r->us, r->cols[k].dim) : NAN);
+        if (r->cols[k].member)
+            csv_number(out, set ? m->on_declared[i] : NAN);
+    }
     fputc('\n', out);
 }
 
 /* ---- Table ----------------------------------------------------------- */
 
-static void table_cell(FILE *out, const chute_state *st, unsigned bit, double v, int width,
-                       int prec)
+/* Whether the chain declares a load on a member (a margin of its own). */
+static int declared_loads(const chain *ch)
 {
-    if (st->have & bit)
+    for (size_t k = 0; ch && k < chain_declared_count(ch); k++)
+        if (chain_declared_at(ch, k)->member)
+            return 1;
+    return 0;
+}
+
+static void table_cell(FILE *out, int have, double v, int width, int prec)
+{
+    if (have)
         fprintf(out, " %*.*f", width, prec, v);
     else
         fprintf(out, " %*s", width, "-");
@@ -246,8 +368,6 @@ static void table_row(report *r, const report_case *c)
     const config_system *cs = r->cs;
     units_system us = r->us;
     double fl = units_out_factor(us, CHUTE_DIM_LENGTH);
-    double fv = units_out_factor(us, CHUTE_DIM_SPEED);
-    double ff = units_out_factor(us, CHUTE_DIM_FORCE);
     const char *u0 = us == UNITS_SI ? "m/s" : "kt";
     double f0 = us == UNITS_SI ? 1.0 : 1.0 / KNOT_MS;
     const chute_state *st = &c->st;
@@ -256,16 +376,27 @@ static void table_row(report *r, const report_case *c)
         const char *ul = units_out_symbol(us, CHUTE_DIM_LENGTH);
         fprintf(out, "\nRelease altitude %.0f %s, landing zone %.0f %s\n",
                 c->release_altitude_m * fl, ul, c->landing_altitude_m * fl, ul);
-        char h[5][16];
-        snprintf(h[0], 16, "V_o %s", u0);
-        snprintf(h[1], 16, "V_s %s", units_out_symbol(us, CHUTE_DIM_SPEED));
-        snprintf(h[2], 16, "V_e %s", units_out_symbol(us, CHUTE_DIM_SPEED));
-        snprintf(h[3], 16, "F_s %s", units_out_symbol(us, CHUTE_DIM_FORCE));
-        snprintf(h[4], 16, "F_o %s", units_out_symbol(us, CHUTE_DIM_FORCE));
-        fprintf(out, "%9s %10s %10s %8s %8s %8s %8s %9s %9s", h[0], h[1], h[2], "t_Dt s",
-                "t_f s", "t_o s", "t_T s", h[3], h[4]);
+        char h[96];
+        snprintf(h, sizeof h, "V_o %s", u0);
+        fprintf(out, "%9s", h);
+        for (int k = 0; k < CHUTE_RESULT_COUNT; k++) {
+            const builtin_result *b = builtin(k);
+            int width, prec;
+            cell_format(b, b->dim, &width, &prec);
+            snprintf(h, sizeof h, "%s %s", b->symbol, units_out_symbol(us, b->dim));
+            fprintf(out, " %*s", width, h);
+        }
+        for (size_t k = 0; r->ch && k < chain_declared_count(r->ch); k++) {
+            const chain_declared *d = chain_declared_at(r->ch, k);
+            int width, prec;
+            cell_format(NULL, d->dim, &width, &prec);
+            snprintf(h, sizeof h, "%s %s", d->symbol, units_out_symbol(us, d->dim));
+            fprintf(out, " %*s", width, h);
+        }
         if (!isnan(cs->design_factor)) /* margins computed */
             fprintf(out, " %8s %8s", "MS F_s", "MS F_o");
+        if (!isnan(cs->design_factor) && declared_loads(r->ch))
+            fprintf(out, " %8s", "MS other");
         fputc('\n', out);
     }
     fprintf(out, "%9.4g", c->v0_ms * f0);
@@ -276,17 +407,24 @@ static void table_row(report *r, const report_case *c)
         return;
     }
     r->neglected_f_s |= !(st->have & CHUTE_HAVE_F_S);
-    table_cell(out, st, CHUTE_HAVE_V_S, st->v_s_ms * fv, 10, 1);
-    table_cell(out, st, CHUTE_HAVE_V_E, st->v_e_ms * fv, 10, 1);
-    table_cell(out, st, CHUTE_HAVE_T_DT, st->t_dt_s, 8, 3);
-    table_cell(out, st, CHUTE_HAVE_T_F, st->t_f_s, 8, 2);
-    table_cell(out, st, CHUTE_HAVE_T_O, st->t_o_s, 8, 2);
-    table_cell(out, st, CHUTE_HAVE_T_T, st->t_t_s, 8, 2);
-    table_cell(out, st, CHUTE_HAVE_F_S, st->f_s_n * ff, 9, 0);
-    table_cell(out, st, CHUTE_HAVE_F_O, st->f_o_n * ff, 9, 0);
+    for (int k = 0; k < CHUTE_RESULT_COUNT; k++) {
+        const builtin_result *b = builtin(k);
+        int width, prec;
+        cell_format(b, b->dim, &width, &prec);
+        table_cell(out, st->have & b->bit, builtin_value(st, b) * units_out_factor(us, b->dim),
+                   width, prec);
+    }
+    uint64_t have = 0;
+    const double *values = r->ch ? chain_declared_values(r->ch, &have) : NULL;
+    for (size_t k = 0; r->ch && k < chain_declared_count(r->ch); k++) {
+        const chain_declared *d = chain_declared_at(r->ch, k);
+        int width, prec;
+        cell_format(NULL, d->dim, &width, &prec);
+        table_cell(out, (have >> k) & 1, values[k] * units_out_factor(us, d->dim), width, prec);
+    }
     if (c->margin.computed) {
-        double m2[2] = {c->margin.min_f_s, c->margin.min_f_o};
-        for (int k = 0; k < 2; k++) {
+        double m2[3] = {c->margin.min_f_s, c->margin.min_f_o, c->margin.min_declared};
+        for (int k = 0; k < (declared_loads(r->ch) ? 3 : 2); k++) {
             if (isnan(m2[k]))
                 fprintf(out, " %8s", "-");
             else
@@ -477,24 +615,24 @@ static void json_case(FILE *out, units_system us, const report_case *c, int firs
         fputs("null", out);
     else
         json_string(out, c->error);
-    const struct {
-        const char *name;
-        unsigned bit;
-        double value;
-        const char *unit;
-    } res[] = {{"v_s", CHUTE_HAVE_V_S, st->v_s_ms * fv, uv},
-               {"v_e", CHUTE_HAVE_V_E, st->v_e_ms * fv, uv},
-               {"t_dt", CHUTE_HAVE_T_DT, st->t_dt_s, "s"},
-               {"t_f", CHUTE_HAVE_T_F, st->t_f_s, "s"},
-               {"t_o", CHUTE_HAVE_T_O, st->t_o_s, "s"},
-               {"t_t", CHUTE_HAVE_T_T, st->t_t_s, "s"},
-               {"f_s", CHUTE_HAVE_F_S, st->f_s_n * ff, uf},
-               {"f_o", CHUTE_HAVE_F_O, st->f_o_n * ff, uf},
-               {"x", CHUTE_HAVE_F_O, st->x_factor, ""}};
     fputs(",\n         \"results\": {", out);
-    for (size_t k = 0; k < sizeof res / sizeof res[0]; k++) {
-        fprintf(out, "%s\"%s\": ", k ? ", " : "", res[k].name);
-        json_quantity(out, have(st, res[k].bit, res[k].value), res[k].unit);
+    for (int k = 0; k < CHUTE_RESULT_COUNT; k++) {
+        const builtin_result *b = builtin(k);
+        fprintf(out, "%s\"%s\": ", k ? ", " : "", b->name);
+        json_quantity(out, have(st, b->bit, builtin_value(st, b) * units_out_factor(us, b->dim)),
+                      units_out_symbol(us, b->dim));
+    }
+    fputs(", \"x\": ", out);
+    json_quantity(out, have(st, CHUTE_HAVE_F_O, st->x_factor), "");
+    uint64_t dh = 0;
+    const double *values = c->ch ? chain_declared_values(c->ch, &dh) : NULL;
+    for (size_t k = 0; c->ch && k < chain_declared_count(c->ch); k++) {
+        const chain_declared *d = chain_declared_at(c->ch, k);
+        fputs(", ", out);
+        json_string(out, d->name);
+        fputs(": ", out);
+        json_quantity(out, ok && ((dh >> k) & 1) ? values[k] * units_out_factor(us, d->dim) : NAN,
+                      units_out_symbol(us, d->dim));
     }
     fputs("},\n         \"margins\": ", out);
     const margin_result *m = &c->margin;
@@ -516,11 +654,25 @@ static void json_case(FILE *out, units_system us, const report_case *c, int firs
             json_number(out, m->on_f_o[k]);
             fputc('}', out);
         }
+        for (size_t k = 0; c->ch && k < chain_declared_count(c->ch); k++) {
+            const chain_declared *d = chain_declared_at(c->ch, k);
+            if (!d->member)
+                continue;
+            fputs(", ", out);
+            json_string(out, d->name);
+            fputs(": {\"strength\": ", out);
+            json_quantity(out, m->declared_strength_n[k] * ff, uf);
+            fputs(", \"margin\": ", out);
+            json_number(out, m->on_declared[k]);
+            fputc('}', out);
+        }
         fprintf(out, ", \"negative\": %s}", m->negative ? "true" : "false");
     }
     fputs(",\n         \"events\": [", out);
-    for (int e = 0; e < st->n_events; e++) {
-        const chute_event *ev = &st->events[e];
+    size_t n_events = 0;
+    const chute_event *events = c->ch ? chain_events(c->ch, &n_events) : NULL;
+    for (size_t e = 0; e < n_events; e++) {
+        const chute_event *ev = &events[e];
         fputs(e ? ", " : "", out);
         fputs("{\"what\": ", out);
         json_string(out, ev->what);
@@ -544,7 +696,8 @@ static void json_system_end(FILE *out)
 
 /* ---- The streamed report --------------------------------------------- */
 
-report *report_begin(FILE *out, FILE *warn, report_format fmt, units_system us)
+report *report_begin(FILE *out, FILE *warn, report_format fmt, units_system us,
+                     const report_column *cols, size_t n_cols)
 {
     report *r = calloc(1, sizeof *r);
     if (!r)
@@ -553,16 +706,47 @@ report *report_begin(FILE *out, FILE *warn, report_format fmt, units_system us)
     r->warn = warn;
     r->fmt = fmt;
     r->us = us;
+    if (n_cols) {
+        r->cols = malloc(n_cols * sizeof *r->cols);
+        if (!r->cols) {
+            free(r);
+            return NULL;
+        }
+        memcpy(r->cols, cols, n_cols * sizeof *r->cols);
+        r->n_cols = n_cols;
+    }
     if (fmt == REPORT_CSV)
-        csv_header(out, us);
+        csv_header(r);
     else if (fmt == REPORT_JSON)
         json_begin(out, us);
     return r;
 }
 
-void report_system_begin(report *r, const config_system *cs)
+size_t report_columns_add(report_column **cols, size_t n, const chain *ch)
+{
+    for (size_t k = 0; ch && k < chain_declared_count(ch); k++) {
+        const chain_declared *d = chain_declared_at(ch, k);
+        int seen = 0;
+        for (size_t i = 0; i < n && !seen; i++)
+            seen = strcmp((*cols)[i].name, d->name) == 0 && (*cols)[i].dim == d->dim;
+        if (seen)
+            continue;
+        report_column *more = realloc(*cols, (n + 1) * sizeof *more);
+        if (!more)
+            return n;
+        *cols = more;
+        snprintf(more[n].name, sizeof more[n].name, "%s", d->name);
+        more[n].dim = d->dim;
+        more[n].member = d->member != CHUTE_MEMBER_NONE;
+        n++;
+    }
+    return n;
+}
+
+void report_system_begin(report *r, const config_system *cs, const chain *ch)
 {
     r->cs = cs;
+    r->ch = ch;
     r->n_cases = 0;
     r->neglected_f_s = 0;
     r->warned = r->more = r->n_lines = 0;
@@ -600,6 +784,7 @@ void report_end(report *r)
         return;
     if (r->fmt == REPORT_JSON)
         json_end(r->out);
+    free(r->cols);
     free(r);
 }
 
@@ -620,7 +805,6 @@ void report_timeline(FILE *out, report_format fmt, units_system us, const config
     double ff = units_out_factor(us, CHUTE_DIM_FORCE);
     const char *uv = units_out_symbol(us, CHUTE_DIM_SPEED);
     const char *uf = units_out_symbol(us, CHUTE_DIM_FORCE);
-    const chute_state *st = &c->st;
     if (fmt == REPORT_JSON) {
         /* The run document, with this one case. */
         json_begin(out, us);
@@ -630,12 +814,14 @@ void report_timeline(FILE *out, report_format fmt, units_system us, const config
         json_end(out);
         return;
     }
+    size_t n_events = 0;
+    const chute_event *events = c->ch ? chain_events(c->ch, &n_events) : NULL;
     if (fmt == REPORT_CSV) {
         fprintf(out, "system,event,t_s,v_load_%s,v_canopy_%s,force_%s\n",
                 us == UNITS_SI ? "ms" : "fts", us == UNITS_SI ? "ms" : "fts",
                 us == UNITS_SI ? "n" : "lbf");
-        for (int i = 0; i < st->n_events; i++) {
-            const chute_event *e = &st->events[i];
+        for (size_t i = 0; i < n_events; i++) {
+            const chute_event *e = &events[i];
             csv_string(out, cs->name);
             fputc(',', out);
             csv_string(out, e->what);
@@ -660,9 +846,9 @@ void report_timeline(FILE *out, report_format fmt, units_system us, const config
     snprintf(hc, sizeof hc, "V canopy %s", uv);
     snprintf(hf, sizeof hf, "force %s", uf);
     fprintf(out, "%9s  %-50s %14s %16s %12s\n", "t s", "event", hl, hc, hf);
-    for (int i = 0; i < st->n_events; i++) {
-        const chute_event *e = &st->events[i];
-        char what[128];
+    for (size_t i = 0; i < n_events; i++) {
+        const chute_event *e = &events[i];
+        char what[CHAIN_EVENT_NAME];
         snprintf(what, sizeof what, "%s", e->what);
         text_sanitize(what, 0);
         fprintf(out, "%9.3f  %-50s", e->t_s, what);
@@ -806,8 +992,10 @@ void report_gnuplot_timeline(FILE *out, int png, units_system us, const config_s
     fputs("set yrange [0:*]\n", out);
     /* The events where the method gives the speeds; a marker at each. */
     fputs("$events << EOD\n", out);
-    for (int i = 0; i < c->st.n_events; i++) {
-        const chute_event *e = &c->st.events[i];
+    size_t n_events = 0;
+    const chute_event *events = c->ch ? chain_events(c->ch, &n_events) : NULL;
+    for (size_t i = 0; i < n_events; i++) {
+        const chute_event *e = &events[i];
         fprintf(out, "%.8g %.8g %.8g\n", e->t_s, e->v_load_ms * fv, e->v_canopy_ms * fv);
     }
     fputs("EOD\nset datafile missing 'NaN'\n", out);

@@ -8,6 +8,7 @@
 #ifndef CHUTEPERF_REPORT_H
 #define CHUTEPERF_REPORT_H
 
+#include "chain.h"
 #include "chuteperf/plugin.h"
 #include "config.h"
 #include "margin.h"
@@ -24,8 +25,22 @@ typedef struct report_case {
     int status;       /* CHUTE_OK or the failing status */
     char error[512];  /* why the case failed */
     chute_state st;
+    const chain *ch;  /* that ran it: its events and declared results */
     margin_result margin; /* of a computed case */
 } report_case;
+
+/* A column of declared results in the CSV: the union, in the order first
+ * seen, of the results the run's systems declare (a system without it
+ * leaves it empty). */
+typedef struct report_column {
+    char name[65];
+    chute_dimension dim;
+    int member; /* a load: its margin follows, margin_<name> */
+} report_column;
+
+/* Append to *cols (n of them) the declared results of ch not there yet;
+ * returns the new count. */
+size_t report_columns_add(report_column **cols, size_t n, const chain *ch);
 
 /* Negative-margin warnings printed per system: this many cases, then a count. */
 #define REPORT_MAX_WARNED 20
@@ -35,8 +50,9 @@ typedef struct report report;
 /* A run's report into `out`: the CSV header or the JSON document's head.
  * Warnings of CSV and JSON go to `warn` (stderr), prefixed "chuteperf: ";
  * the table carries its own.  NULL when out of memory. */
-report *report_begin(FILE *out, FILE *warn, report_format fmt, units_system us);
-void report_system_begin(report *r, const config_system *cs);
+report *report_begin(FILE *out, FILE *warn, report_format fmt, units_system us,
+                     const report_column *cols, size_t n_cols);
+void report_system_begin(report *r, const config_system *cs, const chain *ch);
 void report_case_row(report *r, const report_case *c);
 void report_system_end(report *r);
 /* The JSON document's end; frees r. */

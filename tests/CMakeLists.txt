@@ -1,6 +1,6 @@
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
 add_executable(test_equations test_equations.c)
-target_link_libraries(test_equations PRIVATE chuteperf m)
+target_link_libraries(test_equations PRIVATE chuteperf PkgConfig::GSL m)
 add_test(NAME equations COMMAND test_equations)
 
 # Tests that need the plugins find them in the build tree.
@@ -26,10 +26,10 @@ set(BROKEN_DIR "${CMAKE_CURRENT_BINARY_DIR}/broken")
 set(BROKEN_PLUGINS
   "good|"
   "no_entry|DEFECT_NO_ENTRY"
-  "v2_symbol|DEFECT_V2_SYMBOL"
-  "wrong_major|PLUGIN_MAJOR=2"
-  "major_zero|PLUGIN_MAJOR=0"
-  "newer_minor|PLUGIN_MINOR=1"
+  "v2_symbol|DEFECT_V2_SYMBOL,PLUGIN_MAJOR=2,PLUGIN_MINOR=0"
+  "wrong_major|PLUGIN_MAJOR=2,PLUGIN_MINOR=0"
+  "major_zero|PLUGIN_MAJOR=0,PLUGIN_MINOR=0"
+  "newer_minor|PLUGIN_MINOR=2"
   "size_too_small|PLUGIN_SIZE=8"
   "size_overstated|PLUGIN_SIZE=4096"
   "no_run|DEFECT_NO_RUN"
@@ -110,7 +110,8 @@ foreach(spec ${BROKEN_PLUGINS})
   if(defect MATCHES "^DECLARED_ID=(.*)$")
     target_compile_definitions(broken_${name} PRIVATE DECLARED_ID="${CMAKE_MATCH_1}")
   elseif(defect)
-    target_compile_definitions(broken_${name} PRIVATE ${defect})
+    string(REPLACE "," ";" defects "${defect}") # several, comma-separated
+    target_compile_definitions(broken_${name} PRIVATE ${defects})
   endif()
 endforeach()
 # COMMON symbols go after all of .bss: see unterminated.c.
@@ -174,7 +175,8 @@ set(UNPHYSICAL_DIR "${CMAKE_CURRENT_BINARY_DIR}/unphysical")
 foreach(defect NEGATIVE_TIME NEGATIVE_SPEED ZERO_V_S NEGATIVE_FORCE ZERO_RATE_OF_DESCENT
                NEGATIVE_MASS EVENT_BACKWARDS T_O_BEFORE_T_DT UNTERMINATED_ERROR
                CONTROL_ERROR UNTERMINATED_CREATE_ERROR EVENT_BAD_NAME EVENT_HEAP_NAME
-               EVENTS_OVERFLOW_ON_ERROR EVENT_INF_ON_ERROR EVENT_RENAMED CONTROL_LOG)
+               MANY_EVENTS TOO_MANY_EVENTS EVENT_INF_ON_ERROR CASE_CONDITIONS ARRAY_EVENTS
+               CONTROL_LOG)
   string(TOLOWER ${defect} name)
   add_library(unphysical_${name} MODULE plugins/unphysical.c)
   target_link_libraries(unphysical_${name} PRIVATE chuteperf)
@@ -268,3 +270,61 @@ add_test(NAME golden COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/golden.sh $<TARGET_F
 
 add_test(NAME man_page COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/man.sh
          $<TARGET_FILE:chuteperf_exe> ${CMAKE_BINARY_DIR}/chuteperf.1)
+
+# ---- ABI growth ------------------------------------------------------------
+# Plugins built against each released header (tests/abi/<minor>/, verbatim)
+# and against today's, in build/tests/abi-plugins/: every one must load and
+# run in this host (tests/abi.sh, tests/test_future_host.c).
+set(ABI_PLUGIN_DIR "${CMAKE_CURRENT_BINARY_DIR}/abi-plugins")
+add_library(abi_1_0 MODULE abi/plugin_1_0.c)
+target_include_directories(abi_1_0 BEFORE PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/abi/1.0)
+foreach(name load_cell load_cell_twin)
+  add_library(abi_${name} MODULE abi/plugin_1_1.c)
+  set_target_properties(abi_${name} PROPERTIES OUTPUT_NAME ${name})
+endforeach()
+target_compile_definitions(abi_load_cell_twin PRIVATE TWIN)
+foreach(t abi_1_0 abi_load_cell abi_load_cell_twin)
+  target_link_libraries(${t} PRIVATE chuteperf)
+  set_target_properties(${t} PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY "${ABI_PLUGIN_DIR}"
+                        C_VISIBILITY_PRESET hidden)
+endforeach()
+set_target_properties(abi_1_0 PROPERTIES OUTPUT_NAME abi_1_0)
+
+# The layout of ABI 1.0, field by field, against today's; libchuteperf's 1.0
+# symbols.
+add_library(abi_layout_1_0 OBJECT abi/layout_1_0.c)
+target_include_directories(abi_layout_1_0 BEFORE PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/abi/1.0
+                           ${CMAKE_CURRENT_SOURCE_DIR}/abi)
+add_executable(test_abi test_abi.c $<TARGET_OBJECTS:abi_layout_1_0>)
+target_include_directories(test_abi PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(test_abi PRIVATE chuteperf ${CMAKE_DL_LIBS})
+add_test(NAME abi_layout COMMAND test_abi ${CMAKE_CURRENT_SOURCE_DIR}/abi/1.0/libchuteperf.symbols)
+
+# A host of a later minor: today's header with one more callback appended to
+# chute_plugin and the minor raised, the host's sources built against it.
+# It must load today's plugins (smaller than its chute_plugin) and 1.0's.
+file(READ "${PROJECT_SOURCE_DIR}/sdk/include/chuteperf/plugin.h" ABI_HEADER)
+string(REPLACE "#define CHUTE_ABI_MINOR 1" "#define CHUTE_ABI_MINOR 2" ABI_HEADER "${ABI_HEADER}")
+string(REPLACE "    int (*contract)(void *self, chute_contract *out);\n} chute_plugin;"
+       "    int (*contract)(void *self, chute_contract *out);\n    int (*future_callback)(void *self);\n} chute_plugin;"
+       ABI_FUTURE "${ABI_HEADER}")
+if(ABI_FUTURE STREQUAL ABI_HEADER)
+  message(FATAL_ERROR "tests/CMakeLists.txt: the future header could not be made from plugin.h")
+endif()
+file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/future/chuteperf/plugin.h" "${ABI_FUTURE}")
+get_target_property(CORE_SOURCES chuteperf_core SOURCES)
+list(TRANSFORM CORE_SOURCES PREPEND "${PROJECT_SOURCE_DIR}/host/")
+add_library(chuteperf_core_future STATIC ${CORE_SOURCES})
+target_include_directories(chuteperf_core_future BEFORE PUBLIC
+                           "${CMAKE_CURRENT_BINARY_DIR}/future" "${PROJECT_SOURCE_DIR}/host")
+target_link_libraries(chuteperf_core_future PUBLIC chuteperf PkgConfig::INIH PkgConfig::UDUNITS
+                      ${CMAKE_DL_LIBS} m)
+get_target_property(CORE_DEFS chuteperf_core COMPILE_DEFINITIONS)
+target_compile_definitions(chuteperf_core_future PRIVATE ${CORE_DEFS})
+add_executable(test_future_host test_future_host.c)
+target_link_libraries(test_future_host PRIVATE chuteperf_core_future)
+add_test(NAME abi_future_host COMMAND test_future_host ${CHUTEPERF_PLUGIN_BUILD_DIR}
+         ${ABI_PLUGIN_DIR})
+
+add_test(NAME abi_plugins COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/abi.sh
+         $<TARGET_FILE:chuteperf_exe> ${PROJECT_SOURCE_DIR} ${ABI_PLUGIN_DIR})

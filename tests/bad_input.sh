@@ -81,7 +81,10 @@ edit landing_below_model 's/^height_above_ground = .*/height_above_ground = 3000
 
 edit empty_key '1a = 5' ":2: a key is missing before '='"
 edit unterminated_section 's/^\[load\]/[load/' ":8: syntax error: expected '[section]', 'key = value' or a comment"
-edit long_list "s/^speeds = .*/speeds = $(printf '60 kt, %.0s' $(seq 64))60 kt/" ":7: [conditions] 'speeds': the list has more than 64 items"
+# A list in a file holds as many items as its line (64 KiB): 9,000 speeds.
+sed "s/^speeds = .*/speeds = $(printf '6e1 kt,%.0s' $(seq 8999))60 kt/" "$base" >"$work/long_list.ini"
+"$exe" check "$work/long_list.ini" >"$work/out" 2>"$work/err" && grep -q "; 18000 cases" "$work/out" &&
+    { echo "ok   a list of 9,000 speeds"; pass=$((pass + 1)); } || { echo "FAIL long list: $(cat "$work/err")"; fail=$((fail + 1)); }
 edit long_chain "s/^chain = .*/chain = $(printf 'x, %.0s' $(seq 16))x/" ":3: [system] 'chain': 17 stages, more than the 16 a chain may have"
 edit underflow 's/^k_factor = 1.3/k_factor = 1e-999/' ":15: [canopy] 'k_factor': '1e-999' is too small to represent"
 edit hex_number 's/^k_factor = 1.3/k_factor = 0x10/' ":15: [canopy] 'k_factor': '0x10' is a hexadecimal number"
@@ -134,8 +137,8 @@ plugin_case() {
     echo "FAIL plugin $name: exit $rc, stderr '$msg' lacks '$want'"; fail=$((fail + 1))
 }
 plugin_case no_entry "is not a chuteperf plugin: no symbol 'chute_plugin_entry_v1'"
-plugin_case wrong_major "needs plugin ABI 2.0; this host provides 1.0"
-plugin_case newer_minor "needs plugin ABI 1.1; this host provides 1.0"
+plugin_case wrong_major "needs plugin ABI 2.0; this host provides 1.1"
+plugin_case newer_minor "needs plugin ABI 1.2; this host provides 1.1"
 plugin_case size_too_small "smaller than the"
 plugin_case no_run "missing mandatory callback 'run'"
 plugin_case dup_key "duplicate parameter key 'a'"
@@ -155,8 +158,8 @@ fi
 expect empty ": no sections: not a system file"
 printf '[system]\nname = x\0y\n' >"$work/nul.ini"
 expect nul ":2: NUL byte in the file"
-{ printf '[system]\nname = '; head -c 5000 /dev/zero | tr '\0' a; printf '\n'; } >"$work/long_line.ini"
-expect long_line ":2: line is longer than 4096 characters"
+{ printf '[system]\nname = '; head -c 70000 /dev/zero | tr '\0' a; printf '\n'; } >"$work/long_line.ini"
+expect long_line ":2: line is longer than 65536 characters"
 { printf '['; head -c 60 /dev/zero | tr '\0' s; printf ']\n'; } >"$work/long_section.ini"
 expect long_section ":1: section name is longer than 48 characters"
 mkdir "$work/directory.ini"

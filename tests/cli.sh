@@ -28,7 +28,7 @@ has() { grep -q -- "$2" "$work/$1"; }
 t10=$root/conf/systems/t10.ini
 
 run 0 --help && has out "usage: chuteperf" && has out "describe SECTION" && ok "--help" || bad "--help"
-run 0 -V && has out "chuteperf .* (plugin ABI 1.0)" && ok "--version" || bad "--version"
+run 0 -V && has out "chuteperf .* (plugin ABI 1.1)" && ok "--version" || bad "--version"
 run 2 && has err "no command given" && ok "no command" || bad "no command"
 run 2 --frobnicate run "$t10" && has err "unknown option '--frobnicate'" && [ ! -s "$work/out" ] && ok "unknown option" || bad "unknown option"
 run 2 frobnicate && has err "unknown command 'frobnicate'" && ok "unknown command" || bad "unknown command"
@@ -77,11 +77,29 @@ run 2 run "$work/broken.ini" -o "$work/result.csv" && cmp -s "$work/result.csv" 
 run 3 run "$t10" -o "$work/no/such/dir/x.csv" && has err "cannot create a temporary file" && ok "-o into a missing directory" || bad "-o missing dir"
 
 # A case that cannot be computed: exit 1, the error named, the rest printed.
-sed 's/^mode = bag_on_load/mode = canopy_first/' "$root/tests/conf/base.ini" >"$work/no_stretch.ini"
-run 1 run "$work/no_stretch.ini" && has err "case 6500 ft, 60 kt: inflation: the canopy can fill only after line stretch" &&
+sed 's/^weight = 250 lb/weight = 0.5 lb/; s/^nominal_diameter = 35 ft/nominal_diameter = 300 ft/' \
+    "$root/tests/conf/base.ini" >"$work/no_fill.ini"
+run 1 run "$work/no_fill.ini" --speeds "60 kt" && has err "case 6500 ft, 60 kt: inflation: Eqn 3 has no root" &&
     has out "error: inflation" && ok "a failing case exits 1 and is named" || bad "failing case"
-run 1 run "$work/no_stretch.ini" --format csv && [ "$(wc -l <"$work/out")" -eq 5 ] &&
-    sed -n 2p "$work/out" | grep -q "the canopy can fill only after line stretch" && ok "a failing case in CSV" || bad "failing case CSV"
+run 1 run "$work/no_fill.ini" --format csv && [ "$(wc -l <"$work/out")" -eq 5 ] &&
+    sed -n 2p "$work/out" | grep -q "Eqn 3 has no root" && ok "a failing case in CSV" || bad "failing case CSV"
+
+# A chain whose stages do not join is refused before any case runs, by
+# check as by run: exit 2, file:line of the chain, the two stages named.
+sed 's/^mode = bag_on_load/mode = canopy_first/' "$root/tests/conf/base.ini" >"$work/no_stretch.ini"
+run 2 check "$work/no_stretch.ini" && [ ! -s "$work/out" ] &&
+    has err "^$work/no_stretch.ini:3: \[system\] 'chain': 'inflation' cannot follow 'static_line': it starts from line stretch, and 'static_line' leaves line deployment" &&
+    ok "check: no line stretch before inflation" || bad "check: no line stretch"
+sed 's/^chain = .*/chain = descent, inflation, static_line/' "$root/tests/conf/base.ini" >"$work/misordered.ini"
+run 2 check "$work/misordered.ini" && has err "^$work/misordered.ini:3: \[system\] 'chain': 'descent' cannot come first: it starts from full open" &&
+    ok "check: a misordered chain" || bad "check: misordered"
+sed 's/^chain = .*/chain = static_line, descent, inflation/' "$root/tests/conf/base.ini" >"$work/early_descent.ini"
+run 2 run "$work/early_descent.ini" && [ ! -s "$work/out" ] &&
+    has err "^$work/early_descent.ini:3: \[system\] 'chain': 'descent' cannot follow 'static_line': it starts from full open, and 'static_line' leaves line stretch" &&
+    ok "run: descent before the canopy opens" || bad "run: early descent"
+sed 's/^chain = .*/chain = static_line, line_deployment, inflation, descent/' "$root/tests/conf/base.ini" >"$work/twice_stretched.ini"
+run 2 check "$work/twice_stretched.ini" && has err "'line_deployment' cannot follow 'static_line': it starts from line deployment (the pack off the load), and 'static_line' leaves line stretch" &&
+    ok "check: line deployment after the bag stretched the lines" || bad "check: twice stretched"
 
 # Deployments that cannot happen as modelled: an error for the case, named.
 sed 's/^pack_drag_area = 3 ft^2/pack_drag_area = 0.01 ft^2/' "$root/conf/systems/t7a.ini" >"$work/never_stretch.ini"

@@ -47,7 +47,10 @@ check 2 run "$root/tests/conf/no_such_file.ini"
 sed 's/^chain = .*/chain = static_lnie, inflation, descent/' "$root/tests/conf/base.ini" >"$work/method.ini"
 check 2 run "$work/method.ini"
 sed 's/^mode = bag_on_load/mode = canopy_first/' "$root/tests/conf/base.ini" >"$work/no_stretch.ini"
-check 1 run "$work/no_stretch.ini"
+check 2 run "$work/no_stretch.ini"
+sed 's/^weight = 250 lb/weight = 0.5 lb/; s/^nominal_diameter = 35 ft/nominal_diameter = 300 ft/' \
+    "$root/tests/conf/base.ini" >"$work/no_fill.ini"
+check 1 run "$work/no_fill.ini"
 check 2 frobnicate
 # The output paths and the charts.
 check 0 run "$root/conf/systems/g11a.ini" --format json -o /dev/null
@@ -56,7 +59,7 @@ cp "$root/conf/systems/t10.ini" "$work/input.ini"
 check 2 run "$work/input.ini" -o "$work/input.ini"
 ln -s "$work/out.csv" "$work/link.csv"
 check 0 run "$root/conf/systems/t10.ini" --format csv -o "$work/link.csv"
-check 1 run "$work/no_stretch.ini" --format csv -o "$work/failed.csv"
+check 1 run "$work/no_fill.ini" --format csv -o "$work/failed.csv"
 check 0 timeline "$root/conf/systems/g11a.ini" --format json
 if command -v gnuplot >/dev/null 2>&1; then
     check 0 plot "$root/conf/systems/t10.ini" -o "$work/chart.svg"

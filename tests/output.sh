@@ -108,10 +108,11 @@ fi
 
 # Exit 1 (a case failed): the file is written, the failed cases carry their
 # error.
-sed 's/^mode = bag_on_load/mode = canopy_first/' "$root/tests/conf/base.ini" >no_stretch.ini
+sed 's/^weight = 250 lb/weight = 0.5 lb/; s/^nominal_diameter = 35 ft/nominal_diameter = 300 ft/' \
+    "$root/tests/conf/base.ini" >no_fill.ini
 echo old >partial.csv
-"$exe" run no_stretch.ini --format csv -o partial.csv 2>err
-[ $? -eq 1 ] && [ "$(wc -l <partial.csv)" -eq 5 ] && [ "$(grep -c 'the canopy can fill only after line stretch' partial.csv)" -eq 4 ] &&
+"$exe" run no_fill.ini --format csv -o partial.csv 2>err
+[ $? -eq 1 ] && [ "$(wc -l <partial.csv)" -eq 5 ] && [ "$(grep -c 'Eqn 3 has no root' partial.csv)" -eq 4 ] &&
     ok "exit 1: the file is written, each failed row with its error" || bad "exit 1 output: $(cat err)"
 
 # Not a file: a directory; a missing directory.

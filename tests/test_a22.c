@@ -221,6 +221,7 @@ static char *with_line(const char *path, const char *after, const char *line)
 
 int main(int argc, char **argv)
 {
+    chute_numerics_init(); /* the application sets GSL's handler, once */
     if (argc != 2) {
         fprintf(stderr, "usage: test_a22 REPO_ROOT\n");
         return 2;

@@ -9,6 +9,8 @@
  * usage: test_boundaries (CHUTEPERF_PLUGIN_PATH names the built plugins) */
 #include "check.h"
 
+#include "chuteperf/physics.h"
+
 #include "config.h"
 #include "loader.h"
 #include "units.h"
@@ -37,27 +39,37 @@ static double beyond(double bound, double direction)
     return nextafter(bound, direction * INFINITY);
 }
 
-static void real_bounds(const char *where, const chute_param *p)
+static void real_bounds(const char *where, const chute_param *p, int minor)
 {
-    double field[4096 / sizeof(double)];
+    union {
+        double d[64];
+        chute_list l;       /* ABI 1.1's list */
+        chute_list_1_0 l0;  /* ABI 1.0's */
+    } field;
     char text[128], msg[512];
     const double at[2] = {p->min, p->max};
     for (int k = 0; k < 2; k++) {
         si_text(text, sizeof text, at[k], p->dim);
-        memset(field, 0, sizeof field);
-        int rc = config_parse_param(u, p, text, field, msg, sizeof msg);
+        memset(&field, 0, sizeof field);
+        int rc = config_parse_param(u, p, minor, text, &field, msg, sizeof msg);
         CHECK(rc == 0, "%s '%s' = '%s' (its %s) refused: %s", where, p->key, text,
               k ? "maximum" : "minimum", msg);
         if (rc == 0 && p->kind == CHUTE_PARAM_REAL)
-            CHECK(field[0] == at[k], "%s '%s' = '%s' gave %.17g", where, p->key, text, field[0]);
+            CHECK(field.d[0] == at[k], "%s '%s' = '%s' gave %.17g", where, p->key, text,
+                  field.d[0]);
         if (rc == 0 && p->kind == CHUTE_PARAM_LIST) {
-            const chute_list *l = (const chute_list *)field;
-            CHECK(l->n == 1 && l->v[0] == at[k], "%s '%s' = '%s' gave %d items", where, p->key,
+            /* ABI 1.1's list points at the values, 1.0's holds them. */
+            const chute_list *l = &field.l;
+            const chute_list_1_0 *l0 = &field.l0;
+            double first = minor ? (l->v ? l->v[0] : NAN) : l0->v[0];
+            CHECK(l->n == 1 && first == at[k], "%s '%s' = '%s' gave %d items", where, p->key,
                   text, l->n);
+            if (minor)
+                free((void *)l->v);
         }
         double out = beyond(at[k], k ? 1.0 : -1.0);
         si_text(text, sizeof text, out, p->dim);
-        rc = config_parse_param(u, p, text, field, msg, sizeof msg);
+        rc = config_parse_param(u, p, minor, text, &field, msg, sizeof msg);
         CHECK(rc != 0, "%s '%s' = '%s' (beyond its %s) accepted", where, p->key, text,
               k ? "maximum" : "minimum");
         if (rc != 0)
@@ -69,23 +81,25 @@ static void real_bounds(const char *where, const chute_param *p)
         si_text(lo, sizeof lo, p->min, p->dim);
         si_text(hi, sizeof hi, p->max, p->dim);
         snprintf(list, sizeof list, "%s, %s, %s", lo, hi, lo);
-        CHECK(config_parse_param(u, p, list, field, msg, sizeof msg) == 0,
+        CHECK(config_parse_param(u, p, minor, list, &field, msg, sizeof msg) == 0,
               "%s '%s' = '%s' refused: %s", where, p->key, list, msg);
+        if (minor)
+            free((void *)field.l.v);
         si_text(hi, sizeof hi, beyond(p->max, 1.0), p->dim);
         snprintf(list, sizeof list, "%s, %s", lo, hi);
-        CHECK(config_parse_param(u, p, list, field, msg, sizeof msg) != 0,
+        CHECK(config_parse_param(u, p, minor, list, &field, msg, sizeof msg) != 0,
               "%s '%s' = '%s' accepted", where, p->key, list);
     }
 }
 
-static void int_bounds(const char *where, const chute_param *p)
+static void int_bounds(const char *where, const chute_param *p, int minor)
 {
     int field[64];
     char text[64], msg[512];
     const double at[4] = {p->min, p->max, p->min - 1, p->max + 1};
     for (int k = 0; k < 4; k++) {
         snprintf(text, sizeof text, "%.0f", at[k]);
-        int rc = config_parse_param(u, p, text, field, msg, sizeof msg);
+        int rc = config_parse_param(u, p, minor, text, field, msg, sizeof msg);
         if (k < 2)
             CHECK(rc == 0 && field[0] == (int)at[k], "%s '%s' = '%s' (a bound): %s", where,
                   p->key, text, msg);
@@ -95,52 +109,52 @@ static void int_bounds(const char *where, const chute_param *p)
     }
 }
 
-static void enum_choices(const char *where, const chute_param *p)
+static void enum_choices(const char *where, const chute_param *p, int minor)
 {
     int field[64];
     char msg[512], near[96];
     for (int i = 0; p->choices[i]; i++) {
-        CHECK(config_parse_param(u, p, p->choices[i], field, msg, sizeof msg) == 0 &&
+        CHECK(config_parse_param(u, p, minor, p->choices[i], field, msg, sizeof msg) == 0 &&
                   field[0] == i,
               "%s '%s' = '%s': %s", where, p->key, p->choices[i], msg);
         snprintf(near, sizeof near, "%sx", p->choices[i]);
-        CHECK(config_parse_param(u, p, near, field, msg, sizeof msg) != 0, "%s '%s' = '%s' accepted",
+        CHECK(config_parse_param(u, p, minor, near, field, msg, sizeof msg) != 0, "%s '%s' = '%s' accepted",
               where, p->key, near);
     }
 }
 
-static void bool_values(const char *where, const chute_param *p)
+static void bool_values(const char *where, const chute_param *p, int minor)
 {
     static const char *const yes[] = {"yes", "true", "on", "1"};
     static const char *const no[] = {"no", "false", "off", "0"};
     int field[64];
     char msg[512];
     for (int i = 0; i < 4; i++) {
-        CHECK(config_parse_param(u, p, yes[i], field, msg, sizeof msg) == 0 && field[0] == 1,
+        CHECK(config_parse_param(u, p, minor, yes[i], field, msg, sizeof msg) == 0 && field[0] == 1,
               "%s '%s' = '%s'", where, p->key, yes[i]);
-        CHECK(config_parse_param(u, p, no[i], field, msg, sizeof msg) == 0 && field[0] == 0,
+        CHECK(config_parse_param(u, p, minor, no[i], field, msg, sizeof msg) == 0 && field[0] == 0,
               "%s '%s' = '%s'", where, p->key, no[i]);
     }
-    CHECK(config_parse_param(u, p, "2", field, msg, sizeof msg) != 0, "%s '%s' = '2' accepted",
+    CHECK(config_parse_param(u, p, minor, "2", field, msg, sizeof msg) != 0, "%s '%s' = '2' accepted",
           where, p->key);
 }
 
-static void table(const char *where, const chute_param *t)
+static void table(const char *where, const chute_param *t, int minor)
 {
     for (const chute_param *p = t; p->key; p++) {
         switch (p->kind) {
         case CHUTE_PARAM_REAL:
         case CHUTE_PARAM_LIST:
-            real_bounds(where, p);
+            real_bounds(where, p, minor);
             break;
         case CHUTE_PARAM_INT:
-            int_bounds(where, p);
+            int_bounds(where, p, minor);
             break;
         case CHUTE_PARAM_ENUM:
-            enum_choices(where, p);
+            enum_choices(where, p, minor);
             break;
         case CHUTE_PARAM_BOOL:
-            bool_values(where, p);
+            bool_values(where, p, minor);
             break;
         default:
             continue; /* [system]'s free text */
@@ -151,6 +165,7 @@ static void table(const char *where, const chute_param *t)
 
 int main(void)
 {
+    chute_numerics_init(); /* the application sets GSL's handler, once */
     char err[2048];
     u = units_open(err, sizeof err);
     loader *ld = u ? loader_new(NULL, err, sizeof err) : NULL;
@@ -163,7 +178,7 @@ int main(void)
     for (size_t i = 0; i < sizeof host / sizeof host[0]; i++) {
         char where[64];
         snprintf(where, sizeof where, "[%s]", host[i]);
-        table(where, config_host_table(host[i]));
+        table(where, config_host_table(host[i]), 1);
     }
     static const char *const methods[] = {"line_deployment", "inflation", "descent",
                                           "static_line", "pilot_chute", "free_fall",
@@ -175,7 +190,7 @@ int main(void)
         if (rc == 0) {
             char where[64];
             snprintf(where, sizeof where, "[%s]", methods[i]);
-            table(where, p->params);
+            table(where, p->params, p->hdr.minor);
         }
     }
     printf("%d parameters checked at their boundaries\n", n_params);

@@ -9,6 +9,7 @@
 
 #include <chuteperf/physics.h>
 #include <chuteperf/plugin.h>
+#include <gsl/gsl_errno.h>
 
 #define FT 0.3048
 #define LBF 4.4482216152605
@@ -411,8 +412,35 @@ static void test_eqn1_dense(void)
     chute_workspace_free(ws);
 }
 
+static void custom_handler(const char *reason, const char *file, int line, int gsl_errno)
+{
+    (void)reason;
+    (void)file;
+    (void)line;
+    (void)gsl_errno;
+}
+
+/* GSL's error handler is the application's, set once (chute_numerics_init):
+ * creating a workspace (every stage's create) leaves it as it is. */
+static void test_gsl_handler(void)
+{
+    gsl_error_handler_t *before = gsl_set_error_handler(custom_handler);
+    chute_workspace *ws = chute_workspace_new();
+    gsl_error_handler_t *now = gsl_set_error_handler(before);
+    CHECK(now == custom_handler, "chute_workspace_new changed GSL's error handler");
+    chute_workspace_free(ws);
+    gsl_set_error_handler(custom_handler);
+    chute_numerics_init();
+    gsl_error_handler_t *installed = gsl_set_error_handler_off();
+    gsl_error_handler_t *off = gsl_set_error_handler_off();
+    CHECK(installed == off && installed != custom_handler,
+          "chute_numerics_init installs GSL's handler that does nothing");
+}
+
 int main(void)
 {
+    test_gsl_handler();
+    chute_numerics_init(); /* the application sets GSL's handler, once */
     test_eqn1_dense();
     test_atmosphere();
     test_ballistics();

@@ -14,6 +14,8 @@
  *   t_Dt = t_1 + t_2 */
 #include "check.h"
 
+#include "chuteperf/physics.h"
+
 #include "chain.h"
 #include "config.h"
 #include "loader.h"
@@ -100,6 +102,7 @@ static void check_case(const char *root, const chute_spec *c, double alt_ft, dou
 
 int main(int argc, char **argv)
 {
+    chute_numerics_init(); /* the application sets GSL's handler, once */
     if (argc != 2) {
         fprintf(stderr, "usage: test_extraction REPO_ROOT\n");
         return 2;

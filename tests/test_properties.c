@@ -10,6 +10,8 @@
  * The samples come from a fixed-seed generator, so a failure repeats. */
 #include "check.h"
 
+#include "chuteperf/physics.h"
+
 #include "chain.h"
 #include "config.h"
 #include "loader.h"
@@ -94,6 +96,7 @@ static int ordered(const shape *sh, const chute_state *st, char *why, size_t len
 
 int main(int argc, char **argv)
 {
+    chute_numerics_init(); /* the application sets GSL's handler, once */
     (void)argv;
     if (argc != 1) {
         fprintf(stderr, "usage: test_properties\n");

@@ -3,6 +3,8 @@
  * that names the stage and the field (tests/plugins/unphysical.c). */
 #include "check.h"
 
+#include "chuteperf/physics.h"
+
 #include "chain.h"
 #include "config.h"
 #include "loader.h"
@@ -20,18 +22,18 @@ static const struct {
     {"negative_force", "negative_force: the stage left a zero or negative f_o_n in the state"},
     {"zero_rate_of_descent", "zero_rate_of_descent: the stage left a zero or negative v_e_ms"},
     {"negative_mass", "negative_mass: the stage left a negative pack_mass_kg in the state"},
-    {"event_backwards", "event_backwards: the stage left a bad event in the state"},
+    {"event_backwards", "event_backwards: the stage recorded a bad event: event 2: its time -1 "
+                        "s is negative"},
     {"t_o_before_t_dt", "t_o_before_t_dt: the stage left an out-of-order t_o_s (not after t_dt_s)"},
-    {"event_bad_name", "event_bad_name: the stage left a bad event in the state: event 2: its "
-                       "name points outside the plugin's mapped segments"},
-    {"event_heap_name", "event_heap_name: the stage left a bad event in the state: event 2: its "
-                        "name points outside the plugin's mapped segments"},
-    {"events_overflow_on_error", "events_overflow_on_error: the stage left a bad event in the "
-                                 "state: n_events = 100000 (between 1 and 16)"},
-    {"event_inf_on_error", "event_inf_on_error: the stage left a bad event in the state: event 1: "
-                           "its time -1 s"},
-    {"event_renamed", "event_renamed: the stage left a bad event in the state: event 1: its name "
-                      "was changed by a later stage"},
+    {"event_bad_name", "event_bad_name: the stage recorded a bad event: event 2: its name "
+                       "points outside the plugin's mapped segments"},
+    {"event_heap_name", "event_heap_name: the stage recorded a bad event: event 2: its name "
+                        "points outside the plugin's mapped segments"},
+    {"too_many_events", "too_many_events: the stage recorded a bad event: more than 10000 "
+                        "events in one case"},
+    {"event_inf_on_error", "event_inf_on_error: the stage recorded a bad event: event 2: a "
+                           "speed or force is negative or infinite"},
+    {"case_conditions", "case_conditions: the stage wrote the case's conditions, which are the host's"},
     {"unterminated_error", "unterminated_error: xxxxxxxx"},
     {"control_error", "control_error: bad ?[31mred?[0m ? text?second?line"},
     {"unterminated_create_error", "stage 'unterminated_create_error' refused the system: ccccc"},
@@ -39,6 +41,7 @@ static const struct {
 
 int main(int argc, char **argv)
 {
+    chute_numerics_init(); /* the application sets GSL's handler, once */
     if (argc != 2) {
         fprintf(stderr, "usage: test_unphysical PLUGIN_DIR\n");
         return 2;
@@ -81,12 +84,14 @@ int main(int argc, char **argv)
         if (c) {
             chute_state st;
             int rc = chain_run(c, 1981.2, 1524.0, 30.87, &st, err, sizeof err);
-            CHECK(rc == CHUTE_ERR_PHYSICS, "%s: refused as unphysical (status %d)", cases[i].id, rc);
+            CHECK(rc == (strcmp(cases[i].id, "case_conditions") ? CHUTE_ERR_PHYSICS : CHUTE_ERR_INPUT),
+                  "%s: refused (status %d)", cases[i].id, rc);
             CHECK_CONTAINS(err, cases[i].want, cases[i].id);
             CHECK(st.have == 0, "%s: a refused case keeps no results", cases[i].id);
-            CHECK(st.n_events >= 0 && st.n_events <= CHUTE_MAX_EVENTS &&
-                      (strncmp(cases[i].id, "event", 5) != 0 || st.n_events <= 1),
-                  "%s: only checked events are left (%d)", cases[i].id, st.n_events);
+            size_t n_events;
+            chain_events(c, &n_events);
+            CHECK(strncmp(cases[i].id, "event", 5) != 0 || n_events == 1,
+                  "%s: only checked events are left (%zu)", cases[i].id, n_events);
             if (!strcmp(cases[i].id, "unterminated_error")) {
                 const char *m = strstr(err, ": xxx");
                 CHECK(m && strlen(m + 2) == 511, "%s: the message ends at the buffer", cases[i].id);
@@ -96,6 +101,39 @@ int main(int argc, char **argv)
         chain_free(c);
         config_free(cs);
     }
+    /* 100 events are all kept; the deprecated 1.0 array, written directly, is
+     * not what the host reads. */
+    static const char *const fine[] = {"many_events", "array_events"};
+    for (size_t i = 0; i < 2; i++) {
+        char ini[1024];
+        snprintf(ini, sizeof ini,
+                 "[system]\nname = events\nchain = %s\n[conditions]\n"
+                 "release_altitudes = 6500 ft\nheight_above_ground = 1500 ft\nspeeds = 60 kt\n"
+                 "[load]\nweight = 250 lb\ndrag_area = 6 ft^2\n[canopy]\ntype = extended_skirt\n"
+                 "nominal_diameter = 35 ft\ndrag_coefficient = 0.7\nk_factor = 1.3\n"
+                 "canopy_weight = 11.7 lb\nparachute_weight = 14.13 lb\n"
+                 "pack_drag_area = 1.925 ft^2\n[lines]\ncount = 30\nstrength = 375 lbf\n"
+                 "length = 25.5 ft\nelongation = 32 %%\n", fine[i]);
+        FILE *f = fmemopen(ini, strlen(ini), "r");
+        config_system *cs = config_load_stream("events.ini", f, u, ld, err, sizeof err);
+        fclose(f);
+        chain *c = cs ? chain_new(cs, err, sizeof err) : NULL;
+        CHECK(c != NULL, "%s: %s", fine[i], err);
+        if (c) {
+            chute_state st;
+            int rc = chain_run(c, 1981.2, 1524.0, 30.87, &st, err, sizeof err);
+            size_t n;
+            const chute_event *e = chain_events(c, &n);
+            CHECK(rc == CHUTE_OK, "%s: %s", fine[i], err);
+            CHECK(n == (i == 0 ? 101u : 1u), "%s: %zu events kept", fine[i], n);
+            CHECK(n > 0 && strcmp(e[0].what, "release") == 0 &&
+                      (i != 0 || strcmp(e[100].what, "one of many") == 0),
+                  "%s: the events in order", fine[i]);
+        }
+        chain_free(c);
+        config_free(cs);
+    }
+
     /* A warning a plugin logs from create: one line, at most 1,023 bytes of
      * its text, control characters and tabs cleaned. */
     {

@@ -13,6 +13,8 @@
  * Prints one line per cell and the summary "N passed, N failed". */
 #include "check.h"
 
+#include "chuteperf/physics.h"
+
 #include "chain.h"
 #include "config.h"
 #include "loader.h"
@@ -303,6 +305,7 @@ static const char md_head[] =
 
 int main(int argc, char **argv)
 {
+    chute_numerics_init(); /* the application sets GSL's handler, once */
     int markdown = argc == 4 && !strcmp(argv[1], "--markdown");
     if (argc != 3 && !markdown) {
         fprintf(stderr, "usage: validate_tables TABLE REPO_ROOT\n"

@@ -17,7 +17,7 @@
  * (W_c + its weight, given here), and J_b the platform with its parachute
  * (W_b + W_p).  These are the readings that reproduce Table VII (method
  * notes, Eqn 9-13 and platform loads). */
-#include <chuteperf/physics.h>
+#include <chuteperf/stage.h>
 #include <chuteperf/plugin.h>
 
 #include <math.h>
@@ -115,10 +115,6 @@ static int ex_create(const chute_host *host, const chute_system *sys, const void
 static int ex_run(void *self, chute_state *st, char *err, size_t errlen)
 {
     const extraction *s = self;
-    if (st->phase != CHUTE_PHASE_RELEASED) {
-        snprintf(err, errlen, "the extraction comes first in the chain");
-        return CHUTE_ERR_INPUT;
-    }
     st->pack_drag_area_m2 = s->pack_cds_m2;
     st->pack_mass_kg = s->pack_mass_kg;
     if (s->role == ROLE_EXTRACTION_CHUTE) {
@@ -161,13 +157,21 @@ static void ex_destroy(void *self)
     free(s);
 }
 
-CHUTE_EXPORT const chute_plugin CHUTE_PLUGIN_ENTRY = {
-    CHUTE_ABI_HEADER(chute_plugin),
-    "extraction",
-    "extraction parachute: its own deployment behind the aircraft (Section XI) or the pull "
-    "on a platform load's main canopy (Sections VIII, X)",
-    params,
-    sizeof(extraction_config),
-    ex_create,
-    ex_run,
-    ex_destroy};
+/* At release; it leaves the lines paying out. */
+static int ex_contract(void *self, chute_contract *out)
+{
+    (void)self;
+    out->accepts = CHUTE_PHASE_BIT(CHUTE_PHASE_RELEASED);
+    out->leaves = CHUTE_PHASE_DEPLOYING;
+    out->needs = 0;
+    out->provides = 0;
+    return CHUTE_OK;
+}
+
+CHUTE_PLUGIN_DEFINE(.id = "extraction",
+                    .summary = "extraction parachute: its own deployment behind the aircraft "
+                               "(Section XI) or the pull on a platform load's main canopy "
+                               "(Sections VIII, X)",
+                    .params = params, .config_size = sizeof(extraction_config),
+                    .create = ex_create, .run = ex_run, .destroy = ex_destroy,
+                    .contract = ex_contract);

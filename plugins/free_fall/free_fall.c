@@ -8,7 +8,7 @@
  * the terminal velocities as the speeds of a `combine = paired` condition),
  * or computed from the load's drag area and the total weight at the opening
  * altitude, V_T = sqrt(2 W / (rho (C_D S)_b)). */
-#include <chuteperf/physics.h>
+#include <chuteperf/stage.h>
 #include <chuteperf/plugin.h>
 
 #include <math.h>
@@ -66,11 +66,9 @@ static int ff_create(const chute_host *host, const chute_system *sys, const void
 
 static int ff_run(void *self, chute_state *st, char *err, size_t errlen)
 {
+    (void)err;
+    (void)errlen;
     const free_fall *s = self;
-    if (st->phase != CHUTE_PHASE_RELEASED) {
-        snprintf(err, errlen, "the free fall comes first in the chain");
-        return CHUTE_ERR_INPUT;
-    }
     double v = s->mode == VT_COMPUTED
                    ? chute_terminal_velocity(s->weight_n, st->rho_kgm3, s->drag_area_m2)
                    : st->v0_ms;
@@ -86,12 +84,21 @@ static void ff_destroy(void *self)
     free(self);
 }
 
-CHUTE_EXPORT const chute_plugin CHUTE_PLUGIN_ENTRY = {
-    CHUTE_ABI_HEADER(chute_plugin),
-    "free_fall",
-    "free fall at terminal velocity to the opening altitude (Section V)",
-    params,
-    sizeof(free_fall_config),
-    ff_create,
-    ff_run,
-    ff_destroy};
+/* At release, which it leaves at the opening altitude and terminal speed:
+ * a pilot chute next. */
+static int ff_contract(void *self, chute_contract *out)
+{
+    (void)self;
+    out->accepts = CHUTE_PHASE_BIT(CHUTE_PHASE_RELEASED);
+    out->leaves = CHUTE_PHASE_RELEASED;
+    out->needs = 0;
+    out->provides = 0;
+    return CHUTE_OK;
+}
+
+CHUTE_PLUGIN_DEFINE(.id = "free_fall",
+                    .summary = "free fall at terminal velocity to the opening altitude "
+                               "(Section V)",
+                    .params = params, .config_size = sizeof(free_fall_config),
+                    .create = ff_create, .run = ff_run, .destroy = ff_destroy,
+                    .contract = ff_contract);

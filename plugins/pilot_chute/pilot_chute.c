@@ -25,7 +25,7 @@
  * 2 (m_c + m_ext)), and J_b the load with the parachute, W_b + W_p, as
  * Table VII is reproduced (G-12D with the A-22, Section IX; method notes,
  * A-22 container). */
-#include <chuteperf/physics.h>
+#include <chuteperf/stage.h>
 #include <chuteperf/plugin.h>
 
 #include <math.h>
@@ -145,10 +145,6 @@ static int pc_create(const chute_host *host, const chute_system *sys, const void
 static int pc_run(void *self, chute_state *st, char *err, size_t errlen)
 {
     const pilot *s = self;
-    if (st->phase != CHUTE_PHASE_RELEASED && st->phase != CHUTE_PHASE_DEPLOYING) {
-        snprintf(err, errlen, "the pilot chute must act before line stretch");
-        return CHUTE_ERR_INPUT;
-    }
     if (st->phase == CHUTE_PHASE_RELEASED) {
         /* The pilot chute opens the pack: the load and the parachute separate. */
         st->pack_drag_area_m2 = s->pack_cds_m2;
@@ -189,12 +185,21 @@ static void pc_destroy(void *self)
     free(self);
 }
 
-CHUTE_EXPORT const chute_plugin CHUTE_PLUGIN_ENTRY = {
-    CHUTE_ABI_HEADER(chute_plugin),
-    "pilot_chute",
-    "pilot parachute: fills in t_fp (Eqn 8) and pulls the pack off; V_d from Eqn 2",
-    params,
-    sizeof(pilot_config),
-    pc_create,
-    pc_run,
-    pc_destroy};
+/* At release (it opens the pack) or after a static line pulled it out; it
+ * leaves the pack off the load, line deployment next. */
+static int pc_contract(void *self, chute_contract *out)
+{
+    (void)self;
+    out->accepts = CHUTE_PHASE_BIT(CHUTE_PHASE_RELEASED) | CHUTE_PHASE_BIT(CHUTE_PHASE_DEPLOYING);
+    out->leaves = CHUTE_PHASE_DEPLOYING;
+    out->needs = 0;
+    out->provides = 0;
+    return CHUTE_OK;
+}
+
+CHUTE_PLUGIN_DEFINE(.id = "pilot_chute",
+                    .summary = "pilot parachute: fills in t_fp (Eqn 8) and pulls the pack off; "
+                               "V_d from Eqn 2",
+                    .params = params, .config_size = sizeof(pilot_config),
+                    .create = pc_create, .run = pc_run, .destroy = pc_destroy,
+                    .contract = pc_contract);

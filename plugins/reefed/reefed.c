@@ -17,7 +17,7 @@
  *
  * F_o: Eqn 4 at the snatch velocity (Section X-D-6), with the Pflanz x for
  * the whole filling time t_f, line stretch to full open, unless x is given. */
-#include <chuteperf/physics.h>
+#include <chuteperf/stage.h>
 #include <chuteperf/plugin.h>
 
 #include <math.h>
@@ -120,11 +120,6 @@ static int rf_create(const chute_host *host, const chute_system *sys, const void
 static int rf_run(void *self, chute_state *st, char *err, size_t errlen)
 {
     const reefed *s = self;
-    if (st->phase != CHUTE_PHASE_LINE_STRETCH) {
-        snprintf(err, errlen, "the reefed canopy fills after line stretch: put it after "
-                              "line_deployment in the chain");
-        return CHUTE_ERR_INPUT;
-    }
     double v = st->v_load_ms;
     const chute_canopy_fill *f = &s->fill;
     double t_fu;
@@ -155,12 +150,20 @@ static void rf_destroy(void *self)
     free(s);
 }
 
-CHUTE_EXPORT const chute_plugin CHUTE_PLUGIN_ENTRY = {
-    CHUTE_ABI_HEADER(chute_plugin),
-    "reefed",
-    "reefed canopy inflation: to the reefed inlet, cutter delay, disreef, full open (Section X)",
-    params,
-    sizeof(reefed_config),
-    rf_create,
-    rf_run,
-    rf_destroy};
+/* In place of inflation: from line stretch to full open. */
+static int rf_contract(void *self, chute_contract *out)
+{
+    (void)self;
+    out->accepts = CHUTE_PHASE_BIT(CHUTE_PHASE_LINE_STRETCH);
+    out->leaves = CHUTE_PHASE_OPEN;
+    out->needs = CHUTE_HAVE_V_S;
+    out->provides = CHUTE_HAVE_T_F | CHUTE_HAVE_F_O | CHUTE_HAVE_T_O;
+    return CHUTE_OK;
+}
+
+CHUTE_PLUGIN_DEFINE(.id = "reefed",
+                    .summary = "reefed canopy inflation: to the reefed inlet, cutter delay, "
+                               "disreef, full open (Section X)",
+                    .params = params, .config_size = sizeof(reefed_config),
+                    .create = rf_create, .run = rf_run, .destroy = rf_destroy,
+                    .contract = rf_contract);

@@ -13,7 +13,7 @@
  * J_1 = rho (C_D S)_b / (2 m_{b+c}), m_{b+c} the load plus the complete
  * parachute (Appendix, Eqn 1).
  */
-#include <chuteperf/physics.h>
+#include <chuteperf/stage.h>
 #include <chuteperf/plugin.h>
 
 #include <math.h>
@@ -83,10 +83,6 @@ static int sl_create(const chute_host *host, const chute_system *sys, const void
 static int sl_run(void *self, chute_state *st, char *err, size_t errlen)
 {
     const static_line *s = self;
-    if (st->phase != CHUTE_PHASE_RELEASED) {
-        snprintf(err, errlen, "the static line acts at release: it must come first in the chain");
-        return CHUTE_ERR_INPUT;
-    }
     double j1 = chute_ballistic_j(st->rho_kgm3, s->load_cds_m2, s->mass_kg);
     double t;
     int rc = chute_eqn1_time(s->ws, s->path_m, st->v0_ms, j1, CHUTE_G0, &t, err, errlen);
@@ -127,12 +123,26 @@ static void sl_destroy(void *self)
     free(s);
 }
 
-CHUTE_EXPORT const chute_plugin CHUTE_PLUGIN_ENTRY = {
-    CHUTE_ABI_HEADER(chute_plugin),
-    "static_line",
-    "static line from the aircraft: Eqn 1a to line stretch (bag on load) or Eqn 1 over L_1",
-    params,
-    sizeof(static_line_config),
-    sl_create,
-    sl_run,
-    sl_destroy};
+/* At release; to line stretch with the bag on the load, or to the pack
+ * leaving it (line deployment next). */
+static int sl_contract(void *self, chute_contract *out)
+{
+    const static_line *s = self;
+    out->accepts = CHUTE_PHASE_BIT(CHUTE_PHASE_RELEASED);
+    out->needs = 0;
+    if (s->mode == MODE_BAG_ON_LOAD) {
+        out->leaves = CHUTE_PHASE_LINE_STRETCH;
+        out->provides = CHUTE_HAVE_T_DT | CHUTE_HAVE_V_S;
+    } else {
+        out->leaves = CHUTE_PHASE_DEPLOYING;
+        out->provides = 0;
+    }
+    return CHUTE_OK;
+}
+
+CHUTE_PLUGIN_DEFINE(.id = "static_line",
+                    .summary = "static line from the aircraft: Eqn 1a to line stretch (bag on "
+                               "load) or Eqn 1 over L_1",
+                    .params = params, .config_size = sizeof(static_line_config),
+                    .create = sl_create, .run = sl_run, .destroy = sl_destroy,
+                    .contract = sl_contract);

@@ -15,10 +15,14 @@ struct chute_workspace {
     gsl_integration_glfixed_table *gl;
 };
 
-chute_workspace *chute_workspace_new(void)
+void chute_numerics_init(void)
 {
     /* GSL's default handler aborts; every GSL status is checked instead. */
     gsl_set_error_handler_off();
+}
+
+chute_workspace *chute_workspace_new(void)
+{
     chute_workspace *ws = calloc(1, sizeof *ws);
     if (!ws)
         return NULL;

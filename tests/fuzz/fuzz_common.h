@@ -5,6 +5,7 @@
 #define CHUTEPERF_FUZZ_COMMON_H
 
 #include "chain.h"
+#include "chuteperf/physics.h"
 #include "config.h"
 #include "loader.h"
 #include "units.h"
@@ -20,6 +21,7 @@ static inline void fuzz_setup(void)
 {
     if (fuzz_units)
         return;
+    chute_numerics_init();
     char err[2048];
     fuzz_units = units_open(err, sizeof err);
     fuzz_loader = fuzz_units ? loader_new(NULL, err, sizeof err) : NULL;

@@ -236,12 +236,14 @@ static const unsigned char binary_id[] = {0x1b, '[', '2', 'J', 0xff, 'x', 0};
 #define DESTROY b_destroy
 #endif
 
+/* Not CHUTE_PLUGIN_DEFINE: the header and the symbol's name are what the
+ * defects change. */
 CHUTE_EXPORT const chute_plugin ENTRY_NAME = {
-    {PLUGIN_MAJOR, PLUGIN_MINOR, (uint32_t)PLUGIN_SIZE},
-    ID,
-    SUMMARY,
-    PARAMS,
-    CONFIG_SIZE,
-    CREATE,
-    RUN,
-    DESTROY};
+    .hdr = {PLUGIN_MAJOR, PLUGIN_MINOR, (uint32_t)PLUGIN_SIZE},
+    .id = ID,
+    .summary = SUMMARY,
+    .params = PARAMS,
+    .config_size = CONFIG_SIZE,
+    .create = CREATE,
+    .run = RUN,
+    .destroy = DESTROY};

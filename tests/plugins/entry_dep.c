@@ -35,8 +35,9 @@ static const chute_param d_params[] = {CHUTE_PARAM_END};
 /* Valid in every field, and named like the plugin file: only where it is
  * defined is wrong. */
 CHUTE_EXPORT const chute_plugin chute_plugin_entry_v1 = {
-    CHUTE_ABI_HEADER(chute_plugin), "entry_in_dep", "an entry defined by a dependency",
-    d_params, 0, d_create, d_run, d_destroy};
+    .hdr = CHUTE_ABI_HEADER(chute_plugin), .id = "entry_in_dep",
+    .summary = "an entry defined by a dependency", .params = d_params, .config_size = 0,
+    .create = d_create, .run = d_run, .destroy = d_destroy};
 
 int entry_dep_marker(void)
 {

@@ -64,8 +64,9 @@ static void t_destroy(void *self)
 }
 static const chute_param t_params[] = {CHUTE_PARAM_END};
 CHUTE_EXPORT _Thread_local chute_plugin chute_plugin_entry_v1 = {
-    CHUTE_ABI_HEADER(chute_plugin), PLUGIN_ID, "a thread-local entry", t_params, 0,
-    t_create, t_run, t_destroy};
+    .hdr = CHUTE_ABI_HEADER(chute_plugin), .id = PLUGIN_ID, .summary = "a thread-local entry",
+    .params = t_params, .config_size = 0, .create = t_create, .run = t_run,
+    .destroy = t_destroy};
 
 #else
 #error "entry_symbol.c: define one ENTRY_<NAME>"

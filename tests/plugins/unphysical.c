@@ -54,17 +54,28 @@ static int u_run(void *self, chute_state *st, char *err, size_t errlen)
     memcpy(self, "from the heap", 14); /* self is heap memory (create) */
     chute_record_event(st, self, 0.5, NAN, NAN, NAN);
     return CHUTE_OK;
-#elif defined(WRITES_EVENTS_OVERFLOW_ON_ERROR)
-    st->n_events = 100000;
-    snprintf(err, errlen, "failing with a garbage event count");
-    return CHUTE_ERR_PHYSICS;
+#elif defined(WRITES_MANY_EVENTS)
+    /* 100 events: every one reaches the host (1.0 kept 16). */
+    for (int i = 0; i < 100; i++)
+        chute_record_event(st, "one of many", 0.01 * i, NAN, NAN, NAN);
+    return CHUTE_OK;
+#elif defined(WRITES_TOO_MANY_EVENTS)
+    for (int i = 0; i < 10001; i++)
+        chute_record_event(st, "one too many", 0.0, NAN, NAN, NAN);
+    return CHUTE_OK;
 #elif defined(WRITES_EVENT_INF_ON_ERROR)
-    st->events[0].t_s = -1.0;
-    st->events[0].v_load_ms = -INFINITY;
-    snprintf(err, errlen, "failing with a garbage event");
+    /* Recorded, then a failure: the event is still checked. */
+    chute_record_event(st, "infinite", 0.5, -INFINITY, NAN, NAN);
+    snprintf(err, errlen, "failing after a garbage event");
     return CHUTE_ERR_PHYSICS;
-#elif defined(WRITES_EVENT_RENAMED)
-    st->events[0].what = "renamed";
+#elif defined(WRITES_CASE_CONDITIONS)
+    /* What a 1.0 plugin could do (its header's conditions were not const). */
+    *(double *)&st->v0_ms = 1.0;
+    return CHUTE_OK;
+#elif defined(WRITES_ARRAY_EVENTS)
+    /* The 1.0 array written directly: not the host's events any more. */
+    st->n_events = 100000;
+    st->events[0].t_s = -1.0;
     return CHUTE_OK;
 #elif defined(WRITES_CONTROL_ERROR)
     snprintf(err, errlen, "bad \033[31mred\033[0m \377 text\nsecond\tline");
@@ -104,6 +115,6 @@ static void u_destroy(void *self)
     free(self);
 }
 
-CHUTE_EXPORT const chute_plugin CHUTE_PLUGIN_ENTRY = {
-    CHUTE_ABI_HEADER(chute_plugin), PLUGIN_ID, "a stage that leaves an unphysical state",
-    params, 0, u_create, u_run, u_destroy};
+CHUTE_PLUGIN_DEFINE(.id = PLUGIN_ID, .summary = "a stage that leaves an unphysical state",
+                    .params = params, .config_size = 0, .create = u_create, .run = u_run,
+                    .destroy = u_destroy);

@@ -39,9 +39,9 @@ static const chute_param u_params[] = {CHUTE_PARAM_END};
 
 /* Writable: the constructor sets the id. */
 CHUTE_EXPORT chute_plugin chute_plugin_entry_v1 = {
-    CHUTE_ABI_HEADER(chute_plugin), "unterminated",
-    "not arranged: the tail does not end its segment", u_params, 0, u_create, u_run,
-    u_destroy};
+    .hdr = CHUTE_ABI_HEADER(chute_plugin), .id = "unterminated",
+    .summary = "not arranged: the tail does not end its segment", .params = u_params,
+    .config_size = 0, .create = u_create, .run = u_run, .destroy = u_destroy};
 
 struct search {
     uintptr_t base, tail_end;

@@ -16,7 +16,7 @@
  *
  * Build it against the installed SDK with the Makefile beside this file.
  */
-#include <chuteperf/physics.h>
+#include <chuteperf/stage.h>
 #include <chuteperf/plugin.h>
 
 #include <stddef.h>
@@ -62,18 +62,29 @@ static int sail_create(const chute_host *host, const chute_system *sys, const vo
     return CHUTE_OK;
 }
 
-/* Once per case: no allocation, no printing. */
+/* Once per case: no allocation, no printing.  The phase it starts from is
+ * the host's to check (the contract below). */
 static int sail_run(void *self, chute_state *st, char *err, size_t errlen)
 {
+    (void)err;
+    (void)errlen;
     const sail *s = self;
-    if (st->phase != CHUTE_PHASE_LINE_STRETCH) {
-        snprintf(err, errlen, "sail follows line stretch: put it after the deployment stages");
-        return CHUTE_ERR_INPUT;
-    }
     double j = chute_ballistic_j(st->rho_kgm3, s->drag_m2, s->mass_kg);
     st->v_load_ms = chute_decelerated_speed(st->v_load_ms, j, s->duration_s); /* Eqn 2 */
     st->v_pack_ms = st->v_load_ms;
     st->t_s += s->duration_s;
+    return CHUTE_OK;
+}
+
+/* Once, after create: from line stretch to line stretch (the canopy fills
+ * later), so the chain is checked before any case runs. */
+static int sail_contract(void *self, chute_contract *out)
+{
+    (void)self;
+    out->accepts = CHUTE_PHASE_BIT(CHUTE_PHASE_LINE_STRETCH);
+    out->leaves = CHUTE_PHASE_LINE_STRETCH;
+    out->needs = CHUTE_HAVE_V_S;
+    out->provides = 0;
     return CHUTE_OK;
 }
 
@@ -82,13 +93,11 @@ static void sail_destroy(void *self)
     free(self);
 }
 
-/* The one exported symbol. */
-CHUTE_EXPORT const chute_plugin CHUTE_PLUGIN_ENTRY = {
-    CHUTE_ABI_HEADER(chute_plugin),
-    "sail",
-    "example: a sail period between line stretch and filling (Section II-E)",
-    sail_params,
-    sizeof(sail_config),
-    sail_create,
-    sail_run,
-    sail_destroy};
+/* The one exported symbol, declared the one documented way (fields appended
+ * in later ABI minors start out NULL). */
+CHUTE_PLUGIN_DEFINE(.id = "sail",
+                    .summary = "example: a sail period between line stretch and filling "
+                               "(Section II-E)",
+                    .params = sail_params, .config_size = sizeof(sail_config),
+                    .create = sail_create, .run = sail_run, .destroy = sail_destroy,
+                    .contract = sail_contract);

@@ -1,5 +1,7 @@
 /* libchuteperf: the equations of E. L. Haak, AFFDL-TR-66-103 (1966), as small
- * pure functions, plus the atmosphere and the numerics they need.
+ * pure functions, plus the atmosphere and the numerics they need.  They know
+ * nothing of system files or of a case's state: arguments in, results out
+ * (the stage kit, <chuteperf/stage.h>, is what knows the state).
  *
  * Every quantity is SI (m, kg, s, N, kg/m^3) unless a function says otherwise.
  * Equation numbers are the report's.  Where the printed equation carries a
@@ -37,6 +39,11 @@ double chute_density_ussa1976(double altitude_m);
  * the per-case path allocates nothing.  One per stage instance; not shared
  * between threads. */
 typedef struct chute_workspace chute_workspace;
+
+/* Once per process, by the application (the chuteperf host does it): GSL's
+ * default error handler aborts; every GSL status is checked instead, so it
+ * is turned off.  (ABI 1.0 turned it off in every chute_workspace_new.) */
+void chute_numerics_init(void);
 
 chute_workspace *chute_workspace_new(void);
 void chute_workspace_free(chute_workspace *ws);
@@ -198,42 +205,6 @@ double chute_pflanz_x(double n, double a);
 double chute_opening_force(double cds_max_m2, double rho_kgm3, double v_s_ms,
                            double x, double k);
 
-/* Why a system cannot fill under finite-mass conditions (no [load], no K,
- * a canopy type without a finite-mass filling equation), or NULL if it can.
- * For a stage's create(). */
-struct chute_system;
-const char *chute_finite_mass_refusal(const struct chute_system *sys);
-
-/* What a finite-mass filling needs of a system, worked out once in create:
- * the filling equation of its canopy type, W_total / g, D_o, (C_D S)_max,
- * (C_D S)_b and K. */
-typedef struct chute_canopy_fill {
-    const chute_filling_model *model; /* Eqn 3, or Eqn 18 for a flat circular canopy */
-    double total_mass_kg;             /* load plus complete parachute */
-    double d_o_m;                     /* D_o */
-    double cds_max_m2;                /* C_Do pi D_o^2 / 4 */
-    double cds_load_m2;               /* (C_D S)_b */
-    double k;                         /* K of Eqn 4 */
-} chute_canopy_fill;
-
-void chute_canopy_fill_init(chute_canopy_fill *f, const struct chute_system *sys);
-
-/* t_f of Eqn 3 or 18 for the canopy at density rho and snatch velocity v_s. */
-int chute_canopy_filling_time(chute_workspace *ws, const chute_canopy_fill *f,
-                              double rho_kgm3, double v_s_ms, double *t_f_s, char *err,
-                              size_t errlen);
-
-/* x of Eqn 4 for a filling time t_f: x_given where it is not NaN, else the
- * Pflanz x with exponent n. */
-double chute_canopy_x(const chute_canopy_fill *f, double rho_kgm3, double v_s_ms, double t_f_s,
-                      double pflanz_n, double x_given);
-
-/* The canopy is open: t_f, x and F_o recorded, t_o = t_Dt + t_f (Eqn 5)
- * counted from the state's time, the full-open event, the phase.  For every
- * inflation stage. */
-struct chute_state;
-void chute_canopy_opened(struct chute_state *st, double t_f_s, double x, double f_o_n);
-
 /* ---- Descent (Eqns 5-7) ------------------------------------------------- */
 
 /* Eqn 6: V_e = (2 / D_o) sqrt(2 W / (pi C_Do rho_ave)); W in N. */
@@ -243,14 +214,13 @@ double chute_descent_velocity(double weight_n, double d_o_m, double cd0,
 /* Eqn 7: t_T = t_o + height / V_e. */
 double chute_time_down(double t_o_s, double height_m, double v_e_ms);
 
-/* ---- Events ------------------------------------------------------------ */
+/* ---- The stage kit ------------------------------------------------------ */
 
-/* Record an event of the sequence at time t_s: `what` must be a string that
- * outlives the state (a literal); speeds and force are NaN where the method
- * does not model them.  Beyond CHUTE_MAX_EVENTS the event is dropped. */
-struct chute_state;
-void chute_record_event(struct chute_state *st, const char *what, double t_s,
-                        double v_load_ms, double v_canopy_ms, double force_n);
+/* What stages share besides the equations (the canopy's finite-mass filling
+ * worked out from the system, the opened canopy, events) was declared here
+ * in ABI 1.0 and is in <chuteperf/stage.h> now; this header still brings it
+ * in, so that 1.0 sources build unchanged.  New code includes stage.h. */
+#include "chuteperf/stage.h"
 
 #ifdef __cplusplus
 }

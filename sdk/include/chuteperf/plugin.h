@@ -1,27 +1,46 @@
-/* chuteperf plugin ABI, version 1.
+/* chuteperf plugin ABI, version 1.1.
  *
  * A deployment-method plugin is a shared object that exports exactly one data
- * symbol, `chute_plugin_entry_v1`, of type `chute_plugin`.  The major version
- * is part of the symbol's name: a host of ABI 2 will never mistake a version-1
- * plugin for one of its own.
+ * symbol, `chute_plugin_entry_v1`, of type `chute_plugin`, declared with
+ * CHUTE_PLUGIN_DEFINE (below).  The major version is part of the symbol's
+ * name: a host of ABI 2 will never mistake a version-1 plugin for one of its
+ * own.
  *
- * Every struct that crosses the boundary starts with a `chute_abi_header`
- * {major, minor, size}.  The host accepts a plugin whose major equals its own
- * and whose minor is not newer, and whose `size` is at least the size of the
- * version-1.0 struct.  Within a major, fields are only ever appended, so a
- * reader uses `size` to know which appended fields are present.
+ * Growth.  Every struct that crosses the boundary starts with a
+ * `chute_abi_header` {major, minor, size}.  Within a major, fields are only
+ * ever appended; each released size is frozen under a name
+ * (CHUTE_PLUGIN_SIZE_1_0, ...).  The host accepts a plugin whose major equals
+ * its own, whose minor is not newer, and whose size is at least the frozen
+ * size of the minor it declares; a field appended after that minor is absent
+ * from it (the host reads it as NULL).  So a plugin built against any
+ * released header of this major keeps loading in every later host; the
+ * headers of each release are kept verbatim in the project's tests/abi/.
  *
- * Lifetime:
- *   - the host dlopen()s the plugin, checks the header, then validates the
- *     parameter table; nothing else in the plugin is touched before that;
+ * What 1.1 adds to 1.0: the stage contract (chute_plugin.contract); results
+ * a stage declares and sets through the host (chute_host.declare_result,
+ * set_result) beside the built-in results of the table CHUTE_RESULTS; events
+ * without a fixed limit (chute_record_event reaches the host); lists of any
+ * length ({n, pointer} into the host's storage); the name of the key a
+ * refusal is about (chute_host.refuse_key); case conditions read-only by
+ * type; CHUTE_PLUGIN_DEFINE.
+ *
+ * Lifetime and threads, callback by callback:
+ *   - the host dlopen()s the plugin and checks, before it touches anything
+ *     else, the entry symbol's size and its header, then every pointer the
+ *     struct holds (inside the plugin's own segments), the strings and the
+ *     parameter table;
  *   - for every system file that names the method in its chain, the host
  *     parses and converts the method's INI section into a config struct of
  *     `config_size` bytes (laid out as the parameter table's offsets say),
- *     then calls `create` once.  `create` may allocate; it is the place for
+ *     then calls `create` once, then `contract` once (where given).  Both
+ *     may read the system and the config, which live until `destroy`;
+ *     `create` may allocate, log, and declare results: it is the place for
  *     all work that depends only on the system;
- *   - `run` is called once per case (release altitude x launch speed) with a
- *     fresh state.  It must not allocate, print, or keep pointers into the
- *     state.  It is called from one thread at a time for a given instance;
+ *   - `run` is called once per case with the state the host built; it may
+ *     read the system, its own instance, the case conditions, and read and
+ *     advance the rest of the state; it must not allocate, print, log, or
+ *     keep a pointer into the state past its return.  It is called from one
+ *     thread at a time for a given instance;
  *   - `destroy` is called once per successful `create`.  The host never
  *     unloads a plugin while an instance of it lives.
  *
@@ -38,7 +57,7 @@ extern "C" {
 #endif
 
 #define CHUTE_ABI_MAJOR 1
-#define CHUTE_ABI_MINOR 0
+#define CHUTE_ABI_MINOR 1
 
 /* Head of every boundary struct. */
 typedef struct chute_abi_header {
@@ -49,6 +68,10 @@ typedef struct chute_abi_header {
 
 #define CHUTE_ABI_HEADER(type) \
     { CHUTE_ABI_MAJOR, CHUTE_ABI_MINOR, (uint32_t)sizeof(type) }
+
+/* The size of a struct through `field`: what it measured in the minor that
+ * ended with that field (fields are appended, never moved). */
+#define CHUTE_SIZE_THROUGH(type, field) (offsetof(type, field) + sizeof(((type *)0)->field))
 
 /* Status codes returned across the boundary. */
 typedef enum chute_status {
@@ -85,14 +108,24 @@ typedef enum chute_param_kind {
     CHUTE_PARAM_KIND_COUNT_
 } chute_param_kind;
 
-/* Most values a LIST parameter holds. */
-#define CHUTE_LIST_MAX 32
-
-/* The field of a LIST parameter. */
+/* The field of a LIST parameter: n values, in SI, in the host's storage,
+ * valid until destroy.  As many as a line of the file holds.  (ABI 1.0's
+ * field held at most 32 values in place: chute_list_1_0, which the host
+ * still fills for a plugin of minor 0.) */
 typedef struct chute_list {
-    int n;                     /* number of values */
-    double v[CHUTE_LIST_MAX];  /* in SI */
+    int n;            /* number of values */
+    const double *v;  /* the values; NULL when n = 0 */
 } chute_list;
+
+/* ABI 1.0: the LIST field of a plugin that declares minor 0. */
+#define CHUTE_LIST_MAX_1_0 32
+typedef struct chute_list_1_0 {
+    int n;
+    double v[CHUTE_LIST_MAX_1_0];
+} chute_list_1_0;
+
+/* Deprecated (ABI 1.0's limit; a list is no longer limited). */
+#define CHUTE_LIST_MAX CHUTE_LIST_MAX_1_0
 
 typedef enum chute_param_need {
     CHUTE_PARAM_REQUIRED = 0, /* the INI must give it */
@@ -101,7 +134,8 @@ typedef enum chute_param_need {
 } chute_param_need;
 
 /* One INI key of a method's section.  A table is an array of these ended by
- * an entry whose `key` is NULL. */
+ * CHUTE_PARAM_END.  (No header of its own: its layout is part of the
+ * plugin's, frozen with chute_plugin's minor.) */
 typedef struct chute_param {
     const char *key;          /* [a-z0-9_]+, unique in the table */
     const char *help;         /* one line, no trailing full stop; cite the report */
@@ -128,7 +162,8 @@ typedef enum chute_canopy_type {
 } chute_canopy_type;
 
 /* Read-only description of the whole system, shared by every stage.  All
- * values SI.  Masses are weights / standard gravity. */
+ * values SI.  Masses are weights / standard gravity.  Valid from create to
+ * destroy. */
 typedef struct chute_system {
     chute_abi_header hdr;
     const char *name;           /* the system's name, from [system] name */
@@ -156,21 +191,77 @@ typedef struct chute_system {
     double riser_elongation;    /* xi'_riser as a fraction, NaN if not given */
 } chute_system;
 
-/* ---- The state of one case ---------------------------------------------- */
+#define CHUTE_SYSTEM_SIZE_1_0 CHUTE_SIZE_THROUGH(chute_system, riser_elongation)
 
-/* Bits of chute_state.have: which results have been computed. */
+/* ---- Results ------------------------------------------------------------ */
+
+/* The built-in results, one line each: id, name (the CSV column's stem and
+ * the JSON key), symbol (the table's heading), dimension, the field of
+ * chute_state, the place in the report's columns, help.  The list is the
+ * order of the state's fields and of the CHUTE_HAVE_* bits, frozen with each
+ * minor; a new result is appended (in a new list of its minor). */
+#define CHUTE_RESULTS_1_0(X)                                                            \
+    X(T_DT, t_dt, "t_Dt", CHUTE_DIM_TIME, t_dt_s, 2,                                  \
+      "line deployment time: release to line stretch (Eqn 17)")                        \
+    X(V_S, v_s, "V_s", CHUTE_DIM_SPEED, v_s_ms, 0,                                    \
+      "snatch velocity: the load's speed at line stretch (Eqns 2a, 10, 13)")           \
+    X(F_S, f_s, "F_s", CHUTE_DIM_FORCE, f_s_n, 6, "snatch force (Eqns 14-16)")        \
+    X(T_F, t_f, "t_f", CHUTE_DIM_TIME, t_f_s, 3,                                      \
+      "canopy filling time (Eqns 3, 18; Section XI)")                                  \
+    X(F_O, f_o, "F_o", CHUTE_DIM_FORCE, f_o_n, 7, "opening force (Eqn 4)")            \
+    X(T_O, t_o, "t_o", CHUTE_DIM_TIME, t_o_s, 4,                                      \
+      "opening time: release to full open (Eqn 5)")                                    \
+    X(V_E, v_e, "V_e", CHUTE_DIM_SPEED, v_e_ms, 1, "rate of descent (Eqn 6)")         \
+    X(T_T, t_t, "t_T", CHUTE_DIM_TIME, t_t_s, 5, "total time down (Eqn 7)")
+
+/* Every built-in result (1.1 adds none). */
+#define CHUTE_RESULTS(X) CHUTE_RESULTS_1_0(X)
+
+/* Index of each built-in result: CHUTE_RESULT_T_DT, ... */
 enum {
-    CHUTE_HAVE_T_DT = 1u << 0,
-    CHUTE_HAVE_V_S = 1u << 1,
-    CHUTE_HAVE_F_S = 1u << 2,
-    CHUTE_HAVE_T_F = 1u << 3,
-    CHUTE_HAVE_F_O = 1u << 4,
-    CHUTE_HAVE_T_O = 1u << 5,
-    CHUTE_HAVE_V_E = 1u << 6,
-    CHUTE_HAVE_T_T = 1u << 7
+#define CHUTE_X_INDEX(id, name, symbol, dim, field, column, help) CHUTE_RESULT_##id,
+    CHUTE_RESULTS(CHUTE_X_INDEX)
+#undef CHUTE_X_INDEX
+    CHUTE_RESULT_COUNT
 };
 
-/* Deployment phase reached, in order.  A stage checks the phase it needs. */
+/* Bits of chute_state.have: which results have been computed
+ * (CHUTE_HAVE_T_DT = 1 << CHUTE_RESULT_T_DT, ...; as in 1.0). */
+enum {
+#define CHUTE_X_BIT(id, name, symbol, dim, field, column, help) \
+    CHUTE_HAVE_##id = 1u << CHUTE_RESULT_##id,
+    CHUTE_RESULTS(CHUTE_X_BIT)
+#undef CHUTE_X_BIT
+    CHUTE_HAVE_NONE_ = 0
+};
+
+/* The load a declared result is on, for the margins of safety. */
+typedef enum chute_member {
+    CHUTE_MEMBER_NONE = 0,  /* not a load on a member: no margin */
+    CHUTE_MEMBER_LINES = 1, /* the suspension lines, Z P' */
+    CHUTE_MEMBER_RISERS = 2, /* the risers, [strength] riser_strength */
+    CHUTE_MEMBER_OTHER = 3   /* another member: its strength is
+                                [strength] <member>_strength */
+} chute_member;
+
+/* A result a stage adds to the built-in ones (chute_host.declare_result).
+ * Its strings need live only during the call: the host copies them. */
+typedef struct chute_result_decl {
+    chute_abi_header hdr;
+    const char *name;     /* [a-z0-9_]+, unique in the chain: the CSV column's
+                             stem (name_lbf, name_n, name_s, ...), the JSON key */
+    const char *symbol;   /* the table's heading, e.g. "F_o,drogue" (NULL: the name) */
+    chute_dimension dim;
+    const char *help;     /* one line, no trailing full stop */
+    int member;           /* chute_member: a force on a member has a margin */
+    const char *member_name; /* CHUTE_MEMBER_OTHER: [a-z0-9_]+ */
+} chute_result_decl;
+
+#define CHUTE_RESULT_DECL_SIZE_1_1 CHUTE_SIZE_THROUGH(chute_result_decl, member_name)
+
+/* ---- The state of one case ---------------------------------------------- */
+
+/* Deployment phase reached, in order. */
 typedef enum chute_phase {
     CHUTE_PHASE_RELEASED = 0,     /* load just left the aircraft / system at V_o */
     CHUTE_PHASE_DEPLOYING = 1,    /* pack separated from the load, lines paying out */
@@ -179,13 +270,14 @@ typedef enum chute_phase {
     CHUTE_PHASE_DOWN = 4          /* on the ground */
 } chute_phase;
 
-/* Most events one case records. */
+/* Deprecated: ABI 1.0's events array (16 in place, the rest dropped).  From
+ * 1.1 chute_record_event gives every event to the host, without a limit. */
 #define CHUTE_MAX_EVENTS 16
 
 /* One event of the deployment sequence, for `chuteperf timeline`.  A value
  * the method does not model at that instant is NaN (shown as not modelled). */
 typedef struct chute_event {
-    const char *what;    /* a static string: "lines stretched (snatch)" */
+    const char *what;    /* what happened: "lines stretched (snatch)" */
     double t_s;          /* time since release */
     double v_load_ms;    /* speed of the load (primary body) */
     double v_canopy_ms;  /* speed of the pack or canopy (secondary body) */
@@ -193,15 +285,25 @@ typedef struct chute_event {
 } chute_event;
 
 /* The two bodies of the method (load, deploying pack/canopy) and the results.
- * The host builds a fresh one per case; stages read and advance it. */
+ * The host builds a fresh one per case; stages read and advance it.  A
+ * stage that wrote the case conditions anyway (a 1.0 plugin could) fails
+ * its case. */
 typedef struct chute_state {
     chute_abi_header hdr;
     /* Case conditions: set by the host, read-only for stages. */
-    double release_altitude_m;  /* release (or opening) altitude, MSL */
-    double landing_altitude_m;  /* landing-zone elevation, MSL */
-    double v0_ms;               /* launch speed V_o, true airspeed */
-    double rho_kgm3;            /* density at the release altitude */
-    /* Kinematics: advanced by stages. */
+    const double release_altitude_m;  /* release (or opening) altitude, MSL */
+    const double landing_altitude_m;  /* landing-zone elevation, MSL */
+    const double v0_ms;               /* launch speed V_o, true airspeed */
+    const double rho_kgm3;            /* density at the release altitude */
+    /* Kinematics: advanced by stages.  This block is also the hand-off from
+     * a deployment stage to `line_deployment` (Eqns 9-17): a stage that
+     * leaves CHUTE_PHASE_DEPLOYING leaves in it the speeds at the start of
+     * line deployment, v_load_ms (the primary body: the load, or the
+     * aircraft) and v_pack_ms (the deploying pack), V_d in v_deploy_ms, and
+     * behind J_b and J_c the drag areas and masses: pack_drag_area_m2 and
+     * pack_mass_kg (what is being deployed), primary_drag_area_m2 and
+     * primary_mass_kg (the primary body), or primary_constant_speed = 1
+     * where the primary body is the aircraft at V_o (J_b = 0). */
     int phase;                  /* chute_phase reached */
     double t_s;                 /* time since release at the end of the last stage */
     double v_load_ms;           /* speed of the load (primary body) */
@@ -215,19 +317,21 @@ typedef struct chute_state {
                                    (J_b = 0, infinite mass: Section XI) */
     /* Results: valid where the matching CHUTE_HAVE_* bit is set. */
     unsigned have;
-    double t_dt_s;              /* t_Dt: release to line stretch */
-    double v_s_ms;              /* V_s: snatch velocity */
-    double f_s_n;               /* F_s: snatch force */
-    double t_f_s;               /* t_f: canopy filling time */
-    double f_o_n;               /* F_o: opening force */
-    double t_o_s;               /* t_o: opening time, release to full open */
-    double v_e_ms;              /* V_e: rate of descent */
-    double t_t_s;               /* t_T: total time down */
-    double x_factor;            /* x of Eqn 4 as used (computed or given) */
-    /* The events of the sequence, in order (chute_record_event). */
+#define CHUTE_X_FIELD(id, name, symbol, dim, field, column, help) double field;
+    CHUTE_RESULTS_1_0(CHUTE_X_FIELD)
+#undef CHUTE_X_FIELD
+    double x_factor;            /* x of Eqn 4 as used (computed or given), with F_O */
+    /* Deprecated: ABI 1.0's events; the host does not read them. */
     int n_events;
     chute_event events[CHUTE_MAX_EVENTS];
+    /* ABI 1.1: where chute_record_event gives each event, without a limit
+     * (the host's; a stage never calls it itself). */
+    void (*event_sink)(void *ctx, const chute_event *event);
+    void *event_ctx;
 } chute_state;
+
+#define CHUTE_STATE_SIZE_1_0 CHUTE_SIZE_THROUGH(chute_state, events)
+#define CHUTE_STATE_SIZE_1_1 CHUTE_SIZE_THROUGH(chute_state, event_ctx)
 
 /* ---- Host services ------------------------------------------------------ */
 
@@ -238,38 +342,78 @@ typedef enum chute_log_level {
     CHUTE_LOG_DEBUG = 3
 } chute_log_level;
 
-/* What the host offers a plugin.  Passed to create(); valid until destroy(). */
+/* What the host offers a plugin.  Passed to create(); valid until destroy().
+ * A service appended in a later minor is there when the host's size reaches
+ * it (the host is never older than the plugin it loads). */
 typedef struct chute_host {
     chute_abi_header hdr;
     void *ctx; /* pass back as the first argument */
-    /* A message for the user, prefixed with the stage's id by the host.
-     * Only from create() and destroy(): run() never logs. */
+    /* A message for the user, prefixed with the system file and the stage's
+     * id by the host, which ends and cleans it (at most a line).  From
+     * create() and destroy() only: run() never logs. */
     void (*log)(void *ctx, int level, const char *message);
     /* Air density at a geometric altitude (m), kg/m^3, from the host's
-     * atmosphere model. */
+     * atmosphere model.  Any time. */
     double (*density)(void *ctx, double altitude_m);
+    /* ABI 1.1.  From create() only: declare a result of this stage's,
+     * reported beside the built-in ones (the table, CSV, JSON, in the output's
+     * units; a load on a member takes part in the margins).  Returns its
+     * handle (>= 0), or -1 with the reason in err (a name another stage of
+     * the chain declares, a bad name): create should then fail. */
+    int (*declare_result)(void *ctx, const chute_result_decl *decl, char *err, size_t errlen);
+    /* ABI 1.1.  From run() only: the value (SI) of a declared result for this
+     * case; a result not set is not computed for the case. */
+    void (*set_result)(void *ctx, int handle, double value);
+    /* ABI 1.1.  From create() only, before it fails: the key of the stage's
+     * section the refusal is about, so the message points at its line. */
+    void (*refuse_key)(void *ctx, const char *key);
 } chute_host;
+
+#define CHUTE_HOST_SIZE_1_0 CHUTE_SIZE_THROUGH(chute_host, density)
+#define CHUTE_HOST_SIZE_1_1 CHUTE_SIZE_THROUGH(chute_host, refuse_key)
+
+/* ---- The stage contract (ABI 1.1) ---------------------------------------- */
+
+/* What a stage accepts and leaves, stated once after create, so that a chain
+ * whose stages do not join is refused before any case runs (`check`). */
+typedef struct chute_contract {
+    chute_abi_header hdr;
+    unsigned accepts;   /* the phases it may start from: bits 1u << chute_phase */
+    int leaves;         /* the phase it leaves (chute_phase) */
+    unsigned needs;     /* CHUTE_HAVE_* bits it reads, computed by a stage before it */
+    unsigned provides;  /* CHUTE_HAVE_* bits it sets in every computed case */
+} chute_contract;
+
+#define CHUTE_CONTRACT_SIZE_1_1 CHUTE_SIZE_THROUGH(chute_contract, provides)
+#define CHUTE_PHASE_BIT(phase) (1u << (phase))
 
 /* ---- The plugin --------------------------------------------------------- */
 
 /* Every callback returns a chute_status; on failure it writes a message into
- * err (NUL-terminated, at most errlen bytes, no trailing full stop, no stage
- * name: the host adds that). */
+ * err (at most errlen bytes, no trailing full stop, no stage name: the host
+ * adds that, and ends and cleans the message itself). */
 typedef struct chute_plugin {
     chute_abi_header hdr;
     const char *id;      /* [a-z0-9_]+; equals the file name without ".so" */
     const char *summary; /* one line, shown by `chuteperf list` */
-    const chute_param *params; /* NULL-key terminated; may be just the end */
+    const chute_param *params; /* ended by CHUTE_PARAM_END; may be just the end */
     size_t config_size;  /* bytes of the config struct the params fill */
-    /* Mandatory.  `config` holds the converted parameters; it stays valid
-     * until destroy().  `*self` receives the instance. */
+    /* Mandatory.  `config` holds the converted parameters; it and `system`
+     * stay valid until destroy().  `*self` receives the instance. */
     int (*create)(const chute_host *host, const chute_system *system,
                   const void *config, void **self, char *err, size_t errlen);
     /* Mandatory.  Advance the state through this stage for one case. */
     int (*run)(void *self, chute_state *state, char *err, size_t errlen);
     /* Mandatory.  Free the instance. */
     void (*destroy)(void *self);
+    /* ABI 1.1, optional.  Once, after create: the stage's contract (the host
+     * fills the header).  Without it (a 1.0 plugin) the stage is taken as
+     * accepting the phase it finds, and checks it itself. */
+    int (*contract)(void *self, chute_contract *out);
 } chute_plugin;
+
+#define CHUTE_PLUGIN_SIZE_1_0 CHUTE_SIZE_THROUGH(chute_plugin, destroy)
+#define CHUTE_PLUGIN_SIZE_1_1 CHUTE_SIZE_THROUGH(chute_plugin, contract)
 
 /* The one symbol a plugin exports. */
 #define CHUTE_PLUGIN_ENTRY chute_plugin_entry_v1
@@ -279,6 +423,16 @@ typedef struct chute_plugin {
 #else
 #define CHUTE_EXPORT
 #endif
+
+/* Declares the plugin: the only way to, so that fields appended in a later
+ * minor start out NULL and the header is this one's:
+ *     CHUTE_PLUGIN_DEFINE(.id = "sail", .summary = "...", .params = params,
+ *                         .config_size = sizeof(sail_config),
+ *                         .create = sail_create, .run = sail_run,
+ *                         .destroy = sail_destroy);                      */
+#define CHUTE_PLUGIN_DEFINE(...)                                                      \
+    CHUTE_EXPORT const chute_plugin CHUTE_PLUGIN_ENTRY = {                            \
+        .hdr = CHUTE_ABI_HEADER(chute_plugin), __VA_ARGS__}
 
 #ifdef __cplusplus
 }

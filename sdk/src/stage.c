@@ -1,0 +1,87 @@
+/* libchuteperf's stage kit (chuteperf/stage.h): what the stages share
+ * besides the equations: the canopy's finite-mass filling worked out from
+ * the system, the opened canopy, events, refusals. */
+#include "chuteperf/stage.h"
+#include "chuteperf/plugin.h"
+
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+
+void chute_canopy_fill_init(chute_canopy_fill *f, const struct chute_system *sys)
+{
+    f->model = sys->canopy_type == CHUTE_CANOPY_FLAT_CIRCULAR ? &chute_filling_eqn18
+                                                              : &chute_filling_eqn3;
+    f->total_mass_kg = sys->load_mass_kg + sys->parachute_mass_kg; /* W_total / g */
+    f->d_o_m = sys->nominal_diameter_m;
+    f->cds_max_m2 = sys->cd0 * CHUTE_PI * f->d_o_m * f->d_o_m / 4.0;
+    f->cds_load_m2 = sys->load_drag_area_m2;
+    f->k = sys->k_factor;
+}
+
+int chute_canopy_filling_time(chute_workspace *ws, const chute_canopy_fill *f,
+                              double rho_kgm3, double v_s_ms, double *t_f_s, char *err,
+                              size_t errlen)
+{
+    return chute_filling_time(ws, f->model, f->total_mass_kg, rho_kgm3, f->d_o_m, f->cds_max_m2,
+                              f->cds_load_m2, v_s_ms, t_f_s, err, errlen);
+}
+
+double chute_canopy_x(const chute_canopy_fill *f, double rho_kgm3, double v_s_ms, double t_f_s,
+                      double pflanz_n, double x_given)
+{
+    if (!isnan(x_given))
+        return x_given;
+    return chute_pflanz_x(pflanz_n, chute_ballistic_parameter(f->total_mass_kg, rho_kgm3,
+                                                              f->cds_max_m2, v_s_ms, t_f_s));
+}
+
+void chute_canopy_opened(struct chute_state *st, double t_f_s, double x, double f_o_n)
+{
+    st->t_f_s = t_f_s;
+    st->x_factor = x;
+    st->f_o_n = f_o_n;
+    st->t_o_s = st->t_s + t_f_s; /* Eqn 5 */
+    /* The filling models give the peak force, not the speeds at full open. */
+    chute_record_event(st, "canopy fully open (F_o: the peak of the filling)", st->t_o_s, NAN,
+                       NAN, f_o_n);
+    st->t_s = st->t_o_s;
+    st->phase = CHUTE_PHASE_OPEN;
+    st->have |= CHUTE_HAVE_T_F | CHUTE_HAVE_F_O | CHUTE_HAVE_T_O;
+}
+
+const char *chute_finite_mass_refusal(const struct chute_system *sys)
+{
+    if (isnan(sys->load_mass_kg))
+        return "finite-mass filling needs the load: the file has no [load]";
+    if (isnan(sys->k_factor))
+        return "[canopy] 'k_factor': K of Eqn 4 is required for finite-mass filling";
+    if (sys->canopy_type == CHUTE_CANOPY_RINGSLOT)
+        return "[canopy] 'type': the report has no finite-mass filling equation for a ringslot "
+               "canopy (use inflation with mass = infinite)";
+    return NULL;
+}
+
+void chute_record_event(struct chute_state *st, const char *what, double t_s,
+                        double v_load_ms, double v_canopy_ms, double force_n)
+{
+    chute_event e = {what, t_s, v_load_ms, v_canopy_ms, force_n};
+    /* A host of ABI 1.1 takes every event; a state without the sink (built
+     * by an application of 1.0's) keeps the first CHUTE_MAX_EVENTS. */
+    if (st->hdr.size >= CHUTE_STATE_SIZE_1_1 && st->event_sink) {
+        st->event_sink(st->event_ctx, &e);
+        return;
+    }
+    if (st->n_events >= 0 && st->n_events < CHUTE_MAX_EVENTS)
+        st->events[st->n_events++] = e;
+}
+
+int chute_refuse(char *err, size_t errlen, int status, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    if (err && errlen)
+        vsnprintf(err, errlen, fmt, ap);
+    va_end(ap);
+    return status;
+}

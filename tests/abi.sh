@@ -1,0 +1,97 @@
+#!/bin/sh
+# What ABI 1.1 gives plugins, through the real program: a plugin built
+# against the 1.0 headers runs (its LIST parameter, more than 16 events); a
+# 1.1 plugin's declared results reach the table, CSV and JSON in both unit
+# systems and its load the margins; a refusal points at the key; two stages
+# may not declare one name; a member's strength needs a load declared on it;
+# lists of any length, in files and on the command line.
+#
+# usage: abi.sh CHUTEPERF REPO_ROOT ABI_PLUGIN_DIR
+set -u
+exe=$1
+root=$2
+plugins=$3
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+pass=0
+fail=0
+ok() { echo "ok   $1"; pass=$((pass + 1)); }
+bad() { echo "FAIL $1"; sed 's/^/     err: /' "$work/err" | head -5; fail=$((fail + 1)); }
+export CHUTEPERF_PLUGIN_PATH="$plugins"
+base=$root/tests/conf/base.ini
+run() { "$exe" "$@" >"$work/out" 2>"$work/err"; }
+
+# A plugin built against ABI 1.0's headers, in place of inflation: the same
+# numbers, and every one of its 20 events.
+sed 's/^chain = .*/chain = static_line, abi_1_0, descent/' "$base" >"$work/old.ini"
+printf '[abi_1_0]\nholds = 0 s, 0 s\n' >>"$work/old.ini"
+run run "$work/old.ini" --format csv && cut -d, -f2-13 "$work/out" >"$work/old.csv" &&
+    run run "$base" --format csv && cut -d, -f2-13 "$work/out" >"$work/new.csv" &&
+    cmp -s "$work/old.csv" "$work/new.csv" && ok "a 1.0 plugin runs, with inflation's numbers" ||
+    bad "1.0 plugin: numbers"
+run timeline "$work/old.ini" --format csv &&
+    [ "$(grep -c 'abi 1.0 plugin: a tick of the hold' "$work/out")" -eq 20 ] &&
+    ok "a 1.0 plugin's 20 events all kept (1.0 kept 16)" || bad "1.0 plugin: events"
+run list && grep -q '^abi_1_0 *plugin' "$work/out" && ok "list: the 1.0 plugin" || bad "list 1.0"
+
+# A declared load: table, CSV, JSON, both unit systems, margins.
+sed 's/^chain = .*/chain = static_line, inflation, load_cell, descent/' "$base" >"$work/cell.ini"
+printf '[strength]\ndesign_factor = 1.5\ndrogue_bridle_strength = 1000 lbf\n' >>"$work/cell.ini"
+run run "$work/cell.ini" --format csv &&
+    head -n 1 "$work/out" | grep -q ',file,error,f_drogue_lbf,margin_f_drogue,fill_share,weight_count$' &&
+    awk -F, 'NR > 1 { f = $12 / 2; if (($24 - f) / f > 1e-9 || (f - $24) / f > 1e-9) bad = 1;
+                      ms = 1000 / (1.5 * $24) - 1; if ((ms - $25) > 1e-8 || ($25 - ms) > 1e-8) bad = 1;
+                      r = $8 / $9; if (r - $26 > 1e-9 || $26 - r > 1e-9 || $27 != "") bad = 1; n++ }
+             END { exit bad || n != 4 }' "$work/out" &&
+    ok "CSV: the declared results after the contract's columns, the load's margin" || bad "CSV declared"
+run run "$work/cell.ini" --format csv --units si &&
+    head -n 1 "$work/out" | grep -q ',file,error,f_drogue_n,margin_f_drogue,fill_share,weight_count$' &&
+    ok "CSV in SI: f_drogue_n" || bad "CSV SI declared"
+run run "$work/cell.ini" && grep -q 'F_drogue lbf' "$work/out" && grep -q 'MS other' "$work/out" &&
+    grep -q 'F_drogue [0-9]* lbf x design factor 1.5 exceeds the strength of the drogue_bridle, 1000 lbf' "$work/out" &&
+    ok "table: the declared column, its margin, the warning" || bad "table declared"
+run run "$work/cell.ini" --format json &&
+    grep -q '"f_drogue": {"value": [0-9.e+]*, "unit": "lbf"}' "$work/out" &&
+    grep -q '"f_drogue": {"strength": {"value": 1000, "unit": "lbf"}, "margin": ' "$work/out" &&
+    grep -q '"fill_share": {"value": [0-9.e+]*, "unit": ""}' "$work/out" &&
+    grep -q '"weight_count": null' "$work/out" &&
+    ok "JSON: declared results and the load's margin" || bad "JSON declared"
+run run "$work/cell.ini" --format json --units si && grep -q '"f_drogue": {"value": [0-9.e+]*, "unit": "N"}' "$work/out" &&
+    ok "JSON in SI" || bad "JSON SI declared"
+# Files with and without the results: one header, the union of the columns.
+run run "$base" "$work/cell.ini" --format csv && [ "$(grep -c '^system,' "$work/out")" -eq 1 ] &&
+    sed -n 2p "$work/out" | grep -q ',,,,,$' && ok "CSV of two files: one header, empty where a system has none" ||
+    bad "CSV union"
+
+# A list of any length: 1,000 values in a file.
+weights=$(awk 'BEGIN { for (i = 0; i < 1000; i++) printf "%s%d", i ? ", " : "", i }')
+{ cat "$work/cell.ini"; printf '[load_cell]\nweights = %s\n' "$weights"; } >"$work/long.ini"
+run run "$work/long.ini" --format csv && sed -n 2p "$work/out" | grep -q ',1000$' &&
+    ok "a plugin's list of 1,000 values in a file" || bad "long list"
+# 5,000 speeds on the command line: 5,000 cases per altitude.
+speeds=$(awk 'BEGIN { for (i = 0; i < 5000; i++) printf "%s%.2f kt", i ? ", " : "", 60 + i * 0.01 }')
+run run "$base" --format csv --altitudes "6500 ft" --speeds "$speeds" && [ "$(wc -l <"$work/out")" -eq 5001 ] &&
+    ok "--speeds with 5,000 values: 5,000 cases" || bad "5,000 speeds"
+
+# A refusal about a key points at its line.
+{ cat "$work/cell.ini"; printf '[load_cell]\n; the share\nshare = 0.95\n'; } >"$work/share.ini"
+line=$(grep -n '^share = ' "$work/share.ini" | cut -d: -f1)
+run check "$work/share.ini"
+[ $? -eq 2 ] && grep -q "^$work/share.ini:$line: \[load_cell\] 'share': stage 'load_cell' refused the system: a share of 0.95 is more than a bridle carries" "$work/err" &&
+    ok "create's refusal points at the key's line" || bad "refuse_key"
+
+# Two stages may not declare one result.
+sed 's/^chain = .*/chain = static_line, inflation, load_cell, load_cell_twin, descent/' "$base" >"$work/twins.ini"
+run check "$work/twins.ini"
+[ $? -eq 2 ] && grep -q "stage 'load_cell_twin' refused the system: result 'f_drogue' is declared by stage 'load_cell' already" "$work/err" &&
+    ok "one result name, two stages: refused, both named" || bad "twins"
+
+# A member's strength without a load on it.
+sed 's/^chain = .*/chain = static_line, inflation, descent/' "$work/cell.ini" >"$work/orphan.ini"
+line=$(grep -n '^drogue_bridle_strength' "$work/orphan.ini" | cut -d: -f1)
+run check "$work/orphan.ini"
+[ $? -eq 2 ] && grep -q "^$work/orphan.ini:$line: \[strength\] unknown key 'drogue_bridle_strength': no stage of the chain declares a load on a member 'drogue_bridle'" "$work/err" &&
+    ok "a member's strength with no load declared on it" || bad "orphan member"
+
+echo "abi: $pass passed, $fail failed"
+[ "$fail" -eq 0 ]
