@@ -1,5 +1,15 @@
 cmake_minimum_required(VERSION 3.20)
-project(chuteperf VERSION 0.1.0 LANGUAGES C
+# One version number: the plugin ABI's major and minor (sdk/include/
+# chuteperf/plugin.h) are the program's, and its patch counts the releases
+# of that minor; the project, libchuteperf (soname: the major) and the .pc
+# take theirs from it.
+set(CHUTEPERF_PATCH 0)
+file(STRINGS "${CMAKE_CURRENT_SOURCE_DIR}/sdk/include/chuteperf/plugin.h" abi_lines
+     REGEX "^#define CHUTE_ABI_(MAJOR|MINOR) [0-9]+$")
+string(REGEX REPLACE ".*CHUTE_ABI_MAJOR ([0-9]+).*" "\\1" CHUTEPERF_ABI_MAJOR "${abi_lines}")
+string(REGEX REPLACE ".*CHUTE_ABI_MINOR ([0-9]+).*" "\\1" CHUTEPERF_ABI_MINOR "${abi_lines}")
+project(chuteperf VERSION ${CHUTEPERF_ABI_MAJOR}.${CHUTEPERF_ABI_MINOR}.${CHUTEPERF_PATCH}
+        LANGUAGES C
         DESCRIPTION "Parachute performance by the method of Haak, AFFDL-TR-66-103")
 
 set(CMAKE_C_STANDARD 11)

@@ -9,7 +9,7 @@
  * start of filling. */
 #include "builtin.h"
 
-#include "chuteperf/physics.h"
+#include "chuteperf/stage.h"
 
 #include <math.h>
 #include <stddef.h>
@@ -61,22 +61,21 @@ typedef struct inflation {
 static int inflation_create(const chute_host *host, const chute_system *sys, const void *config,
                             void **self, char *err, size_t errlen)
 {
-    (void)host;
     const inflation_config *c = config;
     if (c->mass == MASS_INFINITE) {
         if (isnan(c->xk)) {
-            snprintf(err, errlen, "[inflation] 'xk': required when mass = infinite");
-            return CHUTE_ERR_INPUT;
+            host->refuse_key(host->ctx, "xk");
+            return chute_refuse(err, errlen, CHUTE_ERR_INPUT, "required when mass = infinite");
         }
         if (!isnan(c->x)) {
-            snprintf(err, errlen, "[inflation] 'x': for mass = infinite give 'xk', the product x K");
-            return CHUTE_ERR_INPUT;
+            host->refuse_key(host->ctx, "x");
+            return chute_refuse(err, errlen, CHUTE_ERR_INPUT,
+                                "for mass = infinite give 'xk', the product x K");
         }
     } else {
         if (!isnan(c->xk) || !isnan(c->d_eff_m)) {
-            snprintf(err, errlen, "[inflation] '%s': applies to mass = infinite only",
-                     isnan(c->xk) ? "effective_diameter" : "xk");
-            return CHUTE_ERR_INPUT;
+            host->refuse_key(host->ctx, isnan(c->xk) ? "effective_diameter" : "xk");
+            return chute_refuse(err, errlen, CHUTE_ERR_INPUT, "applies to mass = infinite only");
         }
         const char *why = chute_finite_mass_refusal(sys);
         if (why) {

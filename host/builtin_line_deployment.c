@@ -10,7 +10,7 @@
  * A-22's pilot chute extracts the lines from the bag, Section IX-B).  The snatch force is P + F_c (Eqns 14-16). */
 #include "builtin.h"
 
-#include "chuteperf/physics.h"
+#include "chuteperf/stage.h"
 
 #include <math.h>
 #include <stddef.h>
@@ -65,13 +65,13 @@ typedef struct line_deployment {
 static int ld_create(const chute_host *host, const chute_system *sys, const void *config,
                      void **self, char *err, size_t errlen)
 {
-    (void)host;
     const line_deployment_config *c = config;
     if (c->snatch_stretch == STRETCH_LINES_AND_RISERS &&
         (isnan(sys->riser_elongation) || !(sys->riser_length_m > 0.0))) {
-        snprintf(err, errlen, "[line_deployment] 'snatch_stretch': lines_and_risers needs "
-                              "[lines] 'riser_length' and 'riser_elongation'");
-        return CHUTE_ERR_INPUT;
+        host->refuse_key(host->ctx, "snatch_stretch");
+        return chute_refuse(err, errlen, CHUTE_ERR_INPUT,
+                            "lines_and_risers needs [lines] 'riser_length' and "
+                            "'riser_elongation'");
     }
     line_deployment *s = calloc(1, sizeof *s);
     if (!s || !(s->ws = chute_workspace_new())) {

@@ -19,7 +19,7 @@ typedef struct stage {
     const config_stage *cfg;
     chute_host host;
     size_t first_declared, n_declared; /* its results among the chain's */
-    const char *refused_key;           /* refuse_key from create */
+    char refused_key[72];              /* refuse_key from create, or "" */
     int has_contract;
     chute_contract contract;
 } stage;
@@ -198,10 +198,8 @@ static void host_refuse_key(void *ctx, const char *key)
 {
     stage *s = ctx;
     char name[72];
-    if (copy_text(s, key, name, sizeof name) == NULL)
-        for (size_t i = 0; i < s->cfg->n_keys; i++)
-            if (strcmp(s->cfg->keys[i].key, name) == 0)
-                s->refused_key = s->cfg->keys[i].key;
+    if (copy_text(s, key, name, sizeof name) == NULL && loader_valid_id(name))
+        snprintf(s->refused_key, sizeof s->refused_key, "%s", name);
 }
 
 /* The sink of chute_record_event: every event, copied (its name must be a
@@ -377,13 +375,12 @@ chain *chain_new(const config_system *cs, char *err, size_t errlen)
             snprintf(msg, sizeof msg, "%s", c->declare_error);
         }
         if (rc != CHUTE_OK) {
+            /* The key's line where the file gives it, else its section's. */
             int line = cs->stages[i].section_line;
-            const char *key = "";
-            for (size_t k = 0; s->refused_key && k < s->cfg->n_keys; k++)
-                if (s->cfg->keys[k].key == s->refused_key) {
+            const char *key = s->refused_key;
+            for (size_t k = 0; *key && k < s->cfg->n_keys; k++)
+                if (strcmp(s->cfg->keys[k].key, key) == 0)
                     line = s->cfg->keys[k].line;
-                    key = s->refused_key;
-                }
             if (*key)
                 snprintf(err, errlen, "%s:%d: [%s] '%s': stage '%s' refused the system: %s",
                          cs->path, line, s->p->id, key, s->p->id,

@@ -6,7 +6,7 @@ target_include_directories(chuteperf PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(chuteperf PRIVATE PkgConfig::GSL m)
 set_target_properties(chuteperf PROPERTIES
-  VERSION 1.0.0 SOVERSION 1 C_VISIBILITY_PRESET default)
+  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR} C_VISIBILITY_PRESET default)
 if(NOT CHUTEPERF_SANITIZE)
   target_link_options(chuteperf PRIVATE -Wl,-z,defs)
 endif()
@@ -35,7 +35,22 @@ file(RELATIVE_PATH CHUTEPERF_PC_TO_PREFIX "/p/${CMAKE_INSTALL_LIBDIR}/pkgconfig"
 string(REGEX REPLACE "/$" "" CHUTEPERF_PC_TO_PREFIX "${CHUTEPERF_PC_TO_PREFIX}")
 configure_file(chuteperf-sdk.pc.in chuteperf-sdk.pc @ONLY)
 
-install(TARGETS chuteperf LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS chuteperf EXPORT chuteperfTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+
+# The CMake package: find_package(chuteperf) gives chuteperf::chuteperf and
+# chute_add_plugin(<id> sources...), as the pkg-config file gives the flags.
+include(CMakePackageConfigHelpers)
+set(CHUTEPERF_CMAKE_DIR "${CMAKE_INSTALL_LIBDIR}/cmake/chuteperf")
+install(EXPORT chuteperfTargets NAMESPACE chuteperf:: DESTINATION ${CHUTEPERF_CMAKE_DIR})
+configure_package_config_file(chuteperfConfig.cmake.in
+  "${CMAKE_CURRENT_BINARY_DIR}/chuteperfConfig.cmake"
+  INSTALL_DESTINATION ${CHUTEPERF_CMAKE_DIR}
+  PATH_VARS CMAKE_INSTALL_DATADIR CHUTEPERF_PLUGIN_RELDIR)
+write_basic_package_version_file("${CMAKE_CURRENT_BINARY_DIR}/chuteperfConfigVersion.cmake"
+  COMPATIBILITY SameMajorVersion)
+install(FILES "${CMAKE_CURRENT_BINARY_DIR}/chuteperfConfig.cmake"
+              "${CMAKE_CURRENT_BINARY_DIR}/chuteperfConfigVersion.cmake"
+        DESTINATION ${CHUTEPERF_CMAKE_DIR})
 install(DIRECTORY include/chuteperf DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/chuteperf-sdk.pc
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

@@ -328,3 +328,6 @@ add_test(NAME abi_future_host COMMAND test_future_host ${CHUTEPERF_PLUGIN_BUILD_
 
 add_test(NAME abi_plugins COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/abi.sh
          $<TARGET_FILE:chuteperf_exe> ${PROJECT_SOURCE_DIR} ${ABI_PLUGIN_DIR})
+add_test(NAME abi_conditions_read_only COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/abi/conditions.sh
+         ${CMAKE_C_COMPILER} ${PROJECT_SOURCE_DIR}/sdk/include
+         ${CMAKE_CURRENT_SOURCE_DIR}/abi/conditions.c)

@@ -122,6 +122,11 @@ edit unit_unknown_far 's/^strength = 375 lbf/strength = 375 zzz/' ":21: [lines] 
 edit mass_as_force 's/^strength = 375 lbf/strength = 375 lbs/' ":21: [lines] 'strength': '375 lbs': 'lbs' is not a unit of force but of mass (did you mean 'lbf'?)"
 edit mph_as_length 's/^nominal_diameter = 35 ft/nominal_diameter = 35 mph/' ":13: [canopy] 'nominal_diameter': '35 mph': 'mph' is not a unit of length but of speed"
 
+# A stage's refusal points at the key it is about (chute_host.refuse_key): the
+# key's line where the file gives it, its section's where it is missing.
+edit refuse_present_key 's/^chain = .*/chain = static_line, inflation, descent/; $a [inflation]\nmass = infinite\nxk = 1\nx = 0.2' ":30: [inflation] 'x': stage 'inflation' refused the system: for mass = infinite give 'xk', the product x K"
+edit refuse_missing_key 's/^chain = .*/chain = static_line, inflation, descent/; $a [inflation]\nmass = infinite' ":27: [inflation] 'xk': stage 'inflation' refused the system: required when mass = infinite"
+
 # Broken plugins named by a chain: refused, naming the file and the reason.
 plugin_case() {
     name=$1 want=$2

@@ -27,6 +27,33 @@ echo "$out"
 echo "$out" | grep -q '^T-10 with a 0.3 s sail period,6500,5000,'
 test "$(echo "$out" | wc -l)" -eq 3
 
+# Out of tree through the CMake package: the mortar example, with
+# find_package(chuteperf) and chute_add_plugin, from the installed examples.
+mortar_src=$(find "$work/prefix" -type d -path '*examples/mortar' | head -n 1)
+test -n "$mortar_src"
+cp -r "$mortar_src" "$work/mortar"
+cmake -S "$work/mortar" -B "$work/mortar/build" -DCMAKE_PREFIX_PATH="$work/prefix" \
+      -DCMAKE_C_FLAGS="-Wall -Wextra -Werror" >/dev/null
+cmake --build "$work/mortar/build" >/dev/null
+test -f "$work/mortar/build/mortar.so"
+out=$(CHUTEPERF_PLUGIN_PATH="$work/mortar/build" "$work/prefix/bin/chuteperf" run "$work/mortar/system.ini" --format csv)
+echo "$out"
+echo "$out" | grep -q '^"drone recovery, mortar-deployed 1.2 m canopy",656.167979,164.0419948,49.21259843,'
+test "$(echo "$out" | wc -l)" -eq 3
+# A find_package asking for another major finds none.
+mkdir "$work/other"
+printf 'cmake_minimum_required(VERSION 3.20)\nproject(x C)\nfind_package(chuteperf 2 REQUIRED)\n' >"$work/other/CMakeLists.txt"
+if cmake -S "$work/other" -B "$work/other/build" -DCMAKE_PREFIX_PATH="$work/prefix" >/dev/null 2>&1; then
+    echo "FAIL find_package(chuteperf 2) accepted a major-1 SDK"; exit 1
+fi
+
+# One version number: the program's, the .pc's and libchuteperf's.
+version=$("$work/prefix/bin/chuteperf" --version | sed -n 's/^chuteperf \([0-9.]*\) (plugin ABI \([0-9.]*\))$/\1 \2/p')
+test -n "$version"
+test "$(pkg-config --modversion chuteperf-sdk)" = "${version% *}"
+test "${version#* }" = "$(echo "${version% *}" | cut -d. -f1,2)"
+test -n "$(find "$work/prefix" -name "libchuteperf.so.${version% *}")"
+
 # The installed program finds the installed plugins with no environment.
 "$work/prefix/bin/chuteperf" list | grep -q '^static_line  *plugin'
 "$work/prefix/bin/chuteperf" run "$work/prefix/share/chuteperf/conf/systems/t10.ini" --format csv >/dev/null

@@ -63,7 +63,6 @@ typedef struct extraction {
 static int ex_create(const chute_host *host, const chute_system *sys, const void *config,
                      void **self, char *err, size_t errlen)
 {
-    (void)host;
     const extraction_config *c = config;
     const char *need = NULL, *wrong = NULL;
     if (c->role == ROLE_EXTRACTION_CHUTE) {
@@ -86,9 +85,9 @@ static int ex_create(const chute_host *host, const chute_system *sys, const void
         }
     }
     if (need || wrong) {
-        snprintf(err, errlen, "[extraction] '%s': %s role = %s", need ? need : wrong,
-                 need ? "required for" : "does not apply to", roles[c->role]);
-        return CHUTE_ERR_INPUT;
+        host->refuse_key(host->ctx, need ? need : wrong);
+        return chute_refuse(err, errlen, CHUTE_ERR_INPUT, "%s role = %s",
+                            need ? "required for" : "does not apply to", roles[c->role]);
     }
     extraction *s = calloc(1, sizeof *s);
     if (!s || !(s->ws = chute_workspace_new())) {

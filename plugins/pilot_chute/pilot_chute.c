@@ -94,22 +94,21 @@ typedef struct pilot {
 static int pc_create(const chute_host *host, const chute_system *sys, const void *config,
                      void **self, char *err, size_t errlen)
 {
-    (void)host;
     const pilot_config *c = config;
     if (c->filling_time == FILL_EQN8 && isnan(c->porosity)) {
-        snprintf(err, errlen, "[pilot_chute] 'porosity': required for filling_time = eqn8 "
-                              "(the effective porosity C of Eqn 8)");
-        return CHUTE_ERR_INPUT;
+        host->refuse_key(host->ctx, "porosity");
+        return chute_refuse(err, errlen, CHUTE_ERR_INPUT, "required for filling_time = eqn8 "
+                                                           "(the effective porosity C of Eqn 8)");
     }
     if (c->drag_joins_pack && isnan(c->cd0)) {
-        snprintf(err, errlen, "[pilot_chute] 'drag_coefficient': required for "
-                              "drag_joins_pack = yes");
-        return CHUTE_ERR_INPUT;
+        host->refuse_key(host->ctx, "drag_coefficient");
+        return chute_refuse(err, errlen, CHUTE_ERR_INPUT, "required for drag_joins_pack = yes");
     }
     if (c->deploying_mass == MASS_COMPLETE_PARACHUTE && !isnan(c->weight_kg)) {
-        snprintf(err, errlen, "[pilot_chute] 'weight': does not apply to deploying_mass = "
-                              "complete_parachute (W_p is the whole parachute)");
-        return CHUTE_ERR_INPUT;
+        host->refuse_key(host->ctx, "weight");
+        return chute_refuse(err, errlen, CHUTE_ERR_INPUT,
+                            "does not apply to deploying_mass = complete_parachute (W_p is the "
+                            "whole parachute)");
     }
     if (isnan(sys->load_mass_kg)) {
         snprintf(err, errlen, "the pilot chute deploys from a load: the file has no [load]");

@@ -66,19 +66,19 @@ typedef struct reefed {
 static int rf_create(const chute_host *host, const chute_system *sys, const void *config,
                      void **self, char *err, size_t errlen)
 {
-    (void)host;
     const reefed_config *c = config;
     const chute_list *t = &c->curve_t, *a = &c->curve_area;
     if (t->n != a->n || t->n < 2) {
-        snprintf(err, errlen, "[reefed] 'inlet_curve_time' and 'inlet_curve_area': need the "
-                              "same number of points, at least 2 (got %d and %d)", t->n, a->n);
-        return CHUTE_ERR_INPUT;
+        host->refuse_key(host->ctx, "inlet_curve_area");
+        return chute_refuse(err, errlen, CHUTE_ERR_INPUT,
+                            "needs as many points as 'inlet_curve_time', at least 2 (got %d "
+                            "and %d)", a->n, t->n);
     }
     for (int i = 1; i < t->n; i++)
         if (!(t->v[i] > t->v[i - 1]) || !(a->v[i] > a->v[i - 1])) {
-            snprintf(err, errlen, "[reefed] 'inlet_curve_%s': point %d does not rise",
-                     t->v[i] > t->v[i - 1] ? "area" : "time", i + 1);
-            return CHUTE_ERR_INPUT;
+            host->refuse_key(host->ctx, t->v[i] > t->v[i - 1] ? "inlet_curve_area"
+                                                              : "inlet_curve_time");
+            return chute_refuse(err, errlen, CHUTE_ERR_INPUT, "point %d does not rise", i + 1);
         }
     const char *why = chute_finite_mass_refusal(sys);
     if (why) {
@@ -88,19 +88,20 @@ static int rf_create(const chute_host *host, const chute_system *sys, const void
     /* The reefed inlet's share of the canopy's area: (D_r / D_o)^2. */
     double d_r = c->reefing_line_m / CHUTE_PI;
     if (!(d_r < sys->nominal_diameter_m)) {
-        snprintf(err, errlen, "[reefed] 'reefing_line_length': %g m reefs to an inlet %g m "
-                              "across, no smaller than the canopy (D_o = %g m)",
-                 c->reefing_line_m, d_r, sys->nominal_diameter_m);
-        return CHUTE_ERR_INPUT;
+        host->refuse_key(host->ctx, "reefing_line_length");
+        return chute_refuse(err, errlen, CHUTE_ERR_INPUT,
+                            "%g m reefs to an inlet %g m across, no smaller than the canopy "
+                            "(D_o = %g m)", c->reefing_line_m, d_r, sys->nominal_diameter_m);
     }
     double ratio = (d_r / sys->nominal_diameter_m) * (d_r / sys->nominal_diameter_m);
     double t_r;
     char msg[160];
     /* The curve gives area against time: read it the other way round. */
     if (chute_interpolate(a->v, t->v, a->n, ratio, &t_r, msg, sizeof msg) != CHUTE_OK) {
-        snprintf(err, errlen, "[reefed] 'inlet_curve_area': the reefed inlet ratio (L_r/pi/D_o)^2 "
-                              "= %.5g is not covered: %s", ratio, msg);
-        return CHUTE_ERR_INPUT;
+        host->refuse_key(host->ctx, "inlet_curve_area");
+        return chute_refuse(err, errlen, CHUTE_ERR_INPUT,
+                            "the reefed inlet ratio (L_r/pi/D_o)^2 = %.5g is not covered: %s",
+                            ratio, msg);
     }
     reefed *s = calloc(1, sizeof *s);
     if (!s || !(s->ws = chute_workspace_new())) {

@@ -1,0 +1,123 @@
+/* Example chuteperf plugin: `mortar`, a deployment method.  A mortar on the
+ * load fires the packed parachute rearward at `ejection_speed` relative to
+ * the load, `fire_delay` after release (a drone's or a rocket's recovery
+ * system, a reserve).  The pack then flies off under its own drag while the
+ * load keeps its own: that is the start of the two-body line deployment of
+ * Eqns 9-16, which the built-in stage `line_deployment` computes.  So the
+ * stage leaves the hand-off of chute_state (plugin.h): the speeds of the two
+ * bodies, and the drag areas and masses behind J_b and J_c.
+ *
+ *     [system]
+ *     chain = mortar, line_deployment, inflation, descent
+ *     [mortar]
+ *     ejection_speed = 30 m/s
+ *
+ * During the delay the load slows by its own drag (Eqn 2, load plus
+ * parachute); gravity is neglected, as everywhere in the method's
+ * deployment (Section II-D).  The reaction of the mortar on the load is
+ * neglected too (the pack is light against the load).
+ *
+ * Build it against the installed SDK with CMake (CMakeLists.txt beside this
+ * file: find_package(chuteperf) and chute_add_plugin) or pkg-config.
+ */
+#include <chuteperf/plugin.h>
+#include <chuteperf/stage.h>
+
+#include <math.h>
+#include <stddef.h>
+#include <stdlib.h>
+
+typedef struct mortar_config {
+    double ejection_speed_ms;
+    double fire_delay_s;
+} mortar_config;
+
+static const chute_param mortar_params[] = {
+    {"ejection_speed", "speed of the pack leaving the mortar, relative to the load",
+     CHUTE_PARAM_REAL, CHUTE_DIM_SPEED, CHUTE_PARAM_REQUIRED, 0.1, 300, 0, NULL,
+     offsetof(mortar_config, ejection_speed_ms)},
+    {"fire_delay", "time from release to the mortar firing", CHUTE_PARAM_REAL, CHUTE_DIM_TIME,
+     CHUTE_PARAM_DEFAULT, 0, 60, 0, NULL, offsetof(mortar_config, fire_delay_s)},
+    CHUTE_PARAM_END};
+
+typedef struct mortar {
+    double ejection_speed_ms, fire_delay_s;
+    double mass_kg;                    /* load plus parachute, during the delay */
+    double load_cds_m2, load_mass_kg;  /* J_b: the load */
+    double pack_cds_m2, pack_mass_kg;  /* J_c: the pack, the complete parachute */
+} mortar;
+
+static int mortar_create(const chute_host *host, const chute_system *sys, const void *config,
+                         void **self, char *err, size_t errlen)
+{
+    (void)host;
+    const mortar_config *c = config;
+    if (isnan(sys->load_mass_kg))
+        return chute_refuse(err, errlen, CHUTE_ERR_INPUT,
+                            "a mortar fires from a load: the file has no [load]");
+    mortar *s = calloc(1, sizeof *s);
+    if (!s)
+        return chute_refuse(err, errlen, CHUTE_ERR_MEMORY, "out of memory");
+    s->ejection_speed_ms = c->ejection_speed_ms;
+    s->fire_delay_s = c->fire_delay_s;
+    s->mass_kg = sys->load_mass_kg + sys->parachute_mass_kg;
+    s->load_cds_m2 = sys->load_drag_area_m2;
+    s->load_mass_kg = sys->load_mass_kg;
+    s->pack_cds_m2 = sys->pack_drag_area_m2;
+    s->pack_mass_kg = sys->parachute_mass_kg;
+    *self = s;
+    return CHUTE_OK;
+}
+
+static int mortar_run(void *self, chute_state *st, char *err, size_t errlen)
+{
+    const mortar *s = self;
+    double v = st->v0_ms;
+    if (s->fire_delay_s > 0) {
+        double j = chute_ballistic_j(st->rho_kgm3, s->load_cds_m2, s->mass_kg);
+        v = chute_decelerated_speed(v, j, s->fire_delay_s); /* Eqn 2 */
+    }
+    /* Fired rearward: the pack's speed along the path is the load's less the
+     * ejection speed; fired faster than the load flies, it would move
+     * backwards, which the method's one-dimensional deployment cannot. */
+    double v_pack = v - s->ejection_speed_ms;
+    if (!(v_pack > 0))
+        return chute_refuse(err, errlen, CHUTE_ERR_PHYSICS,
+                            "the mortar fires the pack at %g m/s, no slower than the load "
+                            "flies (%g m/s): the pack would move backwards",
+                            s->ejection_speed_ms, v);
+    st->t_s += s->fire_delay_s;
+    st->v_load_ms = v;
+    st->v_pack_ms = v_pack;
+    st->v_deploy_ms = v;
+    st->pack_drag_area_m2 = s->pack_cds_m2;
+    st->pack_mass_kg = s->pack_mass_kg;
+    st->primary_drag_area_m2 = s->load_cds_m2;
+    st->primary_mass_kg = s->load_mass_kg;
+    st->phase = CHUTE_PHASE_DEPLOYING;
+    chute_record_event(st, "mortar fired", st->t_s, v, v_pack, NAN);
+    return CHUTE_OK;
+}
+
+/* At release; it leaves the lines paying out (line_deployment next). */
+static int mortar_contract(void *self, chute_contract *out)
+{
+    (void)self;
+    out->accepts = CHUTE_PHASE_BIT(CHUTE_PHASE_RELEASED);
+    out->leaves = CHUTE_PHASE_DEPLOYING;
+    out->needs = 0;
+    out->provides = 0;
+    return CHUTE_OK;
+}
+
+static void mortar_destroy(void *self)
+{
+    free(self);
+}
+
+CHUTE_PLUGIN_DEFINE(.id = "mortar",
+                    .summary = "example: a mortar fires the pack off the load, line deployment "
+                               "next",
+                    .params = mortar_params, .config_size = sizeof(mortar_config),
+                    .create = mortar_create, .run = mortar_run, .destroy = mortar_destroy,
+                    .contract = mortar_contract);
