@@ -11,6 +11,7 @@
 
 #include <errno.h>
 #include <fcntl.h>
+#include <getopt.h>
 #include <libgen.h>
 #include <math.h>
 #include <poll.h>
@@ -832,40 +833,38 @@ int cli_main(int argc, char **argv)
     if (!args)
         return CLI_IO_ERROR;
     int rc = CLI_BAD_INPUT;
-    for (int i = 1; i < argc; i++) {
-        const char *a = argv[i];
-        const char *val = NULL;
-        /* --opt=value or --opt value */
-        const char *eq = strncmp(a, "--", 2) == 0 ? strchr(a, '=') : NULL;
-        char name[32] = "";
-        if (eq && (size_t)(eq - a) < sizeof name) {
-            memcpy(name, a, (size_t)(eq - a));
-            name[eq - a] = '\0';
-            val = eq + 1;
-        } else {
-            snprintf(name, sizeof name, "%s", a);
-        }
-        int takes = !strcmp(name, "--format") || !strcmp(name, "--units") ||
-                    !strcmp(name, "-o") || !strcmp(name, "--output") ||
-                    !strcmp(name, "--altitudes") || !strcmp(name, "--speeds") ||
-                    !strcmp(name, "--altitude") || !strcmp(name, "--speed");
-        if (takes && !val) {
-            if (i + 1 >= argc) {
-                rc = usage_error("option '%s' needs a value", name);
-                goto out;
-            }
-            val = argv[++i];
-        }
-        if (!strcmp(name, "-h") || !strcmp(name, "--help")) {
+    enum { OPT_FORMAT = 256, OPT_UNITS, OPT_ALTITUDES, OPT_SPEEDS, OPT_ALTITUDE, OPT_SPEED,
+           OPT_TIMELINE };
+    static const struct option longopts[] = {
+        {"format", required_argument, NULL, OPT_FORMAT},
+        {"units", required_argument, NULL, OPT_UNITS},
+        {"output", required_argument, NULL, 'o'},
+        {"altitudes", required_argument, NULL, OPT_ALTITUDES},
+        {"speeds", required_argument, NULL, OPT_SPEEDS},
+        {"altitude", required_argument, NULL, OPT_ALTITUDE},
+        {"speed", required_argument, NULL, OPT_SPEED},
+        {"timeline", no_argument, NULL, OPT_TIMELINE},
+        {"help", no_argument, NULL, 'h'},
+        {"version", no_argument, NULL, 'V'},
+        {NULL, 0, NULL, 0}};
+    /* Options anywhere among the arguments, as --opt=value or --opt value;
+     * getopt_long's own messages are replaced by ours (opterr = 0, ':'). */
+    opterr = 0;
+    optind = 0; /* a fresh scan: cli_main may run more than once in a process */
+    int opt;
+    while ((opt = getopt_long(argc, argv, ":ho:V", longopts, NULL)) != -1) {
+        const char *val = optarg;
+        switch (opt) {
+        case 'h':
             fputs(usage_text, stdout);
             rc = CLI_OK;
             goto out;
-        } else if (!strcmp(name, "-V") || !strcmp(name, "--version")) {
+        case 'V':
             printf("chuteperf %s (plugin ABI %d.%d)\n", CHUTEPERF_VERSION, CHUTE_ABI_MAJOR,
                    CHUTE_ABI_MINOR);
             rc = CLI_OK;
             goto out;
-        } else if (!strcmp(name, "--format")) {
+        case OPT_FORMAT:
             if (!strcmp(val, "table"))
                 o.format = REPORT_TABLE;
             else if (!strcmp(val, "csv"))
@@ -876,7 +875,8 @@ int cli_main(int argc, char **argv)
                 rc = usage_error("--format: '%s' is not one of: table, csv, json", val);
                 goto out;
             }
-        } else if (!strcmp(name, "--units")) {
+            break;
+        case OPT_UNITS:
             if (!strcmp(val, "imperial"))
                 o.units = UNITS_IMPERIAL;
             else if (!strcmp(val, "si"))
@@ -885,29 +885,50 @@ int cli_main(int argc, char **argv)
                 rc = usage_error("--units: '%s' is not one of: imperial, si", val);
                 goto out;
             }
-        } else if (!strcmp(name, "-o") || !strcmp(name, "--output")) {
+            break;
+        case 'o':
             if (!*val) {
-                rc = usage_error("%s needs a file name", name);
+                rc = usage_error("%s needs a file name", argv[optind - 1]);
                 goto out;
             }
             o.output = val;
-        } else if (!strcmp(name, "--altitudes")) {
+            break;
+        case OPT_ALTITUDES:
             o.altitudes = val;
-        } else if (!strcmp(name, "--speeds")) {
+            break;
+        case OPT_SPEEDS:
             o.speeds = val;
-        } else if (!strcmp(name, "--altitude")) {
+            break;
+        case OPT_ALTITUDE:
             o.altitude = val;
-        } else if (!strcmp(name, "--speed")) {
+            break;
+        case OPT_SPEED:
             o.speed = val;
-        } else if (!strcmp(name, "--timeline")) {
+            break;
+        case OPT_TIMELINE:
             o.timeline = 1;
-        } else if (a[0] == '-' && a[1] != '\0') {
-            rc = usage_error("unknown option '%s'", a);
+            break;
+        case ':': {
+            char name[64];
+            snprintf(name, sizeof name, "%s", argv[optind - 1]);
+            char *eq = strchr(name, '=');
+            if (eq)
+                *eq = '\0';
+            rc = usage_error("option '%s' needs a value", name);
             goto out;
-        } else {
-            args[nargs++] = argv[i];
+        }
+        default: /* '?' */
+            if (optopt && optopt < 256) {
+                char shown[3] = {'-', (char)optopt, '\0'};
+                rc = usage_error("unknown option '%s'", shown);
+            } else {
+                rc = usage_error("unknown option '%s'", argv[optind - 1]);
+            }
+            goto out;
         }
     }
+    for (int i = optind; i < argc; i++)
+        args[nargs++] = argv[i];
     if (nargs == 0) {
         rc = usage_error("%s", "no command given");
         goto out;

@@ -150,6 +150,17 @@ plugin_case dup_key "duplicate parameter key 'a'"
 plugin_case bad_default "default 50 is outside its range"
 plugin_case wrong_id "declares the id 'another_id'"
 
+# An unknown method with a search path longer than the message can hold:
+# the list of directories is cut, never written past the message.
+long_path=$(i=0; while [ $i -lt 60 ]; do printf '%s/tmp/%s%d' "${sep:-}" "$(printf 'd%.0s' $(seq 90))" $i; sep=:; i=$((i + 1)); done)
+sed 's/^chain = .*/chain = static_lnie, inflation, descent/' "$base" >"$work/long_path.ini"
+CHUTEPERF_PLUGIN_PATH=$long_path "$exe" run "$work/long_path.ini" >"$work/out" 2>"$work/err"
+if [ $? -eq 2 ] && [ ! -s "$work/out" ] && grep -q ":3: \[system\] 'chain': unknown method 'static_lnie': not built in, and no static_lnie.so in /tmp/ddd" "$work/err"; then
+    echo "ok   unknown method, 60 long search directories: the message cut"; pass=$((pass + 1))
+else
+    echo "FAIL long search path: $(head -c 300 "$work/err")"; fail=$((fail + 1))
+fi
+
 # A relative directory in CHUTEPERF_PLUGIN_PATH is refused.
 CHUTEPERF_PLUGIN_PATH=relative/dir "$exe" run "$base" >"$work/out" 2>"$work/err"
 if [ $? -eq 2 ] && [ ! -s "$work/out" ] && grep -q "CHUTEPERF_PLUGIN_PATH: 'relative/dir' is a relative directory" "$work/err"; then

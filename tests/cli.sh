@@ -34,6 +34,11 @@ run 2 --frobnicate run "$t10" && has err "unknown option '--frobnicate'" && [ ! 
 run 2 frobnicate && has err "unknown command 'frobnicate'" && ok "unknown command" || bad "unknown command"
 run 2 run && has err "run: no system file given" && ok "run without a file" || bad "run without a file"
 run 2 --format xml run "$t10" && has err "'xml' is not one of: table, csv" && ok "bad --format" || bad "bad --format"
+run 0 --format=csv run "$t10" && head -n 1 "$work/out" | grep -q '^system,release_altitude_ft' &&
+    run 0 run "$t10" --units=si --format csv && head -n 1 "$work/out" | grep -q '^system,release_altitude_m' &&
+    ok "--format=csv and --units=si (getopt_long)" || bad "--opt=value"
+run 2 run "$t10" --format && has err "option '--format' needs a value" && ok "an option without its value" || bad "option without value"
+run 2 -x run "$t10" && has err "unknown option '-x'" && ok "an unknown short option" || bad "unknown short option"
 run 2 --units furlongs run "$t10" && has err "'furlongs' is not one of: imperial, si" && ok "bad --units" || bad "bad --units"
 
 # The CSV contract: exact column names, one row per case, altitude then speed.
@@ -152,7 +157,12 @@ if command -v gnuplot >/dev/null 2>&1; then
     run 0 plot "$root/conf/systems/t10-reserve.ini" -o "$work/chart.svg" && [ -s "$work/chart.svg" ] &&
         head -c 400 "$work/chart.svg" | grep -q "<svg" && tail -c 20 "$work/chart.svg" | grep -q "</svg>" &&
         grep -q "T-10 reserve parachute: opening and snatch forces" "$work/chart.svg" &&
-        grep -q "line strength Z P" "$work/chart.svg" && ok "plot SVG" || bad "plot SVG"
+        grep -q "line strength Z P' = 13200 lbf" "$work/chart.svg" &&
+        grep -q "Z P' / design factor 1.5" "$work/chart.svg" && ok "plot SVG" || bad "plot SVG"
+    # The strength line's value in its legend, in the other unit system too.
+    run 0 plot "$root/conf/systems/t10-reserve.ini" --units si -o "$work/chart_si.svg" &&
+        grep -q "line strength Z P' = 58717 N" "$work/chart_si.svg" && ok "plot in SI: the strength in N" ||
+        bad "plot SI strength"
     run 0 plot "$root/conf/systems/t10.ini" -o "$work/chart.png" && [ -s "$work/chart.png" ] &&
         [ "$(head -c 8 "$work/chart.png" | od -An -tx1 | tr -d ' \n')" = "89504e470d0a1a0a" ] &&
         ok "plot PNG" || bad "plot PNG"

@@ -130,6 +130,11 @@ echo PREVIOUS >log.txt
     ok "-o /dev/stdout >> log: appended, not replaced" || bad "-o /dev/stdout >> log: $(cat log.txt) $(cat err)"
 "$exe" check "$t10" -o /dev/fd/3 3>>log.txt 2>err
 [ $? -eq 0 ] && [ "$(wc -l <log.txt)" -eq 3 ] && ok "-o /dev/fd/3 3>>log: appended" || bad "-o /dev/fd/3: $(cat err)"
+"$exe" check "$t10" -o /dev/fd/x >out 2>err
+[ $? -eq 3 ] && [ ! -s out ] && grep -q "^chuteperf: '/dev/fd/x': cannot create a temporary file beside it" err &&
+    ok "-o /dev/fd/x: not a descriptor, not stdin" || bad "-o /dev/fd/x: $(cat err)"
+"$exe" check "$t10" -o /dev/fd/123456789012 >out 2>err
+[ $? -eq 3 ] && [ ! -s out ] && ok "-o /dev/fd/<too many digits>: refused" || bad "-o /dev/fd/long: $(cat err)"
 "$exe" check "$t10" -o /proc/self/fd/7 2>err
 [ $? -eq 3 ] && grep -q "'/proc/self/fd/7': descriptor 7 is not open" err && ok "-o a closed descriptor: exit 3" || bad "closed fd: $(cat err)"
 cp "$t10" own.ini

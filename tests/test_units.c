@@ -481,9 +481,21 @@ static void check_long_text(void)
           err);
 }
 
+/* Out of range: a dimension past the last has no name or symbol. */
+static void check_dimension_names(void)
+{
+    CHECK(strcmp(units_si_symbol(CHUTE_DIM_COUNT_), "?") == 0, "the symbol past the last");
+    CHECK(strcmp(units_dimension_name(CHUTE_DIM_COUNT_), "unknown") == 0, "the name past the last");
+    CHECK(strcmp(units_out_symbol(UNITS_IMPERIAL, CHUTE_DIM_COUNT_), "?") == 0,
+          "the output symbol past the last");
+    CHECK(strcmp(units_si_symbol(CHUTE_DIM_TIME), "s") == 0, "the last dimension's symbol");
+    CHECK(strcmp(units_dimension_name(CHUTE_DIM_TIME), "time") == 0, "the last dimension's name");
+}
+
 int main(void)
 {
     char err[512];
+    check_dimension_names();
     u = units_open(err, sizeof err);
     if (!u) {
         printf("FAIL units_open: %s\n", err);
