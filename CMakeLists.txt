@@ -37,6 +37,8 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(GSL REQUIRED IMPORTED_TARGET gsl)
 pkg_check_modules(INIH REQUIRED IMPORTED_TARGET inih)
 pkg_check_modules(UDUNITS REQUIRED IMPORTED_TARGET udunits)
+# The JSON output (host/report.c), streamed case by case.
+pkg_check_modules(JANSSON REQUIRED IMPORTED_TARGET jansson)
 
 # Warnings for everything the project builds.
 add_compile_options(-Wall -Wextra -Wshadow -Wstrict-prototypes -Wmissing-prototypes

@@ -5,6 +5,7 @@ add_library(chuteperf_core STATIC
   suggest.c text.c units.c)
 target_include_directories(chuteperf_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(chuteperf_core PUBLIC chuteperf PkgConfig::INIH PkgConfig::UDUNITS
+                      PkgConfig::JANSSON
                       ${CMAKE_DL_LIBS} m)
 target_compile_definitions(chuteperf_core PRIVATE
   CHUTEPERF_VERSION="${PROJECT_VERSION}"

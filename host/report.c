@@ -2,6 +2,7 @@
 
 #include "text.h"
 
+#include <jansson.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -139,29 +140,6 @@ static void csv_string(FILE *out, const char *s)
     }
     if (quote)
         fputc('"', out);
-}
-
-static void json_string(FILE *out, const char *s)
-{
-    fputc('"', out);
-    const unsigned char *p = (const unsigned char *)s;
-    size_t avail = strlen(s);
-    while (*p) {
-        size_t n = text_utf8_length(p, avail);
-        if (n == 0) {
-            fputs("\\ufffd", out); /* not UTF-8: the replacement character */
-            n = 1;
-        } else if (*p == '"' || *p == '\\') {
-            fprintf(out, "\\%c", *p);
-        } else if (text_is_control(text_utf8_code(p, n))) {
-            fprintf(out, "\\u%04lx", text_utf8_code(p, n)); /* C0, DEL and C1 */
-        } else {
-            fwrite(p, 1, n, out);
-        }
-        p += n;
-        avail -= n;
-    }
-    fputc('"', out);
 }
 
 void report_case_name(char *buf, size_t len, units_system us, const report_case *c)
@@ -456,40 +434,81 @@ static void table_end(report *r)
 
 /* ---- JSON ------------------------------------------------------------ */
 
-/* A number, or null where it is NaN (not computed). */
-static void json_number(FILE *out, double v)
+/* The document is written with jansson, streamed: the punctuation of the
+ * document and of each system by hand, every value (and each case, whole)
+ * by json_dumpf, so that memory holds one case at a time.  Numbers with
+ * 10 significant digits, as the CSV. */
+#define JSON_FLAGS (JSON_ENCODE_ANY | JSON_REAL_PRECISION(10))
+
+/* A text that may hold bytes that are not UTF-8 (a file name from the
+ * command line): jansson takes UTF-8 only, so those become U+FFFD. */
+static json_t *json_text(const char *s)
 {
-    if (isnan(v))
-        fputs("null", out);
+    json_t *j = json_string(s);
+    if (j)
+        return j;
+    size_t n = strlen(s);
+    char *clean = malloc(3 * n + 1);
+    if (!clean)
+        return json_null();
+    size_t o = 0;
+    const unsigned char *p = (const unsigned char *)s;
+    while (*p) {
+        size_t k = text_utf8_length(p, strlen((const char *)p));
+        if (k == 0) {
+            memcpy(clean + o, "\xEF\xBF\xBD", 3);
+            o += 3;
+            k = 1;
+        } else {
+            memcpy(clean + o, p, k);
+            o += k;
+        }
+        p += k;
+    }
+    clean[o] = '\0';
+    j = json_string(clean);
+    free(clean);
+    return j ? j : json_null();
+}
+
+static void json_put(FILE *out, json_t *value)
+{
+    if (value)
+        json_dumpf(value, out, JSON_FLAGS);
     else
-        fprintf(out, "%.10g", v);
+        fputs("null", out);
+    json_decref(value);
+}
+
+/* A number, or null where it is NaN (not computed). */
+static json_t *json_num(double v)
+{
+    return isnan(v) ? json_null() : json_real(v);
 }
 
 /* {"value": v, "unit": "u"}, or null where v is NaN (not computed). */
-static void json_quantity(FILE *out, double v, const char *unit)
+static json_t *json_qty(double v, const char *unit)
 {
-    if (isnan(v)) {
-        fputs("null", out);
-        return;
-    }
-    fprintf(out, "{\"value\": %.10g, \"unit\": ", v);
-    json_string(out, unit);
-    fputc('}', out);
+    if (isnan(v))
+        return json_null();
+    return json_pack("{s:f, s:s}", "value", v, "unit", unit);
 }
 
 static void json_begin(FILE *out, units_system us)
 {
-    fprintf(out, "{\n  \"program\": \"chuteperf\",\n  \"version\": ");
-    json_string(out, CHUTEPERF_VERSION);
-    fprintf(out, ",\n  \"method\": \"E. L. Haak, AFFDL-TR-66-103 (1966)\",\n"
-                 "  \"atmosphere\": \"US Standard Atmosphere 1976, density at geometric "
-                 "altitude\",\n  \"units\": {\"length\": ");
-    json_string(out, units_out_symbol(us, CHUTE_DIM_LENGTH));
-    fprintf(out, ", \"speed\": ");
-    json_string(out, units_out_symbol(us, CHUTE_DIM_SPEED));
-    fprintf(out, ", \"time\": \"s\", \"force\": ");
-    json_string(out, units_out_symbol(us, CHUTE_DIM_FORCE));
-    fprintf(out, ", \"parameters\": \"SI, as resolved\"},\n  \"systems\": [");
+    fputs("{\n  \"program\": \"chuteperf\",\n  \"version\": ", out);
+    json_put(out, json_string(CHUTEPERF_VERSION));
+    fputs(",\n  \"method\": ", out);
+    json_put(out, json_string("E. L. Haak, AFFDL-TR-66-103 (1966)"));
+    fputs(",\n  \"atmosphere\": ", out);
+    json_put(out, json_string("US Standard Atmosphere 1976, density at geometric altitude"));
+    fputs(",\n  \"units\": ", out);
+    json_put(out, json_pack("{s:s, s:s, s:s, s:s, s:s}", "length",
+                            units_out_symbol(us, CHUTE_DIM_LENGTH), "speed",
+                            units_out_symbol(us, CHUTE_DIM_SPEED), "time", "s", "force",
+                            units_out_symbol(us, CHUTE_DIM_FORCE), "parameters",
+                            "SI, as resolved"));
+    fputs(",\n  \"systems\": [", out);
 }
 
 static void json_end(FILE *out)
@@ -497,54 +516,51 @@ static void json_end(FILE *out)
     fputs("\n  ]\n}\n", out);
 }
 
-/* One parameter table's values, read from base through its offsets, in SI. */
-static void json_params(FILE *out, const chute_param *t, const void *base)
+/* One parameter table's values, read from base through its offsets, in SI
+ * (a LIST field in the layout of the plugin's minor). */
+static json_t *json_params(const chute_param *t, const void *base, int minor)
 {
-    fputc('{', out);
+    json_t *o = json_object();
     for (const chute_param *p = t; p->key; p++) {
         const char *field = (const char *)base + p->offset;
-        fprintf(out, "%s", p == t ? "" : ", ");
-        json_string(out, p->key);
-        fputs(": ", out);
         const char *unit = p->dim == CHUTE_DIM_NONE ? "" : units_si_symbol(p->dim);
+        json_t *v;
         switch (p->kind) {
         case CHUTE_PARAM_REAL:
-            json_quantity(out, *(const double *)field, unit);
+            v = json_qty(*(const double *)field, unit);
             break;
         case CHUTE_PARAM_INT:
-            fprintf(out, "%d", *(const int *)field);
+            v = json_integer(*(const int *)field);
             break;
         case CHUTE_PARAM_ENUM:
-            json_string(out, p->choices[*(const int *)field]);
+            v = json_string(p->choices[*(const int *)field]);
             break;
         case CHUTE_PARAM_BOOL:
-            fputs(*(const int *)field ? "true" : "false", out);
+            v = json_boolean(*(const int *)field);
             break;
         case CHUTE_PARAM_LIST: {
             const chute_list *l = (const chute_list *)field;
-            fputs("{\"value\": [", out);
+            const double *values = minor ? l->v : ((const chute_list_1_0 *)field)->v;
+            json_t *a = json_array();
             for (int i = 0; i < l->n; i++)
-                fprintf(out, "%s%.10g", i ? ", " : "", l->v[i]);
-            fputs("], \"unit\": ", out);
-            json_string(out, unit);
-            fputc('}', out);
+                json_array_append_new(a, json_real(values[i]));
+            v = json_pack("{s:o, s:s}", "value", a, "unit", unit);
             break;
         }
         default:
-            fputs("null", out);
+            v = json_null();
         }
+        json_object_set_new(o, p->key, v);
     }
-    fputc('}', out);
+    return o;
 }
 
-static void json_list(FILE *out, const double *v, size_t n, double factor, const char *unit)
+static json_t *json_list(const double *v, size_t n, const char *unit)
 {
-    fputs("{\"value\": [", out);
+    json_t *a = json_array();
     for (size_t i = 0; i < n; i++)
-        fprintf(out, "%s%.10g", i ? ", " : "", v[i] * factor);
-    fputs("], \"unit\": ", out);
-    json_string(out, unit);
-    fputc('}', out);
+        json_array_append_new(a, json_real(v[i]));
+    return json_pack("{s:o, s:s}", "value", a, "unit", unit);
 }
 
 static double have(const chute_state *st, unsigned bit, double v)
@@ -554,44 +570,44 @@ static double have(const chute_state *st, unsigned bit, double v)
 
 static void json_system_begin(FILE *out, const config_system *cs, int first)
 {
-    fprintf(out, "%s\n    {\n      \"name\": ", first ? "" : ",");
-    json_string(out, cs->name);
+    fputs(first ? "\n    {\n      \"name\": " : ",\n    {\n      \"name\": ", out);
+    json_put(out, json_text(cs->name));
     fputs(",\n      \"file\": ", out);
-    json_string(out, cs->path);
-    fputs(",\n      \"chain\": [", out);
+    json_put(out, json_text(cs->path));
+    json_t *stages = json_array();
+    for (size_t i = 0; i < cs->n_stages; i++)
+        json_array_append_new(stages, json_string(cs->stages[i].id));
+    fputs(",\n      \"chain\": ", out);
+    json_put(out, stages);
+    fputs(",\n      \"conditions\": ", out);
+    json_put(out, json_pack("{s:o, s:o, s:o, s:s}", "release_altitudes",
+                            json_list(cs->release_altitudes_m, cs->n_altitudes, "m"),
+                            "height_above_ground", json_qty(cs->height_above_ground_m, "m"),
+                            "speeds", json_list(cs->speeds_ms, cs->n_speeds, "m/s"), "combine",
+                            cs->paired ? "paired" : "cross"));
+    json_t *params = json_object();
+    if (!isnan(cs->system.load_mass_kg))
+        json_object_set_new(params, "load", json_params(config_host_table("load"), &cs->system, 1));
+    json_object_set_new(params, "canopy", json_params(config_host_table("canopy"), &cs->system, 1));
+    json_object_set_new(params, "lines", json_params(config_host_table("lines"), &cs->system, 1));
+    if (!isnan(cs->design_factor)) {
+        json_t *strength = json_params(config_host_table("strength"), cs, 1);
+        for (size_t i = 0; i < cs->n_members; i++) {
+            char key[96];
+            snprintf(key, sizeof key, "%s_strength", cs->members[i].name);
+            json_object_set_new(strength, key, json_qty(cs->members[i].strength_n, "N"));
+        }
+        json_object_set_new(params, "strength", strength);
+    }
     for (size_t i = 0; i < cs->n_stages; i++) {
-        fputs(i ? ", " : "", out);
-        json_string(out, cs->stages[i].id);
+        const chute_plugin *p = cs->stages[i].plugin;
+        if (p->params[0].key)
+            json_object_set_new(params, cs->stages[i].id,
+                                json_params(p->params, cs->stages[i].config, p->hdr.minor));
     }
-    fputs("],\n      \"conditions\": {\"release_altitudes\": ", out);
-    json_list(out, cs->release_altitudes_m, cs->n_altitudes, 1.0, "m");
-    fputs(", \"height_above_ground\": ", out);
-    json_quantity(out, cs->height_above_ground_m, "m");
-    fputs(", \"speeds\": ", out);
-    json_list(out, cs->speeds_ms, cs->n_speeds, 1.0, "m/s");
-    fprintf(out, ", \"combine\": \"%s\"},\n      \"parameters\": {", cs->paired ? "paired" : "cross");
-    static const char *const host[] = {"load", "canopy", "lines", "strength"};
-    int any = 0;
-    for (size_t i = 0; i < 4; i++) {
-        if (i == 0 && isnan(cs->system.load_mass_kg))
-            continue; /* no [load] */
-        if (i == 3 && isnan(cs->design_factor))
-            continue; /* no [strength] */
-        fprintf(out, "%s\n        ", any++ ? "," : "");
-        json_string(out, host[i]);
-        fputs(": ", out);
-        json_params(out, config_host_table(host[i]),
-                    i == 3 ? (const void *)cs : (const void *)&cs->system);
-    }
-    for (size_t i = 0; i < cs->n_stages; i++) {
-        if (!cs->stages[i].plugin->params[0].key)
-            continue;
-        fprintf(out, "%s\n        ", any++ ? "," : "");
-        json_string(out, cs->stages[i].id);
-        fputs(": ", out);
-        json_params(out, cs->stages[i].plugin->params, cs->stages[i].config);
-    }
-    fputs("\n      },\n      \"cases\": [", out);
+    fputs(",\n      \"parameters\": ", out);
+    json_put(out, params);
+    fputs(",\n      \"cases\": [", out);
 }
 
 static void json_case(FILE *out, units_system us, const report_case *c, int first)
@@ -604,89 +620,68 @@ static void json_case(FILE *out, units_system us, const report_case *c, int firs
     const char *uf = units_out_symbol(us, CHUTE_DIM_FORCE);
     const chute_state *st = &c->st;
     int ok = c->status == CHUTE_OK;
-    fprintf(out, "%s\n        {\"release_altitude\": ", first ? "" : ",");
-    json_quantity(out, c->release_altitude_m * fl, ul);
-    fputs(", \"landing_altitude\": ", out);
-    json_quantity(out, c->landing_altitude_m * fl, ul);
-    fputs(", \"v0\": ", out);
-    json_quantity(out, c->v0_ms * fv, uv);
-    fprintf(out, ",\n         \"status\": \"%s\", \"error\": ", ok ? "ok" : "failed");
-    if (ok)
-        fputs("null", out);
-    else
-        json_string(out, c->error);
-    fputs(",\n         \"results\": {", out);
+    json_t *results = json_object();
     for (int k = 0; k < CHUTE_RESULT_COUNT; k++) {
         const builtin_result *b = builtin(k);
-        fprintf(out, "%s\"%s\": ", k ? ", " : "", b->name);
-        json_quantity(out, have(st, b->bit, builtin_value(st, b) * units_out_factor(us, b->dim)),
-                      units_out_symbol(us, b->dim));
+        json_object_set_new(results, b->name,
+                            json_qty(have(st, b->bit,
+                                          builtin_value(st, b) * units_out_factor(us, b->dim)),
+                                     units_out_symbol(us, b->dim)));
     }
-    fputs(", \"x\": ", out);
-    json_quantity(out, have(st, CHUTE_HAVE_F_O, st->x_factor), "");
+    json_object_set_new(results, "x", json_qty(have(st, CHUTE_HAVE_F_O, st->x_factor), ""));
     uint64_t dh = 0;
     const double *values = c->ch ? chain_declared_values(c->ch, &dh) : NULL;
     for (size_t k = 0; c->ch && k < chain_declared_count(c->ch); k++) {
         const chain_declared *d = chain_declared_at(c->ch, k);
-        fputs(", ", out);
-        json_string(out, d->name);
-        fputs(": ", out);
-        json_quantity(out, ok && ((dh >> k) & 1) ? values[k] * units_out_factor(us, d->dim) : NAN,
-                      units_out_symbol(us, d->dim));
+        json_object_set_new(results, d->name,
+                            json_qty(ok && ((dh >> k) & 1) ? values[k] * units_out_factor(us, d->dim)
+                                                          : NAN,
+                                     units_out_symbol(us, d->dim)));
     }
-    fputs("},\n         \"margins\": ", out);
     const margin_result *m = &c->margin;
+    json_t *margins;
     if (!ok || !m->computed) {
-        fputs("null", out);
+        margins = json_null();
     } else {
-        fprintf(out, "{\"design_factor\": %.10g, \"line_strength\": ", m->design_factor);
-        json_quantity(out, m->strength_n[MARGIN_LINES] * ff, uf);
+        margins = json_pack("{s:f, s:o}", "design_factor", m->design_factor, "line_strength",
+                            json_qty(m->strength_n[MARGIN_LINES] * ff, uf));
         static const char *const members[MARGIN_MEMBERS] = {"lines", "risers",
                                                             "extraction_line"};
-        for (int k = 0; k < MARGIN_MEMBERS; k++) {
-            if (isnan(m->strength_n[k]))
-                continue;
-            fprintf(out, ", \"%s\": {\"strength\": ", members[k]);
-            json_quantity(out, m->strength_n[k] * ff, uf);
-            fputs(", \"f_s\": ", out);
-            json_number(out, m->on_f_s[k]);
-            fputs(", \"f_o\": ", out);
-            json_number(out, m->on_f_o[k]);
-            fputc('}', out);
-        }
+        for (int k = 0; k < MARGIN_MEMBERS; k++)
+            if (!isnan(m->strength_n[k]))
+                json_object_set_new(margins, members[k],
+                                    json_pack("{s:o, s:o, s:o}", "strength",
+                                              json_qty(m->strength_n[k] * ff, uf), "f_s",
+                                              json_num(m->on_f_s[k]), "f_o",
+                                              json_num(m->on_f_o[k])));
         for (size_t k = 0; c->ch && k < chain_declared_count(c->ch); k++) {
             const chain_declared *d = chain_declared_at(c->ch, k);
-            if (!d->member)
-                continue;
-            fputs(", ", out);
-            json_string(out, d->name);
-            fputs(": {\"strength\": ", out);
-            json_quantity(out, m->declared_strength_n[k] * ff, uf);
-            fputs(", \"margin\": ", out);
-            json_number(out, m->on_declared[k]);
-            fputc('}', out);
+            if (d->member)
+                json_object_set_new(margins, d->name,
+                                    json_pack("{s:o, s:o}", "strength",
+                                              json_qty(m->declared_strength_n[k] * ff, uf),
+                                              "margin", json_num(m->on_declared[k])));
         }
-        fprintf(out, ", \"negative\": %s}", m->negative ? "true" : "false");
+        json_object_set_new(margins, "negative", json_boolean(m->negative));
     }
-    fputs(",\n         \"events\": [", out);
+    json_t *events = json_array();
     size_t n_events = 0;
-    const chute_event *events = c->ch ? chain_events(c->ch, &n_events) : NULL;
-    for (size_t e = 0; e < n_events; e++) {
-        const chute_event *ev = &events[e];
-        fputs(e ? ", " : "", out);
-        fputs("{\"what\": ", out);
-        json_string(out, ev->what);
-        fputs(", \"t\": ", out);
-        json_quantity(out, ev->t_s, "s");
-        fputs(", \"v_load\": ", out);
-        json_quantity(out, ev->v_load_ms * fv, uv);
-        fputs(", \"v_canopy\": ", out);
-        json_quantity(out, ev->v_canopy_ms * fv, uv);
-        fputs(", \"force\": ", out);
-        json_quantity(out, ev->force_n * ff, uf);
-        fputc('}', out);
-    }
-    fputs("]}", out);
+    const chute_event *ev = c->ch ? chain_events(c->ch, &n_events) : NULL;
+    for (size_t e = 0; e < n_events; e++)
+        json_array_append_new(events,
+                              json_pack("{s:o, s:o, s:o, s:o, s:o}", "what", json_text(ev[e].what),
+                                        "t", json_qty(ev[e].t_s, "s"), "v_load",
+                                        json_qty(ev[e].v_load_ms * fv, uv), "v_canopy",
+                                        json_qty(ev[e].v_canopy_ms * fv, uv), "force",
+                                        json_qty(ev[e].force_n * ff, uf)));
+    json_t *one = json_pack("{s:o, s:o, s:o, s:s, s:o, s:o, s:o, s:o}", "release_altitude",
+                            json_qty(c->release_altitude_m * fl, ul), "landing_altitude",
+                            json_qty(c->landing_altitude_m * fl, ul), "v0",
+                            json_qty(c->v0_ms * fv, uv), "status", ok ? "ok" : "failed",
+                            "error", ok ? json_null() : json_text(c->error), "results", results,
+                            "margins", margins, "events", events);
+    fputs(first ? "\n        " : ",\n        ", out);
+    json_put(out, one);
 }
 
 static void json_system_end(FILE *out)

@@ -251,7 +251,6 @@ if(VALGRIND AND NOT CHUTEPERF_SANITIZE)
 endif()
 
 # The JSON output against the CSV of the same runs (jansson parses it).
-pkg_check_modules(JANSSON REQUIRED IMPORTED_TARGET jansson)
 add_executable(test_json test_json.c)
 target_link_libraries(test_json PRIVATE PkgConfig::JANSSON m)
 file(GLOB SHIPPED_SYSTEMS "${PROJECT_SOURCE_DIR}/conf/systems/*.ini")
@@ -318,6 +317,7 @@ add_library(chuteperf_core_future STATIC ${CORE_SOURCES})
 target_include_directories(chuteperf_core_future BEFORE PUBLIC
                            "${CMAKE_CURRENT_BINARY_DIR}/future" "${PROJECT_SOURCE_DIR}/host")
 target_link_libraries(chuteperf_core_future PUBLIC chuteperf PkgConfig::INIH PkgConfig::UDUNITS
+                      PkgConfig::JANSSON
                       ${CMAKE_DL_LIBS} m)
 get_target_property(CORE_DEFS chuteperf_core COMPILE_DEFINITIONS)
 target_compile_definitions(chuteperf_core_future PRIVATE ${CORE_DEFS})

@@ -52,7 +52,7 @@ run run "$work/cell.ini" && grep -q 'F_drogue lbf' "$work/out" && grep -q 'MS ot
     ok "table: the declared column, its margin, the warning" || bad "table declared"
 run run "$work/cell.ini" --format json &&
     grep -q '"f_drogue": {"value": [0-9.e+]*, "unit": "lbf"}' "$work/out" &&
-    grep -q '"f_drogue": {"strength": {"value": 1000, "unit": "lbf"}, "margin": ' "$work/out" &&
+    grep -q '"f_drogue": {"strength": {"value": 1000.0, "unit": "lbf"}, "margin": ' "$work/out" &&
     grep -q '"fill_share": {"value": [0-9.e+]*, "unit": ""}' "$work/out" &&
     grep -q '"weight_count": null' "$work/out" &&
     ok "JSON: declared results and the load's margin" || bad "JSON declared"
