@@ -7,7 +7,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define KNOT_MS (1852.0 / 3600.0)
 
 #ifndef CHUTEPERF_VERSION
 #define CHUTEPERF_VERSION "0.0.0"
@@ -147,8 +146,9 @@ void report_case_name(char *buf, size_t len, units_system us, const report_case 
     if (us == UNITS_SI)
         snprintf(buf, len, "%g m, %g m/s", c->release_altitude_m, c->v0_ms);
     else
-        snprintf(buf, len, "%.0f ft, %.4g kt", c->release_altitude_m / 0.3048,
-                 c->v0_ms / KNOT_MS);
+        snprintf(buf, len, "%.0f ft, %.4g kt",
+                 c->release_altitude_m * units_out_factor(UNITS_IMPERIAL, CHUTE_DIM_LENGTH),
+                 c->v0_ms * units_knots_per_ms());
 }
 
 /* ---- Margin warnings ------------------------------------------------- */
@@ -347,7 +347,7 @@ static void table_row(report *r, const report_case *c)
     units_system us = r->us;
     double fl = units_out_factor(us, CHUTE_DIM_LENGTH);
     const char *u0 = us == UNITS_SI ? "m/s" : "kt";
-    double f0 = us == UNITS_SI ? 1.0 : 1.0 / KNOT_MS;
+    double f0 = us == UNITS_SI ? 1.0 : units_knots_per_ms();
     const chute_state *st = &c->st;
     if (r->n_cases == 0 || c->release_altitude_m != r->last_alt) {
         r->last_alt = c->release_altitude_m;
@@ -925,7 +925,7 @@ void report_gnuplot_forces(FILE *out, int png, units_system us, const config_sys
     double ff = units_out_factor(us, CHUTE_DIM_FORCE);
     const char *ul = units_out_symbol(us, CHUTE_DIM_LENGTH);
     const char *uf = units_out_symbol(us, CHUTE_DIM_FORCE);
-    double f0 = us == UNITS_SI ? 1.0 : 1.0 / KNOT_MS;
+    double f0 = us == UNITS_SI ? 1.0 : units_knots_per_ms();
     const char *u0 = us == UNITS_SI ? "m/s" : "kt";
     gp_terminal(out, png);
     char text[160];

@@ -82,6 +82,8 @@ const char *units_common(chute_dimension dim)
     return (unsigned)dim < CHUTE_DIM_COUNT_ ? dim_common[dim] : "";
 }
 
+static int output_factors(units *u);
+
 units *units_open(char *err, size_t errlen)
 {
     /* udunits2 prints to stderr by default; its statuses are checked instead. */
@@ -114,6 +116,11 @@ units *units_open(char *err, size_t errlen)
             units_close(u);
             return NULL;
         }
+    }
+    if (output_factors(u) != 0) {
+        snprintf(err, errlen, "udunits2 cannot convert into the output units (ft, lb, lbf, kt)");
+        units_close(u);
+        return NULL;
     }
     return u;
 }
@@ -912,29 +919,47 @@ int units_parse_quantity(units *u, const char *text, chute_dimension dim,
 
 /* ---- Output ------------------------------------------------------------------ */
 
-/* Exact definitions: 1 ft = 0.3048 m, 1 lbf = 4.4482216152605 N. */
-#define FT 0.3048
-#define LBF 4.4482216152605
-#define LB 0.45359237
+/* The output units' factors, from udunits2's own definitions (a foot of
+ * 0.3048 m, a pound-force of 4.4482216152605 N, a knot of 1852/3600 m/s),
+ * worked out once when the unit database is read (units_open): the report
+ * holds no conversion constants of its own. */
+static const char *const imperial_out[CHUTE_DIM_COUNT_] = {"1", "ft", "ft^2", "lb", "lbf", "ft/s",
+                                                           "s"};
+static double imperial_factor[CHUTE_DIM_COUNT_] = {NAN, NAN, NAN, NAN, NAN, NAN, NAN};
+static double knot_factor = NAN;
+
+/* The factor from SI into `to`: how many `to` one SI unit of dim is. */
+static double si_into(units *u, chute_dimension dim, const char *to)
+{
+    ut_unit *target = ut_parse(u->sys, to, UT_ASCII);
+    cv_converter *cv = target ? ut_get_converter(u->si[dim], target) : NULL;
+    double f = cv ? cv_convert_double(cv, 1.0) : NAN;
+    cv_free(cv);
+    ut_free(target);
+    return f;
+}
+
+static int output_factors(units *u)
+{
+    for (int d = 0; d < CHUTE_DIM_COUNT_; d++) {
+        imperial_factor[d] = si_into(u, (chute_dimension)d, imperial_out[d]);
+        if (!(imperial_factor[d] > 0))
+            return -1;
+    }
+    knot_factor = si_into(u, CHUTE_DIM_SPEED, "knot");
+    return knot_factor > 0 ? 0 : -1;
+}
 
 double units_out_factor(units_system sys, chute_dimension dim)
 {
     if (sys == UNITS_SI)
         return 1.0;
-    switch (dim) {
-    case CHUTE_DIM_LENGTH:
-        return 1.0 / FT;
-    case CHUTE_DIM_AREA:
-        return 1.0 / (FT * FT);
-    case CHUTE_DIM_MASS:
-        return 1.0 / LB;
-    case CHUTE_DIM_FORCE:
-        return 1.0 / LBF;
-    case CHUTE_DIM_SPEED:
-        return 1.0 / FT;
-    default:
-        return 1.0;
-    }
+    return (unsigned)dim < CHUTE_DIM_COUNT_ ? imperial_factor[dim] : NAN;
+}
+
+double units_knots_per_ms(void)
+{
+    return knot_factor;
 }
 
 const char *units_out_symbol(units_system sys, chute_dimension dim)

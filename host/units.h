@@ -49,10 +49,15 @@ const char *units_si_symbol(chute_dimension dim);
 /* Output systems. */
 typedef enum units_system { UNITS_IMPERIAL = 0, UNITS_SI = 1 } units_system;
 
-/* Factor that turns an SI value of `dim` into the output system's unit, and
- * that unit's symbol ("ft", "ft/s", "lbf", ...).  Speeds and lengths in the
+/* Factor that turns an SI value of `dim` into the output system's unit (from
+ * udunits2's definitions, once units_open has read them), and that unit's
+ * symbol ("ft", "ft/s", "lbf", ...).  Speeds and lengths in the
  * imperial system are ft and ft/s, forces lbf, as in the report's tables. */
 double units_out_factor(units_system sys, chute_dimension dim);
+
+/* Knots in one m/s (the table's V_o), from udunits2 as the factors above.
+ * Both are worked out by units_open: NaN before it. */
+double units_knots_per_ms(void);
 const char *units_out_symbol(units_system sys, chute_dimension dim);
 
 #endif

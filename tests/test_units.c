@@ -501,6 +501,17 @@ int main(void)
         printf("FAIL units_open: %s\n", err);
         return 1;
     }
+    /* The output factors come from udunits2, and are the exact definitions. */
+    CHECK_REL(units_out_factor(UNITS_IMPERIAL, CHUTE_DIM_LENGTH), 1 / 0.3048, 1e-15, "m in ft");
+    CHECK_REL(units_out_factor(UNITS_IMPERIAL, CHUTE_DIM_AREA), 1 / (0.3048 * 0.3048), 1e-15,
+              "m^2 in ft^2");
+    CHECK_REL(units_out_factor(UNITS_IMPERIAL, CHUTE_DIM_MASS), 1 / 0.45359237, 1e-15, "kg in lb");
+    CHECK_REL(units_out_factor(UNITS_IMPERIAL, CHUTE_DIM_FORCE), 1 / 4.4482216152605, 1e-15,
+              "N in lbf");
+    CHECK_REL(units_out_factor(UNITS_IMPERIAL, CHUTE_DIM_SPEED), 1 / 0.3048, 1e-15, "m/s in ft/s");
+    CHECK(units_out_factor(UNITS_IMPERIAL, CHUTE_DIM_TIME) == 1.0, "s in s");
+    CHECK(units_out_factor(UNITS_SI, CHUTE_DIM_FORCE) == 1.0, "SI is SI");
+    CHECK_REL(units_knots_per_ms(), 3600.0 / 1852.0, 1e-15, "m/s in kt");
     check_accepted();
     check_refused();
     check_no_arithmetic();
