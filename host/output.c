@@ -222,9 +222,17 @@ static int own_descriptor(const char *path)
     const char *n = strncmp(path, "/dev/fd/", 8) == 0          ? path + 8
                     : strncmp(path, "/proc/self/fd/", 14) == 0 ? path + 14
                                                                : NULL;
-    if (!n || !*n || strspn(n, "0123456789") != strlen(n) || strlen(n) > 9)
+    if (!n || !*n)
         return -1;
-    return atoi(n);
+    long fd = 0;
+    for (; *n; n++) {
+        if (*n < '0' || *n > '9')
+            return -1;
+        fd = fd * 10 + (*n - '0');
+        if (fd > INT_MAX) /* no such descriptor: a path */
+            return -1;
+    }
+    return (int)fd;
 }
 
 /* 1 if st is the regular file of one of the inputs. */

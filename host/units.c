@@ -300,22 +300,6 @@ static int parse_leading_number(value *val, double *value_out, const char **rest
     return 0;
 }
 
-int units_parse_number(const char *text, double *out, char *err, size_t errlen)
-{
-    value v;
-    value_init(&v, text, err, errlen);
-    const char *rest;
-    if (check_comment(&v) != 0 || parse_leading_number(&v, out, &rest) != 0)
-        return -1;
-    if (*rest) {
-        char r[64];
-        snprintf(err, errlen, "'%s' is not a number (unexpected '%s')", v.q,
-                 excerpt(r, sizeof r, rest, strlen(rest)));
-        return -1;
-    }
-    return 0;
-}
-
 int units_parse_count(const char *text, double *out, char *err, size_t errlen)
 {
     value v;

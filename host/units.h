@@ -30,9 +30,6 @@ void units_close(units *u);
 int units_parse_quantity(units *u, const char *text, chute_dimension dim,
                          double *si, char *err, size_t errlen);
 
-/* Parse a plain number (no unit) with the same strict grammar. */
-int units_parse_number(const char *text, double *value, char *err, size_t errlen);
-
 /* Parse a count (CHUTE_PARAM_INT): a plain whole number, with no unit and no
  * percentage ("3000 %" is refused).  The range is the caller's to check.
  * On error err gets "'30.5' is not a whole number" and the like. */

@@ -282,5 +282,12 @@ expect host_key_early ":9: [load] unknown key 'k0'"
 { cat "$base"; awk 'BEGIN { v = "x"; for (i = 0; i < 12; i++) v = v v; for (i = 0; i < 5000; i++) printf "k%d = %s\n", i, substr(v, 1, 4000) }'; } >"$work/text_bound.ini"
 expect text_bound ":4201: the keys and values up to here exceed 16 MiB: not a system file"
 
+# A refusal in another method's create, about a key of [load]: the message
+# names that key and points at the line that asked for the computation.
+sed -e 's/^drag_area = .*/drag_area = 0 ft^2/' -e 's/^terminal_velocity = .*/terminal_velocity = computed/' \
+    "$root/conf/systems/halo.ini" >"$work/free_fall_no_drag.ini"
+n=$(grep -n '^terminal_velocity' "$work/free_fall_no_drag.ini" | cut -d: -f1)
+expect free_fall_no_drag ":$n: [free_fall] 'terminal_velocity': stage 'free_fall' refused the system: a computed terminal velocity needs a positive [load] 'drag_area' (it is 0)"
+
 echo "bad_input: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]

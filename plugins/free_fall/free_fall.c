@@ -41,15 +41,15 @@ typedef struct free_fall {
 static int ff_create(const chute_host *host, const chute_system *sys, const void *config,
                      void **self, char *err, size_t errlen)
 {
-    (void)host;
     const free_fall_config *c = config;
     if (isnan(sys->load_mass_kg)) {
         snprintf(err, errlen, "a free fall needs the load: the file has no [load]");
         return CHUTE_ERR_INPUT;
     }
     if (c->terminal_velocity == VT_COMPUTED && !(sys->load_drag_area_m2 > 0.0)) {
-        snprintf(err, errlen, "[load] 'drag_area': a computed terminal velocity needs a "
-                              "positive drag area");
+        host->refuse_key(host->ctx, "terminal_velocity");
+        snprintf(err, errlen, "a computed terminal velocity needs a positive [load] "
+                              "'drag_area' (it is 0)");
         return CHUTE_ERR_INPUT;
     }
     free_fall *s = calloc(1, sizeof *s);
