@@ -73,8 +73,9 @@ add_subdirectory(plugins)
 
 install(FILES README.md LICENSE DESTINATION ${CMAKE_INSTALL_DOCDIR})
 # The man page, also beside the program in the build tree (man ./build/chuteperf.1).
-configure_file(docs/chuteperf.1 ${CMAKE_BINARY_DIR}/chuteperf.1 COPYONLY)
-install(FILES docs/chuteperf.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+# Its version is the project's (@PROJECT_VERSION@ in docs/chuteperf.1.in).
+configure_file(docs/chuteperf.1.in ${CMAKE_BINARY_DIR}/chuteperf.1 @ONLY)
+install(FILES ${CMAKE_BINARY_DIR}/chuteperf.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
 install(DIRECTORY conf/ DESTINATION ${CMAKE_INSTALL_DATADIR}/chuteperf/conf)
 
 include(CTest)

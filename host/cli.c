@@ -922,7 +922,24 @@ int cli_main(int argc, char **argv)
                 char shown[3] = {'-', (char)optopt, '\0'};
                 rc = usage_error("unknown option '%s'", shown);
             } else {
-                rc = usage_error("unknown option '%s'", argv[optind - 1]);
+                /* A prefix of several long options: name them. */
+                const char *arg = argv[optind - 1];
+                size_t len = strncmp(arg, "--", 2) == 0 ? strcspn(arg + 2, "=") : 0;
+                char which[256] = "";
+                int n = 0;
+                for (int i = 0; len && longopts[i].name; i++)
+                    if (strncmp(longopts[i].name, arg + 2, len) == 0) {
+                        size_t w = strlen(which);
+                        snprintf(which + w, sizeof which - w, "%s--%s", n++ ? ", " : "",
+                                 longopts[i].name);
+                    }
+                if (n > 1) {
+                    char msg[384];
+                    snprintf(msg, sizeof msg, "ambiguous option '%.*s': %s?", (int)len + 2, arg,
+                             which);
+                    rc = usage_error("%s", msg);
+                } else
+                    rc = usage_error("unknown option '%s'", arg);
             }
             goto out;
         }

@@ -3,8 +3,9 @@
 #  1. throughput of the per-case path: every shipped system over a sweep of
 #     64 release altitudes x 64 launch speeds (4,096 cases each), CSV to
 #     /dev/null, cases per second (start-up included) and peak memory;
-#  2. streamed output: peak memory of a JSON run of 131,072 cases (32 files
-#     of 4,096) and of 200 files, which must not grow with the cases;
+#  2. streamed output: peak memory of JSON runs of 100,000 cases in one file
+#     (under 32 MB), of 131,072 (32 files of 4,096) and of 200 files, which
+#     must not grow with the cases;
 #  3. linear parsing: the time to refuse a file of 80,000 keys and one of
 #     80,000 sections.
 set -eu
@@ -47,6 +48,9 @@ files32=$(i=0; while [ $i -lt 32 ]; do printf '%s ' "$one"; i=$((i + 1)); done)
 files200=$(i=0; while [ $i -lt 200 ]; do printf '%s ' "$one"; i=$((i + 1)); done)
 # shellcheck disable=SC2086
 measure "JSON, 1 file x 4,096 cases" "$exe" run $one --altitudes "$alts" --speeds "$speeds" --format json
+alts100=$(i=0; while [ $i -lt 100 ]; do printf '%s%d ft' "${sep:-}" $((1000 + 300 * i)); sep=', '; i=$((i + 1)); done)
+speeds1000=$(i=0; while [ $i -lt 1000 ]; do printf '%s%d.%d kt' "${sep:-}" $((50 + i / 10)) $((i % 10)); sep=', '; i=$((i + 1)); done)
+measure "JSON, 1 file x 100,000 cases (100 x 1,000)" "$exe" run $one --altitudes "$alts100" --speeds "$speeds1000" --format json
 # shellcheck disable=SC2086
 measure "JSON, 32 files x 4,096 cases (131,072)" "$exe" run $files32 --altitudes "$alts" --speeds "$speeds" --format json
 # shellcheck disable=SC2086

@@ -282,6 +282,10 @@ foreach(name load_cell load_cell_twin)
   set_target_properties(abi_${name} PROPERTIES OUTPUT_NAME ${name})
 endforeach()
 target_compile_definitions(abi_load_cell_twin PRIVATE TWIN)
+# ABI 1.1 is released: load_cell is built against its verbatim headers.
+foreach(t abi_load_cell abi_load_cell_twin)
+  target_include_directories(${t} BEFORE PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/abi/1.1)
+endforeach()
 foreach(t abi_1_0 abi_load_cell abi_load_cell_twin)
   target_link_libraries(${t} PRIVATE chuteperf)
   set_target_properties(${t} PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY "${ABI_PLUGIN_DIR}"
@@ -289,15 +293,18 @@ foreach(t abi_1_0 abi_load_cell abi_load_cell_twin)
 endforeach()
 set_target_properties(abi_1_0 PROPERTIES OUTPUT_NAME abi_1_0)
 
-# The layout of ABI 1.0, field by field, against today's; libchuteperf's 1.0
-# symbols.
-add_library(abi_layout_1_0 OBJECT abi/layout_1_0.c)
-target_include_directories(abi_layout_1_0 BEFORE PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/abi/1.0
-                           ${CMAKE_CURRENT_SOURCE_DIR}/abi)
-add_executable(test_abi test_abi.c $<TARGET_OBJECTS:abi_layout_1_0>)
+# The layout of each released ABI, field by field, against today's; the
+# symbols libchuteperf exported in each release.
+foreach(minor 0 1)
+  add_library(abi_layout_1_${minor} OBJECT abi/layout_1_${minor}.c)
+  target_include_directories(abi_layout_1_${minor} BEFORE PRIVATE
+                             ${CMAKE_CURRENT_SOURCE_DIR}/abi/1.${minor} ${CMAKE_CURRENT_SOURCE_DIR}/abi)
+endforeach()
+add_executable(test_abi test_abi.c $<TARGET_OBJECTS:abi_layout_1_0> $<TARGET_OBJECTS:abi_layout_1_1>)
 target_include_directories(test_abi PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(test_abi PRIVATE chuteperf ${CMAKE_DL_LIBS})
-add_test(NAME abi_layout COMMAND test_abi ${CMAKE_CURRENT_SOURCE_DIR}/abi/1.0/libchuteperf.symbols)
+add_test(NAME abi_layout COMMAND test_abi ${CMAKE_CURRENT_SOURCE_DIR}/abi/1.0/libchuteperf.symbols
+         ${CMAKE_CURRENT_SOURCE_DIR}/abi/1.1/libchuteperf.symbols)
 
 # A host of a later minor: today's header with one more callback appended to
 # chute_plugin and the minor raised, the host's sources built against it.

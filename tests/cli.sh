@@ -39,6 +39,10 @@ run 0 --format=csv run "$t10" && head -n 1 "$work/out" | grep -q '^system,releas
     ok "--format=csv and --units=si (getopt_long)" || bad "--opt=value"
 run 2 run "$t10" --format && has err "option '--format' needs a value" && ok "an option without its value" || bad "option without value"
 run 2 -x run "$t10" && has err "unknown option '-x'" && ok "an unknown short option" || bad "unknown short option"
+run 2 run "$t10" --sp=60kt && has err "ambiguous option '--sp': --speeds, --speed?" && [ ! -s "$work/out" ] &&
+    ok "an ambiguous abbreviation names the options" || bad "ambiguous abbreviation"
+run 0 run "$t10" --form=csv --un si && head -n 1 "$work/out" | grep -q '^system,release_altitude_m,' &&
+    ok "long options abbreviated (--form=csv --un si)" || bad "abbreviated options"
 run 2 --units furlongs run "$t10" && has err "'furlongs' is not one of: imperial, si" && ok "bad --units" || bad "bad --units"
 
 # The CSV contract: exact column names, one row per case, altitude then speed.

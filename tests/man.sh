@@ -33,6 +33,14 @@ for section in system conditions load canopy lines strength; do
         echo "FAIL the man page does not document [$section]"; fail=$((fail + 1))
     fi
 done
+# The page's version is the program's (one version number).
+version=$("$exe" --version | sed -n 's/^chuteperf \([0-9.]*\) .*/\1/p')
+if [ -n "$version" ] && grep -q "^\.TH CHUTEPERF 1 .* \"chuteperf $version\"" "$page" &&
+   ! grep -q '@[A-Z_]*@' "$page"; then
+    pass=$((pass + 1))
+else
+    echo "FAIL the man page's .TH does not carry the version $version"; fail=$((fail + 1))
+fi
 if command -v groff >/dev/null 2>&1; then
     warnings=$(groff -man -Tutf8 -ww -z "$page" 2>&1)
     if [ -z "$warnings" ]; then pass=$((pass + 1)); else echo "FAIL groff: $warnings"; fail=$((fail + 1)); fi

@@ -1,52 +1,83 @@
-/* ABI growth: the layout of every 1.0 struct, field and constant is today's
- * (tests/abi/layout.inc, built once against the verbatim 1.0 headers and
- * once against today's, the frozen sizes standing for 1.0's sizeof); and
- * libchuteperf still exports every symbol 1.0's did
- * (tests/abi/1.0/libchuteperf.symbols).
+/* ABI growth: the layout of every released struct, field and constant is
+ * today's.  tests/abi/layout.inc (ABI 1.0) and layout_1_1.inc (what 1.1
+ * added) are built once against each release's verbatim headers
+ * (tests/abi/<minor>/) and once against today's, the frozen sizes standing
+ * for that release's sizeof; and libchuteperf still exports every symbol
+ * each release's did (tests/abi/<minor>/libchuteperf.symbols).
  *
- * usage: test_abi SYMBOLS_FILE */
+ * usage: test_abi SYMBOLS_FILE... */
 #include "check.h"
 
 #include <chuteperf/physics.h>
 #include <chuteperf/plugin.h>
+#include <chuteperf/stage.h>
 
 #include <dlfcn.h>
 #include <stddef.h>
 
+#define SIZE_LIST sizeof(chute_list_1_0)
+#define LIST_1_0 chute_list_1_0
+#define L(x) (size_t)(x),
+
+/* ABI 1.0's sizes, frozen. */
 #define SIZE(type) SIZE_##type
 #define SIZE_chute_system CHUTE_SYSTEM_SIZE_1_0
 #define SIZE_chute_host CHUTE_HOST_SIZE_1_0
 #define SIZE_chute_state CHUTE_STATE_SIZE_1_0
 #define SIZE_chute_plugin CHUTE_PLUGIN_SIZE_1_0
-#define SIZE_LIST sizeof(chute_list_1_0)
-#define LIST_1_0 chute_list_1_0
-#define L(x) (size_t)(x),
-
-static const size_t today[] = {
+static const size_t today_1_0[] = {
 #include "abi/layout.inc"
 };
-static const char *const names[] = {
+#undef SIZE_chute_system
+#undef SIZE_chute_host
+#undef SIZE_chute_state
+#undef SIZE_chute_plugin
+
+/* ABI 1.1's (chute_system did not grow in 1.1). */
+#define SIZE_chute_system CHUTE_SYSTEM_SIZE_1_0
+#define SIZE_chute_host CHUTE_HOST_SIZE_1_1
+#define SIZE_chute_state CHUTE_STATE_SIZE_1_1
+#define SIZE_chute_plugin CHUTE_PLUGIN_SIZE_1_1
+#define SIZE_chute_result_decl CHUTE_RESULT_DECL_SIZE_1_1
+#define SIZE_chute_contract CHUTE_CONTRACT_SIZE_1_1
+static const size_t today_1_1[] = {
+#include "abi/layout.inc"
+#include "abi/layout_1_1.inc"
+};
+
 #undef L
 #define L(x) #x,
+static const char *const names[] = {
 #include "abi/layout.inc"
+#include "abi/layout_1_1.inc"
 };
 
 extern const size_t abi_layout_1_0[];
 extern const size_t abi_layout_1_0_count;
+extern const size_t abi_layout_1_1[];
+extern const size_t abi_layout_1_1_count;
+
+static void compare(const char *release, const size_t *then, size_t n_then, const size_t *now,
+                    size_t n_now)
+{
+    CHECK(n_then == n_now, "ABI %s: the two lists differ in length", release);
+    for (size_t i = 0; i < n_now && i < n_then; i++)
+        CHECK(now[i] == then[i], "%s: %zu in ABI %s, %zu today", names[i], then[i], release,
+              now[i]);
+    printf("%zu sizes, offsets and constants of ABI %s compared\n", n_now, release);
+}
 
 int main(int argc, char **argv)
 {
-    if (argc != 2) {
-        fprintf(stderr, "usage: test_abi SYMBOLS_FILE\n");
+    if (argc < 2) {
+        fprintf(stderr, "usage: test_abi SYMBOLS_FILE...\n");
         return 2;
     }
-    size_t n = sizeof today / sizeof today[0];
-    CHECK(n == abi_layout_1_0_count, "the two lists differ in length");
-    for (size_t i = 0; i < n && i < abi_layout_1_0_count; i++)
-        CHECK(today[i] == abi_layout_1_0[i], "%s: %zu in ABI 1.0, %zu today", names[i],
-              abi_layout_1_0[i], today[i]);
-    printf("%zu sizes, offsets and constants of ABI 1.0 compared\n", n);
-    /* A struct of today begins with 1.0's: appended fields only. */
+    compare("1.0", abi_layout_1_0, abi_layout_1_0_count, today_1_0,
+            sizeof today_1_0 / sizeof today_1_0[0]);
+    compare("1.1", abi_layout_1_1, abi_layout_1_1_count, today_1_1,
+            sizeof today_1_1 / sizeof today_1_1[0]);
+    /* A struct of today begins with each release's: appended fields only. */
     CHECK(sizeof(chute_state) >= CHUTE_STATE_SIZE_1_1 &&
               CHUTE_STATE_SIZE_1_1 > CHUTE_STATE_SIZE_1_0,
           "chute_state grew by appending");
@@ -55,19 +86,22 @@ int main(int argc, char **argv)
           "chute_plugin grew by appending");
     CHECK(sizeof(chute_host) >= CHUTE_HOST_SIZE_1_1 && CHUTE_HOST_SIZE_1_1 > CHUTE_HOST_SIZE_1_0,
           "chute_host grew by appending");
-    /* libchuteperf keeps every 1.0 symbol. */
-    FILE *f = fopen(argv[1], "r");
-    CHECK(f != NULL, "%s: cannot open", argv[1]);
-    char sym[128];
-    int symbols = 0;
-    while (f && fscanf(f, "%127s", sym) == 1) {
-        symbols++;
-        CHECK(dlsym(RTLD_DEFAULT, sym) != NULL, "libchuteperf no longer exports '%s'", sym);
+    /* libchuteperf keeps every symbol of every release. */
+    for (int a = 1; a < argc; a++) {
+        FILE *f = fopen(argv[a], "r");
+        CHECK(f != NULL, "%s: cannot open", argv[a]);
+        char sym[128];
+        int symbols = 0;
+        while (f && fscanf(f, "%127s", sym) == 1) {
+            symbols++;
+            CHECK(dlsym(RTLD_DEFAULT, sym) != NULL, "libchuteperf no longer exports '%s' (%s)",
+                  sym, argv[a]);
+        }
+        if (f)
+            fclose(f);
+        CHECK(symbols >= 30, "%s: only %d symbols listed", argv[a], symbols);
+        printf("%d symbols of %s found\n", symbols, argv[a]);
     }
-    if (f)
-        fclose(f);
-    CHECK(symbols >= 30, "only %d symbols listed", symbols);
-    printf("%d symbols of libchuteperf 1.0 found\n", symbols);
     /* Keep the library linked: the symbols are looked up in it. */
     CHECK(chute_density_ussa1976(0) > 1.2, "libchuteperf is linked");
     return check_summary("test_abi");
