@@ -66,6 +66,37 @@ static double num_or_nan(const json_t *q)
     return json_is_number(v) ? json_number_value(v) : NAN;
 }
 
+/* The unit of a JSON quantity, or "" (null: not computed). */
+static const char *json_dumps_unit(const json_t *q)
+{
+    const char *u = json_string_value(json_object_get(q, "unit"));
+    return u ? u : "";
+}
+
+/* The CSV column of the JSON result `key`: "<key>_<suffix>" whose suffix is
+ * the unit's, or "<key>" for a dimensionless one; for a result not computed
+ * (null), whichever of those the header has.  -1 if none. */
+static int result_column(char *const *header, int nh, const char *key, const json_t *q)
+{
+    static const char *const suffix[][2] = {{"lbf", "lbf"}, {"n", "N"}, {"fts", "ft/s"},
+                                            {"ms", "m/s"}, {"s", "s"}, {"ft", "ft"},
+                                            {"m", "m"}, {"", ""}};
+    const char *unit = json_dumps_unit(q);
+    size_t kl = strlen(key);
+    for (int h = 0; h < nh; h++) {
+        if (strncmp(header[h], key, kl) != 0)
+            continue;
+        const char *rest = header[h] + kl;
+        for (size_t i = 0; i < sizeof suffix / sizeof suffix[0]; i++) {
+            int match = *suffix[i][0] ? rest[0] == '_' && strcmp(rest + 1, suffix[i][0]) == 0
+                                      : rest[0] == '\0';
+            if (match && (json_is_null(q) || strcmp(unit, suffix[i][1]) == 0))
+                return h;
+        }
+    }
+    return -1;
+}
+
 static void compare(const char *exe, const char *file, const char *units)
 {
     char cmd[4096];
@@ -97,7 +128,6 @@ static void compare(const char *exe, const char *file, const char *units)
     snprintf(head_copy, sizeof head_copy, "%s", line ? line : "");
     int nh = csv_fields(head_copy, header, 40);
     size_t row = 0;
-    static const char *const results[] = {"v_s", "v_e", "t_dt", "t_f", "t_o", "t_t", "f_s", "f_o"};
     while ((line = strtok(NULL, "\n")) != NULL && cases) {
         char *f[40];
         int n = csv_fields(line, f, 40);
@@ -106,12 +136,24 @@ static void compare(const char *exe, const char *file, const char *units)
         CHECK(c != NULL, "%s: no JSON case %zu", file, row);
         if (!c)
             break;
+        /* Every result of the JSON (built-in or declared) is the CSV's column
+         * <name>_<unit suffix> (or <name> when dimensionless), in the unit
+         * the suffix says. */
         json_t *r = json_object_get(c, "results");
-        for (size_t k = 0; k < 8; k++) {
-            double want = *f[4 + k] ? strtod(f[4 + k], NULL) : NAN;
-            double got = num_or_nan(json_object_get(r, results[k]));
+        CHECK(json_is_object(r) && json_object_size(r) >= 9, "%s case %zu: %zu results", file,
+              row, json_object_size(r));
+        const char *key;
+        json_t *q;
+        json_object_foreach(r, key, q) {
+            int h = result_column(header, nh, key, q);
+            CHECK(h >= 0, "%s case %zu: JSON result '%s' (%s) has no CSV column of its unit", file,
+                  row, key, json_dumps_unit(q));
+            if (h < 0 || h >= n)
+                continue;
+            double want = *f[h] ? strtod(f[h], NULL) : NAN;
+            double got = num_or_nan(q);
             CHECK((isnan(want) && isnan(got)) || want == got, "%s case %zu %s: CSV %s, JSON %.17g",
-                  file, row, results[k], f[4 + k], got);
+                  file, row, key, f[h], got);
         }
         double alt = num_or_nan(json_object_get(c, "release_altitude"));
         CHECK(alt == strtod(f[1], NULL), "%s case %zu altitude: CSV %s, JSON %.17g", file, row,

@@ -175,10 +175,10 @@ static void check_value(const char *text, chute_dimension dim)
                     back, w);
     /* A list of one item: the same value. */
     if (strlen(text) < 200) {
-        double list[CONFIG_MAX_LIST];
+        double list[4];
         err[0] = '\0';
-        int k = config_parse_list(fuzz_units, text, dim, -DBL_MAX, DBL_MAX, list,
-                                  CONFIG_MAX_LIST, err, sizeof err);
+        int k = config_parse_list(fuzz_units, text, dim, -DBL_MAX, DBL_MAX, list, 4, err,
+                                  sizeof err);
         FUZZ_ASSERT(k == 1 && list[0] == v, "'%s' as a list: %d items (%s)", text, k, err);
     }
 }
@@ -245,14 +245,15 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     text[n] = '\0';
     check_value(text, dim);
     check_count(text);
-    double list[CONFIG_MAX_LIST];
+    double *list = NULL;
     char err[1024] = "";
-    int k = config_parse_list(fuzz_units, text, dim, -1e300, 1e300, list, CONFIG_MAX_LIST, err,
-                              sizeof err);
+    long k = config_parse_list_alloc(fuzz_units, text, dim, -1e300, 1e300, CONFIG_MAX_ITEMS,
+                                     &list, err, sizeof err);
     if (k >= 0)
-        for (int i = 0; i < k; i++)
-            FUZZ_ASSERT(isfinite(list[i]), "list item %d of '%s' is %g", i, text, list[i]);
+        for (long i = 0; i < k; i++)
+            FUZZ_ASSERT(isfinite(list[i]), "list item %ld of '%s' is %g", i, text, list[i]);
     else
         FUZZ_ASSERT(err[0] != '\0', "list '%s' refused without a message", text);
+    free(list);
     return 0;
 }
