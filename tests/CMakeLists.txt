@@ -262,6 +262,16 @@ target_link_libraries(test_conversion PRIVATE PkgConfig::JANSSON m)
 add_test(NAME units_of_every_output COMMAND test_conversion $<TARGET_FILE:chuteperf_exe>
          ${SHIPPED_SYSTEMS} ${PROJECT_SOURCE_DIR}/tests/conf/base.ini)
 
+# The SDK's example plugins, built in the tree for their system files'
+# golden outputs (the install test builds them out of tree as a user does).
+foreach(ex sail mortar)
+  add_library(example_${ex} MODULE ${PROJECT_SOURCE_DIR}/sdk/examples/${ex}/${ex}.c)
+  target_link_libraries(example_${ex} PRIVATE chuteperf m)
+  set_target_properties(example_${ex} PROPERTIES PREFIX "" OUTPUT_NAME ${ex}
+                        LIBRARY_OUTPUT_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/examples"
+                        C_VISIBILITY_PRESET hidden)
+endforeach()
+
 # Golden outputs of every shipped and test system (tests/golden.sh says how
 # to regenerate them).
 add_test(NAME golden COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/golden.sh $<TARGET_FILE:chuteperf_exe>

@@ -1,6 +1,7 @@
 #!/bin/sh
-# Golden outputs: every shipped system file (conf/systems/, conf/examples/)
-# and the test systems (tests/conf/) run as a table, CSV and JSON, in both
+# Golden outputs: every shipped system file (conf/systems/, conf/examples/,
+# the SDK examples' sdk/examples/*/system.ini with their plugins, built in
+# build/tests/examples/) and the test systems (tests/conf/) run as a table, CSV and JSON, in both
 # unit systems, and every section's `describe`, compared byte for byte with
 # tests/golden/.  Any number that
 # moves -- in a system whose report table is withheld as much as in any
@@ -23,9 +24,10 @@ pass=0
 fail=0
 [ "$update" = --update ] && mkdir -p "$golden"
 
-# The test systems' broken stages live beside the other test plugins.
-plugins=$(dirname "$exe")/plugins:$broken
-files=$(ls conf/systems/*.ini conf/examples/*.ini tests/conf/*.ini 2>/dev/null)
+# The test systems' broken stages live beside the other test plugins, the
+# SDK's examples beside them.
+plugins=$(dirname "$exe")/plugins:$broken:$(dirname "$broken")/examples
+files=$(ls conf/systems/*.ini conf/examples/*.ini sdk/examples/*/system.ini tests/conf/*.ini 2>/dev/null)
 [ -n "$files" ] || { echo "FAIL no system files found under $root"; exit 1; }
 for f in $files; do
     stem=$(echo "$f" | sed 's|\.ini$||; s|/|-|g')
@@ -58,7 +60,7 @@ done
 # Every section's parameter table as `describe` prints it: keys, help,
 # dimensions, ranges and defaults are part of what a user relies on.
 for section in system conditions load canopy lines strength line_deployment inflation descent \
-    static_line pilot_chute free_fall extraction reefed; do
+    static_line pilot_chute free_fall extraction reefed sail mortar; do
     name=describe-$section.txt
     CHUTEPERF_PLUGIN_PATH=$plugins "$exe" describe "$section" >"$work/$name" 2>&1
     echo "exit $?" >>"$work/$name"
@@ -84,6 +86,7 @@ for g in "$golden"/*; do
     case $stem in tests-conf-*) src=tests/conf/$(echo "$stem" | sed 's/^tests-conf-//').ini ;; esac
     case $stem in conf-systems-*) src=conf/systems/$(echo "$stem" | sed 's/^conf-systems-//').ini ;; esac
     case $stem in conf-examples-*) src=conf/examples/$(echo "$stem" | sed 's/^conf-examples-//').ini ;; esac
+    case $stem in sdk-examples-*-system) src=sdk/examples/$(echo "$stem" | sed 's/^sdk-examples-//; s/-system$//')/system.ini ;; esac
     if [ ! -f "$src" ]; then
         echo "FAIL $g: its system file $src is gone (regenerate)"
         fail=$((fail + 1))
