@@ -18,7 +18,7 @@ typedef struct stage {
     struct chain *c;
     const config_stage *cfg;
     chute_host host;
-    size_t first_declared, n_declared; /* its results among the chain's */
+    size_t index;                      /* its place in the chain */
     char refused_key[72];              /* refuse_key from create, or "" */
     int has_contract;
     chute_contract contract;
@@ -32,6 +32,8 @@ struct chain {
     chain_declared declared[CHAIN_MAX_DECLARED];
     size_t n_declared;
     char declare_error[256]; /* a declaration refused, for chain_new */
+    const stage *creating;   /* the stage whose create (or contract) runs */
+    size_t owner[CHAIN_MAX_DECLARED]; /* the stage that declared each result */
     unsigned provides;
     /* For the checks that a case is one the method describes */
     double d_o_m;      /* D_o, of the fill distance */
@@ -44,6 +46,7 @@ struct chain {
     size_t n_events, cap_events;
     const char *event_error; /* why the events are bad: the case fails */
     char event_why[200];
+    char misuse[200]; /* a host service called where it may not be: the case fails */
     double values[CHAIN_MAX_DECLARED];
     uint64_t values_have;
 };
@@ -94,16 +97,58 @@ static double host_density(void *ctx, double altitude_m)
     return chain_density(altitude_m);
 }
 
-/* A text of the plugin's, read safely (it must lie in the plugin's object,
- * ended there) and copied, at most len - 1 bytes. */
-static const char *copy_text(const stage *s, const char *text, char *out, size_t len)
+/* A string a plugin passes to a host service during the call (a declared
+ * result's name, symbol, help): anywhere in its memory, copied; NULL, or
+ * longer than len - 1 bytes, is refused. */
+static const char *copy_arg(const char *text, char *out, size_t len)
 {
-    const char *why = loader_text_problem(s->c->ld, s->p, text);
-    if (why)
-        return why;
-    snprintf(out, len, "%s", text);
-    text_sanitize(out, 0);
+    if (!text)
+        return "is missing (NULL)";
+    if (strnlen(text, len) >= len)
+        return "is too long";
+    memcpy(out, text, strlen(text) + 1);
+    if (!text_is_clean(out))
+        return "is not UTF-8 text without control characters";
     return NULL;
+}
+
+/* Names a declared result may not take: the CSV's columns and the JSON's
+ * keys beside the results (the margins' members, ...), and the unit
+ * suffixes of the CSV's columns, which would make two columns one. */
+static const char *reserved_name(const char *name)
+{
+    static const char *const words[] = {"system", "release_altitude", "landing_altitude",
+                                        "v0", "line_strength", "design_factor", "x", "file",
+                                        "error", "status", "results", "margins", "events",
+                                        "lines", "risers", "extraction_line", "negative"};
+    for (size_t i = 0; i < sizeof words / sizeof words[0]; i++)
+        if (strcmp(name, words[i]) == 0)
+            return "is one of the output's own columns or keys";
+    static const char *const prefixes[] = {"margin_", "riser_margin_",
+                                           "extraction_line_margin_"};
+    for (size_t i = 0; i < sizeof prefixes / sizeof prefixes[0]; i++)
+        if (strncmp(name, prefixes[i], strlen(prefixes[i])) == 0)
+            return "begins like a margin's column";
+    static const char *const suffixes[] = {"_lbf", "_n", "_ft", "_m", "_fts", "_ms", "_s",
+                                           "_lb", "_kg", "_ft2", "_m2"};
+    size_t n = strlen(name);
+    for (size_t i = 0; i < sizeof suffixes / sizeof suffixes[0]; i++) {
+        size_t k = strlen(suffixes[i]);
+        if (n > k && strcmp(name + n - k, suffixes[i]) == 0)
+            return "ends in a unit suffix of the CSV's columns";
+    }
+    return NULL;
+}
+
+/* Members whose strength the host's own [strength] keys give. */
+static int reserved_member(const char *name)
+{
+    static const char *const words[] = {"line", "lines", "suspension_line", "suspension_lines",
+                                        "riser", "risers", "extraction_line", "design"};
+    for (size_t i = 0; i < sizeof words / sizeof words[0]; i++)
+        if (strcmp(name, words[i]) == 0)
+            return 1;
+    return 0;
 }
 
 static int declare_fail(stage *s, char *err, size_t errlen, const char *fmt, ...)
@@ -124,27 +169,33 @@ static int host_declare_result(void *ctx, const chute_result_decl *d, char *err,
 {
     stage *s = ctx;
     struct chain *c = s->c;
+    if (c->creating != s) {
+        snprintf(c->misuse, sizeof c->misuse, "declare_result called outside create");
+        if (err && errlen)
+            snprintf(err, errlen, "%s", c->misuse);
+        return -1;
+    }
     if (!d || d->hdr.major != CHUTE_ABI_MAJOR || d->hdr.size < CHUTE_RESULT_DECL_SIZE_1_1)
         return declare_fail(s, err, errlen, "a result declared without a chute_result_decl "
                                              "header of ABI %d.1", CHUTE_ABI_MAJOR);
-    if (s->p->hdr.minor < 1 || !c)
-        return declare_fail(s, err, errlen, "declare_result outside create");
     chain_declared r;
     memset(&r, 0, sizeof r);
-    const char *why = copy_text(s, d->name, r.name, sizeof r.name);
+    const char *why = copy_arg(d->name, r.name, sizeof r.name);
     if (why || !loader_valid_id(r.name))
-        return declare_fail(s, err, errlen, "a declared result's name %s", why ? why
-                                                                               : "is not [a-z0-9_]+");
+        return declare_fail(s, err, errlen, "a declared result's name %s",
+                            why ? why : "is not [a-z0-9_]+");
     for (int k = 0; k < CHUTE_RESULT_COUNT; k++) {
         static const char *const builtin[] = {
 #define X(id, name, symbol, dim, field, column, help) #name,
             CHUTE_RESULTS(X)
 #undef X
         };
-        if (strcmp(builtin[k], r.name) == 0 || strcmp(r.name, "x") == 0)
+        if (strcmp(builtin[k], r.name) == 0)
             return declare_fail(s, err, errlen, "result '%s' is a built-in result's name",
                                 r.name);
     }
+    if ((why = reserved_name(r.name)) != NULL)
+        return declare_fail(s, err, errlen, "result '%s': the name %s", r.name, why);
     for (size_t k = 0; k < c->n_declared; k++)
         if (strcmp(c->declared[k].name, r.name) == 0)
             return declare_fail(s, err, errlen, "result '%s' is declared by stage '%s' "
@@ -152,32 +203,40 @@ static int host_declare_result(void *ctx, const chute_result_decl *d, char *err,
     if ((unsigned)d->dim >= CHUTE_DIM_COUNT_)
         return declare_fail(s, err, errlen, "result '%s': unknown dimension %d", r.name,
                             (int)d->dim);
-    if (d->member < CHUTE_MEMBER_NONE || d->member > CHUTE_MEMBER_OTHER ||
-        (d->member != CHUTE_MEMBER_NONE && d->dim != CHUTE_DIM_FORCE))
+    if (d->member < CHUTE_MEMBER_NONE || d->member > CHUTE_MEMBER_OTHER)
+        return declare_fail(s, err, errlen, "result '%s': member %d is not a chute_member",
+                            r.name, d->member);
+    if (d->member != CHUTE_MEMBER_NONE && d->dim != CHUTE_DIM_FORCE)
         return declare_fail(s, err, errlen, "result '%s': a load on a member is a force",
                             r.name);
-    if (d->symbol && (why = copy_text(s, d->symbol, r.symbol, sizeof r.symbol)) != NULL)
-        return declare_fail(s, err, errlen, "result '%s': its symbol %s", r.name, why);
-    if (!d->symbol)
-        snprintf(r.symbol, sizeof r.symbol, "%s", r.name);
-    if ((why = copy_text(s, d->help ? d->help : "", r.help, sizeof r.help)) != NULL ||
-        !r.help[0])
+    if (d->symbol && d->symbol[0]) {
+        if ((why = copy_arg(d->symbol, r.symbol, sizeof r.symbol)) != NULL)
+            return declare_fail(s, err, errlen, "result '%s': its symbol %s (at most %zu "
+                                                 "bytes)", r.name, why, sizeof r.symbol - 1);
+    } else {
+        snprintf(r.symbol, sizeof r.symbol, "%.*s", (int)sizeof r.symbol - 1, r.name);
+    }
+    if ((why = copy_arg(d->help, r.help, sizeof r.help)) != NULL || !r.help[0])
         return declare_fail(s, err, errlen, "result '%s': its help %s", r.name,
                             why ? why : "is empty");
-    if (d->member == CHUTE_MEMBER_OTHER &&
-        ((why = copy_text(s, d->member_name, r.member_name, sizeof r.member_name)) != NULL ||
-         !loader_valid_id(r.member_name)))
-        return declare_fail(s, err, errlen, "result '%s': its member's name %s", r.name,
-                            why ? why : "is not [a-z0-9_]+");
+    if (d->member == CHUTE_MEMBER_OTHER) {
+        if ((why = copy_arg(d->member_name, r.member_name, sizeof r.member_name)) != NULL ||
+            !loader_valid_id(r.member_name))
+            return declare_fail(s, err, errlen, "result '%s': its member's name %s", r.name,
+                                why ? why : "is not [a-z0-9_]+");
+        if (reserved_member(r.member_name))
+            return declare_fail(s, err, errlen, "result '%s': the member '%s' is one the "
+                                                 "host's own [strength] keys name: declare "
+                                                 "CHUTE_MEMBER_LINES or _RISERS, or another "
+                                                 "name", r.name, r.member_name);
+    }
     if (c->n_declared == CHAIN_MAX_DECLARED)
         return declare_fail(s, err, errlen, "more than %d results declared in one chain",
                             CHAIN_MAX_DECLARED);
     r.dim = d->dim;
     r.member = d->member;
     r.stage = s->p->id;
-    if (s->n_declared == 0)
-        s->first_declared = c->n_declared;
-    s->n_declared++;
+    c->owner[c->n_declared] = s->index;
     c->declared[c->n_declared] = r;
     return (int)c->n_declared++;
 }
@@ -187,19 +246,38 @@ static void host_set_result(void *ctx, int handle, double value)
     stage *s = ctx;
     struct chain *c = s->c;
     /* Only a stage's own results, only while it runs. */
-    if (c->current != s || handle < (int)s->first_declared ||
-        handle >= (int)(s->first_declared + s->n_declared))
+    if (c->current != s) {
+        snprintf(c->misuse, sizeof c->misuse, "set_result called outside run");
         return;
+    }
+    if (handle < 0 || (size_t)handle >= c->n_declared || c->owner[handle] != s->index) {
+        snprintf(c->misuse, sizeof c->misuse, "set_result with handle %d, which is not one of "
+                                              "its declared results", handle);
+        return;
+    }
     c->values[handle] = value;
     c->values_have |= (uint64_t)1 << handle;
 }
 
+/* The key of the stage's section a refusal is about: one of its parameters
+ * (another name is no key of the section, and the message points at the
+ * section). */
 static void host_refuse_key(void *ctx, const char *key)
 {
     stage *s = ctx;
+    if (s->c->creating != s) {
+        snprintf(s->c->misuse, sizeof s->c->misuse, "refuse_key called outside create");
+        return;
+    }
+    s->refused_key[0] = '\0';
     char name[72];
-    if (copy_text(s, key, name, sizeof name) == NULL && loader_valid_id(name))
-        snprintf(s->refused_key, sizeof s->refused_key, "%s", name);
+    if (copy_arg(key, name, sizeof name) != NULL)
+        return;
+    for (const chute_param *p = s->p->params; p && p->key; p++)
+        if (strcmp(p->key, name) == 0) {
+            snprintf(s->refused_key, sizeof s->refused_key, "%s", name);
+            return;
+        }
 }
 
 /* The sink of chute_record_event: every event, copied (its name must be a
@@ -258,7 +336,8 @@ static void host_event(void *ctx, const chute_event *e)
 static const char *phase_name(int phase)
 {
     static const char *const names[] = {"release", "line deployment (the pack off the load)",
-                                        "line stretch", "full open", "the ground"};
+                                        "line stretch", "full open",
+                                        "the landing (the load on the ground)"};
     return phase >= 0 && phase <= CHUTE_PHASE_DOWN ? names[phase] : "an unknown phase";
 }
 
@@ -304,6 +383,24 @@ static int check_contracts(chain *c, const config_system *cs, char *err, size_t 
         }
         const chute_contract *k = &s->contract;
         char a[200], b[200];
+        const unsigned all_phases = CHUTE_PHASE_BIT(CHUTE_PHASE_DOWN + 1) - 1u;
+        const unsigned all_results = (1u << CHUTE_RESULT_COUNT) - 1u;
+        const char *bad = NULL;
+        if (k->accepts == 0 || (k->accepts & ~all_phases))
+            bad = k->accepts ? "accepts phases that do not exist" : "accepts no phase";
+        else if (k->leaves < CHUTE_PHASE_RELEASED || k->leaves > CHUTE_PHASE_DOWN)
+            bad = "leaves a phase that does not exist";
+        else if ((k->needs | k->provides) & ~all_results)
+            bad = "needs or provides results that do not exist";
+        else if (k->accepts >= CHUTE_PHASE_BIT(k->leaves + 1))
+            bad = "leaves a phase before one it starts from (phases only advance)";
+        if (bad) {
+            snprintf(err, errlen, "%s:%d: [system] 'chain': stage '%s' states a contract that "
+                                  "%s (accepts 0x%x, leaves %d, needs 0x%x, provides 0x%x)",
+                     cs->path, cs->stages[i].line, s->p->id, bad, k->accepts, k->leaves,
+                     k->needs, k->provides);
+            return -1;
+        }
         if (known && !(k->accepts & CHUTE_PHASE_BIT(phase))) {
             phases_text(a, sizeof a, k->accepts);
             if (before)
@@ -322,12 +419,6 @@ static int check_contracts(chain *c, const config_system *cs, char *err, size_t 
             snprintf(err, errlen, "%s:%d: [system] 'chain': '%s' needs %s, which no stage "
                                   "before it computes", cs->path, cs->stages[i].line,
                      s->p->id, b);
-            return -1;
-        }
-        if (k->leaves < CHUTE_PHASE_RELEASED || k->leaves > CHUTE_PHASE_DOWN) {
-            snprintf(err, errlen, "%s:%d: [system] 'chain': '%s' states a contract that leaves "
-                                  "phase %d, which is none", cs->path, cs->stages[i].line,
-                     s->p->id, k->leaves);
             return -1;
         }
         phase = k->leaves;
@@ -355,6 +446,7 @@ chain *chain_new(const config_system *cs, char *err, size_t errlen)
         s->p = cs->stages[i].plugin;
         s->c = c;
         s->cfg = &cs->stages[i];
+        s->index = i;
         s->host = (chute_host){.hdr = CHUTE_ABI_HEADER(chute_host),
                                .ctx = s,
                                .log = host_log,
@@ -364,15 +456,18 @@ chain *chain_new(const config_system *cs, char *err, size_t errlen)
                                .refuse_key = host_refuse_key};
         char msg[512] = "";
         c->declare_error[0] = '\0';
+        c->misuse[0] = '\0';
+        c->creating = s;
         int rc = s->p->create(&s->host, &cs->system, cs->stages[i].config, &s->self, msg,
                               sizeof msg);
+        c->creating = NULL;
         clean_message(msg, sizeof msg);
-        if (rc == CHUTE_OK && c->declare_error[0]) {
-            /* A refused declaration refuses the system, whatever create
-             * made of it. */
+        if (rc == CHUTE_OK && (c->declare_error[0] || c->misuse[0])) {
+            /* A refused declaration, or a service called where it may not
+             * be, refuses the system, whatever create made of it. */
             s->p->destroy(s->self);
             rc = CHUTE_ERR_INPUT;
-            snprintf(msg, sizeof msg, "%s", c->declare_error);
+            snprintf(msg, sizeof msg, "%s", c->declare_error[0] ? c->declare_error : c->misuse);
         }
         if (rc != CHUTE_OK) {
             /* The key's line where the file gives it, else its section's. */
@@ -396,9 +491,16 @@ chain *chain_new(const config_system *cs, char *err, size_t errlen)
         /* The contract: from a plugin whose struct reaches the callback. */
         if (s->p->hdr.minor >= 1 && s->p->hdr.size >= CHUTE_PLUGIN_SIZE_1_1 && s->p->contract) {
             s->contract = (chute_contract){.hdr = CHUTE_ABI_HEADER(chute_contract)};
-            if (s->p->contract(s->self, &s->contract) != CHUTE_OK) {
-                snprintf(err, errlen, "%s:%d: stage '%s' states no contract", cs->path,
-                         cs->stages[i].line, s->p->id);
+            c->misuse[0] = '\0';
+            int crc = s->p->contract(s->self, &s->contract);
+            if (crc != CHUTE_OK || c->misuse[0]) {
+                if (crc != CHUTE_OK)
+                    snprintf(err, errlen, "%s:%d: stage '%s': its contract callback failed "
+                                          "(status %d)", cs->path, cs->stages[i].line, s->p->id,
+                             crc);
+                else
+                    snprintf(err, errlen, "%s:%d: stage '%s': %s", cs->path, cs->stages[i].line,
+                             s->p->id, c->misuse);
                 chain_free(c);
                 return NULL;
             }
@@ -562,6 +664,7 @@ static int run_stages(chain *c, double release_altitude_m, double landing_altitu
     c->event_error = NULL;
     c->values_have = 0;
     c->current = NULL;
+    c->misuse[0] = '\0';
     if (!(st->rho_kgm3 > 0.0)) {
         snprintf(err, errlen, "no air density at %g m", release_altitude_m);
         return CHUTE_ERR_INPUT;
@@ -571,10 +674,30 @@ static int run_stages(chain *c, double release_altitude_m, double landing_altitu
         const stage *s = &c->st[i];
         char msg[512] = "";
         unsigned had = st->have;
+        int phase = st->phase;
+        char a[200], b[200];
+        /* Checked before any case where the stages before it state theirs;
+         * after one that states none (ABI 1.0), here. */
+        if (s->has_contract && !(s->contract.accepts & CHUTE_PHASE_BIT(phase))) {
+            phases_text(a, sizeof a, s->contract.accepts);
+            snprintf(err, errlen, "%s: the stage starts from %s, and the case is at %s", s->p->id,
+                     a, phase_name(phase));
+            return CHUTE_ERR_INPUT;
+        }
+        if (s->has_contract && (s->contract.needs & ~st->have)) {
+            results_text(b, sizeof b, s->contract.needs & ~st->have);
+            snprintf(err, errlen, "%s: the stage needs %s, which no stage before it computed",
+                     s->p->id, b);
+            return CHUTE_ERR_INPUT;
+        }
         c->current = s;
         int rc = s->p->run(s->self, st, msg, sizeof msg);
         c->current = NULL;
         clean_message(msg, sizeof msg);
+        if (c->misuse[0]) {
+            snprintf(err, errlen, "%s: %s", s->p->id, c->misuse);
+            return CHUTE_ERR_INPUT;
+        }
         if (c->event_error) {
             snprintf(err, errlen, "%s: the stage recorded a bad event: %s", s->p->id,
                      c->event_error);
@@ -593,6 +716,25 @@ static int run_stages(chain *c, double release_altitude_m, double landing_altitu
         if (rc != CHUTE_OK) {
             snprintf(err, errlen, "%s: %s", s->p->id, msg[0] ? msg : "failed, giving no reason");
             return rc;
+        }
+        /* Phases only advance; a stage does what its contract says. */
+        if (st->phase < phase || st->phase > CHUTE_PHASE_DOWN) {
+            snprintf(err, errlen, "%s: the stage left the case at phase %d, %s, after %s",
+                     s->p->id, st->phase,
+                     st->phase < phase ? "back before where it started" : "which does not exist",
+                     phase_name(phase));
+            return CHUTE_ERR_INPUT;
+        }
+        if (s->has_contract && st->phase != s->contract.leaves) {
+            snprintf(err, errlen, "%s: the stage's contract says it leaves %s, but it left %s",
+                     s->p->id, phase_name(s->contract.leaves), phase_name(st->phase));
+            return CHUTE_ERR_INPUT;
+        }
+        if (s->has_contract && (s->contract.provides & ~st->have)) {
+            results_text(b, sizeof b, s->contract.provides & ~st->have);
+            snprintf(err, errlen, "%s: the stage's contract says it computes %s, but it did not",
+                     s->p->id, b);
+            return CHUTE_ERR_INPUT;
         }
         const char *why = NULL;
         const char *bad = first_unphysical(c, st, &why);

@@ -25,7 +25,7 @@ typedef struct chain chain;
 /* A result a stage declared (chute_host.declare_result). */
 typedef struct chain_declared {
     char name[65];
-    char symbol[65];
+    char symbol[17];       /* at most 16 bytes: a column heading */
     chute_dimension dim;
     char help[200];
     int member;            /* chute_member */

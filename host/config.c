@@ -1206,10 +1206,7 @@ void config_describe(FILE *out, const char *section, const char *summary,
                                                     : units_dimension_name(p->dim),
                          lo, hi);
         } else if (p->kind == CHUTE_PARAM_ENUM) {
-            size_t n = (size_t)snprintf(range, sizeof range, "one of:");
-            for (int i = 0; p->choices[i] && n < sizeof range; i++)
-                n += (size_t)snprintf(range + n, sizeof range - n, "%s %s", i ? "," : "",
-                                      p->choices[i]);
+            range[0] = '\0'; /* the choices are printed whole, below */
         } else if (p->kind == CONFIG_PARAM_TEXT) {
             snprintf(range, sizeof range, "text");
         } else {
@@ -1218,7 +1215,15 @@ void config_describe(FILE *out, const char *section, const char *summary,
         const char *need = p->need == CHUTE_PARAM_REQUIRED   ? "required"
                            : p->need == CHUTE_PARAM_OPTIONAL ? "optional"
                                                              : "default below";
-        fprintf(out, "; %s\n;   (%s; %s)\n", p->help, range, need);
+        fprintf(out, "; %s\n", p->help);
+        if (p->kind == CHUTE_PARAM_ENUM) {
+            fputs(";   (one of:", out);
+            for (int i = 0; p->choices[i]; i++)
+                fprintf(out, "%s %s", i ? "," : "", p->choices[i]);
+            fprintf(out, "; %s)\n", need);
+        } else {
+            fprintf(out, ";   (%s; %s)\n", range, need);
+        }
         char def[96];
         if (p->need != CHUTE_PARAM_DEFAULT)
             def[0] = '\0';

@@ -78,6 +78,16 @@ static void cell_format(const builtin_result *b, chute_dimension dim, int *width
     *prec = dim == CHUTE_DIM_FORCE ? 0 : dim == CHUTE_DIM_TIME ? 2 : dim == CHUTE_DIM_NONE ? 3 : 1;
 }
 
+/* A declared result's column: its heading "symbol unit", and as wide as
+ * that heading where it is wider than the number. */
+static void declared_format(const chain_declared *d, units_system us, char *h, size_t hlen,
+                            int *width, int *prec)
+{
+    cell_format(NULL, d->dim, width, prec);
+    int n = snprintf(h, hlen, "%s %s", d->symbol, units_out_symbol(us, d->dim));
+    if (n > *width)
+        *width = n;
+}
 
 struct report {
     FILE *out;
@@ -367,8 +377,7 @@ static void table_row(report *r, const report_case *c)
         for (size_t k = 0; r->ch && k < chain_declared_count(r->ch); k++) {
             const chain_declared *d = chain_declared_at(r->ch, k);
             int width, prec;
-            cell_format(NULL, d->dim, &width, &prec);
-            snprintf(h, sizeof h, "%s %s", d->symbol, units_out_symbol(us, d->dim));
+            declared_format(d, us, h, sizeof h, &width, &prec);
             fprintf(out, " %*s", width, h);
         }
         if (!isnan(cs->design_factor)) /* margins computed */
@@ -397,7 +406,8 @@ static void table_row(report *r, const report_case *c)
     for (size_t k = 0; r->ch && k < chain_declared_count(r->ch); k++) {
         const chain_declared *d = chain_declared_at(r->ch, k);
         int width, prec;
-        cell_format(NULL, d->dim, &width, &prec);
+        char h[96];
+        declared_format(d, us, h, sizeof h, &width, &prec);
         table_cell(out, (have >> k) & 1, values[k] * units_out_factor(us, d->dim), width, prec);
     }
     if (c->margin.computed) {

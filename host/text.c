@@ -53,6 +53,20 @@ int text_is_control(unsigned long code)
            (code >= 0x2060 && code <= 0x206F) || code == 0xFEFF;
 }
 
+int text_is_clean(const char *s)
+{
+    const unsigned char *p = (const unsigned char *)s;
+    size_t avail = strlen(s);
+    while (*p) {
+        size_t n = text_utf8_length(p, avail);
+        if (n == 0 || text_is_control(text_utf8_code(p, n)))
+            return 0;
+        p += n;
+        avail -= n;
+    }
+    return 1;
+}
+
 void text_sanitize(char *s, int keep_tab)
 {
     unsigned char *p = (unsigned char *)s;

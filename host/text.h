@@ -23,6 +23,9 @@ unsigned long text_utf8_code(const unsigned char *s, size_t len);
  * paragraph separators, U+FEFF). */
 int text_is_control(unsigned long code);
 
+/* 1 if s is valid UTF-8 without control characters (tab included). */
+int text_is_clean(const char *s);
+
 /* Replace in place every control character and every byte of invalid UTF-8
  * with '?' (tab too, unless keep_tab). */
 void text_sanitize(char *s, int keep_tab);

@@ -343,6 +343,20 @@ target_link_libraries(test_future_host PRIVATE chuteperf_core_future)
 add_test(NAME abi_future_host COMMAND test_future_host ${CHUTEPERF_PLUGIN_BUILD_DIR}
          ${ABI_PLUGIN_DIR})
 
+# A stage that lies in its contract or misuses the host's services, one way
+# per mode: each must fail the system or the case, saying what it did.
+set(LIAR_DIR "${CMAKE_CURRENT_BINARY_DIR}/liars")
+foreach(name liar liar_twin liar_nc)
+  add_library(liar_${name} MODULE plugins/liar.c)
+  target_link_libraries(liar_${name} PRIVATE chuteperf)
+  set_target_properties(liar_${name} PROPERTIES PREFIX "" OUTPUT_NAME ${name}
+                        LIBRARY_OUTPUT_DIRECTORY "${LIAR_DIR}" C_VISIBILITY_PRESET hidden)
+endforeach()
+target_compile_definitions(liar_liar_twin PRIVATE TWIN)
+target_compile_definitions(liar_liar_nc PRIVATE NO_CONTRACT)
+add_test(NAME contracts COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/contracts.sh
+         $<TARGET_FILE:chuteperf_exe> ${PROJECT_SOURCE_DIR} ${LIAR_DIR})
+
 add_test(NAME abi_plugins COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/abi.sh
          $<TARGET_FILE:chuteperf_exe> ${PROJECT_SOURCE_DIR} ${ABI_PLUGIN_DIR})
 add_test(NAME abi_conditions_read_only COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/abi/conditions.sh

@@ -245,16 +245,24 @@ typedef enum chute_member {
 } chute_member;
 
 /* A result a stage adds to the built-in ones (chute_host.declare_result).
- * Its strings need live only during the call: the host copies them. */
+ * Its strings need live only during the call, anywhere in memory: the host
+ * copies them.  A chain declares at most 64 results. */
 typedef struct chute_result_decl {
     chute_abi_header hdr;
-    const char *name;     /* [a-z0-9_]+, unique in the chain: the CSV column's
-                             stem (name_lbf, name_n, name_s, ...), the JSON key */
-    const char *symbol;   /* the table's heading, e.g. "F_o,drogue" (NULL: the name) */
+    const char *name;     /* [a-z0-9_]+, at most 64 bytes, unique in the chain: the
+                             CSV column's stem (name_lbf, name_n, name_s, ...) and
+                             the JSON key.  Not a built-in result's name, nor one of
+                             the output's own columns or keys (file, error, x,
+                             lines, ...), nor beginning "margin_", nor ending in a
+                             unit suffix ("_lbf", "_s", ...) */
+    const char *symbol;   /* the table's heading, at most 16 bytes, e.g.
+                             "F_o,drogue" (NULL or "": the name) */
     chute_dimension dim;
-    const char *help;     /* one line, no trailing full stop */
+    const char *help;     /* one line, at most 199 bytes, no trailing full stop */
     int member;           /* chute_member: a force on a member has a margin */
-    const char *member_name; /* CHUTE_MEMBER_OTHER: [a-z0-9_]+ */
+    const char *member_name; /* CHUTE_MEMBER_OTHER: [a-z0-9_]+, at most 64 bytes, not
+                                a member the host's [strength] keys name (riser,
+                                extraction_line, lines, ...) */
 } chute_result_decl;
 
 #define CHUTE_RESULT_DECL_SIZE_1_1 CHUTE_SIZE_THROUGH(chute_result_decl, member_name)
@@ -359,13 +367,19 @@ typedef struct chute_host {
      * reported beside the built-in ones (the table, CSV, JSON, in the output's
      * units; a load on a member takes part in the margins).  Returns its
      * handle (>= 0), or -1 with the reason in err (a name another stage of
-     * the chain declares, a bad name): create should then fail. */
+     * the chain declares, a bad name): the system is then refused, whatever
+     * create returns.  Called elsewhere, it fails the system or the case. */
     int (*declare_result)(void *ctx, const chute_result_decl *decl, char *err, size_t errlen);
-    /* ABI 1.1.  From run() only: the value (SI) of a declared result for this
-     * case; a result not set is not computed for the case. */
+    /* ABI 1.1.  From run() only, with a handle this stage's declare_result
+     * returned: the value (SI) of the result for this case (finite; a time,
+     * speed or force above zero); a result not set is not computed for the
+     * case.  Called from create, or with another handle, it fails the
+     * system or the case. */
     void (*set_result)(void *ctx, int handle, double value);
     /* ABI 1.1.  From create() only, before it fails: the key of the stage's
-     * section the refusal is about, so the message points at its line. */
+     * section the refusal is about (one of its parameters; another name is
+     * ignored), so the message points at its line.  Called from run, it
+     * fails the case. */
     void (*refuse_key)(void *ctx, const char *key);
 } chute_host;
 
@@ -375,7 +389,10 @@ typedef struct chute_host {
 /* ---- The stage contract (ABI 1.1) ---------------------------------------- */
 
 /* What a stage accepts and leaves, stated once after create, so that a chain
- * whose stages do not join is refused before any case runs (`check`). */
+ * whose stages do not join is refused before any case runs (`check`).  The
+ * host holds the stage to it in every case: a case whose stage leaves
+ * another phase, or lacks a result it provides, fails.  Phases only
+ * advance: `leaves` is no earlier than any phase it accepts. */
 typedef struct chute_contract {
     chute_abi_header hdr;
     unsigned accepts;   /* the phases it may start from: bits 1u << chute_phase */
@@ -407,8 +424,11 @@ typedef struct chute_plugin {
     /* Mandatory.  Free the instance. */
     void (*destroy)(void *self);
     /* ABI 1.1, optional.  Once, after create: the stage's contract (the host
-     * fills the header).  Without it (a 1.0 plugin) the stage is taken as
-     * accepting the phase it finds, and checks it itself. */
+     * fills the header); it may read its instance, and call no host service.
+     * A status other than CHUTE_OK refuses the system.  Without it (a 1.0
+     * plugin) the stage is taken as accepting the phase it finds, and checks
+     * it itself; the stages after it are checked against the phase it
+     * leaves as each case runs. */
     int (*contract)(void *self, chute_contract *out);
 } chute_plugin;
 
