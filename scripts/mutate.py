@@ -12,7 +12,7 @@ suite's sanitizer build runs, so a mutant that overruns a buffer or leaks
 is caught as it would be there.
 Prints every mutant, the kill rate and the survivors with file:line.
 
-    sh scripts/mutate.sh [--seed S] [--count N] [--keep]
+    sh scripts/mutate.sh [--seed S] [--count N] [--keep] [--plain]
 
 Run by hand (an hour for 150 mutants on 2 cores), not in CI.
 """
@@ -132,6 +132,9 @@ def main():
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--count", type=int, default=150, help="mutants to try")
     ap.add_argument("--keep", action="store_true", help="keep the work tree")
+    ap.add_argument("--plain", action="store_true",
+                    help="build without the sanitizers (about 3 times faster; a mutant "
+                         "only a sanitizer would catch then survives)")
     args = ap.parse_args()
     repo = subprocess.run(["git", "rev-parse", "--show-toplevel"], capture_output=True,
                           text=True, check=True).stdout.strip()
@@ -151,8 +154,11 @@ def main():
     # catches in its sanitizer build.
     os.environ["ASAN_OPTIONS"] = "detect_leaks=1"
     os.environ["LSAN_OPTIONS"] = "suppressions=" + os.path.join(work, "tests/fuzz/lsan.supp")
+    sanitize = "OFF" if args.plain else "ON"
+    print(f"mutate: sanitizers {sanitize}", flush=True)
     if run(["cmake", "-S", work, "-B", build, "-DCHUTEPERF_WERROR=OFF",
-            "-DCHUTEPERF_SANITIZE=ON", "-DCMAKE_BUILD_TYPE=RelWithDebInfo"], work, 600) != 0 or \
+            f"-DCHUTEPERF_SANITIZE={sanitize}", "-DCMAKE_BUILD_TYPE=RelWithDebInfo"],
+           work, 600) != 0 or \
             run(["cmake", "--build", build, "-j2"], work, 1800) != 0:
         sys.exit("mutate: the unmutated tree does not build")
     tests = ["ctest", "-E", "memcheck|fuzz_|install", "-j2", "--timeout", "300",
