@@ -55,6 +55,7 @@ run run "$work/cell.ini" --format json &&
     grep -q '"f_drogue": {"strength": {"value": 1000.0, "unit": "lbf"}, "margin": ' "$work/out" &&
     grep -q '"fill_share": {"value": [0-9.e+]*, "unit": ""}' "$work/out" &&
     grep -q '"weight_count": null' "$work/out" &&
+    grep -q '"drogue_bridle_strength": {"value": 4448.221615, "unit": "N"}' "$work/out" &&
     ok "JSON: declared results and the load's margin" || bad "JSON declared"
 run run "$work/cell.ini" --format json --units si && grep -q '"f_drogue": {"value": [0-9.e+]*, "unit": "N"}' "$work/out" &&
     ok "JSON in SI" || bad "JSON SI declared"

@@ -86,5 +86,28 @@ awk '/^name = / { print "name = t `touch pwned` $(touch pwned) '"'"'q'"'"'"; nex
 [ $? -eq 0 ] && grep -q "t \`touch pwned\` \$(touch pwned) 'q': speeds of load and canopy" tl.svg && [ ! -e pwned ] &&
     ok "timeline chart: the name literally" || bad "timeline chart: $(cat err)"
 
+# The chart's data are the run's numbers in the output's units: a gnuplot
+# that records its script (first on PATH) against the CSV of the same cases.
+mkdir -p "$work/fakebin"
+printf '#!/bin/sh\ncat >"%s/script.gp"\nprintf "<svg/>\\n"\n' "$work" >"$work/fakebin/gnuplot"
+chmod +x "$work/fakebin/gnuplot"
+for units in imperial si; do
+    PATH="$work/fakebin:$PATH" "$exe" plot "$root/conf/systems/t10.ini" --units "$units" -o "$work/data.svg" 2>/dev/null &&
+        "$exe" run "$root/conf/systems/t10.ini" --units "$units" --format csv >"$work/data.csv"
+    # CSV: v0 (column 4) and F_o (12) of the first altitude's cases; the
+    # chart's V_o is in kt (imperial) or m/s, its F_o in lbf or N.
+    awk -F, -v u="$units" 'NR > 1 && $2 == 6500 || (u == "si" && NR > 1 && $2 == 1981.2) {
+            v = u == "si" ? $4 : $4 * 0.3048 * 3600 / 1852; printf "%.6g %.6g\n", v, $12 }' "$work/data.csv" >"$work/want"
+    sed -n '/^\$alt0 << EOD$/,/^EOD$/p' "$work/script.gp" | sed '1d;$d' |
+        awk '{ printf "%.6g %.6g\n", $1, $2 }' >"$work/got"
+    # The chart sweeps finer than the file's speeds: each case of the CSV
+    # is one of its points.
+    if [ -s "$work/want" ] && [ "$(grep -cFxf "$work/got" "$work/want")" -eq "$(wc -l <"$work/want")" ]; then
+        ok "chart data in $units units: the CSV's V_o and F_o among its points"
+    else
+        bad "chart data in $units: want $(tr '\n' ';' <"$work/want") got $(tr '\n' ';' <"$work/got")"
+    fi
+done
+
 echo "plot: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]
