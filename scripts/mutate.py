@@ -98,14 +98,14 @@ def sites(root):
                         for m in NUMBER.finditer(code):
                             tok = m.group(1)
                             # The size of an array in its declaration (char
-                            # msg[512], struct pollfd pf[2]) is left alone:
+                            # msg[512], struct pollfd pf[2], char a[8], b[72])
+                            # is left alone:
                             # one element more is the same program.
                             before = code[:m.start(1)].rstrip()
                             after = code[m.end(1):].lstrip()
                             if before.endswith("[") and after.startswith("]") and \
-                                    re.search(r"\w\s*\[$", before) and \
-                                    re.match(r"\s*(static\s+)?(const\s+)?(unsigned\s+|struct\s+)?\w+\s+\**\w+\s*\[$",
-                                             before):
+                                    re.match(r"\s*(static\s+)?(const\s+)?(unsigned\s+|struct\s+)?\w+\s+"
+                                             r"(\**\w+\s*\[[^\]]*\]\s*,\s*)*\**\w+\s*\[$", before):
                                 continue
                             # 0 and 1 swap (flags, first elements, empty
                             # results), other whole numbers grow by one,
