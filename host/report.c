@@ -823,8 +823,8 @@ void report_timeline(FILE *out, report_format fmt, units_system us, const config
     const chute_event *events = c->ch ? chain_events(c->ch, &n_events) : NULL;
     if (fmt == REPORT_CSV) {
         fprintf(out, "system,event,t_s,v_load_%s,v_canopy_%s,force_%s\n",
-                us == UNITS_SI ? "ms" : "fts", us == UNITS_SI ? "ms" : "fts",
-                us == UNITS_SI ? "n" : "lbf");
+                suffix(us, CHUTE_DIM_SPEED), suffix(us, CHUTE_DIM_SPEED),
+                suffix(us, CHUTE_DIM_FORCE));
         for (size_t i = 0; i < n_events; i++) {
             const chute_event *e = &events[i];
             csv_string(out, cs->name);
