@@ -585,6 +585,22 @@ static int check_param(const chute_plugin *p, const chute_param *q, const objmap
     if (q->kind == CHUTE_PARAM_BOOL && q->need == CHUTE_PARAM_DEFAULT &&
         q->default_value != 0 && q->default_value != 1)
         BAD("boolean default %g is neither 0 nor 1", q->default_value);
+    /* From ABI 1.1 the table says what it means: no default that is never
+     * used, and the range of a choice is its indices.  (1.0 tables are
+     * taken as they are: the fields were unused.) */
+    if (p->hdr.minor >= 1) {
+        if (q->need != CHUTE_PARAM_DEFAULT && q->default_value != 0)
+            BAD("a default of %g, but the parameter is %s: give 0", q->default_value,
+                q->need == CHUTE_PARAM_REQUIRED ? "required" : "optional");
+        int last = 1;
+        if (q->kind == CHUTE_PARAM_ENUM)
+            for (last = 0; q->choices[last + 1]; last++)
+                ;
+        if ((q->kind == CHUTE_PARAM_ENUM || q->kind == CHUTE_PARAM_BOOL) &&
+            (q->min != 0 || q->max != last))
+            BAD("range [%g, %g]: a %s's is [0, %d], its choices' indices", q->min, q->max,
+                q->kind == CHUTE_PARAM_BOOL ? "boolean" : "choice", last);
+    }
     if (q->offset % field_align(q->kind, p->hdr.minor) != 0 || q->offset > p->config_size ||
         p->config_size - q->offset < field_size(q->kind, p->hdr.minor))
         BAD("offset %zu does not fit a %s in the %zu-byte config", q->offset,

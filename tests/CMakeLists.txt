@@ -36,6 +36,8 @@ set(BROKEN_PLUGINS
   "dup_key|DEFECT_DUP_KEY"
   "bad_default|DEFECT_BAD_DEFAULT"
   "bad_enum_default|DEFECT_BAD_ENUM_DEFAULT"
+  "unused_default|DEFECT_UNUSED_DEFAULT"
+  "choice_range|DEFECT_CHOICE_RANGE"
   "bad_offset|DEFECT_BAD_OFFSET"
   "wrong_id|DEFECT_WRONG_ID"
   "short_id|DECLARED_ID=short_i"

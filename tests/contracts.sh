@@ -78,6 +78,8 @@ system leaves_garbage "$c" leaves_garbage
 refused leaves_garbage "stage 'liar' states a contract that leaves a phase that does not exist"
 system leaves_before "$c" leaves_before
 refused leaves_before "leaves a phase before one it starts from"
+system accepts_landed "static_line, inflation, liar" accepts_landed
+refused accepts_landed "'liar' cannot follow 'inflation': it starts from the landing (the load on the ground), and 'inflation' leaves full open"
 system contract_fails "$c" contract_fails
 n=$(grep -n '^chain' "$work/contract_fails.ini" | cut -d: -f1)
 refused contract_fails "contract_fails.ini:$n: stage 'liar': its contract callback failed (status 1)"

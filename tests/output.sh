@@ -133,6 +133,9 @@ echo PREVIOUS >log.txt
 "$exe" check "$t10" -o /dev/fd/x >out 2>err
 [ $? -eq 3 ] && [ ! -s out ] && grep -q "^chuteperf: '/dev/fd/x': cannot create a temporary file beside it" err &&
     ok "-o /dev/fd/x: not a descriptor, not stdin" || bad "-o /dev/fd/x: $(cat err)"
+# With standard input closed, the descriptor -o /dev/stdout is given is 0.
+"$exe" check "$t10" -o /dev/stdout <&- >out 2>err
+[ $? -eq 0 ] && grep -q ': ok: T-10' out && ok "-o /dev/stdout with stdin closed" || bad "-o /dev/stdout, stdin closed: $(cat err)"
 "$exe" check "$t10" -o /dev/fd/0000000001 >out 2>err
 [ $? -eq 0 ] && grep -q ': ok: T-10' out && ok "-o /dev/fd/0000000001: standard output" || bad "-o /dev/fd/0000000001: $(cat err)"
 "$exe" check "$t10" -o /proc/self/fd/2147483648 >out 2>err

@@ -163,6 +163,41 @@ static void table(const char *where, const chute_param *t, int minor)
     }
 }
 
+/* The host's own tables meet the rules the loader holds a 1.1 plugin's to
+ * (no unused default, a choice's range its indices, defaults in range):
+ * checked as the table of a plugin that owns a config_system. */
+static int nop_create(const chute_host *h, const chute_system *s, const void *c, void **self,
+                      char *err, size_t errlen)
+{
+    (void)h, (void)s, (void)c, (void)self, (void)err, (void)errlen;
+    return CHUTE_OK;
+}
+static int nop_run(void *self, chute_state *st, char *err, size_t errlen)
+{
+    (void)self, (void)st, (void)err, (void)errlen;
+    return CHUTE_OK;
+}
+static void nop_destroy(void *self)
+{
+    (void)self;
+}
+
+static void host_table_rules(const char *where, const chute_param *t)
+{
+    chute_param copy[64];
+    size_t n = 0;
+    for (const chute_param *p = t; p->key && n + 1 < 64; p++)
+        if (p->kind < CHUTE_PARAM_KIND_COUNT_) /* not [system]'s free text */
+            copy[n++] = *p;
+    copy[n] = (chute_param)CHUTE_PARAM_END;
+    const chute_plugin fake = {.hdr = CHUTE_ABI_HEADER(chute_plugin), .id = "host_table",
+                               .summary = "a host table", .params = copy,
+                               .config_size = sizeof(config_system), .create = nop_create,
+                               .run = nop_run, .destroy = nop_destroy};
+    char err[512] = "";
+    CHECK(loader_check_plugin(&fake, where, err, sizeof err) == 0, "%s", err);
+}
+
 int main(void)
 {
     chute_numerics_init(); /* the application sets GSL's handler, once */
@@ -179,6 +214,7 @@ int main(void)
         char where[64];
         snprintf(where, sizeof where, "[%s]", host[i]);
         table(where, config_host_table(host[i]), 1);
+        host_table_rules(where, config_host_table(host[i]));
     }
     static const char *const methods[] = {"line_deployment", "inflation", "descent",
                                           "static_line", "pilot_chute", "free_fall",

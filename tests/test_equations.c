@@ -273,6 +273,7 @@ static void test_infinite_mass(void)
     CHECK_REL(out, 0.55, 1e-15, "interpolated value");
     CHECK(chute_interpolate(x, y, 3, 1.5, &out, err, sizeof err) == CHUTE_ERR_INPUT,
           "no extrapolation");
+    CHECK(strcmp(err, "1.5 is outside the table's range [0, 1]") == 0, "message: '%s'", err);
 }
 
 static double cubic(double x, void *p)

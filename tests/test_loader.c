@@ -56,6 +56,8 @@ static void test_broken(void)
     refused(ld, "dup_key", "duplicate parameter key 'a'");
     refused(ld, "bad_default", "parameter 'a': default 50 is outside its range [0, 10]");
     refused(ld, "bad_enum_default", "parameter 'mode': default 2 is not one of its 2 choices");
+    refused(ld, "unused_default", "parameter 'b': a default of 5, but the parameter is required: give 0");
+    refused(ld, "choice_range", "parameter 'mode': range [0, 2]: a choice's is [0, 1], its choices' indices");
     refused(ld, "bad_offset", "parameter 'a': offset 16 does not fit a double");
     refused(ld, "wrong_id", "declares the id 'another_id'; a plugin's id must match its file name");
     refused(ld, "inflation", "the id 'inflation' is a built-in stage's");

@@ -234,6 +234,16 @@ static const refused refused_values[] = {
     {"6 ft\xE2\x81\xBB", CHUTE_DIM_AREA, "has a superscript sign without a digit"},
     {"6 \xC2\xB2", CHUTE_DIM_AREA, "a superscript power follows its unit"},
     {"6 sq ft^2", CHUTE_DIM_AREA, "'sq' squares its unit, which then takes no power"},
+    {"6 sq ft\xE2\x81\xB0", CHUTE_DIM_AREA, "'sq' squares its unit, which then takes no power"},
+    {"6 sq ft\xC2\xB2", CHUTE_DIM_AREA, "'sq' squares its unit, which then takes no power"},
+    /* a lead byte of no UTF-8 sequence, with continuation bytes after it */
+    {"60 \xF8\x88\x80\x80\x80", CHUTE_DIM_SPEED, "unexpected byte 0xF8 in the unit"},
+    /* a name longer than any unit's, the longest the grammar reads whole and
+     * one beyond (the suggestions list only for the shorter) */
+    {"60 kkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkk", CHUTE_DIM_SPEED,
+     "unknown unit 'kkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkk' (units of speed: kt,"},
+    {"60 kkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkk", CHUTE_DIM_SPEED,
+     "unknown unit 'kkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkk'"},
     {"6 sq", CHUTE_DIM_AREA, "'sq' needs a unit after it, as in 'sq ft'"},
     {"6 sq 2", CHUTE_DIM_AREA, "'sq' needs a unit after it"},
     /* products and the '/' */
@@ -481,6 +491,26 @@ static void check_long_text(void)
           err);
 }
 
+/* A unit name of 48 letters and more is read no further than the grammar's
+ * buffer: "unknown unit", with no suggestions; 47 letters are looked up. */
+static void check_long_names(void)
+{
+    char text[80], err[512];
+    for (int letters = 46; letters <= 49; letters++) {
+        int n = snprintf(text, sizeof text, "60 ");
+        for (int i = 0; i < letters; i++)
+            text[n++] = 'k';
+        text[n] = '\0';
+        double v = 0;
+        CHECK(units_parse_quantity(u, text, CHUTE_DIM_SPEED, &v, err, sizeof err) == -1,
+              "%d letters accepted", letters);
+        const char *end = err + strlen(err);
+        int listed = strstr(err, "(units of speed:") != NULL;
+        CHECK(listed == (letters < 48) && (listed || end[-1] == '\''),
+              "%d letters: '%s'", letters, err);
+    }
+}
+
 /* Out of range: a dimension past the last has no name or symbol. */
 static void check_dimension_names(void)
 {
@@ -518,6 +548,7 @@ int main(void)
     check_common_units();
     check_lists();
     check_long_text();
+    check_long_names();
     units_close(u);
     return check_summary("units");
 }

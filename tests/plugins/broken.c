@@ -85,7 +85,16 @@ MAYBE_UNUSED static const chute_param params[] = {
     {"a", "the same key again", CHUTE_PARAM_REAL, CHUTE_DIM_NONE, CHUTE_PARAM_DEFAULT, 0, 1, 0,
      NULL, offsetof(cfg, a)},
 #endif
-    {"mode", "a choice", CHUTE_PARAM_ENUM, CHUTE_DIM_NONE, CHUTE_PARAM_DEFAULT, 0, 0,
+#ifdef DEFECT_UNUSED_DEFAULT
+    {"b", "a required value with a default", CHUTE_PARAM_REAL, CHUTE_DIM_NONE,
+     CHUTE_PARAM_REQUIRED, 0, 10, 5, NULL, offsetof(cfg, a)},
+#endif
+    {"mode", "a choice", CHUTE_PARAM_ENUM, CHUTE_DIM_NONE, CHUTE_PARAM_DEFAULT, 0,
+#ifdef DEFECT_CHOICE_RANGE
+     2,
+#else
+     1,
+#endif
 #ifdef DEFECT_BAD_ENUM_DEFAULT
      2,
 #else

@@ -49,7 +49,8 @@ enum {
     NAME_BUILT_AT_RUN_TIME, /* a name in a local buffer: fine */
     MEMBER_RISER,     /* the member "riser": [strength] riser_strength is the risers' */
     SYMBOL_LONG,
-    MEMBER_BOGUS
+    MEMBER_BOGUS,
+    ACCEPTS_LANDED    /* starts from the landing: cannot follow inflation */
 };
 
 static const char *const modes[] = {
@@ -57,7 +58,7 @@ static const char *const modes[] = {
     "set_other", "set_bad_handle", "set_in_create", "refuse_in_run", "refuse_unknown",
     "accepts_none", "accepts_garbage", "leaves_garbage", "leaves_before", "contract_fails",
     "name_reserved", "name_suffix", "name_margin", "name_long", "name_built_at_run_time",
-    "member_riser", "symbol_long", "member_bogus", NULL};
+    "member_riser", "symbol_long", "member_bogus", "accepts_landed", NULL};
 
 typedef struct liar_config {
     int mode;
@@ -65,7 +66,7 @@ typedef struct liar_config {
 
 static const chute_param params[] = {
     {"mode", "how the stage misbehaves", CHUTE_PARAM_ENUM, CHUTE_DIM_NONE, CHUTE_PARAM_DEFAULT,
-     0, 0, 0, modes, offsetof(liar_config, mode)},
+     0, 24, 0, modes, offsetof(liar_config, mode)},
     CHUTE_PARAM_END};
 
 typedef struct liar {
@@ -158,6 +159,10 @@ static int l_contract(void *self, chute_contract *out)
     case ACCEPTS_NONE: out->accepts = 0; break;
     case ACCEPTS_GARBAGE: out->accepts = 0xFFFFFFFFu; break;
     case LEAVES_GARBAGE: out->leaves = 99; break;
+    case ACCEPTS_LANDED:
+        out->accepts = CHUTE_PHASE_BIT(CHUTE_PHASE_DOWN);
+        out->leaves = CHUTE_PHASE_DOWN;
+        break;
     case LEAVES_BEFORE: out->leaves = CHUTE_PHASE_LINE_STRETCH; break;
     case CONTRACT_FAILS: return CHUTE_ERR_INPUT;
     case DECLARE_IN_CONTRACT: {

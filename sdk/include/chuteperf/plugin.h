@@ -142,9 +142,11 @@ typedef struct chute_param {
     chute_param_kind kind;
     chute_dimension dim;
     chute_param_need need;
-    double min;               /* inclusive, in SI */
-    double max;               /* inclusive, in SI */
-    double default_value;     /* in SI; for ENUM, the index; for BOOL, 0 or 1 */
+    double min;               /* inclusive, in SI; ENUM and BOOL: 0 */
+    double max;               /* inclusive, in SI; ENUM: the last choice's index,
+                                 BOOL: 1 (checked from ABI 1.1) */
+    double default_value;     /* in SI; for ENUM, the index; for BOOL, 0 or 1;
+                                 0 unless need is DEFAULT (checked from ABI 1.1) */
     const char *const *choices; /* ENUM: NULL-terminated list of names */
     size_t offset;            /* offsetof() the field in the config struct */
 } chute_param;
