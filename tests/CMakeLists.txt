@@ -40,6 +40,7 @@ set(BROKEN_PLUGINS
   "choice_range|DEFECT_CHOICE_RANGE"
   "bad_offset|DEFECT_BAD_OFFSET"
   "wrong_id|DEFECT_WRONG_ID"
+  "q|"
   "short_id|DECLARED_ID=short_i"
   "long_id|DECLARED_ID=long_idx"
   "inflation|"

@@ -95,6 +95,8 @@ system set_bad_handle "$c" set_bad_handle
 fails set_bad_handle "liar: set_result with handle -1, which is not one of its declared results"
 system set_other "static_line, inflation, liar, liar_twin, descent" set_other
 fails set_other "liar: set_result with handle 1, which is not one of its declared results"
+system set_past_end "$c" set_past_end
+fails set_past_end "liar: set_result with handle 1, which is not one of its declared results"
 system refuse_in_run "$c" refuse_in_run
 fails refuse_in_run "liar: refuse_key called outside create"
 system refuse_unknown "$c" refuse_unknown

@@ -163,6 +163,10 @@ static void test_broken(void)
     CHECK(p && !strcmp(p->id, "good"), "good.so has its id");
     /* The same id again from elsewhere is a duplicate. */
     CHECK(loader_find(ld, "good", &p, err, sizeof err) == 0, "cached lookup: %s", err);
+    /* The shortest id, one character: q.so. */
+    snprintf(path, sizeof path, "%s/q.so", dir);
+    CHECK(loader_open_file(ld, path, &p, err, sizeof err) == 0 && p && !strcmp(p->id, "q"),
+          "q.so, the one-character id: %s", err);
     loader_free(ld);
 
     for (size_t i = 0; i < loader_builtin_count(); i++) {

@@ -50,7 +50,8 @@ enum {
     MEMBER_RISER,     /* the member "riser": [strength] riser_strength is the risers' */
     SYMBOL_LONG,
     MEMBER_BOGUS,
-    ACCEPTS_LANDED    /* starts from the landing: cannot follow inflation */
+    ACCEPTS_LANDED,   /* starts from the landing: cannot follow inflation */
+    SET_PAST_END      /* set_result on the handle after the last declared */
 };
 
 static const char *const modes[] = {
@@ -58,7 +59,7 @@ static const char *const modes[] = {
     "set_other", "set_bad_handle", "set_in_create", "refuse_in_run", "refuse_unknown",
     "accepts_none", "accepts_garbage", "leaves_garbage", "leaves_before", "contract_fails",
     "name_reserved", "name_suffix", "name_margin", "name_long", "name_built_at_run_time",
-    "member_riser", "symbol_long", "member_bogus", "accepts_landed", NULL};
+    "member_riser", "symbol_long", "member_bogus", "accepts_landed", "set_past_end", NULL};
 
 typedef struct liar_config {
     int mode;
@@ -66,7 +67,7 @@ typedef struct liar_config {
 
 static const chute_param params[] = {
     {"mode", "how the stage misbehaves", CHUTE_PARAM_ENUM, CHUTE_DIM_NONE, CHUTE_PARAM_DEFAULT,
-     0, 24, 0, modes, offsetof(liar_config, mode)},
+     0, 25, 0, modes, offsetof(liar_config, mode)},
     CHUTE_PARAM_END};
 
 typedef struct liar {
@@ -139,7 +140,9 @@ static int l_run(void *self, chute_state *st, char *err, size_t errlen)
     }
     if (s->mode == REFUSE_IN_RUN)
         h->refuse_key(h->ctx, "mode");
-    int handle = s->mode == SET_OTHER ? s->handle + 1 : s->mode == SET_BAD_HANDLE ? -1 : s->handle;
+    int handle = s->mode == SET_OTHER || s->mode == SET_PAST_END ? s->handle + 1
+                 : s->mode == SET_BAD_HANDLE                     ? -1
+                                                                 : s->handle;
     if (st->have & CHUTE_HAVE_F_O)
         h->set_result(h->ctx, handle, 0.1 * st->f_o_n);
     return CHUTE_OK;
