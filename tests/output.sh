@@ -79,6 +79,15 @@ umask 077
 [ "$(stat -c %a new_file)" = 600 ] && ok "a new file gets the umask's mode" || bad "new file mode $(stat -c %a new_file)"
 umask 022
 
+# A file of one link is replaced whole (renamed over): a reader that has it
+# open keeps reading the old file, never a half-written one.
+echo old >single
+exec 3<single
+"$exe" run "$t10" --format csv -o single 2>err
+[ $? -eq 0 ] && [ "$(cat <&3)" = old ] && [ "$(wc -l <single)" -eq 13 ] &&
+    ok "-o a file of one link: replaced by rename, an open reader sees the old one" || bad "-o single link: $(cat err)"
+exec 3<&-
+
 # Hard links stay linked and both see the new content.
 echo old >hard1
 ln hard1 hard2
