@@ -109,5 +109,21 @@ for units in imperial si; do
     fi
 done
 
+# The timeline chart's points are the timeline's events, every one and no more.
+for units in imperial si; do
+    PATH="$work/fakebin:$PATH" "$exe" plot "$root/conf/systems/t10.ini" --timeline --units "$units" -o "$work/tl.svg" 2>/dev/null &&
+        "$exe" timeline "$root/conf/systems/t10.ini" --units "$units" --format csv >"$work/tl.csv"
+    awk -F, 'NR > 1 { v = $4 == "" ? "NaN" : sprintf("%.6g", $4); w = $5 == "" ? "NaN" : sprintf("%.6g", $5)
+        printf "%.6g %s %s\n", $3, v, w }' "$work/tl.csv" >"$work/want"
+    sed -n '/^\$events << EOD$/,/^EOD$/p' "$work/script.gp" | sed '1d;$d' |
+        awk '{ v = $2 == "nan" || $2 == "NaN" ? "NaN" : sprintf("%.6g", $2)
+               w = $3 == "nan" || $3 == "NaN" ? "NaN" : sprintf("%.6g", $3); printf "%.6g %s %s\n", $1, v, w }' >"$work/got"
+    if [ -s "$work/want" ] && cmp -s "$work/want" "$work/got"; then
+        ok "timeline chart in $units units: the timeline's $(wc -l <"$work/want") events, no more"
+    else
+        bad "timeline chart in $units: want $(tr '\n' ';' <"$work/want") got $(tr '\n' ';' <"$work/got")"
+    fi
+done
+
 echo "plot: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]

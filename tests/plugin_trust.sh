@@ -58,6 +58,7 @@ head -c 4096 /dev/urandom >"$work/mixed/noise.so" && chmod 0644 "$work/mixed/noi
 mkdir "$work/mixed/y.so" && chmod 0755 "$work/mixed/y.so"
 put good mixed UPPER
 put good mixed "a b"
+put good mixed "Long_name_0123456789_0123456789_0123456789_tail"
 mkd open 0777
 put good open
 mkd sticky 01777
@@ -80,6 +81,9 @@ m=$work/mixed
 run 0 "$m" list && has err "'$m/UPPER.so': its name is not <id>.so with an id of \[a-z0-9_\]+" &&
     has err "'$m/a b.so': its name is not <id>.so" && lacks out "UPPER" &&
     ok "list: a .so named UPPER.so or 'a b.so' is a warning, not a plugin" || bad "list: ids of bad names"
+# A long name is quoted to its first 40 bytes and an ellipsis.
+run 0 "$m" list && has_fixed err "'$m/Long_name_0123456789_0123456789_01234567...': its name is not" &&
+    ok "list: a long bad name is shown cut, with '...'" || bad "list: a long bad name: $(grep Long "$work/err")"
 
 # Bad files among good ones: the good are listed, the bad refused with why,
 # the non-regular skipped with a warning; exit 0, and nothing raw on stdout.

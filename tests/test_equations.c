@@ -274,6 +274,19 @@ static void test_infinite_mass(void)
     CHECK(chute_interpolate(x, y, 3, 1.5, &out, err, sizeof err) == CHUTE_ERR_INPUT,
           "no extrapolation");
     CHECK(strcmp(err, "1.5 is outside the table's range [0, 1]") == 0, "message: '%s'", err);
+    /* A table of one point, and a step (two points at one x): never 0/0. */
+    double x1[] = {2.0, 9.0}, y1[] = {7.0, NAN}; /* past the end: never read */
+    out = 0;
+    CHECK(chute_interpolate(x1, y1, 1, 2.0, &out, err, sizeof err) == CHUTE_OK && out == 7.0,
+          "a one-point table gives its value: %g", out);
+    double xs[] = {0.0, 1.0, 1.0, 2.0}, ys[] = {0.0, 1.0, 3.0, 4.0};
+    CHECK(chute_interpolate(xs, ys, 4, 1.0, &out, err, sizeof err) == CHUTE_OK && out == 1.0,
+          "at a step, the value before it: %g", out);
+    CHECK(chute_interpolate(xs, ys, 4, 1.5, &out, err, sizeof err) == CHUTE_OK && out == 3.5,
+          "after a step, the line after it: %g", out);
+    double xf[] = {1.0, 1.0, 2.0}, yf[] = {5.0, 6.0, 8.0};
+    CHECK(chute_interpolate(xf, yf, 3, 1.0, &out, err, sizeof err) == CHUTE_OK && out == 5.0,
+          "a table that starts with a step, at it: %g", out);
 }
 
 static double cubic(double x, void *p)
