@@ -67,15 +67,11 @@ static void descent_destroy(void *self)
 }
 
 /* From full open (its contract: the host checks the chain) to the ground. */
-static int descent_contract(void *self, chute_contract *out)
-{
-    (void)self;
-    out->accepts = CHUTE_PHASE_BIT(CHUTE_PHASE_OPEN);
-    out->leaves = CHUTE_PHASE_DOWN;
-    out->needs = CHUTE_HAVE_T_O;
-    out->provides = CHUTE_HAVE_V_E | CHUTE_HAVE_T_T;
-    return CHUTE_OK;
-}
+CHUTE_FIXED_CONTRACT(descent_contract,
+                     /* accepts */ CHUTE_PHASE_BIT(CHUTE_PHASE_OPEN),
+                     /* leaves */ CHUTE_PHASE_DOWN,
+                     /* needs */ CHUTE_HAVE_T_O,
+                     /* provides */ CHUTE_HAVE_V_E | CHUTE_HAVE_T_T)
 
 const chute_plugin builtin_descent = {
     .hdr = CHUTE_ABI_HEADER(chute_plugin),

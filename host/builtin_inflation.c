@@ -135,15 +135,11 @@ static void inflation_destroy(void *self)
 }
 
 /* From line stretch (V_s known) to full open. */
-static int inflation_contract(void *self, chute_contract *out)
-{
-    (void)self;
-    out->accepts = CHUTE_PHASE_BIT(CHUTE_PHASE_LINE_STRETCH);
-    out->leaves = CHUTE_PHASE_OPEN;
-    out->needs = CHUTE_HAVE_V_S;
-    out->provides = CHUTE_HAVE_T_F | CHUTE_HAVE_F_O | CHUTE_HAVE_T_O;
-    return CHUTE_OK;
-}
+CHUTE_FIXED_CONTRACT(inflation_contract,
+                     /* accepts */ CHUTE_PHASE_BIT(CHUTE_PHASE_LINE_STRETCH),
+                     /* leaves */ CHUTE_PHASE_OPEN,
+                     /* needs */ CHUTE_HAVE_V_S,
+                     /* provides */ CHUTE_HAVE_T_F | CHUTE_HAVE_F_O | CHUTE_HAVE_T_O)
 
 const chute_plugin builtin_inflation = {
     .hdr = CHUTE_ABI_HEADER(chute_plugin),

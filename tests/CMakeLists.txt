@@ -322,6 +322,9 @@ add_test(NAME abi_layout COMMAND test_abi ${CMAKE_CURRENT_SOURCE_DIR}/abi/1.0/li
 # A host of a later minor: today's header with one more callback appended to
 # chute_plugin and the minor raised, the host's sources built against it.
 # It must load today's plugins (smaller than its chute_plugin) and 1.0's.
+# Made anew whenever plugin.h changes.
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+             "${PROJECT_SOURCE_DIR}/sdk/include/chuteperf/plugin.h")
 file(READ "${PROJECT_SOURCE_DIR}/sdk/include/chuteperf/plugin.h" ABI_HEADER)
 string(REPLACE "#define CHUTE_ABI_MINOR 1" "#define CHUTE_ABI_MINOR 2" ABI_HEADER "${ABI_HEADER}")
 string(REPLACE "    int (*contract)(void *self, chute_contract *out);\n} chute_plugin;"

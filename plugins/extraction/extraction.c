@@ -157,15 +157,11 @@ static void ex_destroy(void *self)
 }
 
 /* At release; it leaves the lines paying out. */
-static int ex_contract(void *self, chute_contract *out)
-{
-    (void)self;
-    out->accepts = CHUTE_PHASE_BIT(CHUTE_PHASE_RELEASED);
-    out->leaves = CHUTE_PHASE_DEPLOYING;
-    out->needs = 0;
-    out->provides = 0;
-    return CHUTE_OK;
-}
+CHUTE_FIXED_CONTRACT(ex_contract,
+                     /* accepts */ CHUTE_PHASE_BIT(CHUTE_PHASE_RELEASED),
+                     /* leaves */ CHUTE_PHASE_DEPLOYING,
+                     /* needs */ 0,
+                     /* provides */ 0)
 
 CHUTE_PLUGIN_DEFINE(.id = "extraction",
                     .summary = "extraction parachute: its own deployment behind the aircraft "

@@ -86,15 +86,11 @@ static void ff_destroy(void *self)
 
 /* At release, which it leaves at the opening altitude and terminal speed:
  * a pilot chute next. */
-static int ff_contract(void *self, chute_contract *out)
-{
-    (void)self;
-    out->accepts = CHUTE_PHASE_BIT(CHUTE_PHASE_RELEASED);
-    out->leaves = CHUTE_PHASE_RELEASED;
-    out->needs = 0;
-    out->provides = 0;
-    return CHUTE_OK;
-}
+CHUTE_FIXED_CONTRACT(ff_contract,
+                     /* accepts */ CHUTE_PHASE_BIT(CHUTE_PHASE_RELEASED),
+                     /* leaves */ CHUTE_PHASE_RELEASED,
+                     /* needs */ 0,
+                     /* provides */ 0)
 
 CHUTE_PLUGIN_DEFINE(.id = "free_fall",
                     .summary = "free fall at terminal velocity to the opening altitude "

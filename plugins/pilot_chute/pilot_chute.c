@@ -186,15 +186,12 @@ static void pc_destroy(void *self)
 
 /* At release (it opens the pack) or after a static line pulled it out; it
  * leaves the pack off the load, line deployment next. */
-static int pc_contract(void *self, chute_contract *out)
-{
-    (void)self;
-    out->accepts = CHUTE_PHASE_BIT(CHUTE_PHASE_RELEASED) | CHUTE_PHASE_BIT(CHUTE_PHASE_DEPLOYING);
-    out->leaves = CHUTE_PHASE_DEPLOYING;
-    out->needs = 0;
-    out->provides = 0;
-    return CHUTE_OK;
-}
+CHUTE_FIXED_CONTRACT(pc_contract,
+                     /* accepts */ CHUTE_PHASE_BIT(CHUTE_PHASE_RELEASED) |
+                         CHUTE_PHASE_BIT(CHUTE_PHASE_DEPLOYING),
+                     /* leaves */ CHUTE_PHASE_DEPLOYING,
+                     /* needs */ 0,
+                     /* provides */ 0)
 
 CHUTE_PLUGIN_DEFINE(.id = "pilot_chute",
                     .summary = "pilot parachute: fills in t_fp (Eqn 8) and pulls the pack off; "

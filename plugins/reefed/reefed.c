@@ -152,15 +152,11 @@ static void rf_destroy(void *self)
 }
 
 /* In place of inflation: from line stretch to full open. */
-static int rf_contract(void *self, chute_contract *out)
-{
-    (void)self;
-    out->accepts = CHUTE_PHASE_BIT(CHUTE_PHASE_LINE_STRETCH);
-    out->leaves = CHUTE_PHASE_OPEN;
-    out->needs = CHUTE_HAVE_V_S;
-    out->provides = CHUTE_HAVE_T_F | CHUTE_HAVE_F_O | CHUTE_HAVE_T_O;
-    return CHUTE_OK;
-}
+CHUTE_FIXED_CONTRACT(rf_contract,
+                     /* accepts */ CHUTE_PHASE_BIT(CHUTE_PHASE_LINE_STRETCH),
+                     /* leaves */ CHUTE_PHASE_OPEN,
+                     /* needs */ CHUTE_HAVE_V_S,
+                     /* provides */ CHUTE_HAVE_T_F | CHUTE_HAVE_F_O | CHUTE_HAVE_T_O)
 
 CHUTE_PLUGIN_DEFINE(.id = "reefed",
                     .summary = "reefed canopy inflation: to the reefed inlet, cutter delay, "

@@ -100,15 +100,11 @@ static int mortar_run(void *self, chute_state *st, char *err, size_t errlen)
 }
 
 /* At release; it leaves the lines paying out (line_deployment next). */
-static int mortar_contract(void *self, chute_contract *out)
-{
-    (void)self;
-    out->accepts = CHUTE_PHASE_BIT(CHUTE_PHASE_RELEASED);
-    out->leaves = CHUTE_PHASE_DEPLOYING;
-    out->needs = 0;
-    out->provides = 0;
-    return CHUTE_OK;
-}
+CHUTE_FIXED_CONTRACT(mortar_contract,
+                     /* accepts */ CHUTE_PHASE_BIT(CHUTE_PHASE_RELEASED),
+                     /* leaves */ CHUTE_PHASE_DEPLOYING,
+                     /* needs */ 0,
+                     /* provides */ 0)
 
 static void mortar_destroy(void *self)
 {

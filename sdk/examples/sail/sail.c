@@ -78,15 +78,11 @@ static int sail_run(void *self, chute_state *st, char *err, size_t errlen)
 
 /* Once, after create: from line stretch to line stretch (the canopy fills
  * later), so the chain is checked before any case runs. */
-static int sail_contract(void *self, chute_contract *out)
-{
-    (void)self;
-    out->accepts = CHUTE_PHASE_BIT(CHUTE_PHASE_LINE_STRETCH);
-    out->leaves = CHUTE_PHASE_LINE_STRETCH;
-    out->needs = CHUTE_HAVE_V_S;
-    out->provides = 0;
-    return CHUTE_OK;
-}
+CHUTE_FIXED_CONTRACT(sail_contract,
+                     /* accepts */ CHUTE_PHASE_BIT(CHUTE_PHASE_LINE_STRETCH),
+                     /* leaves */ CHUTE_PHASE_LINE_STRETCH,
+                     /* needs */ CHUTE_HAVE_V_S,
+                     /* provides */ 0)
 
 static void sail_destroy(void *self)
 {

@@ -406,6 +406,22 @@ typedef struct chute_contract {
 #define CHUTE_CONTRACT_SIZE_1_1 CHUTE_SIZE_THROUGH(chute_contract, provides)
 #define CHUTE_PHASE_BIT(phase) (1u << (phase))
 
+/* Defines `static int FN(void *self, chute_contract *out)` for a stage whose
+ * contract does not depend on its instance:
+ *     CHUTE_FIXED_CONTRACT(sail_contract, CHUTE_PHASE_BIT(CHUTE_PHASE_LINE_STRETCH),
+ *                          CHUTE_PHASE_LINE_STRETCH, CHUTE_HAVE_V_S, 0)
+ * (accepts, leaves, needs, provides, as in chute_contract). */
+#define CHUTE_FIXED_CONTRACT(fn, accepts_, leaves_, needs_, provides_)                \
+    static int fn(void *self, chute_contract *out)                                   \
+    {                                                                                \
+        (void)self;                                                                  \
+        out->accepts = (accepts_);                                                   \
+        out->leaves = (leaves_);                                                     \
+        out->needs = (needs_);                                                       \
+        out->provides = (provides_);                                                 \
+        return CHUTE_OK;                                                             \
+    }
+
 /* ---- The plugin --------------------------------------------------------- */
 
 /* Every callback returns a chute_status; on failure it writes a message into
