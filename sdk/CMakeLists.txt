@@ -1,6 +1,7 @@
 # libchuteperf: the report's equations, the atmosphere and the numerics,
 # shared by the host and every plugin.
-add_library(chuteperf SHARED src/atmosphere.c src/equations.c src/numerics.c src/stage.c)
+add_library(chuteperf SHARED src/atmosphere.c src/equations.c src/numerics.c src/opening.c
+                             src/stage.c)
 target_include_directories(chuteperf PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

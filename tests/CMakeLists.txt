@@ -2,6 +2,9 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
 add_executable(test_equations test_equations.c)
 target_link_libraries(test_equations PRIVATE chuteperf PkgConfig::GSL m)
 add_test(NAME equations COMMAND test_equations)
+add_executable(test_opening test_opening.c)
+target_link_libraries(test_opening PRIVATE chuteperf m)
+add_test(NAME opening COMMAND test_opening)
 
 # Tests that need the plugins find them in the build tree.
 set(CHUTE_TEST_ENV "CHUTEPERF_PLUGIN_PATH=${CHUTEPERF_PLUGIN_BUILD_DIR}")

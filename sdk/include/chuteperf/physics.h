@@ -205,6 +205,51 @@ double chute_pflanz_x(double n, double a);
 double chute_opening_force(double cds_max_m2, double rho_kgm3, double v_s_ms,
                            double x, double k);
 
+/* ---- Opening-force methods beside Eqn 4 --------------------------------- */
+
+/* ABI 1.2, in development: not yet in a released header (tests/abi/), and
+ * may change until the canopy-module kind releases 1.2.
+ *
+ * Notation (docs/opening-methods.md): the drag area grows as (C_D S)_0 tau^j,
+ * tau = t / t_f, with no gravity; A is chute_ballistic_parameter's; C_k =
+ * F_max / (q_s (C_D S)_0), the opening-shock factor reached.  Each returns
+ * NaN for an argument out of its domain.
+ *
+ * Mass ratio R_m = rho (C_D S)_0^(3/2) / m (Wolf, J. Aircraft 11(1), 1974;
+ * Potvin and Peek), dimensionless; R_m t* = 2 / A with t* = V_s t_f /
+ * sqrt((C_D S)_0). */
+double chute_mass_ratio(double rho_kgm3, double cds_m2, double mass_kg);
+
+/* Froude number V_s^2 / (g sqrt((C_D S)_0)), with g = CHUTE_G0. */
+double chute_froude_number(double v_s_ms, double cds_m2);
+
+/* M2, Pflanz (1942) as charted by Knacke (NWC TP 6575, 1991, Fig. 5-51):
+ * F_o = C_x X_1 (C_D S)_0 q_s, X_1 = chute_pflanz_x(j, A).  M1 (infinite
+ * mass, Knacke 5.5) is X_1 = 1: chute_opening_force(cds, rho, v, 1, C_x).
+ *
+ * M3, Pflanz-Ludtke with over-inflation (Ludtke, NOLTR 72-146, 1972): the
+ * drag area grows on past (C_D S)_0 to C_x (C_D S)_0 at tau_x = C_x^(1/j);
+ * C_k = X_1 where the peak comes before tau_x (A <= (j+2) / (j (j+1))
+ * C_x^((j+1)/j)), else C_x [1 + C_x^((j+1)/j) / ((j+1) A)]^-2.  With C_x =
+ * 1 it is X_1.  F_o = C_k (C_D S)_0 q_s. */
+double chute_ludtke_ck(double j, double a, double cx);
+
+/* M2's speed at full inflation: V_f / V_s = [1 + 1 / ((j+1) A)]^-1. */
+double chute_pflanz_speed_ratio(double j, double a);
+
+/* M4's shape factor I_F of the force history (the OSCALC manual, Potvin and
+ * Peek, 2006): 0.5 for R_m >= 0.1, 0.2 for R_m <= 0.01, linear in log10 R_m
+ * between. */
+double chute_impulse_shape_factor(double r_m);
+
+/* M4, momentum-impulse: the impulse over the filling is m (V_s - V_f) +
+ * m g t_f sin(theta) = F_max t_f I_F, so C_k = A [(1 - V_f / V_s) + g t_f
+ * sin(theta) / V_s] / I_F, with V_f from chute_pflanz_speed_ratio, I_F from
+ * chute_impulse_shape_factor(R_m), and C_k capped at C_x.  theta: the path
+ * angle below horizontal, radians. */
+double chute_momentum_impulse_ck(double j, double a, double r_m, double theta_rad,
+                                 double t_f_s, double v_s_ms, double cx);
+
 /* ---- Descent (Eqns 5-7) ------------------------------------------------- */
 
 /* Eqn 6: V_e = (2 / D_o) sqrt(2 W / (pi C_Do rho_ave)); W in N. */
