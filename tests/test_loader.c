@@ -14,6 +14,7 @@
 
 #include <errno.h>
 #include <fcntl.h>
+#include <malloc.h>
 #include <stdlib.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -466,6 +467,48 @@ static void run_with(const char *root, const char *stage, const char *want)
     units_close(u);
 }
 
+/* Loading, running and freeing a system leaks nothing, in a plain build too
+ * (the sanitizer build's LeakSanitizer and valgrind see only some runs): the
+ * bytes malloc holds are the same after 20 more rounds as after the first. */
+static size_t one_round(const char *root, units *u, loader *ld)
+{
+    static const char *const files[] = {"conf/systems/t10.ini", "conf/systems/g12d-a22.ini",
+                                        "conf/systems/extraction-15ft-reefed.ini",
+                                        "tests/conf/base.ini", "tests/conf/no-such-file.ini"};
+    char err[2048], path[4096];
+    for (size_t i = 0; i < sizeof files / sizeof files[0]; i++) {
+        snprintf(path, sizeof path, "%s/%s", root, files[i]);
+        config_system *cs = config_load(path, u, ld, err, sizeof err);
+        if (!cs)
+            continue;
+        chain *c = chain_new(cs, err, sizeof err);
+        chute_state st;
+        if (c)
+            chain_run(c, 2000.0, 1500.0, 50.0, &st, err, sizeof err);
+        chain_free(c);
+        config_free(cs);
+    }
+    return mallinfo2().uordblks;
+}
+
+static void test_no_leak(const char *root)
+{
+    char err[2048];
+    unsetenv("CHUTEPERF_PLUGIN_PATH");
+    units *u = units_open(err, sizeof err);
+    loader *ld = loader_new(NULL, err, sizeof err);
+    CHECK(u && ld, "units and loader: %s", err);
+    if (!u || !ld)
+        return;
+    size_t first = one_round(root, u, ld), last = first;
+    for (int i = 0; i < 20; i++)
+        last = one_round(root, u, ld);
+    CHECK(last == first, "loading and freeing systems leaks: %zu bytes held after one round, "
+                         "%zu after 21", first, last);
+    CHECK(loader_free(ld) == 0, "the loader is freed");
+    units_close(u);
+}
+
 int main(int argc, char **argv)
 {
     chute_numerics_init(); /* the application sets GSL's handler, once */
@@ -495,5 +538,6 @@ int main(int argc, char **argv)
     run_with(argv[2], "run_error", "run_error: deliberate failure for the test");
     run_with(argv[2], "writes_nan", "writes_nan: the stage left a non-finite v_load_ms");
     run_with(argv[2], "create_error", "stage 'create_error' refused the system: this plugin refuses");
+    test_no_leak(argv[2]);
     return check_summary("test_loader");
 }
