@@ -468,6 +468,10 @@ chain *chain_new(const config_system *cs, char *err, size_t errlen)
             s->p->destroy(s->self);
             rc = CHUTE_ERR_INPUT;
             snprintf(msg, sizeof msg, "%s", c->declare_error[0] ? c->declare_error : c->misuse);
+        } else if (rc != CHUTE_OK && !msg[0] && (c->declare_error[0] || c->misuse[0])) {
+            /* create gave up without a word (its declaration had no buffer
+             * for the reason): the host's reason */
+            snprintf(msg, sizeof msg, "%s", c->declare_error[0] ? c->declare_error : c->misuse);
         }
         if (rc != CHUTE_OK) {
             /* The key's line where the file gives it, else its section's. */

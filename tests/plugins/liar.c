@@ -51,7 +51,8 @@ enum {
     SYMBOL_LONG,
     MEMBER_BOGUS,
     ACCEPTS_LANDED,   /* starts from the landing: cannot follow inflation */
-    SET_PAST_END      /* set_result on the handle after the last declared */
+    SET_PAST_END,     /* set_result on the handle after the last declared */
+    NO_BUFFER         /* a reserved name declared with no buffer for the reason */
 };
 
 static const char *const modes[] = {
@@ -59,7 +60,8 @@ static const char *const modes[] = {
     "set_other", "set_bad_handle", "set_in_create", "refuse_in_run", "refuse_unknown",
     "accepts_none", "accepts_garbage", "leaves_garbage", "leaves_before", "contract_fails",
     "name_reserved", "name_suffix", "name_margin", "name_long", "name_built_at_run_time",
-    "member_riser", "symbol_long", "member_bogus", "accepts_landed", "set_past_end", NULL};
+    "member_riser", "symbol_long", "member_bogus", "accepts_landed", "set_past_end",
+    "no_buffer", NULL};
 
 typedef struct liar_config {
     int mode;
@@ -67,7 +69,7 @@ typedef struct liar_config {
 
 static const chute_param params[] = {
     {"mode", "how the stage misbehaves", CHUTE_PARAM_ENUM, CHUTE_DIM_NONE, CHUTE_PARAM_DEFAULT,
-     0, 25, 0, modes, offsetof(liar_config, mode)},
+     0, 26, 0, modes, offsetof(liar_config, mode)},
     CHUTE_PARAM_END};
 
 typedef struct liar {
@@ -108,7 +110,10 @@ static int l_create(const chute_host *host, const chute_system *sys, const void 
                            .help = "load on the link: a tenth of F_o",
                            .member = s->mode == MEMBER_BOGUS ? 77 : CHUTE_MEMBER_OTHER,
                            .member_name = s->mode == MEMBER_RISER ? "riser" : "link"};
-    s->handle = host->declare_result(host->ctx, &d, err, errlen);
+    if (s->mode == NO_BUFFER)
+        d.name = "file"; /* refused; the reason has nowhere to go but the host's message */
+    s->handle = s->mode == NO_BUFFER ? host->declare_result(host->ctx, &d, NULL, 64)
+                                     : host->declare_result(host->ctx, &d, err, errlen);
     if (s->handle < 0) {
         free(s);
         return CHUTE_ERR_INPUT;

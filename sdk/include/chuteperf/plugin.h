@@ -369,8 +369,9 @@ typedef struct chute_host {
      * reported beside the built-in ones (the table, CSV, JSON, in the output's
      * units; a load on a member takes part in the margins).  Returns its
      * handle (>= 0), or -1 with the reason in err (a name another stage of
-     * the chain declares, a bad name): the system is then refused, whatever
-     * create returns.  Called elsewhere, it fails the system or the case. */
+     * the chain declares, a bad name; err may be NULL, errlen then unread):
+     * the system is then refused, whatever create returns, with the reason.
+     * Called elsewhere, it fails the system or the case. */
     int (*declare_result)(void *ctx, const chute_result_decl *decl, char *err, size_t errlen);
     /* ABI 1.1.  From run() only, with a handle this stage's declare_result
      * returned: the value (SI) of the result for this case (finite; a time,
