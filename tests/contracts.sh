@@ -119,6 +119,8 @@ refused member_riser "result 'liar_load': the member 'riser' is one the host's o
 system member_bogus "$c" member_bogus
 refused member_bogus "result 'liar_load': member 77 is not a chute_member"
 
+system help_escape "$c" help_escape
+refused help_escape "result 'liar_load': its help is not UTF-8 text without control characters"
 # err may be NULL: the host still says why.
 system no_buffer "$c" no_buffer
 refused no_buffer "result 'file': the name is one of the output's own columns or keys"

@@ -52,7 +52,8 @@ enum {
     MEMBER_BOGUS,
     ACCEPTS_LANDED,   /* starts from the landing: cannot follow inflation */
     SET_PAST_END,     /* set_result on the handle after the last declared */
-    NO_BUFFER         /* a reserved name declared with no buffer for the reason */
+    NO_BUFFER,        /* a reserved name declared with no buffer for the reason */
+    HELP_ESCAPE       /* a help text with a terminal escape */
 };
 
 static const char *const modes[] = {
@@ -61,7 +62,7 @@ static const char *const modes[] = {
     "accepts_none", "accepts_garbage", "leaves_garbage", "leaves_before", "contract_fails",
     "name_reserved", "name_suffix", "name_margin", "name_long", "name_built_at_run_time",
     "member_riser", "symbol_long", "member_bogus", "accepts_landed", "set_past_end",
-    "no_buffer", NULL};
+    "no_buffer", "help_escape", NULL};
 
 typedef struct liar_config {
     int mode;
@@ -69,7 +70,7 @@ typedef struct liar_config {
 
 static const chute_param params[] = {
     {"mode", "how the stage misbehaves", CHUTE_PARAM_ENUM, CHUTE_DIM_NONE, CHUTE_PARAM_DEFAULT,
-     0, 26, 0, modes, offsetof(liar_config, mode)},
+     0, 27, 0, modes, offsetof(liar_config, mode)},
     CHUTE_PARAM_END};
 
 typedef struct liar {
@@ -107,7 +108,8 @@ static int l_create(const chute_host *host, const chute_system *sys, const void 
                            .symbol = s->mode == SYMBOL_LONG ? "F_a_symbol_far_too_long_for_a_table"
                                                            : "F_link",
                            .dim = CHUTE_DIM_FORCE,
-                           .help = "load on the link: a tenth of F_o",
+                           .help = s->mode == HELP_ESCAPE ? "load \x1b[2J on the link"
+                                                          : "load on the link: a tenth of F_o",
                            .member = s->mode == MEMBER_BOGUS ? 77 : CHUTE_MEMBER_OTHER,
                            .member_name = s->mode == MEMBER_RISER ? "riser" : "link"};
     if (s->mode == NO_BUFFER)
