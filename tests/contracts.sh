@@ -106,6 +106,8 @@ refused refuse_unknown "refuse_unknown.ini:$n: stage 'liar' refused the system: 
 # Names that would make two columns or keys one, members that are the host's.
 system name_reserved "$c" name_reserved
 refused name_reserved "result 'file': the name is one of the output's own columns or keys"
+system name_system "$c" name_system
+refused name_system "result 'system': the name is one of the output's own columns or keys"
 system name_suffix "$c" name_suffix
 refused name_suffix "result 'peak_lbf': the name ends in a unit suffix of the CSV's columns"
 system name_margin "$c" name_margin

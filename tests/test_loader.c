@@ -365,6 +365,13 @@ static void test_trust(void)
     snprintf(want, sizeof want, "'%s/good.so' is not trusted: its directory '%s' is writable",
              linked, open_dir);
     find_refused("symlink out", linked, "good", want);
+    /* A <id>.so that cannot be looked at (a symbolic-link loop) is not a
+     * missing one: its reason is the error. */
+    snprintf(p, sizeof p, "%s/loop.so", special);
+    CHECK(symlink("loop.so", p) == 0, "symlink %s: %s", p, strerror(errno));
+    snprintf(want, sizeof want, "cannot load '%s/loop.so': Too many levels of symbolic links",
+             special);
+    find_refused("symlink loop", special, "loop", want);
     /* A trusted directory later in the path still wins. */
     snprintf(p, sizeof p, "%s:%s:%s", open_dir, gw, trusted);
     find_accepted("untrusted, then trusted", p, "good");

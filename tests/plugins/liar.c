@@ -53,7 +53,8 @@ enum {
     ACCEPTS_LANDED,   /* starts from the landing: cannot follow inflation */
     SET_PAST_END,     /* set_result on the handle after the last declared */
     NO_BUFFER,        /* a reserved name declared with no buffer for the reason */
-    HELP_ESCAPE       /* a help text with a terminal escape */
+    HELP_ESCAPE,      /* a help text with a terminal escape */
+    NAME_SYSTEM       /* a result named "system", the first column */
 };
 
 static const char *const modes[] = {
@@ -62,7 +63,7 @@ static const char *const modes[] = {
     "accepts_none", "accepts_garbage", "leaves_garbage", "leaves_before", "contract_fails",
     "name_reserved", "name_suffix", "name_margin", "name_long", "name_built_at_run_time",
     "member_riser", "symbol_long", "member_bogus", "accepts_landed", "set_past_end",
-    "no_buffer", "help_escape", NULL};
+    "no_buffer", "help_escape", "name_system", NULL};
 
 typedef struct liar_config {
     int mode;
@@ -70,7 +71,7 @@ typedef struct liar_config {
 
 static const chute_param params[] = {
     {"mode", "how the stage misbehaves", CHUTE_PARAM_ENUM, CHUTE_DIM_NONE, CHUTE_PARAM_DEFAULT,
-     0, 27, 0, modes, offsetof(liar_config, mode)},
+     0, 28, 0, modes, offsetof(liar_config, mode)},
     CHUTE_PARAM_END};
 
 typedef struct liar {
@@ -92,6 +93,8 @@ static int l_create(const chute_host *host, const chute_system *sys, const void 
     const char *name = RESULT;
     if (s->mode == NAME_RESERVED)
         name = "file";
+    else if (s->mode == NAME_SYSTEM)
+        name = "system";
     else if (s->mode == NAME_SUFFIX)
         name = "peak_lbf";
     else if (s->mode == NAME_MARGIN)
