@@ -198,6 +198,28 @@ static void host_table_rules(const char *where, const chute_param *t)
     CHECK(loader_check_plugin(&fake, where, err, sizeof err) == 0, "%s", err);
 }
 
+/* An int parameter's range may reach +-1e9, not beyond. */
+static void int_range_edges(void)
+{
+    static const double mins[] = {-1e9, -1e9 - 1, 0, 0}, maxs[] = {1e9, 0, 1e9 + 1, 1e9};
+    for (int k = 0; k < 4; k++) {
+        chute_param t[2] = {{"n", "a count", CHUTE_PARAM_INT, CHUTE_DIM_NONE,
+                             CHUTE_PARAM_REQUIRED, mins[k], maxs[k], 0, NULL, 0},
+                            CHUTE_PARAM_END};
+        const chute_plugin fake = {.hdr = CHUTE_ABI_HEADER(chute_plugin), .id = "ints",
+                                   .summary = "int ranges", .params = t,
+                                   .config_size = sizeof(int), .create = nop_create,
+                                   .run = nop_run, .destroy = nop_destroy};
+        char err[512] = "";
+        int rc = loader_check_plugin(&fake, "ints", err, sizeof err);
+        if (k == 0 || k == 3)
+            CHECK(rc == 0, "int range [%g, %g] refused: %s", mins[k], maxs[k], err);
+        else
+            CHECK(rc != 0 && strstr(err, "does not fit an int"), "int range [%.10g, %.10g] "
+                  "accepted (%s)", mins[k], maxs[k], err);
+    }
+}
+
 int main(void)
 {
     chute_numerics_init(); /* the application sets GSL's handler, once */
@@ -233,5 +255,6 @@ int main(void)
     CHECK(n_params >= 40, "only %d parameters found", n_params);
     loader_free(ld);
     units_close(u);
+    int_range_edges();
     return check_summary("test_boundaries");
 }
