@@ -139,7 +139,8 @@ set_tests_properties(loader PROPERTIES ENVIRONMENT "${CHUTE_TEST_ENV}" TIMEOUT 1
 # The same through the program: list and chains over hostile directories.
 add_test(NAME plugin_trust COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/plugin_trust.sh
          $<TARGET_FILE:chuteperf_exe> ${PROJECT_SOURCE_DIR} ${BROKEN_DIR})
-set_tests_properties(plugin_trust PROPERTIES TIMEOUT 300)
+set_tests_properties(plugin_trust PROPERTIES TIMEOUT 300
+                     ENVIRONMENT "CHUTEPERF_PLUGIN_RELDIR=${CHUTEPERF_PLUGIN_RELDIR}")
 
 # Command-line catalogues (POSIX shell).
 add_test(NAME bad_input COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/bad_input.sh

@@ -160,6 +160,14 @@ run 0 timeline "$root/conf/systems/t10.ini" --format csv --units si &&
     [ "$(head -n 1 "$work/out")" = "system,event,t_s,v_load_fts,v_canopy_fts,force_lbf" ] &&
     ok "timeline CSV header in both unit systems" || bad "timeline CSV header"
 run 2 timeline "$root/conf/systems/t10.ini" --speed 90 && has err "speed: '90' has no unit" && ok "timeline bad --speed" || bad "timeline bad --speed"
+# --altitude is held to release_altitudes' range and a landing zone on Earth:
+# below sea level is a release altitude (the Dead Sea's shore), below -430 m
+# a landing zone is not.
+sed 's/^height_above_ground = .*/height_above_ground = 100 m/' "$t10" >"$work/low.ini"
+run 0 timeline "$work/low.ini" --altitude=-200m --speed 90kt --format csv && has out ",release," &&
+    run 2 timeline "$work/low.ini" --altitude=-400m --speed 90kt && has err "altitude" &&
+    ok "timeline --altitude -200 m (landing zone at -300 m) runs, -400 m is refused" ||
+    bad "timeline --altitude below sea level"
 
 # Charts: valid, non-empty SVG and PNG; without -o a clear error.
 if command -v gnuplot >/dev/null 2>&1; then

@@ -187,5 +187,20 @@ run 2 "$m" describe garbage_body && [ ! -s "$work/out" ] &&
     has_fixed err "chuteperf: describe: '$m/garbage_body.so': its id (0x4141414141414141) points outside" &&
     ok "describe: a garbage plugin is refused" || bad "describe garbage_body"
 
+# Installed: the program finds <exe>/../<libdir>/chuteperf/plugins by itself
+# (CHUTEPERF_PLUGIN_RELDIR, from CMake, names it).
+if [ -n "${CHUTEPERF_PLUGIN_RELDIR:-}" ]; then
+    mkdir -p "$work/prefix/bin" "$work/prefix/$CHUTEPERF_PLUGIN_RELDIR"
+    chmod -R 0755 "$work/prefix"
+    cp "$exe" "$work/prefix/bin/chuteperf"
+    cp "$broken/good.so" "$work/prefix/$CHUTEPERF_PLUGIN_RELDIR/good.so"
+    (unset CHUTEPERF_PLUGIN_PATH; "$work/prefix/bin/chuteperf" list >"$work/out" 2>"$work/err")
+    has out "^good  *plugin" && has_fixed out "$work/prefix/$CHUTEPERF_PLUGIN_RELDIR" &&
+        ok "installed: plugins in <exe>/../$CHUTEPERF_PLUGIN_RELDIR are found" ||
+        bad "installed plugin directory"
+else
+    bad "CHUTEPERF_PLUGIN_RELDIR is not set (run through ctest)"
+fi
+
 echo "plugin_trust: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]
