@@ -53,6 +53,7 @@ typedef struct inflation {
     chute_workspace *ws;
     int mass;
     chute_canopy_fill fill; /* the canopy, with the effective D_o if given */
+    const chute_system *sys; /* lives until destroy */
     double x_given;
     double n;
     double xk;
@@ -91,6 +92,7 @@ static int inflation_create(const chute_host *host, const chute_system *sys, con
     }
     s->mass = c->mass;
     chute_canopy_fill_init(&s->fill, sys);
+    s->sys = sys;
     if (!isnan(c->d_eff_m)) { /* a reefed extraction chute: D_o,eff for t_f and the area */
         s->fill.d_o_m = c->d_eff_m;
         s->fill.cds_max_m2 = sys->cd0 * CHUTE_PI * c->d_eff_m * c->d_eff_m / 4.0;
@@ -117,7 +119,8 @@ static int inflation_run(void *self, chute_state *st, char *err, size_t errlen)
         return CHUTE_OK;
     }
     double t_f;
-    int rc = chute_canopy_filling_time(s->ws, f, st->rho_kgm3, v, &t_f, err, errlen);
+    int rc = chute_system_filling_time(s->ws, f, s->sys, st->rho_kgm3, v, &t_f, err,
+                                       errlen);
     if (rc != CHUTE_OK)
         return rc;
     double x = chute_canopy_x(f, st->rho_kgm3, v, t_f, s->n, s->x_given);

@@ -1,11 +1,13 @@
 #include "cli.h"
 
+#include "canopy.h"
 #include "chain.h"
 #include "chuteperf/physics.h"
 #include "config.h"
 #include "loader.h"
 #include "output.h"
 #include "report.h"
+#include "suggest.h"
 #include "text.h"
 #include "units.h"
 
@@ -44,7 +46,8 @@ static const char usage_text[] =
     "  list               list the deployment methods found, with their summaries\n"
     "  describe SECTION   print an INI template for a method (static_line, ...) or a\n"
     "                     host section (system, conditions, load, canopy, lines,\n"
-    "                     strength)\n"
+    "                     strength); describe canopy:TYPE, a canopy type's\n"
+    "                     constants with their sources\n"
     "  timeline FILE      the events of one case in order, with times, speeds and\n"
     "                     forces (--altitude, --speed; default the file's first case)\n"
     "  plot FILE -o F.svg|F.png\n"
@@ -776,6 +779,9 @@ static int cmd_list(const options *o)
     }
     struct list_scan s = {{out, 0}, skipped, n_dirs};
     loader_scan(ld, list_cb, &s);
+    fprintf(out, "\ncanopy types ([canopy] type; describe canopy:<type>):\n");
+    for (size_t i = 0; i < canopy_count(); i++)
+        fprintf(out, "%-17s %-9s %s\n", canopy_at(i)->id, "built-in", canopy_at(i)->summary);
     fprintf(out, "\nsearched:");
     for (size_t i = 0; i < n_dirs; i++)
         fprintf(out, "%s %s%s", i ? "," : "", loader_dir(ld, i),
@@ -789,8 +795,41 @@ static int cmd_list(const options *o)
     return rc;
 }
 
+/* describe canopy:<type>: the type's constants and their sources. */
+static int describe_canopy(const options *o, const char *type)
+{
+    const canopy_module *m = canopy_find(type);
+    if (!m) {
+        const char *best = NULL;
+        for (size_t i = 0; i < canopy_count(); i++)
+            best = suggest_better(type, canopy_at(i)->id, best);
+        char shown[80];
+        snprintf(shown, sizeof shown, "%s", type);
+        text_sanitize(shown, 0);
+        fprintf(stderr, "chuteperf: describe: unknown canopy type '%s'%s%s%s; the types: %s",
+                shown, best ? " (did you mean '" : "", best ? best : "", best ? "'?)" : "",
+                canopy_type_ids[0]);
+        for (size_t i = 1; canopy_type_ids[i]; i++)
+            fprintf(stderr, ", %s", canopy_type_ids[i]);
+        fputc('\n', stderr);
+        return CLI_BAD_INPUT;
+    }
+    char *buf = NULL;
+    size_t len = 0;
+    FILE *out = open_memstream(&buf, &len);
+    if (!out)
+        return CLI_IO_ERROR;
+    canopy_describe(out, m);
+    fclose(out);
+    int rc = emit(o, NULL, buf, len);
+    free(buf);
+    return rc;
+}
+
 static int cmd_describe(const options *o, const char *name)
 {
+    if (strncmp(name, "canopy:", 7) == 0)
+        return describe_canopy(o, name + 7);
     char *buf = NULL;
     size_t len = 0;
     const chute_param *host = config_host_table(name);

@@ -1,5 +1,7 @@
 #include "config.h"
 
+#include "canopy.h"
+
 #include "chuteperf/physics.h"
 #include "suggest.h"
 #include "text.h"
@@ -17,8 +19,7 @@
 
 #define SYS_OFF(field) offsetof(chute_system, field)
 
-static const char *const canopy_types[] = {"extended_skirt", "flat_circular",
-                                           "hemispherical", "ringslot", NULL};
+#define CS_OFF(field) offsetof(config_system, field)
 
 static const chute_param load_table[] = {
     {"weight", "weight of the suspended load, W_b (a mass: lb, kg; or a force: lbf, N)",
@@ -29,25 +30,36 @@ static const chute_param load_table[] = {
     CHUTE_PARAM_END};
 
 static const chute_param canopy_table[] = {
-    {"type", "canopy type: selects the finite-mass filling equation (extended_skirt and "
-             "hemispherical: Eqn 3; flat_circular: Eqn 18; ringslot: none, infinite mass only)",
-     CHUTE_PARAM_ENUM, CHUTE_DIM_NONE, CHUTE_PARAM_REQUIRED, 0, 3, 0, canopy_types,
-     SYS_OFF(canopy_type)},
+    {"type", "canopy type: its filling law and constants (extended_skirt, hemispherical: "
+             "Eqn 3; flat_circular: Eqn 18; ringslot: infinite mass only; the others: "
+             "t_f = n D_o / V_s); `chuteperf describe canopy:<type>` gives its constants",
+     CHUTE_PARAM_ENUM, CHUTE_DIM_NONE, CHUTE_PARAM_REQUIRED, 0, CANOPY_TYPES - 1, 0,
+     canopy_type_ids, CS_OFF(canopy_index)},
     {"nominal_diameter", "nominal canopy diameter, D_o = sqrt(4 S_o / pi)", CHUTE_PARAM_REAL,
-     CHUTE_DIM_LENGTH, CHUTE_PARAM_REQUIRED, 0.01, 1000, 0, NULL, SYS_OFF(nominal_diameter_m)},
+     CHUTE_DIM_LENGTH, CHUTE_PARAM_REQUIRED, 0.01, 1000, 0, NULL, CS_OFF(system.nominal_diameter_m)},
     {"drag_coefficient", "drag coefficient on the surface area S_o, C_Do", CHUTE_PARAM_REAL,
-     CHUTE_DIM_NONE, CHUTE_PARAM_REQUIRED, 0.01, 3, 0, NULL, SYS_OFF(cd0)},
+     CHUTE_DIM_NONE, CHUTE_PARAM_REQUIRED, 0.01, 3, 0, NULL, CS_OFF(system.cd0)},
     {"canopy_weight", "weight of the canopy only, W_c", CHUTE_PARAM_REAL, CHUTE_DIM_MASS,
-     CHUTE_PARAM_REQUIRED, 1e-4, 1e6, 0, NULL, SYS_OFF(canopy_mass_kg)},
+     CHUTE_PARAM_REQUIRED, 1e-4, 1e6, 0, NULL, CS_OFF(system.canopy_mass_kg)},
     {"parachute_weight", "weight of the complete parachute, W_p", CHUTE_PARAM_REAL,
-     CHUTE_DIM_MASS, CHUTE_PARAM_REQUIRED, 1e-4, 1e6, 0, NULL, SYS_OFF(parachute_mass_kg)},
+     CHUTE_DIM_MASS, CHUTE_PARAM_REQUIRED, 1e-4, 1e6, 0, NULL, CS_OFF(system.parachute_mass_kg)},
     {"pack_drag_area", "drag area of the deployment bag or uninflated canopy, (C_D S)_c",
      CHUTE_PARAM_REAL, CHUTE_DIM_AREA, CHUTE_PARAM_REQUIRED, 0, 1e4, 0, NULL,
-     SYS_OFF(pack_drag_area_m2)},
+     CS_OFF(system.pack_drag_area_m2)},
     {"k_factor", "dimensionless factor K of the opening force, Eqn 4 (finite mass; an "
                  "extraction chute gives x K in [inflation])",
      CHUTE_PARAM_REAL, CHUTE_DIM_NONE, CHUTE_PARAM_OPTIONAL, 0.01, 10, 0, NULL,
-     SYS_OFF(k_factor)},
+     CS_OFF(system.k_factor)},
+    {"growth_exponent", "exponent j of the drag area's growth (C_D S)_0 (t/t_f)^j, in place of "
+                        "the canopy type's (the opening-force methods beside Eqn 4)",
+     CHUTE_PARAM_REAL, CHUTE_DIM_NONE, CHUTE_PARAM_OPTIONAL, 0.5, 10, 0, NULL,
+     CS_OFF(canopy_given[0])},
+    {"cx", "opening-force coefficient C_x at infinite mass, in place of the canopy type's",
+     CHUTE_PARAM_REAL, CHUTE_DIM_NONE, CHUTE_PARAM_OPTIONAL, 1, 5, 0, NULL,
+     CS_OFF(canopy_given[1])},
+    {"fill_constant", "fill constant n = V_s t_f / D_o, in place of the canopy type's",
+     CHUTE_PARAM_REAL, CHUTE_DIM_NONE, CHUTE_PARAM_OPTIONAL, 1, 100, 0, NULL,
+     CS_OFF(canopy_given[2])},
     CHUTE_PARAM_END};
 
 static const chute_param lines_table[] = {
@@ -938,6 +950,32 @@ static int is_member_key(const char *key)
            !known_key(strength_table, key);
 }
 
+/* The canopy type's constants, with those the file gives in their place
+ * (their source then the file's line); the type 1.0 and 1.1 stages see. */
+static int resolve_canopy(ini_doc *d, config_system *cs)
+{
+    const canopy_module *m = canopy_at((size_t)cs->canopy_index);
+    if (!m) {
+        doc_fail(d, 0, "[canopy] 'type': no canopy module for type %d", cs->canopy_index);
+        return -1;
+    }
+    cs->canopy = *m->constants;
+    chute_constant *k[] = {&cs->canopy.growth_exponent, &cs->canopy.cx, &cs->canopy.fill_constant};
+    static const char *const keys[] = {"growth_exponent", "cx", "fill_constant"};
+    for (size_t i = 0; i < 3; i++) {
+        if (isnan(cs->canopy_given[i]))
+            continue;
+        entry *e = doc_get(d, "canopy", keys[i]);
+        snprintf(cs->canopy_source[i], sizeof cs->canopy_source[i],
+                 "given in the system file, line %d", e ? e->line : 0);
+        k[i]->value = cs->canopy_given[i];
+        k[i]->source = cs->canopy_source[i];
+    }
+    cs->system.canopy_type = m->legacy_type;
+    cs->system.canopy = &cs->canopy;
+    return 0;
+}
+
 static int parse_members(ini_doc *d, units *u, config_system *cs)
 {
     static const chute_param member = {"member_strength", "breaking strength of a member",
@@ -1077,7 +1115,8 @@ config_system *config_load_stream(const char *path, FILE *f, units *u, loader *l
         goto fail;
     }
     if (
-        fill_table(&d, u, "canopy", canopy_table, sys, "every system", 1, NULL) != 0 ||
+        fill_table(&d, u, "canopy", canopy_table, cs, "every system", 1, NULL) != 0 ||
+        resolve_canopy(&d, cs) != 0 ||
         fill_table(&d, u, "lines", lines_table, sys, "every system", 1, NULL) != 0)
         goto fail;
     /* [strength] is optional: without it no margins are computed. */

@@ -67,6 +67,13 @@ typedef struct config_system {
     config_member *members;
     size_t n_members;
     loader *loader; /* that loaded the chain's plugins: it counts their instances */
+    /* [canopy] growth_exponent, cx, fill_constant as the file gives them
+     * (NaN where it does not), and the canopy type's constants with them in
+     * place: system.canopy points here */
+    int canopy_index; /* [canopy] type: its index in canopy_type_ids */
+    double canopy_given[3];
+    char canopy_source[3][64];
+    chute_canopy_constants canopy;
 } config_system;
 
 /* Read, parse and validate one system file.  Returns NULL with the message in

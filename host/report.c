@@ -598,7 +598,7 @@ static void json_system_begin(FILE *out, const config_system *cs, int first)
     json_t *params = json_object();
     if (!isnan(cs->system.load_mass_kg))
         json_object_set_new(params, "load", json_params(config_host_table("load"), &cs->system, 1));
-    json_object_set_new(params, "canopy", json_params(config_host_table("canopy"), &cs->system, 1));
+    json_object_set_new(params, "canopy", json_params(config_host_table("canopy"), cs, 1));
     json_object_set_new(params, "lines", json_params(config_host_table("lines"), &cs->system, 1));
     if (!isnan(cs->design_factor)) {
         json_t *strength = json_params(config_host_table("strength"), cs, 1);

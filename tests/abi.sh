@@ -33,6 +33,13 @@ run timeline "$work/old.ini" --format csv &&
     [ "$(grep -c 'abi 1.0 plugin: a tick of the hold' "$work/out")" -eq 20 ] &&
     ok "a 1.0 plugin's 20 events all kept (1.0 kept 16)" || bad "1.0 plugin: events"
 run list && grep -q '^abi_1_0 *plugin' "$work/out" && ok "list: the 1.0 plugin" || bad "list 1.0"
+# A canopy type of a later ABI (a law the 1.0 stage does not know): every
+# case fails, saying why, rather than filling by the wrong law.
+sed 's/^type = .*/type = ringsail/' "$work/old.ini" >"$work/old_ringsail.ini"
+run run "$work/old_ringsail.ini" --format csv
+[ $? -eq 1 ] && [ "$(grep -c "fills by a law other than Haak's equation, which this stage (built before plugin ABI 1.2) does not know" "$work/out")" -eq 4 ] &&
+    ok "a 1.0 stage and a canopy type filled by t_f = n D_o / V_s: each case fails, saying why" ||
+    bad "1.0 plugin, ringsail"
 
 # A declared load: table, CSV, JSON, both unit systems, margins.
 sed 's/^chain = .*/chain = static_line, inflation, load_cell, descent/' "$base" >"$work/cell.ini"

@@ -59,7 +59,7 @@ edit nan_value 's/^k_factor = 1.3/k_factor = nan/' ":15: [canopy] 'k_factor': 'n
 edit inf_value 's/^k_factor = 1.3/k_factor = inf/' ":15: [canopy] 'k_factor': 'inf' is not a number"
 edit overflow 's/^k_factor = 1.3/k_factor = 1e999/' ":15: [canopy] 'k_factor': '1e999' is out of the range of a number"
 edit not_whole 's/^count = 30/count = 30.5/' ":20: [lines] 'count': '30.5' is not a whole number"
-edit bad_enum 's/^type = extended_skirt/type = extended_skrit/' ":12: [canopy] 'type': 'extended_skrit' is not one of: extended_skirt, flat_circular, hemispherical, ringslot (did you mean 'extended_skirt'?)"
+edit bad_enum 's/^type = extended_skirt/type = extended_skrit/' ":12: [canopy] 'type': 'extended_skrit' is not one of: extended_skirt, flat_circular, hemispherical, ringslot, extended_skirt_14, conical, ringsail, ribbon, cross, annular (did you mean 'extended_skirt'?)"
 edit duplicate_key '/^k_factor/a k_factor = 1.4' ":16: [canopy] duplicate key 'k_factor' (first given at line 15)"
 edit duplicate_section '$a [load]' ":27: duplicate section [load] (first at line 8)"
 edit unknown_method 's/^chain = .*/chain = static_lnie, inflation, descent/' ":3: [system] 'chain': unknown method 'static_lnie': not built in, and no static_lnie.so in"

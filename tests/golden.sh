@@ -58,10 +58,14 @@ for f in $files; do
     done
 done
 # Every section's parameter table as `describe` prints it: keys, help,
-# dimensions, ranges and defaults are part of what a user relies on.
+# dimensions, ranges and defaults are part of what a user relies on; and
+# every canopy type's constants with their sources.
 for section in system conditions load canopy lines strength line_deployment inflation descent \
-    static_line pilot_chute free_fall extraction reefed sail mortar; do
-    name=describe-$section.txt
+    static_line pilot_chute free_fall extraction reefed sail mortar \
+    canopy:extended_skirt canopy:flat_circular canopy:hemispherical canopy:ringslot \
+    canopy:extended_skirt_14 canopy:conical canopy:ringsail canopy:ribbon canopy:cross \
+    canopy:annular; do
+    name=describe-$(echo "$section" | tr : -).txt
     CHUTEPERF_PLUGIN_PATH=$plugins "$exe" describe "$section" >"$work/$name" 2>&1
     echo "exit $?" >>"$work/$name"
     if [ "$update" = --update ]; then

@@ -9,6 +9,8 @@
  * usage: test_boundaries (CHUTEPERF_PLUGIN_PATH names the built plugins) */
 #include "check.h"
 
+#include "canopy.h"
+
 #include "chuteperf/physics.h"
 
 #include "config.h"
@@ -220,6 +222,38 @@ static void int_range_edges(void)
     }
 }
 
+/* [canopy] type's choices are the canopy modules, in order; the four types
+ * of ABI 1.0 keep their chute_canopy_type values, and every module's
+ * constants are its own (id, header, a source for every constant). */
+static void canopy_modules(void)
+{
+    CHECK(canopy_count() == CANOPY_TYPES, "%zu modules for %d ids", canopy_count(), CANOPY_TYPES);
+    for (size_t i = 0; i < canopy_count(); i++) {
+        const canopy_module *m = canopy_at(i);
+        const chute_canopy_constants *c = m->constants;
+        CHECK(strcmp(m->id, canopy_type_ids[i]) == 0 && strcmp(c->id, m->id) == 0,
+              "module %zu is '%s', its choice '%s', its constants '%s'", i, m->id,
+              canopy_type_ids[i], c->id);
+        CHECK(canopy_find(m->id) == m, "canopy_find('%s')", m->id);
+        CHECK(i >= 4 || m->legacy_type == (int)i, "'%s' keeps chute_canopy_type %zu", m->id, i);
+        CHECK(c->hdr.size == sizeof *c && c->hdr.major == CHUTE_ABI_MAJOR, "'%s': header", m->id);
+        CHECK((c->fill_law == CHUTE_FILL_HAAK) == (c->filling != NULL), "'%s': a Haak law has "
+              "its constants, another none", m->id);
+        const chute_constant *k[] = {&c->growth_exponent, &c->cx, &c->fill_constant, &c->cd0,
+                                     &c->added_mass_coefficient, &c->projected_diameter_ratio};
+        for (size_t j = 0; j < 6; j++)
+            CHECK(k[j]->source && k[j]->source[0] && (isnan(k[j]->value) || k[j]->value > 0),
+                  "'%s': constant %zu has a source and a positive value or none", m->id, j);
+        /* the constants lie in the ranges the file's overrides have */
+        CHECK(isnan(c->cx.value) || (c->cx.value >= 1 && c->cx.value <= 5), "'%s': C_x", m->id);
+        CHECK(isnan(c->growth_exponent.value) ||
+                  (c->growth_exponent.value >= 0.5 && c->growth_exponent.value <= 10),
+              "'%s': j", m->id);
+    }
+    CHECK(canopy_type_ids[CANOPY_TYPES] == NULL && canopy_find("no_such") == NULL,
+          "the ids end; an unknown type has no module");
+}
+
 int main(void)
 {
     chute_numerics_init(); /* the application sets GSL's handler, once */
@@ -256,5 +290,6 @@ int main(void)
     loader_free(ld);
     units_close(u);
     int_range_edges();
+    canopy_modules();
     return check_summary("test_boundaries");
 }

@@ -58,6 +58,7 @@ static const chute_param params[] = {
 typedef struct reefed {
     chute_workspace *ws;
     chute_canopy_fill fill;
+    const chute_system *sys; /* lives until destroy */
     double t_reefed; /* T_r: share of the unreefed filling before the reefed inlet */
     double delay_s;
     double x_given, n;
@@ -110,6 +111,7 @@ static int rf_create(const chute_host *host, const chute_system *sys, const void
         return CHUTE_ERR_MEMORY;
     }
     chute_canopy_fill_init(&s->fill, sys);
+    s->sys = sys;
     s->t_reefed = t_r;
     s->delay_s = c->delay_s;
     s->x_given = c->x;
@@ -124,7 +126,8 @@ static int rf_run(void *self, chute_state *st, char *err, size_t errlen)
     double v = st->v_load_ms;
     const chute_canopy_fill *f = &s->fill;
     double t_fu;
-    int rc = chute_canopy_filling_time(s->ws, f, st->rho_kgm3, v, &t_fu, err, errlen);
+    int rc = chute_system_filling_time(s->ws, f, s->sys, st->rho_kgm3, v, &t_fu, err,
+                                       errlen);
     if (rc != CHUTE_OK)
         return rc;
     /* Section X-D-5: the cutters fire `delay` after line stretch; the canopy

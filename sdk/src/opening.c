@@ -5,6 +5,13 @@
 
 #include <math.h>
 
+double chute_filling_time_constant_n(double n, double d_o_m, double v_s_ms)
+{
+    if (!(n > 0.0) || !(d_o_m > 0.0) || !(v_s_ms > 0.0) || isinf(n) || isinf(d_o_m))
+        return NAN;
+    return n * d_o_m / v_s_ms;
+}
+
 double chute_mass_ratio(double rho_kgm3, double cds_m2, double mass_kg)
 {
     if (!(rho_kgm3 > 0.0) || !(cds_m2 > 0.0) || !(mass_kg > 0.0))

@@ -8,10 +8,23 @@
 #include <stdarg.h>
 #include <stdio.h>
 
+/* The canopy type's constants, where the system has them (a host of 1.2). */
+static const chute_canopy_constants *canopy_of(const struct chute_system *sys)
+{
+    if (sys->hdr.size < CHUTE_SYSTEM_SIZE_1_2 || !sys->canopy ||
+        sys->canopy->hdr.size < CHUTE_CANOPY_CONSTANTS_SIZE_1_2)
+        return NULL;
+    return sys->canopy;
+}
+
 void chute_canopy_fill_init(chute_canopy_fill *f, const struct chute_system *sys)
 {
-    f->model = sys->canopy_type == CHUTE_CANOPY_FLAT_CIRCULAR ? &chute_filling_eqn18
-                                                              : &chute_filling_eqn3;
+    const chute_canopy_constants *c = canopy_of(sys);
+    if (c)
+        f->model = c->fill_law == CHUTE_FILL_HAAK ? c->filling : NULL;
+    else
+        f->model = sys->canopy_type == CHUTE_CANOPY_FLAT_CIRCULAR ? &chute_filling_eqn18
+                                                                  : &chute_filling_eqn3;
     f->total_mass_kg = sys->load_mass_kg + sys->parachute_mass_kg; /* W_total / g */
     f->d_o_m = sys->nominal_diameter_m;
     f->cds_max_m2 = sys->cd0 * CHUTE_PI * f->d_o_m * f->d_o_m / 4.0;
@@ -23,8 +36,35 @@ int chute_canopy_filling_time(chute_workspace *ws, const chute_canopy_fill *f,
                               double rho_kgm3, double v_s_ms, double *t_f_s, char *err,
                               size_t errlen)
 {
+    if (!f->model)
+        return chute_refuse(err, errlen, CHUTE_ERR_INPUT,
+                            "the canopy type fills by a law other than Haak's equation, which "
+                            "this stage (built before plugin ABI 1.2) does not know");
     return chute_filling_time(ws, f->model, f->total_mass_kg, rho_kgm3, f->d_o_m, f->cds_max_m2,
                               f->cds_load_m2, v_s_ms, t_f_s, err, errlen);
+}
+
+int chute_system_filling_time(chute_workspace *ws, const chute_canopy_fill *f,
+                              const struct chute_system *sys, double rho_kgm3, double v_s_ms,
+                              double *t_f_s, char *err, size_t errlen)
+{
+    const chute_canopy_constants *c = canopy_of(sys);
+    if (!c || c->fill_law == CHUTE_FILL_HAAK)
+        return chute_canopy_filling_time(ws, f, rho_kgm3, v_s_ms, t_f_s, err, errlen);
+    if (c->fill_law != CHUTE_FILL_CONSTANT_N)
+        return chute_refuse(err, errlen, CHUTE_ERR_INPUT,
+                            "canopy type '%s' has no finite-mass filling law", c->id);
+    double n = c->fill_constant.value;
+    if (isnan(n))
+        return chute_refuse(err, errlen, CHUTE_ERR_INPUT,
+                            "canopy type '%s' gives no fill constant n (%s): give [canopy] "
+                            "fill_constant",
+                            c->id, c->fill_constant.source);
+    *t_f_s = chute_filling_time_constant_n(n, f->d_o_m, v_s_ms);
+    if (!(*t_f_s > 0.0) || isinf(*t_f_s))
+        return chute_refuse(err, errlen, CHUTE_ERR_PHYSICS,
+                            "t_f = n D_o / V_s has no value at V_s = %g m/s", v_s_ms);
+    return CHUTE_OK;
 }
 
 double chute_canopy_x(const chute_canopy_fill *f, double rho_kgm3, double v_s_ms, double t_f_s,
@@ -56,9 +96,16 @@ const char *chute_finite_mass_refusal(const struct chute_system *sys)
         return "finite-mass filling needs the load: the file has no [load]";
     if (isnan(sys->k_factor))
         return "[canopy] 'k_factor': K of Eqn 4 is required for finite-mass filling";
-    if (sys->canopy_type == CHUTE_CANOPY_RINGSLOT)
-        return "[canopy] 'type': the report has no finite-mass filling equation for a ringslot "
-               "canopy (use inflation with mass = infinite)";
+    const chute_canopy_constants *c = canopy_of(sys);
+    if (c ? c->fill_law == CHUTE_FILL_NONE : sys->canopy_type == CHUTE_CANOPY_RINGSLOT)
+        return c && sys->canopy_type != CHUTE_CANOPY_RINGSLOT
+                   ? "[canopy] 'type': the canopy type has no finite-mass filling law (use "
+                     "inflation with mass = infinite)"
+                   : "[canopy] 'type': the report has no finite-mass filling equation for a "
+                     "ringslot canopy (use inflation with mass = infinite)";
+    if (c && c->fill_law == CHUTE_FILL_CONSTANT_N && isnan(c->fill_constant.value))
+        return "[canopy] 'type': the canopy type gives no fill constant n for its filling "
+               "law t_f = n D_o / V_s: give [canopy] fill_constant";
     return NULL;
 }
 

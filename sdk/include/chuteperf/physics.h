@@ -177,6 +177,10 @@ int chute_filling_time(chute_workspace *ws, const chute_filling_model *m,
                        double cds_max_m2, double cds_load_m2, double v_s_ms,
                        double *t_f_s, char *err, size_t errlen);
 
+/* ABI 1.2.  t_f = n D_o / V_s with the fill constant n (Knacke 1991, 5.5,
+ * who gives it for 150-500 ft/s); NaN for arguments that are not positive. */
+double chute_filling_time_constant_n(double n, double d_o_m, double v_s_ms);
+
 /* ---- Filling under infinite-mass conditions (Section XI) --------------- */
 
 /* Sea-level density of the standard atmosphere, kg/m^3 (rho_0 of Section XI). */

@@ -24,6 +24,13 @@
  * refusal is about (chute_host.refuse_key); case conditions read-only by
  * type; CHUTE_PLUGIN_DEFINE.
  *
+ * What 1.2 adds (in development: not yet released, and CHUTE_ABI_MINOR
+ * stays 1 until it is): the canopy type's laws and constants with their
+ * sources (chute_canopy_constants, chute_system.canopy: check
+ * sys->hdr.size >= CHUTE_SYSTEM_SIZE_1_2 before reading it), the filling
+ * law t_f = n D_o / V_s and chute_system_filling_time (<chuteperf/stage.h>),
+ * and the opening-force methods of <chuteperf/physics.h>.
+ *
  * Lifetime and threads, callback by callback:
  *   - the host dlopen()s the plugin and checks, before it touches anything
  *     else, the entry symbol's size and its header, then every pointer the
@@ -154,6 +161,51 @@ typedef struct chute_param {
 #define CHUTE_PARAM_END { NULL, NULL, CHUTE_PARAM_REAL, CHUTE_DIM_NONE, \
                           CHUTE_PARAM_REQUIRED, 0, 0, 0, NULL, 0 }
 
+/* ---- Canopy types (ABI 1.2) -------------------------------------------- */
+
+/* A constant of a canopy type and where it comes from.  value NaN: the
+ * literature gives none, and `source` says so; a method that needs it then
+ * fails unless the system file gives it. */
+typedef struct chute_constant {
+    double value;       /* SI, or dimensionless */
+    const char *source; /* one line, no trailing full stop: "Knacke 1991, Table 5-1" */
+} chute_constant;
+
+/* How a canopy type fills under finite-mass conditions. */
+typedef enum chute_fill_law {
+    CHUTE_FILL_NONE = 0,       /* no finite-mass law: `inflation` with mass = infinite only */
+    CHUTE_FILL_HAAK = 1,       /* Haak's filling equation (Eqns 3, 18) with the constants
+                                  of `filling` (chute_filling_eqn3, chute_filling_eqn18) */
+    CHUTE_FILL_CONSTANT_N = 2, /* t_f = n D_o / V_s, n the fill constant (Knacke 1991,
+                                  5.5: for 150-500 ft/s) */
+    CHUTE_FILL_LAW_COUNT_
+} chute_fill_law;
+
+struct chute_filling_model; /* <chuteperf/physics.h> */
+
+/* What a canopy type gives the stages: the laws that depend on the canopy and
+ * their constants, each with its source.  A canopy module holds one; the
+ * host gives stages a copy resolved for the system (the file's overrides
+ * applied, their sources naming the file's line): chute_system.canopy. */
+typedef struct chute_canopy_constants {
+    chute_abi_header hdr;
+    const char *id;        /* the canopy type (the module's id) */
+    int fill_law;          /* chute_fill_law */
+    const struct chute_filling_model *filling; /* CHUTE_FILL_HAAK: the equation's
+                                                  constants; otherwise NULL */
+    chute_constant growth_exponent; /* j: the drag area grows as (C_D S)_0 (t/t_f)^j */
+    chute_constant cx;              /* C_x: opening-force coefficient at infinite mass */
+    chute_constant fill_constant;   /* n = V_s t_f / D_o */
+    chute_constant cd0;             /* a typical C_D0, on reference_area */
+    const char *reference_area;     /* the area its coefficients refer to */
+    chute_constant added_mass_coefficient; /* k_a of the enclosed air mass
+                                              m_a = k_a rho (pi / 6) D_p^3 */
+    chute_constant projected_diameter_ratio; /* D_p / D_o of the inflated canopy */
+} chute_canopy_constants;
+
+#define CHUTE_CANOPY_CONSTANTS_SIZE_1_2 \
+    CHUTE_SIZE_THROUGH(chute_canopy_constants, projected_diameter_ratio)
+
 /* ---- The system, as the host parsed it --------------------------------- */
 
 typedef enum chute_canopy_type {
@@ -191,9 +243,18 @@ typedef struct chute_system {
     double line_elongation;     /* xi' at P', as a fraction (0.32) */
     double riser_length_m;      /* L_R, 0 where the system has none */
     double riser_elongation;    /* xi'_riser as a fraction, NaN if not given */
+    /* ABI 1.2: the canopy type's laws and constants as resolved for this
+     * system (its module's, with [canopy] growth_exponent, cx and
+     * fill_constant applied).  canopy_type above stays what 1.0 and 1.1
+     * stages know: the four types of 1.0 as they were; for another type
+     * FLAT_CIRCULAR when it fills by Eqn 18's constants, EXTENDED_SKIRT by
+     * other Haak constants, and RINGSLOT (no finite-mass filling a 1.1
+     * stage knows) for any other law.  A 1.2 stage reads `canopy`. */
+    const chute_canopy_constants *canopy;
 } chute_system;
 
 #define CHUTE_SYSTEM_SIZE_1_0 CHUTE_SIZE_THROUGH(chute_system, riser_elongation)
+#define CHUTE_SYSTEM_SIZE_1_2 CHUTE_SIZE_THROUGH(chute_system, canopy)
 
 /* ---- Results ------------------------------------------------------------ */
 

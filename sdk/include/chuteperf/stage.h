@@ -39,10 +39,20 @@ typedef struct chute_canopy_fill {
 
 void chute_canopy_fill_init(chute_canopy_fill *f, const struct chute_system *sys);
 
-/* t_f of Eqn 3 or 18 for the canopy at density rho and snatch velocity v_s. */
+/* t_f of Eqn 3 or 18 for the canopy at density rho and snatch velocity v_s.
+ * From ABI 1.2 a canopy type may fill by another law (chute_system.canopy):
+ * then f->model is NULL, this fails with a message, and a stage of 1.2
+ * calls chute_system_filling_time. */
 int chute_canopy_filling_time(chute_workspace *ws, const chute_canopy_fill *f,
                               double rho_kgm3, double v_s_ms, double *t_f_s, char *err,
                               size_t errlen);
+
+/* ABI 1.2.  t_f by the canopy type's own law (chute_system.canopy):
+ * Haak's equation with its constants, or t_f = n D_o / V_s; f from
+ * chute_canopy_fill_init of the same system. */
+int chute_system_filling_time(chute_workspace *ws, const chute_canopy_fill *f,
+                              const struct chute_system *sys, double rho_kgm3, double v_s_ms,
+                              double *t_f_s, char *err, size_t errlen);
 
 /* x of Eqn 4 for a filling time t_f: x_given where it is not NaN, else the
  * Pflanz x with exponent n. */

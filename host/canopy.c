@@ -1,0 +1,172 @@
+/* The built-in canopy types.  Constants: Knacke, Parachute Recovery Systems
+ * Design Manual, NWC TP 6575 (1991), as docs/opening-methods.md collects them
+ * (C_D0 and C_x from Tables 5-1 and 5-2, the fill constant n from Table 5-6,
+ * the growth exponent j from Fig. 5-51); where Knacke prints a range, the
+ * value is its midpoint and the source says so.  Filling laws: Haak's
+ * equation where the report gives one (Eqn 3: 10 % extended skirt, and the
+ * hemispherical canopy as Section VII fills it; Eqn 18: flat circular),
+ * Knacke's t_f = n D_o / V_s for the other types, and none for the ringslot
+ * canopy, which the report models under infinite mass only. */
+#include "canopy.h"
+
+#include "chuteperf/physics.h"
+
+#include <math.h>
+#include <string.h>
+
+#define K51 "Knacke 1991, Table 5-1"
+#define K52 "Knacke 1991, Table 5-2"
+#define K56 "Knacke 1991, Table 5-6"
+#define KJ "Knacke 1991, Fig. 5-51"
+#define NOT_GIVEN(what) {NAN, "Knacke 1991 " what}
+#define S_O "S_o = pi D_o^2 / 4, the nominal area: Knacke's C_D0 and C_x refer to it"
+#define NO_ADDED_MASS {NAN, "none in the project's references (docs/opening-methods.md)"}
+#define NO_DP {NAN, "none in the project's references (docs/opening-methods.md)"}
+#define HDR {CHUTE_ABI_MAJOR, CHUTE_ABI_MINOR, (uint32_t)sizeof(chute_canopy_constants)}
+
+static const chute_canopy_constants extended_skirt = {
+    HDR, "extended_skirt", CHUTE_FILL_HAAK, &chute_filling_eqn3,
+    {2.0, KJ}, {1.4, K51}, {10.0, K56},
+    {0.825, K51 ": 0.78-0.87 as printed; the midpoint"}, S_O, NO_ADDED_MASS, NO_DP};
+
+static const chute_canopy_constants flat_circular = {
+    HDR, "flat_circular", CHUTE_FILL_HAAK, &chute_filling_eqn18,
+    {2.0, KJ}, {1.7, K51}, {8.0, K56},
+    {0.775, K51 ": 0.75-0.80 as printed; the midpoint"}, S_O, NO_ADDED_MASS, NO_DP};
+
+static const chute_canopy_constants hemispherical = {
+    HDR, "hemispherical", CHUTE_FILL_HAAK, &chute_filling_eqn3,
+    NOT_GIVEN("gives no j for the hemispherical canopy"), {1.6, K51},
+    NOT_GIVEN("gives no fill constant for the hemispherical canopy"),
+    {0.695, K51 ": 0.62-0.77 as printed; the midpoint"}, S_O, NO_ADDED_MASS, NO_DP};
+
+static const chute_canopy_constants ringslot = {
+    HDR, "ringslot", CHUTE_FILL_NONE, NULL,
+    {1.0, KJ}, {1.05, K52}, {14.0, K56},
+    {0.605, K52 ": 0.56-0.65 as printed; the midpoint"}, S_O, NO_ADDED_MASS, NO_DP};
+
+static const chute_canopy_constants extended_skirt_14 = {
+    HDR, "extended_skirt_14", CHUTE_FILL_CONSTANT_N, NULL,
+    {2.0, KJ}, {1.4, K51}, {12.0, K56},
+    {0.825, K51 ": 0.75-0.90 as printed; the midpoint"}, S_O, NO_ADDED_MASS, NO_DP};
+
+static const chute_canopy_constants conical = {
+    HDR, "conical", CHUTE_FILL_CONSTANT_N, NULL,
+    {2.0, KJ}, {1.8, K51}, NOT_GIVEN("gives no fill constant for the conical canopy"),
+    {0.825, K51 ": 0.75-0.90 as printed; the midpoint"}, S_O, NO_ADDED_MASS, NO_DP};
+
+static const chute_canopy_constants ringsail = {
+    HDR, "ringsail", CHUTE_FILL_CONSTANT_N, NULL,
+    NOT_GIVEN("gives no j for the ringsail canopy"), {1.10, K52}, {7.0, K56},
+    {0.80, K52 ": 0.75-0.85 as printed; the midpoint"}, S_O, NO_ADDED_MASS, NO_DP};
+
+static const chute_canopy_constants ribbon = {
+    HDR, "ribbon", CHUTE_FILL_CONSTANT_N, NULL,
+    {1.0, KJ}, {1.05, K52}, {14.0, K56},
+    {0.50, K52 ": 0.45-0.55 as printed; the midpoint"}, S_O, NO_ADDED_MASS, NO_DP};
+
+static const chute_canopy_constants cross = {
+    HDR, "cross", CHUTE_FILL_CONSTANT_N, NULL,
+    NOT_GIVEN("gives no j for the cross canopy"),
+    {1.15, K51 ": 1.1-1.2 as printed; the midpoint"}, {11.7, K56},
+    {0.725, K51 ": 0.60-0.85 as printed; the midpoint"}, S_O, NO_ADDED_MASS, NO_DP};
+
+static const chute_canopy_constants annular = {
+    HDR, "annular", CHUTE_FILL_CONSTANT_N, NULL,
+    NOT_GIVEN("gives no j for the annular canopy"), {1.4, K51},
+    NOT_GIVEN("gives no fill constant for the annular canopy"),
+    {0.90, K51 ": 0.85-0.95 as printed; the midpoint"}, S_O, NO_ADDED_MASS, NO_DP};
+
+static const canopy_module modules[] = {
+    {"extended_skirt", "10 % flat extended skirt (solid cloth): Haak's Eqn 3",
+     CHUTE_CANOPY_EXTENDED_SKIRT, &extended_skirt},
+    {"flat_circular", "flat circular (solid cloth): Haak's Eqn 18", CHUTE_CANOPY_FLAT_CIRCULAR,
+     &flat_circular},
+    {"hemispherical", "hemispherical (solid cloth): Haak's Eqn 3, as Section VII fills the G-13",
+     CHUTE_CANOPY_HEMISPHERICAL, &hemispherical},
+    {"ringslot", "ringslot (slotted): no finite-mass filling law; infinite mass (Section XI)",
+     CHUTE_CANOPY_RINGSLOT, &ringslot},
+    {"extended_skirt_14", "14.3 % flat extended skirt (solid cloth): t_f = n D_o / V_s",
+     CHUTE_CANOPY_RINGSLOT, &extended_skirt_14},
+    {"conical", "conical (solid cloth): t_f = n D_o / V_s", CHUTE_CANOPY_RINGSLOT, &conical},
+    {"ringsail", "ringsail (slotted): t_f = n D_o / V_s", CHUTE_CANOPY_RINGSLOT, &ringsail},
+    {"ribbon", "flat or conical ribbon (slotted): t_f = n D_o / V_s", CHUTE_CANOPY_RINGSLOT,
+     &ribbon},
+    {"cross", "cross, or cruciform (solid cloth): t_f = n D_o / V_s", CHUTE_CANOPY_RINGSLOT,
+     &cross},
+    {"annular", "annular (solid cloth): t_f = n D_o / V_s", CHUTE_CANOPY_RINGSLOT, &annular},
+};
+
+#define N_MODULES (sizeof modules / sizeof modules[0])
+_Static_assert(N_MODULES == CANOPY_TYPES, "one id per module");
+
+const char *const canopy_type_ids[CANOPY_TYPES + 1] = {
+    "extended_skirt", "flat_circular", "hemispherical", "ringslot", "extended_skirt_14",
+    "conical",        "ringsail",      "ribbon",        "cross",    "annular",
+    NULL};
+
+size_t canopy_count(void)
+{
+    return N_MODULES;
+}
+
+const canopy_module *canopy_at(size_t i)
+{
+    return i < N_MODULES ? &modules[i] : NULL;
+}
+
+const canopy_module *canopy_find(const char *id)
+{
+    for (size_t i = 0; i < N_MODULES; i++)
+        if (strcmp(modules[i].id, id) == 0)
+            return &modules[i];
+    return NULL;
+}
+
+static const char *law_name(const chute_canopy_constants *c)
+{
+    switch (c->fill_law) {
+    case CHUTE_FILL_HAAK:
+        return c->filling == &chute_filling_eqn18 ? "Haak's filling equation with Eqn 18's "
+                                                    "constants"
+                                                  : "Haak's filling equation with Eqn 3's "
+                                                    "constants";
+    case CHUTE_FILL_CONSTANT_N:
+        return "t_f = n D_o / V_s with the fill constant n (Knacke 1991, 5.5)";
+    default:
+        return "none under finite mass: inflation with mass = infinite only";
+    }
+}
+
+static void constant_line(FILE *out, const char *what, const chute_constant *k)
+{
+    if (isnan(k->value))
+        fprintf(out, ";   %-26s -      not given: %s\n", what, k->source);
+    else
+        fprintf(out, ";   %-26s %-6g %s\n", what, k->value, k->source);
+}
+
+void canopy_describe(FILE *out, const canopy_module *m)
+{
+    const chute_canopy_constants *c = m->constants;
+    fprintf(out, "; canopy type %s: %s\n", m->id, m->summary);
+    fprintf(out, ";   %-26s %s\n", "filling law", law_name(c));
+    constant_line(out, "growth exponent j", &c->growth_exponent);
+    constant_line(out, "C_x", &c->cx);
+    constant_line(out, "fill constant n", &c->fill_constant);
+    constant_line(out, "typical C_D0", &c->cd0);
+    fprintf(out, ";   %-26s %s\n", "reference area", c->reference_area);
+    constant_line(out, "added-mass coefficient k_a", &c->added_mass_coefficient);
+    constant_line(out, "D_p / D_o", &c->projected_diameter_ratio);
+    fprintf(out, "[canopy]\ntype = %s\n"
+                 "; a constant given here replaces the type's (the other keys: describe canopy)\n",
+            m->id);
+    const chute_constant *ks[] = {&c->growth_exponent, &c->cx, &c->fill_constant};
+    const char *keys[] = {"growth_exponent", "cx", "fill_constant"};
+    for (size_t i = 0; i < 3; i++) {
+        if (isnan(ks[i]->value))
+            fprintf(out, "; %s =    (not given: a method that needs it fails)\n", keys[i]);
+        else
+            fprintf(out, "; %s = %g\n", keys[i], ks[i]->value);
+    }
+}

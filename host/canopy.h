@@ -1,0 +1,35 @@
+/* Canopy types: the canopy modules the host has built in (ABI 1.2, in
+ * development: loading module files, entry symbol chute_canopy_entry_v1,
+ * comes next).  Each gives the laws that depend on the canopy and their
+ * constants with sources (chute_canopy_constants). */
+#ifndef CHUTEPERF_CANOPY_H
+#define CHUTEPERF_CANOPY_H
+
+#include "chuteperf/plugin.h"
+
+#include <stddef.h>
+#include <stdio.h>
+
+typedef struct canopy_module {
+    const char *id;      /* [canopy] type */
+    const char *summary; /* one line, for `list` */
+    int legacy_type;     /* chute_system.canopy_type for stages of ABI 1.0 and 1.1 */
+    const chute_canopy_constants *constants;
+} canopy_module;
+
+/* The built-in canopy types, in the order of [canopy] type's choices (the
+ * four of ABI 1.0 first, at their chute_canopy_type values). */
+size_t canopy_count(void);
+const canopy_module *canopy_at(size_t i);
+/* Their ids, NULL-terminated: [canopy] type's choices. */
+#define CANOPY_TYPES 10
+extern const char *const canopy_type_ids[CANOPY_TYPES + 1];
+
+/* The module of a canopy type, or NULL. */
+const canopy_module *canopy_find(const char *id);
+
+/* `describe canopy:<id>`: its constants and their sources, then an INI
+ * template of [canopy] for the type. */
+void canopy_describe(FILE *out, const canopy_module *m);
+
+#endif

@@ -1,0 +1,99 @@
+#!/bin/sh
+# Canopy types: `list` shows them in a section of their own, `describe
+# canopy:<type>` gives every constant with its source, a type's filling law
+# is the one the chain uses (t_f = n D_o / V_s for the types without Haak's
+# equation, n the type's or the file's), a constant the literature does not
+# give is refused until the file gives it, and the four types of ABI 1.0
+# keep their numbers (the goldens hold those).
+#
+# usage: canopy.sh CHUTEPERF REPO_ROOT
+set -u
+exe=$1
+root=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+pass=0
+fail=0
+ok() { echo "ok   $1"; pass=$((pass + 1)); }
+bad() { echo "FAIL $1"; sed 's/^/     err: /' "$work/err" | head -5; fail=$((fail + 1)); }
+base=$root/tests/conf/base.ini
+types="extended_skirt flat_circular hemispherical ringslot extended_skirt_14 conical ringsail ribbon cross annular"
+
+"$exe" list >"$work/out" 2>"$work/err"
+sed -n '/^canopy types/,/^$/p' "$work/out" | sed '1d;/^$/d' | awk '{ print $1 }' >"$work/listed"
+if [ "$(tr '\n' ' ' <"$work/listed")" = "$types " ] && grep -q '^static_line ' "$work/out"; then
+    ok "list: the ten canopy types in a section of their own, after the methods"
+else
+    bad "list: canopy types $(tr '\n' ' ' <"$work/listed")"
+fi
+
+for t in $types; do
+    "$exe" describe "canopy:$t" >"$work/out" 2>"$work/err"
+    rc=$?
+    # every constant is a value with a source, or "not given" with why
+    lines=$(grep -cE '^;   (growth exponent j|C_x|fill constant n|typical C_D0|added-mass coefficient k_a|D_p / D_o) +([0-9.]+ +Knacke 1991|- +not given: .+)' "$work/out")
+    if [ $rc -eq 0 ] && [ "$lines" -eq 6 ] && grep -qx "type = $t" "$work/out" &&
+        grep -q '^;   reference area  *S_o' "$work/out"; then
+        ok "describe canopy:$t: six constants with sources, the reference area, a template"
+    else
+        bad "describe canopy:$t: exit $rc, $lines constant lines"
+    fi
+done
+"$exe" describe canopy:flat_circular >"$work/out"
+grep -q '^;   C_x  *1.7  *Knacke 1991, Table 5-1$' "$work/out" &&
+    grep -q "^;   filling law  *Haak's filling equation with Eqn 18's constants" "$work/out" &&
+    ok "describe canopy:flat_circular: C_x 1.7 (Table 5-1), Eqn 18" || bad "flat_circular's constants"
+"$exe" describe canopy:conicl >"$work/out" 2>"$work/err"
+[ $? -eq 2 ] && [ ! -s "$work/out" ] && grep -q "unknown canopy type 'conicl' (did you mean 'conical'?)" "$work/err" &&
+    ok "describe canopy:conicl: exit 2, did you mean 'conical'" || bad "describe of an unknown type"
+
+# system NAME TYPE [EXTRA]: base.ini with that canopy type and extra [canopy] keys
+system() {
+    awk -v t="$2" -v extra="${3:-}" '/^type = / { print "type = " t; if (extra != "") print extra; next } { print }' \
+        "$base" >"$work/$1.ini"
+}
+# t_f of every case against n D_o / V_s (D_o = 35 ft; CSV in ft/s and s)
+law() {
+    "$exe" run "$work/$1.ini" --format csv >"$work/out" 2>"$work/err"
+    rc=$?
+    bad_rows=$(awk -F, -v n="$2" 'NR > 1 { want = n * 35 / $5; d = $8 - want; if (d < 0) d = -d
+        if (d > 1e-8 * want || $23 != "") print }' "$work/out" | wc -l)
+    rows=$(($(wc -l <"$work/out") - 1))
+    if [ $rc -eq 0 ] && [ "$rows" -eq 4 ] && [ "$bad_rows" -eq 0 ]; then
+        ok "$1: t_f = $2 D_o / V_s in all $rows cases"
+    else
+        bad "$1: exit $rc, $bad_rows of $rows cases off n D_o / V_s with n = $2"
+    fi
+}
+system ringsail ringsail
+law ringsail 7
+system cross cross
+law cross 11.7
+system ribbon_given ribbon "fill_constant = 9.5"
+law ribbon_given 9.5
+
+# A constant the literature does not give: refused until the file gives it.
+system conical conical
+"$exe" check "$work/conical.ini" >"$work/out" 2>"$work/err"
+[ $? -eq 2 ] && grep -q "the canopy type gives no fill constant n for its filling law t_f = n D_o / V_s: give \[canopy\] fill_constant" "$work/err" &&
+    ok "conical without fill_constant: exit 2, says which constant" || bad "conical without n"
+system conical_given conical "fill_constant = 6"
+law conical_given 6
+"$exe" run "$work/conical_given.ini" --format json >"$work/out" 2>"$work/err"
+grep -q '"canopy": {"type": "conical"' "$work/out" && grep -q '"fill_constant": {"value": 6.0' "$work/out" &&
+    ok "JSON: the canopy type by its id and the constant the file gives" || bad "JSON parameters"
+
+# Range of an override, said with file:line.
+system cx_low flat_circular "cx = 0.9"
+"$exe" check "$work/cx_low.ini" >"$work/out" 2>"$work/err"
+[ $? -eq 2 ] && grep -q "cx_low.ini:13: \[canopy\] 'cx': '0.9' is below the minimum 1" "$work/err" &&
+    ok "cx = 0.9: exit 2, file:line, below the minimum" || bad "cx out of range"
+
+# A type of no finite-mass law, under finite mass: refused as before.
+system ringslot_finite ringslot
+"$exe" check "$work/ringslot_finite.ini" >"$work/out" 2>"$work/err"
+[ $? -eq 2 ] && grep -q "no finite-mass filling equation for a ringslot canopy" "$work/err" &&
+    ok "ringslot under finite mass: refused" || bad "ringslot under finite mass"
+
+echo "canopy: $pass passed, $fail failed"
+[ "$fail" -eq 0 ]
