@@ -13,6 +13,12 @@ is caught as it would be there.
 Prints every mutant, the kill rate and the survivors with file:line.
 
     sh scripts/mutate.sh [--seed S] [--count N] [--keep] [--plain]
+    sh scripts/mutate.sh --seed S --count N [--plain] --recheck LOG
+
+--recheck re-tests, with today's tests, only the mutants an earlier run of
+the same seed and count over the same sources (sdk/src, plugins, host
+unchanged: the script refuses otherwise) left alive, and prints the run's
+score with them: for tests written after a run.
 
 Run by hand (an hour for 150 mutants on 2 cores), not in CI.
 """
@@ -127,6 +133,42 @@ def run(cmd, cwd, timeout):
         return -1
 
 
+def sources_digest(root):
+    """A digest of the files mutants are planted in: a rechecked run must
+    have the same."""
+    import hashlib
+    h = hashlib.sha256()
+    for top in ROOTS:
+        for dirpath, dirs, files in sorted(os.walk(os.path.join(root, top))):
+            dirs.sort()
+            for name in sorted(files):
+                if name.endswith((".c", ".h")):
+                    path = os.path.join(dirpath, name)
+                    h.update(os.path.relpath(path, root).encode())
+                    with open(path, "rb") as f:
+                        h.update(f.read())
+    return h.hexdigest()
+
+
+def read_log(path, seed, count):
+    """What an earlier run printed: its verdicts by mutant number."""
+    with open(path, encoding="utf-8") as f:
+        text = f.read()
+    m = re.search(r"^mutate: seed (\d+),", text, re.M)
+    if not m or int(m.group(1)) != seed:
+        sys.exit(f"mutate: --recheck: {path} is not a run of seed {seed}")
+    d = re.search(r"^mutate: sources ([0-9a-f]+)", text, re.M)
+    if not d:
+        sys.exit(f"mutate: --recheck: {path} does not say which sources it ran on")
+    verdicts = {int(k): v for k, v in re.findall(r"^\[\s*(\d+)\] (\S+)", text, re.M)}
+    if sorted(verdicts) != list(range(1, count + 1)):
+        sys.exit(f"mutate: --recheck: {path} is not a complete run of {count} mutants")
+    return {"digest": d.group(1),
+            "survived": {k for k, v in verdicts.items() if v == "SURVIVED"},
+            "killed": sum(1 for v in verdicts.values() if v == "killed"),
+            "broken": sum(1 for v in verdicts.values() if v == "no-compile")}
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--seed", type=int, default=1)
@@ -135,7 +177,13 @@ def main():
     ap.add_argument("--plain", action="store_true",
                     help="build without the sanitizers (about 3 times faster; a mutant "
                          "only a sanitizer would catch then survives)")
+    ap.add_argument("--recheck", metavar="LOG",
+                    help="re-test only the survivors of an earlier run's output LOG "
+                         "(same seed, count and sources)")
     args = ap.parse_args()
+    earlier = None
+    if args.recheck:
+        earlier = read_log(args.recheck, args.seed, args.count)
     repo = subprocess.run(["git", "rev-parse", "--show-toplevel"], capture_output=True,
                           text=True, check=True).stdout.strip()
     work = tempfile.mkdtemp(prefix="chuteperf-mutate-")
@@ -148,6 +196,7 @@ def main():
         shutil.copy2(os.path.join(repo, rel), dst)
     build = os.path.join(work, "build")
     print(f"mutate: seed {args.seed}, work tree {work}", flush=True)
+    print(f"mutate: sources {sources_digest(work)}", flush=True)
     # -Werror off: a mutant that only draws a warning still counts as one.
     # AddressSanitizer, UndefinedBehaviorSanitizer and LeakSanitizer (gcc,
     # optimised): a bug that overruns a buffer or leaks is a bug the suite
@@ -170,7 +219,14 @@ def main():
     rng.shuffle(candidates)
     killed, survived, broken = [], [], 0
     start = time.time()
+    if earlier:
+        fingerprint = sources_digest(work)
+        if fingerprint != earlier["digest"]:
+            sys.exit("mutate: --recheck: sdk/src, plugins or host changed since the run "
+                     f"({earlier['digest'][:12]} then, {fingerprint[:12]} now)")
     for k, (rel, n, col, tok, rep) in enumerate(candidates[:args.count], 1):
+        if earlier and k not in earlier["survived"]:
+            continue
         path = os.path.join(work, rel)
         with open(path, encoding="utf-8") as f:
             original = f.read()
@@ -193,6 +249,11 @@ def main():
             f.write(original)
         print(f"[{k:3d}] {verdict:10s} {where}", flush=True)
     run(["cmake", "--build", build, "-j2"], work, 900)
+    if earlier:
+        print(f"mutate: --recheck of {args.recheck}: {len(killed)} of its "
+              f"{len(earlier['survived'])} survivors now killed")
+        killed = [None] * (earlier["killed"] + len(killed))
+        broken = earlier["broken"]
     total = len(killed) + len(survived)
     print(f"\nmutate: seed {args.seed}: {total} compiling mutants ({broken} did not compile), "
           f"{len(killed)} killed, {len(survived)} survived: kill rate "

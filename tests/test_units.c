@@ -122,6 +122,8 @@ static const accepted accepted_values[] = {
     {"1 ft / s", CHUTE_DIM_SPEED, FT},
     {"1 ft s^-1", CHUTE_DIM_SPEED, FT},
     {"1 ft s\xE2\x81\xBB\xC2\xB9", CHUTE_DIM_SPEED, FT}, /* ft s⁻¹ */
+    {"1 ft\xE2\x81\xBA\xC2\xB2", CHUTE_DIM_AREA, FT * FT}, /* ft⁺² */
+    {"1 m\xE2\x81\xB4 m\xE2\x81\xBB\xC2\xB3", CHUTE_DIM_LENGTH, 1.0}, /* m⁴ m⁻³ */
     {"1 ft/min", CHUTE_DIM_SPEED, FT / 60},
     {"1 kph", CHUTE_DIM_SPEED, 1 / 3.6},
     {"1 km/h", CHUTE_DIM_SPEED, 1 / 3.6},
@@ -226,11 +228,13 @@ static const refused refused_values[] = {
     {"6 ft^-5", CHUTE_DIM_AREA, "the power in 'ft^-5' is out of range"},
     {"6 ft^0", CHUTE_DIM_AREA, "the power in 'ft^0' is out of range"},
     {"6 ft\xE2\x81\xB5", CHUTE_DIM_AREA, "is out of range"}, /* ft⁵ */
+    {"6 ft\xE2\x81\xB9", CHUTE_DIM_AREA, "is out of range"}, /* ft⁹: the last superscript digit */
     {"6 ft^2.5", CHUTE_DIM_AREA, "the power in 'ft^2.5' is not a whole number"},
     {"6 ft^", CHUTE_DIM_AREA, "'ft^' needs a whole number after its '^'"},
     {"6 ft**", CHUTE_DIM_AREA, "'ft**' needs a whole number after its '**'"},
     {"6 ft^x", CHUTE_DIM_AREA, "'ft^' needs a whole number"},
     {"6 ft ^2", CHUTE_DIM_AREA, "a power follows its unit without a blank"},
+    {"6 ^2", CHUTE_DIM_AREA, "'^' needs a unit before it"},
     {"6 ft\xE2\x81\xBB", CHUTE_DIM_AREA, "has a superscript sign without a digit"},
     {"6 \xC2\xB2", CHUTE_DIM_AREA, "a superscript power follows its unit"},
     {"6 sq ft^2", CHUTE_DIM_AREA, "'sq' squares its unit, which then takes no power"},

@@ -200,7 +200,8 @@ static const unsigned char binary_id[] = {0x1b, '[', '2', 'J', 0xff, 'x', 0};
 #define SUMMARY "a summary that reverses \xe2\x80\xae what follows"
 #elif defined(DEFECT_UTF8_OK)
 /* Not a defect: UTF-8 the checks must let through. */
-#define SUMMARY "valid UTF-8: 10 % flat \xe2\x80\x94 Haak \xc2\xa7 4, \xc2\xbd ft, \xf0\x9f\xaa\x82"
+#define SUMMARY "valid UTF-8: 10 % flat \xe2\x80\x94 Haak \xc2\xa7 4, \xc2\xbd ft, \xf0\x9f\xaa\x82, " \
+                "the least of three and four bytes: \xe0\xa0\x80 \xf0\x90\x80\x80"
 #else
 #define SUMMARY "a deliberately broken plugin for the loader tests"
 #endif
