@@ -79,6 +79,7 @@ set(BROKEN_PLUGINS
   "summary_overlong|DEFECT_SUMMARY_OVERLONG"
   "summary_surrogate|DEFECT_SUMMARY_SURROGATE"
   "summary_bidi|DEFECT_SUMMARY_BIDI"
+  "summary_isolate|DEFECT_SUMMARY_ISOLATE"
   "help_newline|DEFECT_HELP_NEWLINE"
   "help_escape|DEFECT_HELP_ESCAPE"
   "help_truncated_utf8|DEFECT_HELP_TRUNCATED_UTF8"

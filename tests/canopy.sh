@@ -44,7 +44,7 @@ grep -q '^;   C_x  *1.7  *Knacke 1991, Table 5-1$' "$work/out" &&
     grep -q "^;   filling law  *Haak's filling equation with Eqn 18's constants" "$work/out" &&
     ok "describe canopy:flat_circular: C_x 1.7 (Table 5-1), Eqn 18" || bad "flat_circular's constants"
 "$exe" describe canopy:conicl >"$work/out" 2>"$work/err"
-[ $? -eq 2 ] && [ ! -s "$work/out" ] && grep -q "unknown canopy type 'conicl' (did you mean 'conical'?)" "$work/err" &&
+[ $? -eq 2 ] && [ ! -s "$work/out" ] && grep -q "unknown canopy type 'conicl' (did you mean 'conical'?); the types: $(echo $types | sed 's/ /, /g')$" "$work/err" &&
     ok "describe canopy:conicl: exit 2, did you mean 'conical'" || bad "describe of an unknown type"
 
 # system NAME TYPE [EXTRA]: base.ini with that canopy type and extra [canopy] keys

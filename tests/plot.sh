@@ -109,6 +109,15 @@ for units in imperial si; do
     fi
 done
 
+# "]]>" outside a CDATA section, even as the SVG's last bytes, is escaped
+# (a gnuplot whose SVG ends so).
+mkdir -p "$work/fakebin2"
+printf '#!/bin/sh\ncat >/dev/null\nprintf "<svg><text>a]]>b</text></svg>]]>"\n' >"$work/fakebin2/gnuplot"
+chmod +x "$work/fakebin2/gnuplot"
+PATH="$work/fakebin2:$PATH" "$exe" plot "$root/conf/systems/t10.ini" -o "$work/cdata.svg" 2>/dev/null &&
+    [ "$(cat "$work/cdata.svg")" = "<svg><text>a]]&gt;b</text></svg>]]&gt;" ] &&
+    ok "']]>' escaped in the SVG, at its end too" || bad "']]>' in the SVG: $(cat "$work/cdata.svg")"
+
 # The timeline chart's points are the timeline's events, every one and no more.
 for units in imperial si; do
     PATH="$work/fakebin:$PATH" "$exe" plot "$root/conf/systems/t10.ini" --timeline --units "$units" -o "$work/tl.svg" 2>/dev/null &&

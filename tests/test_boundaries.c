@@ -254,6 +254,35 @@ static void canopy_modules(void)
           "the ids end; an unknown type has no module");
 }
 
+/* Every format character a summary may not hold (it would reorder or hide
+ * what a terminal shows), and its neighbours that it may. */
+static void format_characters(void)
+{
+    static const unsigned refused_cp[] = {0x200e, 0x200f, 0x2028, 0x2029, 0x202a, 0x202b,
+                                          0x202c, 0x202d, 0x202e, 0x2066, 0x2067, 0x2068,
+                                          0x2069};
+    static const unsigned allowed_cp[] = {0x200d + 0x10, 0x2027, 0x202f, 0x2030, 0x2070};
+    for (size_t k = 0; k < sizeof refused_cp / sizeof refused_cp[0] + 5; k++) {
+        int refuse = k < sizeof refused_cp / sizeof refused_cp[0];
+        unsigned cp = refuse ? refused_cp[k] : allowed_cp[k - sizeof refused_cp / sizeof refused_cp[0]];
+        char summary[32];
+        snprintf(summary, sizeof summary, "a %c%c%c b", (char)(0xe0 | (cp >> 12)),
+                 (char)(0x80 | ((cp >> 6) & 0x3f)), (char)(0x80 | (cp & 0x3f)));
+        chute_param t[1] = {CHUTE_PARAM_END};
+        const chute_plugin fake = {.hdr = CHUTE_ABI_HEADER(chute_plugin), .id = "fmt",
+                                   .summary = summary, .params = t, .config_size = 0,
+                                   .create = nop_create, .run = nop_run, .destroy = nop_destroy};
+        char err[512] = "", want[64];
+        int rc = loader_check_plugin(&fake, "fmt", err, sizeof err);
+        snprintf(want, sizeof want, "format character (U+%04X) at byte 2", cp);
+        if (refuse)
+            CHECK(rc != 0 && strstr(err, want), "U+%04X in a summary: %s", cp,
+                  rc ? err : "accepted");
+        else
+            CHECK(rc == 0, "U+%04X in a summary refused: %s", cp, err);
+    }
+}
+
 int main(void)
 {
     chute_numerics_init(); /* the application sets GSL's handler, once */
@@ -291,5 +320,6 @@ int main(void)
     units_close(u);
     int_range_edges();
     canopy_modules();
+    format_characters();
     return check_summary("test_boundaries");
 }

@@ -124,6 +124,7 @@ static void test_broken(void)
     refused(ld, "summary_overlong", "its summary is not valid UTF-8 at byte 18 (0xc0)");
     refused(ld, "summary_surrogate", "its summary is not valid UTF-8 at byte 12 (0xed)");
     refused(ld, "summary_bidi", "its summary has a format character (U+202E) at byte 24");
+    refused(ld, "summary_isolate", "its summary has a format character (U+2067) at byte 24");
     refused(ld, "help_newline", "parameter 'a': its help text has a control character (0x0a)");
     refused(ld, "help_escape", "parameter 'a': its help text has a control character (0x1b)");
     refused(ld, "help_truncated_utf8", "parameter 'a': its help text is not valid UTF-8 at "
@@ -193,6 +194,30 @@ static void test_ids(void)
     CHECK(loader_find(ld, "infaltion", &p, err, sizeof err) != 0, "unknown id refused");
     CHECK_CONTAINS(err, "did you mean 'inflation'?", "unknown id suggestion");
     loader_free(ld);
+}
+
+/* Search directories are named without trailing slashes, the root as "/". */
+static void test_dir_names(void)
+{
+    char err[2048] = "";
+    const char *saved = getenv("CHUTEPERF_PLUGIN_PATH");
+    char *copy = saved ? strdup(saved) : NULL;
+    setenv("CHUTEPERF_PLUGIN_PATH", "/:/tmp///", 1);
+    loader *ld = loader_new(NULL, err, sizeof err);
+    CHECK(ld != NULL, "loader_new: %s", err);
+    if (ld) {
+        CHECK(loader_dir_count(ld) >= 2 && strcmp(loader_dir(ld, 0), "/") == 0 &&
+                  strcmp(loader_dir(ld, 1), "/tmp") == 0,
+              "directories '/' and '/tmp///' are '%s' and '%s'", loader_dir(ld, 0),
+              loader_dir_count(ld) > 1 ? loader_dir(ld, 1) : "");
+        loader_free(ld);
+    }
+    if (copy) {
+        setenv("CHUTEPERF_PLUGIN_PATH", copy, 1);
+        free(copy);
+    } else {
+        unsetenv("CHUTEPERF_PLUGIN_PATH");
+    }
 }
 
 static void test_relative_path_env(void)
@@ -365,6 +390,17 @@ static void test_trust(void)
     snprintf(want, sizeof want, "'%s/good.so' is not trusted: its directory '%s' is writable",
              linked, open_dir);
     find_refused("symlink out", linked, "good", want);
+    /* The same from a directory whose name sorts next to the target's. */
+    {
+        const char *nlink = make_dir("nlink", 0755);
+        char from[4200], to[4200];
+        snprintf(to, sizeof to, "%s/good.so", open_dir);
+        snprintf(from, sizeof from, "%s/good.so", nlink);
+        CHECK(symlink(to, from) == 0, "symlink %s: %s", from, strerror(errno));
+        snprintf(want, sizeof want, "'%s/good.so' is not trusted: its directory '%s' is writable",
+                 nlink, open_dir);
+        find_refused("symlink out of nlink", nlink, "good", want);
+    }
     /* A <id>.so that cannot be looked at (a symbolic-link loop) is not a
      * missing one: its reason is the error. */
     snprintf(p, sizeof p, "%s/loop.so", special);
@@ -372,6 +408,15 @@ static void test_trust(void)
     snprintf(want, sizeof want, "cannot load '%s/loop.so': Too many levels of symbolic links",
              special);
     find_refused("symlink loop", special, "loop", want);
+    /* A link to a plugin in another trusted directory is trusted. */
+    {
+        const char *via = make_dir("via", 0755);
+        char from[4200], to[4200];
+        snprintf(to, sizeof to, "%s/good.so", trusted);
+        snprintf(from, sizeof from, "%s/good.so", via);
+        CHECK(symlink(to, from) == 0, "symlink %s: %s", from, strerror(errno));
+        find_accepted("symlink to a trusted directory", via, "good");
+    }
     /* A trusted directory later in the path still wins. */
     snprintf(p, sizeof p, "%s:%s:%s", open_dir, gw, trusted);
     find_accepted("untrusted, then trusted", p, "good");
@@ -386,6 +431,14 @@ static void test_trust(void)
         snprintf(q, sizeof q, "%s/foreign", work);
         find_refused("foreign owner", q, "good",
                      "is not trusted: it is owned by uid 12345, neither root nor the effective "
+                     "user (uid 0)");
+        /* uid 1 is no more root than any other */
+        copy_plugin("good", make_dir("daemon", 0755), "good", 0644);
+        snprintf(p, sizeof p, "%s/daemon/good.so", work);
+        CHECK(chown(p, 1, 0) == 0, "chown %s: %s", p, strerror(errno));
+        snprintf(q, sizeof q, "%s/daemon", work);
+        find_refused("owned by uid 1", q, "good",
+                     "is not trusted: it is owned by uid 1, neither root nor the effective "
                      "user (uid 0)");
     } else {
         printf("SKIP foreign owner: not root, cannot give a file away\n");
@@ -534,6 +587,7 @@ int main(int argc, char **argv)
     test_broken();
     test_ids();
     test_relative_path_env();
+    test_dir_names();
     const char *saved = getenv("CHUTEPERF_PLUGIN_PATH");
     char *copy = saved ? strdup(saved) : NULL;
     test_trust();

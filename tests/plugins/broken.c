@@ -198,6 +198,8 @@ static const unsigned char binary_id[] = {0x1b, '[', '2', 'J', 0xff, 'x', 0};
 #define SUMMARY "a surrogate \xed\xa0\x80"
 #elif defined(DEFECT_SUMMARY_BIDI)
 #define SUMMARY "a summary that reverses \xe2\x80\xae what follows"
+#elif defined(DEFECT_SUMMARY_ISOLATE)
+#define SUMMARY "a summary that isolates \xe2\x81\xa7 what follows"
 #elif defined(DEFECT_UTF8_OK)
 /* Not a defect: UTF-8 the checks must let through. */
 #define SUMMARY "valid UTF-8: 10 % flat \xe2\x80\x94 Haak \xc2\xa7 4, \xc2\xbd ft, \xf0\x9f\xaa\x82, " \
