@@ -227,6 +227,8 @@ fi
 # Text a system file may not hold: bytes that are not UTF-8, control characters.
 printf '[system]\nname = caf\351\n' >"$work/latin1.ini"
 expect latin1 ":2: byte 0xE9 at column 11 is not UTF-8: a system file is UTF-8 text"
+printf '[system]\nname = caf\351 au lait\n' >"$work/latin1_mid.ini"
+expect latin1_mid ":2: byte 0xE9 at column 11 is not UTF-8: a system file is UTF-8 text"
 printf '[system]\nname = \357\277\275 ok \300\200\n' >"$work/overlong.ini"
 expect overlong ":2: byte 0xC0 at column 15 is not UTF-8"
 printf '[system]\nname = a\033[31mred\n' >"$work/escape.ini"

@@ -123,6 +123,10 @@ refused member_bogus "result 'liar_load': member 77 is not a chute_member"
 
 system help_escape "$c" help_escape
 refused help_escape "result 'liar_load': its help is not UTF-8 text without control characters"
+# A symbol of one character is the table's heading.
+system symbol_one "$c" symbol_one
+"$exe" run "$work/symbol_one.ini" >"$work/out" 2>"$work/err" && grep -q "F_o lbf *L lbf" "$work/out" &&
+    ok "symbol_one: the table's heading is 'L lbf'" || bad "symbol_one: heading"
 # err may be NULL: the host still says why.
 system no_buffer "$c" no_buffer
 refused no_buffer "result 'file': the name is one of the output's own columns or keys"

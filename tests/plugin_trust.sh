@@ -187,6 +187,20 @@ run 2 "$m" describe garbage_body && [ ! -s "$work/out" ] &&
     has_fixed err "chuteperf: describe: '$m/garbage_body.so': its id (0x4141414141414141) points outside" &&
     ok "describe: a garbage plugin is refused" || bad "describe garbage_body"
 
+# Another user trusts root's plugins (and not a third user's).
+if [ "$(id -u)" -eq 0 ] && command -v setpriv >/dev/null 2>&1; then
+    mkd third 0755
+    put good third
+    chown 12345 "$work/third/good.so"
+    setpriv --reuid=65534 --regid=65534 --clear-groups env CHUTEPERF_PLUGIN_PATH="$m:$work/third" \
+        "$exe" list >"$work/out" 2>"$work/err"
+    has out "^good  *plugin" && has out "^utf8_ok  *plugin" &&
+        has_fixed err "'$work/third/good.so' is not trusted: it is owned by uid 12345, neither root nor the effective user (uid 65534)" &&
+        ok "as uid 65534: root's plugins trusted, uid 12345's not" || bad "as another user"
+else
+    echo "SKIP as another user: not root, or no setpriv"
+fi
+
 # Installed: the program finds <exe>/../<libdir>/chuteperf/plugins by itself
 # (CHUTEPERF_PLUGIN_RELDIR, from CMake, names it).
 if [ -n "${CHUTEPERF_PLUGIN_RELDIR:-}" ]; then

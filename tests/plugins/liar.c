@@ -54,7 +54,8 @@ enum {
     SET_PAST_END,     /* set_result on the handle after the last declared */
     NO_BUFFER,        /* a reserved name declared with no buffer for the reason */
     HELP_ESCAPE,      /* a help text with a terminal escape */
-    NAME_SYSTEM       /* a result named "system", the first column */
+    NAME_SYSTEM,      /* a result named "system", the first column */
+    SYMBOL_ONE        /* a symbol of one character: fine */
 };
 
 static const char *const modes[] = {
@@ -63,7 +64,7 @@ static const char *const modes[] = {
     "accepts_none", "accepts_garbage", "leaves_garbage", "leaves_before", "contract_fails",
     "name_reserved", "name_suffix", "name_margin", "name_long", "name_built_at_run_time",
     "member_riser", "symbol_long", "member_bogus", "accepts_landed", "set_past_end",
-    "no_buffer", "help_escape", "name_system", NULL};
+    "no_buffer", "help_escape", "name_system", "symbol_one", NULL};
 
 typedef struct liar_config {
     int mode;
@@ -71,7 +72,7 @@ typedef struct liar_config {
 
 static const chute_param params[] = {
     {"mode", "how the stage misbehaves", CHUTE_PARAM_ENUM, CHUTE_DIM_NONE, CHUTE_PARAM_DEFAULT,
-     0, 28, 0, modes, offsetof(liar_config, mode)},
+     0, 29, 0, modes, offsetof(liar_config, mode)},
     CHUTE_PARAM_END};
 
 typedef struct liar {
@@ -108,8 +109,9 @@ static int l_create(const chute_host *host, const chute_system *sys, const void 
     }
     chute_result_decl d = {.hdr = CHUTE_ABI_HEADER(chute_result_decl),
                            .name = name,
-                           .symbol = s->mode == SYMBOL_LONG ? "F_a_symbol_far_too_long_for_a_table"
-                                                           : "F_link",
+                           .symbol = s->mode == SYMBOL_LONG  ? "F_a_symbol_far_too_long_for_a_table"
+                                     : s->mode == SYMBOL_ONE ? "L"
+                                                             : "F_link",
                            .dim = CHUTE_DIM_FORCE,
                            .help = s->mode == HELP_ESCAPE ? "load \x1b[2J on the link"
                                                           : "load on the link: a tenth of F_o",
