@@ -187,6 +187,13 @@ run 2 "$m" describe garbage_body && [ ! -s "$work/out" ] &&
     has_fixed err "chuteperf: describe: '$m/garbage_body.so': its id (0x4141414141414141) points outside" &&
     ok "describe: a garbage plugin is refused" || bad "describe garbage_body"
 
+# What dlopen says is quoted cleaned, its UTF-8 kept (a directory "café").
+mkd "café" 0755
+head -c 4096 /dev/urandom >"$work/café/noise.so" && chmod 0644 "$work/café/noise.so"
+run 0 "$work/café" list &&
+    has_fixed out "cannot load '$work/café/noise.so': $work/café/noise.so: invalid ELF header" &&
+    ok "dlopen's message keeps its UTF-8" || bad "dlopen's message and UTF-8"
+
 # Another user trusts root's plugins (and not a third user's).
 if [ "$(id -u)" -eq 0 ] && command -v setpriv >/dev/null 2>&1; then
     mkd third 0755
