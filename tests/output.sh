@@ -133,6 +133,9 @@ echo old >partial.csv
 # The process's own descriptors: written through, as the shell set them up.
 "$exe" run "$t10" --format csv -o /dev/stdout 2>err | cat >piped
 [ "$(wc -l <piped)" -eq 13 ] && ok "-o /dev/stdout into a pipe" || bad "-o /dev/stdout | cat: $(cat err)"
+"$exe" run "$t10" --format csv -o /dev/stderr 2>stderr_copy >stdout_copy
+[ "$(wc -l <stderr_copy)" -eq 13 ] && [ ! -s stdout_copy ] && head -n 1 stderr_copy | grep -q '^system,' &&
+    ok "-o /dev/stderr: the CSV on standard error" || bad "-o /dev/stderr"
 echo PREVIOUS >log.txt
 "$exe" check "$t10" -o /dev/stdout >>log.txt 2>err
 [ $? -eq 0 ] && [ "$(head -n 1 log.txt)" = PREVIOUS ] && [ "$(wc -l <log.txt)" -eq 2 ] &&
