@@ -254,6 +254,24 @@ static void canopy_modules(void)
           "the ids end; an unknown type has no module");
 }
 
+/* An enumeration's default is one of its choices: the last one too. */
+static void enum_default_edges(void)
+{
+    static const char *const choices[] = {"one", "two", "three", NULL};
+    for (int k = 0; k < 3; k++) {
+        chute_param t[2] = {{"pick", "a choice", CHUTE_PARAM_ENUM, CHUTE_DIM_NONE,
+                             CHUTE_PARAM_DEFAULT, 0, 2, k, choices, 0},
+                            CHUTE_PARAM_END};
+        const chute_plugin fake = {.hdr = CHUTE_ABI_HEADER(chute_plugin), .id = "enums",
+                                   .summary = "enum defaults", .params = t,
+                                   .config_size = sizeof(int), .create = nop_create,
+                                   .run = nop_run, .destroy = nop_destroy};
+        char err[512] = "";
+        CHECK(loader_check_plugin(&fake, "enums", err, sizeof err) == 0,
+              "enum default %d of 3 choices refused: %s", k, err);
+    }
+}
+
 /* Every format character a summary may not hold (it would reorder or hide
  * what a terminal shows), and its neighbours that it may. */
 static void format_characters(void)
@@ -321,5 +339,6 @@ int main(void)
     int_range_edges();
     canopy_modules();
     format_characters();
+    enum_default_edges();
     return check_summary("test_boundaries");
 }
