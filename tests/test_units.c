@@ -183,6 +183,7 @@ static const refused refused_values[] = {
     /* two quantities in one value */
     {"1000 ft 2000 ft", CHUTE_DIM_LENGTH, "two values, '1000 ft' and '2000 ft': is a comma missing?"},
     {"60 kt 90 kt", CHUTE_DIM_SPEED, "two values, '60 kt' and '90 kt': is a comma missing?"},
+    {"1000 ft 2000 ft 3000 ft", CHUTE_DIM_LENGTH, "two values, '1000 ft' and '2000 ft 3000 ft': is a comma missing?"},
     {"5 ft 6 in", CHUTE_DIM_LENGTH, "two quantities, '5 ft' and '6 in': a value is one number followed by one unit"},
     {"35,5 ft", CHUTE_DIM_LENGTH, "a comma in a single value (',5 ft')"},
     /* a comment without a blank before it */
