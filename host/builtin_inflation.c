@@ -147,8 +147,8 @@ CHUTE_FIXED_CONTRACT(inflation_contract,
 const chute_plugin builtin_inflation = {
     .hdr = CHUTE_ABI_HEADER(chute_plugin),
     .id = "inflation",
-    .summary = "canopy filling time and opening force: finite mass (Eqn 3 or 18, Eqn 4) or "
-               "infinite mass (Section XI)",
+    .summary = "canopy filling time and opening force: finite mass (the canopy type's law: "
+               "Eqn 3, 18 or t_f = n D_o / V_s; Eqn 4) or infinite mass (Section XI)",
     .params = inflation_params,
     .config_size = sizeof(inflation_config),
     .create = inflation_create,

@@ -158,15 +158,15 @@ void canopy_describe(FILE *out, const canopy_module *m)
     fprintf(out, ";   %-26s %s\n", "reference area", c->reference_area);
     constant_line(out, "added-mass coefficient k_a", &c->added_mass_coefficient);
     constant_line(out, "D_p / D_o", &c->projected_diameter_ratio);
-    fprintf(out, "[canopy]\ntype = %s\n"
-                 "; a constant given here replaces the type's (the other keys: describe canopy)\n",
+    fprintf(out, "; j and C_x are for the opening-force methods beside Eqn 4 (a later "
+                 "version);\n; Eqn 4's Pflanz x takes [inflation] pflanz_n\n[canopy]\ntype = %s\n",
             m->id);
-    const chute_constant *ks[] = {&c->growth_exponent, &c->cx, &c->fill_constant};
-    const char *keys[] = {"growth_exponent", "cx", "fill_constant"};
-    for (size_t i = 0; i < 3; i++) {
-        if (isnan(ks[i]->value))
-            fprintf(out, "; %s =    (not given: a method that needs it fails)\n", keys[i]);
-        else
-            fprintf(out, "; %s = %g\n", keys[i], ks[i]->value);
-    }
+    if (c->fill_law != CHUTE_FILL_CONSTANT_N)
+        fprintf(out, "; (its filling law takes no fill constant: fill_constant is refused)\n");
+    else if (isnan(c->fill_constant.value))
+        fprintf(out, "; fill_constant is required: the type gives none (published values 4 "
+                     "to 14)\nfill_constant = \n");
+    else
+        fprintf(out, "; fill_constant = %g      ; in place of the type's\n",
+                c->fill_constant.value);
 }

@@ -480,6 +480,14 @@ chain *chain_new(const config_system *cs, char *err, size_t errlen)
             for (size_t k = 0; *key && k < s->cfg->n_keys; k++)
                 if (strcmp(s->cfg->keys[k].key, key) == 0)
                     line = s->cfg->keys[k].line;
+            /* A refusal about a host section's key ("[canopy] 'type': ...")
+             * points at that key's line. */
+            char host_section[16], host_key[72];
+            if (!*key && sscanf(msg, "[%15[a-z]] '%71[a-z0-9_]'", host_section, host_key) == 2) {
+                int at = config_host_line(cs, host_section, host_key);
+                if (at > 0)
+                    line = at;
+            }
             if (*key)
                 snprintf(err, errlen, "%s:%d: [%s] '%s': stage '%s' refused the system: %s",
                          cs->path, line, s->p->id, key, s->p->id,

@@ -43,7 +43,8 @@ static const char usage_text[] =
     "                     each system file\n"
     "  check FILE...      validate system files and the plugins they name; compute\n"
     "                     nothing\n"
-    "  list               list the deployment methods found, with their summaries\n"
+    "  list               list the deployment methods found, with their summaries,\n"
+    "                     and the canopy types\n"
     "  describe SECTION   print an INI template for a method (static_line, ...) or a\n"
     "                     host section (system, conditions, load, canopy, lines,\n"
     "                     strength); describe canopy:TYPE, a canopy type's\n"
@@ -804,7 +805,7 @@ static int describe_canopy(const options *o, const char *type)
         for (size_t i = 0; i < canopy_count(); i++)
             best = suggest_better(type, canopy_at(i)->id, best);
         char shown[80];
-        snprintf(shown, sizeof shown, "%s", type);
+        snprintf(shown, sizeof shown, "%.64s%s", type, strlen(type) > 64 ? "..." : "");
         text_sanitize(shown, 0);
         fprintf(stderr, "chuteperf: describe: unknown canopy type '%s'%s%s%s; the types: %s",
                 shown, best ? " (did you mean '" : "", best ? best : "", best ? "'?)" : "",
@@ -1016,7 +1017,8 @@ int cli_main(int argc, char **argv)
         rc = cmd_plot(&o, args[1]);
     } else if (!strcmp(cmd, "describe")) {
         if (nargs != 2) {
-            rc = usage_error("%s", "describe takes one method or section name");
+            rc = usage_error("%s", "describe takes one method or section name, or "
+                                   "canopy:TYPE");
             goto out;
         }
         rc = cmd_describe(&o, args[1]);

@@ -50,16 +50,10 @@ static const chute_param canopy_table[] = {
                  "extraction chute gives x K in [inflation])",
      CHUTE_PARAM_REAL, CHUTE_DIM_NONE, CHUTE_PARAM_OPTIONAL, 0.01, 10, 0, NULL,
      CS_OFF(system.k_factor)},
-    {"growth_exponent", "exponent j of the drag area's growth (C_D S)_0 (t/t_f)^j, in place of "
-                        "the canopy type's (the opening-force methods beside Eqn 4)",
-     CHUTE_PARAM_REAL, CHUTE_DIM_NONE, CHUTE_PARAM_OPTIONAL, 0.5, 10, 0, NULL,
-     CS_OFF(canopy_given[0])},
-    {"cx", "opening-force coefficient C_x at infinite mass, in place of the canopy type's",
-     CHUTE_PARAM_REAL, CHUTE_DIM_NONE, CHUTE_PARAM_OPTIONAL, 1, 5, 0, NULL,
-     CS_OFF(canopy_given[1])},
-    {"fill_constant", "fill constant n = V_s t_f / D_o, in place of the canopy type's",
-     CHUTE_PARAM_REAL, CHUTE_DIM_NONE, CHUTE_PARAM_OPTIONAL, 1, 100, 0, NULL,
-     CS_OFF(canopy_given[2])},
+    {"fill_constant", "fill constant n = V_s t_f / D_o of a canopy type that fills by t_f = "
+                      "n D_o / V_s, in place of the type's (published values 4 to 14)",
+     CHUTE_PARAM_REAL, CHUTE_DIM_NONE, CHUTE_PARAM_OPTIONAL, 1, 30, 0, NULL,
+     CS_OFF(canopy_fill_constant)},
     CHUTE_PARAM_END};
 
 static const chute_param lines_table[] = {
@@ -950,27 +944,45 @@ static int is_member_key(const char *key)
            !known_key(strength_table, key);
 }
 
-/* The canopy type's constants, with those the file gives in their place
- * (their source then the file's line); the type 1.0 and 1.1 stages see. */
+/* The canopy type's constants, with the fill constant the file gives in
+ * place of the type's (its source then the file's line); the type 1.0 and
+ * 1.1 stages see.  A fill constant is refused where the type's filling law
+ * has none: it would change nothing. */
 static int resolve_canopy(ini_doc *d, config_system *cs)
 {
+    const section_rec *sec = doc_section(d, "canopy");
+    cs->canopy_line = sec ? sec->line : 0;
+    for (size_t i = 0; canopy_table[i].key && i < 16; i++) {
+        entry *e = doc_get(d, "canopy", canopy_table[i].key);
+        cs->canopy_key_line[i] = e ? e->line : 0;
+    }
     const canopy_module *m = canopy_at((size_t)cs->canopy_index);
     if (!m) {
         doc_fail(d, 0, "[canopy] 'type': no canopy module for type %d", cs->canopy_index);
         return -1;
     }
     cs->canopy = *m->constants;
-    chute_constant *k[] = {&cs->canopy.growth_exponent, &cs->canopy.cx, &cs->canopy.fill_constant};
-    static const char *const keys[] = {"growth_exponent", "cx", "fill_constant"};
-    for (size_t i = 0; i < 3; i++) {
-        if (isnan(cs->canopy_given[i]))
-            continue;
-        entry *e = doc_get(d, "canopy", keys[i]);
-        snprintf(cs->canopy_source[i], sizeof cs->canopy_source[i],
-                 "given in the system file, line %d", e ? e->line : 0);
-        k[i]->value = cs->canopy_given[i];
-        k[i]->source = cs->canopy_source[i];
+    if (!isnan(cs->canopy_fill_constant)) {
+        entry *e = doc_get(d, "canopy", "fill_constant");
+        int line = e ? e->line : 0;
+        if (cs->canopy.fill_law != CHUTE_FILL_CONSTANT_N) {
+            doc_fail(d, line, "[canopy] 'fill_constant': canopy type '%s' %s, which has no fill "
+                              "constant",
+                     m->id, cs->canopy.fill_law == CHUTE_FILL_HAAK
+                                ? "fills by Haak's filling equation"
+                                : "has no finite-mass filling law");
+            return -1;
+        }
+        snprintf(cs->canopy_source, sizeof cs->canopy_source,
+                 "given in the system file, line %d", line);
+        cs->canopy.fill_constant.value = cs->canopy_fill_constant;
+        cs->canopy.fill_constant.source = cs->canopy_source;
     }
+    /* As used: what the JSON's parameters show (none where the law takes
+     * no fill constant). */
+    cs->canopy_fill_constant = cs->canopy.fill_law == CHUTE_FILL_CONSTANT_N
+                                   ? cs->canopy.fill_constant.value
+                                   : NAN;
     cs->system.canopy_type = m->legacy_type;
     cs->system.canopy = &cs->canopy;
     return 0;
@@ -1219,6 +1231,16 @@ void config_free(config_system *cs)
     free(cs->path);
     free(cs->name);
     free(cs);
+}
+
+int config_host_line(const config_system *cs, const char *section, const char *key)
+{
+    if (strcmp(section, "canopy") != 0)
+        return 0;
+    for (size_t i = 0; canopy_table[i].key && i < 16; i++)
+        if (strcmp(canopy_table[i].key, key) == 0 && cs->canopy_key_line[i] > 0)
+            return cs->canopy_key_line[i];
+    return cs->canopy_line;
 }
 
 /* ---- describe ----------------------------------------------------------- */

@@ -67,12 +67,14 @@ typedef struct config_system {
     config_member *members;
     size_t n_members;
     loader *loader; /* that loaded the chain's plugins: it counts their instances */
-    /* [canopy] growth_exponent, cx, fill_constant as the file gives them
-     * (NaN where it does not), and the canopy type's constants with them in
-     * place: system.canopy points here */
+    /* [canopy] fill_constant: as the file gives it while the file is read,
+     * then as used (NaN where the type's law takes none); and the canopy
+     * type's constants with it in place: system.canopy points here */
     int canopy_index; /* [canopy] type: its index in canopy_type_ids */
-    double canopy_given[3];
-    char canopy_source[3][64];
+    int canopy_line;  /* of [canopy], and of each key of its table it gives (0: not given) */
+    int canopy_key_line[16];
+    double canopy_fill_constant;
+    char canopy_source[64];
     chute_canopy_constants canopy;
 } config_system;
 
@@ -115,6 +117,11 @@ int config_parse_param(units *u, const chute_param *p, int minor, const char *va
  * not below CONFIG_LOWEST_LAND_M.  Returns 0, or -1 with the reason. */
 int config_check_landing(double release_altitude_m, double height_above_ground_m, char *err,
                          size_t errlen);
+
+/* The line of a host section's key in the system file, or of the section
+ * when the file does not give the key; 0 when neither is known ([canopy]
+ * only, for now: the section stages' refusals name). */
+int config_host_line(const config_system *cs, const char *section, const char *key);
 
 /* Print an INI template for a section from its parameter table. */
 void config_describe(FILE *out, const char *section, const char *summary,

@@ -75,19 +75,37 @@ law ribbon_given 9.5
 # A constant the literature does not give: refused until the file gives it.
 system conical conical
 "$exe" check "$work/conical.ini" >"$work/out" 2>"$work/err"
-[ $? -eq 2 ] && grep -q "the canopy type gives no fill constant n for its filling law t_f = n D_o / V_s: give \[canopy\] fill_constant" "$work/err" &&
+rc=$?
+cp "$work/err" "$work/conical.err"
+[ $rc -eq 2 ] && grep -q "the canopy type gives no fill constant n for its filling law t_f = n D_o / V_s: give \[canopy\] fill_constant" "$work/err" &&
     ok "conical without fill_constant: exit 2, says which constant" || bad "conical without n"
 system conical_given conical "fill_constant = 6"
 law conical_given 6
 "$exe" run "$work/conical_given.ini" --format json >"$work/out" 2>"$work/err"
 grep -q '"canopy": {"type": "conical"' "$work/out" && grep -q '"fill_constant": {"value": 6.0' "$work/out" &&
     ok "JSON: the canopy type by its id and the constant the file gives" || bad "JSON parameters"
+"$exe" run "$work/ringsail.ini" --format json >"$work/out" 2>"$work/err"
+grep -q '"fill_constant": {"value": 7.0' "$work/out" &&
+    "$exe" run "$base" --format json >"$work/out" 2>"$work/err" && grep -q '"fill_constant": null' "$work/out" &&
+    ok "JSON: the fill constant as used (the type's 7 for ringsail; none for Eqn 3)" || bad "JSON resolved n"
 
-# Range of an override, said with file:line.
-system cx_low flat_circular "cx = 0.9"
-"$exe" check "$work/cx_low.ini" >"$work/out" 2>"$work/err"
-[ $? -eq 2 ] && grep -q "cx_low.ini:13: \[canopy\] 'cx': '0.9' is below the minimum 1" "$work/err" &&
-    ok "cx = 0.9: exit 2, file:line, below the minimum" || bad "cx out of range"
+# A fill constant where the type's law has none: refused at its line; out
+# of range: refused, file:line.
+system n_haak flat_circular "fill_constant = 8"
+"$exe" check "$work/n_haak.ini" >"$work/out" 2>"$work/err"
+[ $? -eq 2 ] && grep -q "n_haak.ini:13: \[canopy\] 'fill_constant': canopy type 'flat_circular' fills by Haak's filling equation, which has no fill constant" "$work/err" &&
+    ok "flat_circular with fill_constant: exit 2 at its line" || bad "fill_constant for a Haak type"
+system n_high ringsail "fill_constant = 31"
+"$exe" check "$work/n_high.ini" >"$work/out" 2>"$work/err"
+[ $? -eq 2 ] && grep -q "n_high.ini:13: \[canopy\] 'fill_constant': '31' is above the maximum 30" "$work/err" &&
+    ok "fill_constant = 31: exit 2, file:line, above the maximum" || bad "fill_constant out of range"
+system cx_gone flat_circular "cx = 1.7"
+"$exe" check "$work/cx_gone.ini" >"$work/out" 2>"$work/err"
+[ $? -eq 2 ] && grep -q "cx_gone.ini:13: \[canopy\] unknown key 'cx'" "$work/err" &&
+    ok "cx (used by nothing yet): an unknown key" || bad "cx"
+# The refusal of a type without n points at the type's line (12), not the chain's.
+grep -q "conical.ini:12: stage 'inflation' refused the system: \[canopy\] 'type'" "$work/conical.err" &&
+    ok "conical without fill_constant: the message points at the line of type" || bad "conical: line"
 
 # A type of no finite-mass law, under finite mass: refused as before.
 system ringslot_finite ringslot

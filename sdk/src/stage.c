@@ -105,7 +105,8 @@ const char *chute_finite_mass_refusal(const struct chute_system *sys)
                      "ringslot canopy (use inflation with mass = infinite)";
     if (c && c->fill_law == CHUTE_FILL_CONSTANT_N && isnan(c->fill_constant.value))
         return "[canopy] 'type': the canopy type gives no fill constant n for its filling "
-               "law t_f = n D_o / V_s: give [canopy] fill_constant";
+               "law t_f = n D_o / V_s: give [canopy] fill_constant (published values 4 to "
+               "14; describe canopy:<type> shows the type's constants)";
     return NULL;
 }
 
