@@ -187,6 +187,7 @@ def main():
     repo = subprocess.run(["git", "rev-parse", "--show-toplevel"], capture_output=True,
                           text=True, check=True).stdout.strip()
     work = tempfile.mkdtemp(prefix="chuteperf-mutate-")
+    os.chmod(work, 0o755)  # as a checkout is: the tests run the program as another user too
     # The working tree as it is, tracked files only.
     files = subprocess.run(["git", "ls-files", "-z"], cwd=repo, capture_output=True,
                            check=True).stdout.decode().split("\0")

@@ -195,17 +195,18 @@ run 0 "$work/café" list &&
     ok "dlopen's message keeps its UTF-8" || bad "dlopen's message and UTF-8"
 
 # Another user trusts root's plugins (and not a third user's).
-if [ "$(id -u)" -eq 0 ] && command -v setpriv >/dev/null 2>&1; then
+as_nobody() { setpriv --reuid=65534 --regid=65534 --clear-groups "$@"; }
+if [ "$(id -u)" -eq 0 ] && command -v setpriv >/dev/null 2>&1 &&
+    as_nobody "$exe" --version >/dev/null 2>&1; then
     mkd third 0755
     put good third
     chown 12345 "$work/third/good.so"
-    setpriv --reuid=65534 --regid=65534 --clear-groups env CHUTEPERF_PLUGIN_PATH="$m:$work/third" \
-        "$exe" list >"$work/out" 2>"$work/err"
+    as_nobody env CHUTEPERF_PLUGIN_PATH="$m:$work/third" "$exe" list >"$work/out" 2>"$work/err"
     has out "^good  *plugin" && has out "^utf8_ok  *plugin" &&
         has_fixed err "'$work/third/good.so' is not trusted: it is owned by uid 12345, neither root nor the effective user (uid 65534)" &&
         ok "as uid 65534: root's plugins trusted, uid 12345's not" || bad "as another user"
 else
-    echo "SKIP as another user: not root, or no setpriv"
+    echo "SKIP as another user: not root, no setpriv, or uid 65534 cannot run $exe (a private build directory)"
 fi
 
 # Installed: the program finds <exe>/../<libdir>/chuteperf/plugins by itself
