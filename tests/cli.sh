@@ -160,6 +160,11 @@ run 0 timeline "$root/conf/systems/t10.ini" --format csv --units si &&
     [ "$(head -n 1 "$work/out")" = "system,event,t_s,v_load_fts,v_canopy_fts,force_lbf" ] &&
     ok "timeline CSV header in both unit systems" || bad "timeline CSV header"
 run 2 timeline "$root/conf/systems/t10.ini" --speed 90 && has err "speed: '90' has no unit" && ok "timeline bad --speed" || bad "timeline bad --speed"
+# A value of nothing but UTF-8 continuation bytes is quoted cut, not read
+# before its start.
+run 2 run "$t10" --altitudes "$(head -c 100 /dev/zero | tr '\0' '\200')" &&
+    has err "altitudes: '...' is not a number" && ok "--altitudes of 100 continuation bytes: exit 2, quoted cut" ||
+    bad "--altitudes of continuation bytes"
 # Any height above the landing zone above zero, however small.
 sed 's/^height_above_ground = .*/height_above_ground = 0.5 m/' "$t10" >"$work/half_metre.ini"
 run 0 check "$work/half_metre.ini" && ok "height_above_ground = 0.5 m is a height" ||
