@@ -341,6 +341,17 @@ static void scan_in(const char *path, struct scan_log *l)
     loader_free(ld);
 }
 
+/* A new directory `name` (0755) whose good.so links to target/good.so. */
+static const char *linked_dir(const char *name, const char *target)
+{
+    const char *d = make_dir(name, 0755);
+    char from[4200], to[4200];
+    snprintf(to, sizeof to, "%s/good.so", target);
+    snprintf(from, sizeof from, "%s/good.so", d);
+    CHECK(symlink(to, from) == 0, "symlink %s: %s", from, strerror(errno));
+    return d;
+}
+
 static void test_trust(void)
 {
     snprintf(work, sizeof work, "%s/chuteperf-trust-XXXXXX",
@@ -391,16 +402,10 @@ static void test_trust(void)
              linked, open_dir);
     find_refused("symlink out", linked, "good", want);
     /* The same from a directory whose name sorts next to the target's. */
-    {
-        const char *nlink = make_dir("nlink", 0755);
-        char from[4200], to[4200];
-        snprintf(to, sizeof to, "%s/good.so", open_dir);
-        snprintf(from, sizeof from, "%s/good.so", nlink);
-        CHECK(symlink(to, from) == 0, "symlink %s: %s", from, strerror(errno));
-        snprintf(want, sizeof want, "'%s/good.so' is not trusted: its directory '%s' is writable",
-                 nlink, open_dir);
-        find_refused("symlink out of nlink", nlink, "good", want);
-    }
+    const char *nlink = linked_dir("nlink", open_dir);
+    snprintf(want, sizeof want, "'%s/good.so' is not trusted: its directory '%s' is writable",
+             nlink, open_dir);
+    find_refused("symlink out of nlink", nlink, "good", want);
     /* A <id>.so that cannot be looked at (a symbolic-link loop) is not a
      * missing one: its reason is the error. */
     snprintf(p, sizeof p, "%s/loop.so", special);
@@ -409,14 +414,7 @@ static void test_trust(void)
              special);
     find_refused("symlink loop", special, "loop", want);
     /* A link to a plugin in another trusted directory is trusted. */
-    {
-        const char *via = make_dir("via", 0755);
-        char from[4200], to[4200];
-        snprintf(to, sizeof to, "%s/good.so", trusted);
-        snprintf(from, sizeof from, "%s/good.so", via);
-        CHECK(symlink(to, from) == 0, "symlink %s: %s", from, strerror(errno));
-        find_accepted("symlink to a trusted directory", via, "good");
-    }
+    find_accepted("symlink to a trusted directory", linked_dir("via", trusted), "good");
     /* A trusted directory later in the path still wins. */
     snprintf(p, sizeof p, "%s:%s:%s", open_dir, gw, trusted);
     find_accepted("untrusted, then trusted", p, "good");
