@@ -6,6 +6,9 @@
 #include "check.h"
 
 #include <chuteperf/physics.h>
+#include <chuteperf/plugin.h>
+
+#include <string.h>
 
 /* The peak of tau^j v^2 over [0, tau_end] and v at tau_end, by RK4 in s =
  * sqrt(tau) (dv/ds = -(2/A) s^(2j+1) v^2: smooth at 0 for every j, where
@@ -157,10 +160,35 @@ static void test_limits(void)
           "indicators of impossible inputs are NaN");
 }
 
+/* The stage kit's refusals by the canopy type's law, whatever legacy type a
+ * 1.1 stage would see: ringslot named as the report does, another type
+ * without a law not called a ringslot. */
+static void fill_law_refusals(void)
+{
+    chute_canopy_constants k = {.hdr = {CHUTE_ABI_MAJOR, CHUTE_ABI_MINOR, sizeof k},
+                                .id = "ringslot", .fill_law = CHUTE_FILL_NONE,
+                                .fill_constant = {NAN, "none"}};
+    chute_system sys = {.hdr = {CHUTE_ABI_MAJOR, CHUTE_ABI_MINOR, sizeof sys},
+                        .load_mass_kg = 100, .k_factor = 1.2,
+                        .canopy_type = CHUTE_CANOPY_RINGSLOT, .canopy = &k};
+    const char *why = chute_finite_mass_refusal(&sys);
+    CHECK(why && strstr(why, "for a ringslot canopy"), "ringslot: %s", why ? why : "none");
+    k.id = "guide_surface";
+    why = chute_finite_mass_refusal(&sys);
+    CHECK(why && !strstr(why, "ringslot") && strstr(why, "has no finite-mass filling law"),
+          "another type without a law: %s", why ? why : "none");
+    k.fill_law = CHUTE_FILL_CONSTANT_N;
+    why = chute_finite_mass_refusal(&sys);
+    CHECK(why && strstr(why, "give [canopy] fill_constant"), "no n: %s", why ? why : "none");
+    k.fill_constant.value = 9;
+    CHECK(chute_finite_mass_refusal(&sys) == NULL, "n given: no refusal");
+}
+
 int main(void)
 {
     test_hand_values();
     test_against_integration();
     test_limits();
+    fill_law_refusals();
     return check_summary("test_opening");
 }

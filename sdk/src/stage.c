@@ -7,6 +7,7 @@
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
+#include <string.h>
 
 /* The canopy type's constants, where the system has them (a host of 1.2). */
 static const chute_canopy_constants *canopy_of(const struct chute_system *sys)
@@ -98,11 +99,11 @@ const char *chute_finite_mass_refusal(const struct chute_system *sys)
         return "[canopy] 'k_factor': K of Eqn 4 is required for finite-mass filling";
     const chute_canopy_constants *c = canopy_of(sys);
     if (c ? c->fill_law == CHUTE_FILL_NONE : sys->canopy_type == CHUTE_CANOPY_RINGSLOT)
-        return c && sys->canopy_type != CHUTE_CANOPY_RINGSLOT
-                   ? "[canopy] 'type': the canopy type has no finite-mass filling law (use "
-                     "inflation with mass = infinite)"
-                   : "[canopy] 'type': the report has no finite-mass filling equation for a "
-                     "ringslot canopy (use inflation with mass = infinite)";
+        return !c || strcmp(c->id, "ringslot") == 0
+                   ? "[canopy] 'type': the report has no finite-mass filling equation for a "
+                     "ringslot canopy (use inflation with mass = infinite)"
+                   : "[canopy] 'type': the canopy type has no finite-mass filling law (use "
+                     "inflation with mass = infinite)";
     if (c && c->fill_law == CHUTE_FILL_CONSTANT_N && isnan(c->fill_constant.value))
         return "[canopy] 'type': the canopy type gives no fill constant n for its filling "
                "law t_f = n D_o / V_s: give [canopy] fill_constant (published values 4 to "
