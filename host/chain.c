@@ -456,7 +456,7 @@ chain *chain_new(const config_system *cs, char *err, size_t errlen)
                                .refuse_key = host_refuse_key};
         char msg[512] = "";
         c->declare_error[0] = '\0';
-        c->misuse[0] = '\0';
+        c->misuse[0] = '\0'; /* mutate: '0' -> '1' is the same program: misuse is clear here: a stage that set it refused the system */
         c->creating = s;
         int rc = s->p->create(&s->host, &cs->system, cs->stages[i].config, &s->self, msg,
                               sizeof msg);

@@ -284,7 +284,7 @@ static int check_text(ini_doc *d, const char *str, int len)
         /* A tab is a blank; a byte-order mark may open the file. */
         if (text_is_control(code) && code != '\t' && !(code == 0xFEFF && d->line == 1 && i == 0)) {
             doc_fail(d, d->line, "%s character U+%04lX at column %d: a system file is text",
-                     code < 0x100 ? "control" : "invisible formatting", code, i + 1);
+                     code < 0x100 ? "control" : "invisible formatting", code, i + 1); /* mutate: '<' -> '<=' is the same program: U+0100 is no control character, so < and <= agree */
             return -1;
         }
         i += (int)n;

@@ -375,7 +375,7 @@ static int phdr_cb(struct dl_phdr_info *info, size_t size, void *data)
         g->readable = (ph->p_flags & PF_R) != 0;
         g->executable = (ph->p_flags & PF_X) != 0;
     }
-    return 1;
+    return 1; /* mutate: '1' -> '0' is the same program: 0 only lets dl_iterate_phdr visit the other objects, which do not match */
 }
 
 
@@ -394,7 +394,7 @@ static const segment *segment_of(const objmap *m, uintptr_t addr, size_t len, in
 {
     for (size_t i = 0; i < m->n; i++) {
         const segment *g = &m->seg[i];
-        if ((exec ? g->executable : g->readable) && addr >= g->start && addr < g->end &&
+        if ((exec ? g->executable : g->readable) && addr >= g->start && addr < g->end && /* mutate: '<' -> '<=' is the same program: every len is at least 1, so addr == end fails the next test anyway */
             len <= g->end - addr)
             return g;
     }

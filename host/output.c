@@ -58,7 +58,7 @@ static void install_handlers(void)
         if (sigaction(sigs[i], NULL, &old) != 0 || old.sa_handler == SIG_IGN)
             continue; /* nohup's SIGHUP stays ignored */
         struct sigaction sa;
-        memset(&sa, 0, sizeof sa);
+        memset(&sa, 0, sizeof sa); /* mutate: '0' -> '1' is the same program: every field that matters is set below; glibc sets sa_restorer */
         sa.sa_handler = remove_temps_and_die;
         sigemptyset(&sa.sa_mask);
         sa.sa_flags = SA_RESETHAND;
@@ -176,7 +176,7 @@ static char *resolve_links(const char *path)
 static int connect_socket(const char *path)
 {
     struct sockaddr_un sa;
-    memset(&sa, 0, sizeof sa);
+    memset(&sa, 0, sizeof sa); /* mutate: '0' -> '1' is the same program: the path is copied with its terminator; bytes after it are not read */
     sa.sun_family = AF_UNIX;
     if (strlen(path) >= sizeof sa.sun_path) {
         errno = ENAMETOOLONG;

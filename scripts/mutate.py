@@ -4,7 +4,11 @@
 Plants seeded single-token bugs, one at a time, in a copy of the source
 tree (sdk/src, plugins, host): a relational operator swapped (< <= > >= ==
 !=), an arithmetic one (+ - * /), a logical one (&& ||), a numeric constant
-changed (0 and 1 swapped, other whole numbers + 1, reals x 1.5).  Each mutant is built incrementally and the tests run (all but
+changed (0 and 1 swapped, other whole numbers + 1, reals x 1.5).  Two
+kinds of site are skipped as the same program by construction: the start
+and growth factor of a growing array (cap ? 2 * cap : 32), and a mutant
+its line's comment names, with the reason ("mutate: '<' -> '<=' is the same
+program: <why>"; grep the tree for "mutate: '" to review them).  Each mutant is built incrementally and the tests run (all but
 valgrind, the fuzzers and the install test); a mutant is killed when a test
 fails, survives when all pass, and is left out when it does not compile.
 The copy is built with gcc and the sanitizers (ASan, UBSan, LSan), as the
@@ -96,11 +100,19 @@ def sites(root):
                         code, in_comment = code_only(line.rstrip("\n"), in_comment)
                         if code.lstrip().startswith("#include"):
                             continue
+                        # A mutant the line's comment names as the same
+                        # program, with its reason ("mutate: '<' -> '<=' is
+                        # the same program: <why>"), is left out; grep the
+                        # tree for "mutate: '" to read them all.
+                        same = set()
+                        for note in re.findall(r"mutate: ((?:'[^']+' -> '[^']+'(?:, )?)+) is the same program:", line):
+                            same.update(re.findall(r"'([^']+)' -> '([^']+)'", note))
                         for m in OPERATOR.finditer(code):
                             tok = m.group(1)
                             for table in (RELATIONAL, ARITHMETIC, LOGICAL):
                                 for rep in table.get(tok, []):
-                                    found.append((rel, n, m.start(1), tok, rep))
+                                    if (tok, rep) not in same:
+                                        found.append((rel, n, m.start(1), tok, rep))
                         for m in NUMBER.finditer(code):
                             tok = m.group(1)
                             # The size of an array in its declaration (char
@@ -113,6 +125,12 @@ def sites(root):
                                     re.match(r"\s*(static\s+)?(const\s+)?(unsigned\s+|struct\s+)?\w+\s+"
                                              r"(\**\w+\s*\[[^\]]*\]\s*,\s*)*\**\w+\s*\[$", before):
                                 continue
+                            # The start and growth factor of an array that
+                            # grows (cap ? 2 * cap : 32) only change how
+                            # often it is reallocated.
+                            if re.search(r"\?\s*2\s*\*\s*[\w>.-]+\s*:\s*\d+\s*[;}]", code) and \
+                                    after[:1] in ("*", ";", "}"):
+                                continue
                             # 0 and 1 swap (flags, first elements, empty
                             # results), other whole numbers grow by one,
                             # reals by half.
@@ -121,7 +139,8 @@ def sites(root):
                                 rep = repr(value * 1.5) if value != 0 else "1.0"
                             else:
                                 rep = {"0": "1", "1": "0"}.get(tok, str(int(tok) + 1))
-                            found.append((rel, n, m.start(1), tok, rep))
+                            if (tok, rep) not in same:
+                                found.append((rel, n, m.start(1), tok, rep))
     return found
 
 
