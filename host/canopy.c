@@ -123,6 +123,14 @@ const canopy_module *canopy_find(const char *id)
     return NULL;
 }
 
+int canopy_legacy_type(const chute_canopy_constants *c)
+{
+    if (c->fill_law != CHUTE_FILL_HAAK)
+        return CHUTE_CANOPY_RINGSLOT;
+    return c->filling == &chute_filling_eqn18 ? CHUTE_CANOPY_FLAT_CIRCULAR
+                                              : CHUTE_CANOPY_EXTENDED_SKIRT;
+}
+
 static const char *law_name(const chute_canopy_constants *c)
 {
     switch (c->fill_law) {

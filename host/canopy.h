@@ -1,7 +1,7 @@
-/* Canopy types: the canopy modules the host has built in (ABI 1.2, in
- * development: loading module files, entry symbol chute_canopy_entry_v1,
- * comes next).  Each gives the laws that depend on the canopy and their
- * constants with sources (chute_canopy_constants). */
+/* Canopy types: the canopy modules the host has built in, and what the
+ * loader makes of a module file (<type>.canopy.so, ABI 1.2: loader.h).
+ * Each gives the laws that depend on the canopy and their constants with
+ * sources (chute_canopy_constants). */
 #ifndef CHUTEPERF_CANOPY_H
 #define CHUTEPERF_CANOPY_H
 
@@ -25,8 +25,15 @@ const canopy_module *canopy_at(size_t i);
 #define CANOPY_TYPES 10
 extern const char *const canopy_type_ids[CANOPY_TYPES + 1];
 
-/* The module of a canopy type, or NULL. */
+/* The built-in module of a canopy type, or NULL (loader_find_canopy also
+ * looks for module files). */
 const canopy_module *canopy_find(const char *id);
+
+/* chute_system.canopy_type for stages of ABI 1.0 and 1.1 of a type with
+ * these constants: FLAT_CIRCULAR when it fills by Eqn 18's constants,
+ * EXTENDED_SKIRT by other Haak constants, RINGSLOT (no finite-mass law such
+ * a stage knows) otherwise. */
+int canopy_legacy_type(const chute_canopy_constants *c);
 
 /* `describe canopy:<id>`: its constants and their sources, then an INI
  * template of [canopy] for the type. */

@@ -725,6 +725,7 @@ struct list_scan {
     struct list_ctx l;
     unsigned char *dir_skipped; /* one per search directory */
     size_t n_dirs;
+    int width; /* of the id column: 16 for methods, 17 for canopy types */
 };
 
 /* One line per method id found, and per file that has an id but is not what
@@ -738,17 +739,18 @@ static void list_cb(void *ctx, const loader_entry *e)
     switch (e->kind) {
     case LOADER_ENTRY_BUILTIN:
     case LOADER_ENTRY_PLUGIN:
-        fprintf(out, "%-16s %-9s %s\n", e->id,
-                e->kind == LOADER_ENTRY_PLUGIN ? "plugin" : "built-in", e->plugin->summary);
+        fprintf(out, "%-*s %-9s %s\n", s->width, e->id,
+                e->kind == LOADER_ENTRY_PLUGIN ? (e->canopy ? "module" : "plugin") : "built-in",
+                e->canopy ? e->canopy->summary : e->plugin->summary);
         break;
     case LOADER_ENTRY_REFUSED:
-        fprintf(out, "%-16s %-9s %s\n", e->id, "refused", e->reason);
+        fprintf(out, "%-*s %-9s %s\n", s->width, e->id, "refused", e->reason);
         fprintf(stderr, "chuteperf: warning: %s\n", e->reason);
         s->l.broken = 1;
         break;
     case LOADER_ENTRY_SHADOWED:
-        fprintf(out, "%-16s %-9s '%s' is shadowed by '%s'\n", e->id, "shadowed", e->path,
-                e->winner);
+        fprintf(out, "%-*s %-9s '%s' is shadowed by '%s'\n", s->width, e->id, "shadowed",
+                e->path, e->winner);
         break;
     case LOADER_ENTRY_SKIPPED:
         fprintf(stderr, "chuteperf: warning: %s; skipped\n", e->reason);
@@ -778,11 +780,13 @@ static int cmd_list(const options *o)
         loader_free(ld);
         return CLI_IO_ERROR;
     }
-    struct list_scan s = {{out, 0}, skipped, n_dirs};
+    struct list_scan s = {{out, 0}, skipped, n_dirs, 16};
     loader_scan(ld, list_cb, &s);
     fprintf(out, "\ncanopy types ([canopy] type; describe canopy:<type>):\n");
     for (size_t i = 0; i < canopy_count(); i++)
         fprintf(out, "%-17s %-9s %s\n", canopy_at(i)->id, "built-in", canopy_at(i)->summary);
+    s.width = 17;
+    loader_scan_canopies(ld, list_cb, &s);
     fprintf(out, "\nsearched:");
     for (size_t i = 0; i < n_dirs; i++)
         fprintf(out, "%s %s%s", i ? "," : "", loader_dir(ld, i),
@@ -800,30 +804,39 @@ static int cmd_list(const options *o)
 static int describe_canopy(const options *o, const char *type)
 {
     const canopy_module *m = canopy_find(type);
+    loader *ld = NULL;
     if (!m) {
-        const char *best = NULL;
-        for (size_t i = 0; i < canopy_count(); i++)
-            best = suggest_better(type, canopy_at(i)->id, best);
-        char shown[80];
-        snprintf(shown, sizeof shown, "%.64s%s", type, strlen(type) > 64 ? "..." : "");
-        text_sanitize(shown, 0);
-        fprintf(stderr, "chuteperf: describe: unknown canopy type '%s'%s%s%s; the types: %s",
-                shown, best ? " (did you mean '" : "", best ? best : "", best ? "'?)" : "",
-                canopy_type_ids[0]);
-        for (size_t i = 1; canopy_type_ids[i]; i++)
-            fprintf(stderr, ", %s", canopy_type_ids[i]);
-        fputc('\n', stderr);
-        return CLI_BAD_INPUT;
+        char msg[3000];
+        ld = open_loader();
+        if (!ld)
+            return CLI_BAD_INPUT;
+        if (loader_find_canopy(ld, type, &m, msg, sizeof msg) != 0) {
+            char shown[80];
+            snprintf(shown, sizeof shown, "%.64s%s", type, strlen(type) > 64 ? "..." : "");
+            text_sanitize(shown, 0);
+            if (!loader_valid_id(type))
+                fprintf(stderr, "chuteperf: describe: unknown canopy type '%s'", shown);
+            else
+                fprintf(stderr, "chuteperf: describe: %s", msg);
+            fprintf(stderr, "; the built-in types: %s", canopy_type_ids[0]);
+            for (size_t i = 1; canopy_type_ids[i]; i++)
+                fprintf(stderr, ", %s", canopy_type_ids[i]);
+            fputc('\n', stderr);
+            loader_free(ld);
+            return CLI_BAD_INPUT;
+        }
     }
     char *buf = NULL;
     size_t len = 0;
     FILE *out = open_memstream(&buf, &len);
-    if (!out)
-        return CLI_IO_ERROR;
-    canopy_describe(out, m);
-    fclose(out);
-    int rc = emit(o, NULL, buf, len);
-    free(buf);
+    int rc = CLI_IO_ERROR;
+    if (out) {
+        canopy_describe(out, m);
+        fclose(out);
+        rc = emit(o, ld, buf, len);
+        free(buf);
+    }
+    loader_free(ld);
     return rc;
 }
 

@@ -21,6 +21,13 @@
 
 #define CS_OFF(field) offsetof(config_system, field)
 
+/* Host-only kinds, outside the ABI's enumeration on purpose (no plugin can
+ * declare them): free text of the [system] table, parsed by hand; and
+ * [canopy] type, a built-in type (`choices`) or a canopy module's, which
+ * resolve_canopy looks up through the loader. */
+#define CONFIG_PARAM_TEXT ((chute_param_kind)100)
+#define CONFIG_PARAM_CANOPY ((chute_param_kind)101)
+
 static const chute_param load_table[] = {
     {"weight", "weight of the suspended load, W_b (a mass: lb, kg; or a force: lbf, N)",
      CHUTE_PARAM_REAL, CHUTE_DIM_MASS, CHUTE_PARAM_REQUIRED, 1e-3, 1e7, 0, NULL,
@@ -32,9 +39,10 @@ static const chute_param load_table[] = {
 static const chute_param canopy_table[] = {
     {"type", "canopy type: its filling law and constants (extended_skirt, hemispherical: "
              "Eqn 3; flat_circular: Eqn 18; ringslot: infinite mass only; the others: "
-             "t_f = n D_o / V_s); `chuteperf describe canopy:<type>` gives its constants",
-     CHUTE_PARAM_ENUM, CHUTE_DIM_NONE, CHUTE_PARAM_REQUIRED, 0, CANOPY_TYPES - 1, 0,
-     canopy_type_ids, CS_OFF(canopy_index)},
+             "t_f = n D_o / V_s), or a canopy module's (<type>.canopy.so); `chuteperf "
+             "describe canopy:<type>` gives its constants",
+     CONFIG_PARAM_CANOPY, CHUTE_DIM_NONE, CHUTE_PARAM_REQUIRED, 0, CANOPY_TYPES - 1, 0,
+     canopy_type_ids, 0},
     {"nominal_diameter", "nominal canopy diameter, D_o = sqrt(4 S_o / pi)", CHUTE_PARAM_REAL,
      CHUTE_DIM_LENGTH, CHUTE_PARAM_REQUIRED, 0.01, 1000, 0, NULL, CS_OFF(system.nominal_diameter_m)},
     {"drag_coefficient", "drag coefficient on the surface area S_o, C_Do", CHUTE_PARAM_REAL,
@@ -76,9 +84,6 @@ static const chute_param lines_table[] = {
 
 static const char *const combine_choices[] = {"cross", "paired", NULL};
 
-/* Host-only kind of the [system] table: free text, parsed by hand.  Outside
- * the ABI's enumeration on purpose: no plugin can declare it. */
-#define CONFIG_PARAM_TEXT ((chute_param_kind)100)
 
 /* [system] and [conditions] hold strings and lists: parsed by hand below,
  * described by these tables. */
@@ -547,6 +552,56 @@ static void format_si(char *buf, size_t len, double v, chute_dimension dim)
 
 /* Convert one value of a parameter and check its range.  msg gets the reason
  * (without position) on failure. */
+static int next_item(const char **s, const char **item, size_t *len);
+
+/* A set of choices: "all", or a comma-separated list of them, each once. */
+static int parse_choices(const chute_param *p, const char *value, unsigned *bits, char *msg,
+                         size_t msglen)
+{
+    int n = 0;
+    while (p->choices[n])
+        n++;
+    if (strcmp(value, "all") == 0) {
+        *bits = n == 32 ? 0xFFFFFFFFu : (1u << n) - 1u;
+        return 0;
+    }
+    unsigned set = 0;
+    const char *s = value, *it;
+    size_t len;
+    while (next_item(&s, &it, &len)) {
+        int k = -1;
+        const char *best = NULL;
+        char word[72];
+        snprintf(word, sizeof word, "%.*s", (int)(len < 64 ? len : 64), it);
+        for (int i = 0; i < n && k < 0; i++) {
+            if (strlen(p->choices[i]) == len && memcmp(p->choices[i], it, len) == 0)
+                k = i;
+            best = suggest_better(word, p->choices[i], best);
+        }
+        if (len == 0) {
+            snprintf(msg, msglen, "an empty item in '%s'", value);
+            return -1;
+        }
+        if (k < 0) {
+            size_t m = (size_t)snprintf(msg, msglen, "'%s' is not one of:", word);
+            for (int i = 0; i < n && m < msglen; i++)
+                m += (size_t)snprintf(msg + m, msglen - m, "%s %s", i ? "," : "", p->choices[i]);
+            if (m < msglen)
+                m += (size_t)snprintf(msg + m, msglen - m, ", or all");
+            if (best && m < msglen)
+                snprintf(msg + m, msglen - m, " (did you mean '%s'?)", best);
+            return -1;
+        }
+        if (set & (1u << k)) {
+            snprintf(msg, msglen, "'%s' is given twice", p->choices[k]);
+            return -1;
+        }
+        set |= 1u << k;
+    }
+    *bits = set;
+    return 0;
+}
+
 static int parse_param_value(units *u, const chute_param *p, int minor, const char *value,
                              void *field, char *msg, size_t msglen)
 {
@@ -631,6 +686,8 @@ static int parse_param_value(units *u, const chute_param *p, int minor, const ch
         snprintf(msg, msglen, "'%s' is not a boolean: expected yes or no", value);
         return -1;
     }
+    case CHUTE_PARAM_CHOICES:
+        return parse_choices(p, value, (unsigned *)field, msg, msglen);
     default:
         snprintf(msg, msglen, "parameter has an unknown kind %d", (int)p->kind);
         return -1;
@@ -649,6 +706,8 @@ static void set_default(const chute_param *p, void *field)
         ((chute_list *)field)->n = 0; /* n leads both layouts; v is NULL */
     else if (p->kind == CHUTE_PARAM_REAL)
         *(double *)field = p->need == CHUTE_PARAM_OPTIONAL ? NAN : p->default_value;
+    else if (p->kind == CHUTE_PARAM_CHOICES)
+        *(unsigned *)field = (unsigned)p->default_value;
     else
         *(int *)field = (int)p->default_value;
 }
@@ -665,6 +724,8 @@ static int fill_table(ini_doc *d, units *u, const char *section, const chute_par
     if (reject_unknown_keys(d, section, table) != 0)
         return -1;
     for (const chute_param *p = table; p->key; p++) {
+        if (p->kind == CONFIG_PARAM_CANOPY)
+            continue; /* resolve_canopy's */
         void *field = (char *)base + p->offset;
         entry *e = doc_get(d, section, p->key);
         if (!e) {
@@ -948,7 +1009,7 @@ static int is_member_key(const char *key)
  * place of the type's (its source then the file's line); the type 1.0 and
  * 1.1 stages see.  A fill constant is refused where the type's filling law
  * has none: it would change nothing. */
-static int resolve_canopy(ini_doc *d, config_system *cs)
+static int resolve_canopy(ini_doc *d, config_system *cs, loader *ld)
 {
     const section_rec *sec = doc_section(d, "canopy");
     cs->canopy_line = sec ? sec->line : 0;
@@ -956,11 +1017,25 @@ static int resolve_canopy(ini_doc *d, config_system *cs)
         entry *e = doc_get(d, "canopy", canopy_table[i].key);
         cs->canopy_key_line[i] = e ? e->line : 0;
     }
-    const canopy_module *m = canopy_at((size_t)cs->canopy_index);
-    if (!m) {
-        doc_fail(d, 0, "[canopy] 'type': no canopy module for type %d", cs->canopy_index);
+    entry *te = doc_get(d, "canopy", "type");
+    if (!te) {
+        doc_fail(d, cs->canopy_line, "[canopy] missing required key 'type' (%s)",
+                 canopy_table[0].help);
         return -1;
     }
+    te->consumed = 1;
+    const canopy_module *m = NULL;
+    char msg[3000];
+    if (!*te->value) {
+        doc_fail(d, te->line, "[canopy] 'type': no value given");
+        return -1;
+    }
+    if (!(m = canopy_find(te->value)) &&
+        (!ld || loader_find_canopy(ld, te->value, &m, msg, sizeof msg) != 0)) {
+        doc_fail(d, te->line, "[canopy] 'type': %s", ld ? msg : "unknown canopy type");
+        return -1;
+    }
+    cs->canopy_module = m;
     cs->canopy = *m->constants;
     if (!isnan(cs->canopy_fill_constant)) {
         entry *e = doc_get(d, "canopy", "fill_constant");
@@ -1128,7 +1203,7 @@ config_system *config_load_stream(const char *path, FILE *f, units *u, loader *l
     }
     if (
         fill_table(&d, u, "canopy", canopy_table, cs, "every system", 1, NULL) != 0 ||
-        resolve_canopy(&d, cs) != 0 ||
+        resolve_canopy(&d, cs, ld) != 0 ||
         fill_table(&d, u, "lines", lines_table, sys, "every system", 1, NULL) != 0)
         goto fail;
     /* [strength] is optional: without it no margins are computed. */
@@ -1245,6 +1320,15 @@ int config_host_line(const config_system *cs, const char *section, const char *k
 
 /* ---- describe ----------------------------------------------------------- */
 
+void choices_text(char *buf, size_t len, const chute_param *p, unsigned bits)
+{
+    size_t n = 0;
+    buf[0] = '\0';
+    for (int i = 0; p->choices[i] && i < 32 && n < len; i++)
+        if (bits & (1u << i))
+            n += (size_t)snprintf(buf + n, len - n, "%s%s", n ? ", " : "", p->choices[i]);
+}
+
 void config_describe(FILE *out, const char *section, const char *summary,
                      const chute_param *params)
 {
@@ -1266,7 +1350,8 @@ void config_describe(FILE *out, const char *section, const char *summary,
                          p->kind == CHUTE_PARAM_INT ? "whole number"
                                                     : units_dimension_name(p->dim),
                          lo, hi);
-        } else if (p->kind == CHUTE_PARAM_ENUM) {
+        } else if (p->kind == CHUTE_PARAM_ENUM || p->kind == CONFIG_PARAM_CANOPY ||
+                   p->kind == CHUTE_PARAM_CHOICES) {
             range[0] = '\0'; /* the choices are printed whole, below */
         } else if (p->kind == CONFIG_PARAM_TEXT) {
             snprintf(range, sizeof range, "text");
@@ -1277,11 +1362,17 @@ void config_describe(FILE *out, const char *section, const char *summary,
                            : p->need == CHUTE_PARAM_OPTIONAL ? "optional"
                                                              : "default below";
         fprintf(out, "; %s\n", p->help);
-        if (p->kind == CHUTE_PARAM_ENUM) {
-            fputs(";   (one of:", out);
+        if (p->kind == CHUTE_PARAM_ENUM || p->kind == CONFIG_PARAM_CANOPY ||
+            p->kind == CHUTE_PARAM_CHOICES) {
+            fputs(p->kind == CHUTE_PARAM_CHOICES ? ";   (comma-separated, any of:" : ";   (one of:",
+                  out);
             for (int i = 0; p->choices[i]; i++)
                 fprintf(out, "%s %s", i ? "," : "", p->choices[i]);
-            fprintf(out, "; %s)\n", need);
+            fprintf(out, "%s; %s)\n",
+                    p->kind == CONFIG_PARAM_CANOPY    ? ", or a canopy module's type"
+                    : p->kind == CHUTE_PARAM_CHOICES ? "; or all"
+                                                     : "",
+                    need);
         } else {
             fprintf(out, ";   (%s; %s)\n", range, need);
         }
@@ -1290,6 +1381,8 @@ void config_describe(FILE *out, const char *section, const char *summary,
             def[0] = '\0';
         else if (p->kind == CHUTE_PARAM_ENUM)
             snprintf(def, sizeof def, "%s", p->choices[(int)p->default_value]);
+        else if (p->kind == CHUTE_PARAM_CHOICES)
+            choices_text(def, sizeof def, p, (unsigned)p->default_value);
         else if (p->kind == CHUTE_PARAM_BOOL)
             snprintf(def, sizeof def, "%s", p->default_value != 0 ? "yes" : "no");
         else

@@ -70,7 +70,7 @@ typedef struct config_system {
     /* [canopy] fill_constant: as the file gives it while the file is read,
      * then as used (NaN where the type's law takes none); and the canopy
      * type's constants with it in place: system.canopy points here */
-    int canopy_index; /* [canopy] type: its index in canopy_type_ids */
+    const struct canopy_module *canopy_module; /* [canopy] type: built in or a module file */
     int canopy_line;  /* of [canopy], and of each key of its table it gives (0: not given) */
     int canopy_key_line[16];
     double canopy_fill_constant;
@@ -129,5 +129,9 @@ void config_describe(FILE *out, const char *section, const char *summary,
 
 /* The host's own sections, for `describe` and the README. */
 const chute_param *config_host_table(const char *section);
+
+/* The names of the set `bits` of a CHUTE_PARAM_CHOICES parameter, comma-
+ * separated, into buf (cut to len). */
+void choices_text(char *buf, size_t len, const chute_param *p, unsigned bits);
 
 #endif

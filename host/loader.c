@@ -9,6 +9,7 @@
 #include "chuteperf/physics.h"
 
 #include "builtin.h"
+#include "canopy.h"
 #include "config.h"
 #include "suggest.h"
 
@@ -43,6 +44,8 @@
 #define MAX_SEGMENTS 32
 
 #define ENTRY_SYMBOL "chute_plugin_entry_v1"
+#define CANOPY_SYMBOL "chute_canopy_entry_v1"
+#define CANOPY_SUFFIX ".canopy.so"
 
 /* Reading a hostile plugin's bytes under AddressSanitizer: the bytes are
  * mapped (checked against the segments first) but may be a global's redzone,
@@ -76,11 +79,21 @@ typedef struct loaded {
     objmap map; /* its segments, for the text it hands the host later */
 } loaded;
 
+/* A canopy module loaded from a file, as the host's other canopy types are
+ * described (canopy.h). */
+typedef struct loaded_canopy {
+    char *path;
+    void *handle;
+    canopy_module module;
+} loaded_canopy;
+
 struct loader {
     char **dirs;
     size_t n_dirs;
     loaded *items;
     size_t n_items, cap_items;
+    loaded_canopy *canopies;
+    size_t n_canopies, cap_canopies;
     size_t live; /* instances of its methods not yet destroyed */
     char suggestion[72];
     objmap library; /* libchuteperf's segments: its helpers record events too */
@@ -220,6 +233,11 @@ int loader_free(loader *ld)
             dlclose(ld->items[i].handle);
     }
     free(ld->items);
+    for (size_t i = 0; i < ld->n_canopies; i++) {
+        free(ld->canopies[i].path);
+        dlclose(ld->canopies[i].handle);
+    }
+    free(ld->canopies);
     for (size_t i = 0; i < ld->n_dirs; i++)
         free(ld->dirs[i]);
     free(ld->dirs);
@@ -469,21 +487,33 @@ static size_t plugin_size_of_minor(unsigned minor)
 /* The major must be this host's and the minor not newer; the size at least
  * the frozen size of the minor the struct declares (what it was built
  * against), never the host's own: a 1.0 plugin is 1.0's size. */
-static int check_header(const chute_abi_header *h, const char *what, const char *structure,
-                        char *err, size_t errlen)
+static int check_header_sized(const chute_abi_header *h, const char *what,
+                              const char *structure, size_t (*size_of_minor)(unsigned),
+                              char *err, size_t errlen)
 {
     if (h->major != CHUTE_ABI_MAJOR || h->minor > CHUTE_ABI_MINOR) {
         snprintf(err, errlen, "%s needs plugin ABI %u.%u; this host provides %d.%d", what,
                  h->major, h->minor, CHUTE_ABI_MAJOR, CHUTE_ABI_MINOR);
         return -1;
     }
-    size_t min_size = plugin_size_of_minor(h->minor);
+    size_t min_size = size_of_minor(h->minor);
+    if (min_size == 0) {
+        snprintf(err, errlen, "%s: its %s declares ABI %d.%u, which has none (they came with "
+                              "1.2)", what, structure, CHUTE_ABI_MAJOR, h->minor);
+        return -1;
+    }
     if (h->size < min_size) {
         snprintf(err, errlen, "%s: its %s is %u bytes, smaller than the %zu of ABI %d.%u",
                  what, structure, h->size, min_size, CHUTE_ABI_MAJOR, h->minor);
         return -1;
     }
     return 0;
+}
+
+static int check_header(const chute_abi_header *h, const char *what, const char *structure,
+                        char *err, size_t errlen)
+{
+    return check_header_sized(h, what, structure, plugin_size_of_minor, err, errlen);
 }
 
 /* A field of kind in a config of a plugin of that minor: the LIST field is
@@ -504,7 +534,10 @@ static size_t field_align(chute_param_kind kind, unsigned minor)
 
 static const char *field_type(chute_param_kind kind)
 {
-    return kind == CHUTE_PARAM_REAL ? "double" : kind == CHUTE_PARAM_LIST ? "chute_list" : "int";
+    return kind == CHUTE_PARAM_REAL      ? "double"
+           : kind == CHUTE_PARAM_LIST    ? "chute_list"
+           : kind == CHUTE_PARAM_CHOICES ? "unsigned"
+                                         : "int";
 }
 
 /* q->key has been checked; everything else of q is checked here. */
@@ -528,8 +561,10 @@ static int check_param(const chute_plugin *p, const chute_param *q, const objmap
         BAD("no help text");
     if ((bad = text_problem(q->help, why, sizeof why)))
         BAD("its help text %s", bad);
-    if ((unsigned)q->kind >= CHUTE_PARAM_KIND_COUNT_)
-        BAD("unknown kind %d", (int)q->kind);
+    if ((unsigned)q->kind >= CHUTE_PARAM_KIND_COUNT_ ||
+        (q->kind == CHUTE_PARAM_CHOICES && p->hdr.minor < 2))
+        BAD("unknown kind %d%s", (int)q->kind,
+            q->kind == CHUTE_PARAM_CHOICES ? " (CHUTE_PARAM_CHOICES came with ABI 1.2)" : "");
     if ((unsigned)q->dim >= CHUTE_DIM_COUNT_)
         BAD("unknown dimension %d", (int)q->dim);
     if ((unsigned)q->need > CHUTE_PARAM_OPTIONAL)
@@ -552,7 +587,7 @@ static int check_param(const chute_plugin *p, const chute_param *q, const objmap
     }
     /* Choices are read only for an enumeration, but a pointer the table
      * holds is checked whatever its kind. */
-    if (q->kind == CHUTE_PARAM_ENUM && !q->choices)
+    if ((q->kind == CHUTE_PARAM_ENUM || q->kind == CHUTE_PARAM_CHOICES) && !q->choices)
         BAD("an enumeration without choices");
     if (q->choices) {
         int n = 0;
@@ -575,8 +610,23 @@ static int check_param(const chute_plugin *p, const chute_param *q, const objmap
             if (!loader_valid_id(c))
                 BAD("choice '%s' is not [a-z0-9_]+", show(shown, sizeof shown, c));
         }
-        if (q->kind == CHUTE_PARAM_ENUM && n == 0)
+        if ((q->kind == CHUTE_PARAM_ENUM || q->kind == CHUTE_PARAM_CHOICES) && n == 0)
             BAD("an enumeration without choices");
+        if (q->kind == CHUTE_PARAM_CHOICES) {
+            if (n > 32)
+                BAD("%d choices: a set holds at most 32", n);
+            for (int i = 0; i < n; i++)
+                if (strcmp(q->choices[i], "all") == 0)
+                    BAD("choice 'all' means every choice of a set: choose another name");
+            double bits = n == 32 ? 4294967295.0 : (double)((1u << n) - 1u);
+            if (q->min != 0 || q->max != 0)
+                BAD("range [%g, %g]: a set's is [0, 0]", q->min, q->max);
+            if (q->need == CHUTE_PARAM_DEFAULT &&
+                !(q->default_value >= 1 && q->default_value <= bits &&
+                  q->default_value == floor(q->default_value)))
+                BAD("default %g is not a non-empty set of its %d choices (bits 1 to %.0f)",
+                    q->default_value, n, bits);
+        }
         if (q->kind == CHUTE_PARAM_ENUM && q->need == CHUTE_PARAM_DEFAULT &&
             !(q->default_value >= 0 && q->default_value < n &&
               q->default_value == floor(q->default_value)))
@@ -932,12 +982,35 @@ static int check_file(const char *path, struct stat *st, char *why, size_t len)
 /* ---- Loading --------------------------------------------------------------- */
 
 /* The other majors' entry symbols, for a precise refusal. */
-static void other_major(void *h, const struct link_map *lm, const objmap *m, const char *what,
-                        char *err, size_t errlen)
+/* What a kind of shared object is to the loader: its entry symbol, and how
+ * the struct behind it is checked. */
+typedef struct entry_kind {
+    const char *symbol;    /* "chute_plugin_entry_v1" */
+    const char *prefix;    /* the symbol without its major: "chute_plugin_entry_v" */
+    const char *noun;      /* "chuteperf plugin" */
+    const char *structure; /* "plugin struct" */
+    size_t align;
+    size_t (*size_of_minor)(unsigned minor); /* 0: the minor has no such struct */
+    int (*check)(const void *entry, const objmap *m, const char *what, char *err,
+                 size_t errlen);
+} entry_kind;
+
+static int check_plugin_entry(const void *entry, const objmap *m, const char *what, char *err,
+                              size_t errlen)
+{
+    return check_plugin(entry, m, what, err, errlen);
+}
+
+static const entry_kind method_kind = {ENTRY_SYMBOL, "chute_plugin_entry_v", "chuteperf plugin",
+                                       "plugin struct", alignof(chute_plugin),
+                                       plugin_size_of_minor, check_plugin_entry};
+
+static void other_major(void *h, const struct link_map *lm, const objmap *m,
+                        const entry_kind *k, const char *what, char *err, size_t errlen)
 {
     char sym[64], ignored[256];
     for (int major = 2; major < 10; major++) {
-        snprintf(sym, sizeof sym, "chute_plugin_entry_v%d", major);
+        snprintf(sym, sizeof sym, "%s%d", k->prefix, major);
         dlerror();
         const chute_abi_header *other = dlsym(h, sym);
         if (!other || dlerror())
@@ -954,13 +1027,13 @@ static void other_major(void *h, const struct link_map *lm, const objmap *m, con
                      CHUTE_ABI_MINOR);
         return;
     }
-    snprintf(err, errlen, "%s is not a chuteperf plugin: no symbol '" ENTRY_SYMBOL "'", what);
+    snprintf(err, errlen, "%s is not a %s: no symbol '%s'", what, k->noun, k->symbol);
 }
 
 /* dlopen()s path (checked by the caller) and checks its entry: 0 with the
  * handle and entry, or -1 with err (nothing left loaded). */
-static int load_checked(const char *path, const char *what, void **handle,
-                        const chute_plugin **out, objmap *map, char *err, size_t errlen)
+static int load_checked(const char *path, const char *what, const entry_kind *k,
+                        void **handle, const void **out, objmap *map, char *err, size_t errlen)
 {
     void *h = dlopen(path, RTLD_NOW | RTLD_LOCAL);
     if (!h) {
@@ -978,27 +1051,27 @@ static int load_checked(const char *path, const char *what, void **handle,
         goto fail;
     }
     dlerror();
-    const chute_plugin *p = dlsym(h, ENTRY_SYMBOL);
+    const chute_abi_header *p = dlsym(h, k->symbol);
     const char *e = dlerror();
     if (e || !p) {
-        other_major(h, lm, &m, what, err, errlen);
+        other_major(h, lm, &m, k, what, err, errlen);
         goto fail;
     }
     size_t size;
-    if (check_entry_symbol(p, ENTRY_SYMBOL, lm, &m, sizeof(chute_abi_header),
-                           alignof(chute_plugin), &size, what, err, errlen) != 0)
+    if (check_entry_symbol(p, k->symbol, lm, &m, sizeof(chute_abi_header), k->align, &size,
+                           what, err, errlen) != 0)
         goto fail;
-    if (check_header(&p->hdr, what, "plugin struct", err, errlen) != 0)
+    if (check_header_sized(p, what, k->structure, k->size_of_minor, err, errlen) != 0)
         goto fail;
     /* Only now is the rest of the struct read: as far as its header says,
      * and no further than its symbol reaches. */
-    if (size < p->hdr.size) {
+    if (size < p->size) {
         snprintf(err, errlen,
-                 "%s: its entry symbol '" ENTRY_SYMBOL "' is %zu bytes, smaller than the %u its "
-                 "header declares", what, size, p->hdr.size);
+                 "%s: its entry symbol '%s' is %zu bytes, smaller than the %u its header "
+                 "declares", what, k->symbol, size, p->size);
         goto fail;
     }
-    if (check_plugin(p, &m, what, err, errlen) != 0)
+    if (k->check(p, &m, what, err, errlen) != 0)
         goto fail;
     *handle = h;
     *out = p;
@@ -1007,6 +1080,33 @@ static int load_checked(const char *path, const char *what, void **handle,
 fail:
     dlclose(h);
     return -1;
+}
+
+/* Checks the file at path (trusted, regular), loads it and checks its entry
+ * of kind k: 0 with the handle, entry and segments, or -1 with err. */
+static int open_checked(const char *path, const char *what, const entry_kind *k, void **h,
+                        const void **entry, objmap *map, char *err, size_t errlen)
+{
+    struct stat st, fst;
+    if (check_file(path, &st, err, errlen) != 0)
+        return -1;
+    /* Non-blocking, in case it became a FIFO since the stat; then it must
+     * still be the file that was checked. */
+    int fd = open(path, O_RDONLY | O_NONBLOCK | O_NOCTTY | O_CLOEXEC);
+    if (fd < 0) {
+        snprintf(err, errlen, "cannot load %s: %s", what, strerror(errno));
+        return -1;
+    }
+    int same = fstat(fd, &fst) == 0 && S_ISREG(fst.st_mode) && fst.st_dev == st.st_dev &&
+               fst.st_ino == st.st_ino;
+    if (!same) {
+        close(fd);
+        snprintf(err, errlen, "%s changed while it was checked; not loading it", what);
+        return -1;
+    }
+    int rc = load_checked(path, what, k, h, entry, map, err, errlen);
+    close(fd);
+    return rc;
 }
 
 int loader_open_file(loader *ld, const char *path, const chute_plugin **out, char *err,
@@ -1040,29 +1140,10 @@ int loader_open_file(loader *ld, const char *path, const chute_plugin **out, cha
                  what, name_id);
         return -1;
     }
-    struct stat st, fst;
-    if (check_file(path, &st, err, errlen) != 0)
-        return -1;
-    /* Non-blocking, in case it became a FIFO since the stat; then it must
-     * still be the file that was checked. */
-    int fd = open(path, O_RDONLY | O_NONBLOCK | O_NOCTTY | O_CLOEXEC);
-    if (fd < 0) {
-        snprintf(err, errlen, "cannot load %s: %s", what, strerror(errno));
-        return -1;
-    }
-    int same = fstat(fd, &fst) == 0 && S_ISREG(fst.st_mode) && fst.st_dev == st.st_dev &&
-               fst.st_ino == st.st_ino;
-    if (!same) {
-        close(fd);
-        snprintf(err, errlen, "%s changed while it was checked; not loading it", what);
-        return -1;
-    }
     void *h = NULL;
     const chute_plugin *p = NULL;
     objmap map;
-    int rc = load_checked(path, what, &h, &p, &map, err, errlen);
-    close(fd);
-    if (rc != 0)
+    if (open_checked(path, what, &method_kind, &h, (const void **)&p, &map, err, errlen) != 0)
         return -1;
     if (strncmp(file, p->id, len - 3) != 0 || strlen(p->id) != len - 3) {
         snprintf(err, errlen, "%s declares the id '%s'; a plugin's id must match its file name",
@@ -1104,6 +1185,213 @@ int loader_open_file(loader *ld, const char *path, const chute_plugin **out, cha
     return 0;
 }
 
+
+/* ---- Canopy modules ------------------------------------------------------ */
+
+/* chute_canopy_module came with 1.2: there is none of an earlier minor. */
+static size_t canopy_size_of_minor(unsigned minor)
+{
+    return minor < 2 ? 0 : CHUTE_CANOPY_MODULE_SIZE_1_2;
+}
+
+/* A string of the module's: present, readable in its segments, one clean
+ * line, not empty.  NULL when it is, else why (in buf). */
+static const char *module_string_problem(const objmap *m, const char *s, char *buf, size_t len)
+{
+    const char *bad = string_problem(m, s);
+    if (bad)
+        return bad;
+    if (!*s)
+        return "is empty";
+    char why[96];
+    if ((bad = text_problem(s, why, sizeof why))) {
+        snprintf(buf, len, "%s", bad);
+        return buf;
+    }
+    return NULL;
+}
+
+static int check_constant(const chute_constant *k, const char *name, double lo, int lo_open,
+                          double hi, const objmap *m, const char *what, char *err,
+                          size_t errlen)
+{
+    char buf[160];
+    const char *bad = module_string_problem(m, k->source, buf, sizeof buf);
+    if (bad) {
+        snprintf(err, errlen, "%s: the source of its constant '%s' %s", what, name, bad);
+        return -1;
+    }
+    if (isnan(k->value))
+        return 0; /* not given, and the source says so */
+    if (!(lo_open ? k->value > lo : k->value >= lo) || !(k->value <= hi)) {
+        snprintf(err, errlen, "%s: its constant '%s' is %g, outside %c%g, %g]", what, name,
+                 k->value, lo_open ? '(' : '[', lo, hi);
+        return -1;
+    }
+    return 0;
+}
+
+static int check_canopy_entry(const void *entry, const objmap *m, const char *what, char *err,
+                              size_t errlen)
+{
+    const chute_canopy_module *cm = entry;
+    char buf[160], shown[200];
+    const char *bad;
+    if ((bad = string_problem(m, cm->id))) {
+        snprintf(err, errlen, "%s: its id %s", what, bad);
+        return -1;
+    }
+    if (!loader_valid_id(cm->id)) {
+        snprintf(err, errlen, "%s: its id '%s' is not [a-z0-9_]+", what,
+                 show(shown, sizeof shown, cm->id));
+        return -1;
+    }
+    if ((bad = module_string_problem(m, cm->summary, buf, sizeof buf))) {
+        snprintf(err, errlen, "%s: its summary %s", what, bad);
+        return -1;
+    }
+    const chute_canopy_constants *c = cm->constants;
+    if (!c) {
+        snprintf(err, errlen, "%s: no constants", what);
+        return -1;
+    }
+    if ((bad = region_problem(m, c, sizeof(chute_abi_header), alignof(chute_canopy_constants)))) {
+        snprintf(err, errlen, "%s: its constants (%p) %s", what, (const void *)c, bad);
+        return -1;
+    }
+    if (c->hdr.major != CHUTE_ABI_MAJOR || c->hdr.minor > CHUTE_ABI_MINOR || c->hdr.minor < 2 ||
+        c->hdr.size < CHUTE_CANOPY_CONSTANTS_SIZE_1_2) {
+        snprintf(err, errlen, "%s: its constants' header says ABI %u.%u, %u bytes; this host "
+                              "reads %d.2 to %d.%d, at least %zu bytes", what, c->hdr.major,
+                 c->hdr.minor, c->hdr.size, CHUTE_ABI_MAJOR, CHUTE_ABI_MAJOR, CHUTE_ABI_MINOR,
+                 (size_t)CHUTE_CANOPY_CONSTANTS_SIZE_1_2);
+        return -1;
+    }
+    if ((bad = region_problem(m, c, c->hdr.size, 1))) {
+        snprintf(err, errlen, "%s: its constants (%u bytes) %s", what, c->hdr.size, bad);
+        return -1;
+    }
+    if ((bad = string_problem(m, c->id))) {
+        snprintf(err, errlen, "%s: its constants' id %s", what, bad);
+        return -1;
+    }
+    if (strcmp(c->id, cm->id) != 0) {
+        snprintf(err, errlen, "%s: its constants are for '%s', not '%s'", what,
+                 show(shown, sizeof shown, c->id), cm->id);
+        return -1;
+    }
+    if (c->fill_law < 0 || c->fill_law >= CHUTE_FILL_LAW_COUNT_) {
+        snprintf(err, errlen, "%s: its filling law %d is not one of chute_fill_law", what,
+                 c->fill_law);
+        return -1;
+    }
+    if (c->fill_law == CHUTE_FILL_HAAK && c->filling != &chute_filling_eqn3 &&
+        c->filling != &chute_filling_eqn18) {
+        snprintf(err, errlen, "%s: CHUTE_FILL_HAAK takes one of libchuteperf's models "
+                              "(&chute_filling_eqn3, &chute_filling_eqn18), not a copy", what);
+        return -1;
+    }
+    if (c->fill_law != CHUTE_FILL_HAAK && c->filling) {
+        snprintf(err, errlen, "%s: only CHUTE_FILL_HAAK takes a filling model", what);
+        return -1;
+    }
+    if (check_constant(&c->growth_exponent, "growth_exponent", 0, 1, 12, m, what, err,
+                       errlen) != 0 ||
+        check_constant(&c->cx, "cx", 1, 0, 5, m, what, err, errlen) != 0 ||
+        check_constant(&c->fill_constant, "fill_constant", 0, 1, 60, m, what, err, errlen) != 0 ||
+        check_constant(&c->cd0, "cd0", 0, 1, 3, m, what, err, errlen) != 0 ||
+        check_constant(&c->added_mass_coefficient, "added_mass_coefficient", 0, 0, 10, m, what,
+                       err, errlen) != 0 ||
+        check_constant(&c->projected_diameter_ratio, "projected_diameter_ratio", 0, 1, 2, m,
+                       what, err, errlen) != 0)
+        return -1;
+    if ((bad = module_string_problem(m, c->reference_area, buf, sizeof buf))) {
+        snprintf(err, errlen, "%s: its reference area %s", what, bad);
+        return -1;
+    }
+    return 0;
+}
+
+static const entry_kind canopy_kind = {CANOPY_SYMBOL, "chute_canopy_entry_v",
+                                       "chuteperf canopy module", "canopy module struct",
+                                       alignof(chute_canopy_module), canopy_size_of_minor,
+                                       check_canopy_entry};
+
+/* The id a canopy module's file name gives (<id>.canopy.so), or "" */
+static void canopy_name_id(const char *file, char *id, size_t len)
+{
+    size_t n = strlen(file), sl = strlen(CANOPY_SUFFIX);
+    id[0] = '\0';
+    if (n > sl && strcmp(file + n - sl, CANOPY_SUFFIX) == 0 && n - sl < len)
+        snprintf(id, len, "%.*s", (int)(n - sl), file);
+}
+
+int loader_open_canopy_file(loader *ld, const char *path, const canopy_module **out, char *err,
+                            size_t errlen)
+{
+    for (size_t i = 0; i < ld->n_canopies; i++)
+        if (strcmp(ld->canopies[i].path, path) == 0) {
+            *out = &ld->canopies[i].module;
+            return 0;
+        }
+    char what[4200], name_id[72];
+    snprintf(what, sizeof what, "'%s'", path);
+    canopy_name_id(base_name(path), name_id, sizeof name_id);
+    if (!loader_valid_id(name_id)) {
+        snprintf(err, errlen, "%s: a canopy module's file is <type>" CANOPY_SUFFIX
+                              " with a type of [a-z0-9_]+", what);
+        return -1;
+    }
+    /* Before any of its code (constructors) runs: the built-in types keep
+     * their meaning. */
+    if (canopy_find(name_id)) {
+        snprintf(err, errlen, "%s: the canopy type '%s' is built in; choose another id", what,
+                 name_id);
+        return -1;
+    }
+    void *h = NULL;
+    const chute_canopy_module *cm = NULL;
+    objmap map;
+    if (open_checked(path, what, &canopy_kind, &h, (const void **)&cm, &map, err, errlen) != 0)
+        return -1;
+    if (strcmp(cm->id, name_id) != 0) {
+        snprintf(err, errlen, "%s declares the id '%s'; a canopy module's id must match its "
+                              "file name", what, cm->id);
+        dlclose(h);
+        return -1;
+    }
+    for (size_t i = 0; i < ld->n_canopies; i++)
+        if (strcmp(ld->canopies[i].module.id, cm->id) == 0) {
+            snprintf(err, errlen, "%s: a canopy module '%s' is already loaded from '%s'", what,
+                     cm->id, ld->canopies[i].path);
+            dlclose(h);
+            return -1;
+        }
+    if (ld->n_canopies == ld->cap_canopies) {
+        size_t cap = ld->cap_canopies ? 2 * ld->cap_canopies : 4;
+        loaded_canopy *nc = realloc(ld->canopies, cap * sizeof *nc);
+        if (!nc) {
+            dlclose(h);
+            snprintf(err, errlen, "out of memory");
+            return -1;
+        }
+        ld->canopies = nc;
+        ld->cap_canopies = cap;
+    }
+    loaded_canopy *it = &ld->canopies[ld->n_canopies];
+    if (!(it->path = strdup(path))) {
+        dlclose(h);
+        snprintf(err, errlen, "out of memory");
+        return -1;
+    }
+    it->handle = h;
+    it->module = (canopy_module){cm->id, cm->summary, canopy_legacy_type(cm->constants),
+                                 cm->constants};
+    ld->n_canopies++;
+    *out = &it->module;
+    return 0;
+}
+
 /* libchuteperf's segments, found through one of its functions. */
 static int map_library(loader *ld)
 {
@@ -1121,12 +1409,15 @@ static int map_library(loader *ld)
 
 size_t loader_file_count(const loader *ld)
 {
-    return ld->n_items;
+    return ld->n_items + ld->n_canopies;
 }
 
 const char *loader_file(const loader *ld, size_t i)
 {
-    return i < ld->n_items ? ld->items[i].path : NULL;
+    if (i < ld->n_items)
+        return ld->items[i].path;
+    i -= ld->n_items;
+    return i < ld->n_canopies ? ld->canopies[i].path : NULL;
 }
 
 const char *loader_library_file(void)
@@ -1212,13 +1503,15 @@ static int by_name(const void *a, const void *b)
 }
 
 /* Calls fn(ctx, dir, id, path, why) for each <id>.so of the search
- * directories, in order, sorted by name within a directory: why NULL for a
- * trusted regular file, else the reason it is passed over.  A directory that
- * is passed over is reported with id NULL. */
-static void walk_dirs(loader *ld,
+ * directories (each <id>.canopy.so when canopies), in order, sorted by name
+ * within a directory: why NULL for a trusted regular file, else the reason
+ * it is passed over.  A directory that is passed over is reported with id
+ * NULL. */
+static void walk_dirs(loader *ld, int canopies,
                       void (*fn)(void *, size_t, const char *, const char *, const char *),
                       void *ctx)
 {
+    const size_t sl = canopies ? strlen(CANOPY_SUFFIX) : 3;
     for (size_t i = 0; i < ld->n_dirs; i++) {
         char why[2048];
         int rc = check_dir(ld->dirs[i], why, sizeof why);
@@ -1239,16 +1532,24 @@ static void walk_dirs(loader *ld,
         struct dirent *de;
         while ((de = readdir(dir)) != NULL) {
             size_t len = strlen(de->d_name);
-            if (len < 4 || len - 3 >= 72 || strcmp(de->d_name + len - 3, ".so") != 0)
+            if (len <= sl || len - sl >= 72 ||
+                strcmp(de->d_name + len - sl, canopies ? CANOPY_SUFFIX : ".so") != 0)
                 continue;
+            if (!canopies && len > strlen(CANOPY_SUFFIX) &&
+                strcmp(de->d_name + len - strlen(CANOPY_SUFFIX), CANOPY_SUFFIX) == 0)
+                continue; /* a canopy module, not a method */
             char id[72];
-            memcpy(id, de->d_name, len - 3);
-            id[len - 3] = '\0';
+            memcpy(id, de->d_name, len - sl);
+            id[len - sl] = '\0';
             if (!loader_valid_id(id)) {
                 /* Never a plugin (no chain can name it): said, not loaded. */
                 char shown[160];
-                snprintf(why, sizeof why, "'%s/%s': its name is not <id>.so with an id of "
-                                          "[a-z0-9_]+, so no chain can name it",
+                snprintf(why, sizeof why, canopies
+                                              ? "'%s/%s': its name is not <type>" CANOPY_SUFFIX
+                                                " with a type of [a-z0-9_]+, so no [canopy] "
+                                                "type can name it"
+                                              : "'%s/%s': its name is not <id>.so with an id of "
+                                                "[a-z0-9_]+, so no chain can name it",
                          ld->dirs[i], show(shown, sizeof shown, de->d_name));
                 fn(ctx, i, "", ld->dirs[i], why);
                 continue;
@@ -1272,7 +1573,7 @@ static void walk_dirs(loader *ld,
             char path[4200], id[72];
             struct stat st;
             snprintf(path, sizeof path, "%s/%s", ld->dirs[i], names[k]);
-            snprintf(id, sizeof id, "%.*s", (int)(strlen(names[k]) - 3), names[k]);
+            snprintf(id, sizeof id, "%.*s", (int)(strlen(names[k]) - sl), names[k]);
             int frc = check_file(path, &st, why, sizeof why);
             if (frc <= 0) /* > 0: gone since readdir */
                 fn(ctx, i, id, path, frc == 0 ? NULL : why);
@@ -1293,12 +1594,13 @@ struct scan_ctx {
     void *ctx;
     struct winner *won;
     size_t n_won, cap_won;
+    int canopies;
 };
 
 static void scan_cb(void *c, size_t dir, const char *id, const char *path, const char *why)
 {
     struct scan_ctx *s = c;
-    loader_entry e = {LOADER_ENTRY_SKIPPED, id, NULL, path, NULL, why, dir};
+    loader_entry e = {LOADER_ENTRY_SKIPPED, id, NULL, path, NULL, why, dir, NULL};
     if (!id) {
         e.kind = LOADER_ENTRY_DIR_SKIPPED;
         s->fn(s->ctx, &e);
@@ -1330,12 +1632,15 @@ static void scan_cb(void *c, size_t dir, const char *id, const char *path, const
     }
     char err[2048];
     const chute_plugin *p = NULL;
-    if (loader_open_file(s->ld, path, &p, err, sizeof err) != 0) {
+    const canopy_module *cm = NULL;
+    if (s->canopies ? loader_open_canopy_file(s->ld, path, &cm, err, sizeof err) != 0
+                    : loader_open_file(s->ld, path, &p, err, sizeof err) != 0) {
         e.kind = LOADER_ENTRY_REFUSED;
         e.reason = err;
     } else {
         e.kind = LOADER_ENTRY_PLUGIN;
         e.plugin = p;
+        e.canopy = cm;
         e.reason = NULL;
     }
     s->fn(s->ctx, &e);
@@ -1345,11 +1650,20 @@ void loader_scan(loader *ld, void (*fn)(void *ctx, const loader_entry *e), void 
 {
     for (size_t i = 0; i < N_BUILTINS; i++) {
         loader_entry e = {LOADER_ENTRY_BUILTIN, builtins[i]->id, builtins[i], NULL, NULL, NULL,
-                          0};
+                          0, NULL};
         fn(ctx, &e);
     }
-    struct scan_ctx s = {ld, fn, ctx, NULL, 0, 0};
-    walk_dirs(ld, scan_cb, &s);
+    struct scan_ctx s = {ld, fn, ctx, NULL, 0, 0, 0};
+    walk_dirs(ld, 0, scan_cb, &s);
+    for (size_t k = 0; k < s.n_won; k++)
+        free(s.won[k].path);
+    free(s.won);
+}
+
+void loader_scan_canopies(loader *ld, void (*fn)(void *ctx, const loader_entry *e), void *ctx)
+{
+    struct scan_ctx s = {ld, fn, ctx, NULL, 0, 0, 1};
+    walk_dirs(ld, 1, scan_cb, &s);
     for (size_t k = 0; k < s.n_won; k++)
         free(s.won[k].path);
     free(s.won);
@@ -1386,9 +1700,71 @@ const char *loader_suggest(loader *ld, const char *id)
         snprintf(s.buf, sizeof s.buf, "%s", s.best);
         s.best = s.buf;
     }
-    walk_dirs(ld, suggest_cb, &s);
+    walk_dirs(ld, 0, suggest_cb, &s);
     if (!s.best)
         return NULL;
     snprintf(ld->suggestion, sizeof ld->suggestion, "%s", s.best);
     return ld->suggestion;
+}
+
+const char *loader_suggest_canopy(loader *ld, const char *id)
+{
+    struct suggest_ctx s = {id, NULL, ""};
+    for (size_t i = 0; i < canopy_count(); i++) {
+        if (strcmp(canopy_at(i)->id, id) == 0)
+            return canopy_at(i)->id;
+        s.best = suggest_better(id, canopy_at(i)->id, s.best);
+    }
+    if (s.best) {
+        snprintf(s.buf, sizeof s.buf, "%s", s.best);
+        s.best = s.buf;
+    }
+    walk_dirs(ld, 1, suggest_cb, &s);
+    if (!s.best)
+        return NULL;
+    snprintf(ld->suggestion, sizeof ld->suggestion, "%s", s.best);
+    return ld->suggestion;
+}
+
+int loader_find_canopy(loader *ld, const char *id, const canopy_module **out, char *err,
+                       size_t errlen)
+{
+    if (!loader_valid_id(id)) {
+        snprintf(err, errlen, "'%s' is not a canopy type: a type is [a-z0-9_]+, never a path",
+                 id);
+        return -1;
+    }
+    const canopy_module *b = canopy_find(id);
+    if (b) {
+        *out = b;
+        return 0;
+    }
+    for (size_t i = 0; i < ld->n_canopies; i++)
+        if (strcmp(ld->canopies[i].module.id, id) == 0) {
+            *out = &ld->canopies[i].module;
+            return 0;
+        }
+    char first[2048] = "";
+    for (size_t i = 0; i < ld->n_dirs; i++) {
+        char path[4200], why[2048];
+        struct stat st;
+        snprintf(path, sizeof path, "%s/%s" CANOPY_SUFFIX, ld->dirs[i], id);
+        int rc = check_file(path, &st, why, sizeof why);
+        if (rc == 0)
+            return loader_open_canopy_file(ld, path, out, err, errlen);
+        if (rc < 0 && !first[0])
+            snprintf(first, sizeof first, "%s", why);
+    }
+    if (first[0]) {
+        snprintf(err, errlen, "%s", first);
+        return -1;
+    }
+    const char *best = loader_suggest_canopy(ld, id);
+    size_t n = (size_t)snprintf(err, errlen, "unknown canopy type '%s'%s%s%s: not built in, and "
+                                             "no %s" CANOPY_SUFFIX " in", id,
+                                best ? " (did you mean '" : "", best ? best : "",
+                                best ? "'?)" : "", id);
+    for (size_t i = 0; i < ld->n_dirs && n < errlen; i++)
+        n += (size_t)snprintf(err + n, errlen - n, "%s %s", i ? "," : "", ld->dirs[i]);
+    return -1;
 }

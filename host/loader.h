@@ -100,6 +100,7 @@ typedef struct loader_entry {
     const char *winner;         /* SHADOWED: the file that has the id */
     const char *reason;         /* REFUSED, SKIPPED, DIR_SKIPPED: why, a whole message */
     size_t dir;                 /* index of the search directory (loader_dir); 0 for BUILTIN */
+    const struct canopy_module *canopy; /* loader_scan_canopies' PLUGIN: the module */
 } loader_entry;
 
 /* Calls fn for every built-in stage, then for every search directory that is
@@ -110,5 +111,23 @@ void loader_scan(loader *ld, void (*fn)(void *ctx, const loader_entry *e), void 
 
 /* The closest known id to `id` (built-ins and plugin files), or NULL. */
 const char *loader_suggest(loader *ld, const char *id);
+
+/* ---- Canopy modules (ABI 1.2) ----
+ * A canopy type: a built-in one (canopy.h), or <dir>/<type>.canopy.so from
+ * the first search directory that has it as a trusted regular file, found
+ * and checked as loader_find finds a method (its entry symbol
+ * chute_canopy_entry_v1, pointers, strings, and its constants: see
+ * chute_canopy_module in <chuteperf/plugin.h>).  A module may not take a
+ * built-in type's id.  Loaded once, then cached; valid until loader_free. */
+int loader_find_canopy(loader *ld, const char *id, const struct canopy_module **out,
+                       char *err, size_t errlen);
+/* One module file by path; its type is its file name without ".canopy.so". */
+int loader_open_canopy_file(loader *ld, const char *path, const struct canopy_module **out,
+                            char *err, size_t errlen);
+/* As loader_scan, for the canopy module files (no built-ins: canopy.h has
+ * those); a loaded one is LOADER_ENTRY_PLUGIN with `canopy` set. */
+void loader_scan_canopies(loader *ld, void (*fn)(void *ctx, const loader_entry *e), void *ctx);
+/* The closest canopy type to `id` (built in or a module file), or NULL. */
+const char *loader_suggest_canopy(loader *ld, const char *id);
 
 #endif

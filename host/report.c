@@ -1,5 +1,7 @@
 #include "report.h"
 
+#include "canopy.h"
+
 #include "text.h"
 
 #include <jansson.h>
@@ -548,6 +550,14 @@ static json_t *json_params(const chute_param *t, const void *base, int minor)
         case CHUTE_PARAM_BOOL:
             v = json_boolean(*(const int *)field);
             break;
+        case CHUTE_PARAM_CHOICES: {
+            unsigned bits = *(const unsigned *)field;
+            v = json_array();
+            for (int i = 0; p->choices[i] && i < 32; i++)
+                if (bits & (1u << i))
+                    json_array_append_new(v, json_string(p->choices[i]));
+            break;
+        }
         case CHUTE_PARAM_LIST: {
             const chute_list *l = (const chute_list *)field;
             const double *values = minor ? l->v : ((const chute_list_1_0 *)field)->v;
@@ -598,7 +608,9 @@ static void json_system_begin(FILE *out, const config_system *cs, int first)
     json_t *params = json_object();
     if (!isnan(cs->system.load_mass_kg))
         json_object_set_new(params, "load", json_params(config_host_table("load"), &cs->system, 1));
-    json_object_set_new(params, "canopy", json_params(config_host_table("canopy"), cs, 1));
+    json_t *canopy = json_params(config_host_table("canopy"), cs, 1);
+    json_object_set_new(canopy, "type", json_string(cs->canopy_module->id));
+    json_object_set_new(params, "canopy", canopy);
     json_object_set_new(params, "lines", json_params(config_host_table("lines"), &cs->system, 1));
     if (!isnan(cs->design_factor)) {
         json_t *strength = json_params(config_host_table("strength"), cs, 1);

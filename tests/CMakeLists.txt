@@ -32,7 +32,7 @@ set(BROKEN_PLUGINS
   "v2_symbol|DEFECT_V2_SYMBOL,PLUGIN_MAJOR=2,PLUGIN_MINOR=0"
   "wrong_major|PLUGIN_MAJOR=2,PLUGIN_MINOR=0"
   "major_zero|PLUGIN_MAJOR=0,PLUGIN_MINOR=0"
-  "newer_minor|PLUGIN_MINOR=2"
+  "newer_minor|PLUGIN_MINOR=3"
   "size_too_small|PLUGIN_SIZE=8"
   "size_overstated|PLUGIN_SIZE=4096"
   "no_run|DEFECT_NO_RUN"
@@ -279,6 +279,38 @@ foreach(ex sail mortar)
                         LIBRARY_OUTPUT_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/examples"
                         C_VISIBILITY_PRESET hidden)
 endforeach()
+# Canopy modules for the loader's checks (tests/canopy.sh): name|defines.
+set(CANOPY_MODULE_DIR "${CMAKE_CURRENT_BINARY_DIR}/canopies")
+foreach(spec "good_module|" "haak_module|HAAK_EQN18" "copy_model|COPY_MODEL"
+             "haak_null|HAAK_NULL" "law_unknown|LAW_UNKNOWN" "bad_cx|BAD_CX"
+             "old_constants|OLD_CONSTANTS" "no_source|NO_SOURCE"
+             "other_constants|OTHER_CONSTANTS_ID" "method_symbol|METHOD_SYMBOL"
+             "renamed|" "flat_circular|")
+  string(REPLACE "|" ";" parts "${spec}")
+  list(GET parts 0 name)
+  list(LENGTH parts n_parts)
+  add_library(canopy_${name} MODULE plugins/canopy_module.c)
+  target_link_libraries(canopy_${name} PRIVATE chuteperf m)
+  if(NOT name STREQUAL "renamed")
+    target_compile_definitions(canopy_${name} PRIVATE "MODULE_ID=\"${name}\"")
+  endif()
+  if(n_parts GREATER 1)
+    list(GET parts 1 defs)
+    if(defs)
+      target_compile_definitions(canopy_${name} PRIVATE ${defs})
+    endif()
+  endif()
+  set_target_properties(canopy_${name} PROPERTIES PREFIX "" OUTPUT_NAME ${name}
+    SUFFIX ".canopy.so" LIBRARY_OUTPUT_DIRECTORY "${CANOPY_MODULE_DIR}" C_VISIBILITY_PRESET hidden)
+endforeach()
+
+# The example canopy module: <type>.canopy.so.
+add_library(example_triconical MODULE ${PROJECT_SOURCE_DIR}/sdk/examples/triconical/triconical.c)
+target_link_libraries(example_triconical PRIVATE chuteperf m)
+set_target_properties(example_triconical PROPERTIES PREFIX "" OUTPUT_NAME triconical
+                      SUFFIX ".canopy.so"
+                      LIBRARY_OUTPUT_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/examples"
+                      C_VISIBILITY_PRESET hidden)
 
 # Golden outputs of every shipped and test system (tests/golden.sh says how
 # to regenerate them).
@@ -331,7 +363,10 @@ add_test(NAME abi_layout COMMAND test_abi ${CMAKE_CURRENT_SOURCE_DIR}/abi/1.0/li
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
              "${PROJECT_SOURCE_DIR}/sdk/include/chuteperf/plugin.h")
 file(READ "${PROJECT_SOURCE_DIR}/sdk/include/chuteperf/plugin.h" ABI_HEADER)
-string(REPLACE "#define CHUTE_ABI_MINOR 1" "#define CHUTE_ABI_MINOR 2" ABI_HEADER "${ABI_HEADER}")
+string(REGEX MATCH "#define CHUTE_ABI_MINOR ([0-9]+)" ABI_MINOR_LINE "${ABI_HEADER}")
+math(EXPR ABI_NEXT_MINOR "${CMAKE_MATCH_1} + 1")
+string(REPLACE "${ABI_MINOR_LINE}" "#define CHUTE_ABI_MINOR ${ABI_NEXT_MINOR}" ABI_HEADER
+       "${ABI_HEADER}")
 string(REPLACE "    int (*contract)(void *self, chute_contract *out);\n} chute_plugin;"
        "    int (*contract)(void *self, chute_contract *out);\n    int (*future_callback)(void *self);\n} chute_plugin;"
        ABI_FUTURE "${ABI_HEADER}")
@@ -350,6 +385,7 @@ target_link_libraries(chuteperf_core_future PUBLIC chuteperf PkgConfig::INIH Pkg
 get_target_property(CORE_DEFS chuteperf_core COMPILE_DEFINITIONS)
 target_compile_definitions(chuteperf_core_future PRIVATE ${CORE_DEFS})
 add_executable(test_future_host test_future_host.c)
+target_compile_definitions(test_future_host PRIVATE FUTURE_MINOR=${ABI_NEXT_MINOR})
 target_link_libraries(test_future_host PRIVATE chuteperf_core_future)
 add_test(NAME abi_future_host COMMAND test_future_host ${CHUTEPERF_PLUGIN_BUILD_DIR}
          ${ABI_PLUGIN_DIR})
@@ -366,7 +402,8 @@ endforeach()
 target_compile_definitions(liar_liar_twin PRIVATE TWIN)
 target_compile_definitions(liar_liar_nc PRIVATE NO_CONTRACT)
 add_test(NAME canopy_types COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/canopy.sh
-         $<TARGET_FILE:chuteperf_exe> ${PROJECT_SOURCE_DIR})
+         $<TARGET_FILE:chuteperf_exe> ${PROJECT_SOURCE_DIR} ${CANOPY_MODULE_DIR}
+         ${CMAKE_CURRENT_BINARY_DIR}/examples)
 
 add_test(NAME contracts COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/contracts.sh
          $<TARGET_FILE:chuteperf_exe> ${PROJECT_SOURCE_DIR} ${LIAR_DIR})

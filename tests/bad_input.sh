@@ -59,7 +59,7 @@ edit nan_value 's/^k_factor = 1.3/k_factor = nan/' ":15: [canopy] 'k_factor': 'n
 edit inf_value 's/^k_factor = 1.3/k_factor = inf/' ":15: [canopy] 'k_factor': 'inf' is not a number"
 edit overflow 's/^k_factor = 1.3/k_factor = 1e999/' ":15: [canopy] 'k_factor': '1e999' is out of the range of a number"
 edit not_whole 's/^count = 30/count = 30.5/' ":20: [lines] 'count': '30.5' is not a whole number"
-edit bad_enum 's/^type = extended_skirt/type = extended_skrit/' ":12: [canopy] 'type': 'extended_skrit' is not one of: extended_skirt, flat_circular, hemispherical, ringslot, extended_skirt_14, conical, ringsail, ribbon, cross, annular (did you mean 'extended_skirt'?)"
+edit bad_enum 's/^type = extended_skirt/type = extended_skrit/' ":12: [canopy] 'type': unknown canopy type 'extended_skrit' (did you mean 'extended_skirt'?): not built in, and no extended_skrit.canopy.so in /"
 edit duplicate_key '/^k_factor/a k_factor = 1.4' ":16: [canopy] duplicate key 'k_factor' (first given at line 15)"
 edit duplicate_section '$a [load]' ":27: duplicate section [load] (first at line 8)"
 edit unknown_method 's/^chain = .*/chain = static_lnie, inflation, descent/' ":3: [system] 'chain': unknown method 'static_lnie': not built in, and no static_lnie.so in"
@@ -143,8 +143,8 @@ plugin_case() {
     echo "FAIL plugin $name: exit $rc, stderr '$msg' lacks '$want'"; fail=$((fail + 1))
 }
 plugin_case no_entry "is not a chuteperf plugin: no symbol 'chute_plugin_entry_v1'"
-plugin_case wrong_major "needs plugin ABI 2.0; this host provides 1.1"
-plugin_case newer_minor "needs plugin ABI 1.2; this host provides 1.1"
+plugin_case wrong_major "needs plugin ABI 2.0; this host provides 1.2"
+plugin_case newer_minor "needs plugin ABI 1.3; this host provides 1.2"
 plugin_case size_too_small "smaller than the"
 plugin_case no_run "missing mandatory callback 'run'"
 plugin_case dup_key "duplicate parameter key 'a'"

@@ -4,12 +4,17 @@
 # is the one the chain uses (t_f = n D_o / V_s for the types without Haak's
 # equation, n the type's or the file's), a constant the literature does not
 # give is refused until the file gives it, and the four types of ABI 1.0
-# keep their numbers (the goldens hold those).
+# keep their numbers (the goldens hold those).  Canopy modules
+# (<type>.canopy.so): found in the plugin path, listed, described and used;
+# each defect refused with its reason; a built-in type's id kept.
 #
-# usage: canopy.sh CHUTEPERF REPO_ROOT
+# usage: canopy.sh CHUTEPERF REPO_ROOT MODULE_DIR EXAMPLES_DIR
 set -u
 exe=$1
 root=$2
+modules=$3
+examples=$4
+unset CHUTEPERF_PLUGIN_PATH || true
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 pass=0
@@ -44,7 +49,7 @@ grep -q '^;   C_x  *1.7  *Knacke 1991, Table 5-1$' "$work/out" &&
     grep -q "^;   filling law  *Haak's filling equation with Eqn 18's constants" "$work/out" &&
     ok "describe canopy:flat_circular: C_x 1.7 (Table 5-1), Eqn 18" || bad "flat_circular's constants"
 "$exe" describe canopy:conicl >"$work/out" 2>"$work/err"
-[ $? -eq 2 ] && [ ! -s "$work/out" ] && grep -q "unknown canopy type 'conicl' (did you mean 'conical'?); the types: $(echo $types | sed 's/ /, /g')$" "$work/err" &&
+[ $? -eq 2 ] && [ ! -s "$work/out" ] && grep -q "unknown canopy type 'conicl' (did you mean 'conical'?): not built in, and no conicl.canopy.so in .*; the built-in types: $(echo $types | sed 's/ /, /g')$" "$work/err" &&
     ok "describe canopy:conicl: exit 2, did you mean 'conical'" || bad "describe of an unknown type"
 
 # system NAME TYPE [EXTRA]: base.ini with that canopy type and extra [canopy] keys
@@ -112,6 +117,84 @@ system ringslot_finite ringslot
 "$exe" check "$work/ringslot_finite.ini" >"$work/out" 2>"$work/err"
 [ $? -eq 2 ] && grep -q "no finite-mass filling equation for a ringslot canopy" "$work/err" &&
     ok "ringslot under finite mass: refused" || bad "ringslot under finite mass"
+
+# ---- Canopy modules ----------------------------------------------------------
+# The SDK's example: listed as a module, described, used by its system file;
+# without the file's fill constant (the module gives none) refused, naming it.
+export CHUTEPERF_PLUGIN_PATH="$examples"
+"$exe" list >"$work/out" 2>"$work/err"
+grep -q '^triconical  *module  *triconical (solid cloth)' "$work/out" &&
+    ok "list: the example module in the canopy types' section" || bad "list: example module"
+"$exe" describe canopy:triconical >"$work/out" 2>"$work/err" &&
+    grep -q '^;   C_x  *1.8  *Knacke 1991, Table 5-1$' "$work/out" &&
+    grep -q '^;   fill constant n  *-  *not given: Knacke 1991 gives no fill constant' "$work/out" &&
+    ok "describe canopy:triconical: the module's constants and sources" || bad "describe module"
+tri=$root/sdk/examples/triconical/system.ini
+"$exe" run "$tri" --format csv >"$work/out" 2>"$work/err" &&
+    [ "$(wc -l <"$work/out")" -eq 2 ] &&
+    "$exe" run "$tri" --format json >"$work/json" 2>"$work/err" &&
+    grep -q '"type": "triconical"' "$work/json" &&
+    ok "the example's system file runs with the module" || bad "run with the module"
+# Its t_f is n D_o / V_s with the file's n = 10: 10 x 28 ft / V_s.
+awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) { if ($i == "v_s_fts") v = i; if ($i == "t_f_s") t = i } }
+         NR == 2 { d = $t - 10 * 28 / $v; exit !(d < 1e-6 && d > -1e-6) }' "$work/out" &&
+    ok "the module's law: t_f = 10 x 28 ft / V_s" || bad "module law: $(cat "$work/out")"
+grep -v '^fill_constant' "$tri" >"$work/tri_no_n.ini"
+"$exe" check "$work/tri_no_n.ini" >"$work/out" 2>"$work/err"
+[ $? -eq 2 ] && grep -q "tri_no_n.ini:18: .*'type': the canopy type gives no fill constant n" "$work/err" &&
+    ok "the module's n not given and none in the file: exit 2 at the type's line" || bad "module n"
+sed 's/^type = triconical/type = triconicl/' "$tri" >"$work/tri_typo.ini"
+"$exe" check "$work/tri_typo.ini" >"$work/out" 2>"$work/err"
+[ $? -eq 2 ] && grep -q "tri_typo.ini:18: \[canopy\] 'type': unknown canopy type 'triconicl' (did you mean 'triconical'?): not built in, and no triconicl.canopy.so in $examples" "$work/err" &&
+    ok "a misspelt module type: exit 2, file:line, did you mean" || bad "type typo"
+sed 's|^type = triconical|type = ../triconical|' "$tri" >"$work/tri_path.ini"
+"$exe" check "$work/tri_path.ini" >"$work/out" 2>"$work/err"
+[ $? -eq 2 ] && grep -q "tri_path.ini:18: \[canopy\] 'type': '../triconical' is not a canopy type: a type is \[a-z0-9_\]+, never a path" "$work/err" &&
+    ok "a path as the type: refused" || bad "type path"
+
+# Test modules, one defect each: refused by describe (exit 2) and by `list`
+# (marked refused, with the reason), never used.
+export CHUTEPERF_PLUGIN_PATH="$modules"
+refused() { # name expected-reason
+    "$exe" describe "canopy:$1" >"$work/out" 2>"$work/err"
+    rc=$?
+    if [ $rc -eq 2 ] && [ ! -s "$work/out" ] && grep -qF -- "$2" "$work/err"; then
+        ok "module $1 refused: $2"
+    else
+        bad "module $1: exit $rc"
+    fi
+}
+refused copy_model "CHUTE_FILL_HAAK takes one of libchuteperf's models (&chute_filling_eqn3, &chute_filling_eqn18), not a copy"
+refused haak_null "CHUTE_FILL_HAAK takes one of libchuteperf's models"
+refused law_unknown "its filling law 7 is not one of chute_fill_law"
+refused bad_cx "its constant 'cx' is 0.5, outside [1, 5]"
+refused old_constants "its constants' header says ABI 1.1"
+refused no_source "the source of its constant 'cx' is NULL"
+refused other_constants "its constants are for 'someone_else', not 'other_constants'"
+refused method_symbol "is not a chuteperf canopy module: no symbol 'chute_canopy_entry_v1'"
+refused renamed "declares the id 'good_module'; a canopy module's id must match its file name"
+"$exe" describe canopy:flat_circular >"$work/out" 2>"$work/err" &&
+    grep -q "^;   C_x  *1.7 " "$work/out" &&
+    ok "a module file named flat_circular.canopy.so does not replace the built-in type" ||
+    bad "built-in id kept"
+"$exe" list >"$work/out" 2>"$work/err"
+grep -q "^good_module  *module " "$work/out" && grep -q "^haak_module  *module " "$work/out" &&
+    grep -q "^copy_model  *refused  *'$modules/copy_model.canopy.so': CHUTE_FILL_HAAK" "$work/out" &&
+    grep -q "^flat_circular  *refused .*the canopy type 'flat_circular' is built in" "$work/out" &&
+    ok "list: good modules, and each bad one refused with its reason" || bad "list modules"
+# A good module with Haak's Eqn 18: the same numbers as flat_circular.
+system haak_module haak_module
+system haak_builtin flat_circular
+"$exe" run "$work/haak_module.ini" --format csv >"$work/a" 2>"$work/err" &&
+    "$exe" run "$work/haak_builtin.ini" --format csv >"$work/b" 2>>"$work/err" &&
+    cut -d, -f2-21 "$work/a" >"$work/a2" && cut -d, -f2-21 "$work/b" >"$work/b2" &&
+    cmp -s "$work/a2" "$work/b2" &&
+    ok "a module selecting Eqn 18 gives flat_circular's numbers" || bad "haak module numbers"
+# A module of minor 1.2 is found only in the plugin path: without it, unknown.
+unset CHUTEPERF_PLUGIN_PATH
+"$exe" check "$work/haak_module.ini" >"$work/out" 2>"$work/err"
+[ $? -eq 2 ] && grep -q "unknown canopy type 'haak_module'" "$work/err" &&
+    ok "a module outside the search path: unknown type, exit 2" || bad "module not in path"
 
 echo "canopy: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]

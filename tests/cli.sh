@@ -28,7 +28,7 @@ has() { grep -q -- "$2" "$work/$1"; }
 t10=$root/conf/systems/t10.ini
 
 run 0 --help && has out "usage: chuteperf" && has out "describe SECTION" && ok "--help" || bad "--help"
-run 0 -V && has out "chuteperf .* (plugin ABI 1.1)" && ok "--version" || bad "--version"
+run 0 -V && has out "chuteperf .* (plugin ABI 1.2)" && ok "--version" || bad "--version"
 run 2 && has err "no command given" && ok "no command" || bad "no command"
 run 2 --frobnicate run "$t10" && has err "unknown option '--frobnicate'" && [ ! -s "$work/out" ] && ok "unknown option" || bad "unknown option"
 run 2 frobnicate && has err "unknown command 'frobnicate'" && ok "unknown command" || bad "unknown command"

@@ -27,6 +27,17 @@ echo "$out"
 echo "$out" | grep -q '^T-10 with a 0.3 s sail period,6500,5000,'
 test "$(echo "$out" | wc -l)" -eq 3
 
+# Out of tree: the example canopy module, with its own Makefile, used by its
+# system file through the installed program (t_f = n D_o / V_s, n = 10).
+cp -r "$root/sdk/examples/triconical" "$work/triconical"
+make -s -C "$work/triconical" CFLAGS="-O2 -Werror"
+test -f "$work/triconical/triconical.canopy.so"
+out=$(CHUTEPERF_PLUGIN_PATH="$work/triconical" "$work/prefix/bin/chuteperf" run "$work/triconical/system.ini" --format csv)
+echo "$out"
+echo "$out" | grep -q '^28 ft triconical cargo canopy (example canopy module),1000,0,'
+test "$(echo "$out" | wc -l)" -eq 2
+CHUTEPERF_PLUGIN_PATH="$work/triconical" "$work/prefix/bin/chuteperf" list | grep -q '^triconical  *module '
+
 # Out of tree through the CMake package: the mortar example, with
 # find_package(chuteperf) and chute_add_plugin, from the installed examples.
 mortar_src=$(find "$work/prefix" -type d -path '*examples/mortar' | head -n 1)

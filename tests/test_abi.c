@@ -14,6 +14,7 @@
 
 #include <dlfcn.h>
 #include <stddef.h>
+#include <string.h>
 
 #define SIZE_LIST sizeof(chute_list_1_0)
 #define LIST_1_0 chute_list_1_0
@@ -61,9 +62,15 @@ static void compare(const char *release, const size_t *then, size_t n_then, cons
                     size_t n_now)
 {
     CHECK(n_then == n_now, "ABI %s: the two lists differ in length", release);
-    for (size_t i = 0; i < n_now && i < n_then; i++)
-        CHECK(now[i] == then[i], "%s: %zu in ABI %s, %zu today", names[i], then[i], release,
-              now[i]);
+    for (size_t i = 0; i < n_now && i < n_then; i++) {
+        /* An enumeration's count sentinel (CHUTE_PARAM_KIND_COUNT_, "not a
+         * kind") grows when a minor appends a member; every member keeps its
+         * value. */
+        size_t len = strlen(names[i]);
+        int sentinel = len > 7 && strcmp(names[i] + len - 7, "_COUNT_") == 0;
+        CHECK(sentinel ? now[i] >= then[i] : now[i] == then[i], "%s: %zu in ABI %s, %zu today",
+              names[i], then[i], release, now[i]);
+    }
     printf("%zu sizes, offsets and constants of ABI %s compared\n", n_now, release);
 }
 

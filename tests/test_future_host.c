@@ -14,8 +14,8 @@
 
 #include <stdlib.h>
 
-#if CHUTE_ABI_MINOR != 2
-#error "test_future_host.c is built against the generated header of minor 2"
+#if !defined(FUTURE_MINOR) || CHUTE_ABI_MINOR != FUTURE_MINOR
+#error "test_future_host.c is built against the generated header, of today's minor + 1"
 #endif
 
 static const char system_text[] =

@@ -1,4 +1,4 @@
-/* chuteperf plugin ABI, version 1.1.
+/* chuteperf plugin ABI, version 1.2.
  *
  * A deployment-method plugin is a shared object that exports exactly one data
  * symbol, `chute_plugin_entry_v1`, of type `chute_plugin`, declared with
@@ -24,12 +24,16 @@
  * refusal is about (chute_host.refuse_key); case conditions read-only by
  * type; CHUTE_PLUGIN_DEFINE.
  *
- * What 1.2 adds (in development: not yet released, and CHUTE_ABI_MINOR
- * stays 1 until it is): the canopy type's laws and constants with their
+ * What 1.2 adds (in development: CHUTE_ABI_MINOR is 2, and the release
+ * copies these headers to the project's tests/abi/1.2): the canopy type's laws and constants with their
  * sources (chute_canopy_constants, chute_system.canopy: check
  * sys->hdr.size >= CHUTE_SYSTEM_SIZE_1_2 before reading it), the filling
  * law t_f = n D_o / V_s and chute_system_filling_time (<chuteperf/stage.h>),
- * and the opening-force methods of <chuteperf/physics.h>.
+ * the opening-force methods of <chuteperf/physics.h>, and canopy modules: a
+ * second kind of shared object, with its own entry symbol
+ * (chute_canopy_entry_v1, at the end of this header); and the parameter kind
+ * CHUTE_PARAM_CHOICES, a set of choices (a plugin of an earlier minor may not
+ * declare it).
  *
  * Lifetime and threads, callback by callback:
  *   - the host dlopen()s the plugin and checks, before it touches anything
@@ -64,7 +68,7 @@ extern "C" {
 #endif
 
 #define CHUTE_ABI_MAJOR 1
-#define CHUTE_ABI_MINOR 1
+#define CHUTE_ABI_MINOR 2
 
 /* Head of every boundary struct. */
 typedef struct chute_abi_header {
@@ -112,6 +116,10 @@ typedef enum chute_param_kind {
     CHUTE_PARAM_BOOL,     /* int at offset: 0 or 1 ("yes"/"no", "true"/"false") */
     CHUTE_PARAM_LIST,     /* chute_list at offset: comma-separated values of `dim`,
                              each within [min, max]; REQUIRED or OPTIONAL (n = 0) */
+    CHUTE_PARAM_CHOICES,  /* ABI 1.2.  unsigned at offset: a set of `choices` (at most
+                             32), bit i for choice i, given as a comma-separated list
+                             of them or as "all"; min and max 0; REQUIRED or DEFAULT
+                             (default_value the bits, not 0) */
     CHUTE_PARAM_KIND_COUNT_
 } chute_param_kind;
 
@@ -154,7 +162,7 @@ typedef struct chute_param {
                                  BOOL: 1 (checked from ABI 1.1) */
     double default_value;     /* in SI; for ENUM, the index; for BOOL, 0 or 1;
                                  0 unless need is DEFAULT (checked from ABI 1.1) */
-    const char *const *choices; /* ENUM: NULL-terminated list of names */
+    const char *const *choices; /* ENUM, CHOICES: NULL-terminated list of names */
     size_t offset;            /* offsetof() the field in the config struct */
 } chute_param;
 
@@ -533,6 +541,50 @@ typedef struct chute_plugin {
 #define CHUTE_PLUGIN_DEFINE(...)                                                      \
     CHUTE_EXPORT const chute_plugin CHUTE_PLUGIN_ENTRY = {                            \
         .hdr = CHUTE_ABI_HEADER(chute_plugin), __VA_ARGS__}
+
+/* ---- Canopy modules (ABI 1.2) ------------------------------------------- */
+
+/* A canopy module is a shared object `<id>.canopy.so`, in the directories
+ * deployment-method plugins are searched in, that exports exactly one data
+ * symbol, `chute_canopy_entry_v1`, of type `chute_canopy_module`, declared
+ * with CHUTE_CANOPY_DEFINE.  It has no code the host calls: it names the
+ * filling law of libchuteperf that applies and gives the canopy's constants,
+ * each with its source, which are its parameter table ([canopy]
+ * growth_exponent, cx and fill_constant override them in a system file).
+ * `[canopy] type = <id>` selects it.  The host checks it as it checks a
+ * method plugin (the entry symbol's size, every pointer inside the module's
+ * own segments, strings terminated and clean), and then its constants:
+ *   - `constants->id` equals `id`, which equals the file name without
+ *     ".canopy.so" and is not a built-in canopy type's;
+ *   - `fill_law` is one of chute_fill_law; for CHUTE_FILL_HAAK `filling` is
+ *     one of libchuteperf's models (&chute_filling_eqn3 or
+ *     &chute_filling_eqn18: a module selects the library's equations, it
+ *     does not copy them), for the other laws NULL;
+ *   - each value is NaN ("not given", with a source saying so) or within
+ *     its range: growth_exponent (0, 12], cx [1, 5], fill_constant (0, 60],
+ *     cd0 (0, 3], added_mass_coefficient [0, 10],
+ *     projected_diameter_ratio (0, 2]; every source is one non-empty line. */
+typedef struct chute_canopy_module {
+    chute_abi_header hdr;
+    const char *id;      /* [a-z0-9_]+ */
+    const char *summary; /* one line, shown by `chuteperf list` */
+    const chute_canopy_constants *constants;
+} chute_canopy_module;
+
+#define CHUTE_CANOPY_MODULE_SIZE_1_2 CHUTE_SIZE_THROUGH(chute_canopy_module, constants)
+
+/* The one symbol a canopy module exports. */
+#define CHUTE_CANOPY_ENTRY chute_canopy_entry_v1
+
+/* Declares the module, as CHUTE_PLUGIN_DEFINE declares a plugin:
+ *     static const chute_canopy_constants disk_gap_band = {
+ *         CHUTE_ABI_HEADER(chute_canopy_constants), "disk_gap_band",
+ *         CHUTE_FILL_CONSTANT_N, NULL, {2.0, "..."}, ...};
+ *     CHUTE_CANOPY_DEFINE(.id = "disk_gap_band", .summary = "...",
+ *                         .constants = &disk_gap_band);                  */
+#define CHUTE_CANOPY_DEFINE(...)                                                      \
+    CHUTE_EXPORT const chute_canopy_module CHUTE_CANOPY_ENTRY = {                     \
+        .hdr = CHUTE_ABI_HEADER(chute_canopy_module), __VA_ARGS__}
 
 #ifdef __cplusplus
 }
