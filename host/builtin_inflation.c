@@ -24,6 +24,8 @@ typedef struct inflation_config {
     double pflanz_n;    /* exponent of the drag-area growth (t/t_f)^n */
     double xk;          /* x K for infinite mass */
     double d_eff_m;     /* effective diameter of a reefed canopy, NaN if none */
+    unsigned methods;   /* opening_force: bit i for chute_opening_method i */
+    int design;         /* design_load: a method, or CHUTE_OPENING_METHOD_COUNT_ (max) */
 } inflation_config;
 
 static const char *const mass_choices[] = {"finite", "infinite", NULL};
@@ -47,10 +49,21 @@ static const chute_param inflation_params[] = {
                            "drag area (12 ft for the 15 ft chute at L_r = 260 in)",
      CHUTE_PARAM_REAL, CHUTE_DIM_LENGTH, CHUTE_PARAM_OPTIONAL, 0.01, 1000, 0, NULL,
      offsetof(inflation_config, d_eff_m)},
+    {"opening_force", "the opening-force methods computed side by side (docs/opening-methods.md: "
+                      "haak, Eqn 4; infinite_mass, M1; pflanz, M2; ludtke, M3; "
+                      "momentum_impulse, M4), each a result f_o_<method>",
+     CHUTE_PARAM_CHOICES, CHUTE_DIM_NONE, CHUTE_PARAM_DEFAULT, 0, 0, 1u << CHUTE_OPENING_HAAK,
+     chute_opening_method_ids, offsetof(inflation_config, methods)},
+    {"design_load", "the method whose F_o is the table's F_o and the margins' load (one of "
+                    "opening_force's), or max: the largest of them",
+     CHUTE_PARAM_ENUM, CHUTE_DIM_NONE, CHUTE_PARAM_DEFAULT, 0, CHUTE_OPENING_METHOD_COUNT_,
+     CHUTE_OPENING_HAAK, chute_design_load_ids, offsetof(inflation_config, design)},
     CHUTE_PARAM_END};
 
 typedef struct inflation {
     chute_workspace *ws;
+    const chute_host *host;
+    chute_opening_results results; /* opening_force, design_load */
     int mass;
     chute_canopy_fill fill; /* the canopy, with the effective D_o if given */
     const chute_system *sys; /* lives until destroy */
@@ -100,8 +113,34 @@ static int inflation_create(const chute_host *host, const chute_system *sys, con
     s->x_given = c->x;
     s->n = c->pflanz_n;
     s->xk = c->xk;
+    s->host = host;
+    int rc = chute_opening_declare(host, c->methods, c->design, c->mass == MASS_FINITE,
+                                   &s->results, err, errlen);
+    if (rc != CHUTE_OK) {
+        chute_workspace_free(s->ws);
+        free(s);
+        return rc;
+    }
     *self = s;
     return CHUTE_OK;
+}
+
+/* Knacke's t_f = n D_o / V_s is stated for 150-500 ft/s only (NWC TP 6575,
+ * 1991, p. 5-44): a case outside says so. */
+static void warn_out_of_range(const inflation *s, double v_s_ms)
+{
+    const chute_canopy_constants *c = s->sys->hdr.size >= CHUTE_SYSTEM_SIZE_1_2
+                                          ? s->sys->canopy
+                                          : NULL;
+    if (s->mass == MASS_INFINITE || !c || c->fill_law != CHUTE_FILL_CONSTANT_N)
+        return;
+    double fts = v_s_ms / 0.3048;
+    if (fts >= 150.0 && fts <= 500.0)
+        return;
+    char msg[240];
+    snprintf(msg, sizeof msg, "t_f = n D_o / V_s (Knacke 1991, 5.5) at V_s = %.0f ft/s, outside "
+                              "the 150-500 ft/s its constants are given for", fts);
+    s->host->case_warning(s->host->ctx, msg);
 }
 
 static int inflation_run(void *self, chute_state *st, char *err, size_t errlen)
@@ -112,19 +151,26 @@ static int inflation_run(void *self, chute_state *st, char *err, size_t errlen)
      * chute: Section XI-D-5). */
     double v = st->v_load_ms;
     const chute_canopy_fill *f = &s->fill;
+    double t_f, x, f_o;
     if (s->mass == MASS_INFINITE) {
         /* Section XI-D-6, -7: x K given, K included */
-        chute_canopy_opened(st, chute_filling_time_infinite_mass(f->d_o_m, st->rho_kgm3, v), s->xk,
-                            chute_opening_force(f->cds_max_m2, st->rho_kgm3, v, s->xk, 1.0));
-        return CHUTE_OK;
+        t_f = chute_filling_time_infinite_mass(f->d_o_m, st->rho_kgm3, v);
+        x = s->xk;
+        f_o = chute_opening_force(f->cds_max_m2, st->rho_kgm3, v, s->xk, 1.0);
+    } else {
+        int rc = chute_system_filling_time(s->ws, f, s->sys, st->rho_kgm3, v, &t_f, err,
+                                           errlen);
+        if (rc != CHUTE_OK)
+            return rc;
+        x = chute_canopy_x(f, st->rho_kgm3, v, t_f, s->n, s->x_given);
+        f_o = chute_opening_force(f->cds_max_m2, st->rho_kgm3, v, x, f->k);
     }
-    double t_f;
-    int rc = chute_system_filling_time(s->ws, f, s->sys, st->rho_kgm3, v, &t_f, err,
-                                       errlen);
+    int rc = chute_opening_publish(s->host, &s->results, f, s->sys, st->rho_kgm3, v, t_f, f_o,
+                                   &f_o, err, errlen);
     if (rc != CHUTE_OK)
         return rc;
-    double x = chute_canopy_x(f, st->rho_kgm3, v, t_f, s->n, s->x_given);
-    chute_canopy_opened(st, t_f, x, chute_opening_force(f->cds_max_m2, st->rho_kgm3, v, x, f->k));
+    warn_out_of_range(s, v);
+    chute_canopy_opened(st, t_f, x, f_o);
     return CHUTE_OK;
 }
 

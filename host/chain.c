@@ -49,6 +49,9 @@ struct chain {
     char misuse[200]; /* a host service called where it may not be: the case fails */
     double values[CHAIN_MAX_DECLARED];
     uint64_t values_have;
+    /* The case's warnings (chute_host.case_warning), "<stage>: <message>". */
+    char warnings[CHUTE_CASE_WARNINGS][CHAIN_WARNING];
+    size_t n_warnings, warnings_dropped;
 };
 
 /* The largest fill distance n = V_s t_f / D_o a case may have.  Published
@@ -91,6 +94,36 @@ static void host_log(void *ctx, int level, const char *message)
     fprintf(stderr, ": %s: %s: %s\n", s->p->id, lv, line);
 }
 
+static void host_case_warning(void *ctx, const char *message)
+{
+    stage *s = ctx;
+    struct chain *c = s->c;
+    if (c->current != s) {
+        snprintf(c->misuse, sizeof c->misuse, "case_warning called outside run");
+        return;
+    }
+    if (!message)
+        return;
+    if (c->n_warnings == CHUTE_CASE_WARNINGS) {
+        c->warnings_dropped++;
+        return;
+    }
+    char *w = c->warnings[c->n_warnings++];
+    int n = snprintf(w, CHAIN_WARNING, "%s: ", s->p->id);
+    size_t k = n > 0 && (size_t)n < CHAIN_WARNING ? (size_t)n : 0;
+    size_t len = strnlen(message, CHAIN_WARNING - 1 - k);
+    memcpy(w + k, message, len);
+    w[k + len] = '\0';
+    text_sanitize(w, 0);
+}
+
+const char *chain_warning(const chain *c, size_t i, size_t *n, size_t *dropped)
+{
+    *n = c->n_warnings;
+    *dropped = c->warnings_dropped;
+    return i < c->n_warnings ? c->warnings[i] : NULL;
+}
+
 static double host_density(void *ctx, double altitude_m)
 {
     (void)ctx;
@@ -115,7 +148,7 @@ static const char *copy_arg(const char *text, char *out, size_t len)
 /* Names a declared result may not take: the CSV's columns and the JSON's
  * keys beside the results (the margins' members, ...), and the unit
  * suffixes of the CSV's columns, which would make two columns one. */
-static const char *reserved_name(const char *name)
+static const char *reserved_name(const char *name, chute_dimension dim)
 {
     static const char *const words[] = {"system", "release_altitude", "landing_altitude",
                                         "v0", "line_strength", "design_factor", "x", "file",
@@ -131,13 +164,36 @@ static const char *reserved_name(const char *name)
             return "begins like a margin's column";
     static const char *const suffixes[] = {"_lbf", "_n", "_ft", "_m", "_fts", "_ms", "_s",
                                            "_lb", "_kg", "_ft2", "_m2"};
+    /* A dimensionless result's column is its bare name (fill_distance_n:
+     * n is the fill constant); the columns of two results never meet, which
+     * declare_result checks. */
     size_t n = strlen(name);
-    for (size_t i = 0; i < sizeof suffixes / sizeof suffixes[0]; i++) {
+    for (size_t i = 0; dim != CHUTE_DIM_NONE && i < sizeof suffixes / sizeof suffixes[0]; i++) {
         size_t k = strlen(suffixes[i]);
         if (n > k && strcmp(name + n - k, suffixes[i]) == 0)
             return "ends in a unit suffix of the CSV's columns";
     }
     return NULL;
+}
+
+/* Whether the CSV columns of two results, in either unit system, are one:
+ * a dimensionless result's is its name, another's <name>_<suffix>. */
+static int same_column(const char *a, chute_dimension da, const char *b, chute_dimension db)
+{
+    static const char *const imperial[CHUTE_DIM_COUNT_] = {"", "_ft", "_ft2", "_lb", "_lbf",
+                                                           "_fts", "_s"};
+    static const char *const si[CHUTE_DIM_COUNT_] = {"", "_m", "_m2", "_kg", "_n", "_ms", "_s"};
+    if ((unsigned)da >= CHUTE_DIM_COUNT_ || (unsigned)db >= CHUTE_DIM_COUNT_)
+        return 0; /* refused for its dimension */
+    for (int u = 0; u < 2; u++) {
+        const char *const *sfx = u ? si : imperial;
+        char ca[80], cb[80];
+        snprintf(ca, sizeof ca, "%s%s", a, sfx[da]);
+        snprintf(cb, sizeof cb, "%s%s", b, sfx[db]);
+        if (strcmp(ca, cb) == 0)
+            return 1;
+    }
+    return 0;
 }
 
 /* Members whose strength the host's own [strength] keys give. */
@@ -194,12 +250,17 @@ static int host_declare_result(void *ctx, const chute_result_decl *d, char *err,
             return declare_fail(s, err, errlen, "result '%s' is a built-in result's name",
                                 r.name);
     }
-    if ((why = reserved_name(r.name)) != NULL)
+    if ((why = reserved_name(r.name, d->dim)) != NULL)
         return declare_fail(s, err, errlen, "result '%s': the name %s", r.name, why);
-    for (size_t k = 0; k < c->n_declared; k++)
+    for (size_t k = 0; k < c->n_declared; k++) {
         if (strcmp(c->declared[k].name, r.name) == 0)
             return declare_fail(s, err, errlen, "result '%s' is declared by stage '%s' "
                                                  "already", r.name, c->declared[k].stage);
+        if (same_column(c->declared[k].name, c->declared[k].dim, r.name, d->dim))
+            return declare_fail(s, err, errlen, "result '%s' would have the CSV column of "
+                                                 "result '%s' of stage '%s'", r.name,
+                                c->declared[k].name, c->declared[k].stage);
+    }
     if ((unsigned)d->dim >= CHUTE_DIM_COUNT_)
         return declare_fail(s, err, errlen, "result '%s': unknown dimension %d", r.name,
                             (int)d->dim);
@@ -453,7 +514,8 @@ chain *chain_new(const config_system *cs, char *err, size_t errlen)
                                .density = host_density,
                                .declare_result = host_declare_result,
                                .set_result = host_set_result,
-                               .refuse_key = host_refuse_key};
+                               .refuse_key = host_refuse_key,
+                               .case_warning = host_case_warning};
         char msg[512] = "";
         c->declare_error[0] = '\0';
         c->misuse[0] = '\0'; /* mutate: '0' -> '1' is the same program: misuse is clear here: a stage that set it refused the system */
@@ -677,6 +739,7 @@ static int run_stages(chain *c, double release_altitude_m, double landing_altitu
     c->values_have = 0;
     c->current = NULL;
     c->misuse[0] = '\0';
+    c->n_warnings = c->warnings_dropped = 0;
     if (!(st->rho_kgm3 > 0.0)) {
         snprintf(err, errlen, "no air density at %g m", release_altitude_m);
         return CHUTE_ERR_INPUT;

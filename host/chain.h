@@ -44,6 +44,11 @@ void chain_free(chain *c);
 int chain_run(chain *c, double release_altitude_m, double landing_altitude_m, double v0_ms,
               chute_state *st, char *err, size_t errlen);
 
+/* The last case's warnings (chute_host.case_warning): warning i, "<stage>:
+ * <message>", or NULL past the last; *n kept, *dropped beyond them. */
+#define CHAIN_WARNING 320
+const char *chain_warning(const chain *c, size_t i, size_t *n, size_t *dropped);
+
 /* The last case's events, in order. */
 const chute_event *chain_events(const chain *c, size_t *n);
 

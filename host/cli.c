@@ -234,6 +234,21 @@ static void compute_case(const options *o, const config_system *cs, chain *ch,
                           c->error, sizeof c->error);
     c->ch = ch;
     margin_compute(cs, ch, &c->st, &c->margin);
+    size_t n_warn = 0, dropped = 0;
+    const char *w;
+    for (size_t i = 0; (w = chain_warning(ch, i, &n_warn, &dropped)) != NULL; i++) {
+        char name[96], msg[1200];
+        report_case_name(name, sizeof name, o->units, c);
+        snprintf(msg, sizeof msg, "chuteperf: warning: %s: case %s: %s", cs->path, name, w);
+        print_error(msg);
+    }
+    if (dropped) {
+        char name[96], msg[600];
+        report_case_name(name, sizeof name, o->units, c);
+        snprintf(msg, sizeof msg, "chuteperf: warning: %s: case %s: %zu more warnings", cs->path,
+                 name, dropped);
+        print_error(msg);
+    }
     if (c->status != CHUTE_OK) {
         char name[96], msg[1200];
         report_case_name(name, sizeof name, o->units, c);

@@ -62,6 +62,14 @@ static const chute_param canopy_table[] = {
                       "n D_o / V_s, in place of the type's (published values 4 to 14)",
      CHUTE_PARAM_REAL, CHUTE_DIM_NONE, CHUTE_PARAM_OPTIONAL, 1, 30, 0, NULL,
      CS_OFF(canopy_fill_constant)},
+    {"growth_exponent", "exponent j of the drag-area growth (C_D S)_0 (t/t_f)^j, in place of the "
+                        "type's, for the opening-force methods beside Eqn 4 (1: slotted, 2: "
+                        "solid cloth, Knacke Fig. 5-51)",
+     CHUTE_PARAM_REAL, CHUTE_DIM_NONE, CHUTE_PARAM_OPTIONAL, 0.1, 12, 0, NULL,
+     CS_OFF(canopy_growth_exponent)},
+    {"cx", "opening-force coefficient at infinite mass C_x, in place of the type's, for the "
+           "opening-force methods beside Eqn 4 (1.05 to 1.8, Knacke Tables 5-1, 5-2)",
+     CHUTE_PARAM_REAL, CHUTE_DIM_NONE, CHUTE_PARAM_OPTIONAL, 1, 5, 0, NULL, CS_OFF(canopy_cx)},
     CHUTE_PARAM_END};
 
 static const chute_param lines_table[] = {
@@ -1055,6 +1063,24 @@ static int resolve_canopy(ini_doc *d, config_system *cs, loader *ld)
     }
     /* As used: what the JSON's parameters show (none where the law takes
      * no fill constant). */
+    /* j and C_x the file gives, for the methods beside Eqn 4 */
+    const struct {
+        const char *key;
+        double v;
+        chute_constant *k;
+        char *source;
+    } given[] = {{"growth_exponent", cs->canopy_growth_exponent, &cs->canopy.growth_exponent,
+                  cs->canopy_source_j},
+                 {"cx", cs->canopy_cx, &cs->canopy.cx, cs->canopy_source_cx}};
+    for (size_t i = 0; i < sizeof given / sizeof given[0]; i++) {
+        if (isnan(given[i].v))
+            continue;
+        entry *e = doc_get(d, "canopy", given[i].key);
+        snprintf(given[i].source, sizeof cs->canopy_source, "given in the system file, line %d",
+                 e ? e->line : 0);
+        given[i].k->value = given[i].v;
+        given[i].k->source = given[i].source;
+    }
     cs->canopy_fill_constant = cs->canopy.fill_law == CHUTE_FILL_CONSTANT_N
                                    ? cs->canopy.fill_constant.value
                                    : NAN;

@@ -74,7 +74,8 @@ typedef struct config_system {
     int canopy_line;  /* of [canopy], and of each key of its table it gives (0: not given) */
     int canopy_key_line[16];
     double canopy_fill_constant;
-    char canopy_source[64];
+    double canopy_growth_exponent, canopy_cx; /* [canopy] growth_exponent, cx; NaN if not given */
+    char canopy_source[64], canopy_source_j[64], canopy_source_cx[64];
     chute_canopy_constants canopy;
 } config_system;
 

@@ -475,6 +475,44 @@ static const char *code_problem(const objmap *m, uintptr_t fn)
     return "points outside the plugin's mapped segments";
 }
 
+/* libchuteperf's own segments (NULL if they cannot be found): a plugin may
+ * take its choices from the library (chute_opening_method_ids). */
+static const objmap *library_segments(void)
+{
+    static objmap lib;
+    static int state; /* 0: not looked up, 1: found, -1: not found */
+    if (!state) {
+        Dl_info info;
+        struct link_map *lm = NULL;
+        state = dladdr1((const void *)(uintptr_t)chute_record_event, &info, (void **)&lm,
+                        RTLD_DL_LINKMAP) != 0 && lm && object_map(lm, &lib) == 0
+                    ? 1
+                    : -1;
+    }
+    return state > 0 ? &lib : NULL;
+}
+
+/* region_problem, where the plugin's segments or libchuteperf's may hold
+ * the bytes. */
+static const char *shared_region_problem(const objmap *m, const void *ptr, size_t len,
+                                         size_t align)
+{
+    const char *bad = region_problem(m, ptr, len, align);
+    const objmap *lib = library_segments();
+    if (bad && m && lib && !region_problem(lib, ptr, len, align))
+        return NULL;
+    return bad;
+}
+
+static const char *shared_string_problem(const objmap *m, const char *s)
+{
+    const char *bad = string_problem(m, s);
+    const objmap *lib = library_segments();
+    if (bad && s && m && lib && !string_problem(lib, s))
+        return NULL;
+    return bad;
+}
+
 /* ---- The checks ---------------------------------------------------------- */
 
 /* The frozen size of chute_plugin in each minor of this major: a plugin of
@@ -594,7 +632,7 @@ static int check_param(const chute_plugin *p, const chute_param *q, const objmap
         for (;; n++) {
             const char *const *slot = (const char *const *)((uintptr_t)q->choices +
                                                            (uintptr_t)n * sizeof *slot);
-            if ((bad = region_problem(m, slot, sizeof *slot, alignof(const char *)))) {
+            if ((bad = shared_region_problem(m, slot, sizeof *slot, alignof(const char *)))) {
                 if (n == 0)
                     BAD("its choices array (%p) %s", (const void *)q->choices, bad);
                 BAD("its choices array runs outside the plugin's mapped segments after %d "
@@ -605,7 +643,7 @@ static int check_param(const chute_plugin *p, const chute_param *q, const objmap
                 break;
             if (n == MAX_CHOICES)
                 BAD("more than %d choices (is the list's NULL missing?)", MAX_CHOICES);
-            if ((bad = string_problem(m, c)))
+            if ((bad = shared_string_problem(m, c)))
                 BAD("choice %d (%p) %s", n + 1, (const void *)c, bad);
             if (!loader_valid_id(c))
                 BAD("choice '%s' is not [a-z0-9_]+", show(shown, sizeof shown, c));

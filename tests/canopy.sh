@@ -104,10 +104,10 @@ system n_high ringsail "fill_constant = 31"
 "$exe" check "$work/n_high.ini" >"$work/out" 2>"$work/err"
 [ $? -eq 2 ] && grep -q "n_high.ini:13: \[canopy\] 'fill_constant': '31' is above the maximum 30" "$work/err" &&
     ok "fill_constant = 31: exit 2, file:line, above the maximum" || bad "fill_constant out of range"
-system cx_gone flat_circular "cx = 1.7"
-"$exe" check "$work/cx_gone.ini" >"$work/out" 2>"$work/err"
-[ $? -eq 2 ] && grep -q "cx_gone.ini:13: \[canopy\] unknown key 'cx'" "$work/err" &&
-    ok "cx (used by nothing yet): an unknown key" || bad "cx"
+system cx_given flat_circular "cx = 1.6"
+"$exe" run "$work/cx_given.ini" --format json >"$work/out" 2>"$work/err" &&
+    grep -q '"cx": {"value": 1.6, "unit": ""}' "$work/out" &&
+    ok "cx in [canopy]: accepted, the JSON's parameters show it" || bad "cx"
 # The refusal of a type without n points at the type's line (12), not the chain's.
 grep -q "conical.ini:12: stage 'inflation' refused the system: \[canopy\] 'type'" "$work/conical.err" &&
     ok "conical without fill_constant: the message points at the line of type" || bad "conical: line"

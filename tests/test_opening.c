@@ -7,6 +7,9 @@
 
 #include <chuteperf/physics.h>
 #include <chuteperf/plugin.h>
+#include <chuteperf/stage.h>
+
+#include <math.h>
 
 #include <string.h>
 
@@ -184,8 +187,83 @@ static void fill_law_refusals(void)
     CHECK(chute_finite_mass_refusal(&sys) == NULL, "n given: no refusal");
 }
 
+/* The stage kit's methods side by side (chute_opening_methods): each
+ * against its formula computed here from the case's own numbers, the regime
+ * indicators against theirs, the design load, and the refusal of a constant
+ * the type does not give. */
+static void methods_side_by_side(void)
+{
+    chute_canopy_constants k = {.hdr = {CHUTE_ABI_MAJOR, CHUTE_ABI_MINOR, sizeof k},
+                                .id = "flat_circular", .fill_law = CHUTE_FILL_HAAK,
+                                .filling = &chute_filling_eqn18,
+                                .growth_exponent = {2.0, "test"}, .cx = {1.7, "test"},
+                                .fill_constant = {8.0, "test"}};
+    chute_system sys = {.hdr = {CHUTE_ABI_MAJOR, CHUTE_ABI_MINOR, sizeof sys},
+                        .load_mass_kg = 226.8, .k_factor = 1.0, .nominal_diameter_m = 8.5344,
+                        .cd0 = 0.75, .parachute_mass_kg = 10.0, .load_drag_area_m2 = 0.93,
+                        .canopy_type = CHUTE_CANOPY_FLAT_CIRCULAR, .canopy = &k};
+    chute_canopy_fill f;
+    chute_canopy_fill_init(&f, &sys);
+    const double rho = 1.19, v = 53.4, t_f = 0.95, haak = 12345.0;
+    const double cds = 0.75 * CHUTE_PI * 8.5344 * 8.5344 / 4.0, q = 0.5 * rho * v * v;
+    const double m = 226.8 + 10.0, a = 2.0 * m / (rho * cds * v * t_f);
+    chute_opening_case oc;
+    char err[400] = "";
+    int rc = chute_opening_methods(0x1F, &f, &sys, rho, v, t_f, haak, &oc, err, sizeof err);
+    CHECK(rc == CHUTE_OK, "all methods: %s", err);
+    CHECK(fabs(oc.a - a) <= 1e-12 * a, "A %.15g, by hand %.15g", oc.a, a);
+    CHECK(fabs(oc.r_m - rho * pow(cds, 1.5) / m) <= 1e-12 * oc.r_m, "R_m %.15g", oc.r_m);
+    CHECK(fabs(oc.fill_distance_n - v * t_f / 8.5344) <= 1e-12 * oc.fill_distance_n, "n %.15g",
+          oc.fill_distance_n);
+    CHECK(fabs(oc.froude - v * v / (CHUTE_G0 * sqrt(cds))) <= 1e-12 * oc.froude, "Fr %.15g",
+          oc.froude);
+    CHECK(oc.force_n[CHUTE_OPENING_HAAK] == haak, "haak's force is the stage's, unchanged");
+    CHECK(fabs(oc.force_n[CHUTE_OPENING_INFINITE_MASS] - 1.7 * q * cds) <= 1e-9 * 1.7 * q * cds,
+          "M1 = C_x q (C_D S)_0");
+    /* X_1 of M2 by its closed form, written out here (j = 2) */
+    double tau = pow(3.0 * 2.0 * a / 4.0, 1.0 / 3.0);
+    double x1 = tau <= 1.0 ? tau * tau * (4.0 / 6.0) * (4.0 / 6.0)
+                           : 1.0 / ((1.0 + 1.0 / (3.0 * a)) * (1.0 + 1.0 / (3.0 * a)));
+    CHECK(fabs(oc.ck[CHUTE_OPENING_PFLANZ] - 1.7 * x1) <= 1e-12, "M2 C_k %.15g, by hand %.15g",
+          oc.ck[CHUTE_OPENING_PFLANZ], 1.7 * x1);
+    CHECK(fabs(oc.ck[CHUTE_OPENING_LUDTKE] - chute_ludtke_ck(2.0, a, 1.7)) <= 1e-15 &&
+              fabs(oc.ck[CHUTE_OPENING_MOMENTUM_IMPULSE] -
+                   chute_momentum_impulse_ck(2.0, a, oc.r_m, 0.0, t_f, v, 1.7)) <= 1e-15,
+          "M3, M4 as their functions give them");
+    for (int i = 0; i < CHUTE_OPENING_METHOD_COUNT_; i++)
+        CHECK(fabs(oc.force_n[i] - oc.ck[i] * q * cds) <= 1e-9 * oc.force_n[i],
+              "%s: F_o = C_k q (C_D S)_0", chute_opening_method_ids[i]);
+    int which = -1;
+    double d = chute_opening_design_load(&oc, CHUTE_OPENING_METHOD_COUNT_, &which);
+    CHECK(which == CHUTE_OPENING_INFINITE_MASS && d == oc.force_n[which],
+          "max: infinite mass's, the largest (%d)", which);
+    d = chute_opening_design_load(&oc, CHUTE_OPENING_PFLANZ, &which);
+    CHECK(which == CHUTE_OPENING_PFLANZ && d == oc.force_n[CHUTE_OPENING_PFLANZ], "pflanz");
+    /* Only the methods asked: the others NaN; haak needs no constant. */
+    k.growth_exponent.value = NAN;
+    k.growth_exponent.source = "not in the test's tables";
+    rc = chute_opening_methods(1u << CHUTE_OPENING_HAAK | 1u << CHUTE_OPENING_INFINITE_MASS, &f,
+                               &sys, rho, v, t_f, haak, &oc, err, sizeof err);
+    CHECK(rc == CHUTE_OK && isnan(oc.force_n[CHUTE_OPENING_PFLANZ]) &&
+              !isnan(oc.force_n[CHUTE_OPENING_INFINITE_MASS]),
+          "haak and infinite_mass need no j");
+    rc = chute_opening_methods(1u << CHUTE_OPENING_LUDTKE, &f, &sys, rho, v, t_f, haak, &oc, err,
+                               sizeof err);
+    CHECK(rc == CHUTE_ERR_INPUT &&
+              strstr(err, "ludtke needs the growth exponent j, which canopy type "
+                          "'flat_circular' does not give (not in the test's tables): give "
+                          "[canopy] growth_exponent"),
+          "j not given: %s", err);
+    k.cx.value = NAN;
+    k.cx.source = "none";
+    rc = chute_opening_methods(1u << CHUTE_OPENING_INFINITE_MASS, &f, &sys, rho, v, t_f, haak,
+                               &oc, err, sizeof err);
+    CHECK(rc == CHUTE_ERR_INPUT && strstr(err, "give [canopy] cx"), "C_x not given: %s", err);
+}
+
 int main(void)
 {
+    methods_side_by_side();
     test_hand_values();
     test_against_integration();
     test_limits();

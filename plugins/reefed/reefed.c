@@ -32,6 +32,8 @@ typedef struct reefed_config {
     chute_list curve_area;
     double x;
     double pflanz_n;
+    unsigned methods; /* opening_force (ABI 1.2) */
+    int design;       /* design_load */
 } reefed_config;
 
 static const chute_param params[] = {
@@ -53,6 +55,15 @@ static const chute_param params[] = {
     {"pflanz_n", "exponent n of the drag-area growth (t/t_f)^n for the Pflanz x",
      CHUTE_PARAM_REAL, CHUTE_DIM_NONE, CHUTE_PARAM_DEFAULT, 0.5, 10, 2, NULL,
      offsetof(reefed_config, pflanz_n)},
+    {"opening_force", "the opening-force methods computed side by side (haak, Eqn 4; "
+                      "infinite_mass, M1; pflanz, M2; ludtke, M3; momentum_impulse, M4), over "
+                      "the whole filling from line stretch",
+     CHUTE_PARAM_CHOICES, CHUTE_DIM_NONE, CHUTE_PARAM_DEFAULT, 0, 0, 1u << CHUTE_OPENING_HAAK,
+     chute_opening_method_ids, offsetof(reefed_config, methods)},
+    {"design_load", "the method whose F_o is the table's F_o and the margins' load (one of "
+                    "opening_force's), or max: the largest of them",
+     CHUTE_PARAM_ENUM, CHUTE_DIM_NONE, CHUTE_PARAM_DEFAULT, 0, CHUTE_OPENING_METHOD_COUNT_,
+     CHUTE_OPENING_HAAK, chute_design_load_ids, offsetof(reefed_config, design)},
     CHUTE_PARAM_END};
 
 typedef struct reefed {
@@ -62,6 +73,8 @@ typedef struct reefed {
     double t_reefed; /* T_r: share of the unreefed filling before the reefed inlet */
     double delay_s;
     double x_given, n;
+    const chute_host *host;
+    chute_opening_results results;
 } reefed;
 
 static int rf_create(const chute_host *host, const chute_system *sys, const void *config,
@@ -116,6 +129,13 @@ static int rf_create(const chute_host *host, const chute_system *sys, const void
     s->delay_s = c->delay_s;
     s->x_given = c->x;
     s->n = c->pflanz_n;
+    s->host = host;
+    int rc = chute_opening_declare(host, c->methods, c->design, 1, &s->results, err, errlen);
+    if (rc != CHUTE_OK) {
+        chute_workspace_free(s->ws);
+        free(s);
+        return rc;
+    }
     *self = s;
     return CHUTE_OK;
 }
@@ -141,7 +161,12 @@ static int rf_run(void *self, chute_state *st, char *err, size_t errlen)
     double x = chute_canopy_x(f, st->rho_kgm3, v, t_f, s->n, s->x_given);
     chute_record_event(st, "reefed inflation begins", st->t_s, v, v, NAN);
     chute_record_event(st, "disreef (reefing cutters fire)", st->t_s + disreef, NAN, NAN, NAN);
-    chute_canopy_opened(st, t_f, x, chute_opening_force(f->cds_max_m2, st->rho_kgm3, v, x, f->k));
+    double f_o = chute_opening_force(f->cds_max_m2, st->rho_kgm3, v, x, f->k);
+    rc = chute_opening_publish(s->host, &s->results, f, s->sys, st->rho_kgm3, v, t_f, f_o, &f_o,
+                               err, errlen);
+    if (rc != CHUTE_OK)
+        return rc;
+    chute_canopy_opened(st, t_f, x, f_o);
     return CHUTE_OK;
 }
 

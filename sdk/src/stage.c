@@ -134,3 +134,202 @@ int chute_refuse(char *err, size_t errlen, int status, const char *fmt, ...)
     va_end(ap);
     return status;
 }
+
+/* ---- Opening-force methods side by side ---------------------------------- */
+
+const char *const chute_opening_method_ids[CHUTE_OPENING_METHOD_COUNT_ + 1] = {
+    "haak", "infinite_mass", "pflanz", "ludtke", "momentum_impulse", NULL};
+const char *const chute_design_load_ids[CHUTE_OPENING_METHOD_COUNT_ + 2] = {
+    "haak", "infinite_mass", "pflanz", "ludtke", "momentum_impulse", "max", NULL};
+
+/* A constant a method needs: the type's (or the file's), or a refusal. */
+static int need_constant(const chute_canopy_constants *c, const chute_constant *k,
+                         const char *what, const char *key, const char *method, double *v,
+                         char *err, size_t errlen)
+{
+    if (!c)
+        return chute_refuse(err, errlen, CHUTE_ERR_INPUT,
+                            "opening_force = %s needs the canopy type's %s, which a host "
+                            "before ABI 1.2 does not give", method, what);
+    if (isnan(k->value))
+        return chute_refuse(err, errlen, CHUTE_ERR_INPUT,
+                            "opening_force = %s needs the %s, which canopy type '%s' does not "
+                            "give (%s): give [canopy] %s", method, what, c->id, k->source,
+                            key);
+    *v = k->value;
+    return CHUTE_OK;
+}
+
+int chute_opening_methods(unsigned methods, const chute_canopy_fill *f,
+                          const struct chute_system *sys, double rho_kgm3, double v_s_ms,
+                          double t_f_s, double haak_n, chute_opening_case *out, char *err,
+                          size_t errlen)
+{
+    const chute_canopy_constants *c = canopy_of(sys);
+    for (int i = 0; i < CHUTE_OPENING_METHOD_COUNT_; i++)
+        out->force_n[i] = out->ck[i] = NAN;
+    double cds = f->cds_max_m2, q = 0.5 * rho_kgm3 * v_s_ms * v_s_ms;
+    out->a = chute_ballistic_parameter(f->total_mass_kg, rho_kgm3, cds, v_s_ms, t_f_s);
+    out->r_m = chute_mass_ratio(rho_kgm3, cds, f->total_mass_kg);
+    out->fill_distance_n = v_s_ms * t_f_s / f->d_o_m;
+    out->froude = chute_froude_number(v_s_ms, cds);
+    double j = NAN, cx = NAN;
+    int rc;
+    if (methods & (1u << CHUTE_OPENING_HAAK)) {
+        out->force_n[CHUTE_OPENING_HAAK] = haak_n;
+        out->ck[CHUTE_OPENING_HAAK] = haak_n / (q * cds);
+    }
+    unsigned need_cx = (1u << CHUTE_OPENING_INFINITE_MASS) | (1u << CHUTE_OPENING_PFLANZ) |
+                       (1u << CHUTE_OPENING_LUDTKE) | (1u << CHUTE_OPENING_MOMENTUM_IMPULSE);
+    unsigned need_j = need_cx & ~(1u << CHUTE_OPENING_INFINITE_MASS);
+    for (int i = 1; i < CHUTE_OPENING_METHOD_COUNT_; i++) {
+        if (!(methods & (1u << i)))
+            continue;
+        const char *m = chute_opening_method_ids[i];
+        if ((need_cx & (1u << i)) && isnan(cx) &&
+            (rc = need_constant(c, c ? &c->cx : NULL, "opening-force coefficient C_x", "cx", m,
+                                &cx, err, errlen)) != CHUTE_OK)
+            return rc;
+        if ((need_j & (1u << i)) && isnan(j) &&
+            (rc = need_constant(c, c ? &c->growth_exponent : NULL, "growth exponent j",
+                                "growth_exponent", m, &j, err, errlen)) != CHUTE_OK)
+            return rc;
+        double ck;
+        switch (i) {
+        case CHUTE_OPENING_INFINITE_MASS:
+            ck = cx;
+            break;
+        case CHUTE_OPENING_PFLANZ:
+            ck = cx * chute_pflanz_x(j, out->a);
+            break;
+        case CHUTE_OPENING_LUDTKE:
+            ck = chute_ludtke_ck(j, out->a, cx);
+            break;
+        default:
+            ck = chute_momentum_impulse_ck(j, out->a, out->r_m, 0.0, t_f_s, v_s_ms, cx);
+        }
+        if (!(ck > 0.0) || isinf(ck))
+            return chute_refuse(err, errlen, CHUTE_ERR_PHYSICS,
+                                "opening_force = %s has no value at A = %g, j = %g, C_x = %g",
+                                m, out->a, j, cx);
+        out->ck[i] = ck;
+        out->force_n[i] = ck * q * cds;
+    }
+    return CHUTE_OK;
+}
+
+double chute_opening_design_load(const chute_opening_case *c, int design, int *which)
+{
+    if (design >= 0 && design < CHUTE_OPENING_METHOD_COUNT_) {
+        *which = design;
+        return c->force_n[design];
+    }
+    int best = -1;
+    for (int i = 0; i < CHUTE_OPENING_METHOD_COUNT_; i++)
+        if (!isnan(c->force_n[i]) && (best < 0 || c->force_n[i] > c->force_n[best]))
+            best = i;
+    *which = best;
+    return best < 0 ? NAN : c->force_n[best];
+}
+
+int chute_opening_declare(const struct chute_host *host, unsigned methods, int design,
+                          int finite_mass, chute_opening_results *r, char *err, size_t errlen)
+{
+    static const char *const f_names[] = {"f_o_haak", "f_o_infinite_mass", "f_o_pflanz",
+                                          "f_o_ludtke", "f_o_momentum_impulse"};
+    static const char *const f_symbols[] = {"F_o,haak", "F_o,inf", "F_o,pflanz", "F_o,ludtke",
+                                            "F_o,MI"};
+    static const char *const f_help[] = {
+        "opening force by Haak's Eqn 4 (x K)",
+        "opening force at infinite mass, C_x q (C_D S)_0 (M1)",
+        "opening force by Pflanz's method, C_x X_1 q (C_D S)_0 (M2)",
+        "opening force by Pflanz-Ludtke with over-inflation to C_x (M3)",
+        "opening force by momentum-impulse, capped at C_x (M4)"};
+    static const char *const ck_names[] = {"ck_haak", "ck_infinite_mass", "ck_pflanz",
+                                           "ck_ludtke", "ck_momentum_impulse"};
+    static const char *const ck_symbols[] = {"C_k,haak", "C_k,inf", "C_k,pflanz", "C_k,ludtke",
+                                             "C_k,MI"};
+    static const char *const r_names[] = {"mass_ratio_a", "mass_ratio_rm", "fill_distance_n",
+                                          "froude"};
+    static const char *const r_help[] = {
+        "Pflanz's ballistic parameter A = 2 m / (rho (C_D S)_0 V_s t_f)",
+        "mass ratio R_m = rho (C_D S)_0^1.5 / m", "fill distance n = V_s t_f / D_o",
+        "Froude number V_s^2 / (g sqrt((C_D S)_0))"};
+    const unsigned all = (1u << CHUTE_OPENING_METHOD_COUNT_) - 1u;
+    r->methods = methods;
+    r->design = design;
+    for (int i = 0; i < CHUTE_OPENING_METHOD_COUNT_; i++)
+        r->force[i] = r->ck[i] = -1;
+    for (int i = 0; i < CHUTE_REGIME_COUNT_; i++)
+        r->regime[i] = -1;
+    if (!methods || (methods & ~all)) {
+        host->refuse_key(host->ctx, "opening_force");
+        return chute_refuse(err, errlen, CHUTE_ERR_INPUT, "no method, or one that is not known");
+    }
+    if (design < 0 || design > CHUTE_OPENING_METHOD_COUNT_ ||
+        (design < CHUTE_OPENING_METHOD_COUNT_ && !(methods & (1u << design)))) {
+        host->refuse_key(host->ctx, "design_load");
+        return chute_refuse(err, errlen, CHUTE_ERR_INPUT,
+                            "'%s' is not one of the methods opening_force computes: add it "
+                            "there, or choose one of them",
+                            design >= 0 && design <= CHUTE_OPENING_METHOD_COUNT_
+                                ? chute_design_load_ids[design]
+                                : "?");
+    }
+    if (!finite_mass && (methods & ~((1u << CHUTE_OPENING_HAAK) |
+                                     (1u << CHUTE_OPENING_INFINITE_MASS)))) {
+        host->refuse_key(host->ctx, "opening_force");
+        return chute_refuse(err, errlen, CHUTE_ERR_INPUT,
+                            "mass = infinite has no load whose mass slows the opening: its "
+                            "methods are haak and infinite_mass");
+    }
+    if (methods == (1u << CHUTE_OPENING_HAAK))
+        return CHUTE_OK; /* the report's output, unchanged */
+    for (int i = 0; i < CHUTE_OPENING_METHOD_COUNT_; i++) {
+        if (!(methods & (1u << i)))
+            continue;
+        chute_result_decl f = {.hdr = CHUTE_ABI_HEADER(chute_result_decl), .name = f_names[i],
+                               .symbol = f_symbols[i], .dim = CHUTE_DIM_FORCE,
+                               .help = f_help[i]};
+        chute_result_decl k = {.hdr = CHUTE_ABI_HEADER(chute_result_decl), .name = ck_names[i],
+                               .symbol = ck_symbols[i], .dim = CHUTE_DIM_NONE,
+                               .help = "opening-shock factor C_k = F_o / (q_s (C_D S)_0)"};
+        if ((r->force[i] = host->declare_result(host->ctx, &f, err, errlen)) < 0 ||
+            (r->ck[i] = host->declare_result(host->ctx, &k, err, errlen)) < 0)
+            return CHUTE_ERR_INPUT;
+    }
+    for (int i = 0; finite_mass && i < CHUTE_REGIME_COUNT_; i++) {
+        chute_result_decl d = {.hdr = CHUTE_ABI_HEADER(chute_result_decl), .name = r_names[i],
+                               .dim = CHUTE_DIM_NONE, .help = r_help[i]};
+        if ((r->regime[i] = host->declare_result(host->ctx, &d, err, errlen)) < 0)
+            return CHUTE_ERR_INPUT;
+    }
+    return CHUTE_OK;
+}
+
+int chute_opening_publish(const struct chute_host *host, const chute_opening_results *r,
+                          const chute_canopy_fill *f, const struct chute_system *sys,
+                          double rho_kgm3, double v_s_ms, double t_f_s, double haak_n,
+                          double *design_n, char *err, size_t errlen)
+{
+    *design_n = haak_n;
+    if (r->methods == (1u << CHUTE_OPENING_HAAK))
+        return CHUTE_OK;
+    chute_opening_case oc;
+    int rc = chute_opening_methods(r->methods, f, sys, rho_kgm3, v_s_ms, t_f_s, haak_n, &oc, err,
+                                   errlen);
+    if (rc != CHUTE_OK)
+        return rc;
+    for (int i = 0; i < CHUTE_OPENING_METHOD_COUNT_; i++)
+        if (r->force[i] >= 0) {
+            host->set_result(host->ctx, r->force[i], oc.force_n[i]);
+            host->set_result(host->ctx, r->ck[i], oc.ck[i]);
+        }
+    const double regime[CHUTE_REGIME_COUNT_] = {oc.a, oc.r_m, oc.fill_distance_n, oc.froude};
+    for (int i = 0; i < CHUTE_REGIME_COUNT_; i++)
+        if (r->regime[i] >= 0)
+            host->set_result(host->ctx, r->regime[i], regime[i]);
+    int which;
+    *design_n = chute_opening_design_load(&oc, r->design, &which);
+    return CHUTE_OK;
+}

@@ -453,10 +453,19 @@ typedef struct chute_host {
      * ignored), so the message points at its line.  Called from run, it
      * fails the case. */
     void (*refuse_key)(void *ctx, const char *key);
+    /* ABI 1.2.  From run() only: a warning about this case (a law or method
+     * used outside the range of its data), at most a line; the host copies
+     * it and prints it after the case with the file, the case and the
+     * stage's id.  A case keeps its first CHUTE_CASE_WARNINGS warnings and
+     * says how many more there were.  Called from create, it fails the
+     * system. */
+    void (*case_warning)(void *ctx, const char *message);
 } chute_host;
 
 #define CHUTE_HOST_SIZE_1_0 CHUTE_SIZE_THROUGH(chute_host, density)
 #define CHUTE_HOST_SIZE_1_1 CHUTE_SIZE_THROUGH(chute_host, refuse_key)
+#define CHUTE_HOST_SIZE_1_2 CHUTE_SIZE_THROUGH(chute_host, case_warning)
+#define CHUTE_CASE_WARNINGS 8
 
 /* ---- The stage contract (ABI 1.1) ---------------------------------------- */
 

@@ -65,6 +65,88 @@ double chute_canopy_x(const chute_canopy_fill *f, double rho_kgm3, double v_s_ms
 struct chute_state;
 void chute_canopy_opened(struct chute_state *st, double t_f_s, double x, double f_o_n);
 
+/* ---- Opening-force methods side by side (ABI 1.2) ------------------------ */
+
+/* The methods of docs/opening-methods.md, each a force model for the same
+ * case (v_s and rho from the chain, the chain's t_f, j and C_x from the
+ * canopy type or the file): haak, Eqn 4 as the stage computes it (x K);
+ * infinite_mass, M1 (C_x q_s (C_D S)_0); pflanz, M2 (C_x X_1); ludtke, M3
+ * (Pflanz-Ludtke, over-inflation to C_x); momentum_impulse, M4 (capped at
+ * C_x; theta = 0, the closed-form stages flying horizontally). */
+typedef enum chute_opening_method {
+    CHUTE_OPENING_HAAK = 0,
+    CHUTE_OPENING_INFINITE_MASS = 1,
+    CHUTE_OPENING_PFLANZ = 2,
+    CHUTE_OPENING_LUDTKE = 3,
+    CHUTE_OPENING_MOMENTUM_IMPULSE = 4,
+    CHUTE_OPENING_METHOD_COUNT_
+} chute_opening_method;
+
+/* The methods' ids, NULL-terminated (the choices of a CHUTE_PARAM_CHOICES
+ * `opening_force`), and the same followed by "max" (of `design_load`:
+ * CHUTE_OPENING_METHOD_COUNT_ is max). */
+extern const char *const chute_opening_method_ids[CHUTE_OPENING_METHOD_COUNT_ + 1];
+extern const char *const chute_design_load_ids[CHUTE_OPENING_METHOD_COUNT_ + 2];
+
+/* One case's opening forces by method and its regime indicators. */
+typedef struct chute_opening_case {
+    double force_n[CHUTE_OPENING_METHOD_COUNT_]; /* F_o by method, NaN where not asked */
+    double ck[CHUTE_OPENING_METHOD_COUNT_];      /* C_k = F_o / (q_s (C_D S)_0): for
+                                                    haak, x K; for pflanz, C_x X_1 */
+    double a;               /* A, Pflanz's ballistic parameter */
+    double r_m;             /* R_m = rho (C_D S)_0^1.5 / m */
+    double fill_distance_n; /* V_s t_f / D_o */
+    double froude;          /* V_s^2 / (g sqrt((C_D S)_0)) */
+} chute_opening_case;
+
+/* The forces of the methods in `methods` (bit i for chute_opening_method
+ * i) for a case whose canopy filled in t_f_s at rho and v_s: f is the
+ * system's chute_canopy_fill (its total mass, D_o, (C_D S)_0) and haak_n the
+ * stage's Eqn 4 force.  j and C_x come from the canopy
+ * type's constants as the file resolved them (sys->canopy); a method that
+ * needs one the type does not give fails with CHUTE_ERR_INPUT, naming the
+ * constant, its source and the [canopy] key that gives it. */
+int chute_opening_methods(unsigned methods, const chute_canopy_fill *f,
+                          const struct chute_system *sys, double rho_kgm3, double v_s_ms,
+                          double t_f_s, double haak_n, chute_opening_case *out, char *err,
+                          size_t errlen);
+
+/* The results a stage publishes for opening_force: F_o and C_k of each
+ * method asked (f_o_<method>, ck_<method>), and, for a finite mass, the
+ * regime indicators mass_ratio_a, mass_ratio_rm, fill_distance_n and froude
+ * (chute_host.declare_result's handles; -1 where not declared). */
+enum { CHUTE_REGIME_A, CHUTE_REGIME_RM, CHUTE_REGIME_N, CHUTE_REGIME_FROUDE,
+       CHUTE_REGIME_COUNT_ };
+typedef struct chute_opening_results {
+    unsigned methods;
+    int design;
+    int force[CHUTE_OPENING_METHOD_COUNT_], ck[CHUTE_OPENING_METHOD_COUNT_];
+    int regime[CHUTE_REGIME_COUNT_];
+} chute_opening_results;
+
+/* In create: check `methods` (an opening_force) and `design` (a
+ * design_load) and declare the results.  With methods = haak alone nothing
+ * is declared: the output is the report's.  design must be one of methods
+ * or max; finite_mass 0 allows haak and infinite_mass only.  Refusals name
+ * the key (host->refuse_key). */
+struct chute_host;
+int chute_opening_declare(const struct chute_host *host, unsigned methods, int design,
+                          int finite_mass, chute_opening_results *r, char *err, size_t errlen);
+
+/* In run, after the stage's Eqn 4 force haak_n: the methods' forces (as
+ * chute_opening_methods), their results set, and the design load in
+ * *design_n.  With methods = haak alone, *design_n = haak_n and nothing
+ * else happens. */
+int chute_opening_publish(const struct chute_host *host, const chute_opening_results *r,
+                          const chute_canopy_fill *f, const struct chute_system *sys,
+                          double rho_kgm3, double v_s_ms, double t_f_s, double haak_n,
+                          double *design_n, char *err, size_t errlen);
+
+/* The design load of a case: the force of method `design` (or, for
+ * CHUTE_OPENING_METHOD_COUNT_, the largest computed), and which method it is
+ * in *which. */
+double chute_opening_design_load(const chute_opening_case *c, int design, int *which);
+
 /* ---- Events ------------------------------------------------------------ */
 
 /* Record an event of the sequence at time t_s: `what` must be a string in

@@ -1,0 +1,126 @@
+#!/bin/sh
+# Opening-force methods side by side ([inflation] opening_force,
+# design_load), through the real program: every method's F_o and C_k and
+# the regime indicators in the CSV and JSON; Haak's F_o bit for bit what
+# the default gives; design_load picks the table's F_o and the margins'
+# load; a constant the canopy type does not give fails the case, naming
+# it, until [canopy] gives it; bad input is file:line, exit 2; a law used
+# outside the range of its data warns, naming the case.
+#
+# usage: opening.sh CHUTEPERF REPO_ROOT
+set -u
+exe=$1
+root=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+pass=0
+fail=0
+ok() { echo "ok   $1"; pass=$((pass + 1)); }
+bad() { echo "FAIL $1"; sed 's/^/     err: /' "$work/err" | head -5; fail=$((fail + 1)); }
+unset CHUTEPERF_PLUGIN_PATH || true
+ex=$root/conf/examples/cargo-28ft-methods.ini
+# col FILE NAME [ROW]: the field of column NAME in row ROW (default 2)
+col() {
+    awk -F, -v name="$2" -v row="${3:-2}" 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == name) c = i }
+        NR == row { print (c ? $c : "NO_COLUMN") }' "$1"
+}
+# without [inflation]'s two keys: the report's method alone
+sed '/^opening_force/d; /^design_load/d' "$ex" >"$work/haak.ini"
+
+"$exe" run "$ex" --format csv >"$work/all.csv" 2>"$work/err"
+"$exe" run "$work/haak.ini" --format csv >"$work/haak.csv" 2>>"$work/err"
+missing=""
+for c in f_o_haak_lbf ck_haak f_o_infinite_mass_lbf ck_infinite_mass f_o_pflanz_lbf ck_pflanz \
+         f_o_ludtke_lbf ck_ludtke f_o_momentum_impulse_lbf ck_momentum_impulse mass_ratio_a \
+         mass_ratio_rm fill_distance_n froude; do
+    v=$(col "$work/all.csv" $c)
+    case $v in NO_COLUMN | "") missing="$missing $c" ;; esac
+done
+[ -z "$missing" ] && ok "opening_force = all: F_o and C_k of five methods and four regime indicators" ||
+    bad "missing columns:$missing"
+[ "$(col "$work/all.csv" f_o_haak_lbf)" = "$(col "$work/haak.csv" f_o_lbf)" ] &&
+    [ "$(col "$work/all.csv" t_f_s)" = "$(col "$work/haak.csv" t_f_s)" ] &&
+    ok "haak's F_o beside the others is the default's, digit for digit" || bad "haak differs"
+[ "$(col "$work/haak.csv" f_o_pflanz_lbf)" = NO_COLUMN ] && [ "$(col "$work/haak.csv" froude)" = NO_COLUMN ] &&
+    ok "the default (haak) adds no column" || bad "default columns"
+# design_load = max: the contract's f_o and the margin are the largest method's.
+awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) h[$i] = i }
+    NR == 2 { m = 0; split("f_o_haak_lbf f_o_infinite_mass_lbf f_o_pflanz_lbf f_o_ludtke_lbf f_o_momentum_impulse_lbf", k, " ");
+              for (j in k) if ($h[k[j]] + 0 > m) m = $h[k[j]] + 0;
+              ms = $h["line_strength_lbf"] / (1.5 * m) - 1;
+              d = ms - $h["margin_f_o"];
+              exit !($h["f_o_lbf"] + 0 == m && d < 1e-9 && d > -1e-9) }' "$work/all.csv" &&
+    ok "design_load = max: F_o and the lines' margin are the largest method's" || bad "design_load max"
+# The methods' own arithmetic, from the columns: pflanz = C_x X_1 with
+# X_1 = Haak's x (K = 1, j = pflanz_n = 2); C_k = F_o / (q S): the same
+# ratio for every method.
+awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) h[$i] = i }
+    NR == 2 { r1 = $h["f_o_pflanz_lbf"] / $h["f_o_haak_lbf"]; r2 = $h["ck_pflanz"] / $h["ck_haak"];
+              exit !(r1 - 1.7 < 1e-9 && r1 - 1.7 > -1e-9 && r2 - r1 < 1e-9 && r2 - r1 > -1e-9 &&
+                     $h["ck_infinite_mass"] == 1.7) }' "$work/all.csv" &&
+    ok "pflanz = 1.7 x haak's (C_x X_1, X_1 = Pflanz x), infinite_mass C_k = C_x" || bad "method ratios"
+# design_load = pflanz: the table's F_o is pflanz's.
+sed 's/^design_load = max/design_load = pflanz/' "$ex" >"$work/pflanz.ini"
+"$exe" run "$work/pflanz.ini" --format csv >"$work/p.csv" 2>"$work/err" &&
+    [ "$(col "$work/p.csv" f_o_lbf)" = "$(col "$work/p.csv" f_o_pflanz_lbf)" ] &&
+    ok "design_load = pflanz: F_o is pflanz's" || bad "design_load pflanz"
+# JSON: every method's force and C_k, with units
+"$exe" run "$ex" --format json --units si >"$work/all.json" 2>"$work/err" &&
+    grep -q '"f_o_ludtke": {"value": [0-9.e+]*, "unit": "N"}' "$work/all.json" &&
+    grep -q '"ck_momentum_impulse": {"value": [0-9.e+]*, "unit": ""}' "$work/all.json" &&
+    grep -q '"opening_force": \["haak", "infinite_mass", "pflanz", "ludtke", "momentum_impulse"\], "design_load": "max"' "$work/all.json" &&
+    ok "JSON: per-method F_o (N) and C_k; the parameters as given" || bad "JSON methods"
+
+# Bad input: file:line, exit 2
+check_bad() { # name sed-expression expected
+    sed "$2" "$ex" >"$work/$1.ini"
+    "$exe" check "$work/$1.ini" >"$work/out" 2>"$work/err"
+    rc=$?
+    if [ $rc -eq 2 ] && grep -qF -- "$work/$1.ini:$3" "$work/err"; then ok "$1: exit 2, $3"; else bad "$1: exit $rc"; fi
+}
+check_bad unknown_method 's/^opening_force = all/opening_force = haak, pflans/' \
+    "43: [inflation] 'opening_force': 'pflans' is not one of: haak, infinite_mass, pflanz, ludtke, momentum_impulse, or all (did you mean 'pflanz'?)"
+check_bad twice 's/^opening_force = all/opening_force = haak, pflanz, haak/' \
+    "43: [inflation] 'opening_force': 'haak' is given twice"
+check_bad empty_item 's/^opening_force = all/opening_force = haak,, pflanz/' \
+    "43: [inflation] 'opening_force': an empty item"
+check_bad design_not_listed 's/^opening_force = all/opening_force = haak, ludtke/; s/^design_load = max/design_load = pflanz/' \
+    "44: [inflation] 'design_load': stage 'inflation' refused the system: 'pflanz' is not one of the methods opening_force computes"
+check_bad design_unknown 's/^design_load = max/design_load = biggest/' \
+    "44: [inflation] 'design_load': 'biggest' is not one of: haak, infinite_mass, pflanz, ludtke, momentum_impulse, max"
+check_bad cx_low 's/^pack_drag_area = 1.5 ft^2/pack_drag_area = 1.5 ft^2\ncx = 0.9/' \
+    "28: [canopy] 'cx': '0.9' is below the minimum 1"
+
+# A constant the type does not give: the case fails naming it; [canopy]
+# growth_exponent gives it (and its source is the file's line).
+sed 's/^type = flat_circular/type = ringsail\nfill_constant = 7/' "$ex" >"$work/ringsail.ini"
+"$exe" run "$work/ringsail.ini" --format csv >"$work/out" 2>"$work/err"
+[ $? -eq 1 ] && grep -q "opening_force = pflanz needs the growth exponent j, which canopy type 'ringsail' does not give (Knacke 1991 gives no j for the ringsail canopy): give \[canopy\] growth_exponent" "$work/err" &&
+    ok "ringsail without j: the case fails, naming the constant and the key" || bad "j not given"
+sed 's/^type = flat_circular/type = ringsail\nfill_constant = 7\ngrowth_exponent = 1/' "$ex" >"$work/ringsail_j.ini"
+"$exe" run "$work/ringsail_j.ini" --format csv >"$work/rj.csv" 2>"$work/err" &&
+    awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) h[$i] = i }
+        NR == 2 { exit !($h["ck_infinite_mass"] == 1.1 && $h["f_o_ludtke_lbf"] > 0) }' "$work/rj.csv" &&
+    ok "[canopy] growth_exponent = 1 for a ringsail: computed, C_x 1.1 the type's" || bad "j given"
+sed 's/^pack_drag_area = 1.5 ft^2/pack_drag_area = 1.5 ft^2\ncx = 1.2/' "$ex" >"$work/cx.ini"
+"$exe" run "$work/cx.ini" --format csv >"$work/cx.csv" 2>"$work/err" &&
+    [ "$(col "$work/cx.csv" ck_infinite_mass)" = 1.2 ] &&
+    [ "$(col "$work/cx.csv" f_o_haak_lbf)" = "$(col "$work/all.csv" f_o_haak_lbf)" ] &&
+    ok "[canopy] cx = 1.2 replaces the type's 1.7; haak's F_o unchanged" || bad "cx given"
+# mass = infinite: only the methods without a load mass
+sed 's/^\[inflation\]/[inflation]\nmass = infinite\nxk = 1.05/; /^k_factor/d' "$ex" >"$work/inf.ini"
+"$exe" check "$work/inf.ini" >"$work/out" 2>"$work/err"
+[ $? -eq 2 ] && grep -q "mass = infinite has no load whose mass slows the opening: its methods are haak and infinite_mass" "$work/err" &&
+    ok "mass = infinite with opening_force = all: refused" || bad "infinite mass methods"
+
+# Knacke's t_f = n D_o / V_s outside 150-500 ft/s: a warning naming the
+# case and the law, the numbers still given.
+sed 's/^type = flat_circular/type = ringsail\nfill_constant = 7\ngrowth_exponent = 1/; s/^speeds = 130 kt/speeds = 60 kt, 130 kt/' "$ex" >"$work/slow.ini"
+"$exe" run "$work/slow.ini" --format csv >"$work/out" 2>"$work/err"
+[ $? -eq 0 ] && [ "$(grep -c 'warning' "$work/err")" -ge 1 ] &&
+    grep -q "chuteperf: warning: $work/slow.ini: case 1000 ft, 60 kt: inflation: t_f = n D_o / V_s (Knacke 1991, 5.5) at V_s = [0-9]* ft/s, outside the 150-500 ft/s its constants are given for" "$work/err" &&
+    ! grep -q "case 1000 ft, 130 kt: inflation: t_f" "$work/err" &&
+    ok "V_s below 150 ft/s with t_f = n D_o / V_s: a warning for that case only" || bad "range warning"
+
+echo "opening: $pass passed, $fail failed"
+[ "$fail" -eq 0 ]
