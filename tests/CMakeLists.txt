@@ -41,6 +41,12 @@ set(BROKEN_PLUGINS
   "bad_enum_default|DEFECT_BAD_ENUM_DEFAULT"
   "unused_default|DEFECT_UNUSED_DEFAULT"
   "choice_range|DEFECT_CHOICE_RANGE"
+  "set_old_minor|PLUGIN_MINOR=1"
+  "set_all|DEFECT_SET_ALL"
+  "set_too_many|DEFECT_SET_TOO_MANY"
+  "set_default_empty|DEFECT_SET_DEFAULT_EMPTY"
+  "set_default_beyond|DEFECT_SET_DEFAULT_BEYOND"
+  "set_range|DEFECT_SET_RANGE"
   "bad_offset|DEFECT_BAD_OFFSET"
   "wrong_id|DEFECT_WRONG_ID"
   "q|"
@@ -184,7 +190,7 @@ foreach(defect NEGATIVE_TIME NEGATIVE_SPEED ZERO_V_S NEGATIVE_FORCE ZERO_RATE_OF
                NEGATIVE_MASS EVENT_BACKWARDS T_O_BEFORE_T_DT UNTERMINATED_ERROR
                CONTROL_ERROR UNTERMINATED_CREATE_ERROR EVENT_BAD_NAME EVENT_HEAP_NAME
                MANY_EVENTS TOO_MANY_EVENTS EVENT_INF_ON_ERROR CASE_CONDITIONS ARRAY_EVENTS
-               CONTROL_LOG)
+               CONTROL_LOG CASE_WARNINGS WARN_IN_CREATE)
   string(TOLOWER ${defect} name)
   add_library(unphysical_${name} MODULE plugins/unphysical.c)
   target_link_libraries(unphysical_${name} PRIVATE chuteperf)

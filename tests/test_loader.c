@@ -59,6 +59,13 @@ static void test_broken(void)
     refused(ld, "bad_enum_default", "parameter 'mode': default 2 is not one of its 2 choices");
     refused(ld, "unused_default", "parameter 'b': a default of 5, but the parameter is required: give 0");
     refused(ld, "choice_range", "parameter 'mode': range [0, 2]: a choice's is [0, 1], its choices' indices");
+    /* CHUTE_PARAM_CHOICES, a set (ABI 1.2) */
+    refused(ld, "set_old_minor", "parameter 'set': unknown kind 5 (CHUTE_PARAM_CHOICES came with ABI 1.2)");
+    refused(ld, "set_all", "parameter 'set': choice 'all' means every choice of a set: choose another name");
+    refused(ld, "set_too_many", "parameter 'set': 33 choices: a set holds at most 32");
+    refused(ld, "set_default_empty", "parameter 'set': default 0 is not a non-empty set of its 2 choices (bits 1 to 3)");
+    refused(ld, "set_default_beyond", "parameter 'set': default 4 is not a non-empty set of its 2 choices (bits 1 to 3)");
+    refused(ld, "set_range", "parameter 'set': range [0, 1]: a set's is [0, 0]");
     refused(ld, "bad_offset", "parameter 'a': offset 16 does not fit a double");
     refused(ld, "wrong_id", "declares the id 'another_id'; a plugin's id must match its file name");
     refused(ld, "inflation", "the id 'inflation' is a built-in stage's");

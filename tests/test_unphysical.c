@@ -134,6 +134,44 @@ int main(int argc, char **argv)
         config_free(cs);
     }
 
+    /* Case warnings (ABI 1.2): from run, kept per case (8 at most, the rest
+     * counted), cleaned, cleared by the next case; from create, the system
+     * is refused. */
+    static const char *const warn[] = {"case_warnings", "warn_in_create"};
+    for (size_t i = 0; i < 2; i++) {
+        char ini[1024];
+        snprintf(ini, sizeof ini,
+                 "[system]\nname = warnings\nchain = %s\n[conditions]\n"
+                 "release_altitudes = 6500 ft\nheight_above_ground = 1500 ft\nspeeds = 60 kt\n"
+                 "[load]\nweight = 250 lb\ndrag_area = 6 ft^2\n[canopy]\ntype = extended_skirt\n"
+                 "nominal_diameter = 35 ft\ndrag_coefficient = 0.7\nk_factor = 1.3\n"
+                 "canopy_weight = 11.7 lb\nparachute_weight = 14.13 lb\n"
+                 "pack_drag_area = 1.925 ft^2\n[lines]\ncount = 30\nstrength = 375 lbf\n"
+                 "length = 25.5 ft\nelongation = 32 %%\n", warn[i]);
+        FILE *f = fmemopen(ini, strlen(ini), "r");
+        config_system *cs = config_load_stream("warnings.ini", f, u, ld, err, sizeof err);
+        fclose(f);
+        CHECK(cs != NULL, "%s: %s", warn[i], err);
+        chain *c = cs ? chain_new(cs, err, sizeof err) : NULL;
+        if (i == 1) {
+            CHECK(c == NULL && strstr(err, "case_warning called outside run"),
+                  "a case warning from create refuses the system: %s", c ? "created" : err);
+        } else if (c) {
+            chute_state st;
+            for (int round = 0; round < 2; round++) {
+                int rc = chain_run(c, 1981.2, 1524.0, 30.87, &st, err, sizeof err);
+                size_t n = 0, dropped = 0;
+                const char *w0 = chain_warning(c, 0, &n, &dropped);
+                CHECK(rc == CHUTE_OK && n == 8 && dropped == 2 && chain_warning(c, 8, &n, &dropped) == NULL,
+                      "round %d: 8 warnings kept, 2 counted (%zu, %zu)", round, n, dropped);
+                CHECK(w0 && strcmp(w0, "case_warnings: out of ?[31mrange?of its data") == 0,
+                      "the first named by its stage, cleaned: '%s'", w0 ? w0 : "(none)");
+            }
+        }
+        chain_free(c);
+        config_free(cs);
+    }
+
     /* A warning a plugin logs from create: one line, at most 1,023 bytes of
      * its text, control characters and tabs cleaned. */
     {

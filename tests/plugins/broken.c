@@ -27,6 +27,7 @@ typedef int (*run_fn)(void *, chute_state *, char *, size_t);
 typedef struct cfg {
     double a;
     int mode;
+    unsigned set; /* a CHUTE_PARAM_CHOICES (ABI 1.2) */
 } cfg;
 
 #if defined(DEFECT_CHOICE_OUTSIDE)
@@ -35,6 +36,29 @@ MAYBE_UNUSED static const char *const choices[] = {"one", (const char *)0x1000, 
 MAYBE_UNUSED static const char *const choices[] = {"one", "t\x1b]0;pwned\x07", NULL};
 #else
 MAYBE_UNUSED static const char *const choices[] = {"one", "two", NULL};
+#endif
+
+#if defined(DEFECT_SET_ALL)
+MAYBE_UNUSED static const char *const set_choices[] = {"red", "all", NULL};
+#elif defined(DEFECT_SET_TOO_MANY)
+MAYBE_UNUSED static const char *const set_choices[] = {
+    "c0",  "c1",  "c2",  "c3",  "c4",  "c5",  "c6",  "c7",  "c8",  "c9",  "c10",
+    "c11", "c12", "c13", "c14", "c15", "c16", "c17", "c18", "c19", "c20", "c21",
+    "c22", "c23", "c24", "c25", "c26", "c27", "c28", "c29", "c30", "c31", "c32", NULL};
+#else
+MAYBE_UNUSED static const char *const set_choices[] = {"red", "green", NULL};
+#endif
+#if defined(DEFECT_SET_DEFAULT_EMPTY)
+#define SET_DEFAULT 0
+#elif defined(DEFECT_SET_DEFAULT_BEYOND)
+#define SET_DEFAULT 4
+#else
+#define SET_DEFAULT 3
+#endif
+#ifdef DEFECT_SET_RANGE
+#define SET_MAX 1
+#else
+#define SET_MAX 0
 #endif
 
 #if defined(DEFECT_CHOICES_OUTSIDE)
@@ -101,6 +125,8 @@ MAYBE_UNUSED static const chute_param params[] = {
      0,
 #endif
      CHOICES, offsetof(cfg, mode)},
+    {"set", "a set of choices", CHUTE_PARAM_CHOICES, CHUTE_DIM_NONE, CHUTE_PARAM_DEFAULT, 0,
+     SET_MAX, SET_DEFAULT, set_choices, offsetof(cfg, set)},
     CHUTE_PARAM_END};
 
 MAYBE_UNUSED static int b_create(const chute_host *host, const chute_system *sys,

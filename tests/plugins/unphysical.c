@@ -23,6 +23,16 @@ static int u_create(const chute_host *host, const chute_system *sys, const void 
     memcpy(long_text, "tab\there \033[31m", 14);
     host->log(host->ctx, CHUTE_LOG_WARNING, long_text);
 #endif
+#if defined(WRITES_WARN_IN_CREATE)
+    host->case_warning(host->ctx, "a case warning before any case"); /* refuses the system */
+#elif defined(WRITES_CASE_WARNINGS)
+    *self = (void *)host; /* run warns through it */
+    (void)sys;
+    (void)config;
+    (void)err;
+    (void)errlen;
+    return CHUTE_OK;
+#endif
     (void)host;
     (void)sys;
     (void)config;
@@ -81,6 +91,16 @@ static int u_run(void *self, chute_state *st, char *err, size_t errlen)
     snprintf(err, errlen, "bad \033[31mred\033[0m \377 text\nsecond\tline");
     (void)st;
     return CHUTE_ERR_PHYSICS;
+#elif defined(WRITES_CASE_WARNINGS)
+    /* Ten warnings, the first unclean: the host keeps 8, cleaned, and
+     * counts the rest. */
+    const chute_host *host = self;
+    host->case_warning(host->ctx, "out of \033[31mrange\nof its data");
+    for (int i = 0; i < 9; i++)
+        host->case_warning(host->ctx, "again");
+    (void)err;
+    (void)errlen;
+    return CHUTE_OK;
 #endif
     (void)err;
     (void)errlen;
@@ -112,7 +132,11 @@ static int u_run(void *self, chute_state *st, char *err, size_t errlen)
 
 static void u_destroy(void *self)
 {
+#if !defined(WRITES_CASE_WARNINGS)
     free(self);
+#else
+    (void)self; /* the host's, not ours */
+#endif
 }
 
 CHUTE_PLUGIN_DEFINE(.id = PLUGIN_ID, .summary = "a stage that leaves an unphysical state",
