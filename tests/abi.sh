@@ -106,5 +106,26 @@ run check "$work/orphan.ini"
 [ $? -eq 2 ] && grep -q "^$work/orphan.ini:$line: \[strength\] unknown key 'drogue_bridle_strength': no stage of the chain declares a load on a member 'drogue_bridle'" "$work/err" &&
     ok "a member's strength with no load declared on it" || bad "orphan member"
 
+# ABI 1.2: a stage and a canopy module built against the released 1.2
+# headers load and run: the module as [canopy] type (Eqn 18, so the
+# flat circular type's numbers), the stage's set of choices, the canopy
+# constants it reads and its case warning.
+sed 's/^chain = .*/chain = static_line, inflation, canopy_report, descent/; s/^type = .*/type = abi_canopy_1_2/' "$base" >"$work/r12.ini"
+printf '[canopy_report]\nreport = cx, growth_exponent\nlimit = 1000 lbf\n' >>"$work/r12.ini"
+run run "$work/r12.ini" --format csv
+[ $? -eq 0 ] && head -1 "$work/out" | grep -q ',canopy_j,canopy_cx$' &&
+    [ "$(awk -F, 'NR == 2 { print $(NF - 1) "/" $NF }' "$work/out")" = "2/1.6" ] &&
+    [ "$(grep -c 'inflation' "$work/err")" -eq 0 ] &&
+    [ "$(grep -c "warning: $work/r12.ini: case .*: canopy_report: F_o is above the limit" "$work/err")" -eq 2 ] &&
+    ok "1.2 stage and canopy module: the set, the module's constants, a warning per case above the limit" ||
+    bad "1.2 plugin and module"
+sed 's/^type = .*/type = flat_circular/' "$work/r12.ini" >"$work/r12_builtin.ini"
+run run "$work/r12.ini" --format csv && cut -d, -f2-13 "$work/out" >"$work/m.csv" &&
+    run run "$work/r12_builtin.ini" --format csv && cut -d, -f2-13 "$work/out" >"$work/b.csv" &&
+    cmp -s "$work/m.csv" "$work/b.csv" && ok "the 1.2 module selecting Eqn 18: flat_circular's numbers" ||
+    bad "1.2 module numbers"
+run list && grep -q '^canopy_report  *plugin' "$work/out" && grep -q '^abi_canopy_1_2  *module' "$work/out" &&
+    ok "list: the 1.2 plugin and module" || bad "list 1.2"
+
 echo "abi: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]

@@ -45,18 +45,35 @@ static const size_t today_1_1[] = {
 #include "abi/layout.inc"
 #include "abi/layout_1_1.inc"
 };
+#undef SIZE_chute_system
+#undef SIZE_chute_host
+
+/* ABI 1.2's (chute_state, chute_plugin, chute_result_decl and
+ * chute_contract did not grow in 1.2). */
+#define SIZE_chute_system CHUTE_SYSTEM_SIZE_1_2
+#define SIZE_chute_host CHUTE_HOST_SIZE_1_2
+#define SIZE_chute_canopy_constants CHUTE_CANOPY_CONSTANTS_SIZE_1_2
+#define SIZE_chute_canopy_module CHUTE_CANOPY_MODULE_SIZE_1_2
+static const size_t today_1_2[] = {
+#include "abi/layout.inc"
+#include "abi/layout_1_1.inc"
+#include "abi/layout_1_2.inc"
+};
 
 #undef L
 #define L(x) #x,
 static const char *const names[] = {
 #include "abi/layout.inc"
 #include "abi/layout_1_1.inc"
+#include "abi/layout_1_2.inc"
 };
 
 extern const size_t abi_layout_1_0[];
 extern const size_t abi_layout_1_0_count;
 extern const size_t abi_layout_1_1[];
 extern const size_t abi_layout_1_1_count;
+extern const size_t abi_layout_1_2[];
+extern const size_t abi_layout_1_2_count;
 
 static void compare(const char *release, const size_t *then, size_t n_then, const size_t *now,
                     size_t n_now)
@@ -84,6 +101,8 @@ int main(int argc, char **argv)
             sizeof today_1_0 / sizeof today_1_0[0]);
     compare("1.1", abi_layout_1_1, abi_layout_1_1_count, today_1_1,
             sizeof today_1_1 / sizeof today_1_1[0]);
+    compare("1.2", abi_layout_1_2, abi_layout_1_2_count, today_1_2,
+            sizeof today_1_2 / sizeof today_1_2[0]);
     /* A struct of today begins with each release's: appended fields only. */
     CHECK(sizeof(chute_state) >= CHUTE_STATE_SIZE_1_1 &&
               CHUTE_STATE_SIZE_1_1 > CHUTE_STATE_SIZE_1_0,
@@ -91,8 +110,12 @@ int main(int argc, char **argv)
     CHECK(sizeof(chute_plugin) >= CHUTE_PLUGIN_SIZE_1_1 &&
               CHUTE_PLUGIN_SIZE_1_1 > CHUTE_PLUGIN_SIZE_1_0,
           "chute_plugin grew by appending");
-    CHECK(sizeof(chute_host) >= CHUTE_HOST_SIZE_1_1 && CHUTE_HOST_SIZE_1_1 > CHUTE_HOST_SIZE_1_0,
+    CHECK(sizeof(chute_host) >= CHUTE_HOST_SIZE_1_2 && CHUTE_HOST_SIZE_1_2 > CHUTE_HOST_SIZE_1_1 &&
+              CHUTE_HOST_SIZE_1_1 > CHUTE_HOST_SIZE_1_0,
           "chute_host grew by appending");
+    CHECK(sizeof(chute_system) >= CHUTE_SYSTEM_SIZE_1_2 &&
+              CHUTE_SYSTEM_SIZE_1_2 > CHUTE_SYSTEM_SIZE_1_0,
+          "chute_system grew by appending");
     /* libchuteperf keeps every symbol of every release. */
     for (int a = 1; a < argc; a++) {
         FILE *f = fopen(argv[a], "r");

@@ -211,8 +211,7 @@ double chute_opening_force(double cds_max_m2, double rho_kgm3, double v_s_ms,
 
 /* ---- Opening-force methods beside Eqn 4 --------------------------------- */
 
-/* ABI 1.2, in development: not yet in a released header (tests/abi/), and
- * may change until the canopy-module kind releases 1.2.
+/* ABI 1.2.
  *
  * Notation (docs/opening-methods.md): the drag area grows as (C_D S)_0 tau^j,
  * tau = t / t_f, with no gravity; A is chute_ballistic_parameter's; C_k =

@@ -24,16 +24,17 @@
  * refusal is about (chute_host.refuse_key); case conditions read-only by
  * type; CHUTE_PLUGIN_DEFINE.
  *
- * What 1.2 adds (in development: CHUTE_ABI_MINOR is 2, and the release
- * copies these headers to the project's tests/abi/1.2): the canopy type's laws and constants with their
+ * What 1.2 adds to 1.1: the canopy type's laws and constants with their
  * sources (chute_canopy_constants, chute_system.canopy: check
- * sys->hdr.size >= CHUTE_SYSTEM_SIZE_1_2 before reading it), the filling
- * law t_f = n D_o / V_s and chute_system_filling_time (<chuteperf/stage.h>),
- * the opening-force methods of <chuteperf/physics.h>, and canopy modules: a
- * second kind of shared object, with its own entry symbol
- * (chute_canopy_entry_v1, at the end of this header); and the parameter kind
- * CHUTE_PARAM_CHOICES, a set of choices (a plugin of an earlier minor may not
- * declare it).
+ * sys->hdr.size >= CHUTE_SYSTEM_SIZE_1_2 before reading it); canopy
+ * modules, a second kind of shared object with its own entry symbol
+ * (chute_canopy_entry_v1, at the end of this header); the parameter kind
+ * CHUTE_PARAM_CHOICES, a set of choices (a plugin of an earlier minor may
+ * not declare it); warnings about a case from run (chute_host.case_warning);
+ * in libchuteperf the filling law t_f = n D_o / V_s, the opening-force
+ * methods beside Eqn 4 (<chuteperf/physics.h>), and in the stage kit
+ * (<chuteperf/stage.h>) chute_system_filling_time and the methods side by
+ * side with their results (chute_opening_declare, chute_opening_publish).
  *
  * Lifetime and threads, callback by callback:
  *   - the host dlopen()s the plugin and checks, before it touches anything
