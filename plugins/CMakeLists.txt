@@ -1,4 +1,4 @@
 # One MODULE per deployment method: plugins/<id>/<id>.c -> build/plugins/<id>.so
-foreach(id static_line pilot_chute free_fall extraction reefed)
+foreach(id static_line pilot_chute free_fall extraction reefed staged_reefing)
   chute_add_plugin(${id} ${id}/${id}.c)
 endforeach()

@@ -420,6 +420,8 @@ foreach(name liar liar_twin liar_nc)
 endforeach()
 target_compile_definitions(liar_liar_twin PRIVATE TWIN)
 target_compile_definitions(liar_liar_nc PRIVATE NO_CONTRACT)
+add_test(NAME staged_reefing COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/staged.sh
+         $<TARGET_FILE:chuteperf_exe> ${PROJECT_SOURCE_DIR})
 add_test(NAME opening_methods COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/opening.sh
          $<TARGET_FILE:chuteperf_exe> ${PROJECT_SOURCE_DIR})
 add_test(NAME canopy_types COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/canopy.sh

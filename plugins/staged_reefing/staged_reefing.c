@@ -1,0 +1,451 @@
+/* Deployment method `staged_reefing`: a canopy opened through any number of
+ * reefed stages, as NASA's CPAS parachute models and Airborne Systems'
+ * DCLDYN describe it (docs/opening-methods.md, M6).  It stands in the chain
+ * where `inflation` would, from line stretch to full open.
+ *
+ * Stages i = 1 ... N-1 are reefed, with drag-area ratios lambda_i = (C_D S)_i
+ * / (C_D S)_0 and cutters firing at t_i after line stretch; stage N is full
+ * open (lambda_N = 1).  Stage i starts when the cutter before it fires (line
+ * stretch for stage 1), from the ratio lambda_s reached then (lambda_{i-1},
+ * or less when a cutter fired early), at the speed V_i of that instant:
+ *   - fill time t_f,i = n_i D_o sqrt(lambda_i - lambda_s) / V_i^k_i (D_o in
+ *     ft and V_i in ft/s: with k_i = 1 the units cancel; with another k_i,
+ *     n_i is in CPAS's units);
+ *   - C_D S(t) = [lambda_s + (lambda_i - lambda_s) (t / t_f,i)^e_i] (C_D S)_0,
+ *     growing on past lambda_i to the over-inflation o_i lambda_i (CPAS's
+ *     "C_k"), then back to lambda_i linearly over t_k,i, held until the
+ *     stage's cutter fires;
+ *   - a skipped stage (lambda_i equal to the one before) has no fill: the
+ *     next stage starts at once, as its cutter fired with the one before.
+ * The load (with the parachute) flies from line stretch, horizontally at
+ * first: with `gravity = yes` (the default) in the vertical plane, dV/dt =
+ * -rho V^2 C_D S(t) / (2 m) + g sin(gamma), dgamma/dt = g cos(gamma) / V,
+ * dh/dt = -V sin(gamma), the density the host's at each height (a reefed
+ * hold of seconds turns the path down and keeps the speed near the stage's
+ * own terminal speed); with `gravity = no` under the drag alone at the
+ * line-stretch density, as the report's closed-form stages fly (one stage
+ * then gives Pflanz's X_1 with o = 1 and Pflanz-Ludtke's C_k with o = C_x,
+ * M2 and M3).  RK4 on 4,000 steps a piece, each peak of F = rho V^2 C_D S / 2
+ * refined on a parabola through the samples around it.
+ *
+ * Per case: each stage's filling time, peak force and its time (from line
+ * stretch), the disreef peak (the full-open stage's) and the largest, which
+ * is the contract's F_o and the margins' load.  t_f is the time from line
+ * stretch until the drag area first reaches (C_D S)_0. */
+#include <chuteperf/plugin.h>
+#include <chuteperf/stage.h>
+
+#include <math.h>
+#include <stddef.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+#define MAX_STAGES 8 /* reefed stages and full open */
+#define STEPS 4000   /* RK4 steps a piece */
+#define FT 0.3048
+
+typedef struct sr_config {
+    chute_list ratios;   /* lambda_1 ... lambda_{N-1} */
+    chute_list cutters;  /* t_1 ... t_{N-1}, from line stretch */
+    chute_list n;        /* n_1 ... n_N, or none: the canopy type's fill constant */
+    chute_list k;        /* k_i, or none: 1 */
+    chute_list e;        /* e_i, or none: the canopy type's growth exponent j */
+    chute_list o;        /* o_i, or none: 1 */
+    chute_list t_k;      /* t_k,i, or none: 0 */
+    int gravity;
+} sr_config;
+
+static const chute_param params[] = {
+    {"drag_area_ratios", "lambda_i = (C_D S)_i / (C_D S)_0 of each reefed stage, in order, "
+                         "rising (an equal one is a skipped stage); none: no reefing",
+     CHUTE_PARAM_LIST, CHUTE_DIM_NONE, CHUTE_PARAM_OPTIONAL, 1e-6, 0.999999, 0, NULL,
+     offsetof(sr_config, ratios)},
+    {"cutter_times", "when each reefed stage's cutters fire, from line stretch, in order",
+     CHUTE_PARAM_LIST, CHUTE_DIM_TIME, CHUTE_PARAM_OPTIONAL, 0, 600, 0, NULL,
+     offsetof(sr_config, cutters)},
+    {"fill_constants", "n_i of t_f,i = n_i D_o sqrt(lambda_i - lambda_{i-1}) / V_i^k_i, one per "
+                       "stage and full open; none: the canopy type's fill constant for each",
+     CHUTE_PARAM_LIST, CHUTE_DIM_NONE, CHUTE_PARAM_OPTIONAL, 0.01, 1000, 0, NULL,
+     offsetof(sr_config, n)},
+    {"fill_exponents", "k_i of each stage's fill time (D_o in ft, V_i in ft/s); none: 1",
+     CHUTE_PARAM_LIST, CHUTE_DIM_NONE, CHUTE_PARAM_OPTIONAL, 0, 3, 0, NULL,
+     offsetof(sr_config, k)},
+    {"growth_exponents", "e_i of each stage's drag-area growth (t / t_f,i)^e_i; none: the "
+                         "canopy type's growth exponent j",
+     CHUTE_PARAM_LIST, CHUTE_DIM_NONE, CHUTE_PARAM_OPTIONAL, 0.1, 12, 0, NULL,
+     offsetof(sr_config, e)},
+    {"overinflation", "o_i >= 1, the over-inflation of each stage's drag area (CPAS's C_k); "
+                      "none: 1",
+     CHUTE_PARAM_LIST, CHUTE_DIM_NONE, CHUTE_PARAM_OPTIONAL, 1, 3, 0, NULL,
+     offsetof(sr_config, o)},
+    {"overinflation_decay", "t_k,i, the time each stage's over-inflation takes to fall back; "
+                            "none: 0",
+     CHUTE_PARAM_LIST, CHUTE_DIM_TIME, CHUTE_PARAM_OPTIONAL, 0, 60, 0, NULL,
+     offsetof(sr_config, t_k)},
+    {"gravity", "yes: the load flies in the vertical plane from horizontal at line stretch, "
+                "with gravity and the density along its path; no: under the drag alone at "
+                "the line-stretch density, as the report's closed-form stages",
+     CHUTE_PARAM_BOOL, CHUTE_DIM_NONE, CHUTE_PARAM_DEFAULT, 0, 1, 1, NULL,
+     offsetof(sr_config, gravity)},
+    CHUTE_PARAM_END};
+
+typedef struct stage_params {
+    double lambda; /* the stage's ratio (1 for full open) */
+    double cutter; /* s from line stretch; INFINITY for full open */
+    double n, k, e, o, t_k;
+} stage_params;
+
+typedef struct sr {
+    const chute_host *host;
+    chute_canopy_fill fill;
+    int n_stages; /* reefed stages + 1 */
+    int gravity;
+    stage_params st[MAX_STAGES];
+    int h_f[MAX_STAGES], h_t[MAX_STAGES], h_fill[MAX_STAGES];
+} sr;
+
+/* A per-stage list: n items (or none: the default for each). */
+static int per_stage(const chute_host *host, const chute_list *l, const char *key, int n,
+                     double def, const char *def_what, double *out, char *err, size_t errlen)
+{
+    if (l->n != 0 && l->n != n) {
+        host->refuse_key(host->ctx, key);
+        return chute_refuse(err, errlen, CHUTE_ERR_INPUT,
+                            "%d values for %d stages (the reefed ones and full open)", l->n, n);
+    }
+    for (int i = 0; i < n; i++) {
+        out[i] = l->n ? l->v[i] : def;
+        if (isnan(out[i])) {
+            host->refuse_key(host->ctx, key);
+            return chute_refuse(err, errlen, CHUTE_ERR_INPUT, "not given, and %s", def_what);
+        }
+    }
+    return CHUTE_OK;
+}
+
+static int sr_create(const chute_host *host, const chute_system *sys, const void *config,
+                     void **self, char *err, size_t errlen)
+{
+    const sr_config *c = config;
+    if (isnan(sys->load_mass_kg))
+        return chute_refuse(err, errlen, CHUTE_ERR_INPUT,
+                            "the load's mass slows the opening: give [load]");
+    int reefed = c->ratios.n;
+    if (c->cutters.n != reefed) {
+        host->refuse_key(host->ctx, reefed > c->cutters.n ? "cutter_times" : "drag_area_ratios");
+        return chute_refuse(err, errlen, CHUTE_ERR_INPUT,
+                            "%d drag-area ratios and %d cutter times: one of each per reefed "
+                            "stage", reefed, c->cutters.n);
+    }
+    if (reefed + 1 > MAX_STAGES) {
+        host->refuse_key(host->ctx, "drag_area_ratios");
+        return chute_refuse(err, errlen, CHUTE_ERR_INPUT, "%d reefed stages: at most %d",
+                            reefed, MAX_STAGES - 1);
+    }
+    for (int i = 1; i < reefed; i++) {
+        if (c->ratios.v[i] < c->ratios.v[i - 1]) {
+            host->refuse_key(host->ctx, "drag_area_ratios");
+            return chute_refuse(err, errlen, CHUTE_ERR_INPUT,
+                                "stage %d's ratio %g is below stage %d's %g: the ratios may "
+                                "only rise from stage to stage (an equal one is a skipped "
+                                "stage)", i + 1, c->ratios.v[i], i, c->ratios.v[i - 1]);
+        }
+        if (c->cutters.v[i] < c->cutters.v[i - 1]) {
+            host->refuse_key(host->ctx, "cutter_times");
+            return chute_refuse(err, errlen, CHUTE_ERR_INPUT,
+                                "stage %d's cutters fire at %g s, before stage %d's at %g s: "
+                                "the cutter times are in the order of the stages", i + 1,
+                                c->cutters.v[i], i, c->cutters.v[i - 1]);
+        }
+    }
+    sr *s = calloc(1, sizeof *s);
+    if (!s)
+        return chute_refuse(err, errlen, CHUTE_ERR_MEMORY, "out of memory");
+    s->host = host;
+    s->n_stages = reefed + 1;
+    s->gravity = c->gravity;
+    chute_canopy_fill_init(&s->fill, sys);
+    const chute_canopy_constants *k =
+        sys->hdr.size >= CHUTE_SYSTEM_SIZE_1_2 ? sys->canopy : NULL;
+    double v[6][MAX_STAGES];
+    char n_what[200], e_what[200];
+    snprintf(n_what, sizeof n_what, "canopy type '%s' gives no fill constant (%s): give "
+                                    "fill_constants, or [canopy] fill_constant",
+             k ? k->id : "?", k ? k->fill_constant.source : "no host of ABI 1.2");
+    snprintf(e_what, sizeof e_what, "canopy type '%s' gives no growth exponent j (%s): give "
+                                    "growth_exponents, or [canopy] growth_exponent",
+             k ? k->id : "?", k ? k->growth_exponent.source : "no host of ABI 1.2");
+    int rc;
+    if ((rc = per_stage(host, &c->n, "fill_constants", s->n_stages,
+                        k ? k->fill_constant.value : NAN, n_what, v[0], err, errlen)) ||
+        (rc = per_stage(host, &c->k, "fill_exponents", s->n_stages, 1.0, "", v[1], err,
+                        errlen)) ||
+        (rc = per_stage(host, &c->e, "growth_exponents", s->n_stages,
+                        k ? k->growth_exponent.value : NAN, e_what, v[2], err, errlen)) ||
+        (rc = per_stage(host, &c->o, "overinflation", s->n_stages, 1.0, "", v[3], err,
+                        errlen)) ||
+        (rc = per_stage(host, &c->t_k, "overinflation_decay", s->n_stages, 0.0, "", v[4], err,
+                        errlen))) {
+        free(s);
+        return rc;
+    }
+    for (int i = 0; i < s->n_stages; i++) {
+        stage_params *p = &s->st[i];
+        p->lambda = i < reefed ? c->ratios.v[i] : 1.0;
+        p->cutter = i < reefed ? c->cutters.v[i] : INFINITY;
+        p->n = v[0][i];
+        p->k = v[1][i];
+        p->e = v[2][i];
+        p->o = v[3][i];
+        p->t_k = v[4][i];
+        s->h_f[i] = s->h_t[i] = s->h_fill[i] = -1;
+    }
+    /* Results: each reefed stage's, then full open's (the disreef peak). */
+    for (int i = 0; i < s->n_stages && reefed > 0; i++) {
+        char name[3][40], symbol[3][17], help[3][120];
+        int last = i == s->n_stages - 1;
+        if (last) {
+            snprintf(name[0], 40, "f_disreef");
+            snprintf(name[1], 40, "t_peak_disreef");
+            snprintf(name[2], 40, "t_fill_disreef");
+            snprintf(symbol[0], 17, "F_disreef");
+            snprintf(symbol[1], 17, "t_pk,disreef");
+            snprintf(symbol[2], 17, "t_f,disreef");
+        } else {
+            snprintf(name[0], 40, "f_reefed_%d", i + 1);
+            snprintf(name[1], 40, "t_peak_reefed_%d", i + 1);
+            snprintf(name[2], 40, "t_fill_reefed_%d", i + 1);
+            snprintf(symbol[0], 17, "F_r%d", i + 1);
+            snprintf(symbol[1], 17, "t_pk,r%d", i + 1);
+            snprintf(symbol[2], 17, "t_f,r%d", i + 1);
+        }
+        const char *what = last ? "the full-open stage after disreef" : "reefed stage";
+        snprintf(help[0], 120, "peak force of %s%.0d", what, last ? 0 : i + 1);
+        snprintf(help[1], 120, "time of that peak, from line stretch");
+        snprintf(help[2], 120, "fill time of %s%.0d (empty: skipped)", what, last ? 0 : i + 1);
+        const chute_dimension dims[3] = {CHUTE_DIM_FORCE, CHUTE_DIM_TIME, CHUTE_DIM_TIME};
+        int *handles[3] = {&s->h_f[i], &s->h_t[i], &s->h_fill[i]};
+        for (int r = 0; r < 3; r++) {
+            chute_result_decl d = {.hdr = CHUTE_ABI_HEADER(chute_result_decl), .name = name[r],
+                                   .symbol = symbol[r], .dim = dims[r], .help = help[r]};
+            if ((*handles[r] = host->declare_result(host->ctx, &d, err, errlen)) < 0) {
+                free(s);
+                return CHUTE_ERR_INPUT;
+            }
+        }
+    }
+    *self = s;
+    return CHUTE_OK;
+}
+
+/* The drag-area ratio of a stage started at ratio l0, time u into it. */
+typedef struct piece_law {
+    double l0, l1, t_f, e, o, t_grow, t_k;
+} piece_law;
+
+static double ratio_at(const piece_law *p, double u)
+{
+    if (p->t_f <= 0.0)
+        return p->l0;
+    if (u <= p->t_grow)
+        return p->l0 + (p->l1 - p->l0) * pow(u / p->t_f, p->e);
+    if (p->t_k > 0.0 && u < p->t_grow + p->t_k)
+        return p->o * p->l1 + (p->l1 - p->o * p->l1) * (u - p->t_grow) / p->t_k;
+    return p->l1;
+}
+
+typedef struct peak {
+    double f, t;
+} peak;
+
+/* The flight: speed, path angle below horizontal, height. */
+typedef struct flight {
+    double v, gamma, h;
+} flight;
+
+typedef struct dynamics {
+    const chute_host *host;
+    int gravity;
+    double rho0;   /* the line-stretch density, without gravity */
+    double area;   /* (C_D S)_0 */
+    double mass;   /* load and parachute */
+} dynamics;
+
+static double density(const dynamics *d, double h)
+{
+    return d->gravity ? d->host->density(d->host->ctx, h) : d->rho0;
+}
+
+static flight rate(const dynamics *d, const piece_law *p, double u, flight x)
+{
+    double rho = density(d, x.h);
+    flight r = {-rho * d->area * ratio_at(p, u) * x.v * x.v / (2.0 * d->mass), 0.0, 0.0};
+    if (d->gravity) {
+        r.v += CHUTE_G0 * sin(x.gamma);
+        r.gamma = CHUTE_G0 * cos(x.gamma) / x.v;
+        r.h = -x.v * sin(x.gamma);
+    }
+    return r;
+}
+
+static flight step(flight x, flight k, double h)
+{
+    return (flight){x.v + h * k.v, x.gamma + h * k.gamma, x.h + h * k.h};
+}
+
+static double force(const dynamics *d, const piece_law *p, double u, flight x)
+{
+    return 0.5 * density(d, x.h) * d->area * ratio_at(p, u) * x.v * x.v;
+}
+
+/* Integrates the flight over [u0, u1] of a stage (RK4, STEPS steps),
+ * keeping the largest force. */
+static void integrate(const dynamics *d, const piece_law *p, double u0, double u1,
+                      double t_start, flight *x, peak *best)
+{
+    if (!(u1 > u0))
+        return;
+    double h = (u1 - u0) / STEPS;
+    flight w = *x;
+    double f_prev2 = NAN, f_prev = NAN;
+    for (int i = 0; i <= STEPS; i++) {
+        double u = u0 + i * h, f = force(d, p, u, w);
+        if (f > best->f) {
+            best->f = f;
+            best->t = t_start + u;
+        }
+        /* A maximum inside: refine on the parabola through its samples. */
+        if (i >= 2 && f_prev > f_prev2 && f_prev >= f) {
+            double den = f_prev2 - 2.0 * f_prev + f;
+            if (den < 0.0) {
+                double dd = 0.5 * (f_prev2 - f) / den;
+                double fm = f_prev - 0.25 * (f_prev2 - f) * dd;
+                if (fm > best->f) {
+                    best->f = fm;
+                    best->t = t_start + u - h + dd * h;
+                }
+            }
+        }
+        f_prev2 = f_prev;
+        f_prev = f;
+        if (i == STEPS)
+            break;
+        flight k1 = rate(d, p, u, w), k2 = rate(d, p, u + h / 2, step(w, k1, h / 2));
+        flight k3 = rate(d, p, u + h / 2, step(w, k2, h / 2)), k4 = rate(d, p, u + h, step(w, k3, h));
+        w = (flight){w.v + h / 6 * (k1.v + 2 * k2.v + 2 * k3.v + k4.v),
+                     w.gamma + h / 6 * (k1.gamma + 2 * k2.gamma + 2 * k3.gamma + k4.gamma),
+                     w.h + h / 6 * (k1.h + 2 * k2.h + 2 * k3.h + k4.h)};
+    }
+    *x = w;
+}
+
+typedef struct stage_event {
+    double t, force;
+    const char *what;
+} stage_event;
+
+static int sr_run(void *self, chute_state *st, char *err, size_t errlen)
+{
+    const sr *s = self;
+    const chute_canopy_fill *f = &s->fill;
+    double rho = st->rho_kgm3, v = st->v_load_ms;
+    const dynamics d = {s->host, s->gravity, rho, f->cds_max_m2, f->total_mass_kg};
+    /* line stretch: at the release altitude less nothing the closed-form
+     * stages before it lost (they fly horizontally) */
+    flight x = {v, 0.0, st->release_altitude_m};
+    double t = 0.0, lambda = 0.0, t_open = NAN, f_max = 0.0;
+    chute_record_event(st, "lines stretched: the first stage begins to fill", st->t_s, v, v,
+                       NAN);
+    for (int i = 0; i < s->n_stages; i++) {
+        const stage_params *p = &s->st[i];
+        int last = i == s->n_stages - 1;
+        peak best = {0.0, t};
+        double t_fill = 0.0, t_filled = NAN;
+        if (p->lambda > lambda) {
+            piece_law law = {lambda, p->lambda, 0, p->e, p->o, 0, p->t_k};
+            v = x.v;
+            law.t_f = p->n * (f->d_o_m / FT) * sqrt(p->lambda - lambda) / pow(v / FT, p->k);
+            /* to the over-inflation o lambda_i */
+            law.t_grow = law.t_f * pow((p->o * p->lambda - lambda) / (p->lambda - lambda),
+                                       1.0 / p->e);
+            if (!(law.t_f > 0.0) || isinf(law.t_f) || !(law.t_grow >= law.t_f))
+                return chute_refuse(err, errlen, CHUTE_ERR_PHYSICS,
+                                    "stage %d has no fill time at %g m/s", i + 1, v);
+            t_fill = law.t_f;
+            double u_end = last ? law.t_grow + law.t_k : p->cutter - t;
+            if (!last && u_end < 0.0)
+                u_end = 0.0;
+            /* the pieces: growth, decay, hold (each smooth) */
+            double cuts[3] = {law.t_grow, law.t_grow + law.t_k, u_end};
+            double u = 0.0;
+            for (int c = 0; c < 3 && u < u_end; c++) {
+                double u1 = cuts[c] < u_end ? cuts[c] : u_end;
+                integrate(&d, &law, u, u1, t, &x, &best);
+                if (!(x.v > 0.0) || !isfinite(x.v) || !(x.h > st->landing_altitude_m))
+                    return chute_refuse(err, errlen, CHUTE_ERR_PHYSICS,
+                                        !(x.h > st->landing_altitude_m)
+                                            ? "stage %d: the load reaches the ground before "
+                                              "the canopy is open"
+                                            : "stage %d: the integration failed",
+                                        i + 1);
+                u = u1;
+            }
+            /* The stage filled when its drag area first reached lambda_i:
+             * t_f,i into it (full open: (C_D S)_0), unless its cutters fired
+             * first. */
+            if (last)
+                t_open = t + law.t_f;
+            if (law.t_f <= u_end)
+                t_filled = t + law.t_f;
+            lambda = ratio_at(&law, u_end);
+            t += u_end;
+        }
+        /* The stage's events in time order: filled, its peak, its cutters
+         * (a skipped stage has none: no fill, its cutters fire with the
+         * ones before, and the next starts at once). */
+        stage_event ev[3] = {{t_filled, NAN, last ? "full open: the drag area reaches (C_D S)_0"
+                                        : "reefed stage filled to its drag area"},
+                   {best.f > 0.0 ? best.t : NAN, best.f,
+                    last ? "peak force after disreef" : "peak force of a reefed stage"},
+                   {!last && t_fill > 0.0 ? t : NAN, NAN, "disreef: the stage's cutters fire"}};
+        for (int a = 0; a < 3; a++)
+            for (int b = a + 1; b < 3; b++)
+                if (!isnan(ev[b].t) && (isnan(ev[a].t) || ev[b].t < ev[a].t)) {
+                    stage_event tmp = ev[a];
+                    ev[a] = ev[b];
+                    ev[b] = tmp;
+                }
+        for (int a = 0; a < 3 && !isnan(ev[a].t); a++)
+            chute_record_event(st, ev[a].what, st->t_s + ev[a].t, NAN, NAN, ev[a].force);
+        if (best.f > f_max)
+            f_max = best.f;
+        if (s->h_f[i] >= 0 && t_fill > 0.0) { /* a skipped stage has none */
+            s->host->set_result(s->host->ctx, s->h_f[i], best.f);
+            s->host->set_result(s->host->ctx, s->h_t[i], best.t);
+            s->host->set_result(s->host->ctx, s->h_fill[i], t_fill);
+        }
+    }
+    if (!(f_max > 0.0) || !(t_open > 0.0))
+        return chute_refuse(err, errlen, CHUTE_ERR_PHYSICS, "the canopy did not open");
+    double q = 0.5 * rho * st->v_load_ms * st->v_load_ms;
+    chute_canopy_opened(st, t_open, f_max / (q * f->cds_max_m2), f_max);
+    return CHUTE_OK;
+}
+
+static void sr_destroy(void *self)
+{
+    free(self);
+}
+
+/* In place of inflation: from line stretch to full open. */
+CHUTE_FIXED_CONTRACT(sr_contract,
+                     /* accepts */ CHUTE_PHASE_BIT(CHUTE_PHASE_LINE_STRETCH),
+                     /* leaves */ CHUTE_PHASE_OPEN,
+                     /* needs */ CHUTE_HAVE_V_S,
+                     /* provides */ CHUTE_HAVE_T_F | CHUTE_HAVE_F_O | CHUTE_HAVE_T_O)
+
+CHUTE_PLUGIN_DEFINE(.id = "staged_reefing",
+                    .summary = "a canopy opened through reefed stages (CPAS, DCLDYN: M6): each "
+                               "stage's fill, peak and disreef peak",
+                    .params = params, .config_size = sizeof(sr_config), .create = sr_create,
+                    .run = sr_run, .destroy = sr_destroy, .contract = sr_contract);

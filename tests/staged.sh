@@ -1,0 +1,115 @@
+#!/bin/sh
+# Staged reefing (staged_reefing, M6 of docs/opening-methods.md) through the
+# real program: one stage without gravity is the unreefed opening of
+# Pflanz-Ludtke (o = C_x) and Pflanz (o = 1); the three-stage example gives
+# every stage's peak, its time and fill, the disreef peak, and the largest as
+# F_o and the margins' load; a skipped stage gives a higher peak after it; a
+# cutter that fires early cuts its stage's fill short; bad input is
+# file:line, exit 2.
+#
+# usage: staged.sh CHUTEPERF REPO_ROOT
+set -u
+exe=$1
+root=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+pass=0
+fail=0
+ok() { echo "ok   $1"; pass=$((pass + 1)); }
+bad() { echo "FAIL $1"; sed 's/^/     err: /' "$work/err" | head -5; fail=$((fail + 1)); }
+unset CHUTEPERF_PLUGIN_PATH || true
+col() {
+    awk -F, -v name="$2" -v row="${3:-2}" 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == name) c = i }
+        NR == row { print (c ? $c : "NO_COLUMN") }' "$1"
+}
+# rel A B: |A - B| <= 1e-6 |B|
+rel() { awk -v a="$1" -v b="$2" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(b != 0 && d <= 1e-6 * (b < 0 ? -b : b)) }'; }
+three=$root/conf/examples/ringsail-3-stage.ini
+methods=$root/conf/examples/cargo-28ft-methods.ini
+
+# One stage (no reefing), no gravity: the unreefed opening.  The same case
+# through inflation with t_f = n D_o / V_s (a ringsail, n = 7, j given).
+sed 's/^type = flat_circular/type = ringsail\nfill_constant = 7\ngrowth_exponent = 2/; s/^opening_force = all/opening_force = ludtke, pflanz/; s/^design_load = max/design_load = ludtke/' "$methods" >"$work/inflation.ini"
+sed 's/^chain = .*/chain = static_line, staged_reefing, descent/; /^\[inflation\]/,$d' "$work/inflation.ini" >"$work/one.ini"
+printf '[staged_reefing]\ngravity = no\noverinflation = 1.1\n' >>"$work/one.ini"
+sed 's/^overinflation = 1.1/overinflation = 1/' "$work/one.ini" >"$work/one_o1.ini"
+"$exe" run "$work/inflation.ini" --format csv >"$work/i.csv" 2>"$work/err" &&
+    "$exe" run "$work/one.ini" --format csv >"$work/s.csv" 2>>"$work/err" &&
+    "$exe" run "$work/one_o1.ini" --format csv >"$work/s1.csv" 2>>"$work/err" &&
+    rel "$(col "$work/s.csv" f_o_lbf)" "$(col "$work/i.csv" f_o_ludtke_lbf)" &&
+    rel "$(col "$work/s.csv" t_f_s)" "$(col "$work/i.csv" t_f_s)" &&
+    rel "$(awk -v a="$(col "$work/s1.csv" f_o_lbf)" 'BEGIN { printf "%.12g", a * 1.1 }')" "$(col "$work/i.csv" f_o_pflanz_lbf)" &&
+    ok "one stage without gravity: Pflanz-Ludtke's F_o with o = C_x, Pflanz's X_1 with o = 1 (1e-6)" ||
+    bad "one stage: $(col "$work/s.csv" f_o_lbf) vs $(col "$work/i.csv" f_o_ludtke_lbf)"
+[ "$(col "$work/s.csv" f_disreef_lbf)" = NO_COLUMN ] &&
+    ok "without reefing no stage columns" || bad "one-stage columns"
+# With gravity (the default) the path turns down during the filling: not the same number.
+sed '/^gravity = no/d' "$work/one.ini" >"$work/one_g.ini"
+"$exe" run "$work/one_g.ini" --format csv >"$work/g.csv" 2>"$work/err" &&
+    ! rel "$(col "$work/g.csv" f_o_lbf)" "$(col "$work/s.csv" f_o_lbf)" &&
+    ok "gravity = yes (the default): a number of its own" || bad "gravity"
+
+# The three-stage example: every stage's peak, its time and fill; F_o the largest.
+"$exe" run "$three" --format csv >"$work/3.csv" 2>"$work/err"
+rc=$?
+awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) h[$i] = i }
+    NR == 2 { m = 0; split("f_reefed_1_lbf f_reefed_2_lbf f_disreef_lbf", k, " ");
+              for (j = 1; j <= 3; j++) { if (!($h[k[j]] > 0)) exit 1; if ($h[k[j]] + 0 > m) m = $h[k[j]] + 0 }
+              if (!($h["t_peak_reefed_1_s"] < $h["t_peak_reefed_2_s"] && $h["t_peak_reefed_2_s"] < $h["t_peak_disreef_s"])) exit 1
+              if (!($h["t_fill_reefed_1_s"] > 0 && $h["t_fill_reefed_2_s"] > 0 && $h["t_fill_disreef_s"] > 0)) exit 1
+              ms = $h["line_strength_lbf"] / (1.5 * m) - 1; d = ms - $h["margin_f_o"]
+              exit !($h["f_o_lbf"] + 0 == m && d < 1e-9 && d > -1e-9) }' "$work/3.csv"
+[ $rc -eq 0 ] && [ $? -eq 0 ] &&
+    ok "three stages: each peak, in time order, with its fill; F_o and the margin the largest" ||
+    bad "three stages: $(cat "$work/3.csv")"
+"$exe" run "$three" >"$work/table" 2>"$work/err" &&
+    grep -q 'F_r1 lbf  *t_pk,r1 s  *t_f,r1 s  *F_r2 lbf  *t_pk,r2 s  *t_f,r2 s F_disreef lbf' "$work/table" &&
+    ok "the table shows every stage's peak" || bad "three-stage table"
+"$exe" timeline "$three" --altitude '10000 ft' --speed '150 kt' >"$work/tl" 2>"$work/err" &&
+    [ "$(grep -c 'peak force of a reefed stage' "$work/tl")" -eq 2 ] &&
+    [ "$(grep -c "disreef: the stage's cutters fire" "$work/tl")" -eq 2 ] &&
+    [ "$(grep -c 'reefed stage filled to its drag area' "$work/tl")" -eq 2 ] &&
+    grep -q 'peak force after disreef' "$work/tl" && grep -q 'full open: the drag area reaches' "$work/tl" &&
+    ok "the timeline lists each stage's fill, peak and cutters" || bad "timeline"
+
+# A skipped stage (its ratio the one before's): no fill of its own, and a
+# higher peak after it (full open starts at a higher speed from a smaller area).
+sed 's/^drag_area_ratios = 0.06, 0.20/drag_area_ratios = 0.06, 0.06/' "$three" >"$work/skip.ini"
+"$exe" run "$work/skip.ini" --format csv >"$work/skip.csv" 2>"$work/err" &&
+    [ -z "$(col "$work/skip.csv" t_fill_reefed_2_s)" ] && [ -z "$(col "$work/skip.csv" f_reefed_2_lbf)" ] &&
+    awk -v a="$(col "$work/skip.csv" f_disreef_lbf)" -v b="$(col "$work/3.csv" f_disreef_lbf)" 'BEGIN { exit !(a > b) }' &&
+    ok "a skipped stage: no fill, and a higher disreef peak ($(col "$work/skip.csv" f_disreef_lbf) > $(col "$work/3.csv" f_disreef_lbf) lbf)" ||
+    bad "skipped stage"
+# A cutter that fires before its stage has filled: the stage's fill is cut
+# short (no "filled" event for it) and the next stage starts sooner.
+sed 's/^cutter_times = 10 s, 16 s/cutter_times = 0.5 s, 16 s/' "$three" >"$work/early.ini"
+"$exe" timeline "$work/early.ini" --altitude '10000 ft' --speed '150 kt' >"$work/tle" 2>"$work/err" &&
+    [ "$(grep -c 'reefed stage filled to its drag area' "$work/tle")" -eq 1 ] &&
+    "$exe" run "$work/early.ini" --format csv >"$work/early.csv" 2>>"$work/err" &&
+    awk -v a="$(col "$work/early.csv" f_reefed_2_lbf)" -v b="$(col "$work/3.csv" f_reefed_2_lbf)" 'BEGIN { exit !(a > b) }' &&
+    ok "a cutter firing early: stage 1 never fills, stage 2 peaks higher" || bad "early cutter"
+
+# Bad input: file:line, exit 2
+check_bad() { # name sed-expression expected
+    sed "$2" "$three" >"$work/$1.ini"
+    "$exe" check "$work/$1.ini" >"$work/out" 2>"$work/err"
+    rc=$?
+    if [ $rc -eq 2 ] && grep -qF -- "$work/$1.ini:$3" "$work/err"; then ok "$1: exit 2, $3"; else bad "$1: exit $rc"; fi
+}
+check_bad decreasing 's/^drag_area_ratios = 0.06, 0.20/drag_area_ratios = 0.20, 0.06/' \
+    "45: [staged_reefing] 'drag_area_ratios': stage 'staged_reefing' refused the system: stage 2's ratio 0.06 is below stage 1's 0.2"
+check_bad negative_cutter 's/^cutter_times = 10 s, 16 s/cutter_times = -1 s, 16 s/' \
+    "46: [staged_reefing] 'cutter_times': '-1 s' is below the minimum 0 s"
+check_bad cutter_order 's/^cutter_times = 10 s, 16 s/cutter_times = 16 s, 10 s/' \
+    "46: [staged_reefing] 'cutter_times': stage 'staged_reefing' refused the system: stage 2's cutters fire at 10 s, before stage 1's at 16 s"
+check_bad cutter_count 's/^cutter_times = 10 s, 16 s/cutter_times = 10 s/' \
+    "46: [staged_reefing] 'cutter_times': stage 'staged_reefing' refused the system: 2 drag-area ratios and 1 cutter times"
+check_bad ratio_full 's/^drag_area_ratios = 0.06, 0.20/drag_area_ratios = 0.06, 1.0/' \
+    "45: [staged_reefing] 'drag_area_ratios': '1.0' is above the maximum 0.999999"
+check_bad stage_values 's/^growth_exponents = 1, 1, 1/growth_exponents = 1, 1/' \
+    "47: [staged_reefing] 'growth_exponents': stage 'staged_reefing' refused the system: 2 values for 3 stages"
+check_bad no_exponent '/^growth_exponents/d' \
+    "44: [staged_reefing] 'growth_exponents': stage 'staged_reefing' refused the system: not given, and canopy type 'ringsail' gives no growth exponent j (Knacke 1991 gives no j for the ringsail canopy): give growth_exponents, or [canopy] growth_exponent"
+
+echo "staged: $pass passed, $fail failed"
+[ "$fail" -eq 0 ]
