@@ -420,6 +420,10 @@ foreach(name liar liar_twin liar_nc)
 endforeach()
 target_compile_definitions(liar_liar_twin PRIVATE TWIN)
 target_compile_definitions(liar_liar_nc PRIVATE NO_CONTRACT)
+# docs/opening-loads.md is generated (scripts/opening_loads.sh): stale, it fails.
+add_test(NAME opening_loads_doc COMMAND sh -c
+  "sh \"$2/scripts/opening_loads.sh\" \"$1\" \"$2\" opening-loads.md && diff -u \"$2/docs/opening-loads.md\" opening-loads.md && echo 'opening_loads_doc: 1 passed, 0 failed'"
+  sh $<TARGET_FILE:chuteperf_exe> ${PROJECT_SOURCE_DIR})
 add_test(NAME staged_reefing COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/staged.sh
          $<TARGET_FILE:chuteperf_exe> ${PROJECT_SOURCE_DIR})
 add_test(NAME opening_methods COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/opening.sh
