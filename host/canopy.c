@@ -166,8 +166,9 @@ void canopy_describe(FILE *out, const canopy_module *m)
     fprintf(out, ";   %-26s %s\n", "reference area", c->reference_area);
     constant_line(out, "added-mass coefficient k_a", &c->added_mass_coefficient);
     constant_line(out, "D_p / D_o", &c->projected_diameter_ratio);
-    fprintf(out, "; j and C_x are for the opening-force methods beside Eqn 4 (a later "
-                 "version);\n; Eqn 4's Pflanz x takes [inflation] pflanz_n\n[canopy]\ntype = %s\n",
+    fprintf(out, "; j and C_x are the opening-force methods' beside Eqn 4 ([inflation] "
+                 "opening_force;\n; [canopy] growth_exponent and cx replace them); Eqn 4's Pflanz "
+                 "x takes [inflation] pflanz_n\n[canopy]\ntype = %s\n",
             m->id);
     if (c->fill_law != CHUTE_FILL_CONSTANT_N)
         fprintf(out, "; (its filling law takes no fill constant: fill_constant is refused)\n");

@@ -56,9 +56,11 @@ struct chain {
 
 /* The largest fill distance n = V_s t_f / D_o a case may have.  Published
  * values lie between about 4 and 15 (Knacke, Parachute Recovery Systems
- * Design Manual, Sec. 5.6); 50 is far outside any canopy's data, so a case
- * beyond it is a filling no opening the method describes. */
-#define CHAIN_MAX_FILL_DISTANCE 50.0
+ * Design Manual, Sec. 5.6) for an unreefed canopy; a reefed one's t_f holds
+ * its reefed stages too (Section X-D-5; a three-stage main's 20 s of holds
+ * at 200 ft/s under a 116 ft canopy are 35 diameters), so 200 is far outside
+ * any opening's, and a case beyond it is a filling no method describes. */
+#define CHAIN_MAX_FILL_DISTANCE 200.0
 
 /* A message a plugin wrote into a buffer of errlen bytes: ended by the host
  * (a plugin may leave it unterminated) and cleaned of control characters and

@@ -54,7 +54,9 @@ static const char usage_text[] =
     "  plot FILE -o F.svg|F.png\n"
     "                     chart of F_o and F_s against launch speed, one curve per\n"
     "                     release altitude, with the line strength; with --timeline,\n"
-    "                     the speeds of load and canopy against time for one case\n"
+    "                     the speeds of load and canopy against time for one case;\n"
+    "                     with --opening, the opening-shock factor C_k of each\n"
+    "                     opening-force method against Pflanz's A\n"
     "                     (needs gnuplot: Debian package gnuplot-nox)\n"
     "\n"
     "Options:\n"
@@ -72,6 +74,7 @@ static const char usage_text[] =
     "  --altitude H           release altitude of the timeline's case (\"6500 ft\")\n"
     "  --speed V              launch speed of the timeline's case (\"90 kt\")\n"
     "  --timeline             plot the timeline of one case instead of the forces\n"
+    "  --opening              plot C_k of each opening-force method against A\n"
     "  -h, --help             show this help\n"
     "  -V, --version          show the version\n"
     "\n"
@@ -90,6 +93,7 @@ typedef struct options {
     const char *altitude; /* timeline, plot --timeline: one case */
     const char *speed;
     int timeline;         /* plot --timeline */
+    int opening;          /* plot --opening */
 } options;
 
 static int usage_error(const char *fmt, const char *arg)
@@ -629,6 +633,62 @@ static int gnuplot_to(const char *script, size_t len, FILE *out)
     return 0;
 }
 
+/* plot --opening: every case's C_k by method at its A (the declared
+ * results of opening_force), over the curves of M1-M3 for the canopy's j and
+ * C_x. */
+static int plot_opening(const options *o, one_system *x, FILE *sf, int png, int *case_failed)
+{
+    const config_system *cs = x->cs;
+    size_t n = config_case_count(cs), k_a = (size_t)-1, k_ck[CHUTE_OPENING_METHOD_COUNT_];
+    for (int m = 0; m < CHUTE_OPENING_METHOD_COUNT_; m++)
+        k_ck[m] = (size_t)-1;
+    for (size_t i = 0; i < chain_declared_count(x->ch); i++) {
+        const chain_declared *d = chain_declared_at(x->ch, i);
+        if (!strcmp(d->name, "mass_ratio_a"))
+            k_a = i;
+        for (int m = 0; m < CHUTE_OPENING_METHOD_COUNT_; m++) {
+            char name[64];
+            snprintf(name, sizeof name, "ck_%s", chute_opening_method_ids[m]);
+            if (!strcmp(d->name, name))
+                k_ck[m] = i;
+        }
+    }
+    if (k_a == (size_t)-1) {
+        fputs("chuteperf: plot --opening: ", stderr);
+        text_fputs_clean(cs->path, stderr);
+        fputs(" computes no method beside haak under finite mass: give [inflation] (or "
+              "[reefed]) opening_force = all\n", stderr);
+        return CLI_BAD_INPUT;
+    }
+    report_opening_point *p = calloc(n ? n : 1, sizeof *p);
+    if (!p)
+        return CLI_IO_ERROR;
+    for (size_t i = 0; i < n; i++) {
+        report_case c;
+        config_case_at(cs, i, &c.release_altitude_m, &c.landing_altitude_m, &c.v0_ms);
+        c.status = chain_run(x->ch, c.release_altitude_m, c.landing_altitude_m, c.v0_ms, &c.st,
+                             c.error, sizeof c.error);
+        uint64_t have = 0;
+        const double *v = chain_declared_values(x->ch, &have);
+        p[i].a = c.status == CHUTE_OK && ((have >> k_a) & 1) ? v[k_a] : NAN;
+        for (int m = 0; m < CHUTE_OPENING_METHOD_COUNT_; m++)
+            p[i].ck[m] = c.status == CHUTE_OK && k_ck[m] != (size_t)-1 && ((have >> k_ck[m]) & 1)
+                             ? v[k_ck[m]]
+                             : NAN;
+        if (c.status != CHUTE_OK) {
+            char name[96], msg[1300];
+            report_case_name(name, sizeof name, o->units, &c);
+            snprintf(msg, sizeof msg, "chuteperf: %s: case %s: %s (left out of the chart)",
+                     cs->path, name, c.error);
+            print_error(msg);
+            *case_failed = 1;
+        }
+    }
+    report_gnuplot_opening(sf, png, cs, p, n);
+    free(p);
+    return CLI_OK;
+}
+
 static int cmd_plot(const options *o, const char *file)
 {
     if (!o->output) {
@@ -658,6 +718,8 @@ static int cmd_plot(const options *o, const char *file)
     int case_failed = 0;
     if (!sf) {
         rc = CLI_IO_ERROR;
+    } else if (o->opening) {
+        rc = plot_opening(o, &x, sf, png, &case_failed);
     } else if (o->timeline) {
         report_case c;
         rc = one_case(o, &x, &c);
@@ -895,14 +957,14 @@ int cli_main(int argc, char **argv)
 {
     /* Once, for the process: GSL's statuses are checked, never aborted on. */
     chute_numerics_init();
-    options o = {REPORT_TABLE, UNITS_IMPERIAL, NULL, NULL, NULL, NULL, NULL, 0};
+    options o = {REPORT_TABLE, UNITS_IMPERIAL, NULL, NULL, NULL, NULL, NULL, 0, 0};
     char **args = calloc((size_t)argc + 1, sizeof *args);
     int nargs = 0;
     if (!args)
         return CLI_IO_ERROR;
     int rc = CLI_BAD_INPUT;
     enum { OPT_FORMAT = 256, OPT_UNITS, OPT_ALTITUDES, OPT_SPEEDS, OPT_ALTITUDE, OPT_SPEED,
-           OPT_TIMELINE };
+           OPT_TIMELINE, OPT_OPENING };
     static const struct option longopts[] = {
         {"format", required_argument, NULL, OPT_FORMAT},
         {"units", required_argument, NULL, OPT_UNITS},
@@ -912,6 +974,7 @@ int cli_main(int argc, char **argv)
         {"altitude", required_argument, NULL, OPT_ALTITUDE},
         {"speed", required_argument, NULL, OPT_SPEED},
         {"timeline", no_argument, NULL, OPT_TIMELINE},
+        {"opening", no_argument, NULL, OPT_OPENING},
         {"help", no_argument, NULL, 'h'},
         {"version", no_argument, NULL, 'V'},
         {NULL, 0, NULL, 0}};
@@ -975,6 +1038,9 @@ int cli_main(int argc, char **argv)
             break;
         case OPT_TIMELINE:
             o.timeline = 1;
+            break;
+        case OPT_OPENING:
+            o.opening = 1;
             break;
         case ':': {
             char name[64];

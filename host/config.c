@@ -573,6 +573,7 @@ static int parse_choices(const chute_param *p, const char *value, unsigned *bits
         *bits = n == 32 ? 0xFFFFFFFFu : (1u << n) - 1u;
         return 0;
     }
+
     unsigned set = 0;
     const char *s = value, *it;
     size_t len;
@@ -588,6 +589,10 @@ static int parse_choices(const chute_param *p, const char *value, unsigned *bits
         }
         if (len == 0) {
             snprintf(msg, msglen, "an empty item in '%s'", value);
+            return -1;
+        }
+        if (len == 3 && memcmp(it, "all", 3) == 0) {
+            snprintf(msg, msglen, "'all' stands alone: it means every one of them");
             return -1;
         }
         if (k < 0) {

@@ -475,44 +475,6 @@ static const char *code_problem(const objmap *m, uintptr_t fn)
     return "points outside the plugin's mapped segments";
 }
 
-/* libchuteperf's own segments (NULL if they cannot be found): a plugin may
- * take its choices from the library (chute_opening_method_ids). */
-static const objmap *library_segments(void)
-{
-    static objmap lib;
-    static int state; /* 0: not looked up, 1: found, -1: not found */
-    if (!state) {
-        Dl_info info;
-        struct link_map *lm = NULL;
-        state = dladdr1((const void *)(uintptr_t)chute_record_event, &info, (void **)&lm,
-                        RTLD_DL_LINKMAP) != 0 && lm && object_map(lm, &lib) == 0
-                    ? 1
-                    : -1;
-    }
-    return state > 0 ? &lib : NULL;
-}
-
-/* region_problem, where the plugin's segments or libchuteperf's may hold
- * the bytes. */
-static const char *shared_region_problem(const objmap *m, const void *ptr, size_t len,
-                                         size_t align)
-{
-    const char *bad = region_problem(m, ptr, len, align);
-    const objmap *lib = library_segments();
-    if (bad && m && lib && !region_problem(lib, ptr, len, align))
-        return NULL;
-    return bad;
-}
-
-static const char *shared_string_problem(const objmap *m, const char *s)
-{
-    const char *bad = string_problem(m, s);
-    const objmap *lib = library_segments();
-    if (bad && s && m && lib && !string_problem(lib, s))
-        return NULL;
-    return bad;
-}
-
 /* ---- The checks ---------------------------------------------------------- */
 
 /* The frozen size of chute_plugin in each minor of this major: a plugin of
@@ -632,7 +594,7 @@ static int check_param(const chute_plugin *p, const chute_param *q, const objmap
         for (;; n++) {
             const char *const *slot = (const char *const *)((uintptr_t)q->choices +
                                                            (uintptr_t)n * sizeof *slot);
-            if ((bad = shared_region_problem(m, slot, sizeof *slot, alignof(const char *)))) {
+            if ((bad = region_problem(m, slot, sizeof *slot, alignof(const char *)))) {
                 if (n == 0)
                     BAD("its choices array (%p) %s", (const void *)q->choices, bad);
                 BAD("its choices array runs outside the plugin's mapped segments after %d "
@@ -643,7 +605,7 @@ static int check_param(const chute_plugin *p, const chute_param *q, const objmap
                 break;
             if (n == MAX_CHOICES)
                 BAD("more than %d choices (is the list's NULL missing?)", MAX_CHOICES);
-            if ((bad = shared_string_problem(m, c)))
+            if ((bad = string_problem(m, c)))
                 BAD("choice %d (%p) %s", n + 1, (const void *)c, bad);
             if (!loader_valid_id(c))
                 BAD("choice '%s' is not [a-z0-9_]+", show(shown, sizeof shown, c));
@@ -1326,7 +1288,8 @@ static int check_canopy_entry(const void *entry, const objmap *m, const char *wh
     if (c->fill_law == CHUTE_FILL_HAAK && c->filling != &chute_filling_eqn3 &&
         c->filling != &chute_filling_eqn18) {
         snprintf(err, errlen, "%s: CHUTE_FILL_HAAK takes one of libchuteperf's models "
-                              "(&chute_filling_eqn3, &chute_filling_eqn18), not a copy", what);
+                              "(&chute_filling_eqn3, &chute_filling_eqn18), %s", what,
+                 c->filling ? "not a copy" : "and its filling is NULL");
         return -1;
     }
     if (c->fill_law != CHUTE_FILL_HAAK && c->filling) {
@@ -1336,7 +1299,7 @@ static int check_canopy_entry(const void *entry, const objmap *m, const char *wh
     if (check_constant(&c->growth_exponent, "growth_exponent", 0, 1, 12, m, what, err,
                        errlen) != 0 ||
         check_constant(&c->cx, "cx", 1, 0, 5, m, what, err, errlen) != 0 ||
-        check_constant(&c->fill_constant, "fill_constant", 0, 1, 60, m, what, err, errlen) != 0 ||
+        check_constant(&c->fill_constant, "fill_constant", 0, 1, 30, m, what, err, errlen) != 0 ||
         check_constant(&c->cd0, "cd0", 0, 1, 3, m, what, err, errlen) != 0 ||
         check_constant(&c->added_mass_coefficient, "added_mass_coefficient", 0, 0, 10, m, what,
                        err, errlen) != 0 ||
@@ -1768,8 +1731,8 @@ int loader_find_canopy(loader *ld, const char *id, const canopy_module **out, ch
                        size_t errlen)
 {
     if (!loader_valid_id(id)) {
-        snprintf(err, errlen, "'%s' is not a canopy type: a type is [a-z0-9_]+, never a path",
-                 id);
+        snprintf(err, errlen, "'%s' is not a canopy type: a type is 1 to 64 characters of "
+                              "[a-z0-9_], never a path", id);
         return -1;
     }
     const canopy_module *b = canopy_find(id);

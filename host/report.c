@@ -1,6 +1,7 @@
 #include "report.h"
 
 #include "canopy.h"
+#include "chuteperf/physics.h"
 
 #include "text.h"
 
@@ -989,6 +990,78 @@ void report_gnuplot_forces(FILE *out, int png, units_system us, const config_sys
                 strength / cs->design_factor);
         snprintf(text, sizeof text, "Z P' / design factor %g", cs->design_factor);
         report_gnuplot_string(out, text);
+    }
+    fputs("\n", out);
+}
+
+void report_gnuplot_opening(FILE *out, int png, const config_system *cs,
+                            const report_opening_point *p, size_t n)
+{
+    static const char *const titles[CHUTE_OPENING_METHOD_COUNT_] = {
+        "haak (Eqn 4: x K)", "infinite_mass (M1: C_x)", "pflanz (M2: C_x X_1)",
+        "ludtke (M3)", "momentum_impulse (M4)"};
+    const double j = cs->canopy.growth_exponent.value, cx = cs->canopy.cx.value;
+    double lo = INFINITY, hi = 0.0;
+    for (size_t i = 0; i < n; i++)
+        if (p[i].a > 0.0) {
+            lo = p[i].a < lo ? p[i].a : lo;
+            hi = p[i].a > hi ? p[i].a : hi;
+        }
+    if (!(hi > 0.0))
+        lo = 0.01, hi = 100.0;
+    lo = fmax(lo / 10.0, 1e-3);
+    hi = fmin(fmax(hi * 10.0, 100.0), 1e3); /* on to where the methods meet C_x */
+    gp_terminal(out, png);
+    char text[200];
+    snprintf(text, sizeof text, ": opening-shock factor by method (canopy type %s, j = %g, "
+                                "C_x = %g)", cs->canopy.id, j, cx);
+    gp_title(out, cs->name, text);
+    gp_set(out, "xlabel", "Pflanz's ballistic parameter A = 2 m / (rho (C_D S)_0 V_s t_f)");
+    gp_set(out, "ylabel", "C_k = F_o / (q_s (C_D S)_0)");
+    double top = isnan(cx) ? 0.0 : cx;
+    for (size_t i = 0; i < n; i++)
+        for (int m = 0; m < CHUTE_OPENING_METHOD_COUNT_; m++)
+            top = p[i].ck[m] > top ? p[i].ck[m] : top;
+    fprintf(out, "set logscale x\nset xrange [%.8g:%.8g]\nset yrange [0:%.8g]\n", lo, hi,
+            top > 0.0 ? 2.0 * top : 1.0); /* the key above the data */
+    fputs("set key left top box opaque\n", out);
+    /* The curves of the closed forms for the type's constants (where given). */
+    enum { CURVE = 200 };
+    fputs("$curves << EOD\n", out);
+    for (int k = 0; k <= CURVE; k++) {
+        double a = lo * pow(hi / lo, (double)k / CURVE);
+        fprintf(out, "%.8g %.8g %.8g %.8g\n", a, cx, cx * chute_pflanz_x(j, a),
+                chute_ludtke_ck(j, a, cx));
+    }
+    fputs("EOD\n$cases << EOD\n", out);
+    for (size_t i = 0; i < n; i++) {
+        fprintf(out, "%.8g", p[i].a);
+        for (int m = 0; m < CHUTE_OPENING_METHOD_COUNT_; m++)
+            fprintf(out, " %.8g", p[i].ck[m]);
+        fputc('\n', out);
+    }
+    fputs("EOD\nplot ", out);
+    int first = 1;
+    for (int m = 1; m <= 3 && !isnan(cx); m++) {
+        if (m > 1 && isnan(j))
+            break;
+        fprintf(out, "%s$curves using 1:%d with lines lw 2 lc %d title ", first ? "" : ", ",
+                m + 1, m + 1);
+        snprintf(text, sizeof text, "%s", titles[m]);
+        report_gnuplot_string(out, text);
+        first = 0;
+    }
+    for (int m = 0; m < CHUTE_OPENING_METHOD_COUNT_; m++) {
+        int any = 0;
+        for (size_t i = 0; i < n; i++)
+            any |= !isnan(p[i].ck[m]);
+        if (!any)
+            continue;
+        fprintf(out, "%s$cases using 1:%d with points pt %d ps 1.5 lc %d title ", first ? "" : ", ",
+                m + 2, m + 4, m + 1);
+        snprintf(text, sizeof text, "%s, the file's cases", titles[m]);
+        report_gnuplot_string(out, text);
+        first = 0;
     }
     fputs("\n", out);
 }

@@ -10,6 +10,7 @@
 
 #include "chain.h"
 #include "chuteperf/plugin.h"
+#include "chuteperf/stage.h"
 #include "config.h"
 #include "margin.h"
 #include "units.h"
@@ -78,6 +79,18 @@ typedef struct report_point {
  * gnuplot string, so nothing in it is substituted or executed. */
 void report_gnuplot_forces(FILE *out, int png, units_system us, const config_system *cs,
                            const report_point *points, size_t n_alt, size_t n_speed);
+/* One case of the opening chart: its A and each method's C_k (NaN where
+ * not computed). */
+typedef struct report_opening_point {
+    double a;
+    double ck[CHUTE_OPENING_METHOD_COUNT_];
+} report_opening_point;
+
+/* C_k against A (log scale): the cases' points by method, and the curves of
+ * infinite_mass, pflanz and ludtke for the canopy's j and C_x. */
+void report_gnuplot_opening(FILE *out, int png, const config_system *cs,
+                            const report_opening_point *p, size_t n);
+
 void report_gnuplot_timeline(FILE *out, int png, units_system us, const config_system *cs,
                              const report_case *c);
 /* s as a gnuplot string expression that gnuplot takes literally. */

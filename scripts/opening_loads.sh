@@ -52,6 +52,22 @@ the fill distance, Fr the Froude number V_s^2 / (g sqrt((C_D S)_0)).
 HEAD
 } >"$out"
 
+# The chart: the T-10's cases over the methods' curves, drawn by chuteperf
+# plot --opening (when gnuplot is installed), beside the file.
+if command -v gnuplot >/dev/null 2>&1; then
+    awk '{ print } /^\[inflation\]/ { print "opening_force = all" }' "$root/conf/systems/t10.ini" \
+        >"$work/t10.ini"
+    "$exe" plot "$work/t10.ini" --opening -o "$(dirname "$out")/opening-ck.svg"
+fi
+cat >>"$out" <<'CHART'
+![C_k against A for the T-10's cases](opening-ck.svg)
+
+*C_k against Pflanz's A: the curves of `infinite_mass`, `pflanz` and `ludtke` for the
+extended skirt's j = 2 and C_x = 1.4, and the T-10's twelve cases by every method
+(`sh scripts/opening_loads.sh` draws it with `chuteperf plot --opening`).*
+
+CHART
+
 for f in $(ls "$root"/conf/systems/*.ini "$root"/conf/examples/*.ini); do
     rel=${f#"$root"/}
     chain=$(sed -n 's/^chain *= *//p' "$f" | head -n 1)

@@ -149,7 +149,7 @@ sed 's/^type = triconical/type = triconicl/' "$tri" >"$work/tri_typo.ini"
     ok "a misspelt module type: exit 2, file:line, did you mean" || bad "type typo"
 sed 's|^type = triconical|type = ../triconical|' "$tri" >"$work/tri_path.ini"
 "$exe" check "$work/tri_path.ini" >"$work/out" 2>"$work/err"
-[ $? -eq 2 ] && grep -q "tri_path.ini:18: \[canopy\] 'type': '../triconical' is not a canopy type: a type is \[a-z0-9_\]+, never a path" "$work/err" &&
+[ $? -eq 2 ] && grep -q "tri_path.ini:18: \[canopy\] 'type': '../triconical' is not a canopy type: a type is 1 to 64 characters of \[a-z0-9_\], never a path" "$work/err" &&
     ok "a path as the type: refused" || bad "type path"
 
 # Test modules, one defect each: refused by describe (exit 2) and by `list`
@@ -165,7 +165,7 @@ refused() { # name expected-reason
     fi
 }
 refused copy_model "CHUTE_FILL_HAAK takes one of libchuteperf's models (&chute_filling_eqn3, &chute_filling_eqn18), not a copy"
-refused haak_null "CHUTE_FILL_HAAK takes one of libchuteperf's models"
+refused haak_null "CHUTE_FILL_HAAK takes one of libchuteperf's models (&chute_filling_eqn3, &chute_filling_eqn18), and its filling is NULL"
 refused law_unknown "its filling law 7 is not one of chute_fill_law"
 refused bad_cx "its constant 'cx' is 0.5, outside [1, 5]"
 refused old_constants "its constants' header says ABI 1.1"

@@ -32,7 +32,7 @@ row=$(sed -n 2p "$work/out")
 # fill distance any canopy has.
 sed 's/^weight = 250 lb/weight = 1 lb/; s/^nominal_diameter = 35 ft/nominal_diameter = 59.7 ft/' "$base" >"$work/slow_fill.ini"
 "$exe" run "$work/slow_fill.ini" --altitudes "6500 ft" --speeds "60 kt" --format csv >"$work/out" 2>"$work/err"
-[ $? -eq 1 ] && grep -q "case 6500 ft, 60 kt: inflation: the canopy would fill over n = V_s t_f / D_o = 3.139e+05 diameters (t_f = 5.198e+05 s at V_s = 10.99 m/s), beyond 50" "$work/err" &&
+[ $? -eq 1 ] && grep -q "case 6500 ft, 60 kt: inflation: the canopy would fill over n = V_s t_f / D_o = 3.139e+05 diameters (t_f = 5.198e+05 s at V_s = 10.99 m/s), beyond 200" "$work/err" &&
     ok "a filling of 5e5 s: refused by its fill distance" || bad "slow filling: $(cat "$work/err")"
 
 # Eqn 1 without drag: every canopy-first T-7A case computes at the lengths

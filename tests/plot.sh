@@ -134,5 +134,27 @@ for units in imperial si; do
     fi
 done
 
+# plot --opening: each case's A and C_k by method are the run's (its
+# declared results), over 201 points of the closed forms' curves; a file
+# that computes only haak is refused.
+awk '{ print } /^\[inflation\]/ { print "opening_force = all" }' "$root/conf/systems/t10.ini" >"$work/t10m.ini"
+PATH="$work/fakebin:$PATH" "$exe" plot "$work/t10m.ini" --opening -o "$work/ck.svg" 2>"$work/err" &&
+    "$exe" run "$work/t10m.ini" --format csv >"$work/ck.csv" 2>>"$work/err"
+awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) h[$i] = i; next }
+    { printf "%.6g %.6g %.6g %.6g %.6g %.6g\n", $h["mass_ratio_a"], $h["ck_haak"], $h["ck_infinite_mass"],
+             $h["ck_pflanz"], $h["ck_ludtke"], $h["ck_momentum_impulse"] }' "$work/ck.csv" >"$work/want"
+sed -n '/^\$cases << EOD$/,/^EOD$/p' "$work/script.gp" | sed '1d;$d' |
+    awk '{ printf "%.6g %.6g %.6g %.6g %.6g %.6g\n", $1, $2, $3, $4, $5, $6 }' >"$work/got"
+curve=$(sed -n '/^\$curves << EOD$/,/^EOD$/p' "$work/script.gp" | sed '1d;$d' | wc -l)
+if [ "$(wc -l <"$work/want")" -eq 12 ] && cmp -s "$work/want" "$work/got" && [ "$curve" -eq 201 ] &&
+    grep -q "^set logscale x" "$work/script.gp"; then
+    ok "plot --opening: the 12 cases' A and C_k by method, over 201 points of the curves"
+else
+    bad "plot --opening: want $(head -2 "$work/want" | tr '\n' ';') got $(head -2 "$work/got" | tr '\n' ';'), $curve curve points"
+fi
+PATH="$work/fakebin:$PATH" "$exe" plot "$root/conf/systems/t10.ini" --opening -o "$work/ck2.svg" >"$work/out" 2>"$work/err"
+[ $? -eq 2 ] && [ ! -e "$work/ck2.svg" ] && grep -q "computes no method beside haak under finite mass: give \[inflation\] (or \[reefed\]) opening_force = all" "$work/err" &&
+    ok "plot --opening of a file computing haak alone: exit 2, nothing written" || bad "plot --opening haak only"
+
 echo "plot: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]

@@ -66,11 +66,25 @@ awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) h[$i] = i }
     grep -q 'F_r1 lbf  *t_pk,r1 s  *t_f,r1 s  *F_r2 lbf  *t_pk,r2 s  *t_f,r2 s F_disreef lbf' "$work/table" &&
     ok "the table shows every stage's peak" || bad "three-stage table"
 "$exe" timeline "$three" --altitude '10000 ft' --speed '150 kt' >"$work/tl" 2>"$work/err" &&
-    [ "$(grep -c 'peak force of a reefed stage' "$work/tl")" -eq 2 ] &&
-    [ "$(grep -c "disreef: the stage's cutters fire" "$work/tl")" -eq 2 ] &&
-    [ "$(grep -c 'reefed stage filled to its drag area' "$work/tl")" -eq 2 ] &&
-    grep -q 'peak force after disreef' "$work/tl" && grep -q 'full open: the drag area reaches' "$work/tl" &&
-    ok "the timeline lists each stage's fill, peak and cutters" || bad "timeline"
+    grep -q 'peak force of reefed stage 1$\|peak force of reefed stage 1 ' "$work/tl" &&
+    grep -q 'peak force of reefed stage 2 ' "$work/tl" &&
+    grep -q "disreef: reefed stage 1's cutters fire" "$work/tl" &&
+    grep -q "disreef: reefed stage 2's cutters fire" "$work/tl" &&
+    [ "$(grep -c 'reefed stage [12] filled to its drag area' "$work/tl")" -eq 2 ] &&
+    grep -q 'peak force after disreef' "$work/tl" &&
+    grep -q 'canopy fully open: the drag area reaches' "$work/tl" &&
+    ok "the timeline lists each stage's fill, peak and cutters, by stage" || bad "timeline"
+# With gravity the opening loses height, which the closed-form descent does
+# not count: a warning names the case and the height.
+"$exe" run "$three" --format csv >/dev/null 2>"$work/err" &&
+    grep -q "warning: $three: case 10000 ft, 150 kt: staged_reefing: the opening lost [0-9]* m ([0-9]* ft) of the 3048 m (10000 ft) to the ground" "$work/err" &&
+    ok "the height lost in the opening: a warning" || bad "height warning"
+# Over-inflation of the last stage after (C_D S)_0 is reached: its peak may
+# come after full open, and the events stay in order.
+sed 's/^growth_exponents = 1, 1, 1/growth_exponents = 1, 1, 1\nfill_constants = 7, 7, 0.2/; s/^overinflation = 1.1, 1.1, 1.1/overinflation = 1.1, 1.1, 1.01/' "$three" >"$work/late_peak.ini"
+"$exe" timeline "$work/late_peak.ini" >"$work/tlp" 2>"$work/err" &&
+    awk '/peak force after disreef/ { p = $1 } /canopy fully open/ { o = $1 } END { exit !(p > o) }' "$work/tlp" &&
+    ok "a disreef peak in the over-inflation after full open: computed, events in order" || bad "late peak"
 
 # A skipped stage (its ratio the one before's): no fill of its own, and a
 # higher peak after it (full open starts at a higher speed from a smaller area).
@@ -84,10 +98,12 @@ sed 's/^drag_area_ratios = 0.06, 0.20/drag_area_ratios = 0.06, 0.06/' "$three" >
 # short (no "filled" event for it) and the next stage starts sooner.
 sed 's/^cutter_times = 10 s, 16 s/cutter_times = 0.5 s, 16 s/' "$three" >"$work/early.ini"
 "$exe" timeline "$work/early.ini" --altitude '10000 ft' --speed '150 kt' >"$work/tle" 2>"$work/err" &&
-    [ "$(grep -c 'reefed stage filled to its drag area' "$work/tle")" -eq 1 ] &&
+    [ "$(grep -c 'reefed stage [12] filled to its drag area' "$work/tle")" -eq 1 ] &&
+    ! grep -q 'reefed stage 1 filled' "$work/tle" &&
     "$exe" run "$work/early.ini" --format csv >"$work/early.csv" 2>>"$work/err" &&
     awk -v a="$(col "$work/early.csv" f_reefed_2_lbf)" -v b="$(col "$work/3.csv" f_reefed_2_lbf)" 'BEGIN { exit !(a > b) }' &&
-    ok "a cutter firing early: stage 1 never fills, stage 2 peaks higher" || bad "early cutter"
+    [ -z "$(col "$work/early.csv" t_fill_reefed_1_s)" ] && [ -n "$(col "$work/early.csv" f_reefed_1_lbf)" ] &&
+    ok "a cutter firing early: stage 1 never fills (no fill time), stage 2 peaks higher" || bad "early cutter"
 
 # Bad input: file:line, exit 2
 check_bad() { # name sed-expression expected
@@ -103,7 +119,13 @@ check_bad negative_cutter 's/^cutter_times = 10 s, 16 s/cutter_times = -1 s, 16 
 check_bad cutter_order 's/^cutter_times = 10 s, 16 s/cutter_times = 16 s, 10 s/' \
     "46: [staged_reefing] 'cutter_times': stage 'staged_reefing' refused the system: stage 2's cutters fire at 10 s, before stage 1's at 16 s"
 check_bad cutter_count 's/^cutter_times = 10 s, 16 s/cutter_times = 10 s/' \
-    "46: [staged_reefing] 'cutter_times': stage 'staged_reefing' refused the system: 2 drag-area ratios and 1 cutter times"
+    "46: [staged_reefing] 'cutter_times': stage 'staged_reefing' refused the system: 2 drag-area ratios and 1 cutter time: one of each per reefed stage"
+check_bad cutter_with_previous 's/^cutter_times = 10 s, 16 s/cutter_times = 10 s, 10 s/' \
+    "46: [staged_reefing] 'cutter_times': stage 'staged_reefing' refused the system: stage 2's cutters fire at 10 s, as the stage begins: it would not fill at all (to skip it, give it stage 1's ratio)"
+check_bad cutter_at_stretch 's/^cutter_times = 10 s, 16 s/cutter_times = 0 s, 16 s/' \
+    "46: [staged_reefing] 'cutter_times': stage 'staged_reefing' refused the system: stage 1's cutters fire at 0 s, as the stage begins"
+check_bad overinflated 's/^drag_area_ratios = 0.06, 0.20/drag_area_ratios = 0.06, 0.5/; s/^overinflation = 1.1, 1.1, 1.1/overinflation = 1.1, 2.5, 1.1/' \
+    "48: [staged_reefing] 'overinflation': stage 'staged_reefing' refused the system: reefed stage 2 over-inflates to 2.5 x 0.5 = 1.25 of (C_D S)_0"
 check_bad ratio_full 's/^drag_area_ratios = 0.06, 0.20/drag_area_ratios = 0.06, 1.0/' \
     "45: [staged_reefing] 'drag_area_ratios': '1.0' is above the maximum 0.999999"
 check_bad stage_values 's/^growth_exponents = 1, 1, 1/growth_exponents = 1, 1/' \

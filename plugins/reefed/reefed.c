@@ -36,6 +36,9 @@ typedef struct reefed_config {
     int design;       /* design_load */
 } reefed_config;
 
+static const char *const methods[] = {CHUTE_OPENING_METHOD_NAMES, NULL};
+static const char *const design[] = {CHUTE_OPENING_METHOD_NAMES, "max", NULL};
+
 static const chute_param params[] = {
     {"reefing_line_length", "reefing line length L_r; the reefed inlet diameter is L_r / pi",
      CHUTE_PARAM_REAL, CHUTE_DIM_LENGTH, CHUTE_PARAM_REQUIRED, 0.01, 1000, 0, NULL,
@@ -59,11 +62,11 @@ static const chute_param params[] = {
                       "infinite_mass, M1; pflanz, M2; ludtke, M3; momentum_impulse, M4), over "
                       "the whole filling from line stretch",
      CHUTE_PARAM_CHOICES, CHUTE_DIM_NONE, CHUTE_PARAM_DEFAULT, 0, 0, 1u << CHUTE_OPENING_HAAK,
-     chute_opening_method_ids, offsetof(reefed_config, methods)},
+     methods, offsetof(reefed_config, methods)},
     {"design_load", "the method whose F_o is the table's F_o and the margins' load (one of "
                     "opening_force's), or max: the largest of them",
      CHUTE_PARAM_ENUM, CHUTE_DIM_NONE, CHUTE_PARAM_DEFAULT, 0, CHUTE_OPENING_METHOD_COUNT_,
-     CHUTE_OPENING_HAAK, chute_design_load_ids, offsetof(reefed_config, design)},
+     CHUTE_OPENING_HAAK, design, offsetof(reefed_config, design)},
     CHUTE_PARAM_END};
 
 typedef struct reefed {

@@ -134,15 +134,28 @@ static int sr_create(const chute_host *host, const chute_system *sys, const void
     if (c->cutters.n != reefed) {
         host->refuse_key(host->ctx, reefed > c->cutters.n ? "cutter_times" : "drag_area_ratios");
         return chute_refuse(err, errlen, CHUTE_ERR_INPUT,
-                            "%d drag-area ratios and %d cutter times: one of each per reefed "
-                            "stage", reefed, c->cutters.n);
+                            "%d drag-area ratio%s and %d cutter time%s: one of each per reefed "
+                            "stage", reefed, reefed == 1 ? "" : "s", c->cutters.n,
+                            c->cutters.n == 1 ? "" : "s");
     }
     if (reefed + 1 > MAX_STAGES) {
         host->refuse_key(host->ctx, "drag_area_ratios");
         return chute_refuse(err, errlen, CHUTE_ERR_INPUT, "%d reefed stages: at most %d",
                             reefed, MAX_STAGES - 1);
     }
-    for (int i = 1; i < reefed; i++) {
+    for (int i = 0; i < reefed; i++) {
+        /* a stage whose cutters fire as it begins never opens */
+        double begins = i ? c->cutters.v[i - 1] : 0.0;
+        int skipped = i && c->ratios.v[i] == c->ratios.v[i - 1];
+        if (!skipped && !(c->cutters.v[i] > begins) && !(i && c->cutters.v[i] < begins)) {
+            host->refuse_key(host->ctx, "cutter_times");
+            return chute_refuse(err, errlen, CHUTE_ERR_INPUT,
+                                "stage %d's cutters fire at %g s, as the stage begins: it would "
+                                "not fill at all (to skip it, give it stage %d's ratio)",
+                                i + 1, c->cutters.v[i], i);
+        }
+        if (i == 0)
+            continue;
         if (c->ratios.v[i] < c->ratios.v[i - 1]) {
             host->refuse_key(host->ctx, "drag_area_ratios");
             return chute_refuse(err, errlen, CHUTE_ERR_INPUT,
@@ -170,8 +183,9 @@ static int sr_create(const chute_host *host, const chute_system *sys, const void
     double v[6][MAX_STAGES];
     char n_what[200], e_what[200];
     snprintf(n_what, sizeof n_what, "canopy type '%s' gives no fill constant (%s): give "
-                                    "fill_constants, or [canopy] fill_constant",
-             k ? k->id : "?", k ? k->fill_constant.source : "no host of ABI 1.2");
+                                    "fill_constants%s",
+             k ? k->id : "?", k ? k->fill_constant.source : "no host of ABI 1.2",
+             k && k->fill_law == CHUTE_FILL_CONSTANT_N ? ", or [canopy] fill_constant" : "");
     snprintf(e_what, sizeof e_what, "canopy type '%s' gives no growth exponent j (%s): give "
                                     "growth_exponents, or [canopy] growth_exponent",
              k ? k->id : "?", k ? k->growth_exponent.source : "no host of ABI 1.2");
@@ -189,6 +203,15 @@ static int sr_create(const chute_host *host, const chute_system *sys, const void
         free(s);
         return rc;
     }
+    for (int i = 0; i < reefed; i++)
+        if (!(v[3][i] * c->ratios.v[i] < 1.0)) {
+            host->refuse_key(host->ctx, "overinflation");
+            free(s);
+            return chute_refuse(err, errlen, CHUTE_ERR_INPUT,
+                                "reefed stage %d over-inflates to %g x %g = %g of (C_D S)_0: a "
+                                "reefed canopy stays below its full-open drag area", i + 1,
+                                v[3][i], c->ratios.v[i], v[3][i] * c->ratios.v[i]);
+        }
     for (int i = 0; i < s->n_stages; i++) {
         stage_params *p = &s->st[i];
         p->lambda = i < reefed ? c->ratios.v[i] : 1.0;
@@ -222,7 +245,8 @@ static int sr_create(const chute_host *host, const chute_system *sys, const void
         const char *what = last ? "the full-open stage after disreef" : "reefed stage";
         snprintf(help[0], 120, "peak force of %s%.0d", what, last ? 0 : i + 1);
         snprintf(help[1], 120, "time of that peak, from line stretch");
-        snprintf(help[2], 120, "fill time of %s%.0d (empty: skipped)", what, last ? 0 : i + 1);
+        snprintf(help[2], 120, "fill time of %s%.0d (empty: skipped, or cut before it filled)",
+                 what, last ? 0 : i + 1);
         const chute_dimension dims[3] = {CHUTE_DIM_FORCE, CHUTE_DIM_TIME, CHUTE_DIM_TIME};
         int *handles[3] = {&s->h_f[i], &s->h_t[i], &s->h_fill[i]};
         for (int r = 0; r < 3; r++) {
@@ -344,6 +368,23 @@ typedef struct stage_event {
     const char *what;
 } stage_event;
 
+/* Event names are literals of the plugin's: one per stage. */
+static const char *const filled_names[MAX_STAGES - 1] = {
+    "reefed stage 1 filled to its drag area", "reefed stage 2 filled to its drag area",
+    "reefed stage 3 filled to its drag area", "reefed stage 4 filled to its drag area",
+    "reefed stage 5 filled to its drag area", "reefed stage 6 filled to its drag area",
+    "reefed stage 7 filled to its drag area"};
+static const char *const peak_names[MAX_STAGES - 1] = {
+    "peak force of reefed stage 1", "peak force of reefed stage 2",
+    "peak force of reefed stage 3", "peak force of reefed stage 4",
+    "peak force of reefed stage 5", "peak force of reefed stage 6",
+    "peak force of reefed stage 7"};
+static const char *const cutter_names[MAX_STAGES - 1] = {
+    "disreef: reefed stage 1's cutters fire", "disreef: reefed stage 2's cutters fire",
+    "disreef: reefed stage 3's cutters fire", "disreef: reefed stage 4's cutters fire",
+    "disreef: reefed stage 5's cutters fire", "disreef: reefed stage 6's cutters fire",
+    "disreef: reefed stage 7's cutters fire"};
+
 static int sr_run(void *self, chute_state *st, char *err, size_t errlen)
 {
     const sr *s = self;
@@ -356,12 +397,22 @@ static int sr_run(void *self, chute_state *st, char *err, size_t errlen)
     double t = 0.0, lambda = 0.0, t_open = NAN, f_max = 0.0;
     chute_record_event(st, "lines stretched: the first stage begins to fill", st->t_s, v, v,
                        NAN);
+    stage_event ev[3];
     for (int i = 0; i < s->n_stages; i++) {
         const stage_params *p = &s->st[i];
         int last = i == s->n_stages - 1;
         peak best = {0.0, t};
-        double t_fill = 0.0, t_filled = NAN;
-        if (p->lambda > lambda) {
+        double t_filled = NAN, t_begin = t;
+        int rose = p->lambda > lambda;
+        if (!rose && (i == 0 || p->lambda > s->st[i - 1].lambda)) {
+            /* not a skipped stage: the one before over-inflated past it */
+            char msg[200];
+            snprintf(msg, sizeof msg, "stage %d starts at %.4g of (C_D S)_0, above its own %.4g "
+                                      "(the over-inflation of the stage before): no fill of its "
+                                      "own", i + 1, lambda, p->lambda);
+            s->host->case_warning(s->host->ctx, msg);
+        }
+        if (rose) {
             piece_law law = {lambda, p->lambda, 0, p->e, p->o, 0, p->t_k};
             v = x.v;
             law.t_f = p->n * (f->d_o_m / FT) * sqrt(p->lambda - lambda) / pow(v / FT, p->k);
@@ -371,7 +422,6 @@ static int sr_run(void *self, chute_state *st, char *err, size_t errlen)
             if (!(law.t_f > 0.0) || isinf(law.t_f) || !(law.t_grow >= law.t_f))
                 return chute_refuse(err, errlen, CHUTE_ERR_PHYSICS,
                                     "stage %d has no fill time at %g m/s", i + 1, v);
-            t_fill = law.t_f;
             double u_end = last ? law.t_grow + law.t_k : p->cutter - t;
             if (!last && u_end < 0.0)
                 u_end = 0.0;
@@ -393,21 +443,23 @@ static int sr_run(void *self, chute_state *st, char *err, size_t errlen)
             /* The stage filled when its drag area first reached lambda_i:
              * t_f,i into it (full open: (C_D S)_0), unless its cutters fired
              * first. */
-            if (last)
-                t_open = t + law.t_f;
             if (law.t_f <= u_end)
                 t_filled = t + law.t_f;
+            if (last)
+                t_open = t + law.t_f;
             lambda = ratio_at(&law, u_end);
             t += u_end;
         }
         /* The stage's events in time order: filled, its peak, its cutters
-         * (a skipped stage has none: no fill, its cutters fire with the
-         * ones before, and the next starts at once). */
-        stage_event ev[3] = {{t_filled, NAN, last ? "full open: the drag area reaches (C_D S)_0"
-                                        : "reefed stage filled to its drag area"},
-                   {best.f > 0.0 ? best.t : NAN, best.f,
-                    last ? "peak force after disreef" : "peak force of a reefed stage"},
-                   {!last && t_fill > 0.0 ? t : NAN, NAN, "disreef: the stage's cutters fire"}};
+         * (a stage without a rise has none: no fill, its cutters fire with
+         * the ones before, and the next starts at once).  Full open is the
+         * host's "canopy fully open" event, below. */
+        ev[0] = (stage_event){last ? NAN : t_filled, NAN, last ? "" : filled_names[i]};
+        ev[1] = (stage_event){rose && best.f > 0.0 ? best.t : NAN, best.f,
+                              last ? (s->n_stages > 1 ? "peak force after disreef"
+                                                      : "peak force of the opening")
+                                   : peak_names[i]};
+        ev[2] = (stage_event){!last && rose ? t : NAN, NAN, last ? "" : cutter_names[i]};
         for (int a = 0; a < 3; a++)
             for (int b = a + 1; b < 3; b++)
                 if (!isnan(ev[b].t) && (isnan(ev[a].t) || ev[b].t < ev[a].t)) {
@@ -415,20 +467,51 @@ static int sr_run(void *self, chute_state *st, char *err, size_t errlen)
                     ev[a] = ev[b];
                     ev[b] = tmp;
                 }
-        for (int a = 0; a < 3 && !isnan(ev[a].t); a++)
-            chute_record_event(st, ev[a].what, st->t_s + ev[a].t, NAN, NAN, ev[a].force);
+        if (!last)
+            for (int a = 0; a < 3 && !isnan(ev[a].t); a++)
+                chute_record_event(st, ev[a].what, st->t_s + ev[a].t, NAN, NAN, ev[a].force);
         if (best.f > f_max)
             f_max = best.f;
-        if (s->h_f[i] >= 0 && t_fill > 0.0) { /* a skipped stage has none */
+        if (s->h_f[i] >= 0 && rose) { /* a stage without a rise has none */
             s->host->set_result(s->host->ctx, s->h_f[i], best.f);
             s->host->set_result(s->host->ctx, s->h_t[i], best.t);
-            s->host->set_result(s->host->ctx, s->h_fill[i], t_fill);
+            /* the fill time, where the stage filled before its cutters fired */
+            if (!isnan(t_filled))
+                s->host->set_result(s->host->ctx, s->h_fill[i], t_filled - t_begin);
         }
     }
     if (!(f_max > 0.0) || !(t_open > 0.0))
         return chute_refuse(err, errlen, CHUTE_ERR_PHYSICS, "the canopy did not open");
+    /* Open: the results, the phase and the full-open event, with the
+     * disreef peak's event in its place in time (it may come after full
+     * open, in the over-inflation). */
     double q = 0.5 * rho * st->v_load_ms * st->v_load_ms;
-    chute_canopy_opened(st, t_open, f_max / (q * f->cds_max_m2), f_max);
+    double t0 = st->t_s;
+    st->t_f_s = t_open;
+    st->x_factor = f_max / (q * f->cds_max_m2); /* C_k: F_o / (q_s (C_D S)_0) */
+    st->f_o_n = f_max;
+    st->t_o_s = t0 + t_open;
+    for (int a = 0; a < 3; a++)
+        if (!isnan(ev[a].t) && ev[a].t < t_open && *ev[a].what)
+            chute_record_event(st, ev[a].what, t0 + ev[a].t, NAN, NAN, ev[a].force);
+    chute_record_event(st, "canopy fully open: the drag area reaches (C_D S)_0", st->t_o_s, NAN,
+                       NAN, NAN);
+    for (int a = 0; a < 3; a++)
+        if (!isnan(ev[a].t) && ev[a].t >= t_open && *ev[a].what)
+            chute_record_event(st, ev[a].what, t0 + ev[a].t, NAN, NAN, ev[a].force);
+    st->t_s = st->t_o_s;
+    st->phase = CHUTE_PHASE_OPEN;
+    st->have |= CHUTE_HAVE_T_F | CHUTE_HAVE_F_O | CHUTE_HAVE_T_O;
+    /* The closed-form descent after it counts the whole height. */
+    double lost = st->release_altitude_m - x.h, height = st->release_altitude_m -
+                                                         st->landing_altitude_m;
+    if (s->gravity && lost > 0.01 * height) {
+        char msg[240];
+        snprintf(msg, sizeof msg, "the opening lost %.0f m (%.0f ft) of the %.0f m (%.0f ft) to "
+                                  "the ground, which the descent's t_T (Eqn 7) still counts",
+                 lost, lost / FT, height, height / FT);
+        s->host->case_warning(s->host->ctx, msg);
+    }
     return CHUTE_OK;
 }
 

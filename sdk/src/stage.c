@@ -138,9 +138,9 @@ int chute_refuse(char *err, size_t errlen, int status, const char *fmt, ...)
 /* ---- Opening-force methods side by side ---------------------------------- */
 
 const char *const chute_opening_method_ids[CHUTE_OPENING_METHOD_COUNT_ + 1] = {
-    "haak", "infinite_mass", "pflanz", "ludtke", "momentum_impulse", NULL};
+    CHUTE_OPENING_METHOD_NAMES, NULL};
 const char *const chute_design_load_ids[CHUTE_OPENING_METHOD_COUNT_ + 2] = {
-    "haak", "infinite_mass", "pflanz", "ludtke", "momentum_impulse", "max", NULL};
+    CHUTE_OPENING_METHOD_NAMES, "max", NULL};
 
 /* A constant a method needs: the type's (or the file's), or a refusal. */
 static int need_constant(const chute_canopy_constants *c, const chute_constant *k,

@@ -571,7 +571,7 @@ typedef struct chute_plugin {
  *     &chute_filling_eqn18: a module selects the library's equations, it
  *     does not copy them), for the other laws NULL;
  *   - each value is NaN ("not given", with a source saying so) or within
- *     its range: growth_exponent (0, 12], cx [1, 5], fill_constant (0, 60],
+ *     its range: growth_exponent (0, 12], cx [1, 5], fill_constant (0, 30],
  *     cd0 (0, 3], added_mass_coefficient [0, 10],
  *     projected_diameter_ratio (0, 2]; every source is one non-empty line. */
 typedef struct chute_canopy_module {

@@ -82,9 +82,15 @@ typedef enum chute_opening_method {
     CHUTE_OPENING_METHOD_COUNT_
 } chute_opening_method;
 
-/* The methods' ids, NULL-terminated (the choices of a CHUTE_PARAM_CHOICES
- * `opening_force`), and the same followed by "max" (of `design_load`:
- * CHUTE_OPENING_METHOD_COUNT_ is max). */
+/* The methods' ids in the order of chute_opening_method.  A plugin's
+ * parameter table must point into the plugin itself, so it makes its own
+ * choices of them:
+ *     static const char *const methods[] = {CHUTE_OPENING_METHOD_NAMES, NULL};
+ *     static const char *const design[] = {CHUTE_OPENING_METHOD_NAMES, "max", NULL};
+ * (an `opening_force` of kind CHUTE_PARAM_CHOICES and a `design_load` ENUM
+ * whose last choice, CHUTE_OPENING_METHOD_COUNT_, is max).  The arrays below
+ * are libchuteperf's, for messages and the host. */
+#define CHUTE_OPENING_METHOD_NAMES "haak", "infinite_mass", "pflanz", "ludtke", "momentum_impulse"
 extern const char *const chute_opening_method_ids[CHUTE_OPENING_METHOD_COUNT_ + 1];
 extern const char *const chute_design_load_ids[CHUTE_OPENING_METHOD_COUNT_ + 2];
 
