@@ -86,6 +86,12 @@ check_bad empty_item 's/^opening_force = all/opening_force = haak,, pflanz/' \
     "43: [inflation] 'opening_force': an empty item"
 check_bad design_not_listed 's/^opening_force = all/opening_force = haak, ludtke/; s/^design_load = max/design_load = pflanz/' \
     "44: [inflation] 'design_load': stage 'inflation' refused the system: 'pflanz' is not one of the methods opening_force computes"
+# design_load left out is haak: with opening_force lacking haak, said so,
+# at the section's line (the key is not in the file).
+check_bad design_default 's/^opening_force = all/opening_force = ludtke/; /^design_load/d' \
+    "42: [inflation] 'design_load': stage 'inflation' refused the system: 'haak' (design_load's default) is not one of the methods opening_force computes: add it there, or give design_load one of them, or max"
+check_bad all_in_list 's/^opening_force = all/opening_force = pflanz, all/' \
+    "43: [inflation] 'opening_force': 'all' stands alone: it means every one of them"
 check_bad design_unknown 's/^design_load = max/design_load = biggest/' \
     "44: [inflation] 'design_load': 'biggest' is not one of: haak, infinite_mass, pflanz, ludtke, momentum_impulse, max"
 check_bad cx_low 's/^pack_drag_area = 1.5 ft^2/pack_drag_area = 1.5 ft^2\ncx = 0.9/' \

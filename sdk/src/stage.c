@@ -270,11 +270,12 @@ int chute_opening_declare(const struct chute_host *host, unsigned methods, int d
         (design < CHUTE_OPENING_METHOD_COUNT_ && !(methods & (1u << design)))) {
         host->refuse_key(host->ctx, "design_load");
         return chute_refuse(err, errlen, CHUTE_ERR_INPUT,
-                            "'%s' is not one of the methods opening_force computes: add it "
-                            "there, or choose one of them",
+                            "'%s'%s is not one of the methods opening_force computes: add it "
+                            "there, or give design_load one of them, or max",
                             design >= 0 && design <= CHUTE_OPENING_METHOD_COUNT_
                                 ? chute_design_load_ids[design]
-                                : "?");
+                                : "?",
+                            design == CHUTE_OPENING_HAAK ? " (design_load's default)" : "");
     }
     if (!finite_mass && (methods & ~((1u << CHUTE_OPENING_HAAK) |
                                      (1u << CHUTE_OPENING_INFINITE_MASS)))) {
