@@ -46,6 +46,9 @@ edit unknown_section 's/^\[load\]/[laod]/' ':8: unknown section [laod] (did you 
 edit unknown_section_far 's/^\[load\]/[zzzzzz]/' ':8: unknown section [zzzzzz]: expected [system]'
 edit unknown_key 's/^nominal_diameter/nominal_diamter/' ":13: [canopy] unknown key 'nominal_diamter' (did you mean 'nominal_diameter'?)"
 edit unknown_key_far 's/^count = 30/colour = 30/' ":20: [lines] unknown key 'colour'"
+# A key of 64 characters is a key (an unknown one here); one of 65 is too long.
+edit key_64 's/^count = 30/kkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkk = 30/' ":20: [lines] unknown key 'kkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkk'"
+edit key_65 's/^count = 30/kkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkk = 30/' ":20: [lines] key 'kkkkkkkkkkkkkkkkkkkk...' is longer than 64 characters"
 edit missing_key '/^drag_coefficient/d' ":11: [canopy] missing required key 'drag_coefficient'"
 edit missing_section '/^\[static_line\]/,$d' ": missing section [static_line]: the method 'static_line' requires 'length'"
 edit no_unit 's/^nominal_diameter = 35 ft/nominal_diameter = 35/' ":13: [canopy] 'nominal_diameter': '35' has no unit; a length needs one"

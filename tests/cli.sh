@@ -28,6 +28,12 @@ has() { grep -q -- "$2" "$work/$1"; }
 t10=$root/conf/systems/t10.ini
 
 run 0 --help && has out "usage: chuteperf" && has out "describe SECTION" && ok "--help" || bad "--help"
+
+# A directory named twice in the plugin path is searched once.
+mkdir "$work/pdir" && chmod 755 "$work/pdir"
+CHUTEPERF_PLUGIN_PATH="$work/pdir:$work/pdir" run 0 list &&
+    [ "$(grep '^searched:' "$work/out" | grep -o "$work/pdir" | wc -l)" -eq 1 ] &&
+    ok "a directory twice in CHUTEPERF_PLUGIN_PATH: searched once" || bad "plugin path twice"
 run 0 -V && has out "chuteperf .* (plugin ABI 1.2)" && ok "--version" || bad "--version"
 run 2 && has err "no command given" && ok "no command" || bad "no command"
 run 2 --frobnicate run "$t10" && has err "unknown option '--frobnicate'" && [ ! -s "$work/out" ] && ok "unknown option" || bad "unknown option"

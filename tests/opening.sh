@@ -90,6 +90,9 @@ check_bad design_not_listed 's/^opening_force = all/opening_force = haak, ludtke
 # at the section's line (the key is not in the file).
 check_bad design_default 's/^opening_force = all/opening_force = ludtke/; /^design_load/d' \
     "42: [inflation] 'design_load': stage 'inflation' refused the system: 'haak' (design_load's default) is not one of the methods opening_force computes: add it there, or give design_load one of them, or max"
+# An item longer than a choice can be is quoted cut at 64 characters.
+check_bad long_item 's/^opening_force = all/opening_force = pppppppppppppppppppppppppppppppppppppppppppppppppppppppppppppppppppppp/' \
+    "43: [inflation] 'opening_force': 'pppppppppppppppppppppppppppppppppppppppppppppppppppppppppppppppp' is not one of"
 check_bad all_in_list 's/^opening_force = all/opening_force = pflanz, all/' \
     "43: [inflation] 'opening_force': 'all' stands alone: it means every one of them"
 check_bad design_unknown 's/^design_load = max/design_load = biggest/' \

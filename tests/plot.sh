@@ -118,6 +118,15 @@ PATH="$work/fakebin2:$PATH" "$exe" plot "$root/conf/systems/t10.ini" -o "$work/c
     [ "$(cat "$work/cdata.svg")" = "<svg><text>a]]&gt;b</text></svg>]]&gt;" ] &&
     ok "']]>' escaped in the SVG, at its end too" || bad "']]>' in the SVG: $(cat "$work/cdata.svg")"
 
+# F_s curves only where the chain computes F_s: none for the T-10 (the
+# snatch force neglected), one per altitude for the T-10 reserve.
+PATH="$work/fakebin:$PATH" "$exe" plot "$root/conf/systems/t10.ini" -o "$work/fs.svg" 2>/dev/null &&
+    ! grep -q "F_s, release at" "$work/script.gp" &&
+    PATH="$work/fakebin:$PATH" "$exe" plot "$root/conf/systems/t10-reserve.ini" -o "$work/fs.svg" 2>/dev/null &&
+    [ "$(grep -o "F_s, release at" "$work/script.gp" | wc -l)" -eq "$(grep -o "F_o, release at" "$work/script.gp" | wc -l)" ] &&
+    grep -q "F_s, release at" "$work/script.gp" &&
+    ok "F_s curves where the chain computes F_s, and only there" || bad "F_s curves"
+
 # The timeline chart's points are the timeline's events, every one and no more.
 for units in imperial si; do
     PATH="$work/fakebin:$PATH" "$exe" plot "$root/conf/systems/t10.ini" --timeline --units "$units" -o "$work/tl.svg" 2>/dev/null &&

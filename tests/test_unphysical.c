@@ -24,6 +24,8 @@ static const struct {
     {"negative_mass", "negative_mass: the stage left a negative pack_mass_kg in the state"},
     {"event_backwards", "event_backwards: the stage recorded a bad event: event 2: its time -1 "
                         "s is negative"},
+    {"event_nan_time", "event_nan_time: the stage recorded a bad event: event 2: its time nan s "
+                       "is negative, not finite"},
     {"t_o_before_t_dt", "t_o_before_t_dt: the stage left an out-of-order t_o_s (not after t_dt_s)"},
     {"event_bad_name", "event_bad_name: the stage recorded a bad event: event 2: its name "
                        "points outside the plugin's mapped segments"},

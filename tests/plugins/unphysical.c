@@ -122,6 +122,8 @@ static int u_run(void *self, chute_state *st, char *err, size_t errlen)
     st->pack_mass_kg = -1.0;
 #elif defined(WRITES_EVENT_BACKWARDS)
     chute_record_event(st, "before release", -1.0, NAN, NAN, NAN);
+#elif defined(WRITES_EVENT_NAN_TIME)
+    chute_record_event(st, "at no time", NAN, NAN, NAN, NAN);
 #elif defined(WRITES_T_O_BEFORE_T_DT)
     st->t_dt_s = 3.0;
     st->t_o_s = 2.0;
