@@ -49,15 +49,8 @@ static const chute_param inflation_params[] = {
                            "drag area (12 ft for the 15 ft chute at L_r = 260 in)",
      CHUTE_PARAM_REAL, CHUTE_DIM_LENGTH, CHUTE_PARAM_OPTIONAL, 0.01, 1000, 0, NULL,
      offsetof(inflation_config, d_eff_m)},
-    {"opening_force", "the opening-force methods computed side by side (docs/opening-methods.md: "
-                      "haak, Eqn 4; infinite_mass, M1; pflanz, M2; ludtke, M3; "
-                      "momentum_impulse, M4), each a result f_o_<method>",
-     CHUTE_PARAM_CHOICES, CHUTE_DIM_NONE, CHUTE_PARAM_DEFAULT, 0, 0, 1u << CHUTE_OPENING_HAAK,
-     chute_opening_method_ids, offsetof(inflation_config, methods)},
-    {"design_load", "the method whose F_o is the table's F_o and the margins' load (one of "
-                    "opening_force's), or max: the largest of them",
-     CHUTE_PARAM_ENUM, CHUTE_DIM_NONE, CHUTE_PARAM_DEFAULT, 0, CHUTE_OPENING_METHOD_COUNT_,
-     CHUTE_OPENING_HAAK, chute_design_load_ids, offsetof(inflation_config, design)},
+    CHUTE_OPENING_PARAMS(inflation_config, methods, design, chute_opening_method_ids,
+                         chute_design_load_ids),
     CHUTE_PARAM_END};
 
 typedef struct inflation {

@@ -58,15 +58,7 @@ static const chute_param params[] = {
     {"pflanz_n", "exponent n of the drag-area growth (t/t_f)^n for the Pflanz x",
      CHUTE_PARAM_REAL, CHUTE_DIM_NONE, CHUTE_PARAM_DEFAULT, 0.5, 10, 2, NULL,
      offsetof(reefed_config, pflanz_n)},
-    {"opening_force", "the opening-force methods computed side by side (haak, Eqn 4; "
-                      "infinite_mass, M1; pflanz, M2; ludtke, M3; momentum_impulse, M4), over "
-                      "the whole filling from line stretch",
-     CHUTE_PARAM_CHOICES, CHUTE_DIM_NONE, CHUTE_PARAM_DEFAULT, 0, 0, 1u << CHUTE_OPENING_HAAK,
-     methods, offsetof(reefed_config, methods)},
-    {"design_load", "the method whose F_o is the table's F_o and the margins' load (one of "
-                    "opening_force's), or max: the largest of them",
-     CHUTE_PARAM_ENUM, CHUTE_DIM_NONE, CHUTE_PARAM_DEFAULT, 0, CHUTE_OPENING_METHOD_COUNT_,
-     CHUTE_OPENING_HAAK, design, offsetof(reefed_config, design)},
+    CHUTE_OPENING_PARAMS(reefed_config, methods, design, methods, design),
     CHUTE_PARAM_END};
 
 typedef struct reefed {

@@ -92,6 +92,22 @@ typedef enum chute_opening_method {
  * are libchuteperf's, for messages and the host. */
 #define CHUTE_OPENING_METHOD_NAMES "haak", "infinite_mass", "pflanz", "ludtke", "momentum_impulse"
 extern const char *const chute_opening_method_ids[CHUTE_OPENING_METHOD_COUNT_ + 1];
+
+/* The two parameters of a stage that computes the opening, for its table:
+ *     CHUTE_OPENING_PARAMS(my_config, methods, design, methods, design),
+ * with an `unsigned` field for opening_force and an `int` for design_load,
+ * and the plugin's own choices arrays above. */
+#define CHUTE_OPENING_PARAMS(type, methods_field, design_field, methods_choices,          \
+                             design_choices)                                            \
+    {"opening_force", "the opening-force methods computed side by side (haak, Eqn 4; "    \
+                      "infinite_mass, M1; pflanz, M2; ludtke, M3; momentum_impulse, M4), " \
+                      "each a result f_o_<method>",                                     \
+     CHUTE_PARAM_CHOICES, CHUTE_DIM_NONE, CHUTE_PARAM_DEFAULT, 0, 0,                     \
+     1u << CHUTE_OPENING_HAAK, methods_choices, offsetof(type, methods_field)},          \
+    {"design_load", "the method whose F_o is the table's F_o and the margins' load (one "   \
+                    "of opening_force's), or max: the largest of them",                  \
+     CHUTE_PARAM_ENUM, CHUTE_DIM_NONE, CHUTE_PARAM_DEFAULT, 0, CHUTE_OPENING_METHOD_COUNT_, \
+     CHUTE_OPENING_HAAK, design_choices, offsetof(type, design_field)}
 extern const char *const chute_design_load_ids[CHUTE_OPENING_METHOD_COUNT_ + 2];
 
 /* One case's opening forces by method and its regime indicators. */
