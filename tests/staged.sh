@@ -86,6 +86,23 @@ sed 's/^growth_exponents = 1, 1, 1/growth_exponents = 1, 1, 1\nfill_constants = 
     awk '/peak force after disreef/ { p = $1 } /canopy fully open/ { o = $1 } END { exit !(p > o) }' "$work/tlp" &&
     ok "a disreef peak in the over-inflation after full open: computed, events in order" || bad "late peak"
 
+# The reefed drag areas in place of the ratios: lambda_i = (C_D S)_i / (C_Do S_o),
+# here 0.06 and 0.20 of 0.80 pi (116 ft)^2 / 4.
+areas=$(awk 'BEGIN { s = 0.80 * 3.14159265358979 * 116 * 116 / 4; printf "%.9g ft^2, %.9g ft^2", 0.06 * s, 0.20 * s }')
+sed "s|^drag_area_ratios = 0.06, 0.20|reefed_drag_areas = $areas|" "$three" >"$work/areas.ini"
+"$exe" run "$work/areas.ini" --format csv >"$work/areas.csv" 2>"$work/err" &&
+    rel "$(col "$work/areas.csv" f_reefed_2_lbf)" "$(col "$work/3.csv" f_reefed_2_lbf)" &&
+    rel "$(col "$work/areas.csv" f_disreef_lbf)" "$(col "$work/3.csv" f_disreef_lbf)" &&
+    ok "reefed_drag_areas in place of the ratios: the same stages (1e-6)" || bad "reefed drag areas"
+sed "s|^drag_area_ratios = 0.06, 0.20|drag_area_ratios = 0.06, 0.20\nreefed_drag_areas = $areas|" "$three" >"$work/both.ini"
+"$exe" check "$work/both.ini" >"$work/out" 2>"$work/err"
+[ $? -eq 2 ] && grep -q "both.ini:46: \[staged_reefing\] 'reefed_drag_areas': stage 'staged_reefing' refused the system: give drag_area_ratios or reefed_drag_areas, not both" "$work/err" &&
+    ok "both the ratios and the areas: refused at the line" || bad "ratios and areas"
+sed "s|^drag_area_ratios = 0.06, 0.20|reefed_drag_areas = 500 ft^2, 9000 ft^2|" "$three" >"$work/big.ini"
+"$exe" check "$work/big.ini" >"$work/out" 2>"$work/err"
+[ $? -eq 2 ] && grep -q "big.ini:45: \[staged_reefing\] 'reefed_drag_areas': stage 'staged_reefing' refused the system: stage 2's drag area 836.1[0-9]* m^2 is not below the full-open C_Do S_o" "$work/err" &&
+    ok "a reefed drag area as large as full open: refused" || bad "area too large"
+
 # A skipped stage (its ratio the one before's): no fill of its own, and a
 # higher peak after it (full open starts at a higher speed from a smaller area).
 sed 's/^drag_area_ratios = 0.06, 0.20/drag_area_ratios = 0.06, 0.06/' "$three" >"$work/skip.ini"

@@ -46,6 +46,7 @@
 
 typedef struct sr_config {
     chute_list ratios;   /* lambda_1 ... lambda_{N-1} */
+    chute_list areas;    /* or the reefed drag areas (C_D S)_i */
     chute_list cutters;  /* t_1 ... t_{N-1}, from line stretch */
     chute_list n;        /* n_1 ... n_N, or none: the canopy type's fill constant */
     chute_list k;        /* k_i, or none: 1 */
@@ -60,6 +61,10 @@ static const chute_param params[] = {
                          "rising (an equal one is a skipped stage); none: no reefing",
      CHUTE_PARAM_LIST, CHUTE_DIM_NONE, CHUTE_PARAM_OPTIONAL, 1e-6, 0.999999, 0, NULL,
      offsetof(sr_config, ratios)},
+    {"reefed_drag_areas", "(C_D S)_i of each reefed stage, in place of drag_area_ratios: "
+                          "lambda_i = (C_D S)_i / (C_Do S_o)",
+     CHUTE_PARAM_LIST, CHUTE_DIM_AREA, CHUTE_PARAM_OPTIONAL, 1e-6, 1e5, 0, NULL,
+     offsetof(sr_config, areas)},
     {"cutter_times", "when each reefed stage's cutters fire, from line stretch, in order",
      CHUTE_PARAM_LIST, CHUTE_DIM_TIME, CHUTE_PARAM_OPTIONAL, 0, 600, 0, NULL,
      offsetof(sr_config, cutters)},
@@ -130,23 +135,41 @@ static int sr_create(const chute_host *host, const chute_system *sys, const void
     if (isnan(sys->load_mass_kg))
         return chute_refuse(err, errlen, CHUTE_ERR_INPUT,
                             "the load's mass slows the opening: give [load]");
-    int reefed = c->ratios.n;
+    /* The ratios, given or from the reefed drag areas. */
+    const char *rkey = c->areas.n ? "reefed_drag_areas" : "drag_area_ratios";
+    if (c->areas.n && c->ratios.n) {
+        host->refuse_key(host->ctx, "reefed_drag_areas");
+        return chute_refuse(err, errlen, CHUTE_ERR_INPUT,
+                            "give drag_area_ratios or reefed_drag_areas, not both");
+    }
+    int reefed = c->areas.n ? c->areas.n : c->ratios.n;
+    if (reefed + 1 > MAX_STAGES) {
+        host->refuse_key(host->ctx, rkey);
+        return chute_refuse(err, errlen, CHUTE_ERR_INPUT, "%d reefed stages: at most %d",
+                            reefed, MAX_STAGES - 1);
+    }
+    double lam[MAX_STAGES];
+    double full = sys->cd0 * CHUTE_PI * sys->nominal_diameter_m * sys->nominal_diameter_m / 4.0;
+    for (int i = 0; i < reefed; i++) {
+        lam[i] = c->areas.n ? c->areas.v[i] / full : c->ratios.v[i];
+        if (c->areas.n && !(lam[i] < 1.0)) {
+            host->refuse_key(host->ctx, rkey);
+            return chute_refuse(err, errlen, CHUTE_ERR_INPUT,
+                                "stage %d's drag area %g m^2 is not below the full-open C_Do S_o "
+                                "= %g m^2", i + 1, c->areas.v[i], full);
+        }
+    }
     if (c->cutters.n != reefed) {
-        host->refuse_key(host->ctx, reefed > c->cutters.n ? "cutter_times" : "drag_area_ratios");
+        host->refuse_key(host->ctx, reefed > c->cutters.n ? "cutter_times" : rkey);
         return chute_refuse(err, errlen, CHUTE_ERR_INPUT,
                             "%d drag-area ratio%s and %d cutter time%s: one of each per reefed "
                             "stage", reefed, reefed == 1 ? "" : "s", c->cutters.n,
                             c->cutters.n == 1 ? "" : "s");
     }
-    if (reefed + 1 > MAX_STAGES) {
-        host->refuse_key(host->ctx, "drag_area_ratios");
-        return chute_refuse(err, errlen, CHUTE_ERR_INPUT, "%d reefed stages: at most %d",
-                            reefed, MAX_STAGES - 1);
-    }
     for (int i = 0; i < reefed; i++) {
         /* a stage whose cutters fire as it begins never opens */
         double begins = i ? c->cutters.v[i - 1] : 0.0;
-        int skipped = i && c->ratios.v[i] == c->ratios.v[i - 1];
+        int skipped = i && lam[i] == lam[i - 1];
         if (!skipped && !(c->cutters.v[i] > begins) && !(i && c->cutters.v[i] < begins)) {
             host->refuse_key(host->ctx, "cutter_times");
             return chute_refuse(err, errlen, CHUTE_ERR_INPUT,
@@ -156,12 +179,12 @@ static int sr_create(const chute_host *host, const chute_system *sys, const void
         }
         if (i == 0)
             continue;
-        if (c->ratios.v[i] < c->ratios.v[i - 1]) {
-            host->refuse_key(host->ctx, "drag_area_ratios");
+        if (lam[i] < lam[i - 1]) {
+            host->refuse_key(host->ctx, rkey);
             return chute_refuse(err, errlen, CHUTE_ERR_INPUT,
                                 "stage %d's ratio %g is below stage %d's %g: the ratios may "
                                 "only rise from stage to stage (an equal one is a skipped "
-                                "stage)", i + 1, c->ratios.v[i], i, c->ratios.v[i - 1]);
+                                "stage)", i + 1, lam[i], i, lam[i - 1]);
         }
         if (c->cutters.v[i] < c->cutters.v[i - 1]) {
             host->refuse_key(host->ctx, "cutter_times");
@@ -204,17 +227,17 @@ static int sr_create(const chute_host *host, const chute_system *sys, const void
         return rc;
     }
     for (int i = 0; i < reefed; i++)
-        if (!(v[3][i] * c->ratios.v[i] < 1.0)) {
+        if (!(v[3][i] * lam[i] < 1.0)) {
             host->refuse_key(host->ctx, "overinflation");
             free(s);
             return chute_refuse(err, errlen, CHUTE_ERR_INPUT,
                                 "reefed stage %d over-inflates to %g x %g = %g of (C_D S)_0: a "
                                 "reefed canopy stays below its full-open drag area", i + 1,
-                                v[3][i], c->ratios.v[i], v[3][i] * c->ratios.v[i]);
+                                v[3][i], lam[i], v[3][i] * lam[i]);
         }
     for (int i = 0; i < s->n_stages; i++) {
         stage_params *p = &s->st[i];
-        p->lambda = i < reefed ? c->ratios.v[i] : 1.0;
+        p->lambda = i < reefed ? lam[i] : 1.0;
         p->cutter = i < reefed ? c->cutters.v[i] : INFINITY;
         p->n = v[0][i];
         p->k = v[1][i];
