@@ -2,3 +2,5 @@
 foreach(id static_line pilot_chute free_fall extraction reefed staged_reefing)
   chute_add_plugin(${id} ${id}/${id}.c)
 endforeach()
+# staged_reefing integrates the flight with GSL's ODE drivers.
+target_link_libraries(staged_reefing PRIVATE PkgConfig::GSL)

@@ -25,8 +25,10 @@
  * own terminal speed); with `gravity = no` under the drag alone at the
  * line-stretch density, as the report's closed-form stages fly (one stage
  * then gives Pflanz's X_1 with o = 1 and Pflanz-Ludtke's C_k with o = C_x,
- * M2 and M3).  RK4 on 4,000 steps a piece, each peak of F = rho V^2 C_D S / 2
- * refined on a parabola through the samples around it.
+ * M2 and M3).  GSL's adaptive rk8pd (error per step below 1e-10 absolute,
+ * 1e-12 relative) over each smooth piece of a stage, sampled 1,000 times, each
+ * peak of F = rho V^2 C_D S / 2 refined on a parabola through the samples
+ * around it; a step that fails fails the case.
  *
  * Per case: each stage's filling time, peak force and its time (from line
  * stretch), the disreef peak (the full-open stage's) and the largest, which
@@ -35,13 +37,16 @@
 #include <chuteperf/plugin.h>
 #include <chuteperf/stage.h>
 
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_odeiv2.h>
+
 #include <math.h>
 #include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 
 #define MAX_STAGES 8 /* reefed stages and full open */
-#define STEPS 4000   /* RK4 steps a piece */
+#define STEPS 1000   /* samples a piece, for its peak force */
 #define FT 0.3048
 
 typedef struct sr_config {
@@ -94,6 +99,12 @@ static const chute_param params[] = {
      offsetof(sr_config, gravity)},
     CHUTE_PARAM_END};
 
+/* GSL's view of the flight: y = (V, gamma, h) over the time u into a stage. */
+struct ode_ctx {
+    const struct dynamics *d;
+    const struct piece_law *p;
+};
+
 typedef struct stage_params {
     double lambda; /* the stage's ratio (1 for full open) */
     double cutter; /* s from line stretch; INFINITY for full open */
@@ -107,7 +118,14 @@ typedef struct sr {
     int gravity;
     stage_params st[MAX_STAGES];
     int h_f[MAX_STAGES], h_t[MAX_STAGES], h_fill[MAX_STAGES];
+    /* the integrator, made once (run allocates nothing) */
+    struct ode_ctx *ctx;
+    gsl_odeiv2_system ode;
+    gsl_odeiv2_driver *drv;
 } sr;
+
+static int ode_rate(double u, const double y[], double dydt[], void *ctx);
+static void sr_destroy(void *self);
 
 /* A per-stage list: n items (or none: the default for each). */
 static int per_stage(const chute_host *host, const chute_list *l, const char *key, int n,
@@ -199,6 +217,17 @@ static int sr_create(const chute_host *host, const chute_system *sys, const void
         return chute_refuse(err, errlen, CHUTE_ERR_MEMORY, "out of memory");
     s->host = host;
     s->n_stages = reefed + 1;
+    s->ctx = calloc(1, sizeof *s->ctx);
+    s->ode = (gsl_odeiv2_system){ode_rate, NULL, 3, s->ctx};
+    /* rk8pd, error per step below 1e-10 m/s, rad, m and 1e-12 relative */
+    s->drv = s->ctx ? gsl_odeiv2_driver_alloc_y_new(&s->ode, gsl_odeiv2_step_rk8pd, 1e-3, 1e-10,
+                                                    1e-12)
+                    : NULL;
+    if (!s->drv) {
+        free(s->ctx);
+        free(s);
+        return chute_refuse(err, errlen, CHUTE_ERR_MEMORY, "out of memory");
+    }
     s->gravity = c->gravity;
     chute_canopy_fill_init(&s->fill, sys);
     const chute_canopy_constants *k =
@@ -223,13 +252,13 @@ static int sr_create(const chute_host *host, const chute_system *sys, const void
                         errlen)) ||
         (rc = per_stage(host, &c->t_k, "overinflation_decay", s->n_stages, 0.0, "", v[4], err,
                         errlen))) {
-        free(s);
+        sr_destroy(s);
         return rc;
     }
     for (int i = 0; i < reefed; i++)
         if (!(v[3][i] * lam[i] < 1.0)) {
             host->refuse_key(host->ctx, "overinflation");
-            free(s);
+            sr_destroy(s);
             return chute_refuse(err, errlen, CHUTE_ERR_INPUT,
                                 "reefed stage %d over-inflates to %g x %g = %g of (C_D S)_0: a "
                                 "reefed canopy stays below its full-open drag area", i + 1,
@@ -276,7 +305,7 @@ static int sr_create(const chute_host *host, const chute_system *sys, const void
             chute_result_decl d = {.hdr = CHUTE_ABI_HEADER(chute_result_decl), .name = name[r],
                                    .symbol = symbol[r], .dim = dims[r], .help = help[r]};
             if ((*handles[r] = host->declare_result(host->ctx, &d, err, errlen)) < 0) {
-                free(s);
+                sr_destroy(s);
                 return CHUTE_ERR_INPUT;
             }
         }
@@ -335,28 +364,37 @@ static flight rate(const dynamics *d, const piece_law *p, double u, flight x)
     return r;
 }
 
-static flight step(flight x, flight k, double h)
-{
-    return (flight){x.v + h * k.v, x.gamma + h * k.gamma, x.h + h * k.h};
-}
 
 static double force(const dynamics *d, const piece_law *p, double u, flight x)
 {
     return 0.5 * density(d, x.h) * d->area * ratio_at(p, u) * x.v * x.v;
 }
 
-/* Integrates the flight over [u0, u1] of a stage (RK4, STEPS steps),
- * keeping the largest force. */
-static void integrate(const dynamics *d, const piece_law *p, double u0, double u1,
-                      double t_start, flight *x, peak *best)
+static int ode_rate(double u, const double y[], double dydt[], void *ctx)
+{
+    const struct ode_ctx *c = ctx;
+    flight r = rate(c->d, c->p, u, (flight){y[0], y[1], y[2]});
+    dydt[0] = r.v;
+    dydt[1] = r.gamma;
+    dydt[2] = r.h;
+    return isfinite(r.v) && isfinite(r.gamma) && isfinite(r.h) ? GSL_SUCCESS : GSL_EBADFUNC;
+}
+
+/* Integrates the flight over [u0, u1] of a stage (GSL's adaptive rk8pd,
+ * sampled STEPS times), keeping the largest force.  Returns a GSL status. */
+static int integrate(const sr *s, const dynamics *d, const piece_law *p, double u0, double u1,
+                     double t_start, flight *x, peak *best)
 {
     if (!(u1 > u0))
-        return;
-    double h = (u1 - u0) / STEPS;
-    flight w = *x;
+        return GSL_SUCCESS;
+    s->ctx->d = d;
+    s->ctx->p = p;
+    gsl_odeiv2_driver_reset(s->drv);
+    gsl_odeiv2_driver_reset_hstart(s->drv, (u1 - u0) / STEPS);
+    double h = (u1 - u0) / STEPS, u = u0, y[3] = {x->v, x->gamma, x->h};
     double f_prev2 = NAN, f_prev = NAN;
     for (int i = 0; i <= STEPS; i++) {
-        double u = u0 + i * h, f = force(d, p, u, w);
+        double f = force(d, p, u, (flight){y[0], y[1], y[2]});
         if (f > best->f) {
             best->f = f;
             best->t = t_start + u;
@@ -377,13 +415,13 @@ static void integrate(const dynamics *d, const piece_law *p, double u0, double u
         f_prev = f;
         if (i == STEPS)
             break;
-        flight k1 = rate(d, p, u, w), k2 = rate(d, p, u + h / 2, step(w, k1, h / 2));
-        flight k3 = rate(d, p, u + h / 2, step(w, k2, h / 2)), k4 = rate(d, p, u + h, step(w, k3, h));
-        w = (flight){w.v + h / 6 * (k1.v + 2 * k2.v + 2 * k3.v + k4.v),
-                     w.gamma + h / 6 * (k1.gamma + 2 * k2.gamma + 2 * k3.gamma + k4.gamma),
-                     w.h + h / 6 * (k1.h + 2 * k2.h + 2 * k3.h + k4.h)};
+        double target = i + 1 == STEPS ? u1 : u0 + (i + 1) * h;
+        int rc = gsl_odeiv2_driver_apply(s->drv, &u, target, y);
+        if (rc != GSL_SUCCESS)
+            return rc;
     }
-    *x = w;
+    *x = (flight){y[0], y[1], y[2]};
+    return GSL_SUCCESS;
 }
 
 typedef struct stage_event {
@@ -453,7 +491,11 @@ static int sr_run(void *self, chute_state *st, char *err, size_t errlen)
             double u = 0.0;
             for (int c = 0; c < 3 && u < u_end; c++) {
                 double u1 = cuts[c] < u_end ? cuts[c] : u_end;
-                integrate(&d, &law, u, u1, t, &x, &best);
+                int grc = integrate(s, &d, &law, u, u1, t, &x, &best);
+                if (grc != GSL_SUCCESS)
+                    return chute_refuse(err, errlen, CHUTE_ERR_NUMERIC,
+                                        "stage %d: the flight's integration failed (GSL: %s)",
+                                        i + 1, gsl_strerror(grc));
                 if (!(x.v > 0.0) || !isfinite(x.v) || !(x.h > st->landing_altitude_m))
                     return chute_refuse(err, errlen, CHUTE_ERR_PHYSICS,
                                         !(x.h > st->landing_altitude_m)
@@ -540,7 +582,12 @@ static int sr_run(void *self, chute_state *st, char *err, size_t errlen)
 
 static void sr_destroy(void *self)
 {
-    free(self);
+    sr *s = self;
+    if (!s)
+        return;
+    gsl_odeiv2_driver_free(s->drv);
+    free(s->ctx);
+    free(s);
 }
 
 /* In place of inflation: from line stretch to full open. */
