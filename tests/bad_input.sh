@@ -295,5 +295,11 @@ sed -e 's/^drag_area = .*/drag_area = 0 ft^2/' -e 's/^terminal_velocity = .*/ter
 n=$(grep -n '^terminal_velocity' "$work/free_fall_no_drag.ini" | cut -d: -f1)
 expect free_fall_no_drag ":$n: [free_fall] 'terminal_velocity': stage 'free_fall' refused the system: a computed terminal velocity needs a positive [load] 'drag_area' (it is 0)"
 
+# The reefed method's inlet-area curve, point by point (the G-11A's file).
+sed 's/^inlet_curve_time = 0, 0.113, 1/inlet_curve_time = 0, 0.5, 0.4/' "$root/conf/systems/g11a.ini" >"$work/curve_time.ini"
+expect curve_time ":83: [reefed] 'inlet_curve_time': stage 'reefed' refused the system: point 3 does not rise"
+sed 's/^inlet_curve_area = 0, 0.0042580, 1/inlet_curve_area = 0, 0.5, 0.4/' "$root/conf/systems/g11a.ini" >"$work/curve_area.ini"
+expect curve_area ":84: [reefed] 'inlet_curve_area': stage 'reefed' refused the system: point 3 does not rise"
+
 echo "bad_input: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]

@@ -55,7 +55,8 @@ enum {
     NO_BUFFER,        /* a reserved name declared with no buffer for the reason */
     HELP_ESCAPE,      /* a help text with a terminal escape */
     NAME_SYSTEM,      /* a result named "system", the first column */
-    SYMBOL_ONE        /* a symbol of one character: fine */
+    SYMBOL_ONE,       /* a symbol of one character: fine */
+    DIM_COUNT         /* the dimension CHUTE_DIM_COUNT_, one past the last */
 };
 
 static const char *const modes[] = {
@@ -64,7 +65,7 @@ static const char *const modes[] = {
     "accepts_none", "accepts_garbage", "leaves_garbage", "leaves_before", "contract_fails",
     "name_reserved", "name_suffix", "name_margin", "name_long", "name_built_at_run_time",
     "member_riser", "symbol_long", "member_bogus", "accepts_landed", "set_past_end",
-    "no_buffer", "help_escape", "name_system", "symbol_one", NULL};
+    "no_buffer", "help_escape", "name_system", "symbol_one", "dim_count", NULL};
 
 typedef struct liar_config {
     int mode;
@@ -72,7 +73,7 @@ typedef struct liar_config {
 
 static const chute_param params[] = {
     {"mode", "how the stage misbehaves", CHUTE_PARAM_ENUM, CHUTE_DIM_NONE, CHUTE_PARAM_DEFAULT,
-     0, 29, 0, modes, offsetof(liar_config, mode)},
+     0, 30, 0, modes, offsetof(liar_config, mode)},
     CHUTE_PARAM_END};
 
 typedef struct liar {
@@ -112,7 +113,7 @@ static int l_create(const chute_host *host, const chute_system *sys, const void 
                            .symbol = s->mode == SYMBOL_LONG  ? "F_a_symbol_far_too_long_for_a_table"
                                      : s->mode == SYMBOL_ONE ? "L"
                                                              : "F_link",
-                           .dim = CHUTE_DIM_FORCE,
+                           .dim = s->mode == DIM_COUNT ? CHUTE_DIM_COUNT_ : CHUTE_DIM_FORCE,
                            .help = s->mode == HELP_ESCAPE ? "load \x1b[2J on the link"
                                                           : "load on the link: a tenth of F_o",
                            .member = s->mode == MEMBER_BOGUS ? 77 : CHUTE_MEMBER_OTHER,
