@@ -587,6 +587,7 @@ static int parse_choices(const chute_param *p, const char *value, unsigned *bits
                 k = i;
             best = suggest_better(word, p->choices[i], best);
         }
+        best = suggest_better(word, "all", best);
         if (len == 0) {
             snprintf(msg, msglen, "an empty item in '%s'", value);
             return -1;

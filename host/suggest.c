@@ -1,6 +1,7 @@
 #include "suggest.h"
 
 #include <string.h>
+#include <strings.h>
 
 size_t suggest_distance(const char *a, const char *b)
 {
@@ -33,6 +34,11 @@ size_t suggest_distance(const char *a, const char *b)
 
 const char *suggest_better(const char *word, const char *candidate, const char *best)
 {
+    /* Another case only ("ALL" for "all"): the best there can be. */
+    if (strcmp(word, candidate) != 0 && strcasecmp(word, candidate) == 0)
+        return candidate;
+    if (best && strcmp(word, best) != 0 && strcasecmp(word, best) == 0)
+        return best;
     size_t d = suggest_distance(word, candidate);
     size_t len = strlen(word);
     /* Close enough: at most a third of the word, and at most 3 edits. */

@@ -95,6 +95,10 @@ check_bad long_item 's/^opening_force = all/opening_force = pppppppppppppppppppp
     "43: [inflation] 'opening_force': 'pppppppppppppppppppppppppppppppppppppppppppppppppppppppppppppppp' is not one of"
 check_bad all_in_list 's/^opening_force = all/opening_force = pflanz, all/' \
     "43: [inflation] 'opening_force': 'all' stands alone: it means every one of them"
+check_bad upper_case 's/^opening_force = all/opening_force = ALL/' \
+    "43: [inflation] 'opening_force': 'ALL' is not one of: haak, infinite_mass, pflanz, ludtke, momentum_impulse, or all (did you mean 'all'?)"
+check_bad design_upper 's/^design_load = max/design_load = MAX/' \
+    "44: [inflation] 'design_load': 'MAX' is not one of: haak, infinite_mass, pflanz, ludtke, momentum_impulse, max (did you mean 'max'?)"
 check_bad design_unknown 's/^design_load = max/design_load = biggest/' \
     "44: [inflation] 'design_load': 'biggest' is not one of: haak, infinite_mass, pflanz, ludtke, momentum_impulse, max"
 check_bad cx_low 's/^pack_drag_area = 1.5 ft^2/pack_drag_area = 1.5 ft^2\ncx = 0.9/' \
