@@ -186,6 +186,13 @@ long=$(printf 'a%.0s' $(seq 250)).csv
 "$exe" run "$t10" -o new.csv/ >out 2>err
 [ $? -eq 3 ] && grep -q "'new.csv/': not a file name (it ends in '/')" err && ok "-o NAME/: refused" || bad "-o NAME/: $(cat err)"
 
+# With standard input closed the temporary file may be descriptor 0: a
+# descriptor, written and renamed as any other.
+rm -f "$work/closed.csv"
+"$exe" run "$t10" --format csv -o "$work/closed.csv" 0<&- 2>"$work/err" &&
+    [ "$(wc -l <"$work/closed.csv")" -eq 13 ] && ok "standard input closed: -o written (13 lines)" ||
+    bad "stdin closed: $(cat "$work/err")"
+
 no_temp && ok "no temporary file is left" || bad "temporary files left: $(find "$work" -name '.chuteperf-*')"
 
 echo "output: $pass passed, $fail failed"
