@@ -29,6 +29,11 @@ t10=$root/conf/systems/t10.ini
 
 run 0 --help && has out "usage: chuteperf" && has out "describe SECTION" && ok "--help" || bad "--help"
 
+# A plugin path entry of 4,096 bytes (PATH_MAX with its NUL) is too long: exit 2.
+long=/$(printf '%4095s' '' | tr ' ' a)
+CHUTEPERF_PLUGIN_PATH="$long" run 2 list && has err "CHUTEPERF_PLUGIN_PATH: an entry is too long" &&
+    ok "a plugin path entry of 4096 bytes: refused, exit 2" || bad "plugin path entry of 4096 bytes"
+
 # A directory named twice in the plugin path is searched once.
 mkdir "$work/pdir" && chmod 755 "$work/pdir"
 CHUTEPERF_PLUGIN_PATH="$work/pdir:$work/pdir" run 0 list &&

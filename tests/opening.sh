@@ -71,6 +71,13 @@ sed 's/^design_load = max/design_load = pflanz/' "$ex" >"$work/pflanz.ini"
     grep -q '"opening_force": \["haak", "infinite_mass", "pflanz", "ludtke", "momentum_impulse"\], "design_load": "max"' "$work/all.json" &&
     ok "JSON: per-method F_o (N) and C_k; the parameters as given" || bad "JSON methods"
 
+# [reefed] takes the methods too, under finite mass (the G-11A).
+sed 's/^delay = 2 s/delay = 2 s\nopening_force = all/' "$root/conf/systems/g11a.ini" >"$work/g11a_all.ini"
+"$exe" run "$work/g11a_all.ini" --format csv >"$work/g.csv" 2>"$work/err"
+[ "$(col "$work/g.csv" f_o_haak_lbf)" = "$(col "$work/g.csv" f_o_lbf)" ] &&
+    [ "$(col "$work/g.csv" mass_ratio_a)" != NO_COLUMN ] && [ -n "$(col "$work/g.csv" f_o_ludtke_lbf)" ] &&
+    ok "[reefed] opening_force = all: every method beside haak's F_o, and the regime" || bad "reefed methods"
+
 # Bad input: file:line, exit 2
 check_bad() { # name sed-expression expected
     sed "$2" "$ex" >"$work/$1.ini"

@@ -186,6 +186,12 @@ long=$(printf 'a%.0s' $(seq 250)).csv
 "$exe" run "$t10" -o new.csv/ >out 2>err
 [ $? -eq 3 ] && grep -q "'new.csv/': not a file name (it ends in '/')" err && ok "-o NAME/: refused" || bad "-o NAME/: $(cat err)"
 
+# /dev/fd/2147483647 names a descriptor (INT_MAX), which is not open: exit 3,
+# said so; one more is no descriptor, and is a path.
+"$exe" run "$t10" --format csv -o /dev/fd/2147483647 >/dev/null 2>"$work/err"
+[ $? -eq 3 ] && grep -q "'/dev/fd/2147483647': descriptor 2147483647 is not open" "$work/err" &&
+    ok "-o /dev/fd/INT_MAX: a descriptor that is not open, exit 3" || bad "/dev/fd/INT_MAX: $(cat "$work/err")"
+
 # With standard input closed the temporary file may be descriptor 0: a
 # descriptor, written and renamed as any other.
 rm -f "$work/closed.csv"

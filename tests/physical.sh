@@ -27,6 +27,14 @@ row=$(sed -n 2p "$work/out")
     sed -n 3p "$work/out" | grep -q '^T-10 personnel parachute,6500,5000,101.2685914,8' &&
     ok "T-10 at 0.2 kt: refused as slower than its rate of descent, the other case computed" ||
     bad "T-10 at 0.2 kt: exit $rc, $(cat "$work/err")"
+# Without a descent stage V_e is the host's, from the load and the whole
+# parachute, W_b + W_p: at 12 kt V_s = 6.008 m/s lies below it (6.103 m/s)
+# though above the V_e of the load less the parachute (5.77 m/s).
+sed 's/^chain = .*/chain = static_line, inflation/' "$sys/t10.ini" >"$work/nodescent.ini"
+"$exe" run "$work/nodescent.ini" --altitudes "6500 ft" --speeds "12 kt, 13 kt" --format csv >"$work/out" 2>"$work/err"
+[ $? -eq 1 ] && grep -q "case 6500 ft, 12 kt: the snatch velocity V_s = 6.008 m/s is below the rate of descent V_e = 6.103 m/s" "$work/err" &&
+    ! grep -q "13 kt" "$work/err" &&
+    ok "no descent stage: V_e from W_b + W_p refuses 12 kt, not 13 kt" || bad "host V_e: $(cat "$work/err")"
 
 # Just inside Eqn 3's limit the filling takes 1e5 s and more: beyond the
 # fill distance any canopy has.
