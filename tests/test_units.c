@@ -265,6 +265,10 @@ static const refused refused_values[] = {
     /* characters outside the grammar */
     {"35 ft!", CHUTE_DIM_LENGTH, "unexpected '!' in the unit"},
     {"35 \xC2\xB5m", CHUTE_DIM_LENGTH, "unexpected '\xC2\xB5' in the unit"},
+    /* one character whole, at each lead byte's lowest value: 3 and 4 bytes */
+    {"35 \xE0\xA0\x80m", CHUTE_DIM_LENGTH, "unexpected '\xE0\xA0\x80' in the unit"},
+    {"35 \xF0\x90\x80\x80m", CHUTE_DIM_LENGTH, "unexpected '\xF0\x90\x80\x80' in the unit"},
+    {"35 \xC2\xA9m", CHUTE_DIM_LENGTH, "unexpected '\xC2\xA9' in the unit"},
     {"35 ft\x01", CHUTE_DIM_LENGTH, "unexpected byte 0x01 in the unit"},
     {"35 ft\r", CHUTE_DIM_LENGTH, "unexpected byte 0x0D in the unit"},
     {"35 ft\xC2", CHUTE_DIM_LENGTH, "unexpected byte 0xC2 in the unit"},
