@@ -27,6 +27,9 @@
  * resolve_canopy looks up through the loader. */
 #define CONFIG_PARAM_TEXT ((chute_param_kind)100)
 #define CONFIG_PARAM_CANOPY ((chute_param_kind)101)
+/* [conditions] path_angle: an angle with its unit (deg or rad), which no
+ * plugin parameter has (the chute_dimension enumeration has no angle). */
+#define CONFIG_PARAM_ANGLE ((chute_param_kind)102)
 
 static const chute_param load_table[] = {
     {"weight", "weight of the suspended load, W_b (a mass: lb, kg; or a force: lbf, N)",
@@ -113,6 +116,11 @@ static const chute_param conditions_table[] = {
                 "n-th speed (a free fall's terminal velocity per opening altitude)",
      CHUTE_PARAM_ENUM, CHUTE_DIM_NONE, CHUTE_PARAM_DEFAULT, 0, 1, 0, combine_choices,
      offsetof(config_system, paired)},
+    {"path_angle", "the flight path's angle below the horizontal at release (deg or rad; "
+                   "negative: climbing), for momentum_impulse (M4); the closed-form stages fly "
+                   "horizontally",
+     CONFIG_PARAM_ANGLE, CHUTE_DIM_NONE, CHUTE_PARAM_DEFAULT, -90, 90, 0, NULL,
+     offsetof(config_system, system.path_angle_rad)},
     CHUTE_PARAM_END};
 
 #define CS_OFF(field) offsetof(config_system, field)
@@ -561,6 +569,40 @@ static void format_si(char *buf, size_t len, double v, chute_dimension dim)
 /* Convert one value of a parameter and check its range.  msg gets the reason
  * (without position) on failure. */
 static int next_item(const char **s, const char **item, size_t *len);
+
+/* An angle: a number and deg or rad, from -90 deg to 90 deg; radians out. */
+static int parse_angle(const char *value, double *rad, char *msg, size_t msglen)
+{
+    char *end;
+    errno = 0;
+    double v = strtod(value, &end);
+    if (end == value || errno || !isfinite(v)) {
+        snprintf(msg, msglen, "'%s' is not an angle: a number and its unit, as in '30 deg'",
+                 value);
+        return -1;
+    }
+    while (*end == ' ' || *end == '\t')
+        end++;
+    double factor;
+    if (!strcmp(end, "deg") || !strcmp(end, "degree") || !strcmp(end, "degrees") ||
+        !strcmp(end, "\xC2\xB0"))
+        factor = CHUTE_PI / 180.0;
+    else if (!strcmp(end, "rad") || !strcmp(end, "radian") || !strcmp(end, "radians"))
+        factor = 1.0;
+    else {
+        snprintf(msg, msglen, "'%s': %s", value,
+                 *end ? "an angle's unit is deg or rad"
+                      : "an angle needs its unit: deg or rad (30 deg, 0.5 rad)");
+        return -1;
+    }
+    double r = v * factor;
+    if (!(fabs(r) <= CHUTE_PI / 2.0 * (1.0 + 1e-15))) {
+        snprintf(msg, msglen, "'%s' is outside -90 deg to 90 deg below the horizontal", value);
+        return -1;
+    }
+    *rad = r;
+    return 0;
+}
 
 /* A set of choices: "all", or a comma-separated list of them, each once. */
 static int parse_choices(const chute_param *p, const char *value, unsigned *bits, char *msg,
@@ -1221,6 +1263,14 @@ config_system *config_load_stream(const char *path, FILE *f, units *u, loader *l
             goto fail;
         }
     }
+    {
+        entry *e = doc_get(&d, "conditions", "path_angle");
+        char msg[512];
+        if (e && parse_angle(e->value, &cs->system.path_angle_rad, msg, sizeof msg) != 0) {
+            doc_fail(&d, e->line, "[conditions] 'path_angle': %s", msg);
+            goto fail;
+        }
+    }
     chute_system *sys = &cs->system;
     sys->hdr = (chute_abi_header)CHUTE_ABI_HEADER(chute_system);
     sys->name = cs->name;
@@ -1387,6 +1437,9 @@ void config_describe(FILE *out, const char *section, const char *summary,
             range[0] = '\0'; /* the choices are printed whole, below */
         } else if (p->kind == CONFIG_PARAM_TEXT) {
             snprintf(range, sizeof range, "text");
+        } else if (p->kind == CONFIG_PARAM_ANGLE) {
+            snprintf(range, sizeof range, "angle (deg or rad), from %g deg to %g deg", p->min,
+                     p->max);
         } else {
             snprintf(range, sizeof range, "yes or no");
         }
@@ -1415,6 +1468,8 @@ void config_describe(FILE *out, const char *section, const char *summary,
             snprintf(def, sizeof def, "%s", p->choices[(int)p->default_value]);
         else if (p->kind == CHUTE_PARAM_CHOICES)
             choices_text(def, sizeof def, p, (unsigned)p->default_value);
+        else if (p->kind == CONFIG_PARAM_ANGLE)
+            snprintf(def, sizeof def, "%g deg", p->default_value);
         else if (p->kind == CHUTE_PARAM_BOOL)
             snprintf(def, sizeof def, "%s", p->default_value != 0 ? "yes" : "no");
         else

@@ -601,11 +601,12 @@ static void json_system_begin(FILE *out, const config_system *cs, int first)
     fputs(",\n      \"chain\": ", out);
     json_put(out, stages);
     fputs(",\n      \"conditions\": ", out);
-    json_put(out, json_pack("{s:o, s:o, s:o, s:s}", "release_altitudes",
+    json_put(out, json_pack("{s:o, s:o, s:o, s:s, s:o}", "release_altitudes",
                             json_list(cs->release_altitudes_m, cs->n_altitudes, "m"),
                             "height_above_ground", json_qty(cs->height_above_ground_m, "m"),
                             "speeds", json_list(cs->speeds_ms, cs->n_speeds, "m/s"), "combine",
-                            cs->paired ? "paired" : "cross"));
+                            cs->paired ? "paired" : "cross", "path_angle",
+                            json_qty(cs->system.path_angle_rad, "rad")));
     json_t *params = json_object();
     if (!isnan(cs->system.load_mass_kg))
         json_object_set_new(params, "load", json_params(config_host_table("load"), &cs->system, 1));

@@ -71,6 +71,18 @@ sed 's/^design_load = max/design_load = pflanz/' "$ex" >"$work/pflanz.ini"
     grep -q '"opening_force": \["haak", "infinite_mass", "pflanz", "ludtke", "momentum_impulse"\], "design_load": "max"' "$work/all.json" &&
     ok "JSON: per-method F_o (N) and C_k; the parameters as given" || bad "JSON methods"
 
+# [conditions] path_angle: momentum_impulse counts the gravity along the
+# path, C_k += A g t_f sin(theta) / (V_s I_F) (I_F = 0.5 at this R_m > 0.1);
+# no other method moves.
+sed 's/^speeds = 130 kt/speeds = 130 kt\npath_angle = 30 deg/' "$ex" >"$work/angle.ini"
+"$exe" run "$work/angle.ini" --format csv >"$work/angle.csv" 2>"$work/err" &&
+    awk -F, -v z="$(col "$work/all.csv" ck_momentum_impulse)" -v w="$(col "$work/angle.csv" ck_momentum_impulse)" \
+        -v a="$(col "$work/all.csv" mass_ratio_a)" -v tf="$(col "$work/all.csv" t_f_s)" -v vs="$(col "$work/all.csv" v_s_fts)" \
+        'BEGIN { d = a * 9.80665 * tf * 0.5 / (vs * 0.3048 * 0.5); e = w - z - d; exit !(e < 1e-9 && e > -1e-9 && d > 0.01) }' &&
+    [ "$(col "$work/angle.csv" f_o_pflanz_lbf)" = "$(col "$work/all.csv" f_o_pflanz_lbf)" ] &&
+    [ "$(col "$work/angle.csv" f_o_haak_lbf)" = "$(col "$work/all.csv" f_o_haak_lbf)" ] &&
+    ok "path_angle = 30 deg: momentum_impulse gains A g t_f sin(theta) / (V_s I_F), the others unchanged" ||
+    bad "path_angle: $(col "$work/angle.csv" ck_momentum_impulse) vs $(col "$work/all.csv" ck_momentum_impulse)"
 # [reefed] takes the methods too, under finite mass (the G-11A).
 sed 's/^delay = 2 s/delay = 2 s\nopening_force = all/' "$root/conf/systems/g11a.ini" >"$work/g11a_all.ini"
 "$exe" run "$work/g11a_all.ini" --format csv >"$work/g.csv" 2>"$work/err"
@@ -85,6 +97,12 @@ check_bad() { # name sed-expression expected
     rc=$?
     if [ $rc -eq 2 ] && grep -qF -- "$work/$1.ini:$3" "$work/err"; then ok "$1: exit 2, $3"; else bad "$1: exit $rc"; fi
 }
+check_bad angle_no_unit 's/^speeds = 130 kt/speeds = 130 kt\npath_angle = 30/' \
+    "15: [conditions] 'path_angle': '30': an angle needs its unit: deg or rad (30 deg, 0.5 rad)"
+check_bad angle_far 's/^speeds = 130 kt/speeds = 130 kt\npath_angle = 100 deg/' \
+    "15: [conditions] 'path_angle': '100 deg' is outside -90 deg to 90 deg below the horizontal"
+check_bad angle_unit 's/^speeds = 130 kt/speeds = 130 kt\npath_angle = 30 ft/' \
+    "15: [conditions] 'path_angle': '30 ft': an angle's unit is deg or rad"
 check_bad unknown_method 's/^opening_force = all/opening_force = haak, pflans/' \
     "43: [inflation] 'opening_force': 'pflans' is not one of: haak, infinite_mass, pflanz, ludtke, momentum_impulse, or all (did you mean 'pflanz'?)"
 check_bad twice 's/^opening_force = all/opening_force = haak, pflanz, haak/' \

@@ -143,7 +143,7 @@ static double unit_factor(const char *u)
     static const struct {
         const char *unit;
         double factor;
-    } units[] = {{"", 1}, {"s", 1}, {"m", 1}, {"m/s", 1}, {"N", 1}, {"kg", 1}, {"m^2", 1},
+    } units[] = {{"", 1}, {"s", 1}, {"m", 1}, {"m/s", 1}, {"N", 1}, {"kg", 1}, {"m^2", 1}, {"rad", 1},
                  {"ft", FT}, {"ft/s", FT}, {"lbf", LBF}, {"lb", LB}, {"ft^2", FT * FT},
                  {"kt", KT}};
     for (size_t i = 0; i < sizeof units / sizeof units[0]; i++)

@@ -206,7 +206,11 @@ int chute_opening_methods(unsigned methods, const chute_canopy_fill *f,
             ck = chute_ludtke_ck(j, out->a, cx);
             break;
         default:
-            ck = chute_momentum_impulse_ck(j, out->a, out->r_m, 0.0, t_f_s, v_s_ms, cx);
+            ck = chute_momentum_impulse_ck(j, out->a, out->r_m,
+                                           sys->hdr.size >= CHUTE_SYSTEM_SIZE_1_2
+                                               ? sys->path_angle_rad
+                                               : 0.0,
+                                           t_f_s, v_s_ms, cx);
         }
         if (!(ck > 0.0) || isinf(ck))
             return chute_refuse(err, errlen, CHUTE_ERR_PHYSICS,

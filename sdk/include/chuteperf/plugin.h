@@ -260,10 +260,15 @@ typedef struct chute_system {
      * other Haak constants, and RINGSLOT (no finite-mass filling a 1.1
      * stage knows) for any other law.  A 1.2 stage reads `canopy`. */
     const chute_canopy_constants *canopy;
+    /* ABI 1.2: [conditions] path_angle, the flight path's angle below the
+     * horizontal at release, radians (0 when the file gives none): the
+     * report's closed-form stages fly horizontally; momentum_impulse (M4)
+     * counts the gravity along the path with it. */
+    double path_angle_rad;
 } chute_system;
 
 #define CHUTE_SYSTEM_SIZE_1_0 CHUTE_SIZE_THROUGH(chute_system, riser_elongation)
-#define CHUTE_SYSTEM_SIZE_1_2 CHUTE_SIZE_THROUGH(chute_system, canopy)
+#define CHUTE_SYSTEM_SIZE_1_2 CHUTE_SIZE_THROUGH(chute_system, path_angle_rad)
 
 /* ---- Results ------------------------------------------------------------ */
 

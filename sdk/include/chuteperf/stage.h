@@ -72,7 +72,8 @@ void chute_canopy_opened(struct chute_state *st, double t_f_s, double x, double 
  * canopy type or the file): haak, Eqn 4 as the stage computes it (x K);
  * infinite_mass, M1 (C_x q_s (C_D S)_0); pflanz, M2 (C_x X_1); ludtke, M3
  * (Pflanz-Ludtke, over-inflation to C_x); momentum_impulse, M4 (capped at
- * C_x; theta = 0, the closed-form stages flying horizontally). */
+ * C_x; theta the system's path angle, 0 unless [conditions] path_angle gives
+ * one). */
 typedef enum chute_opening_method {
     CHUTE_OPENING_HAAK = 0,
     CHUTE_OPENING_INFINITE_MASS = 1,
