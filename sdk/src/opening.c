@@ -52,9 +52,9 @@ double chute_impulse_shape_factor(double r_m)
 {
     if (!(r_m > 0.0) || isinf(r_m))
         return NAN;
-    if (r_m >= 0.1)
+    if (r_m >= 0.1) /* mutate: '>=' -> '>' is the same program: the line below gives 0.5 at 0.1 */
         return 0.5;
-    if (r_m <= 0.01)
+    if (r_m <= 0.01) /* mutate: '<=' -> '<' is the same program: the line below gives 0.2 at 0.01 */
         return 0.2;
     /* log10 R_m from -2 to -1: 0.2 to 0.5 */
     return 0.2 + 0.3 * (log10(r_m) + 2.0);
