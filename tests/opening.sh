@@ -13,17 +13,10 @@ exe=$1
 root=$2
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-pass=0
-fail=0
-ok() { echo "ok   $1"; pass=$((pass + 1)); }
-bad() { echo "FAIL $1"; sed 's/^/     err: /' "$work/err" | head -5; fail=$((fail + 1)); }
+. "$root/tests/lib.sh"
 unset CHUTEPERF_PLUGIN_PATH || true
 ex=$root/conf/examples/cargo-28ft-methods.ini
-# col FILE NAME [ROW]: the field of column NAME in row ROW (default 2)
-col() {
-    awk -F, -v name="$2" -v row="${3:-2}" 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == name) c = i }
-        NR == row { print (c ? $c : "NO_COLUMN") }' "$1"
-}
+check_base=$ex
 # without [inflation]'s two keys: the report's method alone
 sed '/^opening_force/d; /^design_load/d' "$ex" >"$work/haak.ini"
 
@@ -90,13 +83,7 @@ sed 's/^delay = 2 s/delay = 2 s\nopening_force = all/' "$root/conf/systems/g11a.
     [ "$(col "$work/g.csv" mass_ratio_a)" != NO_COLUMN ] && [ -n "$(col "$work/g.csv" f_o_ludtke_lbf)" ] &&
     ok "[reefed] opening_force = all: every method beside haak's F_o, and the regime" || bad "reefed methods"
 
-# Bad input: file:line, exit 2
-check_bad() { # name sed-expression expected
-    sed "$2" "$ex" >"$work/$1.ini"
-    "$exe" check "$work/$1.ini" >"$work/out" 2>"$work/err"
-    rc=$?
-    if [ $rc -eq 2 ] && grep -qF -- "$work/$1.ini:$3" "$work/err"; then ok "$1: exit 2, $3"; else bad "$1: exit $rc"; fi
-}
+# Bad input: file:line, exit 2 (check_bad, tests/lib.sh)
 check_bad angle_no_unit 's/^speeds = 130 kt/speeds = 130 kt\npath_angle = 30/' \
     "15: [conditions] 'path_angle': '30': an angle needs its unit: deg or rad (30 deg, 0.5 rad)"
 check_bad angle_far 's/^speeds = 130 kt/speeds = 130 kt\npath_angle = 100 deg/' \

@@ -13,18 +13,10 @@ exe=$1
 root=$2
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-pass=0
-fail=0
-ok() { echo "ok   $1"; pass=$((pass + 1)); }
-bad() { echo "FAIL $1"; sed 's/^/     err: /' "$work/err" | head -5; fail=$((fail + 1)); }
+. "$root/tests/lib.sh"
 unset CHUTEPERF_PLUGIN_PATH || true
-col() {
-    awk -F, -v name="$2" -v row="${3:-2}" 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == name) c = i }
-        NR == row { print (c ? $c : "NO_COLUMN") }' "$1"
-}
-# rel A B: |A - B| <= 1e-6 |B|
-rel() { awk -v a="$1" -v b="$2" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(b != 0 && d <= 1e-6 * (b < 0 ? -b : b)) }'; }
 three=$root/conf/examples/ringsail-3-stage.ini
+check_base=$three
 methods=$root/conf/examples/cargo-28ft-methods.ini
 
 # One stage (no reefing), no gravity: the unreefed opening.  The same case
@@ -122,13 +114,7 @@ sed 's/^cutter_times = 10 s, 16 s/cutter_times = 0.5 s, 16 s/' "$three" >"$work/
     [ -z "$(col "$work/early.csv" t_fill_reefed_1_s)" ] && [ -n "$(col "$work/early.csv" f_reefed_1_lbf)" ] &&
     ok "a cutter firing early: stage 1 never fills (no fill time), stage 2 peaks higher" || bad "early cutter"
 
-# Bad input: file:line, exit 2
-check_bad() { # name sed-expression expected
-    sed "$2" "$three" >"$work/$1.ini"
-    "$exe" check "$work/$1.ini" >"$work/out" 2>"$work/err"
-    rc=$?
-    if [ $rc -eq 2 ] && grep -qF -- "$work/$1.ini:$3" "$work/err"; then ok "$1: exit 2, $3"; else bad "$1: exit $rc"; fi
-}
+# Bad input: file:line, exit 2 (check_bad, tests/lib.sh)
 check_bad decreasing 's/^drag_area_ratios = 0.06, 0.20/drag_area_ratios = 0.20, 0.06/' \
     "45: [staged_reefing] 'drag_area_ratios': stage 'staged_reefing' refused the system: stage 2's ratio 0.06 is below stage 1's 0.2"
 check_bad negative_cutter 's/^cutter_times = 10 s, 16 s/cutter_times = -1 s, 16 s/' \

@@ -1,0 +1,23 @@
+# Shared by the shell tests of the opening loads (tests/opening.sh,
+# tests/staged.sh), which source it after setting exe, root and work: the
+# counters, ok and bad, and the helpers that read a CSV and check a refusal.
+pass=0
+fail=0
+ok() { echo "ok   $1"; pass=$((pass + 1)); }
+bad() { echo "FAIL $1"; sed 's/^/     err: /' "$work/err" | head -5; fail=$((fail + 1)); }
+# col FILE NAME [ROW]: the field of column NAME in row ROW (default 2) of a
+# CSV whose fields hold no commas, or NO_COLUMN
+col() {
+    awk -F, -v name="$2" -v row="${3:-2}" 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == name) c = i }
+        NR == row { print (c ? $c : "NO_COLUMN") }' "$1"
+}
+# rel A B: |A - B| <= 1e-6 |B|
+rel() { awk -v a="$1" -v b="$2" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(b != 0 && d <= 1e-6 * (b < 0 ? -b : b)) }'; }
+# check_bad NAME SED EXPECTED: $check_base through sed is refused by check
+# with exit 2 and the message <file>:EXPECTED
+check_bad() {
+    sed "$2" "$check_base" >"$work/$1.ini"
+    "$exe" check "$work/$1.ini" >"$work/out" 2>"$work/err"
+    rc=$?
+    if [ $rc -eq 2 ] && grep -qF -- "$work/$1.ini:$3" "$work/err"; then ok "$1: exit 2, $3"; else bad "$1: exit $rc"; fi
+}
