@@ -118,24 +118,6 @@ static int inflation_create(const chute_host *host, const chute_system *sys, con
     return CHUTE_OK;
 }
 
-/* Knacke's t_f = n D_o / V_s is stated for 150-500 ft/s only (NWC TP 6575,
- * 1991, p. 5-44): a case outside says so. */
-static void warn_out_of_range(const inflation *s, double v_s_ms)
-{
-    const chute_canopy_constants *c = s->sys->hdr.size >= CHUTE_SYSTEM_SIZE_1_2
-                                          ? s->sys->canopy
-                                          : NULL;
-    if (s->mass == MASS_INFINITE || !c || c->fill_law != CHUTE_FILL_CONSTANT_N)
-        return;
-    double fts = v_s_ms / 0.3048;
-    if (fts >= 150.0 && fts <= 500.0)
-        return;
-    char msg[240];
-    snprintf(msg, sizeof msg, "t_f = n D_o / V_s (Knacke 1991, 5.5) at V_s = %.0f ft/s, outside "
-                              "the 150-500 ft/s its constants are given for", fts);
-    s->host->case_warning(s->host->ctx, msg);
-}
-
 static int inflation_run(void *self, chute_state *st, char *err, size_t errlen)
 {
     const inflation *s = self;
@@ -155,6 +137,7 @@ static int inflation_run(void *self, chute_state *st, char *err, size_t errlen)
                                            errlen);
         if (rc != CHUTE_OK)
             return rc;
+        chute_filling_range_warning(s->host, s->sys, v);
         x = chute_canopy_x(f, st->rho_kgm3, v, t_f, s->n, s->x_given);
         f_o = chute_opening_force(f->cds_max_m2, st->rho_kgm3, v, x, f->k);
     }
@@ -162,7 +145,6 @@ static int inflation_run(void *self, chute_state *st, char *err, size_t errlen)
                                    &f_o, err, errlen);
     if (rc != CHUTE_OK)
         return rc;
-    warn_out_of_range(s, v);
     chute_canopy_opened(st, t_f, x, f_o);
     return CHUTE_OK;
 }

@@ -76,6 +76,14 @@ sed 's/^speeds = 130 kt/speeds = 130 kt\npath_angle = 30 deg/' "$ex" >"$work/ang
     [ "$(col "$work/angle.csv" f_o_haak_lbf)" = "$(col "$work/all.csv" f_o_haak_lbf)" ] &&
     ok "path_angle = 30 deg: momentum_impulse gains A g t_f sin(theta) / (V_s I_F), the others unchanged" ||
     bad "path_angle: $(col "$work/angle.csv" ck_momentum_impulse) vs $(col "$work/all.csv" ck_momentum_impulse)"
+# The range warning is the filling law's, whichever stage fills by it: the
+# G-11A as a ringsail (n = 7) warns at the cases below 150 ft/s only.
+sed 's/^type = flat_circular/type = ringsail\nfill_constant = 7/' "$root/conf/systems/g11a.ini" >"$work/g11a_rs.ini"
+"$exe" run "$work/g11a_rs.ini" --format csv >"$work/rs.csv" 2>"$work/err"
+slow=$(awk -F, 'NR > 1 && $5 < 150' "$work/rs.csv" | wc -l)
+[ "$slow" -gt 0 ] && [ "$(grep -c "reefed: t_f = n D_o / V_s (Knacke 1991, 5.5) at V_s = [0-9]* ft/s, outside the 150-500 ft/s" "$work/err")" -eq "$slow" ] &&
+    ok "reefed with t_f = n D_o / V_s: a warning for each of its $slow cases below 150 ft/s" || bad "reefed range warning"
+
 # [reefed] takes the methods too, under finite mass (the G-11A).
 sed 's/^delay = 2 s/delay = 2 s\nopening_force = all/' "$root/conf/systems/g11a.ini" >"$work/g11a_all.ini"
 "$exe" run "$work/g11a_all.ini" --format csv >"$work/g.csv" 2>"$work/err"

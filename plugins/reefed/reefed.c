@@ -145,6 +145,7 @@ static int rf_run(void *self, chute_state *st, char *err, size_t errlen)
                                        errlen);
     if (rc != CHUTE_OK)
         return rc;
+    chute_filling_range_warning(s->host, s->sys, v);
     /* Section X-D-5: the cutters fire `delay` after line stretch; the canopy
      * is held at the reefed inlet only if it got there first (at T_r t_f,u).
      * A shorter delay never lets it fill faster than an unreefed canopy. */

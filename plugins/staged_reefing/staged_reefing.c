@@ -167,7 +167,9 @@ static int sr_create(const chute_host *host, const chute_system *sys, const void
                             reefed, MAX_STAGES - 1);
     }
     double lam[MAX_STAGES];
-    double full = sys->cd0 * CHUTE_PI * sys->nominal_diameter_m * sys->nominal_diameter_m / 4.0;
+    chute_canopy_fill fill;
+    chute_canopy_fill_init(&fill, sys);
+    const double full = fill.cds_max_m2; /* C_Do S_o */
     for (int i = 0; i < reefed; i++) {
         lam[i] = c->areas.n ? c->areas.v[i] / full : c->ratios.v[i];
         if (c->areas.n && !(lam[i] < 1.0)) {
@@ -229,10 +231,10 @@ static int sr_create(const chute_host *host, const chute_system *sys, const void
         return chute_refuse(err, errlen, CHUTE_ERR_MEMORY, "out of memory");
     }
     s->gravity = c->gravity;
-    chute_canopy_fill_init(&s->fill, sys);
+    s->fill = fill;
     const chute_canopy_constants *k =
         sys->hdr.size >= CHUTE_SYSTEM_SIZE_1_2 ? sys->canopy : NULL;
-    double v[6][MAX_STAGES];
+    double v[5][MAX_STAGES]; /* n, k, e, o, t_k by stage */
     char n_what[200], e_what[200];
     snprintf(n_what, sizeof n_what, "canopy type '%s' gives no fill constant (%s): give "
                                     "fill_constants%s",

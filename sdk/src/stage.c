@@ -68,6 +68,21 @@ int chute_system_filling_time(chute_workspace *ws, const chute_canopy_fill *f,
     return CHUTE_OK;
 }
 
+void chute_filling_range_warning(const struct chute_host *host, const struct chute_system *sys,
+                                 double v_s_ms)
+{
+    const chute_canopy_constants *c = canopy_of(sys);
+    if (!c || c->fill_law != CHUTE_FILL_CONSTANT_N || host->hdr.size < CHUTE_HOST_SIZE_1_2)
+        return;
+    double fts = v_s_ms / 0.3048;
+    if (fts >= 150.0 && fts <= 500.0)
+        return;
+    char msg[240];
+    snprintf(msg, sizeof msg, "t_f = n D_o / V_s (Knacke 1991, 5.5) at V_s = %.0f ft/s, outside "
+                              "the 150-500 ft/s its constants are given for", fts);
+    host->case_warning(host->ctx, msg);
+}
+
 double chute_canopy_x(const chute_canopy_fill *f, double rho_kgm3, double v_s_ms, double t_f_s,
                       double pflanz_n, double x_given)
 {

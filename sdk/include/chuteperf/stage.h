@@ -54,6 +54,14 @@ int chute_system_filling_time(chute_workspace *ws, const chute_canopy_fill *f,
                               const struct chute_system *sys, double rho_kgm3, double v_s_ms,
                               double *t_f_s, char *err, size_t errlen);
 
+/* ABI 1.2.  From run, after chute_system_filling_time: Knacke states t_f = n
+ * D_o / V_s for 150-500 ft/s only (NWC TP 6575, 1991, p. 5-44), so a case
+ * the canopy type fills by that law outside that range is warned about
+ * (chute_host.case_warning).  Nothing for another law. */
+struct chute_host;
+void chute_filling_range_warning(const struct chute_host *host, const struct chute_system *sys,
+                                 double v_s_ms);
+
 /* x of Eqn 4 for a filling time t_f: x_given where it is not NaN, else the
  * Pflanz x with exponent n. */
 double chute_canopy_x(const chute_canopy_fill *f, double rho_kgm3, double v_s_ms, double t_f_s,
