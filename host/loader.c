@@ -1448,6 +1448,30 @@ const char *loader_text_problem(loader *ld, const chute_plugin *p, const char *s
     return string_problem(own, s);
 }
 
+/* The file <dir>/<id><suffix> of the first search directory that has it as
+ * a trusted regular file: 1 with its path.  One that is not a regular file,
+ * or not trusted, is passed over, and its reason is the error (-1) when no
+ * later directory has one; 0 when none has the file at all. */
+static int search_dirs(loader *ld, const char *id, const char *suffix, char *path, size_t len,
+                       char *err, size_t errlen)
+{
+    char first[2048] = "";
+    for (size_t i = 0; i < ld->n_dirs; i++) {
+        char why[2048];
+        struct stat st;
+        snprintf(path, len, "%s/%s%s", ld->dirs[i], id, suffix);
+        int rc = check_file(path, &st, why, sizeof why);
+        if (rc == 0)
+            return 1;
+        if (rc < 0 && !first[0])
+            snprintf(first, sizeof first, "%s", why);
+    }
+    if (!first[0])
+        return 0;
+    snprintf(err, errlen, "%s", first);
+    return -1;
+}
+
 int loader_find(loader *ld, const char *id, const chute_plugin **out, char *err, size_t errlen)
 {
     if (!loader_valid_id(id)) {
@@ -1464,24 +1488,12 @@ int loader_find(loader *ld, const char *id, const chute_plugin **out, char *err,
             *out = ld->items[i].p;
             return 0;
         }
-    /* The first directory with a usable <id>.so wins; one that is not a
-     * regular file, or not trusted, is passed over, and its reason is the
-     * error if no later directory has the id. */
-    char first[2048] = "";
-    for (size_t i = 0; i < ld->n_dirs; i++) {
-        char path[4200], why[2048];
-        struct stat st;
-        snprintf(path, sizeof path, "%s/%s.so", ld->dirs[i], id);
-        int rc = check_file(path, &st, why, sizeof why);
-        if (rc == 0)
-            return loader_open_file(ld, path, out, err, errlen);
-        if (rc < 0 && !first[0])
-            snprintf(first, sizeof first, "%s", why);
-    }
-    if (first[0]) {
-        snprintf(err, errlen, "%s", first);
+    char path[4200];
+    int found = search_dirs(ld, id, ".so", path, sizeof path, err, errlen);
+    if (found > 0)
+        return loader_open_file(ld, path, out, err, errlen);
+    if (found < 0)
         return -1;
-    }
     if (config_host_table(id)) {
         snprintf(err, errlen, "'%s' is a host section, not a method", id);
         return -1;
@@ -1647,6 +1659,17 @@ static void scan_cb(void *c, size_t dir, const char *id, const char *path, const
     s->fn(s->ctx, &e);
 }
 
+/* The files of the search directories, methods or canopy modules. */
+static void scan_files(loader *ld, int canopies, void (*fn)(void *ctx, const loader_entry *e),
+                       void *ctx)
+{
+    struct scan_ctx s = {ld, fn, ctx, NULL, 0, 0, canopies};
+    walk_dirs(ld, canopies, scan_cb, &s);
+    for (size_t k = 0; k < s.n_won; k++)
+        free(s.won[k].path);
+    free(s.won);
+}
+
 void loader_scan(loader *ld, void (*fn)(void *ctx, const loader_entry *e), void *ctx)
 {
     for (size_t i = 0; i < N_BUILTINS; i++) {
@@ -1654,20 +1677,12 @@ void loader_scan(loader *ld, void (*fn)(void *ctx, const loader_entry *e), void 
                           0, NULL};
         fn(ctx, &e);
     }
-    struct scan_ctx s = {ld, fn, ctx, NULL, 0, 0, 0};
-    walk_dirs(ld, 0, scan_cb, &s);
-    for (size_t k = 0; k < s.n_won; k++)
-        free(s.won[k].path);
-    free(s.won);
+    scan_files(ld, 0, fn, ctx);
 }
 
 void loader_scan_canopies(loader *ld, void (*fn)(void *ctx, const loader_entry *e), void *ctx)
 {
-    struct scan_ctx s = {ld, fn, ctx, NULL, 0, 0, 1};
-    walk_dirs(ld, 1, scan_cb, &s);
-    for (size_t k = 0; k < s.n_won; k++)
-        free(s.won[k].path);
-    free(s.won);
+    scan_files(ld, 1, fn, ctx);
 }
 
 struct suggest_ctx {
@@ -1689,42 +1704,46 @@ static void suggest_cb(void *c, size_t dir, const char *id, const char *path, co
     }
 }
 
-const char *loader_suggest(loader *ld, const char *id)
+/* The closest of the built-in names (name(i) for i < n) and the files of
+ * the search directories (canopy modules when canopies) to id. */
+static const char *suggest_from(loader *ld, const char *id, const char *(*name)(size_t),
+                                size_t n, int canopies)
 {
     struct suggest_ctx s = {id, NULL, ""};
-    for (size_t i = 0; i < N_BUILTINS; i++) {
-        if (strcmp(builtins[i]->id, id) == 0)
-            return builtins[i]->id;
-        s.best = suggest_better(id, builtins[i]->id, s.best);
+    for (size_t i = 0; i < n; i++) {
+        if (strcmp(name(i), id) == 0)
+            return name(i);
+        s.best = suggest_better(id, name(i), s.best);
     }
     if (s.best) {
         snprintf(s.buf, sizeof s.buf, "%s", s.best);
         s.best = s.buf;
     }
-    walk_dirs(ld, 0, suggest_cb, &s);
+    walk_dirs(ld, canopies, suggest_cb, &s);
     if (!s.best)
         return NULL;
     snprintf(ld->suggestion, sizeof ld->suggestion, "%s", s.best);
     return ld->suggestion;
 }
 
+static const char *builtin_name(size_t i)
+{
+    return builtins[i]->id;
+}
+
+static const char *canopy_name(size_t i)
+{
+    return canopy_at(i)->id;
+}
+
+const char *loader_suggest(loader *ld, const char *id)
+{
+    return suggest_from(ld, id, builtin_name, N_BUILTINS, 0);
+}
+
 const char *loader_suggest_canopy(loader *ld, const char *id)
 {
-    struct suggest_ctx s = {id, NULL, ""};
-    for (size_t i = 0; i < canopy_count(); i++) {
-        if (strcmp(canopy_at(i)->id, id) == 0)
-            return canopy_at(i)->id;
-        s.best = suggest_better(id, canopy_at(i)->id, s.best);
-    }
-    if (s.best) {
-        snprintf(s.buf, sizeof s.buf, "%s", s.best);
-        s.best = s.buf;
-    }
-    walk_dirs(ld, 1, suggest_cb, &s);
-    if (!s.best)
-        return NULL;
-    snprintf(ld->suggestion, sizeof ld->suggestion, "%s", s.best);
-    return ld->suggestion;
+    return suggest_from(ld, id, canopy_name, canopy_count(), 1);
 }
 
 int loader_find_canopy(loader *ld, const char *id, const canopy_module **out, char *err,
@@ -1745,21 +1764,12 @@ int loader_find_canopy(loader *ld, const char *id, const canopy_module **out, ch
             *out = &ld->canopies[i].module;
             return 0;
         }
-    char first[2048] = "";
-    for (size_t i = 0; i < ld->n_dirs; i++) {
-        char path[4200], why[2048];
-        struct stat st;
-        snprintf(path, sizeof path, "%s/%s" CANOPY_SUFFIX, ld->dirs[i], id);
-        int rc = check_file(path, &st, why, sizeof why);
-        if (rc == 0)
-            return loader_open_canopy_file(ld, path, out, err, errlen);
-        if (rc < 0 && !first[0])
-            snprintf(first, sizeof first, "%s", why);
-    }
-    if (first[0]) {
-        snprintf(err, errlen, "%s", first);
+    char path[4200];
+    int found = search_dirs(ld, id, CANOPY_SUFFIX, path, sizeof path, err, errlen);
+    if (found > 0)
+        return loader_open_canopy_file(ld, path, out, err, errlen);
+    if (found < 0)
         return -1;
-    }
     const char *best = loader_suggest_canopy(ld, id);
     size_t n = (size_t)snprintf(err, errlen, "unknown canopy type '%s'%s%s%s: not built in, and "
                                              "no %s" CANOPY_SUFFIX " in", id,
