@@ -7,7 +7,6 @@
 #include "loader.h"
 #include "output.h"
 #include "report.h"
-#include "suggest.h"
 #include "text.h"
 #include "units.h"
 
@@ -633,6 +632,16 @@ static int gnuplot_to(const char *script, size_t len, FILE *out)
     return 0;
 }
 
+/* A case a chart leaves out, said on stderr. */
+static void chart_case_failed(const options *o, const config_system *cs, const report_case *c)
+{
+    char name[96], msg[1300];
+    report_case_name(name, sizeof name, o->units, c);
+    snprintf(msg, sizeof msg, "chuteperf: %s: case %s: %s (left out of the chart)", cs->path,
+             name, c->error);
+    print_error(msg);
+}
+
 /* plot --opening: every case's C_k by method at its A (the declared
  * results of opening_force), over the curves of M1-M3 for the canopy's j and
  * C_x. */
@@ -676,11 +685,7 @@ static int plot_opening(const options *o, one_system *x, FILE *sf, int png, int 
                              ? v[k_ck[m]]
                              : NAN;
         if (c.status != CHUTE_OK) {
-            char name[96], msg[1300];
-            report_case_name(name, sizeof name, o->units, &c);
-            snprintf(msg, sizeof msg, "chuteperf: %s: case %s: %s (left out of the chart)",
-                     cs->path, name, c.error);
-            print_error(msg);
+            chart_case_failed(o, cs, &c);
             *case_failed = 1;
         }
     }
@@ -749,13 +754,8 @@ static int cmd_plot(const options *o, const char *file)
                     c.v0_ms = ns > 1 ? lo + (hi - lo) * (double)k / (double)(ns - 1) : lo;
                     c.status = chain_run(x.ch, c.release_altitude_m, c.landing_altitude_m,
                                          c.v0_ms, &c.st, c.error, sizeof c.error);
-                    if (c.status != CHUTE_OK && !case_failed) {
-                        char name[96], msg[1300];
-                        report_case_name(name, sizeof name, o->units, &c);
-                        snprintf(msg, sizeof msg, "chuteperf: %s: case %s: %s (left out of the "
-                                 "chart)", cfg->path, name, c.error);
-                        print_error(msg);
-                    }
+                    if (c.status != CHUTE_OK && !case_failed)
+                        chart_case_failed(o, cfg, &c);
                     case_failed |= c.status != CHUTE_OK;
                     int ok = c.status == CHUTE_OK;
                     points[a * ns + k] = (report_point){
