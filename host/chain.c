@@ -427,6 +427,10 @@ static void results_text(char *buf, size_t len, unsigned bits)
             n += (size_t)snprintf(buf + n, len - n, "%s%s", n ? ", " : "", symbols[k]);
 }
 
+/* "file:line", or "file: --set '...'" where the line is a --set's: a
+ * compound literal lives to the end of the block that names it. */
+#define WHERE(line) config_where(cs, (line), (char[4200]){0}, 4200)
+
 /* The stages' contracts must join: each starts from a phase the one before
  * leaves and finds the results it needs.  A stage without a contract (ABI
  * 1.0) leaves the phase unknown: the next ones are checked as they run. */
@@ -458,29 +462,29 @@ static int check_contracts(chain *c, const config_system *cs, char *err, size_t 
         else if (k->accepts >= CHUTE_PHASE_BIT(k->leaves + 1))
             bad = "leaves a phase before one it starts from (phases only advance)";
         if (bad) {
-            snprintf(err, errlen, "%s:%d: [system] 'chain': stage '%s' states a contract that "
+            snprintf(err, errlen, "%s: [system] 'chain': stage '%s' states a contract that "
                                   "%s (accepts 0x%x, leaves %d, needs 0x%x, provides 0x%x)",
-                     cs->path, cs->stages[i].line, s->p->id, bad, k->accepts, k->leaves,
+                     WHERE(cs->stages[i].line), s->p->id, bad, k->accepts, k->leaves,
                      k->needs, k->provides);
             return -1;
         }
         if (known && !(k->accepts & CHUTE_PHASE_BIT(phase))) {
             phases_text(a, sizeof a, k->accepts);
             if (before)
-                snprintf(err, errlen, "%s:%d: [system] 'chain': '%s' cannot follow '%s': it "
-                                      "starts from %s, and '%s' leaves %s", cs->path,
-                         cs->stages[i].line, s->p->id, before, a, before, phase_name(phase));
+                snprintf(err, errlen, "%s: [system] 'chain': '%s' cannot follow '%s': it "
+                                      "starts from %s, and '%s' leaves %s",
+                         WHERE(cs->stages[i].line), s->p->id, before, a, before, phase_name(phase));
             else
-                snprintf(err, errlen, "%s:%d: [system] 'chain': '%s' cannot come first: it "
+                snprintf(err, errlen, "%s: [system] 'chain': '%s' cannot come first: it "
                                       "starts from %s, and a case starts at release",
-                         cs->path, cs->stages[i].line, s->p->id, a);
+                         WHERE(cs->stages[i].line), s->p->id, a);
             return -1;
         }
         unsigned missing = k->needs & ~have;
         if (known && missing) {
             results_text(b, sizeof b, missing);
-            snprintf(err, errlen, "%s:%d: [system] 'chain': '%s' needs %s, which no stage "
-                                  "before it computes", cs->path, cs->stages[i].line,
+            snprintf(err, errlen, "%s: [system] 'chain': '%s' needs %s, which no stage "
+                                  "before it computes", WHERE(cs->stages[i].line),
                      s->p->id, b);
             return -1;
         }
@@ -494,6 +498,7 @@ static int check_contracts(chain *c, const config_system *cs, char *err, size_t 
 }
 
 /* ---- The chain ----------------------------------------------------------- */
+
 
 chain *chain_new(const config_system *cs, char *err, size_t errlen)
 {
@@ -549,16 +554,16 @@ chain *chain_new(const config_system *cs, char *err, size_t errlen)
             char host_section[16], host_key[72];
             if (!*key && sscanf(msg, "[%15[a-z]] '%71[a-z0-9_]'", host_section, host_key) == 2) {
                 int at = config_host_line(cs, host_section, host_key);
-                if (at > 0)
+                if (at != 0)
                     line = at;
             }
             if (*key)
-                snprintf(err, errlen, "%s:%d: [%s] '%s': stage '%s' refused the system: %s",
-                         cs->path, line, s->p->id, key, s->p->id,
+                snprintf(err, errlen, "%s: [%s] '%s': stage '%s' refused the system: %s",
+                         WHERE(line), s->p->id, key, s->p->id,
                          msg[0] ? msg : "no reason given");
             else
-                snprintf(err, errlen, "%s:%d: stage '%s' refused the system: %s", cs->path,
-                         line, s->p->id, msg[0] ? msg : "no reason given");
+                snprintf(err, errlen, "%s: stage '%s' refused the system: %s",
+                         WHERE(line), s->p->id, msg[0] ? msg : "no reason given");
             chain_free(c);
             return NULL;
         }
@@ -571,11 +576,11 @@ chain *chain_new(const config_system *cs, char *err, size_t errlen)
             int crc = s->p->contract(s->self, &s->contract);
             if (crc != CHUTE_OK || c->misuse[0]) {
                 if (crc != CHUTE_OK)
-                    snprintf(err, errlen, "%s:%d: stage '%s': its contract callback failed "
-                                          "(status %d)", cs->path, cs->stages[i].line, s->p->id,
+                    snprintf(err, errlen, "%s: stage '%s': its contract callback failed "
+                                          "(status %d)", WHERE(cs->stages[i].line), s->p->id,
                              crc);
                 else
-                    snprintf(err, errlen, "%s:%d: stage '%s': %s", cs->path, cs->stages[i].line,
+                    snprintf(err, errlen, "%s: stage '%s': %s", WHERE(cs->stages[i].line),
                              s->p->id, c->misuse);
                 chain_free(c);
                 return NULL;
@@ -590,9 +595,9 @@ chain *chain_new(const config_system *cs, char *err, size_t errlen)
             found |= c->declared[k].member == CHUTE_MEMBER_OTHER &&
                      strcmp(c->declared[k].member_name, cs->members[m].name) == 0;
         if (!found) {
-            snprintf(err, errlen, "%s:%d: [strength] unknown key '%s_strength': no stage of the "
-                                  "chain declares a load on a member '%s'", cs->path,
-                     cs->members[m].line, cs->members[m].name, cs->members[m].name);
+            snprintf(err, errlen, "%s: [strength] unknown key '%s_strength': no stage of the "
+                                  "chain declares a load on a member '%s'", 
+                     WHERE(cs->members[m].line), cs->members[m].name, cs->members[m].name);
             chain_free(c);
             return NULL;
         }

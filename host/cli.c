@@ -66,6 +66,10 @@ static const char usage_text[] =
     "                         a regular FILE is replaced once all is written (also\n"
     "                         when a case failed: its row has the error); a device\n"
     "                         or FIFO is written through; an input file is refused\n"
+    "  --set SECTION.KEY=VALUE\n"
+    "                         use VALUE for that key in place of the file's\n"
+    "                         (repeatable; read as the file's line would be:\n"
+    "                         --set load.weight='300 lb')\n"
     "  --altitudes LIST       release altitudes for run, overriding [conditions]\n"
     "                         (e.g. \"6500 ft, 11500 ft\")\n"
     "  --speeds LIST          launch speeds for run, overriding [conditions]\n"
@@ -93,7 +97,38 @@ typedef struct options {
     const char *speed;
     int timeline;         /* plot --timeline */
     int opening;          /* plot --opening */
+    const char **sets;    /* --set section.key=VALUE, in order */
+    size_t n_sets;
 } options;
+
+/* The name standard input has in messages ("run -"). */
+static const char stdin_name[] = "<stdin>";
+
+/* Read a system file ("-": standard input) with the --set values. */
+static config_system *load_system(const options *o, const char *file, units *u, loader *ld,
+                                  char *err, size_t errlen)
+{
+    if (strcmp(file, "-") == 0)
+        return config_load_with(stdin_name, stdin, o->sets, o->n_sets, u, ld, err, errlen);
+    return config_load_with(file, NULL, o->sets, o->n_sets, u, ld, err, errlen);
+}
+
+/* An option the command would not use is refused, with the one it takes. */
+static int refuse_case_options(const options *o, const char *cmd, int one_case)
+{
+    const char *bad = one_case ? (o->altitudes ? "--altitudes" : o->speeds ? "--speeds" : NULL)
+                               : (o->altitude ? "--altitude" : o->speed ? "--speed" : NULL);
+    if (!bad)
+        return 0;
+    if (one_case)
+        fprintf(stderr, "chuteperf: %s computes one case: %s is for run; give --altitude H "
+                        "and --speed V (\"6500 ft\", \"90 kt\")\n", cmd, bad);
+    else
+        fprintf(stderr, "chuteperf: %s takes lists: %s is for timeline; give %ss\n", cmd, bad,
+                bad);
+    fputs("Try 'chuteperf --help'.\n", stderr);
+    return -1;
+}
 
 static int usage_error(const char *fmt, const char *arg)
 {
@@ -146,7 +181,8 @@ static int open_output(const options *o, char *const *inputs, size_t n_inputs, c
         return CLI_IO_ERROR;
     }
     for (size_t i = 0; i < n_inputs; i++)
-        all[n++] = inputs[i];
+        if (strcmp(inputs[i], "-") != 0)
+            all[n++] = inputs[i];
     for (size_t i = 0; i < n_plugins; i++)
         all[n++] = (char *)loader_file(ld, i);
     all[n++] = "/proc/self/exe";
@@ -285,7 +321,14 @@ static int cmd_run(const options *o, int nfiles, char **files, int check_only)
      * computed: bad input never leaves partial output.  What is kept per
      * file is its parsed system and its chain; the cases are streamed. */
     for (int i = 0; i < nfiles; i++) {
-        systems[i] = config_load(files[i], u, ld, err, sizeof err);
+        for (int k = 0; k < i; k++)
+            if (strcmp(files[i], "-") == 0 && strcmp(files[k], "-") == 0) {
+                fputs("chuteperf: '-' (standard input) is given twice: it can be read once\n",
+                      stderr);
+                status = CLI_BAD_INPUT;
+                goto done;
+            }
+        systems[i] = load_system(o, files[i], u, ld, err, sizeof err);
         if (!systems[i]) {
             print_error(err);
             status = CLI_BAD_INPUT;
@@ -308,7 +351,7 @@ static int cmd_run(const options *o, int nfiles, char **files, int check_only)
     FILE *f = output_stream(out);
     if (check_only) {
         for (int i = 0; i < nfiles; i++) {
-            text_fputs_clean(files[i], f);
+            text_fputs_clean(systems[i]->path, f);
             fputs(": ok: ", f);
             text_fputs_clean(systems[i]->name, f);
             fprintf(f, "; chain %zu stages; %zu cases\n", systems[i]->n_stages,
@@ -395,7 +438,7 @@ static int one_open(const options *o, const char *file, one_system *x)
         one_close(x);
         return CLI_BAD_INPUT;
     }
-    x->cs = config_load(file, x->u, x->ld, err, sizeof err);
+    x->cs = load_system(o, file, x->u, x->ld, err, sizeof err);
     if (!x->cs || override_conditions(o, x->u, x->cs) != 0 ||
         !(x->ch = chain_new(x->cs, err, sizeof err))) {
         if (!x->cs || !x->ch)
@@ -957,14 +1000,18 @@ int cli_main(int argc, char **argv)
 {
     /* Once, for the process: GSL's statuses are checked, never aborted on. */
     chute_numerics_init();
-    options o = {REPORT_TABLE, UNITS_IMPERIAL, NULL, NULL, NULL, NULL, NULL, 0, 0};
+    options o = {REPORT_TABLE, UNITS_IMPERIAL, NULL, NULL, NULL, NULL, NULL, 0, 0, NULL, 0};
     char **args = calloc((size_t)argc + 1, sizeof *args);
+    o.sets = calloc((size_t)argc + 1, sizeof *o.sets);
     int nargs = 0;
-    if (!args)
+    if (!args || !o.sets) {
+        free(args);
+        free(o.sets);
         return CLI_IO_ERROR;
+    }
     int rc = CLI_BAD_INPUT;
     enum { OPT_FORMAT = 256, OPT_UNITS, OPT_ALTITUDES, OPT_SPEEDS, OPT_ALTITUDE, OPT_SPEED,
-           OPT_TIMELINE, OPT_OPENING };
+           OPT_TIMELINE, OPT_OPENING, OPT_SET };
     static const struct option longopts[] = {
         {"format", required_argument, NULL, OPT_FORMAT},
         {"units", required_argument, NULL, OPT_UNITS},
@@ -975,6 +1022,7 @@ int cli_main(int argc, char **argv)
         {"speed", required_argument, NULL, OPT_SPEED},
         {"timeline", no_argument, NULL, OPT_TIMELINE},
         {"opening", no_argument, NULL, OPT_OPENING},
+        {"set", required_argument, NULL, OPT_SET},
         {"help", no_argument, NULL, 'h'},
         {"version", no_argument, NULL, 'V'},
         {NULL, 0, NULL, 0}};
@@ -1042,6 +1090,9 @@ int cli_main(int argc, char **argv)
         case OPT_OPENING:
             o.opening = 1;
             break;
+        case OPT_SET:
+            o.sets[o.n_sets++] = val;
+            break;
         case ':': {
             char name[64];
             snprintf(name, sizeof name, "%s", argv[optind - 1]);
@@ -1090,6 +1141,8 @@ int cli_main(int argc, char **argv)
             rc = usage_error("%s: no system file given", cmd);
             goto out;
         }
+        if (refuse_case_options(&o, cmd, 0) != 0)
+            goto out;
         rc = cmd_run(&o, nargs - 1, args + 1, !strcmp(cmd, "check"));
     } else if (!strcmp(cmd, "list")) {
         if (nargs != 1) {
@@ -1102,12 +1155,16 @@ int cli_main(int argc, char **argv)
             rc = usage_error("%s", "timeline takes one system file");
             goto out;
         }
+        if (refuse_case_options(&o, cmd, 1) != 0)
+            goto out;
         rc = cmd_timeline(&o, args[1]);
     } else if (!strcmp(cmd, "plot")) {
         if (nargs != 2) {
             rc = usage_error("%s", "plot takes one system file");
             goto out;
         }
+        if (refuse_case_options(&o, o.timeline ? "plot --timeline" : "plot", o.timeline) != 0)
+            goto out;
         rc = cmd_plot(&o, args[1]);
     } else if (!strcmp(cmd, "describe")) {
         if (nargs != 2) {
@@ -1121,5 +1178,6 @@ int cli_main(int argc, char **argv)
     }
 out:
     free(args);
+    free(o.sets);
     return rc;
 }

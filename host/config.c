@@ -198,6 +198,9 @@ typedef struct ini_doc {
     doc_index by_key, by_section;
     size_t text_bytes;     /* of the entries stored */
     size_t stage_sections; /* sections that are not the host's */
+    /* --set: line -(k + 1) is the k-th of these, "section.key=VALUE" */
+    const char *const *sets;
+    size_t n_sets;
 } ini_doc;
 
 static char *xstrdup(const char *s)
@@ -218,8 +221,10 @@ static void doc_fail(ini_doc *d, int line, const char *fmt, ...)
     if (d->failed)
         return;
     d->failed = 1;
-    int n = line > 0 ? snprintf(d->err, d->errlen, "%s:%d: ", d->path, line)
-                     : snprintf(d->err, d->errlen, "%s: ", d->path);
+    int n = line > 0   ? snprintf(d->err, d->errlen, "%s:%d: ", d->path, line)
+            : line < 0 && (size_t)-line <= d->n_sets
+                ? snprintf(d->err, d->errlen, "%s: --set '%s': ", d->path, d->sets[-line - 1])
+                : snprintf(d->err, d->errlen, "%s: ", d->path);
     if (n < 0 || (size_t)n >= d->errlen)
         return;
     va_list ap;
@@ -313,6 +318,47 @@ static int check_text(ini_doc *d, const char *str, int len)
     return 0;
 }
 
+/* Record section `name` (a new one) at `line`.  Returns 0, or -1 with the
+ * failure recorded. */
+static int doc_add_section(ini_doc *d, const char *name, int line)
+{
+    if (doc_index_reserve(&d->by_section, d->n_sections, d, section_pair) != 0) {
+        doc_fail(d, line, "out of memory");
+        return -1;
+    }
+    size_t *slot = doc_index_find(&d->by_section, name, NULL, section_pair, d);
+    if (*slot) {
+        doc_fail(d, line, "duplicate section [%s] (first at line %d)", name,
+                 d->sections[*slot - 1].line);
+        return -1;
+    }
+    /* Besides the host's, a section configures a stage of the chain:
+     * a file has no more of them than a chain has stages. */
+    if (!config_host_table(name) && ++d->stage_sections > CONFIG_MAX_CHAIN) {
+        doc_fail(d, line, "section [%s]: more than %d sections besides the host's "
+                          "(one per stage of a chain at most)", name, CONFIG_MAX_CHAIN);
+        return -1;
+    }
+    if (d->n_sections == d->cap_sections) {
+        size_t cap = d->cap_sections ? 2 * d->cap_sections : 16;
+        section_rec *ns = realloc(d->sections, cap * sizeof *ns);
+        if (!ns) {
+            doc_fail(d, line, "out of memory");
+            return -1;
+        }
+        d->sections = ns;
+        d->cap_sections = cap;
+    }
+    d->sections[d->n_sections].name = xstrdup(name);
+    d->sections[d->n_sections].line = line;
+    if (!d->sections[d->n_sections].name) {
+        doc_fail(d, line, "out of memory");
+        return -1;
+    }
+    *slot = ++d->n_sections;
+    return 0;
+}
+
 /* The line-counting reader that gives inih's handler its line numbers (the
  * packaged inih passes none).  It also catches what inih would let through
  * silently: NUL bytes, text that is not UTF-8 or holds control characters,
@@ -366,41 +412,8 @@ static char *doc_reader(char *str, int num, void *stream)
             char name[64];
             memcpy(name, s + 1, len);
             name[len] = '\0';
-            if (doc_index_reserve(&d->by_section, d->n_sections, d, section_pair) != 0) {
-                doc_fail(d, d->line, "out of memory");
+            if (doc_add_section(d, name, d->line) != 0)
                 return NULL;
-            }
-            size_t *slot = doc_index_find(&d->by_section, name, NULL, section_pair, d);
-            if (*slot) {
-                doc_fail(d, d->line, "duplicate section [%s] (first at line %d)", name,
-                         d->sections[*slot - 1].line);
-                return NULL;
-            }
-            /* Besides the host's, a section configures a stage of the chain:
-             * a file has no more of them than a chain has stages. */
-            if (!config_host_table(name) && ++d->stage_sections > CONFIG_MAX_CHAIN) {
-                doc_fail(d, d->line, "section [%s]: more than %d sections besides the host's "
-                                     "(one per stage of a chain at most)", name,
-                         CONFIG_MAX_CHAIN);
-                return NULL;
-            }
-            if (d->n_sections == d->cap_sections) {
-                size_t cap = d->cap_sections ? 2 * d->cap_sections : 16;
-                section_rec *ns = realloc(d->sections, cap * sizeof *ns);
-                if (!ns) {
-                    doc_fail(d, d->line, "out of memory");
-                    return NULL;
-                }
-                d->sections = ns;
-                d->cap_sections = cap;
-            }
-            d->sections[d->n_sections].name = xstrdup(name);
-            d->sections[d->n_sections].line = d->line;
-            if (!d->sections[d->n_sections].name) {
-                doc_fail(d, d->line, "out of memory");
-                return NULL;
-            }
-            *slot = ++d->n_sections;
         }
     }
     return str;
@@ -429,6 +442,80 @@ static void fail_unknown_key(ini_doc *d, int line, const char *section, const ch
                  section);
 }
 
+/* Store section.key = value, read at `line` (a --set's: negative).  Returns
+ * 0, or -1 with the failure recorded. */
+static int doc_add_entry(ini_doc *d, const char *section, const char *key, const char *value,
+                         int line)
+{
+    /* What a file may hold is bounded as it is read, not after: a key that
+     * a host section does not have is refused at once, and the keys and
+     * values stored (those of the stages' sections, whose tables are known
+     * only once the chain is) are at most CONFIG_MAX_TEXT bytes. */
+    const chute_param *host = config_host_table(section);
+    if (host && !known_key(host, key) &&
+        !(strcmp(section, "strength") == 0 && is_member_key(key))) {
+        fail_unknown_key(d, line, section, key, host);
+        return -1;
+    }
+    d->text_bytes += strlen(section) + strlen(key) + strlen(value) + 3;
+    if (d->text_bytes > CONFIG_MAX_TEXT) {
+        doc_fail(d, line, "the keys and values up to here exceed %d MiB: not a system file",
+                 CONFIG_MAX_TEXT >> 20);
+        return -1;
+    }
+    if (doc_index_reserve(&d->by_key, d->n_entries, d, entry_pair) != 0) {
+        doc_fail(d, line, "out of memory");
+        return -1;
+    }
+    size_t *slot = doc_index_find(&d->by_key, section, key, entry_pair, d);
+    if (*slot && line < 0 && d->entries[*slot - 1].line > 0) {
+        /* --set: the file's value is replaced, and the option answers for it */
+        entry *e = &d->entries[*slot - 1];
+        char *v = xstrdup(value);
+        if (!v) {
+            doc_fail(d, line, "out of memory");
+            return -1;
+        }
+        free(e->value);
+        e->value = v;
+        e->line = line;
+        return 0;
+    }
+    if (*slot) {
+        int first = d->entries[*slot - 1].line;
+        if (first < 0)
+            doc_fail(d, line, "[%s] '%s' is set twice (first by --set '%s')", section, key,
+                     d->sets[-first - 1]);
+        else
+            doc_fail(d, line, "[%s] duplicate key '%s' (first given at line %d)", section, key,
+                     first);
+        return -1;
+    }
+    if (d->n_entries == d->cap_entries) {
+        size_t cap = d->cap_entries ? 2 * d->cap_entries : 32;
+        entry *ne = realloc(d->entries, cap * sizeof *ne);
+        if (!ne) {
+            doc_fail(d, line, "out of memory");
+            return -1;
+        }
+        d->entries = ne;
+        d->cap_entries = cap;
+    }
+    entry *e = &d->entries[d->n_entries];
+    e->section = xstrdup(section);
+    e->key = xstrdup(key);
+    e->value = xstrdup(value);
+    e->line = line;
+    e->consumed = 0;
+    d->n_entries++;
+    if (!e->section || !e->key || !e->value) {
+        doc_fail(d, line, "out of memory");
+        return -1;
+    }
+    *slot = d->n_entries;
+    return 0;
+}
+
 static int doc_handler(void *user, const char *section, const char *key, const char *value)
 {
     ini_doc *d = user;
@@ -446,55 +533,7 @@ static int doc_handler(void *user, const char *section, const char *key, const c
         doc_fail(d, d->line, "[%s] key '%.20s...' is longer than 64 characters", section, key);
         return 0;
     }
-    /* What a file may hold is bounded as it is read, not after: a key that
-     * a host section does not have is refused at once, and the keys and
-     * values stored (those of the stages' sections, whose tables are known
-     * only once the chain is) are at most CONFIG_MAX_TEXT bytes. */
-    const chute_param *host = config_host_table(section);
-    if (host && !known_key(host, key) &&
-        !(strcmp(section, "strength") == 0 && is_member_key(key))) {
-        fail_unknown_key(d, d->line, section, key, host);
-        return 0;
-    }
-    d->text_bytes += strlen(section) + strlen(key) + strlen(value) + 3;
-    if (d->text_bytes > CONFIG_MAX_TEXT) {
-        doc_fail(d, d->line, "the keys and values up to here exceed %d MiB: not a system file",
-                 CONFIG_MAX_TEXT >> 20);
-        return 0;
-    }
-    if (doc_index_reserve(&d->by_key, d->n_entries, d, entry_pair) != 0) {
-        doc_fail(d, d->line, "out of memory");
-        return 0;
-    }
-    size_t *slot = doc_index_find(&d->by_key, section, key, entry_pair, d);
-    if (*slot) {
-        doc_fail(d, d->line, "[%s] duplicate key '%s' (first given at line %d)", section, key,
-                 d->entries[*slot - 1].line);
-        return 0;
-    }
-    if (d->n_entries == d->cap_entries) {
-        size_t cap = d->cap_entries ? 2 * d->cap_entries : 32;
-        entry *ne = realloc(d->entries, cap * sizeof *ne);
-        if (!ne) {
-            doc_fail(d, d->line, "out of memory");
-            return 0;
-        }
-        d->entries = ne;
-        d->cap_entries = cap;
-    }
-    entry *e = &d->entries[d->n_entries];
-    e->section = xstrdup(section);
-    e->key = xstrdup(key);
-    e->value = xstrdup(value);
-    e->line = d->line;
-    e->consumed = 0;
-    d->n_entries++;
-    if (!e->section || !e->key || !e->value) {
-        doc_fail(d, d->line, "out of memory");
-        return 0;
-    }
-    *slot = d->n_entries;
-    return 1;
+    return doc_add_entry(d, section, key, value, d->line) == 0;
 }
 
 static void doc_free(ini_doc *d)
@@ -555,6 +594,70 @@ static entry *doc_get(ini_doc *d, const char *section, const char *key)
     size_t *slot = doc_index_find(&d->by_key, section, key, entry_pair, d);
     return *slot ? &d->entries[*slot - 1] : NULL;
 }
+
+/* --set section.key=VALUE, each in place of the file's value (or beside
+ * the file's keys), read as a line of the file would be; its messages name
+ * the option (line -(k + 1)). */
+static int doc_apply_sets(ini_doc *d)
+{
+    for (size_t k = 0; k < d->n_sets; k++) {
+        int line = -(int)(k + 1);
+        const char *text = d->sets[k];
+        size_t len = strlen(text);
+        if (len > CONFIG_MAX_LINE) {
+            doc_fail(d, line, "longer than %d characters", CONFIG_MAX_LINE);
+            return -1;
+        }
+        int saved = d->line;
+        d->line = line;
+        int bad = check_text(d, text, (int)len);
+        d->line = saved;
+        if (bad)
+            return -1;
+        const char *eq = strchr(text, '=');
+        const char *dot = eq ? memchr(text, '.', (size_t)(eq - text)) : NULL;
+        char section[64], key[72];
+        const char *s0 = trim_left(text), *k0 = dot ? trim_left(dot + 1) : NULL;
+        size_t slen = dot ? (size_t)(dot - s0) : 0, klen = dot ? (size_t)(eq - k0) : 0;
+        while (slen && (s0[slen - 1] == ' ' || s0[slen - 1] == '\t'))
+            slen--;
+        while (klen && (k0[klen - 1] == ' ' || k0[klen - 1] == '\t'))
+            klen--;
+        if (!eq || !dot || dot < s0 || slen == 0 || klen == 0) {
+            doc_fail(d, line, "expected section.key=VALUE, as in load.weight=250 lb");
+            return -1;
+        }
+        if (slen > 48) {
+            doc_fail(d, line, "section name is longer than 48 characters");
+            return -1;
+        }
+        if (klen > 64) {
+            doc_fail(d, line, "key '%.20s...' is longer than 64 characters", k0);
+            return -1;
+        }
+        memcpy(section, s0, slen);
+        section[slen] = '\0';
+        memcpy(key, k0, klen);
+        key[klen] = '\0';
+        if (memchr(key, '.', klen) || strchr(section, '[') || strchr(section, ']')) {
+            doc_fail(d, line, "expected section.key=VALUE, as in load.weight=250 lb");
+            return -1;
+        }
+        char value[CONFIG_MAX_LINE + 1];
+        const char *v0 = trim_left(eq + 1);
+        size_t vlen = strlen(v0);
+        while (vlen && (v0[vlen - 1] == ' ' || v0[vlen - 1] == '\t'))
+            vlen--;
+        memcpy(value, v0, vlen);
+        value[vlen] = '\0';
+        if (!doc_section(d, section) && doc_add_section(d, section, line) != 0)
+            return -1;
+        if (doc_add_entry(d, section, key, value, line) != 0)
+            return -1;
+    }
+    return 0;
+}
+
 
 /* ---- Values ------------------------------------------------------------- */
 
@@ -1065,6 +1168,14 @@ static int is_member_key(const char *key)
  * place of the type's (its source then the file's line); the type 1.0 and
  * 1.1 stages see.  A fill constant is refused where the type's filling law
  * has none: it would change nothing. */
+static void given_source(char *buf, size_t len, int line)
+{
+    if (line < 0)
+        snprintf(buf, len, "given on the command line (--set)");
+    else
+        snprintf(buf, len, "given in the system file, line %d", line);
+}
+
 static int resolve_canopy(ini_doc *d, config_system *cs, loader *ld)
 {
     const section_rec *sec = doc_section(d, "canopy");
@@ -1104,8 +1215,7 @@ static int resolve_canopy(ini_doc *d, config_system *cs, loader *ld)
                                 : "has no finite-mass filling law");
             return -1;
         }
-        snprintf(cs->canopy_source, sizeof cs->canopy_source,
-                 "given in the system file, line %d", line);
+        given_source(cs->canopy_source, sizeof cs->canopy_source, line);
         cs->canopy.fill_constant.value = cs->canopy_fill_constant;
         cs->canopy.fill_constant.source = cs->canopy_source;
     }
@@ -1124,8 +1234,7 @@ static int resolve_canopy(ini_doc *d, config_system *cs, loader *ld)
         if (isnan(given[i].v))
             continue;
         entry *e = doc_get(d, "canopy", given[i].key);
-        snprintf(given[i].source, sizeof cs->canopy_source, "given in the system file, line %d",
-                 e ? e->line : 0);
+        given_source(given[i].source, sizeof cs->canopy_source, e ? e->line : 0);
         given[i].k->value = given[i].v;
         given[i].k->source = given[i].source;
     }
@@ -1173,6 +1282,24 @@ static int parse_members(ini_doc *d, units *u, config_system *cs)
 
 config_system *config_load(const char *path, units *u, loader *ld, char *err, size_t errlen)
 {
+    return config_load_with(path, NULL, NULL, 0, u, ld, err, errlen);
+}
+
+config_system *config_load_stream(const char *path, FILE *f, units *u, loader *ld, char *err,
+                                  size_t errlen)
+{
+    return config_load_with(path, f, NULL, 0, u, ld, err, errlen);
+}
+
+static config_system *load_stream(const char *path, FILE *f, const char *const *sets,
+                                  size_t n_sets, units *u, loader *ld, char *err,
+                                  size_t errlen);
+
+config_system *config_load_with(const char *path, FILE *f, const char *const *sets,
+                                size_t n_sets, units *u, loader *ld, char *err, size_t errlen)
+{
+    if (f)
+        return load_stream(path, f, sets, n_sets, u, ld, err, errlen);
     struct stat st;
     if (stat(path, &st) != 0) {
         snprintf(err, errlen, "%s: cannot open: %s", path, strerror(errno));
@@ -1182,22 +1309,25 @@ config_system *config_load(const char *path, units *u, loader *ld, char *err, si
         snprintf(err, errlen, "%s: is a directory, not a system file", path);
         return NULL;
     }
-    FILE *f = fopen(path, "rb");
+    f = fopen(path, "rb");
     if (!f) {
         snprintf(err, errlen, "%s: cannot open: %s", path, strerror(errno));
         return NULL;
     }
-    config_system *cs = config_load_stream(path, f, u, ld, err, errlen);
+    config_system *cs = load_stream(path, f, sets, n_sets, u, ld, err, errlen);
     fclose(f);
     return cs;
 }
 
-config_system *config_load_stream(const char *path, FILE *f, units *u, loader *ld, char *err,
+static config_system *load_stream(const char *path, FILE *f, const char *const *sets,
+                                  size_t n_sets, units *u, loader *ld, char *err,
                                   size_t errlen)
 {
     ini_doc d = {0};
     d.path = path;
     d.f = f;
+    d.sets = sets;
+    d.n_sets = n_sets;
     d.err = err;
     d.errlen = errlen;
     err[0] = '\0';
@@ -1206,10 +1336,15 @@ config_system *config_load_stream(const char *path, FILE *f, units *u, loader *l
         snprintf(err, errlen, "%s: out of memory", path);
         return NULL;
     }
-    if (doc_read(&d) != 0)
+    if (doc_read(&d) != 0 || doc_apply_sets(&d) != 0)
         goto fail;
     cs->loader = ld;
     cs->path = xstrdup(path);
+    if (n_sets && !(cs->sets = calloc(n_sets, sizeof *cs->sets)))
+        goto fail;
+    for (size_t k = 0; k < n_sets; k++)
+        if (!(cs->sets[cs->n_sets++] = xstrdup(sets[k])))
+            goto fail;
     entry *name = require(&d, "system", "name");
     if (!name)
         goto fail;
@@ -1382,12 +1517,26 @@ void config_free(config_system *cs)
             free(cs->stages[i].lists[k]);
         free(cs->stages[i].lists);
     }
+    for (size_t k = 0; k < cs->n_sets; k++)
+        free(cs->sets[k]);
+    free(cs->sets);
     free(cs->release_altitudes_m);
     free(cs->speeds_ms);
     free(cs->members);
     free(cs->path);
     free(cs->name);
     free(cs);
+}
+
+const char *config_where(const config_system *cs, int line, char *buf, size_t len)
+{
+    if (line > 0)
+        snprintf(buf, len, "%s:%d", cs->path, line);
+    else if (line < 0 && (size_t)-line <= cs->n_sets)
+        snprintf(buf, len, "%s: --set '%s'", cs->path, cs->sets[-line - 1]);
+    else
+        snprintf(buf, len, "%s", cs->path);
+    return buf;
 }
 
 int config_host_line(const config_system *cs, const char *section, const char *key)

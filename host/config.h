@@ -77,6 +77,10 @@ typedef struct config_system {
     double canopy_growth_exponent, canopy_cx; /* [canopy] growth_exponent, cx; NaN if not given */
     char canopy_source[64], canopy_source_j[64], canopy_source_cx[64];
     chute_canopy_constants canopy;
+    /* --set: the values given in place of the file's; a line -(k + 1) in
+     * the records above is sets[k]'s (config_where) */
+    char **sets;
+    size_t n_sets;
 } config_system;
 
 /* Read, parse and validate one system file.  Returns NULL with the message in
@@ -87,6 +91,16 @@ config_system *config_load(const char *path, units *u, loader *ld, char *err, si
 config_system *config_load_stream(const char *path, FILE *f, units *u, loader *ld, char *err,
                                   size_t errlen);
 void config_free(config_system *cs);
+
+/* The same with --set values: each "section.key=VALUE" is read as a line of
+ * the file would be, in place of the file's value of that key (or beside
+ * the file's keys), and its messages name the option.  f NULL: open path. */
+config_system *config_load_with(const char *path, FILE *f, const char *const *sets,
+                                size_t n_sets, units *u, loader *ld, char *err, size_t errlen);
+
+/* Where a recorded line is, for a message: "file:line", or "file: --set
+ * 'section.key=VALUE'" for a --set's (line < 0), or "file" (0). */
+const char *config_where(const config_system *cs, int line, char *buf, size_t len);
 
 /* The cases of a system, in the order altitude then speed (or pairwise with
  * combine = paired). */
