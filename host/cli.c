@@ -7,6 +7,7 @@
 #include "loader.h"
 #include "output.h"
 #include "report.h"
+#include "sweep.h"
 #include "text.h"
 #include "units.h"
 
@@ -40,6 +41,10 @@ static const char usage_text[] =
     "Commands:\n"
     "  run FILE...        compute every case (release altitude x launch speed) of\n"
     "                     each system file\n"
+    "  sweep FILE --vary 'SECTION.KEY=FROM:TO:STEP' [--vary ...]\n"
+    "                     run every variant (the full factorial of the --vary's; a\n"
+    "                     key's values also as ='V1, V2, ...', each with its unit),\n"
+    "                     one row per variant and case, a column per varied key\n"
     "  check FILE...      validate system files and the plugins they name; compute\n"
     "                     nothing\n"
     "  list               list the deployment methods found, with their summaries,\n"
@@ -70,6 +75,9 @@ static const char usage_text[] =
     "                         use VALUE for that key in place of the file's\n"
     "                         (repeatable; read as the file's line would be:\n"
     "                         --set load.weight='300 lb')\n"
+    "  --vary SECTION.KEY=FROM:TO:STEP | SECTION.KEY='V1, V2, ...'\n"
+    "                         a key sweep varies ('200 lb:300 lb:50 lb': TO is\n"
+    "                         included when it lies on the grid)\n"
     "  --altitudes LIST       release altitudes for run, overriding [conditions]\n"
     "                         (e.g. \"6500 ft, 11500 ft\")\n"
     "  --speeds LIST          launch speeds for run, overriding [conditions]\n"
@@ -97,8 +105,10 @@ typedef struct options {
     const char *speed;
     int timeline;         /* plot --timeline */
     int opening;          /* plot --opening */
-    const char **sets;    /* --set section.key=VALUE, in order */
+    config_set *sets;     /* --set section.key=VALUE, in order */
     size_t n_sets;
+    const char **vary;    /* sweep --vary, in order */
+    size_t n_vary;
 } options;
 
 /* The name standard input has in messages ("run -"). */
@@ -404,6 +414,235 @@ done:
     free(chains);
     free(systems);
     loader_free(ld); /* after every instance is destroyed */
+    units_close(u);
+    return status;
+}
+
+/* Standard input, read whole once: a sweep reads its system once per
+ * variant.  Returns the text (NUL-ended, *len bytes), or NULL. */
+static char *slurp_stdin(size_t *len)
+{
+    size_t cap = 65536, n = 0;
+    char *buf = malloc(cap);
+    while (buf) {
+        size_t got = fread(buf + n, 1, cap - n - 1, stdin);
+        n += got;
+        if (got == 0)
+            break;
+        if (n + 1 == cap) {
+            if (cap > ((size_t)CONFIG_MAX_TEXT + (size_t)CONFIG_MAX_LINE) * 2) {
+                fputs("chuteperf: <stdin>: more than a system file holds\n", stderr);
+                free(buf);
+                return NULL;
+            }
+            char *more = realloc(buf, cap * 2);
+            if (!more)
+                free(buf);
+            buf = more;
+            cap *= 2;
+        }
+    }
+    if (buf) {
+        buf[n] = '\0';
+        *len = n;
+    }
+    return buf;
+}
+
+/* One variant of a sweep: the system with the --set values and the
+ * variant's, its chain, and the varied keys' values (SI). */
+static int sweep_variant(const options *o, const char *file, const char *text, size_t text_len,
+                         const sweep_axis *ax, size_t n_ax, size_t v, units *u, loader *ld,
+                         config_set *sets, config_system **cs, chain **ch, double *values)
+{
+    char err[4400];
+    *cs = NULL;
+    *ch = NULL;
+    size_t idx = v;
+    for (size_t k = n_ax; k-- > 0;) {
+        sets[o->n_sets + k] = (config_set){ax[k].texts[idx % ax[k].n], "--vary"};
+        idx /= ax[k].n;
+    }
+    size_t n_sets = o->n_sets + n_ax;
+    if (text) {
+        FILE *f = fmemopen((void *)text, text_len ? text_len : 1, "r");
+        if (!f)
+            return CLI_IO_ERROR;
+        *cs = config_load_with(stdin_name, f, sets, n_sets, u, ld, err, sizeof err);
+        fclose(f);
+    } else {
+        *cs = config_load_with(file, NULL, sets, n_sets, u, ld, err, sizeof err);
+    }
+    if (!*cs || override_conditions(o, u, *cs) != 0 ||
+        !(*ch = chain_new(*cs, err, sizeof err))) {
+        if (!*cs || !*ch)
+            print_error(err);
+        return CLI_BAD_INPUT;
+    }
+    for (size_t k = 0; k < n_ax; k++) {
+        config_target t;
+        char msg[512];
+        if (config_find_target(*cs, ax[k].spec, strcspn(ax[k].spec, "="), &t, msg, sizeof msg))
+            return CLI_BAD_INPUT;
+        values[k] = t.param->kind == CHUTE_PARAM_INT ? (double)*(int *)t.field
+                                                     : *(double *)t.field;
+    }
+    return CLI_OK;
+}
+
+/* sweep FILE --vary ...: every variant (the full factorial of the axes, the
+ * first the slowest), each with every case of the file's grid, as run
+ * prints them, with a column per varied key.  Every variant is read and its
+ * chain made before anything is printed. */
+static int cmd_sweep(const options *o, const char *file)
+{
+    char err[4400];
+    if (o->n_vary == 0) {
+        fputs("chuteperf: sweep: give at least one --vary 'section.key=FROM:TO:STEP' (or "
+              "='V1, V2, ...')\nTry 'chuteperf --help'.\n", stderr);
+        return CLI_BAD_INPUT;
+    }
+    units *u = units_open(err, sizeof err);
+    if (!u) {
+        fprintf(stderr, "chuteperf: %s\n", err);
+        return CLI_BAD_INPUT;
+    }
+    loader *ld = open_loader();
+    int status = CLI_OK;
+    char *text = NULL;
+    size_t text_len = 0;
+    sweep_axis *ax = calloc(o->n_vary, sizeof *ax);
+    config_set *sets = calloc(o->n_sets + o->n_vary, sizeof *sets);
+    report_input *in = calloc(o->n_vary, sizeof *in);
+    double *values = calloc(o->n_vary, sizeof *values);
+    report_column *cols = NULL;
+    size_t n_cols = 0, n_ax = 0, total = 1;
+    config_system *base = NULL;
+    output *out = NULL;
+    if (!ld || !ax || !sets || !in || !values) {
+        status = ld ? CLI_IO_ERROR : CLI_BAD_INPUT;
+        goto done;
+    }
+    memcpy(sets, o->sets, o->n_sets * sizeof *sets);
+    if (!strcmp(file, "-") && !(text = slurp_stdin(&text_len))) {
+        status = CLI_BAD_INPUT;
+        goto done;
+    }
+    if (text) {
+        FILE *f = fmemopen(text, text_len ? text_len : 1, "r");
+        base = f ? config_load_with(stdin_name, f, o->sets, o->n_sets, u, ld, err, sizeof err)
+                 : NULL;
+        if (f)
+            fclose(f);
+    } else {
+        base = load_system(o, file, u, ld, err, sizeof err);
+    }
+    if (!base) {
+        print_error(err);
+        status = CLI_BAD_INPUT;
+        goto done;
+    }
+    for (size_t k = 0; k < o->n_vary; k++) {
+        char msg[1024];
+        if (sweep_axis_parse(&ax[k], o->vary[k], u, base, msg, sizeof msg) != 0) {
+            fputs("chuteperf: --vary '", stderr);
+            text_fputs_clean(o->vary[k], stderr);
+            fputs("': ", stderr);
+            print_error(msg);
+            status = CLI_BAD_INPUT;
+            goto done;
+        }
+        n_ax++;
+        for (size_t j = 0; j < k; j++)
+            if (!strcmp(ax[j].target.section, ax[k].target.section) &&
+                !strcmp(ax[j].target.key, ax[k].target.key)) {
+                fprintf(stderr, "chuteperf: --vary: %s.%s is varied twice\n",
+                        ax[k].target.section, ax[k].target.key);
+                status = CLI_BAD_INPUT;
+                goto done;
+            }
+        if (total > SWEEP_MAX_VARIANTS / ax[k].n) {
+            fprintf(stderr, "chuteperf: sweep: more than %d variants\n", SWEEP_MAX_VARIANTS);
+            status = CLI_BAD_INPUT;
+            goto done;
+        }
+        total *= ax[k].n;
+        snprintf(in[k].key, sizeof in[k].key, "%s.%s", ax[k].target.section, ax[k].target.key);
+        snprintf(in[k].name, sizeof in[k].name, "%s_%s", ax[k].target.section,
+                 ax[k].target.key);
+        in[k].dim = ax[k].target.param->dim;
+    }
+    /* Every variant is valid before any is printed. */
+    for (size_t v = 0; v < total; v++) {
+        config_system *cs;
+        chain *ch;
+        int rc = sweep_variant(o, file, text, text_len, ax, n_ax, v, u, ld, sets, &cs, &ch,
+                               values);
+        if (rc == CLI_OK)
+            n_cols = report_columns_add(&cols, n_cols, ch);
+        chain_free(ch);
+        config_free(cs);
+        if (rc != CLI_OK) {
+            status = rc;
+            goto done;
+        }
+    }
+    char *inputs[] = {(char *)file};
+    status = open_output(o, inputs, 1, ld, &out);
+    if (status != CLI_OK)
+        goto done;
+    report *r = report_begin_inputs(output_stream(out), stderr, o->format, o->units, cols,
+                                    n_cols, in, n_ax);
+    if (!r) {
+        status = CLI_IO_ERROR;
+        goto done;
+    }
+    for (size_t v = 0; v < total; v++) {
+        config_system *cs;
+        chain *ch;
+        int rc = sweep_variant(o, file, text, text_len, ax, n_ax, v, u, ld, sets, &cs, &ch,
+                               values);
+        if (rc == CLI_OK) {
+            report_variant(r, values);
+            report_system_begin(r, cs, ch);
+            size_t n = config_case_count(cs);
+            for (size_t k = 0; k < n; k++) {
+                report_case c;
+                config_case_at(cs, k, &c.release_altitude_m, &c.landing_altitude_m, &c.v0_ms);
+                compute_case(o, cs, ch, &c);
+                if (c.status != CHUTE_OK)
+                    status = CLI_CASE_FAILED;
+                report_case_row(r, &c);
+            }
+            report_system_end(r);
+        }
+        chain_free(ch);
+        config_free(cs);
+        if (rc != CLI_OK) { /* the files changed under the sweep */
+            status = rc;
+            report_end(r);
+            goto done;
+        }
+    }
+    report_end(r);
+    {
+        int rc = close_output(out);
+        out = NULL;
+        if (rc != CLI_OK)
+            status = rc;
+    }
+done:
+    output_abort(out);
+    for (size_t k = 0; k < n_ax; k++)
+        sweep_axis_free(&ax[k]);
+    config_free(base);
+    free(cols);
+    free(values);
+    free(in);
+    free(sets);
+    free(ax);
+    free(text);
+    loader_free(ld);
     units_close(u);
     return status;
 }
@@ -1000,18 +1239,21 @@ int cli_main(int argc, char **argv)
 {
     /* Once, for the process: GSL's statuses are checked, never aborted on. */
     chute_numerics_init();
-    options o = {REPORT_TABLE, UNITS_IMPERIAL, NULL, NULL, NULL, NULL, NULL, 0, 0, NULL, 0};
+    options o = {REPORT_TABLE, UNITS_IMPERIAL, NULL, NULL, NULL, NULL, NULL, 0, 0, NULL, 0,
+                 NULL, 0};
     char **args = calloc((size_t)argc + 1, sizeof *args);
     o.sets = calloc((size_t)argc + 1, sizeof *o.sets);
+    o.vary = calloc((size_t)argc + 1, sizeof *o.vary);
     int nargs = 0;
-    if (!args || !o.sets) {
+    if (!args || !o.sets || !o.vary) {
         free(args);
         free(o.sets);
+        free(o.vary);
         return CLI_IO_ERROR;
     }
     int rc = CLI_BAD_INPUT;
     enum { OPT_FORMAT = 256, OPT_UNITS, OPT_ALTITUDES, OPT_SPEEDS, OPT_ALTITUDE, OPT_SPEED,
-           OPT_TIMELINE, OPT_OPENING, OPT_SET };
+           OPT_TIMELINE, OPT_OPENING, OPT_SET, OPT_VARY };
     static const struct option longopts[] = {
         {"format", required_argument, NULL, OPT_FORMAT},
         {"units", required_argument, NULL, OPT_UNITS},
@@ -1023,6 +1265,7 @@ int cli_main(int argc, char **argv)
         {"timeline", no_argument, NULL, OPT_TIMELINE},
         {"opening", no_argument, NULL, OPT_OPENING},
         {"set", required_argument, NULL, OPT_SET},
+        {"vary", required_argument, NULL, OPT_VARY},
         {"help", no_argument, NULL, 'h'},
         {"version", no_argument, NULL, 'V'},
         {NULL, 0, NULL, 0}};
@@ -1091,7 +1334,10 @@ int cli_main(int argc, char **argv)
             o.opening = 1;
             break;
         case OPT_SET:
-            o.sets[o.n_sets++] = val;
+            o.sets[o.n_sets++] = (config_set){val, "--set"};
+            break;
+        case OPT_VARY:
+            o.vary[o.n_vary++] = val;
             break;
         case ':': {
             char name[64];
@@ -1144,6 +1390,14 @@ int cli_main(int argc, char **argv)
         if (refuse_case_options(&o, cmd, 0) != 0)
             goto out;
         rc = cmd_run(&o, nargs - 1, args + 1, !strcmp(cmd, "check"));
+    } else if (!strcmp(cmd, "sweep")) {
+        if (nargs != 2) {
+            rc = usage_error("%s", "sweep takes one system file");
+            goto out;
+        }
+        if (refuse_case_options(&o, cmd, 0) != 0)
+            goto out;
+        rc = cmd_sweep(&o, args[1]);
     } else if (!strcmp(cmd, "list")) {
         if (nargs != 1) {
             rc = usage_error("list takes no arguments, got '%s'", args[1]);
@@ -1179,5 +1433,6 @@ int cli_main(int argc, char **argv)
 out:
     free(args);
     free(o.sets);
+    free(o.vary);
     return rc;
 }

@@ -199,7 +199,7 @@ typedef struct ini_doc {
     size_t text_bytes;     /* of the entries stored */
     size_t stage_sections; /* sections that are not the host's */
     /* --set: line -(k + 1) is the k-th of these, "section.key=VALUE" */
-    const char *const *sets;
+    const config_set *sets;
     size_t n_sets;
 } ini_doc;
 
@@ -223,7 +223,8 @@ static void doc_fail(ini_doc *d, int line, const char *fmt, ...)
     d->failed = 1;
     int n = line > 0   ? snprintf(d->err, d->errlen, "%s:%d: ", d->path, line)
             : line < 0 && (size_t)-line <= d->n_sets
-                ? snprintf(d->err, d->errlen, "%s: --set '%s': ", d->path, d->sets[-line - 1])
+                ? snprintf(d->err, d->errlen, "%s: %s '%s': ", d->path,
+                           d->sets[-line - 1].option, d->sets[-line - 1].text)
                 : snprintf(d->err, d->errlen, "%s: ", d->path);
     if (n < 0 || (size_t)n >= d->errlen)
         return;
@@ -484,8 +485,8 @@ static int doc_add_entry(ini_doc *d, const char *section, const char *key, const
     if (*slot) {
         int first = d->entries[*slot - 1].line;
         if (first < 0)
-            doc_fail(d, line, "[%s] '%s' is set twice (first by --set '%s')", section, key,
-                     d->sets[-first - 1]);
+            doc_fail(d, line, "[%s] '%s' is set twice (first by %s '%s')", section, key,
+                     d->sets[-first - 1].option, d->sets[-first - 1].text);
         else
             doc_fail(d, line, "[%s] duplicate key '%s' (first given at line %d)", section, key,
                      first);
@@ -602,7 +603,7 @@ static int doc_apply_sets(ini_doc *d)
 {
     for (size_t k = 0; k < d->n_sets; k++) {
         int line = -(int)(k + 1);
-        const char *text = d->sets[k];
+        const char *text = d->sets[k].text;
         size_t len = strlen(text);
         if (len > CONFIG_MAX_LINE) {
             doc_fail(d, line, "longer than %d characters", CONFIG_MAX_LINE);
@@ -1171,7 +1172,7 @@ static int is_member_key(const char *key)
 static void given_source(char *buf, size_t len, int line)
 {
     if (line < 0)
-        snprintf(buf, len, "given on the command line (--set)");
+        snprintf(buf, len, "given on the command line");
     else
         snprintf(buf, len, "given in the system file, line %d", line);
 }
@@ -1291,11 +1292,11 @@ config_system *config_load_stream(const char *path, FILE *f, units *u, loader *l
     return config_load_with(path, f, NULL, 0, u, ld, err, errlen);
 }
 
-static config_system *load_stream(const char *path, FILE *f, const char *const *sets,
+static config_system *load_stream(const char *path, FILE *f, const config_set *sets,
                                   size_t n_sets, units *u, loader *ld, char *err,
                                   size_t errlen);
 
-config_system *config_load_with(const char *path, FILE *f, const char *const *sets,
+config_system *config_load_with(const char *path, FILE *f, const config_set *sets,
                                 size_t n_sets, units *u, loader *ld, char *err, size_t errlen)
 {
     if (f)
@@ -1319,7 +1320,7 @@ config_system *config_load_with(const char *path, FILE *f, const char *const *se
     return cs;
 }
 
-static config_system *load_stream(const char *path, FILE *f, const char *const *sets,
+static config_system *load_stream(const char *path, FILE *f, const config_set *sets,
                                   size_t n_sets, units *u, loader *ld, char *err,
                                   size_t errlen)
 {
@@ -1343,8 +1344,13 @@ static config_system *load_stream(const char *path, FILE *f, const char *const *
     if (n_sets && !(cs->sets = calloc(n_sets, sizeof *cs->sets)))
         goto fail;
     for (size_t k = 0; k < n_sets; k++)
-        if (!(cs->sets[cs->n_sets++] = xstrdup(sets[k])))
+    {
+        size_t len = strlen(sets[k].option) + strlen(sets[k].text) + 4;
+        if (!(cs->sets[k] = malloc(len)))
             goto fail;
+        cs->n_sets++;
+        snprintf(cs->sets[k], len, "%s '%s'", sets[k].option, sets[k].text);
+    }
     entry *name = require(&d, "system", "name");
     if (!name)
         goto fail;
@@ -1533,7 +1539,7 @@ const char *config_where(const config_system *cs, int line, char *buf, size_t le
     if (line > 0)
         snprintf(buf, len, "%s:%d", cs->path, line);
     else if (line < 0 && (size_t)-line <= cs->n_sets)
-        snprintf(buf, len, "%s: --set '%s'", cs->path, cs->sets[-line - 1]);
+        snprintf(buf, len, "%s: %s", cs->path, cs->sets[-line - 1]);
     else
         snprintf(buf, len, "%s", cs->path);
     return buf;
@@ -1625,4 +1631,175 @@ void config_describe(FILE *out, const char *section, const char *summary,
             format_si(def, sizeof def, p->default_value, p->dim);
         fprintf(out, "%s%s = %s\n", p->need == CHUTE_PARAM_DEFAULT ? "" : "", p->key, def);
     }
+}
+
+/* ---- Keys addressed from the command line --------------------------------- */
+
+static void trim(const char **s, size_t *len)
+{
+    while (*len && (**s == ' ' || **s == '\t')) {
+        (*s)++;
+        (*len)--;
+    }
+    while (*len && ((*s)[*len - 1] == ' ' || (*s)[*len - 1] == '\t'))
+        (*len)--;
+}
+
+int config_find_target(config_system *cs, const char *text, size_t len, config_target *t,
+                       char *msg, size_t msglen)
+{
+    memset(t, 0, sizeof *t);
+    t->stage = -1;
+    t->item = -1;
+    trim(&text, &len);
+    const char *dot = memchr(text, '.', len);
+    if (!dot || dot == text || dot == text + len - 1) {
+        snprintf(msg, msglen, "'%.*s' is not section.key (as in load.weight)", (int)len, text);
+        return -1;
+    }
+    const char *sec = text, *key = dot + 1;
+    size_t slen = (size_t)(dot - text), klen = len - slen - 1;
+    trim(&sec, &slen);
+    trim(&key, &klen);
+    const char *br = memchr(key, '[', klen);
+    if (br) {
+        char *end;
+        errno = 0;
+        long i = strtol(br + 1, &end, 10);
+        if (end == br + 1 || *end != ']' || end != key + klen - 1 || errno || i < 0) {
+            snprintf(msg, msglen, "'%.*s': a list item is key[i], i from 0", (int)len, text);
+            return -1;
+        }
+        t->item = i;
+        klen = (size_t)(br - key);
+        trim(&key, &klen);
+    }
+    if (slen == 0 || slen >= sizeof t->section || klen == 0 || klen >= sizeof t->key) {
+        snprintf(msg, msglen, "'%.*s' is not section.key (as in load.weight)", (int)len, text);
+        return -1;
+    }
+    memcpy(t->section, sec, slen);
+    memcpy(t->key, key, klen);
+    const chute_param *table = config_host_table(t->section);
+    void *base = NULL;
+    t->minor = 1;
+    if (table) {
+        int sys = !strcmp(t->section, "load") || !strcmp(t->section, "lines");
+        base = sys ? (void *)&cs->system : (void *)cs;
+    } else {
+        for (size_t i = 0; i < cs->n_stages; i++)
+            if (strcmp(cs->stages[i].id, t->section) == 0) {
+                t->stage = (int)i;
+                table = cs->stages[i].plugin->params;
+                base = cs->stages[i].config;
+                t->minor = cs->stages[i].plugin->hdr.minor;
+            }
+    }
+    if (!table) {
+        const char *best = NULL;
+        for (size_t k = 0; k < N_HOST_SECTIONS; k++)
+            best = suggest_better(t->section, host_sections[k].name, best);
+        for (size_t k = 0; k < cs->n_stages; k++)
+            best = suggest_better(t->section, cs->stages[k].id, best);
+        if (best)
+            snprintf(msg, msglen, "unknown section [%s] (did you mean [%s]?)", t->section, best);
+        else
+            snprintf(msg, msglen, "unknown section [%s]: a host section or a stage of the "
+                                  "chain", t->section);
+        return -1;
+    }
+    const chute_param *p = NULL, *best = NULL;
+    const char *best_key = NULL;
+    for (const chute_param *q = table; q->key; q++) {
+        if (strcmp(q->key, t->key) == 0)
+            p = q;
+        const char *b = suggest_better(t->key, q->key, best_key);
+        if (b != best_key) {
+            best_key = b;
+            best = q;
+        }
+    }
+    (void)best;
+    if (!p) {
+        if (best_key)
+            snprintf(msg, msglen, "[%s] unknown key '%s' (did you mean '%s'?)", t->section,
+                     t->key, best_key);
+        else
+            snprintf(msg, msglen, "[%s] unknown key '%s' (see 'chuteperf describe %s')",
+                     t->section, t->key, t->section);
+        return -1;
+    }
+    t->param = p;
+    int list = p->kind == CHUTE_PARAM_LIST;
+    if (!strcmp(t->section, "conditions")) {
+        /* the host's lists: their items are the grid */
+        if (list) {
+            snprintf(msg, msglen, "[conditions] '%s' is the grid of cases, not a value to "
+                                  "vary (a dispersion takes conditions.%s)", t->key,
+                     !strcmp(t->key, "speeds") ? "speed" : "release_altitude");
+            return -1;
+        }
+        if (strcmp(t->key, "height_above_ground") != 0) {
+            snprintf(msg, msglen, "[conditions] '%s' is not a number", t->key);
+            return -1;
+        }
+        t->field = &cs->height_above_ground_m;
+        return 0;
+    }
+    if (t->item >= 0 && !list) {
+        snprintf(msg, msglen, "[%s] '%s' is not a list: give it without [i]", t->section, t->key);
+        return -1;
+    }
+    if (list && t->item < 0) {
+        snprintf(msg, msglen, "[%s] '%s' is a list: address one item, %s.%s[i]", t->section,
+                 t->key, t->section, t->key);
+        return -1;
+    }
+    if (p->kind != CHUTE_PARAM_REAL && p->kind != CHUTE_PARAM_INT && !list) {
+        snprintf(msg, msglen, "[%s] '%s' is not a number", t->section, t->key);
+        return -1;
+    }
+    void *field = (char *)base + p->offset;
+    if (list) {
+        if (t->minor < 1) {
+            chute_list_1_0 *l = field;
+            if (t->item >= l->n) {
+                snprintf(msg, msglen, "[%s] '%s' has %d items: [%ld] is not one", t->section,
+                         t->key, l->n, t->item);
+                return -1;
+            }
+            t->field = &l->v[t->item];
+        } else {
+            chute_list *l = field;
+            if (t->item >= l->n) {
+                snprintf(msg, msglen, "[%s] '%s' has %d items: [%ld] is not one", t->section,
+                         t->key, l->n, t->item);
+                return -1;
+            }
+            t->field = (double *)l->v + t->item;
+        }
+    } else {
+        t->field = field;
+    }
+    return 0;
+}
+
+int config_refresh(config_system *cs, char *msg, size_t msglen)
+{
+    if (cs->canopy.fill_law == CHUTE_FILL_CONSTANT_N)
+        cs->canopy.fill_constant.value = cs->canopy_fill_constant;
+    if (!isnan(cs->canopy_growth_exponent))
+        cs->canopy.growth_exponent.value = cs->canopy_growth_exponent;
+    if (!isnan(cs->canopy_cx))
+        cs->canopy.cx.value = cs->canopy_cx;
+    if (cs->system.canopy_mass_kg > cs->system.parachute_mass_kg) {
+        snprintf(msg, msglen, "[canopy] 'canopy_weight': the canopy cannot weigh more than the "
+                              "complete parachute ('parachute_weight')");
+        return -1;
+    }
+    for (size_t i = 0; i < cs->n_altitudes; i++)
+        if (config_check_landing(cs->release_altitudes_m[i], cs->height_above_ground_m, msg,
+                                 msglen) != 0)
+            return -1;
+    return 0;
 }

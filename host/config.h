@@ -77,8 +77,8 @@ typedef struct config_system {
     double canopy_growth_exponent, canopy_cx; /* [canopy] growth_exponent, cx; NaN if not given */
     char canopy_source[64], canopy_source_j[64], canopy_source_cx[64];
     chute_canopy_constants canopy;
-    /* --set: the values given in place of the file's; a line -(k + 1) in
-     * the records above is sets[k]'s (config_where) */
+    /* --set: the values given in place of the file's, as "--set 'text'";
+     * a line -(k + 1) in the records above is sets[k]'s (config_where) */
     char **sets;
     size_t n_sets;
 } config_system;
@@ -92,10 +92,17 @@ config_system *config_load_stream(const char *path, FILE *f, units *u, loader *l
                                   size_t errlen);
 void config_free(config_system *cs);
 
+/* A value given on the command line: text "section.key=VALUE", and the
+ * option that gave it ("--set"), for messages. */
+typedef struct config_set {
+    const char *text;
+    const char *option;
+} config_set;
+
 /* The same with --set values: each "section.key=VALUE" is read as a line of
  * the file would be, in place of the file's value of that key (or beside
  * the file's keys), and its messages name the option.  f NULL: open path. */
-config_system *config_load_with(const char *path, FILE *f, const char *const *sets,
+config_system *config_load_with(const char *path, FILE *f, const config_set *sets,
                                 size_t n_sets, units *u, loader *ld, char *err, size_t errlen);
 
 /* Where a recorded line is, for a message: "file:line", or "file: --set
@@ -148,5 +155,31 @@ const chute_param *config_host_table(const char *section);
 /* The names of the set `bits` of a CHUTE_PARAM_CHOICES parameter, comma-
  * separated, into buf (cut to len). */
 void choices_text(char *buf, size_t len, const chute_param *p, unsigned bits);
+
+
+/* ---- Keys addressed from the command line (--vary, [dispersion]) ---------- */
+
+/* Where a numeric key "section.key" (or a list item, "section.key[i]") of a
+ * loaded system lives: its parameter and its field. */
+typedef struct config_target {
+    char section[64], key[72];
+    const chute_param *param; /* REAL or INT, or a LIST's item */
+    int minor;                /* of the parameter's table (1 for the host's) */
+    int stage;                /* index of the stage whose section it is; -1: the host's */
+    long item;                /* -1: the whole value; else the list item */
+    void *field;              /* the double (int for INT) in cs the value is read into */
+} config_target;
+
+/* Find "section.key" or "section.key[i]" (text, blanks trimmed, up to len
+ * bytes) in cs.  Returns 0, or -1 with the reason (a did-you-mean, a key
+ * that is not a number) in msg. */
+int config_find_target(config_system *cs, const char *text, size_t len, config_target *t,
+                       char *msg, size_t msglen);
+
+/* After values were written into targets' fields: what the host derives
+ * from them (the canopy's constants with [canopy] growth_exponent, cx and
+ * fill_constant in place), and the checks across keys the file's values
+ * get.  Returns 0, or -1 with the reason. */
+int config_refresh(config_system *cs, char *msg, size_t msglen);
 
 #endif

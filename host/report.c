@@ -102,6 +102,10 @@ struct report {
      * run, in the order first seen */
     report_column *cols;
     size_t n_cols;
+    /* A sweep's varied keys, and their values in the system being written */
+    report_input *inputs;
+    size_t n_inputs;
+    const double *input_values;
     /* The system being written */
     const config_system *cs;
     const chain *ch;
@@ -256,7 +260,13 @@ static void csv_header(const report *r)
     fprintf(out, ",line_strength_%s,margin_f_s,margin_f_o,riser_margin_f_s,riser_margin_f_o,"
                  "extraction_line_margin_f_s,extraction_line_margin_f_o,design_factor,x,file,"
                  "error", f);
-    /* After the contract's columns, the declared results of every system. */
+    /* After the contract's columns, a sweep's varied keys */
+    for (size_t k = 0; k < r->n_inputs; k++) {
+        const report_input *in = &r->inputs[k];
+        fprintf(out, ",%s%s%s", in->name, in->dim == CHUTE_DIM_NONE ? "" : "_",
+                suffix(us, in->dim));
+    }
+    /* then the declared results of every system. */
     for (size_t k = 0; k < r->n_cols; k++) {
         const report_column *c = &r->cols[k];
         fprintf(out, ",%s%s%s", c->name, c->dim == CHUTE_DIM_NONE ? "" : "_", suffix(us, c->dim));
@@ -311,6 +321,8 @@ static void csv_row(const report *r, const report_case *c)
     fputc(',', out);
     if (c->status != CHUTE_OK)
         csv_string(out, c->error);
+    for (size_t k = 0; k < r->n_inputs; k++)
+        csv_number(out, r->input_values[k] * units_out_factor(r->us, r->inputs[k].dim));
     uint64_t have = 0;
     const double *values = r->ch ? chain_declared_values(r->ch, &have) : NULL;
     for (size_t k = 0; k < r->n_cols; k++) {
@@ -342,8 +354,9 @@ static void table_cell(FILE *out, int have, double v, int width, int prec)
         fprintf(out, " %*s", width, "-");
 }
 
-static void table_begin(FILE *out, const config_system *cs)
+static void table_begin(const report *r, const config_system *cs)
 {
+    FILE *out = r->out;
     text_fputs_clean(cs->name, out);
     fputs(" (", out);
     text_fputs_clean(cs->path, out);
@@ -351,6 +364,14 @@ static void table_begin(FILE *out, const config_system *cs)
     for (size_t i = 0; i < cs->n_stages; i++)
         fprintf(out, "%s%s", i ? ", " : "", cs->stages[i].id);
     fputc('\n', out);
+    for (size_t k = 0; k < r->n_inputs; k++) {
+        const report_input *in = &r->inputs[k];
+        fprintf(out, "%s%s = %.10g%s%s", k ? ", " : "variant: ", in->key,
+                r->input_values[k] * units_out_factor(r->us, in->dim),
+                in->dim == CHUTE_DIM_NONE ? "" : " ", units_out_symbol(r->us, in->dim));
+    }
+    if (r->n_inputs)
+        fputc('\n', out);
 }
 
 static void table_row(report *r, const report_case *c)
@@ -589,7 +610,9 @@ static double have(const chute_state *st, unsigned bit, double v)
     return st->have & bit ? v : NAN;
 }
 
-static void json_system_begin(FILE *out, const config_system *cs, int first)
+/* in[0..n_in-1]: a sweep's varied keys, with their values */
+static void json_system_begin(FILE *out, units_system us, const report_input *in, size_t n_in,
+                              const double *values, const config_system *cs, int first)
 {
     fputs(first ? "\n    {\n      \"name\": " : ",\n    {\n      \"name\": ", out);
     json_put(out, json_text(cs->name));
@@ -631,6 +654,16 @@ static void json_system_begin(FILE *out, const config_system *cs, int first)
     }
     fputs(",\n      \"parameters\": ", out);
     json_put(out, params);
+    if (n_in) {
+        /* a sweep's variant: the varied keys' values, in the output's units */
+        json_t *v = json_object();
+        for (size_t k = 0; k < n_in; k++)
+            json_object_set_new(v, in[k].key,
+                                json_qty(values[k] * units_out_factor(us, in[k].dim),
+                                         units_out_symbol(us, in[k].dim)));
+        fputs(",\n      \"variant\": ", out);
+        json_put(out, v);
+    }
     fputs(",\n      \"cases\": [", out);
 }
 
@@ -718,9 +751,30 @@ static void json_system_end(FILE *out)
 report *report_begin(FILE *out, FILE *warn, report_format fmt, units_system us,
                      const report_column *cols, size_t n_cols)
 {
+    return report_begin_inputs(out, warn, fmt, us, cols, n_cols, NULL, 0);
+}
+
+void report_variant(report *r, const double *values)
+{
+    r->input_values = values;
+}
+
+report *report_begin_inputs(FILE *out, FILE *warn, report_format fmt, units_system us,
+                            const report_column *cols, size_t n_cols, const report_input *in,
+                            size_t n_in)
+{
     report *r = calloc(1, sizeof *r);
     if (!r)
         return NULL;
+    if (n_in) {
+        r->inputs = malloc(n_in * sizeof *r->inputs);
+        if (!r->inputs) {
+            free(r);
+            return NULL;
+        }
+        memcpy(r->inputs, in, n_in * sizeof *r->inputs);
+        r->n_inputs = n_in;
+    }
     r->out = out;
     r->warn = warn;
     r->fmt = fmt;
@@ -728,6 +782,7 @@ report *report_begin(FILE *out, FILE *warn, report_format fmt, units_system us,
     if (n_cols) {
         r->cols = malloc(n_cols * sizeof *r->cols);
         if (!r->cols) {
+            free(r->inputs);
             free(r);
             return NULL;
         }
@@ -770,9 +825,10 @@ void report_system_begin(report *r, const config_system *cs, const chain *ch)
     r->neglected_f_s = 0;
     r->warned = r->more = r->n_lines = 0;
     if (r->fmt == REPORT_TABLE)
-        table_begin(r->out, cs);
+        table_begin(r, cs);
     else if (r->fmt == REPORT_JSON)
-        json_system_begin(r->out, cs, r->n_systems == 0);
+        json_system_begin(r->out, r->us, r->inputs, r->n_inputs, r->input_values, cs,
+                          r->n_systems == 0);
 }
 
 void report_case_row(report *r, const report_case *c)
@@ -804,6 +860,7 @@ void report_end(report *r)
     if (r->fmt == REPORT_JSON)
         json_end(r->out);
     free(r->cols);
+    free(r->inputs);
     free(r);
 }
 
@@ -827,7 +884,7 @@ void report_timeline(FILE *out, report_format fmt, units_system us, const config
     if (fmt == REPORT_JSON) {
         /* The run document, with this one case. */
         json_begin(out, us);
-        json_system_begin(out, cs, 1);
+        json_system_begin(out, us, NULL, 0, NULL, cs, 1);
         json_case(out, us, c, 1);
         json_system_end(out);
         json_end(out);

@@ -53,6 +53,23 @@ typedef struct report report;
  * the table carries its own.  NULL when out of memory. */
 report *report_begin(FILE *out, FILE *warn, report_format fmt, units_system us,
                      const report_column *cols, size_t n_cols);
+
+/* A key a sweep varies (--vary): its CSV column "<section>_<key>_<unit
+ * suffix>" after the contract's columns, before the declared results. */
+typedef struct report_input {
+    char key[160];  /* section.key */
+    char name[160]; /* section_key: the column's stem */
+    chute_dimension dim;
+} report_input;
+
+/* report_begin with the columns of the varied keys. */
+report *report_begin_inputs(FILE *out, FILE *warn, report_format fmt, units_system us,
+                            const report_column *cols, size_t n_cols, const report_input *in,
+                            size_t n_in);
+
+/* The values (SI) of the varied keys for the systems begun from here on
+ * (one per input of report_begin_inputs; read until the next call). */
+void report_variant(report *r, const double *values);
 void report_system_begin(report *r, const config_system *cs, const chain *ch);
 void report_case_row(report *r, const report_case *c);
 void report_system_end(report *r);

@@ -99,5 +99,68 @@ run 2 run "$t10" --speed '90 kt' && has err "give --speeds" && ok "run --speed: 
 run 2 timeline "$t10" --altitudes '6500 ft' && has err "give --altitude H and --speed V" && ok "timeline --altitudes: refused" || bad "timeline --altitudes"
 run 2 timeline "$t10" --speeds '90 kt' && has err "timeline computes one case" && ok "timeline --speeds: refused" || bad "timeline --speeds"
 
+# ---- sweep ----
+# one key: each variant's rows equal run --set of that value, with the
+# varied key's column after the contract's (its last is error)
+run 0 sweep "$t10" --vary 'load.weight=200 lb:300 lb:50 lb' --format csv &&
+    head -n 1 "$work/out" | grep -q ',file,error,load_weight_lb$' && cp "$work/out" "$work/sw" &&
+    ok "sweep: the varied key's column follows the contract's" || bad "sweep column"
+[ "$(wc -l <"$work/sw")" -eq 37 ] && ok "sweep: 3 variants x 12 cases" || bad "sweep row count"
+same=1
+for w in 200 250 300; do
+    run 0 run "$t10" --set "load.weight=$w lb" --format csv || same=0
+    awk -F, -v w="$w" 'NR > 1 && $NF == w' "$work/sw" | sed 's/,[^,]*$//' >"$work/a"
+    tail -n +2 "$work/out" >"$work/b"
+    cmp -s "$work/a" "$work/b" || same=0
+done
+[ $same -eq 1 ] && ok "sweep of one key equals the runs of the same values" || bad "sweep vs run"
+run 0 sweep "$t10" --vary 'load.weight=200 lb:300 lb:40 lb' --format csv --altitudes '6500 ft' --speeds '90 kt' &&
+    [ "$(cut -d, -f24 "$work/out" | tail -n +2 | tr '\n' ' ')" = "200 240 280 " ] &&
+    ok "sweep: TO off the grid is left out" || bad "sweep off grid"
+run 0 sweep "$t10" --vary 'canopy.drag_coefficient=0.8:0.6:-0.1' --format csv --altitudes '6500 ft' --speeds '90 kt' &&
+    [ "$(cut -d, -f24 "$work/out" | tail -n +2 | tr '\n' ' ')" = "0.8 0.7 0.6 " ] &&
+    ok "sweep: a falling range, dimensionless" || bad "sweep falling range"
+run 0 sweep "$t10" --vary 'load.weight=250 lb, 120 kg' --format csv --altitudes '6500 ft' --speeds '90 kt' &&
+    [ "$(cut -d, -f24 "$work/out" | tail -n +2 | tr '\n' ' ')" = "250 264.5547146 " ] &&
+    ok "sweep: a list of values, each with its unit" || bad "sweep list"
+run 0 sweep "$t10" --vary 'load.weight=113.398 kg:300 lb:50 lb' --format csv --units si --altitudes '6500 ft' --speeds '90 kt' &&
+    head -n 1 "$work/out" | grep -q ',load_weight_kg$' &&
+    [ "$(tail -n +2 "$work/out" | wc -l)" -eq 2 ] && ok "sweep: mixed units in SI; the column in the output's units" || bad "sweep mixed units"
+run 0 sweep "$t10" --vary 'load.weight=200 lb, 300 lb' --vary 'inflation.pflanz_n=2:3:1' --format csv --altitudes '6500 ft' --speeds '90 kt' &&
+    [ "$(tail -n +2 "$work/out" | cut -d, -f24,25 | tr '\n' ' ')" = "200,2 200,3 300,2 300,3 " ] &&
+    ok "sweep: the full factorial, the first --vary the slowest" || bad "sweep factorial"
+run 0 sweep "$t10" --vary 'load.weight=200 lb, 300 lb' --format json --altitudes '6500 ft' --speeds '90 kt' &&
+    grep -q '"variant": {"load.weight": {"value": 300.0, "unit": "lb"}}' "$work/out" &&
+    ok "sweep: JSON names each system's variant" || bad "sweep json"
+run 0 sweep "$t10" --vary 'load.weight=200 lb, 300 lb' --altitudes '6500 ft' --speeds '90 kt' &&
+    has out "^variant: load.weight = 300 lb" && ok "sweep: the table names each variant" || bad "sweep table"
+"$exe" sweep - --vary 'load.weight=200 lb, 300 lb' --format csv <"$t10" >"$work/out" 2>"$work/err" &&
+    [ "$(wc -l <"$work/out")" -eq 25 ] && ok "sweep -: the system from standard input" || bad "sweep -"
+check_sweep() { # LABEL WANT_MESSAGE ARGS...
+    label=$1
+    expect=$2
+    shift 2
+    if run 2 sweep "$t10" "$@" && has err "$expect" && [ ! -s "$work/out" ]; then
+        ok "$label"
+    else
+        echo "     stderr: $(cat "$work/err")"
+        bad "$label"
+    fi
+}
+check_sweep "sweep: no --vary" "give at least one --vary"
+check_sweep "sweep: a misspelt key" "--vary 'load.wieght=1 lb:2 lb:1 lb': \[load\] unknown key 'wieght' (did you mean 'weight'?)" --vary 'load.wieght=1 lb:2 lb:1 lb'
+check_sweep "sweep: a misspelt section" "unknown section \[lod\] (did you mean \[load\]?)" --vary 'lod.weight=1 lb:2 lb:1 lb'
+check_sweep "sweep: a list key" "'speeds' is the grid of cases" --vary 'conditions.speeds=1 kt, 2 kt'
+check_sweep "sweep: a key that is not a number" "'mass' is not a number" --vary 'inflation.mass=finite, infinite'
+check_sweep "sweep: a zero step" "STEP must be non-zero" --vary 'load.weight=1 lb:2 lb:0 lb'
+check_sweep "sweep: a step the wrong way" "lead from FROM to TO" --vary 'load.weight=1 lb:2 lb:-1 lb'
+check_sweep "sweep: two colons" "a range is FROM:TO:STEP" --vary 'load.weight=1 lb:2 lb'
+check_sweep "sweep: a bad number" "TO 'x lb' is not a number" --vary 'load.weight=1 lb:x lb:1 lb'
+check_sweep "sweep: a value out of range names the option" "--vary 'load.weight=0 lb': \[load\] 'weight': '0 lb' is below the minimum" --vary 'load.weight=0 lb, 1 lb'
+check_sweep "sweep: a bad unit in a list" "--vary 'load.weight=1 lbx': .*unknown unit 'lbx'" --vary 'load.weight=1 lb, 1 lbx'
+check_sweep "sweep: the same key twice" "load.weight is varied twice" --vary 'load.weight=1 lb, 2 lb' --vary 'load.weight=3 lb, 4 lb'
+check_sweep "sweep: --set and --vary of one key" "is set twice (first by --set" --set 'load.weight=3 lb' --vary 'load.weight=1 lb, 2 lb'
+check_sweep "sweep: --altitude refused" "give --altitudes" --vary 'load.weight=1 lb, 2 lb' --altitude '6500 ft'
+
 echo "overrides: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]
