@@ -40,6 +40,16 @@ pkg_check_modules(UDUNITS REQUIRED IMPORTED_TARGET udunits)
 # The JSON output (host/report.c), streamed case by case.
 pkg_check_modules(JANSSON REQUIRED IMPORTED_TARGET jansson)
 
+# Monte Carlo: Random123's counter-based generators (header-only; Debian
+# package librandom123-dev) and threads.
+include(CheckIncludeFile)
+check_include_file(Random123/philox.h HAVE_RANDOM123)
+if(NOT HAVE_RANDOM123)
+  message(FATAL_ERROR "Random123/philox.h not found: apt-get install librandom123-dev")
+endif()
+set(THREADS_PREFER_PTHREAD_FLAG ON)
+find_package(Threads REQUIRED)
+
 # Warnings for everything the project builds.
 add_compile_options(-Wall -Wextra -Wshadow -Wstrict-prototypes -Wmissing-prototypes
                     -Wformat=2 -Wno-format-nonliteral)

@@ -1,11 +1,11 @@
 # The host as a static core library (the tests link it) plus a thin main.c.
 add_library(chuteperf_core STATIC
   builtin_descent.c builtin_inflation.c builtin_line_deployment.c canopy.c chain.c cli.c config.c loader.c
-  margin.c output.c report.c sweep.c
+  dispersion.c margin.c montecarlo.c output.c report.c sweep.c
   suggest.c text.c units.c)
 target_include_directories(chuteperf_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(chuteperf_core PUBLIC chuteperf PkgConfig::INIH PkgConfig::UDUNITS
-                      PkgConfig::JANSSON
+                      PkgConfig::JANSSON PkgConfig::GSL Threads::Threads
                       ${CMAKE_DL_LIBS} m)
 target_compile_definitions(chuteperf_core PRIVATE
   CHUTEPERF_VERSION="${PROJECT_VERSION}"

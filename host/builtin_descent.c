@@ -15,27 +15,45 @@ typedef struct descent {
     double weight_n; /* W_total = W_b + W_p */
     double d_o_m;
     double cd0;
+    const chute_system *sys; /* create's, until destroy */
 } descent;
+
+static int descent_setup(descent *s, char *err, size_t errlen)
+{
+    const chute_system *sys = s->sys;
+    if (isnan(sys->load_mass_kg)) {
+        snprintf(err, errlen, "the descent needs the load's weight: the file has no [load]");
+        return CHUTE_ERR_INPUT;
+    }
+    s->weight_n = (sys->load_mass_kg + sys->parachute_mass_kg) * CHUTE_G0;
+    s->d_o_m = sys->nominal_diameter_m;
+    s->cd0 = sys->cd0;
+    return CHUTE_OK;
+}
 
 static int descent_create(const chute_host *host, const chute_system *sys, const void *config,
                           void **self, char *err, size_t errlen)
 {
     (void)config;
-    if (isnan(sys->load_mass_kg)) {
-        snprintf(err, errlen, "the descent needs the load's weight: the file has no [load]");
-        return CHUTE_ERR_INPUT;
-    }
     descent *s = calloc(1, sizeof *s);
     if (!s) {
         snprintf(err, errlen, "out of memory");
         return CHUTE_ERR_MEMORY;
     }
     s->host = *host;
-    s->weight_n = (sys->load_mass_kg + sys->parachute_mass_kg) * CHUTE_G0;
-    s->d_o_m = sys->nominal_diameter_m;
-    s->cd0 = sys->cd0;
+    s->sys = sys;
+    int rc = descent_setup(s, err, errlen);
+    if (rc != CHUTE_OK) {
+        free(s);
+        return rc;
+    }
     *self = s;
     return CHUTE_OK;
+}
+
+static int descent_update(void *self, char *err, size_t errlen)
+{
+    return descent_setup(self, err, errlen);
 }
 
 static int descent_run(void *self, chute_state *st, char *err, size_t errlen)
@@ -82,4 +100,5 @@ const chute_plugin builtin_descent = {
     .create = descent_create,
     .run = descent_run,
     .destroy = descent_destroy,
-    .contract = descent_contract};
+    .contract = descent_contract,
+    .update = descent_update};

@@ -60,28 +60,31 @@ typedef struct inflation {
     int mass;
     chute_canopy_fill fill; /* the canopy, with the effective D_o if given */
     const chute_system *sys; /* lives until destroy */
+    const inflation_config *cfg; /* the same */
     double x_given;
     double n;
     double xk;
 } inflation;
 
-static int inflation_create(const chute_host *host, const chute_system *sys, const void *config,
-                            void **self, char *err, size_t errlen)
+/* The checks and what is derived from the system and the config: from
+ * create (host given) and update (host NULL: no service is called). */
+static int inflation_setup(inflation *s, const chute_host *host, char *err, size_t errlen)
 {
-    const inflation_config *c = config;
+    const inflation_config *c = s->cfg;
+    const chute_system *sys = s->sys;
     if (c->mass == MASS_INFINITE) {
         if (isnan(c->xk)) {
-            host->refuse_key(host->ctx, "xk");
+            CHUTE_REFUSE_KEY(host, "xk");
             return chute_refuse(err, errlen, CHUTE_ERR_INPUT, "required when mass = infinite");
         }
         if (!isnan(c->x)) {
-            host->refuse_key(host->ctx, "x");
+            CHUTE_REFUSE_KEY(host, "x");
             return chute_refuse(err, errlen, CHUTE_ERR_INPUT,
                                 "for mass = infinite give 'xk', the product x K");
         }
     } else {
         if (!isnan(c->xk) || !isnan(c->d_eff_m)) {
-            host->refuse_key(host->ctx, isnan(c->xk) ? "effective_diameter" : "xk");
+            CHUTE_REFUSE_KEY(host, isnan(c->xk) ? "effective_diameter" : "xk");
             return chute_refuse(err, errlen, CHUTE_ERR_INPUT, "applies to mass = infinite only");
         }
         const char *why = chute_finite_mass_refusal(sys);
@@ -90,15 +93,8 @@ static int inflation_create(const chute_host *host, const chute_system *sys, con
             return CHUTE_ERR_INPUT;
         }
     }
-    inflation *s = calloc(1, sizeof *s);
-    if (!s || !(s->ws = chute_workspace_new())) {
-        free(s);
-        snprintf(err, errlen, "out of memory");
-        return CHUTE_ERR_MEMORY;
-    }
     s->mass = c->mass;
     chute_canopy_fill_init(&s->fill, sys);
-    s->sys = sys;
     if (!isnan(c->d_eff_m)) { /* a reefed extraction chute: D_o,eff for t_f and the area */
         s->fill.d_o_m = c->d_eff_m;
         s->fill.cds_max_m2 = sys->cd0 * CHUTE_PI * c->d_eff_m * c->d_eff_m / 4.0;
@@ -106,8 +102,25 @@ static int inflation_create(const chute_host *host, const chute_system *sys, con
     s->x_given = c->x;
     s->n = c->pflanz_n;
     s->xk = c->xk;
+    return CHUTE_OK;
+}
+
+static int inflation_create(const chute_host *host, const chute_system *sys, const void *config,
+                            void **self, char *err, size_t errlen)
+{
+    const inflation_config *c = config;
+    inflation *s = calloc(1, sizeof *s);
+    if (!s || !(s->ws = chute_workspace_new())) {
+        free(s);
+        snprintf(err, errlen, "out of memory");
+        return CHUTE_ERR_MEMORY;
+    }
+    s->sys = sys;
+    s->cfg = c;
     s->host = host;
-    int rc = chute_opening_declare(host, c->methods, c->design, c->mass == MASS_FINITE,
+    int rc = inflation_setup(s, host, err, errlen);
+    if (rc == CHUTE_OK)
+        rc = chute_opening_declare(host, c->methods, c->design, c->mass == MASS_FINITE,
                                    &s->results, err, errlen);
     if (rc != CHUTE_OK) {
         chute_workspace_free(s->ws);
@@ -116,6 +129,11 @@ static int inflation_create(const chute_host *host, const chute_system *sys, con
     }
     *self = s;
     return CHUTE_OK;
+}
+
+static int inflation_update(void *self, char *err, size_t errlen)
+{
+    return inflation_setup(self, NULL, err, errlen);
 }
 
 static int inflation_run(void *self, chute_state *st, char *err, size_t errlen)
@@ -175,4 +193,5 @@ const chute_plugin builtin_inflation = {
     .create = inflation_create,
     .run = inflation_run,
     .destroy = inflation_destroy,
-    .contract = inflation_contract};
+    .contract = inflation_contract,
+    .update = inflation_update};

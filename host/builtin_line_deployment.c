@@ -60,24 +60,20 @@ typedef struct line_deployment {
     double strength_n;     /* Z P' */
     double snatch_mass_kg; /* m_c of Eqn 16 */
     double pack_cds_m2;    /* (C_D S)_c of Eqn 15 */
+    const chute_system *sys;            /* create's, until destroy */
+    const line_deployment_config *cfg;
 } line_deployment;
 
-static int ld_create(const chute_host *host, const chute_system *sys, const void *config,
-                     void **self, char *err, size_t errlen)
+static int ld_setup(line_deployment *s, const chute_host *host, char *err, size_t errlen)
 {
-    const line_deployment_config *c = config;
+    const line_deployment_config *c = s->cfg;
+    const chute_system *sys = s->sys;
     if (c->snatch_stretch == STRETCH_LINES_AND_RISERS &&
         (isnan(sys->riser_elongation) || !(sys->riser_length_m > 0.0))) {
-        host->refuse_key(host->ctx, "snatch_stretch");
+        CHUTE_REFUSE_KEY(host, "snatch_stretch");
         return chute_refuse(err, errlen, CHUTE_ERR_INPUT,
                             "lines_and_risers needs [lines] 'riser_length' and "
                             "'riser_elongation'");
-    }
-    line_deployment *s = calloc(1, sizeof *s);
-    if (!s || !(s->ws = chute_workspace_new())) {
-        free(s);
-        snprintf(err, errlen, "out of memory");
-        return CHUTE_ERR_MEMORY;
     }
     s->snatch_force = c->snatch_force;
     s->length_m = sys->line_length_m + (c->payout == PAYOUT_LINES ? 0.0 : sys->riser_length_m);
@@ -88,8 +84,33 @@ static int ld_create(const chute_host *host, const chute_system *sys, const void
     s->snatch_mass_kg =
         c->snatch_mass == SNATCH_MASS_CANOPY ? sys->canopy_mass_kg : sys->parachute_mass_kg;
     s->pack_cds_m2 = sys->pack_drag_area_m2;
+    return CHUTE_OK;
+}
+
+static int ld_create(const chute_host *host, const chute_system *sys, const void *config,
+                     void **self, char *err, size_t errlen)
+{
+    line_deployment *s = calloc(1, sizeof *s);
+    if (!s || !(s->ws = chute_workspace_new())) {
+        free(s);
+        snprintf(err, errlen, "out of memory");
+        return CHUTE_ERR_MEMORY;
+    }
+    s->sys = sys;
+    s->cfg = config;
+    int rc = ld_setup(s, host, err, errlen);
+    if (rc != CHUTE_OK) {
+        chute_workspace_free(s->ws);
+        free(s);
+        return rc;
+    }
     *self = s;
     return CHUTE_OK;
+}
+
+static int ld_update(void *self, char *err, size_t errlen)
+{
+    return ld_setup(self, NULL, err, errlen);
 }
 
 static int ld_run(void *self, chute_state *st, char *err, size_t errlen)
@@ -161,4 +182,5 @@ const chute_plugin builtin_line_deployment = {
     .create = ld_create,
     .run = ld_run,
     .destroy = ld_destroy,
-    .contract = ld_contract};
+    .contract = ld_contract,
+    .update = ld_update};

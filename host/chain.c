@@ -126,10 +126,26 @@ const char *chain_warning(const chain *c, size_t i, size_t *n, size_t *dropped)
     return i < c->n_warnings ? c->warnings[i] : NULL;
 }
 
+/* The density of the system's atmosphere: the standard one, or a day
+ * warmer by [atmosphere] temperature_offset at the same pressure. */
+static double system_density(const config_system *cs, double altitude_m)
+{
+    if (cs->temperature_offset_k == 0.0)
+        return chain_density(altitude_m);
+    double t, p;
+    chute_atmosphere_ussa1976(altitude_m, &t, &p);
+    return p / (CHUTE_GAS_CONSTANT_AIR * (t + cs->temperature_offset_k));
+}
+
+double chain_system_density(const chain *c, double altitude_m)
+{
+    return system_density(c->cs, altitude_m);
+}
+
 static double host_density(void *ctx, double altitude_m)
 {
-    (void)ctx;
-    return chain_density(altitude_m);
+    const stage *s = ctx;
+    return system_density(s->c->cs, altitude_m);
 }
 
 /* A string a plugin passes to a host service during the call (a declared
@@ -500,6 +516,15 @@ static int check_contracts(chain *c, const config_system *cs, char *err, size_t 
 /* ---- The chain ----------------------------------------------------------- */
 
 
+/* What the chain's checks take from the system. */
+static void chain_derive(chain *c)
+{
+    const config_system *cs = c->cs;
+    c->d_o_m = cs->system.nominal_diameter_m;
+    c->weight_n = (cs->system.load_mass_kg + cs->system.parachute_mass_kg) * CHUTE_G0;
+    c->cd0 = cs->system.cd0;
+}
+
 chain *chain_new(const config_system *cs, char *err, size_t errlen)
 {
     chain *c = calloc(1, sizeof *c);
@@ -606,10 +631,40 @@ chain *chain_new(const config_system *cs, char *err, size_t errlen)
         chain_free(c);
         return NULL;
     }
-    c->d_o_m = cs->system.nominal_diameter_m;
-    c->weight_n = (cs->system.load_mass_kg + cs->system.parachute_mass_kg) * CHUTE_G0;
-    c->cd0 = cs->system.cd0;
+    chain_derive(c);
     return c;
+}
+
+int chain_updatable(const chain *c)
+{
+    for (size_t i = 0; i < c->n; i++) {
+        const chute_plugin *p = c->st[i].p;
+        if (!(p->hdr.minor >= 3 && p->hdr.size >= CHUTE_PLUGIN_SIZE_1_3 && p->update))
+            return 0;
+    }
+    return 1;
+}
+
+int chain_update(chain *c, char *err, size_t errlen)
+{
+    chain_derive(c);
+    for (size_t i = 0; i < c->n; i++) {
+        stage *s = &c->st[i];
+        char msg[512] = "";
+        c->misuse[0] = '\0';
+        int rc = s->p->update(s->self, msg, sizeof msg);
+        clean_message(msg, sizeof msg);
+        if (c->misuse[0]) {
+            snprintf(err, errlen, "%s: %s", s->p->id, c->misuse);
+            return CHUTE_ERR_INPUT;
+        }
+        if (rc != CHUTE_OK) {
+            snprintf(err, errlen, "%s: %s", s->p->id, msg[0] ? msg : "update failed, giving no "
+                                                                     "reason");
+            return rc;
+        }
+    }
+    return CHUTE_OK;
 }
 
 void chain_free(chain *c)
@@ -733,7 +788,7 @@ static int run_stages(chain *c, double release_altitude_m, double landing_altitu
                                .release_altitude_m = release_altitude_m,
                                .landing_altitude_m = landing_altitude_m,
                                .v0_ms = v0_ms,
-                               .rho_kgm3 = chain_density(release_altitude_m),
+                               .rho_kgm3 = system_density(c->cs, release_altitude_m),
                                .phase = CHUTE_PHASE_RELEASED,
                                .v_load_ms = v0_ms,
                                .v_pack_ms = v0_ms,

@@ -65,4 +65,18 @@ unsigned chain_provides(const chain *c);
 /* Atmosphere used by the host: US Standard Atmosphere 1976. */
 double chain_density(double altitude_m);
 
+/* The density of the chain's system's atmosphere at a geometric altitude:
+ * the standard one, or with [atmosphere] temperature_offset, a day warmer by
+ * that much at the standard pressure, rho = p / (R (T + dT)). */
+double chain_system_density(const chain *c, double altitude_m);
+
+/* Whether every stage has an update callback (ABI 1.3). */
+int chain_updatable(const chain *c);
+
+/* After the system's or a stage's config values changed in place (a Monte
+ * Carlo sample): every stage's update.  Only where chain_updatable; the
+ * other chains are made anew.  Returns CHUTE_OK, or the status with err
+ * naming the stage. */
+int chain_update(chain *c, char *err, size_t errlen);
+
 #endif

@@ -6,6 +6,8 @@
 #include "config.h"
 #include "loader.h"
 #include "output.h"
+#include "dispersion.h"
+#include "montecarlo.h"
 #include "report.h"
 #include "sweep.h"
 #include "text.h"
@@ -45,6 +47,13 @@ static const char usage_text[] =
     "                     run every variant (the full factorial of the --vary's; a\n"
     "                     key's values also as ='V1, V2, ...', each with its unit),\n"
     "                     one row per variant and case, a column per varied key\n"
+    "  montecarlo FILE [--samples N] [--seed S] [--threads T] [--raw F.csv]\n"
+    "                     N samples (default 10000, seed 1) of the file's\n"
+    "                     [dispersion] for each case: mean, sd, min, max,\n"
+    "                     percentiles, and the probabilities that a load exceeds\n"
+    "                     its member's strength or its margin is negative;\n"
+    "                     --shard K/N -o STATE runs shard K of N\n"
+    "  merge STATE...     the report of the shards' states, as one run gives it\n"
     "  check FILE...      validate system files and the plugins they name; compute\n"
     "                     nothing\n"
     "  list               list the deployment methods found, with their summaries,\n"
@@ -78,6 +87,12 @@ static const char usage_text[] =
     "  --vary SECTION.KEY=FROM:TO:STEP | SECTION.KEY='V1, V2, ...'\n"
     "                         a key sweep varies ('200 lb:300 lb:50 lb': TO is\n"
     "                         included when it lies on the grid)\n"
+    "  --samples N, --seed S, --threads T (default: the online CPUs)\n"
+    "                         montecarlo's sample count, seed and threads; the\n"
+    "                         report is the same bytes whatever T\n"
+    "  --raw FILE             montecarlo: every sample, as CSV\n"
+    "  --shard K/N            montecarlo: shard K of N, its state to -o STATE\n"
+    "  --quiet                no progress bar (drawn on a terminal only)\n"
     "  --altitudes LIST       release altitudes for run, overriding [conditions]\n"
     "                         (e.g. \"6500 ft, 11500 ft\")\n"
     "  --speeds LIST          launch speeds for run, overriding [conditions]\n"
@@ -109,6 +124,9 @@ typedef struct options {
     size_t n_sets;
     const char **vary;    /* sweep --vary, in order */
     size_t n_vary;
+    /* montecarlo */
+    const char *samples, *seed, *threads, *raw, *shard;
+    int quiet;
 } options;
 
 /* The name standard input has in messages ("run -"). */
@@ -354,6 +372,15 @@ static int cmd_run(const options *o, int nfiles, char **files, int check_only)
             status = CLI_BAD_INPUT;
             goto done;
         }
+        /* [dispersion] is montecarlo's; a malformed one is an error here too */
+        dispersion d;
+        if (dispersion_parse(systems[i], u, &d, err, sizeof err) != 0) {
+            print_error(err);
+            dispersion_free(&d);
+            status = CLI_BAD_INPUT;
+            goto done;
+        }
+        dispersion_free(&d);
     }
     status = open_output(o, files, (size_t)nfiles, ld, &out);
     if (status != CLI_OK)
@@ -644,6 +671,281 @@ done:
     free(text);
     loader_free(ld);
     units_close(u);
+    return status;
+}
+
+/* ---- montecarlo and merge ---------------------------------------------------- */
+
+/* A whole number option from `lo` to `hi`.  Returns 0, or -1 said. */
+static int whole_option(const char *name, const char *text, uint64_t lo, uint64_t hi,
+                        uint64_t *v)
+{
+    char *end;
+    errno = 0;
+    unsigned long long x = strtoull(text, &end, 10);
+    if (!*text || *end || errno || text[0] == '-' || x < lo || x > hi) {
+        fprintf(stderr, "chuteperf: %s: '", name);
+        text_fputs_clean(text, stderr);
+        fprintf(stderr, "' is not a whole number from %llu to %llu\n", (unsigned long long)lo,
+                (unsigned long long)hi);
+        return -1;
+    }
+    *v = x;
+    return 0;
+}
+
+typedef struct mc_load_ctx {
+    const options *o;
+    const char *name;
+    const char *text;
+    size_t len;
+    units *u;
+    loader *ld;
+} mc_load_ctx;
+
+/* A thread's copy of the system, from the text read once. */
+static config_system *mc_load(void *ctx, char *err, size_t errlen)
+{
+    mc_load_ctx *x = ctx;
+    FILE *f = fmemopen((void *)x->text, x->len ? x->len : 1, "r");
+    if (!f) {
+        snprintf(err, errlen, "%s: out of memory", x->name);
+        return NULL;
+    }
+    config_system *cs = config_load_with(x->name, f, x->o->sets, x->o->n_sets, x->u, x->ld, err,
+                                         errlen);
+    fclose(f);
+    if (cs && override_conditions(x->o, x->u, cs) != 0) {
+        snprintf(err, errlen, "%s: the conditions given", x->name);
+        config_free(cs);
+        return NULL;
+    }
+    return cs;
+}
+
+/* A file (or standard input) read whole, for the threads and the hash. */
+static char *read_whole(const char *file, size_t *len)
+{
+    if (!strcmp(file, "-"))
+        return slurp_stdin(len);
+    struct stat st;
+    if (stat(file, &st) != 0 || S_ISDIR(st.st_mode)) {
+        fputs("chuteperf: ", stderr);
+        text_fputs_clean(file, stderr);
+        fprintf(stderr, ": %s\n", S_ISDIR(st.st_mode) ? "is a directory, not a system file"
+                                                       : "cannot open");
+        return NULL;
+    }
+    FILE *f = fopen(file, "rb");
+    if (!f) {
+        fputs("chuteperf: ", stderr);
+        text_fputs_clean(file, stderr);
+        fprintf(stderr, ": cannot open: %s\n", strerror(errno));
+        return NULL;
+    }
+    size_t cap = (size_t)st.st_size + 1, n = 0;
+    char *buf = cap > (size_t)CONFIG_MAX_TEXT * 4 ? NULL : malloc(cap);
+    if (buf) {
+        n = fread(buf, 1, cap - 1, f);
+        buf[n] = '\0';
+    } else {
+        fputs("chuteperf: ", stderr);
+        text_fputs_clean(file, stderr);
+        fputs(": too large for a system file\n", stderr);
+    }
+    fclose(f);
+    *len = n;
+    return buf;
+}
+
+static uint64_t fnv(uint64_t h, const void *p, size_t n)
+{
+    for (const unsigned char *c = p; n--; c++)
+        h = (h ^ *c) * 1099511628211ull;
+    return h;
+}
+
+static int cmd_montecarlo(const options *o, const char *file)
+{
+    uint64_t samples = 10000, seed = 1, threads = 0, k = 0, n = 0;
+    if ((o->samples && whole_option("--samples", o->samples, 1, MC_MAX_SAMPLES, &samples)) ||
+        (o->seed && whole_option("--seed", o->seed, 0, UINT64_MAX, &seed)) ||
+        (o->threads && whole_option("--threads", o->threads, 1, 1024, &threads)))
+        return CLI_BAD_INPUT;
+    if (o->shard) {
+        char kt[32], nt[32];
+        const char *slash = strchr(o->shard, '/');
+        if (!slash || (size_t)(slash - o->shard) >= sizeof kt || strlen(slash + 1) >= sizeof nt) {
+            fputs("chuteperf: --shard: give K/N, as 3/100 (shard K of N)\n", stderr);
+            return CLI_BAD_INPUT;
+        }
+        snprintf(kt, sizeof kt, "%.*s", (int)(slash - o->shard), o->shard);
+        snprintf(nt, sizeof nt, "%s", slash + 1);
+        if (whole_option("--shard N", nt, 1, 1000000, &n) ||
+            whole_option("--shard K", kt, 1, n, &k))
+            return CLI_BAD_INPUT;
+        if (!o->output) {
+            fputs("chuteperf: --shard writes its state to a file: give -o STATE\n", stderr);
+            return CLI_BAD_INPUT;
+        }
+        if (o->raw) {
+            fputs("chuteperf: --raw is for a whole run, not a shard\n", stderr);
+            return CLI_BAD_INPUT;
+        }
+    }
+    if (!threads) {
+        long cpus = sysconf(_SC_NPROCESSORS_ONLN);
+        threads = cpus > 0 ? (uint64_t)cpus : 1;
+    }
+    char err[4400];
+    size_t len = 0;
+    char *text = read_whole(file, &len);
+    if (!text)
+        return CLI_BAD_INPUT;
+    units *u = units_open(err, sizeof err);
+    loader *ld = u ? open_loader() : NULL;
+    int status = CLI_OK;
+    config_system *base = NULL;
+    dispersion d = {0};
+    mc_state *st = NULL;
+    output *out = NULL, *raw = NULL;
+    const char *name = strcmp(file, "-") ? file : stdin_name;
+    mc_load_ctx ctx = {o, name, text, len, u, ld};
+    if (!u)
+        fprintf(stderr, "chuteperf: %s\n", err);
+    if (!u || !ld) {
+        status = CLI_BAD_INPUT;
+        goto done;
+    }
+    if (!(base = mc_load(&ctx, err, sizeof err))) {
+        print_error(err);
+        status = CLI_BAD_INPUT;
+        goto done;
+    }
+    {
+        chain *ch = chain_new(base, err, sizeof err);
+        if (!ch) {
+            print_error(err);
+            status = CLI_BAD_INPUT;
+            goto done;
+        }
+        chain_free(ch);
+    }
+    if (dispersion_parse(base, u, &d, err, sizeof err) != 0) {
+        print_error(err);
+        status = CLI_BAD_INPUT;
+        goto done;
+    }
+    uint64_t hash = fnv(1469598103934665603ull, text, len);
+    for (size_t i = 0; i < o->n_sets; i++)
+        hash = fnv(fnv(hash, "\n", 1), o->sets[i].text, strlen(o->sets[i].text));
+    char *inputs[] = {(char *)file};
+    if (o->raw) {
+        options ro = *o;
+        ro.output = o->raw;
+        if (o->output && !strcmp(o->raw, o->output)) {
+            fputs("chuteperf: --raw and -o name the same file\n", stderr);
+            status = CLI_BAD_INPUT;
+            goto done;
+        }
+        if ((status = open_output(&ro, inputs, 1, ld, &raw)) != CLI_OK)
+            goto done;
+    }
+    mc_run_options mo = {samples, seed, (int)threads, (int)k, (int)n,
+                         !o->quiet && isatty(2), raw ? output_stream(raw) : NULL, o->units, hash};
+    int rc = 0;
+    st = mc_run(&mo, base, &d, mc_load, &ctx, &rc);
+    if (!st) {
+        if (rc == 0)
+            fputs("chuteperf: montecarlo: out of memory\n", stderr);
+        status = rc == 2 ? CLI_BAD_INPUT : CLI_IO_ERROR;
+        goto done;
+    }
+    if (rc == 2) {
+        status = CLI_BAD_INPUT;
+        goto done;
+    }
+    for (size_t c = 0; rc == 1 && c < 1; c++)
+        fprintf(stderr, "chuteperf: %s: montecarlo: some samples failed (the report counts "
+                        "them and gives each case's first)\n", name);
+    if ((status = open_output(o, inputs, 1, ld, &out)) != CLI_OK)
+        goto done;
+    if (k) {
+        if (mc_state_write(output_stream(out), st) != 0)
+            status = CLI_IO_ERROR;
+    } else {
+        mc_report(output_stream(out), st, o->format, o->units);
+    }
+    if (status == CLI_OK) {
+        status = close_output(out);
+        out = NULL;
+    }
+    if (status == CLI_OK && raw) {
+        status = close_output(raw);
+        raw = NULL;
+    }
+    if (status == CLI_OK && rc == 1)
+        status = CLI_CASE_FAILED;
+done:
+    output_abort(out);
+    output_abort(raw);
+    mc_free(st);
+    dispersion_free(&d);
+    config_free(base);
+    loader_free(ld);
+    units_close(u);
+    free(text);
+    return status;
+}
+
+static int cmd_merge(const options *o, int nfiles, char **files)
+{
+    FILE **f = calloc((size_t)nfiles, sizeof *f);
+    int status = CLI_OK;
+    mc_state *st = NULL;
+    output *out = NULL;
+    if (!f)
+        return CLI_IO_ERROR;
+    for (int i = 0; i < nfiles; i++)
+        if (!(f[i] = fopen(files[i], "r"))) {
+            fputs("chuteperf: merge: ", stderr);
+            text_fputs_clean(files[i], stderr);
+            fprintf(stderr, ": cannot open: %s\n", strerror(errno));
+            status = CLI_BAD_INPUT;
+            goto done;
+        }
+    char err[2048];
+    st = mc_merge(f, (const char *const *)files, (size_t)nfiles, err, sizeof err);
+    if (!st) {
+        fputs("chuteperf: merge: ", stderr);
+        print_error(err);
+        status = CLI_BAD_INPUT;
+        goto done;
+    }
+    /* the output's units come from udunits2, as every command's */
+    units *u = units_open(err, sizeof err);
+    if (!u) {
+        fprintf(stderr, "chuteperf: %s\n", err);
+        status = CLI_BAD_INPUT;
+        goto done;
+    }
+    if ((status = open_output(o, files, (size_t)nfiles, NULL, &out)) != CLI_OK) {
+        units_close(u);
+        goto done;
+    }
+    mc_report(output_stream(out), st, o->format, o->units);
+    units_close(u);
+    status = close_output(out);
+    out = NULL;
+    if (status == CLI_OK && mc_failed(st))
+        status = CLI_CASE_FAILED;
+done:
+    output_abort(out);
+    mc_free(st);
+    for (int i = 0; i < nfiles; i++)
+        if (f[i])
+            fclose(f[i]);
+    free(f);
     return status;
 }
 
@@ -1240,7 +1542,7 @@ int cli_main(int argc, char **argv)
     /* Once, for the process: GSL's statuses are checked, never aborted on. */
     chute_numerics_init();
     options o = {REPORT_TABLE, UNITS_IMPERIAL, NULL, NULL, NULL, NULL, NULL, 0, 0, NULL, 0,
-                 NULL, 0};
+                 NULL, 0, NULL, NULL, NULL, NULL, NULL, 0};
     char **args = calloc((size_t)argc + 1, sizeof *args);
     o.sets = calloc((size_t)argc + 1, sizeof *o.sets);
     o.vary = calloc((size_t)argc + 1, sizeof *o.vary);
@@ -1253,7 +1555,8 @@ int cli_main(int argc, char **argv)
     }
     int rc = CLI_BAD_INPUT;
     enum { OPT_FORMAT = 256, OPT_UNITS, OPT_ALTITUDES, OPT_SPEEDS, OPT_ALTITUDE, OPT_SPEED,
-           OPT_TIMELINE, OPT_OPENING, OPT_SET, OPT_VARY };
+           OPT_TIMELINE, OPT_OPENING, OPT_SET, OPT_VARY, OPT_SAMPLES, OPT_SEED, OPT_THREADS,
+           OPT_RAW, OPT_SHARD, OPT_QUIET };
     static const struct option longopts[] = {
         {"format", required_argument, NULL, OPT_FORMAT},
         {"units", required_argument, NULL, OPT_UNITS},
@@ -1266,6 +1569,12 @@ int cli_main(int argc, char **argv)
         {"opening", no_argument, NULL, OPT_OPENING},
         {"set", required_argument, NULL, OPT_SET},
         {"vary", required_argument, NULL, OPT_VARY},
+        {"samples", required_argument, NULL, OPT_SAMPLES},
+        {"seed", required_argument, NULL, OPT_SEED},
+        {"threads", required_argument, NULL, OPT_THREADS},
+        {"raw", required_argument, NULL, OPT_RAW},
+        {"shard", required_argument, NULL, OPT_SHARD},
+        {"quiet", no_argument, NULL, OPT_QUIET},
         {"help", no_argument, NULL, 'h'},
         {"version", no_argument, NULL, 'V'},
         {NULL, 0, NULL, 0}};
@@ -1339,6 +1648,24 @@ int cli_main(int argc, char **argv)
         case OPT_VARY:
             o.vary[o.n_vary++] = val;
             break;
+        case OPT_SAMPLES:
+            o.samples = val;
+            break;
+        case OPT_SEED:
+            o.seed = val;
+            break;
+        case OPT_THREADS:
+            o.threads = val;
+            break;
+        case OPT_RAW:
+            o.raw = val;
+            break;
+        case OPT_SHARD:
+            o.shard = val;
+            break;
+        case OPT_QUIET:
+            o.quiet = 1;
+            break;
         case ':': {
             char name[64];
             snprintf(name, sizeof name, "%s", argv[optind - 1]);
@@ -1398,6 +1725,20 @@ int cli_main(int argc, char **argv)
         if (refuse_case_options(&o, cmd, 0) != 0)
             goto out;
         rc = cmd_sweep(&o, args[1]);
+    } else if (!strcmp(cmd, "montecarlo")) {
+        if (nargs != 2) {
+            rc = usage_error("%s", "montecarlo takes one system file");
+            goto out;
+        }
+        if (refuse_case_options(&o, cmd, 0) != 0)
+            goto out;
+        rc = cmd_montecarlo(&o, args[1]);
+    } else if (!strcmp(cmd, "merge")) {
+        if (nargs < 2) {
+            rc = usage_error("%s", "merge: no state file given");
+            goto out;
+        }
+        rc = cmd_merge(&o, nargs - 1, args + 1);
     } else if (!strcmp(cmd, "list")) {
         if (nargs != 1) {
             rc = usage_error("list takes no arguments, got '%s'", args[1]);

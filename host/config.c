@@ -30,6 +30,9 @@
 /* [conditions] path_angle: an angle with its unit (deg or rad), which no
  * plugin parameter has (the chute_dimension enumeration has no angle). */
 #define CONFIG_PARAM_ANGLE ((chute_param_kind)102)
+/* [atmosphere] temperature_offset: a temperature difference (K, degC, degF),
+ * which the chute_dimension enumeration does not have either. */
+#define CONFIG_PARAM_TEMPERATURE ((chute_param_kind)103)
 
 static const chute_param load_table[] = {
     {"weight", "weight of the suspended load, W_b (a mass: lb, kg; or a force: lbf, N)",
@@ -136,10 +139,23 @@ static const chute_param strength_table[] = {
      CS_OFF(extraction_line_strength_n)},
     CHUTE_PARAM_END};
 
+static const chute_param atmosphere_table[] = {
+    {"temperature_offset", "the day's temperature less the standard atmosphere's at every "
+                           "altitude, at the standard pressure (a hot day: +15 K); the density "
+                           "is p / (R (T + offset))",
+     CONFIG_PARAM_TEMPERATURE, CHUTE_DIM_NONE, CHUTE_PARAM_DEFAULT, -100, 100, 0, NULL,
+     offsetof(config_system, temperature_offset_k)},
+    CHUTE_PARAM_END};
+
+/* [dispersion]: its keys are section.key (or section.key[i]) of the other
+ * sections, each a distribution (montecarlo); read by dispersion.c. */
+static const chute_param dispersion_table[] = {CHUTE_PARAM_END};
+
 static const struct {
     const char *name;
     const chute_param *table;
 } host_sections[] = {
+    {"atmosphere", atmosphere_table}, {"dispersion", dispersion_table},
     {"system", system_table}, {"conditions", conditions_table}, {"load", load_table},
     {"canopy", canopy_table}, {"lines", lines_table},  {"strength", strength_table}};
 #define N_HOST_SECTIONS (sizeof host_sections / sizeof host_sections[0])
@@ -453,7 +469,7 @@ static int doc_add_entry(ini_doc *d, const char *section, const char *key, const
      * values stored (those of the stages' sections, whose tables are known
      * only once the chain is) are at most CONFIG_MAX_TEXT bytes. */
     const chute_param *host = config_host_table(section);
-    if (host && !known_key(host, key) &&
+    if (host && !known_key(host, key) && strcmp(section, "dispersion") != 0 &&
         !(strcmp(section, "strength") == 0 && is_member_key(key))) {
         fail_unknown_key(d, line, section, key, host);
         return -1;
@@ -708,6 +724,41 @@ static int parse_angle(const char *value, double *rad, char *msg, size_t msglen)
     return 0;
 }
 
+/* A temperature difference: a number and K or degC (the same step) or degF
+ * (5/9 of it); kelvins out. */
+static int parse_temperature_difference(const char *value, double *k, char *msg, size_t msglen)
+{
+    char *end;
+    errno = 0;
+    double v = strtod(value, &end);
+    if (end == value || errno || !isfinite(v)) {
+        snprintf(msg, msglen, "'%s' is not a temperature difference: a number and its unit, "
+                              "as in '5 K'", value);
+        return -1;
+    }
+    while (*end == ' ' || *end == '\t')
+        end++;
+    double factor;
+    if (!strcmp(end, "K") || !strcmp(end, "degC") || !strcmp(end, "\xC2\xB0" "C"))
+        factor = 1.0;
+    else if (!strcmp(end, "degF") || !strcmp(end, "\xC2\xB0" "F"))
+        factor = 5.0 / 9.0;
+    else {
+        snprintf(msg, msglen, "'%s': %s", value,
+                 *end ? "a temperature difference's unit is K, degC or degF"
+                      : "a temperature difference needs its unit: K, degC or degF (5 K)");
+        return -1;
+    }
+    *k = v * factor;
+    return 0;
+}
+
+int config_parse_temperature_difference(const char *value, double *k, char *msg,
+                                        size_t msglen)
+{
+    return parse_temperature_difference(value, k, msg, msglen);
+}
+
 /* A set of choices: "all", or a comma-separated list of them, each once. */
 static int parse_choices(const chute_param *p, const char *value, unsigned *bits, char *msg,
                          size_t msglen)
@@ -770,6 +821,16 @@ static int parse_param_value(units *u, const chute_param *p, int minor, const ch
     if (*value == '\0') {
         snprintf(msg, msglen, "no value given");
         return -1;
+    }
+    if (p->kind == CONFIG_PARAM_TEMPERATURE) {
+        if (parse_temperature_difference(value, &v, msg, msglen) != 0)
+            return -1;
+        if (v < p->min || v > p->max) {
+            snprintf(msg, msglen, "'%s' is outside %g K to %g K", value, p->min, p->max);
+            return -1;
+        }
+        *(double *)field = v;
+        return 0;
     }
     switch (p->kind) {
     case CHUTE_PARAM_REAL:
@@ -864,7 +925,7 @@ static void set_default(const chute_param *p, void *field)
 {
     if (p->kind == CHUTE_PARAM_LIST)
         ((chute_list *)field)->n = 0; /* n leads both layouts; v is NULL */
-    else if (p->kind == CHUTE_PARAM_REAL)
+    else if (p->kind == CHUTE_PARAM_REAL || p->kind == CONFIG_PARAM_TEMPERATURE)
         *(double *)field = p->need == CHUTE_PARAM_OPTIONAL ? NAN : p->default_value;
     else if (p->kind == CHUTE_PARAM_CHOICES)
         *(unsigned *)field = (unsigned)p->default_value;
@@ -1147,8 +1208,9 @@ static int check_sections(ini_doc *d, loader *ld, const config_system *cs)
                      best);
         else
             doc_fail(d, d->sections[i].line,
-                     "unknown section [%s]: expected [system], [conditions], [load], [canopy], "
-                     "[lines], [strength] or a stage of the chain", name);
+                     "unknown section [%s]: expected [system], [conditions], [atmosphere], "
+                     "[load], [canopy], [lines], [strength], [dispersion] or a stage of the "
+                     "chain", name);
         return -1;
     }
     return 0;
@@ -1429,6 +1491,31 @@ static config_system *load_stream(const char *path, FILE *f, const config_set *s
         resolve_canopy(&d, cs, ld) != 0 ||
         fill_table(&d, u, "lines", lines_table, sys, "every system", 1, NULL) != 0)
         goto fail;
+    /* [atmosphere] is optional: the standard day without it. */
+    {
+        const section_rec *sec = doc_section(&d, "atmosphere");
+        cs->atmosphere_line = sec ? sec->line : 0;
+        if (fill_table(&d, u, "atmosphere", atmosphere_table, cs, "the atmosphere", 1, NULL))
+            goto fail;
+    }
+    /* [dispersion]: kept as given, for montecarlo (dispersion.c) */
+    for (size_t i = 0; i < d.n_entries; i++) {
+        entry *e = &d.entries[i];
+        if (strcmp(e->section, "dispersion") != 0)
+            continue;
+        config_entry *more = realloc(cs->dispersion, (cs->n_dispersion + 1) * sizeof *more);
+        if (!more)
+            goto fail;
+        cs->dispersion = more;
+        config_entry *x = &cs->dispersion[cs->n_dispersion];
+        x->key = xstrdup(e->key);
+        x->value = xstrdup(e->value);
+        x->line = e->line;
+        cs->n_dispersion++;
+        if (!x->key || !x->value)
+            goto fail;
+        e->consumed = 1;
+    }
     /* [strength] is optional: without it no margins are computed. */
     if (!doc_section(&d, "strength")) {
         cs->design_factor = NAN;
@@ -1523,6 +1610,11 @@ void config_free(config_system *cs)
             free(cs->stages[i].lists[k]);
         free(cs->stages[i].lists);
     }
+    for (size_t k = 0; k < cs->n_dispersion; k++) {
+        free(cs->dispersion[k].key);
+        free(cs->dispersion[k].value);
+    }
+    free(cs->dispersion);
     for (size_t k = 0; k < cs->n_sets; k++)
         free(cs->sets[k]);
     free(cs->sets);
@@ -1595,6 +1687,9 @@ void config_describe(FILE *out, const char *section, const char *summary,
         } else if (p->kind == CONFIG_PARAM_ANGLE) {
             snprintf(range, sizeof range, "angle (deg or rad), from %g deg to %g deg", p->min,
                      p->max);
+        } else if (p->kind == CONFIG_PARAM_TEMPERATURE) {
+            snprintf(range, sizeof range, "temperature difference (K, degC or degF), from %g K "
+                                          "to %g K", p->min, p->max);
         } else {
             snprintf(range, sizeof range, "yes or no");
         }
@@ -1625,6 +1720,8 @@ void config_describe(FILE *out, const char *section, const char *summary,
             choices_text(def, sizeof def, p, (unsigned)p->default_value);
         else if (p->kind == CONFIG_PARAM_ANGLE)
             snprintf(def, sizeof def, "%g deg", p->default_value);
+        else if (p->kind == CONFIG_PARAM_TEMPERATURE)
+            snprintf(def, sizeof def, "%g K", p->default_value);
         else if (p->kind == CHUTE_PARAM_BOOL)
             snprintf(def, sizeof def, "%s", p->default_value != 0 ? "yes" : "no");
         else
@@ -1755,7 +1852,8 @@ int config_find_target(config_system *cs, const char *text, size_t len, config_t
                  t->key, t->section, t->key);
         return -1;
     }
-    if (p->kind != CHUTE_PARAM_REAL && p->kind != CHUTE_PARAM_INT && !list) {
+    if (p->kind != CHUTE_PARAM_REAL && p->kind != CHUTE_PARAM_INT &&
+        p->kind != CONFIG_PARAM_TEMPERATURE && !list) {
         snprintf(msg, msglen, "[%s] '%s' is not a number", t->section, t->key);
         return -1;
     }

@@ -48,6 +48,12 @@ typedef struct config_member {
     int line;
 } config_member;
 
+/* A key of [dispersion] as the file gives it. */
+typedef struct config_entry {
+    char *key, *value;
+    int line;
+} config_entry;
+
 typedef struct config_system {
     char *path;
     char *name;
@@ -77,6 +83,13 @@ typedef struct config_system {
     double canopy_growth_exponent, canopy_cx; /* [canopy] growth_exponent, cx; NaN if not given */
     char canopy_source[64], canopy_source_j[64], canopy_source_cx[64];
     chute_canopy_constants canopy;
+    /* [atmosphere] temperature_offset, K (0: the standard day); the line
+     * of [atmosphere], 0 if the file has none */
+    double temperature_offset_k;
+    int atmosphere_line;
+    /* [dispersion], as given (montecarlo reads it; dispersion.c) */
+    config_entry *dispersion;
+    size_t n_dispersion;
     /* --set: the values given in place of the file's, as "--set 'text'";
      * a line -(k + 1) in the records above is sets[k]'s (config_where) */
     char **sets;
@@ -139,6 +152,11 @@ int config_parse_param(units *u, const chute_param *p, int minor, const char *va
  * not below CONFIG_LOWEST_LAND_M.  Returns 0, or -1 with the reason. */
 int config_check_landing(double release_altitude_m, double height_above_ground_m, char *err,
                          size_t errlen);
+
+/* A temperature difference ("5 K", "-9 degF") in kelvins.  Returns 0, or
+ * -1 with the reason in msg. */
+int config_parse_temperature_difference(const char *value, double *k, char *msg,
+                                        size_t msglen);
 
 /* The line of a host section's key in the system file, or of the section
  * when the file does not give the key; 0 when neither is known ([canopy]

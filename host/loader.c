@@ -94,7 +94,8 @@ struct loader {
     size_t n_items, cap_items;
     loaded_canopy *canopies;
     size_t n_canopies, cap_canopies;
-    size_t live; /* instances of its methods not yet destroyed */
+    _Atomic size_t live; /* instances of its methods not yet destroyed (a Monte Carlo
+                            thread may create and destroy them) */
     char suggestion[72];
     objmap library; /* libchuteperf's segments: its helpers record events too */
     int library_mapped;
@@ -224,7 +225,7 @@ int loader_free(loader *ld)
         return 0;
     if (ld->live > 0) {
         fprintf(stderr, "chuteperf: internal error: %zu plugin instances still live; plugins "
-                        "not unloaded\n", ld->live);
+                        "not unloaded\n", (size_t)ld->live);
         return -1;
     }
     for (size_t i = 0; i < ld->n_items; i++) {
@@ -481,7 +482,9 @@ static const char *code_problem(const objmap *m, uintptr_t fn)
  * minor m is at least this large (CHUTE_PLUGIN_SIZE_1_0, ...). */
 static size_t plugin_size_of_minor(unsigned minor)
 {
-    return minor == 0 ? CHUTE_PLUGIN_SIZE_1_0 : CHUTE_PLUGIN_SIZE_1_1;
+    return minor == 0 ? CHUTE_PLUGIN_SIZE_1_0
+           : minor < 3 ? CHUTE_PLUGIN_SIZE_1_1
+                       : CHUTE_PLUGIN_SIZE_1_3;
 }
 
 /* The major must be this host's and the minor not newer; the size at least
@@ -724,6 +727,12 @@ static int check_plugin(const chute_plugin *p, const objmap *m, const char *what
         (bad = code_problem(m, (uintptr_t)p->contract))) {
         snprintf(err, errlen, "%s: its callback 'contract' (%#jx) %s", what,
                  (uintmax_t)(uintptr_t)p->contract, bad);
+        return -1;
+    }
+    if (p->hdr.minor >= 3 && p->hdr.size >= CHUTE_PLUGIN_SIZE_1_3 && p->update &&
+        (bad = code_problem(m, (uintptr_t)p->update))) {
+        snprintf(err, errlen, "%s: its callback 'update' (%#jx) %s", what,
+                 (uintmax_t)(uintptr_t)p->update, bad);
         return -1;
     }
     if (p->config_size > MAX_CONFIG_SIZE) {

@@ -54,7 +54,7 @@ static double builtin_value(const chute_state *st, const builtin_result *b)
 }
 
 /* The suffix of a column of that dimension: _fts, _ms, _lbf, _n, _s, ... */
-static const char *suffix(units_system us, chute_dimension dim)
+const char *report_suffix(units_system us, chute_dimension dim)
 {
     static const char *const imperial[CHUTE_DIM_COUNT_] = {"", "ft", "ft2", "lb", "lbf", "fts",
                                                            "s"};
@@ -131,10 +131,13 @@ static int declared_index(const report *r, const report_column *col)
 
 /* ---- Text ------------------------------------------------------------ */
 
+#define suffix report_suffix
+#define csv_string report_csv_string
+
 /* A CSV field, quoted where it holds a comma or a quote; control characters
  * and bytes that are not UTF-8 become '?' (a line break included, so a row
  * is always one line). */
-static void csv_string(FILE *out, const char *s)
+void report_csv_string(FILE *out, const char *s)
 {
     int quote = strpbrk(s, ",\"") != NULL;
     if (quote)

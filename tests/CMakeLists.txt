@@ -26,13 +26,14 @@ set_tests_properties(validation_doc PROPERTIES ENVIRONMENT "${CHUTE_TEST_ENV}")
 # "name|definition|source" (source tests/plugins/broken.c when not given;
 # DECLARED_ID=x becomes the string "x").  `good` is broken.c without a defect.
 set(BROKEN_DIR "${CMAKE_CURRENT_BINARY_DIR}/broken")
+math(EXPR HOST_NEXT_MINOR "${CHUTEPERF_ABI_MINOR} + 1") # a minor no host has yet
 set(BROKEN_PLUGINS
   "good|"
   "no_entry|DEFECT_NO_ENTRY"
   "v2_symbol|DEFECT_V2_SYMBOL,PLUGIN_MAJOR=2,PLUGIN_MINOR=0"
   "wrong_major|PLUGIN_MAJOR=2,PLUGIN_MINOR=0"
   "major_zero|PLUGIN_MAJOR=0,PLUGIN_MINOR=0"
-  "newer_minor|PLUGIN_MINOR=3"
+  "newer_minor|PLUGIN_MINOR=${HOST_NEXT_MINOR}"
   "size_too_small|PLUGIN_SIZE=8"
   "size_overstated|PLUGIN_SIZE=4096"
   "no_run|DEFECT_NO_RUN"
@@ -386,8 +387,8 @@ string(REGEX MATCH "#define CHUTE_ABI_MINOR ([0-9]+)" ABI_MINOR_LINE "${ABI_HEAD
 math(EXPR ABI_NEXT_MINOR "${CMAKE_MATCH_1} + 1")
 string(REPLACE "${ABI_MINOR_LINE}" "#define CHUTE_ABI_MINOR ${ABI_NEXT_MINOR}" ABI_HEADER
        "${ABI_HEADER}")
-string(REPLACE "    int (*contract)(void *self, chute_contract *out);\n} chute_plugin;"
-       "    int (*contract)(void *self, chute_contract *out);\n    int (*future_callback)(void *self);\n} chute_plugin;"
+string(REPLACE "    int (*update)(void *self, char *err, size_t errlen);\n} chute_plugin;"
+       "    int (*update)(void *self, char *err, size_t errlen);\n    int (*future_callback)(void *self);\n} chute_plugin;"
        ABI_FUTURE "${ABI_HEADER}")
 if(ABI_FUTURE STREQUAL ABI_HEADER)
   message(FATAL_ERROR "tests/CMakeLists.txt: the future header could not be made from plugin.h")
@@ -399,7 +400,7 @@ add_library(chuteperf_core_future STATIC ${CORE_SOURCES})
 target_include_directories(chuteperf_core_future BEFORE PUBLIC
                            "${CMAKE_CURRENT_BINARY_DIR}/future" "${PROJECT_SOURCE_DIR}/host")
 target_link_libraries(chuteperf_core_future PUBLIC chuteperf PkgConfig::INIH PkgConfig::UDUNITS
-                      PkgConfig::JANSSON
+                      PkgConfig::JANSSON PkgConfig::GSL Threads::Threads
                       ${CMAKE_DL_LIBS} m)
 get_target_property(CORE_DEFS chuteperf_core COMPILE_DEFINITIONS)
 target_compile_definitions(chuteperf_core_future PRIVATE ${CORE_DEFS})

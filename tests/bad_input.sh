@@ -146,8 +146,11 @@ plugin_case() {
     echo "FAIL plugin $name: exit $rc, stderr '$msg' lacks '$want'"; fail=$((fail + 1))
 }
 plugin_case no_entry "is not a chuteperf plugin: no symbol 'chute_plugin_entry_v1'"
-plugin_case wrong_major "needs plugin ABI 2.0; this host provides 1.2"
-plugin_case newer_minor "needs plugin ABI 1.3; this host provides 1.2"
+# this host's ABI (chuteperf -V: "... (plugin ABI 1.N)"), and the minor after it
+abi=$("$exe" -V | sed -n 's/.*(plugin ABI \([0-9]*\.[0-9]*\)).*/\1/p')
+next_minor=$(( ${abi#*.} + 1 ))
+plugin_case wrong_major "needs plugin ABI 2.0; this host provides $abi"
+plugin_case newer_minor "needs plugin ABI 1.$next_minor; this host provides $abi"
 plugin_case size_too_small "smaller than the"
 plugin_case no_run "missing mandatory callback 'run'"
 plugin_case dup_key "duplicate parameter key 'a'"

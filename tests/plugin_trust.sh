@@ -10,6 +10,7 @@
 # usage: plugin_trust.sh CHUTEPERF REPO_ROOT BROKEN_PLUGIN_DIR
 set -u
 exe=$1
+abi=$("$exe" -V | sed -n 's/.*(plugin ABI \([0-9]*\.[0-9]*\)).*/\1/p')
 root=$2
 broken=$3
 work=$(mktemp -d)
@@ -91,7 +92,7 @@ run 0 "$m" list &&
     has out "^good  *plugin  *a deliberately broken plugin" &&
     has out "^utf8_ok  *plugin  *valid UTF-8" &&
     has out "^static_line  *plugin" && has out "^inflation  *built-in" &&
-    has_fixed out "garbage          refused   '$m/garbage.so' needs plugin ABI 44510.61374; this host provides 1.2" &&
+    has_fixed out "garbage          refused   '$m/garbage.so' needs plugin ABI 44510.61374; this host provides $abi" &&
     has_fixed out "garbage_body     refused   '$m/garbage_body.so': its id (0x4141414141414141) points outside the plugin's mapped segments" &&
     has_fixed out "tiny_entry       refused   '$m/tiny_entry.so': its entry symbol 'chute_plugin_entry_v1' is 4 bytes, smaller than a plugin header" &&
     has_fixed out "function_entry   refused   '$m/function_entry.so': its entry symbol 'chute_plugin_entry_v1' is a function, not a data object" &&
@@ -171,7 +172,7 @@ chain_refused untrusted_both good "$work/open:$work/gw" \
     "'$work/open/good.so' is not trusted: its directory '$work/open' is writable"
 chain_refused fifo x "$work/fifo" "'$work/fifo/x.so' is not a regular file but a FIFO"
 chain_refused directory y "$work/dirso" "'$work/dirso/y.so' is not a regular file but a directory"
-chain_refused garbage garbage "$m" "'$m/garbage.so' needs plugin ABI 44510.61374; this host provides 1.2"
+chain_refused garbage garbage "$m" "'$m/garbage.so' needs plugin ABI 44510.61374; this host provides $abi"
 chain_refused garbage_body garbage_body "$m" "'$m/garbage_body.so': its id (0x4141414141414141) points outside"
 chain_refused host_section canopy "$m" "'$m/canopy.so': the id 'canopy' is the name of a host section; choose another"
 chain_refused host_section_no_file lines "$work/first" "'lines' is a host section, not a method"

@@ -58,12 +58,16 @@ typedef struct extraction {
     double line_length_m;
     double pack_cds_m2, pack_mass_kg;       /* J_c */
     double primary_cds_m2, primary_mass_kg; /* J_b (platform) */
+    const chute_system *sys; /* create's, until destroy */
+    const extraction_config *cfg;
 } extraction;
 
-static int ex_create(const chute_host *host, const chute_system *sys, const void *config,
-                     void **self, char *err, size_t errlen)
+/* The checks and what is derived from the system and the config: from
+ * create (host given) and update (host NULL: no service is called). */
+static int ex_setup(extraction *s, const chute_host *host, char *err, size_t errlen)
 {
-    const extraction_config *c = config;
+    const extraction_config *c = s->cfg;
+    const chute_system *sys = s->sys;
     const char *need = NULL, *wrong = NULL;
     if (c->role == ROLE_EXTRACTION_CHUTE) {
         if (isnan(c->line_length_m))
@@ -85,15 +89,9 @@ static int ex_create(const chute_host *host, const chute_system *sys, const void
         }
     }
     if (need || wrong) {
-        host->refuse_key(host->ctx, need ? need : wrong);
+        CHUTE_REFUSE_KEY(host, need ? need : wrong);
         return chute_refuse(err, errlen, CHUTE_ERR_INPUT, "%s role = %s",
                             need ? "required for" : "does not apply to", roles[c->role]);
-    }
-    extraction *s = calloc(1, sizeof *s);
-    if (!s || !(s->ws = chute_workspace_new())) {
-        free(s);
-        snprintf(err, errlen, "out of memory");
-        return CHUTE_ERR_MEMORY;
     }
     s->role = c->role;
     s->line_length_m = c->line_length_m;
@@ -107,8 +105,33 @@ static int ex_create(const chute_host *host, const chute_system *sys, const void
         s->primary_cds_m2 = sys->load_drag_area_m2;
         s->primary_mass_kg = sys->load_mass_kg + sys->parachute_mass_kg;
     }
+    return CHUTE_OK;
+}
+
+static int ex_create(const chute_host *host, const chute_system *sys, const void *config,
+                     void **self, char *err, size_t errlen)
+{
+    extraction *s = calloc(1, sizeof *s);
+    if (!s || !(s->ws = chute_workspace_new())) {
+        free(s);
+        snprintf(err, errlen, "out of memory");
+        return CHUTE_ERR_MEMORY;
+    }
+    s->sys = sys;
+    s->cfg = config;
+    int rc = ex_setup(s, host, err, errlen);
+    if (rc != CHUTE_OK) {
+        chute_workspace_free(s->ws);
+        free(s);
+        return rc;
+    }
     *self = s;
     return CHUTE_OK;
+}
+
+static int ex_update(void *self, char *err, size_t errlen)
+{
+    return ex_setup(self, NULL, err, errlen);
 }
 
 static int ex_run(void *self, chute_state *st, char *err, size_t errlen)
@@ -168,5 +191,5 @@ CHUTE_PLUGIN_DEFINE(.id = "extraction",
                                "(Section XI) or the pull on a platform load's main canopy "
                                "(Sections VIII, X)",
                     .params = params, .config_size = sizeof(extraction_config),
-                    .create = ex_create, .run = ex_run, .destroy = ex_destroy,
+                    .create = ex_create, .run = ex_run, .destroy = ex_destroy, .update = ex_update,
                     .contract = ex_contract);

@@ -36,32 +36,54 @@ typedef struct free_fall {
     int mode;
     double weight_n;
     double drag_area_m2;
+    const chute_system *sys; /* create's, until destroy */
+    const free_fall_config *cfg;
 } free_fall;
 
-static int ff_create(const chute_host *host, const chute_system *sys, const void *config,
-                     void **self, char *err, size_t errlen)
+/* The checks and what is derived from the system and the config: from
+ * create (host given) and update (host NULL: no service is called). */
+static int ff_setup(free_fall *s, const chute_host *host, char *err, size_t errlen)
 {
-    const free_fall_config *c = config;
+    const free_fall_config *c = s->cfg;
+    const chute_system *sys = s->sys;
     if (isnan(sys->load_mass_kg)) {
         snprintf(err, errlen, "a free fall needs the load: the file has no [load]");
         return CHUTE_ERR_INPUT;
     }
     if (c->terminal_velocity == VT_COMPUTED && !(sys->load_drag_area_m2 > 0.0)) {
-        host->refuse_key(host->ctx, "terminal_velocity");
+        CHUTE_REFUSE_KEY(host, "terminal_velocity");
         snprintf(err, errlen, "a computed terminal velocity needs a positive [load] "
                               "'drag_area' (it is 0)");
         return CHUTE_ERR_INPUT;
     }
+    s->mode = c->terminal_velocity;
+    s->weight_n = (sys->load_mass_kg + sys->parachute_mass_kg) * CHUTE_G0;
+    s->drag_area_m2 = sys->load_drag_area_m2;
+    return CHUTE_OK;
+}
+
+static int ff_create(const chute_host *host, const chute_system *sys, const void *config,
+                     void **self, char *err, size_t errlen)
+{
     free_fall *s = calloc(1, sizeof *s);
     if (!s) {
         snprintf(err, errlen, "out of memory");
         return CHUTE_ERR_MEMORY;
     }
-    s->mode = c->terminal_velocity;
-    s->weight_n = (sys->load_mass_kg + sys->parachute_mass_kg) * CHUTE_G0;
-    s->drag_area_m2 = sys->load_drag_area_m2;
+    s->sys = sys;
+    s->cfg = config;
+    int rc = ff_setup(s, host, err, errlen);
+    if (rc != CHUTE_OK) {
+        free(s);
+        return rc;
+    }
     *self = s;
     return CHUTE_OK;
+}
+
+static int ff_update(void *self, char *err, size_t errlen)
+{
+    return ff_setup(self, NULL, err, errlen);
 }
 
 static int ff_run(void *self, chute_state *st, char *err, size_t errlen)
@@ -96,5 +118,5 @@ CHUTE_PLUGIN_DEFINE(.id = "free_fall",
                     .summary = "free fall at terminal velocity to the opening altitude "
                                "(Section V)",
                     .params = params, .config_size = sizeof(free_fall_config),
-                    .create = ff_create, .run = ff_run, .destroy = ff_destroy,
+                    .create = ff_create, .run = ff_run, .destroy = ff_destroy, .update = ff_update,
                     .contract = ff_contract);

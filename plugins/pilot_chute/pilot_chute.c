@@ -89,23 +89,27 @@ typedef struct pilot {
     double pack_cds_m2, pack_mass_kg;
     int canopy_masses;    /* deploying_mass = canopy: set the two masses below */
     double canopy_pack_mass_kg, canopy_primary_mass_kg; /* W_c + pilot, W_b + W_p */
+    const chute_system *sys; /* create's, until destroy */
+    const pilot_config *cfg;
 } pilot;
 
-static int pc_create(const chute_host *host, const chute_system *sys, const void *config,
-                     void **self, char *err, size_t errlen)
+/* The checks and what is derived from the system and the config: from
+ * create (host given) and update (host NULL: no service is called). */
+static int pc_setup(pilot *s, const chute_host *host, char *err, size_t errlen)
 {
-    const pilot_config *c = config;
+    const pilot_config *c = s->cfg;
+    const chute_system *sys = s->sys;
     if (c->filling_time == FILL_EQN8 && isnan(c->porosity)) {
-        host->refuse_key(host->ctx, "porosity");
+        CHUTE_REFUSE_KEY(host, "porosity");
         return chute_refuse(err, errlen, CHUTE_ERR_INPUT, "required for filling_time = eqn8 "
                                                            "(the effective porosity C of Eqn 8)");
     }
     if (c->drag_joins_pack && isnan(c->cd0)) {
-        host->refuse_key(host->ctx, "drag_coefficient");
+        CHUTE_REFUSE_KEY(host, "drag_coefficient");
         return chute_refuse(err, errlen, CHUTE_ERR_INPUT, "required for drag_joins_pack = yes");
     }
     if (c->deploying_mass == MASS_COMPLETE_PARACHUTE && !isnan(c->weight_kg)) {
-        host->refuse_key(host->ctx, "weight");
+        CHUTE_REFUSE_KEY(host, "weight");
         return chute_refuse(err, errlen, CHUTE_ERR_INPUT,
                             "does not apply to deploying_mass = complete_parachute (W_p is the "
                             "whole parachute)");
@@ -113,11 +117,6 @@ static int pc_create(const chute_host *host, const chute_system *sys, const void
     if (isnan(sys->load_mass_kg)) {
         snprintf(err, errlen, "the pilot chute deploys from a load: the file has no [load]");
         return CHUTE_ERR_INPUT;
-    }
-    pilot *s = calloc(1, sizeof *s);
-    if (!s) {
-        snprintf(err, errlen, "out of memory");
-        return CHUTE_ERR_MEMORY;
     }
     s->filling_time = c->filling_time;
     s->diameter_m = c->diameter_m;
@@ -129,6 +128,7 @@ static int pc_create(const chute_host *host, const chute_system *sys, const void
     s->load_mass_kg = sys->load_mass_kg;
     s->pack_cds_m2 = sys->pack_drag_area_m2;
     s->pack_mass_kg = sys->parachute_mass_kg;
+    s->canopy_masses = 0;
     if (c->deploying_mass == MASS_CANOPY) {
         /* Section VIII's reading (extraction, role = platform): the bag carries
          * the canopy and its puller, the load carries the parachute. */
@@ -137,8 +137,31 @@ static int pc_create(const chute_host *host, const chute_system *sys, const void
             sys->canopy_mass_kg + (isnan(c->weight_kg) ? 0.0 : c->weight_kg);
         s->canopy_primary_mass_kg = sys->load_mass_kg + sys->parachute_mass_kg;
     }
+    return CHUTE_OK;
+}
+
+static int pc_create(const chute_host *host, const chute_system *sys, const void *config,
+                     void **self, char *err, size_t errlen)
+{
+    pilot *s = calloc(1, sizeof *s);
+    if (!s) {
+        snprintf(err, errlen, "out of memory");
+        return CHUTE_ERR_MEMORY;
+    }
+    s->sys = sys;
+    s->cfg = config;
+    int rc = pc_setup(s, host, err, errlen);
+    if (rc != CHUTE_OK) {
+        free(s);
+        return rc;
+    }
     *self = s;
     return CHUTE_OK;
+}
+
+static int pc_update(void *self, char *err, size_t errlen)
+{
+    return pc_setup(self, NULL, err, errlen);
 }
 
 static int pc_run(void *self, chute_state *st, char *err, size_t errlen)
@@ -197,5 +220,5 @@ CHUTE_PLUGIN_DEFINE(.id = "pilot_chute",
                     .summary = "pilot parachute: fills in t_fp (Eqn 8) and pulls the pack off; "
                                "V_d from Eqn 2",
                     .params = params, .config_size = sizeof(pilot_config),
-                    .create = pc_create, .run = pc_run, .destroy = pc_destroy,
+                    .create = pc_create, .run = pc_run, .destroy = pc_destroy, .update = pc_update,
                     .contract = pc_contract);

@@ -49,22 +49,20 @@ typedef struct static_line {
     double pack_cds_m2;   /* (C_D S)_c */
     double pack_mass_kg;  /* W_p / g: what the lines deploy */
     double load_mass_kg;  /* W_b / g: the primary body of line deployment */
+    const chute_system *sys; /* create's, until destroy */
+    const static_line_config *cfg;
 } static_line;
 
-static int sl_create(const chute_host *host, const chute_system *sys, const void *config,
-                     void **self, char *err, size_t errlen)
+/* The checks and what is derived from the system and the config: from
+ * create (host given) and update (host NULL: no service is called). */
+static int sl_setup(static_line *s, const chute_host *host, char *err, size_t errlen)
 {
+    const static_line_config *c = s->cfg;
+    const chute_system *sys = s->sys;
     (void)host;
-    const static_line_config *c = config;
     if (isnan(sys->load_mass_kg)) { /* no [load] */
         snprintf(err, errlen, "the static line pulls from a load: the file has no [load]");
         return CHUTE_ERR_INPUT;
-    }
-    static_line *s = calloc(1, sizeof *s);
-    if (!s || !(s->ws = chute_workspace_new())) {
-        free(s);
-        snprintf(err, errlen, "out of memory");
-        return CHUTE_ERR_MEMORY;
     }
     s->mode = c->mode;
     /* Eqn 1a: L_1 + L_s + D_o/2 for the bag that stays with the jumper. */
@@ -76,8 +74,33 @@ static int sl_create(const chute_host *host, const chute_system *sys, const void
     s->pack_cds_m2 = sys->pack_drag_area_m2;
     s->pack_mass_kg = sys->parachute_mass_kg;
     s->load_mass_kg = sys->load_mass_kg;
+    return CHUTE_OK;
+}
+
+static int sl_create(const chute_host *host, const chute_system *sys, const void *config,
+                     void **self, char *err, size_t errlen)
+{
+    static_line *s = calloc(1, sizeof *s);
+    if (!s || !(s->ws = chute_workspace_new())) {
+        free(s);
+        snprintf(err, errlen, "out of memory");
+        return CHUTE_ERR_MEMORY;
+    }
+    s->sys = sys;
+    s->cfg = config;
+    int rc = sl_setup(s, host, err, errlen);
+    if (rc != CHUTE_OK) {
+        chute_workspace_free(s->ws);
+        free(s);
+        return rc;
+    }
     *self = s;
     return CHUTE_OK;
+}
+
+static int sl_update(void *self, char *err, size_t errlen)
+{
+    return sl_setup(self, NULL, err, errlen);
 }
 
 static int sl_run(void *self, chute_state *st, char *err, size_t errlen)
@@ -144,5 +167,5 @@ CHUTE_PLUGIN_DEFINE(.id = "static_line",
                     .summary = "static line from the aircraft: Eqn 1a to line stretch (bag on "
                                "load) or Eqn 1 over L_1",
                     .params = params, .config_size = sizeof(static_line_config),
-                    .create = sl_create, .run = sl_run, .destroy = sl_destroy,
+                    .create = sl_create, .run = sl_run, .destroy = sl_destroy, .update = sl_update,
                     .contract = sl_contract);

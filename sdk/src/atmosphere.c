@@ -4,10 +4,11 @@
 #include "chuteperf/physics.h"
 
 #include <math.h>
+#include <stddef.h>
 
 /* Constants of the 1976 standard. */
 #define EARTH_RADIUS_M 6356766.0    /* r_0, for geopotential altitude */
-#define GAS_CONSTANT_AIR 287.052874 /* R* / M_0, J/(kg K) */
+#define GAS_CONSTANT_AIR CHUTE_GAS_CONSTANT_AIR /* R* / M_0, J/(kg K) */
 #define G0_M_OVER_R 0.0341631947    /* g_0 M_0 / R*, K/m */
 
 /* Base geopotential altitude (m) and lapse rate (K/m) of each layer. */
@@ -35,8 +36,18 @@ static void layer_state(int i, double t_base, double p_base, double hp,
 
 double chute_density_ussa1976(double altitude_m)
 {
-    if (!(altitude_m >= CHUTE_ATMOSPHERE_MIN_M && altitude_m <= CHUTE_ATMOSPHERE_MAX_M))
+    return chute_atmosphere_ussa1976(altitude_m, NULL, NULL);
+}
+
+double chute_atmosphere_ussa1976(double altitude_m, double *t_k, double *p_pa)
+{
+    if (!(altitude_m >= CHUTE_ATMOSPHERE_MIN_M && altitude_m <= CHUTE_ATMOSPHERE_MAX_M)) {
+        if (t_k)
+            *t_k = NAN;
+        if (p_pa)
+            *p_pa = NAN;
         return NAN;
+    }
     double hp = EARTH_RADIUS_M * altitude_m / (EARTH_RADIUS_M + altitude_m);
     double t = 288.15, p = 101325.0;
     int i = 0;
@@ -47,5 +58,9 @@ double chute_density_ussa1976(double altitude_m)
     }
     double tl, pl;
     layer_state(i, t, p, hp, &tl, &pl);
+    if (t_k)
+        *t_k = tl;
+    if (p_pa)
+        *p_pa = pl;
     return pl / (GAS_CONSTANT_AIR * tl);
 }

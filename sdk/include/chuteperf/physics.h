@@ -33,6 +33,15 @@ extern "C" {
  * NaN outside [CHUTE_ATMOSPHERE_MIN_M, CHUTE_ATMOSPHERE_MAX_M]. */
 double chute_density_ussa1976(double altitude_m);
 
+/* ABI 1.3: the same atmosphere's temperature (K) and pressure (Pa) at a
+ * geometric altitude, into *t_k and *p_pa (either may be NULL); returns the
+ * density, NaN (and NaN in both) outside the altitudes it covers.  A day
+ * warmer by dT at the same pressure has density p / (R (T + dT)). */
+double chute_atmosphere_ussa1976(double altitude_m, double *t_k, double *p_pa);
+
+/* ABI 1.3: the specific gas constant of air the atmosphere uses, J/(kg K). */
+#define CHUTE_GAS_CONSTANT_AIR 287.052874
+
 /* ---- Numerics ----------------------------------------------------------- */
 
 /* Preallocated numerics (GSL root solver and Gauss-Legendre table), so that

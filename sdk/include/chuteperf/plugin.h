@@ -69,7 +69,7 @@ extern "C" {
 #endif
 
 #define CHUTE_ABI_MAJOR 1
-#define CHUTE_ABI_MINOR 2
+#define CHUTE_ABI_MINOR 3
 
 /* Head of every boundary struct. */
 typedef struct chute_abi_header {
@@ -468,6 +468,15 @@ typedef struct chute_host {
     void (*case_warning)(void *ctx, const char *message);
 } chute_host;
 
+/* ABI 1.3: refuse_key where there is a host to tell: the checks a stage's
+ * create and update share pass NULL from update, which may call no host
+ * service (the refusal's message is then the sample's error). */
+#define CHUTE_REFUSE_KEY(host, key)                                                    \
+    do {                                                                               \
+        if (host)                                                                      \
+            (host)->refuse_key((host)->ctx, (key));                                    \
+    } while (0)
+
 #define CHUTE_HOST_SIZE_1_0 CHUTE_SIZE_THROUGH(chute_host, density)
 #define CHUTE_HOST_SIZE_1_1 CHUTE_SIZE_THROUGH(chute_host, refuse_key)
 #define CHUTE_HOST_SIZE_1_2 CHUTE_SIZE_THROUGH(chute_host, case_warning)
@@ -533,10 +542,19 @@ typedef struct chute_plugin {
      * it itself; the stages after it are checked against the phase it
      * leaves as each case runs. */
     int (*contract)(void *self, chute_contract *out);
+    /* ABI 1.3, optional.  Between two cases the host changed values of the
+     * system and of this stage's config in place (a Monte Carlo sample's
+     * draws), each within its parameter's range; the pointers create was
+     * given are the same.  Recompute what create derived from them,
+     * allocating nothing and calling no host service.  A status other than
+     * CHUTE_OK fails the sample, with the reason in err.  Without it the
+     * host creates the stage anew for each sample (slower, as correct). */
+    int (*update)(void *self, char *err, size_t errlen);
 } chute_plugin;
 
 #define CHUTE_PLUGIN_SIZE_1_0 CHUTE_SIZE_THROUGH(chute_plugin, destroy)
 #define CHUTE_PLUGIN_SIZE_1_1 CHUTE_SIZE_THROUGH(chute_plugin, contract)
+#define CHUTE_PLUGIN_SIZE_1_3 CHUTE_SIZE_THROUGH(chute_plugin, update)
 
 /* The one symbol a plugin exports. */
 #define CHUTE_PLUGIN_ENTRY chute_plugin_entry_v1
