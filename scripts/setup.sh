@@ -5,7 +5,7 @@
 set -eu
 cd "$(dirname "$0")/.."
 
-packages="build-essential cmake pkg-config clang libclang-rt-14-dev valgrind gnuplot-nox libjansson-dev libgsl-dev libinih-dev libudunits2-dev librandom123-dev"
+packages="build-essential cmake pkg-config clang libclang-rt-14-dev valgrind gnuplot-nox libjansson-dev libgsl-dev libinih-dev libudunits2-dev librandom123-dev parallel bsdutils"
 missing=""
 for p in $packages; do
     if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then

@@ -429,6 +429,10 @@ add_test(NAME staged_reefing COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/staged.sh
          $<TARGET_FILE:chuteperf_exe> ${PROJECT_SOURCE_DIR})
 add_test(NAME overrides COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/overrides.sh
          $<TARGET_FILE:chuteperf_exe> ${PROJECT_SOURCE_DIR})
+add_test(NAME montecarlo COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/montecarlo.sh
+         $<TARGET_FILE:chuteperf_exe> ${PROJECT_SOURCE_DIR})
+add_test(NAME cluster_doc COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cluster.sh
+         $<TARGET_FILE:chuteperf_exe> ${PROJECT_SOURCE_DIR})
 add_test(NAME opening_methods COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/opening.sh
          $<TARGET_FILE:chuteperf_exe> ${PROJECT_SOURCE_DIR})
 add_test(NAME canopy_types COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/canopy.sh

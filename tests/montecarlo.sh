@@ -1,0 +1,200 @@
+#!/bin/sh
+# montecarlo and merge: zero spread is run, percentiles against the exact
+# order statistics of --raw, statistical bounds of the draws, the same bytes
+# for 1, 2 and 3 threads and for 4 merged shards, merge's refusals, the
+# progress bar only on a terminal, and malformed [dispersion] entries.
+#
+# usage: montecarlo.sh CHUTEPERF REPO_ROOT
+set -u
+exe=$1
+root=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+. "$root/tests/lib.sh"
+
+run() {
+    want=$1
+    shift
+    "$exe" "$@" >"$work/out" 2>"$work/err"
+    rc=$?
+    if [ "$rc" -eq "$want" ]; then return 0; fi
+    echo "     chuteperf $*: exit $rc, want $want; stderr: $(head -c 600 "$work/err")"
+    return 1
+}
+has() { grep -q -- "$2" "$work/$1"; }
+mc=$root/conf/examples/t10-montecarlo.ini
+t10=$root/conf/systems/t10.ini
+# the nominal T-10 without its dispersion section
+nominal() { sed '/^\[dispersion\]/,$d' "$mc"; }
+
+# ---- zero spread reproduces run exactly ----
+{ nominal; printf '[dispersion]\nload.weight = normal(250 lb, 0 lb)\ncanopy.drag_coefficient = uniform(0.70, 0.70)\n'
+  printf 'canopy.k_factor = lognormal(1.3, 0)\nlines.strength = triangular(375 lbf, 375 lbf, 375 lbf)\n'
+  printf 'inflation.pflanz_n = truncnormal(2, 0, 1, 3)\natmosphere.temperature_offset = normal(0 K, 0 K)\n'; } >"$work/zero.ini"
+run 0 run "$work/zero.ini" --format csv && cp "$work/out" "$work/run.csv" &&
+    run 0 montecarlo "$work/zero.ini" --samples 300 --seed 5 --format csv && cp "$work/out" "$work/zero.csv" || bad "zero spread: ran"
+same=1
+for q in v_s:v_s_fts t_f:t_f_s f_o:f_o_lbf t_o:t_o_s v_e:v_e_fts t_t:t_t_s x:x t_dt:t_dt_s; do
+    name=${q%%:*} column=${q#*:}
+    want=$(col "$work/run.csv" "$column")
+    line=$(awk -F, -v q="$name" '$6 == q && $21 == ""' "$work/zero.csv")
+    # mean, min, p50 and max (fields 10, 12, 16, 20) are the run's value; sd is 0
+    for f in 10 12 16 20; do [ "$(echo "$line" | cut -d, -f$f)" = "$want" ] || same=0; done
+    [ "$(echo "$line" | cut -d, -f11)" = 0 ] || same=0
+done
+[ $same -eq 1 ] && ok "a dispersion with zero spread reproduces run exactly" || bad "zero spread"
+
+# ---- percentiles against the exact order statistics of --raw (N = 1000) ----
+run 0 montecarlo "$mc" --samples 1000 --seed 11 --raw "$work/raw.csv" --format csv &&
+    cp "$work/out" "$work/mc.csv" || bad "raw: ran"
+[ "$(wc -l <"$work/raw.csv")" -eq 1001 ] && head -n 1 "$work/raw.csv" | grep -q '^sample,case,load.weight_lb,conditions.speed_fts,' &&
+    ok "--raw: a header and one row per sample" || bad "--raw rows"
+fine=1
+for q in v_s:v_s_fts t_f:t_f_s f_o:f_o_lbf v_e:v_e_fts t_t:t_t_s; do
+    name=${q%%:*} column=${q#*:}
+    c=$(head -n 1 "$work/raw.csv" | tr ',' '\n' | grep -nx "$column" | cut -d: -f1)
+    tail -n +2 "$work/raw.csv" | cut -d, -f"$c" | sort -g >"$work/sorted"
+    line=$(awk -F, -v q="$name" '$6 == q && $21 == ""' "$work/mc.csv")
+    i=13
+    for p in 0.001 0.01 0.05 0.5 0.95 0.99 0.999; do
+        r=$(awk -v p=$p 'BEGIN { r = p * 1000; if (r > int(r)) r = int(r) + 1; print (r < 1 ? 1 : r) }')
+        exact=$(sed -n "${r}p" "$work/sorted")
+        got=$(echo "$line" | cut -d, -f$i)
+        awk -v a="$got" -v b="$exact" 'BEGIN { d = a - b; if (d < 0) d = -d; m = b < 0 ? -b : b; exit !(d <= m * (2 ^ -11) + m * 2e-10) }' ||
+            { echo "     $name p$p: $got, exact x_($r) = $exact"; fine=0; }
+        i=$((i + 1))
+    done
+    # the mean of the raw rows is the report's (to the CSV's 10 digits)
+    mean=$(awk '{ s += $1 } END { printf "%.12g", s / NR }' "$work/sorted")
+    awk -v a="$(echo "$line" | cut -d, -f10)" -v b="$mean" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(d <= 1e-8 * (b < 0 ? -b : b)) }' || fine=0
+done
+[ $fine -eq 1 ] && ok "percentiles within 2^-11 of the exact order statistics of --raw; the mean is --raw's" || bad "percentiles"
+
+# ---- the draws' statistical bounds, at a fixed seed ----
+n=20000
+{ nominal; printf '[dispersion]\nload.weight = normal(250 lb, 15 lb)\nconditions.speed = uniform(110 kt, 130 kt)\n'
+  printf 'canopy.k_factor = lognormal(1.3, 0.05)\ncanopy.drag_coefficient = triangular(0.6, 0.7, 0.9)\n'
+  printf 'inflation.pflanz_n = truncnormal(2, 0.5, 1.5, 2.2)\n'; } >"$work/draws.ini"
+run 0 montecarlo "$work/draws.ini" --samples $n --seed 99 --raw "$work/draws.csv" --format csv || bad "draws: ran"
+# mean and sd of column C, with its min and max
+stat() { tail -n +2 "$work/draws.csv" | cut -d, -f"$1" | awk '{ s += $1; q += $1 * $1; if (NR == 1 || $1 < lo) lo = $1; if (NR == 1 || $1 > hi) hi = $1 }
+    END { m = s / NR; printf "%.10g %.10g %.10g %.10g\n", m, sqrt((q - NR * m * m) / (NR - 1)), lo, hi }'; }
+within() { awk -v x="$1" -v c="$2" -v t="$3" 'BEGIN { d = x - c; if (d < 0) d = -d; exit !(d <= t) }'; }
+set -- $(stat 3)
+within "$1" 250 "$(awk -v n=$n 'BEGIN { print 4 * 15 / sqrt(n) }')" && within "$2" 15 "$(awk -v n=$n 'BEGIN { print 4 * 15 / sqrt(2 * n) }')" &&
+    ok "normal(250 lb, 15 lb): sample mean and sd within 4 standard errors" || bad "normal draws: $*"
+set -- $(stat 4)
+kt=1.6878098571 # ft/s in a knot
+within "$1" "$(awk -v k=$kt 'BEGIN { print 120 * k }')" "$(awk -v k=$kt -v n=$n 'BEGIN { print 4 * 20 * k / sqrt(12 * n) }')" &&
+    awk -v lo="$3" -v hi="$4" -v k=$kt 'BEGIN { exit !(lo >= 110 * k - 1e-6 && hi <= 130 * k + 1e-6) }' &&
+    ok "uniform(110 kt, 130 kt): mean within 4 standard errors, every draw inside" || bad "uniform draws: $*"
+set -- $(tail -n +2 "$work/draws.csv" | cut -d, -f5 | awk '{ l = log($1 / 1.3); s += l; q += l * l } END { m = s / NR; print m, sqrt((q - NR * m * m) / (NR - 1)) }')
+within "$1" 0 "$(awk -v n=$n 'BEGIN { print 4 * 0.05 / sqrt(n) }')" && within "$2" 0.05 "$(awk -v n=$n 'BEGIN { print 4 * 0.05 / sqrt(2 * n) }')" &&
+    ok "lognormal(1.3, 0.05): ln(x / median) has mean 0 and sd 0.05 within 4 standard errors" || bad "lognormal draws: $*"
+set -- $(stat 6)
+within "$1" "$(awk 'BEGIN { print (0.6 + 0.7 + 0.9) / 3 }')" "$(awk -v n=$n 'BEGIN { a = 0.6; b = 0.9; c = 0.7; v = (a*a + b*b + c*c - a*b - a*c - b*c) / 18; print 4 * sqrt(v / n) }')" &&
+    awk -v lo="$3" -v hi="$4" 'BEGIN { exit !(lo >= 0.6 && hi <= 0.9) }' &&
+    ok "triangular(0.6, 0.7, 0.9): mean within 4 standard errors, every draw inside" || bad "triangular draws: $*"
+set -- $(stat 7)
+awk -v lo="$3" -v hi="$4" 'BEGIN { exit !(lo >= 1.5 && hi <= 2.2) }' &&
+    ok "truncnormal(2, 0.5, 1.5, 2.2): every draw inside [1.5, 2.2]" || bad "truncnormal draws: $*"
+
+# ---- the same bytes for 1, 2 and 3 threads, and for 4 merged shards ----
+for t in 1 2 3; do
+    "$exe" montecarlo "$mc" --samples 20000 --seed 3 --threads $t --format csv >"$work/t$t.csv" 2>"$work/err" || bad "threads $t: ran"
+done
+cmp -s "$work/t1.csv" "$work/t2.csv" && cmp -s "$work/t1.csv" "$work/t3.csv" &&
+    ok "1, 2 and 3 threads: the same statistics, byte for byte" || bad "threads differ"
+for k in 1 2 3 4; do
+    run 0 montecarlo "$mc" --samples 20000 --seed 3 --threads $((k % 2 + 1)) --shard $k/4 -o "$work/s$k.state" || bad "shard $k"
+done
+head -n 1 "$work/s1.state" | grep -qx 'chuteperf-montecarlo-state 1' && ok "a shard's state is versioned" || bad "state version"
+for fmt in csv table json; do
+    run 0 montecarlo "$mc" --samples 20000 --seed 3 --format $fmt && cp "$work/out" "$work/one.$fmt" &&
+        run 0 merge "$work/s3.state" "$work/s1.state" "$work/s4.state" "$work/s2.state" --format $fmt &&
+        cmp -s "$work/out" "$work/one.$fmt" && ok "4 merged shards equal one run ($fmt)" || bad "merge $fmt"
+done
+run 0 montecarlo "$mc" --samples 20000 --seed 4 --shard 2/4 -o "$work/seed4.state"
+run 2 merge "$work/s1.state" "$work/seed4.state" "$work/s3.state" "$work/s4.state" && has err "another seed" &&
+    [ ! -s "$work/out" ] && ok "merge refuses a shard of another seed" || bad "merge seed"
+run 0 montecarlo "$mc" --samples 30000 --seed 3 --shard 2/4 -o "$work/n30.state"
+run 2 merge "$work/s1.state" "$work/n30.state" "$work/s3.state" "$work/s4.state" && has err "another sample count" &&
+    ok "merge refuses a shard of another sample count" || bad "merge samples"
+run 0 montecarlo "$mc" --samples 20000 --seed 3 --set 'load.drag_area=7 ft^2' --shard 2/4 -o "$work/sys.state"
+run 2 merge "$work/s1.state" "$work/sys.state" "$work/s3.state" "$work/s4.state" && has err "another system" &&
+    ok "merge refuses a shard of another system (--set)" || bad "merge system"
+run 2 merge "$work/s1.state" "$work/s2.state" "$work/s2.state" "$work/s4.state" && has err "are both shard 2 of 4" &&
+    ok "merge refuses a shard given twice" || bad "merge duplicate"
+run 2 merge "$work/s1.state" "$work/s2.state" "$work/s4.state" && has err "shard 3 of 4 is missing" &&
+    ok "merge refuses a missing shard" || bad "merge missing"
+printf 'not a state\n' >"$work/junk.state"
+run 2 merge "$work/junk.state" && has err "not a chuteperf Monte Carlo state file" && ok "merge refuses a file that is no state" || bad "merge junk"
+run 2 montecarlo "$mc" --shard 2/4 && has err "give -o STATE" && ok "--shard needs -o" || bad "shard -o"
+run 2 montecarlo "$mc" --shard 5/4 -o "$work/x" && has err "--shard K" && ok "--shard 5/4: refused" || bad "shard 5/4"
+
+# ---- the progress bar: on a terminal only, never with --quiet ----
+if command -v script >/dev/null 2>&1; then
+    script -qec "'$exe' montecarlo '$mc' --samples 4000000 --seed 1 -o '$work/p.txt'" "$work/tty.log" >/dev/null 2>&1
+    grep -q 'samples/s' "$work/tty.log" && ok "a progress bar on a terminal" || bad "no progress bar on a terminal"
+    script -qec "'$exe' montecarlo '$mc' --samples 4000000 --seed 1 --quiet -o '$work/p.txt'" "$work/tty2.log" >/dev/null 2>&1
+    ! grep -q 'samples/s' "$work/tty2.log" && ok "no progress bar with --quiet" || bad "progress bar with --quiet"
+    "$exe" montecarlo "$mc" --samples 4000000 --seed 1 -o "$work/p.txt" 2>"$work/err"
+    [ ! -s "$work/err" ] && ok "no progress bar when stderr is not a terminal" || bad "progress bar off a terminal"
+else
+    bad "script (util-linux) is not installed: the pseudo-terminal tests cannot run"
+fi
+
+# ---- a draw outside its range, failed samples, list items, the atmosphere ----
+{ nominal; printf '[dispersion]\nload.weight = normal(250 lb, 3000 lb)\n'; } >"$work/wide.ini"
+run 2 montecarlo "$work/wide.ini" --samples 1000 --seed 8 && has err "wide.ini:[0-9]*: \[dispersion\] 'load.weight' = normal(250 lb, 3000 lb): sample [0-9]* (seed 8) drew" &&
+    [ ! -s "$work/out" ] && ok "a draw outside the range: an error naming the parameter, the sample and the seed" || bad "out of range draw"
+a=$(sed -n 's/.*sample \([0-9]*\) (seed 8).*/\1/p' "$work/err")
+run 2 montecarlo "$work/wide.ini" --samples 1000 --seed 8 --threads 1 && [ "$(sed -n 's/.*sample \([0-9]*\) (seed 8).*/\1/p' "$work/err")" = "$a" ] &&
+    ok "the first bad sample is the same whatever the threads" || bad "bad sample differs with threads"
+rs=$root/conf/examples/ringsail-3-stage.ini
+{ cat "$rs"; printf '\n[dispersion]\nstaged_reefing.drag_area_ratios[0] = uniform(0.05, 0.07)\n'; } >"$work/list.ini"
+run 0 montecarlo "$work/list.ini" --samples 50 --seed 2 --raw "$work/list.csv" --format csv &&
+    head -n 1 "$work/list.csv" | grep -q 'staged_reefing.drag_area_ratios\[0\]' && ok "a list item dispersed (a stage without update is made anew)" || bad "list item"
+{ nominal; printf '[dispersion]\natmosphere.temperature_offset = uniform(20 K, 20 K)\n'; } >"$work/hot.ini"
+run 0 montecarlo "$work/hot.ini" --samples 10 --format csv && v_e=$(awk -F, '$6 == "v_e" && $21 == ""' "$work/out" | cut -d, -f10) &&
+    run 0 run "$mc" --set 'atmosphere.temperature_offset=20 K' --format csv && [ "$v_e" = "$(col "$work/out" v_e_fts)" ] &&
+    ok "a temperature offset drawn is the same day as [atmosphere] temperature_offset" || bad "temperature offset"
+run 0 run "$mc" --set 'atmosphere.temperature_offset=20 K' --format csv && hot=$(col "$work/out" v_e_fts) &&
+    run 0 run "$mc" --format csv && awk -v h="$hot" -v c="$(col "$work/out" v_e_fts)" 'BEGIN { r = h / c; exit !(r > 1.03 && r < 1.04) }' &&
+    ok "20 K warmer: V_e up by the square root of T ratio (3 to 4 %)" || bad "hot day V_e"
+
+# ---- malformed [dispersion] entries: file:line, exit 2 ----
+disp_bad() { # LABEL ENTRY EXPECTED
+    { nominal; printf '[dispersion]\n%s\n' "$2"; } >"$work/bad.ini"
+    line=$(grep -c '' "$work/bad.ini")
+    "$exe" check "$work/bad.ini" >"$work/out" 2>"$work/err"
+    rc=$?
+    if [ $rc -eq 2 ] && grep -qF -- "$work/bad.ini:$line: [dispersion] $3" "$work/err"; then ok "$1"; else bad "$1 (exit $rc)"; fi
+}
+disp_bad "dispersion: an unknown distribution" "load.weight = gauss(250 lb, 1 lb)" "'load.weight': 'gauss(250 lb, 1 lb)' is not a distribution"
+disp_bad "dispersion: too few arguments" "load.weight = normal(250 lb)" "'load.weight': normal takes 2 arguments"
+disp_bad "dispersion: too many arguments" "load.weight = uniform(1 lb, 2 lb, 3 lb)" "'load.weight': uniform takes 2 arguments"
+disp_bad "dispersion: a bad unit" "load.weight = normal(250 lbx, 1 lb)" "'load.weight': normal argument 1 (mean, standard deviation): '250 lbx': unknown unit 'lbx'"
+disp_bad "dispersion: a wrong dimension" "load.weight = normal(250 ft, 1 lb)" "'load.weight': normal argument 1"
+disp_bad "dispersion: an unknown key" "load.wieght = normal(250 lb, 1 lb)" "'load.wieght': [load] unknown key 'wieght' (did you mean 'weight'?)"
+disp_bad "dispersion: an unknown section" "lod.weight = normal(250 lb, 1 lb)" "'lod.weight': unknown section [lod] (did you mean [load]?)"
+disp_bad "dispersion: not section.key" "weight = normal(250 lb, 1 lb)" "'weight': 'weight' is not section.key"
+disp_bad "dispersion: a negative sd" "load.weight = normal(250 lb, -1 lb)" "'load.weight': normal: the standard deviation is negative"
+disp_bad "dispersion: uniform min above max" "load.weight = uniform(3 lb, 2 lb)" "'load.weight': uniform: min is above max"
+disp_bad "dispersion: triangular out of order" "canopy.drag_coefficient = triangular(0.7, 0.6, 0.8)" "'canopy.drag_coefficient': triangular: needs min <= mode <= max"
+disp_bad "dispersion: a bounded one outside the range" "canopy.drag_coefficient = uniform(0.5, 4)" "'canopy.drag_coefficient': its values 0.5 to 4 reach outside the parameter's range, 0.01 to 3"
+disp_bad "dispersion: a key that is no number" "inflation.mass = uniform(0, 1)" "'inflation.mass': [inflation] 'mass' is not a number"
+disp_bad "dispersion: the grid's list" "conditions.speeds = uniform(1 kt, 2 kt)" "'conditions.speeds': [conditions] 'speeds' is the grid of cases"
+disp_bad "dispersion: a list item not in the list" "canopy.k_factor[2] = uniform(1, 2)" "'canopy.k_factor[2]': [canopy] 'k_factor' is not a list"
+disp_bad "dispersion: no closing parenthesis" "load.weight = normal(250 lb, 1 lb" "'load.weight': 'normal(250 lb, 1 lb': the arguments end with ')'"
+disp_bad "dispersion: lognormal median zero" "canopy.k_factor = lognormal(0, 0.1)" "'canopy.k_factor': lognormal: the median must be above zero"
+{ nominal; printf '[dispersion]\nload.weight = normal(250 lb, 1 lb)\nload.weight = normal(250 lb, 2 lb)\n'; } >"$work/dup.ini"
+"$exe" check "$work/dup.ini" >"$work/out" 2>"$work/err"; [ $? -eq 2 ] && grep -q "dup.ini:[0-9]*: \[dispersion\] duplicate key 'load.weight'" "$work/err" &&
+    ok "dispersion: a key given twice" || bad "dispersion duplicate"
+run 2 montecarlo "$mc" --samples 0 && has err "'0' is not a whole number from 1" && ok "--samples 0: refused" || bad "samples 0"
+run 2 montecarlo "$mc" --seed x && has err "--seed: 'x' is not a whole number" && ok "--seed x: refused" || bad "seed x"
+run 2 montecarlo "$mc" --threads 0 && has err "--threads" && ok "--threads 0: refused" || bad "threads 0"
+run 2 montecarlo "$mc" --altitude '6500 ft' && has err "give --altitudes" && ok "montecarlo --altitude: refused" || bad "mc --altitude"
+
+echo "montecarlo: $pass passed, $fail failed"
+[ "$fail" -eq 0 ]
