@@ -141,6 +141,7 @@ target_link_libraries(broken_entry_in_dep PRIVATE broken_entry_dep_lib)
 
 add_executable(test_loader test_loader.c)
 target_link_libraries(test_loader PRIVATE chuteperf_core)
+target_compile_definitions(test_loader PRIVATE HOST_NEXT_MINOR=${HOST_NEXT_MINOR})
 add_test(NAME loader COMMAND test_loader ${BROKEN_DIR} ${PROJECT_SOURCE_DIR})
 # A timeout: a FIFO named like a plugin would hang a careless loader.
 set_tests_properties(loader PROPERTIES ENVIRONMENT "${CHUTE_TEST_ENV}" TIMEOUT 180)

@@ -19,6 +19,13 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+/* This host's ABI as its messages write it, and the minor after it (the
+ * broken plugin newer_minor declares that one). */
+#define STR_(x) #x
+#define STR(x) STR_(x)
+#define HOST_ABI STR(CHUTE_ABI_MAJOR) "." STR(CHUTE_ABI_MINOR)
+#define NEXT_MINOR STR(HOST_NEXT_MINOR)
+
 static const char *dir;
 
 /* 1 when s holds no C0 control character, DEL, or C1 (as UTF-8): nothing
@@ -49,9 +56,9 @@ static void test_broken(void)
     char err[2048];
     loader *ld = loader_new(NULL, err, sizeof err);
     refused(ld, "no_entry", "no symbol 'chute_plugin_entry_v1'");
-    refused(ld, "v2_symbol", "needs plugin ABI 2.0; this host provides 1.2");
-    refused(ld, "wrong_major", "needs plugin ABI 2.0; this host provides 1.2");
-    refused(ld, "newer_minor", "needs plugin ABI 1.3; this host provides 1.2");
+    refused(ld, "v2_symbol", "needs plugin ABI 2.0; this host provides " HOST_ABI);
+    refused(ld, "wrong_major", "needs plugin ABI 2.0; this host provides " HOST_ABI);
+    refused(ld, "newer_minor", "needs plugin ABI 1." NEXT_MINOR "; this host provides " HOST_ABI);
     refused(ld, "size_too_small", "is 8 bytes, smaller than the");
     refused(ld, "no_run", "missing mandatory callback 'run'");
     refused(ld, "dup_key", "duplicate parameter key 'a'");
@@ -71,7 +78,7 @@ static void test_broken(void)
     refused(ld, "inflation", "the id 'inflation' is a built-in stage's");
     refused(ld, "does_not_exist", "cannot load");
     /* ABI and id rules at their edges. */
-    refused(ld, "major_zero", "needs plugin ABI 0.0; this host provides 1.2");
+    refused(ld, "major_zero", "needs plugin ABI 0.0; this host provides " HOST_ABI);
     refused(ld, "size_overstated", "its entry symbol 'chute_plugin_entry_v1' is");
     refused(ld, "size_overstated", "bytes, smaller than the 4096 its header declares");
     refused(ld, "short_id", "declares the id 'short_i'; a plugin's id must match its file name");
@@ -80,7 +87,7 @@ static void test_broken(void)
     refused(ld, "strength", "the id 'strength' is the name of a host section; choose another");
 
     /* The entry symbol: checked by its ELF size and type before it is read. */
-    refused(ld, "garbage", "needs plugin ABI 44510.61374; this host provides 1.2");
+    refused(ld, "garbage", "needs plugin ABI 44510.61374; this host provides " HOST_ABI);
     refused(ld, "garbage_body", "its id (0x4141414141414141) points outside the plugin's "
                                 "mapped segments");
     refused(ld, "tiny_entry", "its entry symbol 'chute_plugin_entry_v1' is 4 bytes, smaller "
