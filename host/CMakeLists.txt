@@ -1,13 +1,20 @@
 # The host as a static core library (the tests link it) plus a thin main.c.
 add_library(chuteperf_core STATIC
   builtin_descent.c builtin_inflation.c builtin_line_deployment.c canopy.c chain.c cli.c config.c loader.c
-  dispersion.c margin.c montecarlo.c output.c report.c sweep.c
+  dispersion.c margin.c montecarlo.c numfmt.c output.c report.c sweep.c
   suggest.c text.c units.c)
 target_include_directories(chuteperf_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(chuteperf_core PUBLIC chuteperf PkgConfig::INIH PkgConfig::UDUNITS
                       PkgConfig::JANSSON PkgConfig::GSL Threads::Threads
                       ${CMAKE_DL_LIBS} m)
+# chuteperf's part of udunits2's unit database (scripts/units_db.py), next
+# to the program in the build tree and installed beside its data.
+configure_file(${PROJECT_SOURCE_DIR}/share/chuteperf-units.xml
+               ${CMAKE_BINARY_DIR}/share/chuteperf/units.xml COPYONLY)
+install(FILES ${PROJECT_SOURCE_DIR}/share/chuteperf-units.xml
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/chuteperf RENAME units.xml)
 target_compile_definitions(chuteperf_core PRIVATE
+  CHUTEPERF_UNITS_DB="${CMAKE_INSTALL_FULL_DATADIR}/chuteperf/units.xml"
   CHUTEPERF_VERSION="${PROJECT_VERSION}"
   CHUTEPERF_PLUGIN_DIR="${CHUTEPERF_PLUGIN_DIR}"
   CHUTEPERF_RELATIVE_PLUGIN_DIR="${CHUTEPERF_PLUGIN_RELDIR}")

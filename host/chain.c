@@ -49,6 +49,8 @@ struct chain {
     char misuse[200]; /* a host service called where it may not be: the case fails */
     double values[CHAIN_MAX_DECLARED];
     uint64_t values_have;
+    int events_off;      /* chain_keep_events(c, 0): the events are counted, not kept */
+    double last_event_t; /* the time of the last event, while they are off */
     /* The case's warnings (chute_host.case_warning), "<stage>: <message>". */
     char warnings[CHUTE_CASE_WARNINGS][CHAIN_WARNING];
     size_t n_warnings, warnings_dropped;
@@ -367,6 +369,22 @@ static void host_event(void *ctx, const chute_event *e)
     struct chain *c = ctx;
     if (c->event_error)
         return;
+    if (c->events_off) {
+        /* Monte Carlo: the events are not reported; their times, speeds and
+         * forces are still checked (a stage's bad event fails its case), not
+         * their names, which nothing reads */
+        if (!isfinite(e->t_s) || e->t_s < 0 || e->t_s < c->last_event_t ||
+            isinf(e->v_load_ms) || isinf(e->v_canopy_ms) || isinf(e->force_n) ||
+            e->v_load_ms < 0 || e->v_canopy_ms < 0 || e->force_n < 0) {
+            snprintf(c->event_why, sizeof c->event_why, "event %zu: its time is negative, not "
+                     "finite or before the one before it, or a speed or force is negative or "
+                     "infinite", c->n_events + 1);
+            c->event_error = c->event_why;
+        }
+        c->last_event_t = e->t_s;
+        c->n_events++;
+        return;
+    }
     if (c->n_events == CHAIN_MAX_EVENTS) {
         snprintf(c->event_why, sizeof c->event_why, "more than %d events in one case",
                  CHAIN_MAX_EVENTS);
@@ -400,8 +418,17 @@ static void host_event(void *ctx, const chute_event *e)
         snprintf(c->event_why, sizeof c->event_why,
                  "event %zu: a speed or force is negative or infinite", i + 1);
     } else {
-        snprintf(c->names[i], CHAIN_EVENT_NAME, "%s", e->what);
-        text_sanitize(c->names[i], 0);
+        /* the name copied, cut at CHAIN_EVENT_NAME - 1 bytes; printable
+         * ASCII is kept as it is, anything else goes through text_sanitize */
+        char *name = c->names[i];
+        size_t len = strnlen(e->what, CHAIN_EVENT_NAME - 1);
+        memcpy(name, e->what, len);
+        name[len] = '\0';
+        for (size_t k = 0; k < len; k++)
+            if ((unsigned char)name[k] < 0x20 || (unsigned char)name[k] >= 0x7F) {
+                text_sanitize(name, 0);
+                break;
+            }
         c->events[i] = *e;
         c->events[i].what = c->names[i];
         c->n_events++;
@@ -635,6 +662,11 @@ chain *chain_new(const config_system *cs, char *err, size_t errlen)
     return c;
 }
 
+void chain_keep_events(chain *c, int keep)
+{
+    c->events_off = !keep;
+}
+
 int chain_updatable(const chain *c)
 {
     for (size_t i = 0; i < c->n; i++) {
@@ -682,7 +714,7 @@ void chain_free(chain *c)
 
 const chute_event *chain_events(const chain *c, size_t *n)
 {
-    *n = c->n_events;
+    *n = c->events_off ? 0 : c->n_events;
     return c->events;
 }
 
@@ -797,6 +829,7 @@ static int run_stages(chain *c, double release_altitude_m, double landing_altitu
                                .event_ctx = c};
     memcpy(st, &fresh, sizeof fresh);
     c->n_events = 0;
+    c->last_event_t = 0.0;
     c->event_error = NULL;
     c->values_have = 0;
     c->current = NULL;
@@ -809,7 +842,8 @@ static int run_stages(chain *c, double release_altitude_m, double landing_altitu
     chute_record_event(st, "release", 0.0, v0_ms, v0_ms, NAN);
     for (size_t i = 0; i < c->n; i++) {
         const stage *s = &c->st[i];
-        char msg[512] = "";
+        char msg[512];
+        msg[0] = '\0'; /* not the whole buffer: this runs for every stage of every case */
         unsigned had = st->have;
         int phase = st->phase;
         char a[200], b[200];

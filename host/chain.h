@@ -70,6 +70,10 @@ double chain_density(double altitude_m);
  * that much at the standard pressure, rho = p / (R (T + dT)). */
 double chain_system_density(const chain *c, double altitude_m);
 
+/* Whether the cases' events are kept (the default) for chain_events, or
+ * only checked (Monte Carlo, which reports none of them). */
+void chain_keep_events(chain *c, int keep);
+
 /* Whether every stage has an update callback (ABI 1.3). */
 int chain_updatable(const chain *c);
 

@@ -151,6 +151,10 @@ static int parse_distribution(units *u, dispersion_item *it, const char *value, 
         }
         break;
     }
+    if (it->kind == DIST_TRUNCNORMAL && it->b > 0) {
+        it->pa = gsl_cdf_ugaussian_P((it->c - it->a) / it->b);
+        it->pb = gsl_cdf_ugaussian_P((it->d - it->a) / it->b);
+    }
     if (!isnan(lo) && (lo < it->lo || hi > it->hi)) {
         char a[64], b[64], c[64], d[64];
         fmt_si(a, sizeof a, it, lo);
@@ -284,9 +288,7 @@ double dispersion_draw(const dispersion_item *it, uint64_t seed, uint64_t sample
             break;
         }
         /* the inverse of the normal's distribution function over [min, max] */
-        double pa = gsl_cdf_ugaussian_P((it->c - it->a) / it->b);
-        double pb = gsl_cdf_ugaussian_P((it->d - it->a) / it->b);
-        v = it->a + it->b * gsl_cdf_ugaussian_Pinv(pa + (pb - pa) * u1);
+        v = it->a + it->b * gsl_cdf_ugaussian_Pinv(it->pa + (it->pb - it->pa) * u1);
         v = v < it->c ? it->c : v > it->d ? it->d : v;
         break;
     }

@@ -35,6 +35,7 @@ typedef struct dispersion_item {
     chute_dimension dim;
     int temperature;   /* atmosphere.temperature_offset: kelvins */
     uint32_t stream;   /* the parameter's random stream: its place in [dispersion] */
+    double pa, pb;     /* truncnormal: the normal's distribution function at min, max */
 } dispersion_item;
 
 typedef struct dispersion {

@@ -470,6 +470,8 @@ static int one_sample(worker *w, uint64_t i)
             chain_free(w->ch);
             w->ch = chain_new(w->cs, msg, sizeof msg);
             bad = !w->ch;
+            if (w->ch)
+                chain_keep_events(w->ch, 0);
         }
     }
     double alt_d = NAN, v_d = NAN;
@@ -757,6 +759,7 @@ mc_state *mc_run(const mc_run_options *o, config_system *cs, const dispersion *d
             break;
         size_t ncq = s->nc * s->nq > 0 ? s->nc * s->nq : 1;
         x->updatable = chain_updatable(x->ch);
+        chain_keep_events(x->ch, 0);
         x->fields = calloc(d->n ? d->n : 1, sizeof *x->fields);
         x->vals = calloc(d->n ? d->n : 1, sizeof *x->vals);
         x->shift = calloc(ncq, sizeof *x->shift);

@@ -3,6 +3,7 @@
 #include "canopy.h"
 #include "chuteperf/physics.h"
 
+#include "numfmt.h"
 #include "text.h"
 
 #include <jansson.h>
@@ -106,7 +107,11 @@ struct report {
     report_input *inputs;
     size_t n_inputs;
     const double *input_values;
-    /* The system being written */
+    /* The system being written, its name and path as CSV fields, and the
+     * declared result of each column (-1: none) */
+    char *csv_name, *csv_path;
+    size_t csv_name_len, csv_path_len;
+    int *col_index;
     const config_system *cs;
     const chain *ch;
     size_t n_cases;
@@ -279,63 +284,108 @@ static void csv_header(const report *r)
     fputc('\n', out);
 }
 
+/* ",v" as "%.10g" writes v (numfmt: the same bytes, faster). */
+static void csv_put(FILE *out, double v, int comma)
+{
+    char buf[NUMFMT_G10_SIZE + 1];
+    buf[0] = ',';
+    size_t n = numfmt_g10(buf + 1, v);
+    fwrite(comma ? buf : buf + 1, 1, n + (comma != 0), out);
+}
+
 /* A number or an empty field where it is NaN (not computed). */
 static void csv_number(FILE *out, double v)
 {
-    fputc(',', out);
-    if (!isnan(v))
-        fprintf(out, "%.10g", v);
+    if (isnan(v))
+        fputc(',', out);
+    else
+        csv_put(out, v, 1);
 }
 
-/* A result field: empty where the system does not compute it. */
-static void csv_value(FILE *out, const chute_state *st, unsigned bit, double v, double factor)
+
+/* A CSV row built in memory and written at once. */
+typedef struct row {
+    FILE *out;
+    size_t n;
+    char b[8192];
+} row;
+
+static void row_flush(row *w)
 {
-    fputc(',', out);
-    if (st->have & bit)
-        fprintf(out, "%.10g", v * factor);
+    fwrite(w->b, 1, w->n, w->out);
+    w->n = 0;
+}
+
+static void row_bytes(row *w, const char *s, size_t n)
+{
+    if (w->n + n > sizeof w->b) {
+        row_flush(w);
+        if (n > sizeof w->b) {
+            fwrite(s, 1, n, w->out);
+            return;
+        }
+    }
+    memcpy(w->b + w->n, s, n);
+    w->n += n;
+}
+
+/* ",v", or "," alone where v is NaN (not computed) */
+static void row_num(row *w, double v)
+{
+    if (w->n + NUMFMT_G10_SIZE + 1 > sizeof w->b)
+        row_flush(w);
+    w->b[w->n++] = ',';
+    if (!isnan(v))
+        w->n += numfmt_g10(w->b + w->n, v);
 }
 
 static void csv_row(const report *r, const report_case *c)
 {
-    FILE *out = r->out;
-    const config_system *cs = r->cs;
+    row w;
+    w.out = r->out;
+    w.n = 0;
     double fl = units_out_factor(r->us, CHUTE_DIM_LENGTH);
     double fv = units_out_factor(r->us, CHUTE_DIM_SPEED);
     double ff = units_out_factor(r->us, CHUTE_DIM_FORCE);
     const chute_state *st = &c->st;
-    csv_string(out, cs->name);
-    fprintf(out, ",%.10g,%.10g,%.10g", c->release_altitude_m * fl, c->landing_altitude_m * fl,
-            c->v0_ms * fv);
+    row_bytes(&w, r->csv_name, r->csv_name_len);
+    row_num(&w, c->release_altitude_m * fl);
+    row_num(&w, c->landing_altitude_m * fl);
+    row_num(&w, c->v0_ms * fv);
     for (int k = 0; k < CHUTE_RESULT_COUNT; k++) {
         const builtin_result *b = builtin(k);
-        csv_value(out, st, b->bit, builtin_value(st, b), units_out_factor(r->us, b->dim));
+        row_num(&w, st->have & b->bit ? builtin_value(st, b) * units_out_factor(r->us, b->dim)
+                                      : NAN);
     }
     const margin_result *m = &c->margin;
     int ok = c->status == CHUTE_OK;
-    csv_number(out, ok ? m->strength_n[MARGIN_LINES] * ff : NAN);
+    row_num(&w, ok ? m->strength_n[MARGIN_LINES] * ff : NAN);
     for (int k = 0; k < MARGIN_MEMBERS; k++) {
-        csv_number(out, ok ? m->on_f_s[k] : NAN);
-        csv_number(out, ok ? m->on_f_o[k] : NAN);
+        row_num(&w, ok ? m->on_f_s[k] : NAN);
+        row_num(&w, ok ? m->on_f_o[k] : NAN);
     }
-    csv_number(out, m->design_factor);
-    csv_value(out, st, CHUTE_HAVE_F_O, st->x_factor, 1.0);
-    fputc(',', out);
-    csv_string(out, cs->path);
-    fputc(',', out);
-    if (c->status != CHUTE_OK)
-        csv_string(out, c->error);
+    row_num(&w, m->design_factor);
+    row_num(&w, st->have & CHUTE_HAVE_F_O ? st->x_factor : NAN);
+    row_bytes(&w, ",", 1);
+    row_bytes(&w, r->csv_path, r->csv_path_len);
+    row_bytes(&w, ",", 1);
+    if (c->status != CHUTE_OK) {
+        row_flush(&w);
+        csv_string(r->out, c->error);
+    }
     for (size_t k = 0; k < r->n_inputs; k++)
-        csv_number(out, r->input_values[k] * units_out_factor(r->us, r->inputs[k].dim));
+        row_num(&w, r->input_values[k] * units_out_factor(r->us, r->inputs[k].dim));
     uint64_t have = 0;
     const double *values = r->ch ? chain_declared_values(r->ch, &have) : NULL;
     for (size_t k = 0; k < r->n_cols; k++) {
-        int i = c->status == CHUTE_OK ? declared_index(r, &r->cols[k]) : -1;
+        int i = c->status == CHUTE_OK ? r->col_index[k] : -1;
         int set = i >= 0 && (have & ((uint64_t)1 << i));
-        csv_number(out, set ? values[i] * units_out_factor(r->us, r->cols[k].dim) : NAN);
+        row_num(&w, set ? values[i] * units_out_factor(r->us, r->cols[k].dim) : NAN);
         if (r->cols[k].member)
-            csv_number(out, set ? m->on_declared[i] : NAN);
+            row_num(&w, set ? m->on_declared[i] : NAN);
     }
-    fputc('\n', out);
+    row_bytes(&w, "\n", 1);
+    row_flush(&w);
 }
 
 /* ---- Table ----------------------------------------------------------- */
@@ -792,6 +842,13 @@ report *report_begin_inputs(FILE *out, FILE *warn, report_format fmt, units_syst
         memcpy(r->cols, cols, n_cols * sizeof *r->cols);
         r->n_cols = n_cols;
     }
+    r->col_index = calloc(n_cols ? n_cols : 1, sizeof *r->col_index);
+    if (!r->col_index) {
+        free(r->cols);
+        free(r->inputs);
+        free(r);
+        return NULL;
+    }
     if (fmt == REPORT_CSV)
         csv_header(r);
     else if (fmt == REPORT_JSON)
@@ -820,10 +877,37 @@ size_t report_columns_add(report_column **cols, size_t n, const chain *ch)
     return n;
 }
 
+/* s as a CSV field, in a new string (NULL out of memory). */
+static char *csv_field(const char *s, size_t *len)
+{
+    char *buf = NULL;
+    FILE *f = open_memstream(&buf, len);
+    if (!f)
+        return NULL;
+    csv_string(f, s);
+    if (fclose(f) != 0) {
+        free(buf);
+        return NULL;
+    }
+    return buf;
+}
+
 void report_system_begin(report *r, const config_system *cs, const chain *ch)
 {
     r->cs = cs;
     r->ch = ch;
+    if (r->fmt == REPORT_CSV) {
+        free(r->csv_name);
+        free(r->csv_path);
+        r->csv_name = csv_field(cs->name, &r->csv_name_len);
+        r->csv_path = csv_field(cs->path, &r->csv_path_len);
+        if (!r->csv_name)
+            r->csv_name_len = 0;
+        if (!r->csv_path)
+            r->csv_path_len = 0;
+        for (size_t k = 0; k < r->n_cols; k++)
+            r->col_index[k] = declared_index(r, &r->cols[k]);
+    }
     r->n_cases = 0;
     r->neglected_f_s = 0;
     r->warned = r->more = r->n_lines = 0;
@@ -864,6 +948,9 @@ void report_end(report *r)
         json_end(r->out);
     free(r->cols);
     free(r->inputs);
+    free(r->col_index);
+    free(r->csv_name);
+    free(r->csv_path);
     free(r);
 }
 

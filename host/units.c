@@ -11,6 +11,7 @@
 #include <string.h>
 #include <strings.h>
 #include <udunits2.h>
+#include <unistd.h>
 
 /* ---- Tables --------------------------------------------------------------- */
 
@@ -84,6 +85,34 @@ const char *units_common(chute_dimension dim)
 
 static int output_factors(units *u);
 
+#ifndef CHUTEPERF_UNITS_DB
+#define CHUTEPERF_UNITS_DB ""
+#endif
+
+/* The first of: <dir of the program>/share/chuteperf/units.xml (the build
+ * tree), <dir>/../share/chuteperf/units.xml and CHUTEPERF_UNITS_DB (the
+ * installed one) that is a file.  Returns 1 with its path. */
+static int units_db_path(char *path, size_t len)
+{
+    char exe[4096];
+    ssize_t n = readlink("/proc/self/exe", exe, sizeof exe - 1);
+    const char *candidates[3] = {"/share/chuteperf/units.xml", "/../share/chuteperf/units.xml",
+                                 NULL};
+    if (n > 0) {
+        exe[n] = '\0';
+        char *slash = strrchr(exe, '/');
+        if (slash)
+            *slash = '\0';
+        for (int i = 0; candidates[i]; i++) {
+            snprintf(path, len, "%s%s", exe, candidates[i]);
+            if (access(path, R_OK) == 0)
+                return 1;
+        }
+    }
+    snprintf(path, len, "%s", CHUTEPERF_UNITS_DB);
+    return path[0] && access(path, R_OK) == 0;
+}
+
 units *units_open(char *err, size_t errlen)
 {
     /* udunits2 prints to stderr by default; its statuses are checked instead. */
@@ -93,7 +122,16 @@ units *units_open(char *err, size_t errlen)
         snprintf(err, errlen, "out of memory");
         return NULL;
     }
-    u->sys = ut_read_xml(NULL);
+    /* chuteperf's own part of udunits2's database (share/chuteperf-units.xml)
+     * next to the program, in the build tree or installed, read in a
+     * fraction of the time of the whole one; the whole one where it is not
+     * there, or where UDUNITS2_XML_PATH names another. */
+    const char *env = getenv("UDUNITS2_XML_PATH");
+    char path[4200];
+    if (!env && units_db_path(path, sizeof path))
+        u->sys = ut_read_xml(path);
+    if (!u->sys)
+        u->sys = ut_read_xml(NULL);
     if (!u->sys) {
         snprintf(err, errlen, "cannot read the udunits2 unit database (is udunits-data installed?)");
         free(u);

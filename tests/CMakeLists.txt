@@ -167,6 +167,9 @@ endif()
 # temporary file removed on a signal.
 add_test(NAME output COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/output.sh
          $<TARGET_FILE:chuteperf_exe> ${PROJECT_SOURCE_DIR})
+add_executable(test_numfmt test_numfmt.c)
+target_link_libraries(test_numfmt PRIVATE chuteperf_core)
+add_test(NAME numfmt COMMAND test_numfmt)
 add_executable(test_output test_output.c)
 target_link_libraries(test_output PRIVATE chuteperf_core)
 add_test(NAME output_signals COMMAND test_output)
@@ -448,3 +451,7 @@ add_test(NAME abi_plugins COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/abi.sh
 add_test(NAME abi_conditions_read_only COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/abi/conditions.sh
          ${CMAKE_C_COMPILER} ${PROJECT_SOURCE_DIR}/sdk/include
          ${CMAKE_CURRENT_SOURCE_DIR}/abi/conditions.c)
+
+# The benchmark's in-process part (scripts/bench.sh runs it; no test does).
+add_executable(chuteperf_bench ${PROJECT_SOURCE_DIR}/bench/bench.c)
+target_link_libraries(chuteperf_bench PRIVATE chuteperf_core)

@@ -52,10 +52,18 @@ struct eqn1_params {
     double length, v0, j, g;
 };
 
-static double eqn1_residual(double t, void *p)
+/* Eqn 1's distance less the length, and its derivative, the speed along
+ * the path: d/dt hypot(a, b) = (a a' + b b') / hypot(a, b), with a = g t^2/2
+ * and b = V t - ln(1 + J V t)/J, b' = V - V/(1 + J V t). */
+static double eqn1_residual(double t, void *p, double *df)
 {
     const struct eqn1_params *e = p;
-    return chute_eqn1_distance(e->v0, e->j, e->g, t) - e->length;
+    double a = 0.5 * e->g * t * t, b = drag_lag(e->v0, e->j, t);
+    double h = hypot(a, b);
+    double u = e->j * e->v0 * t;
+    double db = e->v0 * u / (1.0 + u);
+    *df = h > 0.0 ? (a * e->g * t + b * db) / h : 0.0;
+    return h - e->length;
 }
 
 int chute_eqn1_time(chute_workspace *ws, double length_m, double v0_ms,
@@ -73,15 +81,19 @@ int chute_eqn1_time(chute_workspace *ws, double length_m, double v0_ms,
      * the bracket grows until the residual has changed sign. */
     struct eqn1_params p = {length_m, v0_ms, j_per_m, g_ms2};
     double hi = sqrt(2.0 * length_m / g_ms2);
-    for (int grow = 0; eqn1_residual(hi, &p) < 0.0; grow++) {
+    double slope;
+    for (int grow = 0; eqn1_residual(hi, &p, &slope) < 0.0; grow++) {
         if (grow == 60) {
             snprintf(err, errlen, "Eqn 1: no bracket for t below %g s", hi);
             return CHUTE_ERR_NUMERIC;
         }
         hi *= 2.0;
     }
-    int rc = chute_solve_bracketed(ws, eqn1_residual, &p, 0.0, hi, 1e-12, 1e-12,
-                                   200, t_s, err, errlen);
+    (void)ws;
+    /* from the small-t form of the distance, t^2/2 hypot(g, J V_o^2) = L */
+    double x0 = sqrt(2.0 * length_m / hypot(g_ms2, j_per_m * v0_ms * v0_ms));
+    int rc = chute_solve_newton(eqn1_residual, &p, 0.0, hi, x0, 1e-12, 1e-12, 200, t_s, err,
+                                errlen);
     if (rc != CHUTE_OK) {
         char inner[160];
         snprintf(inner, sizeof inner, "%s", err);
@@ -98,27 +110,70 @@ const chute_filling_model chute_filling_eqn3 = {
 const chute_filling_model chute_filling_eqn18 = {
     "Eqn 18", 1.873, 2.96, 0.0886, 0.3, 0.020624, 0.0000264, 0.003733, 0.12237};
 
-void chute_filling_prepare(const chute_workspace *ws, const chute_filling_model *m,
-                           double total_mass_kg, double rho_kgm3, double d_o_m,
-                           double cds_max_m2, double cds_load_m2, double v_s_ms,
-                           chute_filling_case *c)
+/* The parts of the integrand that do not depend on V_s, at the nodes. */
+static void filling_altitude_terms(const chute_workspace *ws, const chute_filling_model *m,
+                                   double total_mass_kg, double rho_kgm3, double d_o_m,
+                                   double cds_max_m2, double cds_load_m2, chute_filling_cache *k)
 {
     double air = rho_kgm3 * d_o_m * d_o_m * d_o_m; /* rho D_o^3, kg */
     double n = m->k_n * air;                       /* N */
     double r = total_mass_kg + m->k_0 * air;       /* R = M at T = 0 */
     double p = m->p_coeff * cds_max_m2 + cds_load_m2; /* P */
     double s = m->s_coeff * cds_max_m2;            /* S */
-    c->d_o_m = d_o_m;
+    k->limit = 0.0;
     for (size_t i = 0; i < CHUTE_GL_POINTS; i++) {
         double t, w;
         chute_gauss_legendre_point(ws, 0.0, m->t_end, i, &t, &w);
         double mm = total_mass_kg + air * (m->k_n * t + m->k_0); /* M(T) */
-        c->num[i] = w * ((m->a2 * t + m->a1) * t + m->a0);
-        c->den0[i] = mm / (r * v_s_ms);
+        k->num[i] = w * ((m->a2 * t + m->a1) * t + m->a0);
+        k->m_over_r[i] = mm / r;
         /* rho/2 { S/N (M/N ln(M/R) - T) + P T / R }, the factor of t_f */
-        c->den1[i] = 0.5 * rho_kgm3 *
-                     (s / n * (mm / n * log(mm / r) - t) + p * t / r);
+        k->den1[i] = 0.5 * rho_kgm3 * (s / n * (mm / n * log(mm / r) - t) + p * t / r);
+        k->limit += k->num[i] / k->den1[i];
     }
+    k->model = m;
+    k->total_mass_kg = total_mass_kg;
+    k->rho_kgm3 = rho_kgm3;
+    k->d_o_m = d_o_m;
+    k->cds_max_m2 = cds_max_m2;
+    k->cds_load_m2 = cds_load_m2;
+    k->valid = 1;
+}
+
+/* The cache of ws, made for these inputs where it was not. */
+static const chute_filling_cache *filling_cache(chute_workspace *ws,
+                                                const chute_filling_model *m,
+                                                double total_mass_kg, double rho_kgm3,
+                                                double d_o_m, double cds_max_m2,
+                                                double cds_load_m2)
+{
+    chute_filling_cache *k = chute_workspace_filling_cache(ws);
+    if (!(k->valid && k->model == (const void *)m && k->total_mass_kg == total_mass_kg &&
+          k->rho_kgm3 == rho_kgm3 && k->d_o_m == d_o_m && k->cds_max_m2 == cds_max_m2 &&
+          k->cds_load_m2 == cds_load_m2))
+        filling_altitude_terms(ws, m, total_mass_kg, rho_kgm3, d_o_m, cds_max_m2, cds_load_m2,
+                               k);
+    return k;
+}
+
+static void filling_case(const chute_filling_cache *k, double v_s_ms, chute_filling_case *c)
+{
+    c->d_o_m = k->d_o_m;
+    for (size_t i = 0; i < CHUTE_GL_POINTS; i++) {
+        c->num[i] = k->num[i];
+        c->den0[i] = k->m_over_r[i] / v_s_ms;
+        c->den1[i] = k->den1[i];
+    }
+}
+
+void chute_filling_prepare(const chute_workspace *ws, const chute_filling_model *m,
+                           double total_mass_kg, double rho_kgm3, double d_o_m,
+                           double cds_max_m2, double cds_load_m2, double v_s_ms,
+                           chute_filling_case *c)
+{
+    chute_filling_cache k;
+    filling_altitude_terms(ws, m, total_mass_kg, rho_kgm3, d_o_m, cds_max_m2, cds_load_m2, &k);
+    filling_case(&k, v_s_ms, c);
 }
 
 double chute_filling_residual(const chute_filling_case *c, double t_f_s)
@@ -129,9 +184,18 @@ double chute_filling_residual(const chute_filling_case *c, double t_f_s)
     return t_f_s * sum - c->d_o_m;
 }
 
-static double filling_residual_cb(double t_f, void *p)
+/* The residual and its derivative, sum num den0 / (den0 + t den1)^2 (> 0). */
+static double filling_residual_cb(double t_f, void *p, double *df)
 {
-    return chute_filling_residual(p, t_f);
+    const chute_filling_case *c = p;
+    double sum = 0.0, slope = 0.0;
+    for (size_t i = 0; i < CHUTE_GL_POINTS; i++) {
+        double q = 1.0 / (c->den0[i] + t_f * c->den1[i]);
+        sum += c->num[i] * q;
+        slope += c->num[i] * c->den0[i] * q * q;
+    }
+    *df = slope;
+    return t_f * sum - c->d_o_m;
 }
 
 int chute_filling_time(chute_workspace *ws, const chute_filling_model *m,
@@ -146,22 +210,32 @@ int chute_filling_time(chute_workspace *ws, const chute_filling_model *m,
         return CHUTE_ERR_INPUT;
     }
     chute_filling_case c;
-    chute_filling_prepare(ws, m, total_mass_kg, rho_kgm3, d_o_m, cds_max_m2,
-                          cds_load_m2, v_s_ms, &c);
+    const chute_filling_cache *k =
+        filling_cache(ws, m, total_mass_kg, rho_kgm3, d_o_m, cds_max_m2, cds_load_m2);
+    filling_case(k, v_s_ms, &c);
     /* As t_f grows the right side tends to sum(num/den1): if that does not
      * exceed D_o, no filling time satisfies the equation. */
-    double limit = 0.0;
-    for (size_t i = 0; i < CHUTE_GL_POINTS; i++)
-        limit += c.num[i] / c.den1[i];
+    double limit = k->limit;
     if (!(limit > d_o_m)) {
         snprintf(err, errlen,
                  "%s has no root: the canopy (D_o = %.4g m) is larger than any filling time "
                  "can fill (limit %.4g m)", m->equation, d_o_m, limit);
         return CHUTE_ERR_PHYSICS;
     }
-    double hi = 1.0;
+    /* The residual is concave and rises from -D_o at t_f = 0, so its
+     * tangent there, t_f sum(num / den0) = D_o, meets zero short of the
+     * root: the bracket runs from it to twice it, doubled until the residual
+     * has changed sign, and Newton's iteration starts from its low end. */
+    double slope0 = 0.0;
+    for (size_t i = 0; i < CHUTE_GL_POINTS; i++)
+        slope0 += c.num[i] / c.den0[i];
+    double lo = d_o_m / slope0;
+    if (!(lo > 0.0) || !isfinite(lo) || chute_filling_residual(&c, lo) > 0.0)
+        lo = 0.0; /* rounding: the whole range */
+    double hi = lo > 0.0 ? 2.0 * lo : 1.0;
     int grow = 0;
     while (chute_filling_residual(&c, hi) <= 0.0) {
+        lo = hi;
         hi *= 2.0;
         if (++grow > 200) {
             snprintf(err, errlen, "%s: no bracket for t_f below %g s", m->equation, hi);
@@ -169,8 +243,8 @@ int chute_filling_time(chute_workspace *ws, const chute_filling_model *m,
         }
     }
     char inner[160];
-    int rc = chute_solve_bracketed(ws, filling_residual_cb, &c, 0.0, hi, 1e-12, 1e-12,
-                                   200, t_f_s, inner, sizeof inner);
+    int rc = chute_solve_newton(filling_residual_cb, &c, lo, hi, lo, 1e-12, 1e-12, 200, t_f_s,
+                                inner, sizeof inner);
     if (rc != CHUTE_OK)
         snprintf(err, errlen, "%s: %s", m->equation, inner);
     return rc;

@@ -62,6 +62,21 @@ void chute_workspace_free(chute_workspace *ws);
 void chute_gauss_legendre_point(const chute_workspace *ws, double a, double b,
                                 size_t i, double *x, double *w);
 
+/* ABI 1.3: the root of a smooth f in [lo, hi] by Newton's method kept
+ * inside a bracket that shrinks: f(x, params, &df) gives f and f' at x;
+ * a step that leaves the bracket, or a bracket that does not shrink by a
+ * quarter in a step, is a bisection instead.  From x0 (its middle when x0
+ * is outside).  Converged when the step or the bracket is below abs_tol +
+ * rel_tol |x|.  f(lo) and f(hi) must have opposite signs (or one be zero):
+ * else CHUTE_ERR_PHYSICS; CHUTE_ERR_NUMERIC when f is not finite or the
+ * iteration does not converge in max_iter steps.  It is the exception to
+ * "numerics from GSL" (DESIGN.md): GSL's Brent keeps bookkeeping that costs
+ * a fifth of a case, and its results agree to the tolerance (tests).
+ * x0 may be lo or hi: the iteration then starts from that end. */
+int chute_solve_newton(double (*f)(double, void *, double *), void *params, double lo,
+                       double hi, double x0, double abs_tol, double rel_tol, int max_iter,
+                       double *root, char *err, size_t errlen);
+
 /* Find the root of f in [lo, hi] with Brent's method.  f(lo) and f(hi) must
  * have opposite signs (or one be zero).  Converged when the bracket is below
  * abs_tol + rel_tol |root|; at most max_iter iterations.  Returns CHUTE_OK,
@@ -156,6 +171,23 @@ typedef struct chute_filling_model {
 extern const chute_filling_model chute_filling_eqn3;
 /* Eqn 18: circular flat canopy. */
 extern const chute_filling_model chute_filling_eqn18;
+
+/* ABI 1.3: the parts of the integrand that do not depend on V_s, kept in
+ * a workspace from one case to the next (the cases of one altitude share
+ * them): the inputs they were made from, and M(T_i)/R, den1 and num. */
+typedef struct chute_filling_cache {
+    int valid;
+    const void *model;
+    double total_mass_kg, rho_kgm3, d_o_m, cds_max_m2, cds_load_m2;
+    double m_over_r[CHUTE_GL_POINTS];
+    double num[CHUTE_GL_POINTS];
+    double den1[CHUTE_GL_POINTS];
+    double limit; /* sum num/den1 */
+} chute_filling_cache;
+
+/* The workspace's cache (chute_filling_prepare and chute_filling_time use
+ * it; a stage never needs to). */
+chute_filling_cache *chute_workspace_filling_cache(chute_workspace *ws);
 
 /* The integrand of Eqn 3/18 split into its parts that do not depend on t_f,
  * computed once per case at the 24 Gauss-Legendre nodes. */
