@@ -163,6 +163,51 @@ run 0 run "$mc" --set 'atmosphere.temperature_offset=20 K' --format csv && hot=$
     run 0 run "$mc" --format csv && awk -v h="$hot" -v c="$(col "$work/out" v_e_fts)" 'BEGIN { r = h / c; exit !(r > 1.03 && r < 1.04) }' &&
     ok "20 K warmer: V_e up by the square root of T ratio (3 to 4 %)" || bad "hot day V_e"
 
+# ---- a sample is the run of its draws: each stage's update (or, for a stage
+# without one, a new create) takes every value drawn ----
+sample_is_run() { # LABEL FILE DISPERSION...
+    label=$1
+    file=$2
+    shift 2
+    { cat "$file"; printf '\n[dispersion]\n'; for d in "$@"; do printf '%s\n' "$d"; done; } >"$work/s.ini"
+    if ! "$exe" montecarlo "$work/s.ini" --samples 3 --seed 21 --altitudes '6500 ft' --speeds '120 kt' \
+        --raw "$work/s.csv" -o "$work/s.txt" 2>"$work/err"; then
+        bad "$label: montecarlo"
+        return
+    fi
+    good=1
+    for row in 2 3 4; do
+        sets=""
+        i=3
+        for d in "$@"; do
+            key=${d%% =*}
+            unit=$(head -n 1 "$work/s.csv" | cut -d, -f$i | sed 's/.*_//')
+            case $unit in lb) u=lb ;; lbf) u=lbf ;; ft) u=ft ;; *) u="" ;; esac
+            case $key in *drag_coefficient|*k_factor|*pflanz_n) u="" ;; esac
+            sets="$sets --set $key=$(sed -n "${row}p" "$work/s.csv" | cut -d, -f$i)$u"
+            i=$((i + 1))
+        done
+        # shellcheck disable=SC2086
+        "$exe" run "$work/s.ini" --altitudes '6500 ft' --speeds '120 kt' --format csv $sets >"$work/r.csv" 2>"$work/err" || good=0
+        for q in f_o_lbf v_e_fts t_f_s v_s_fts; do
+            want=$(col "$work/r.csv" $q)
+            got=$(col "$work/s.csv" $q $row)
+            awk -v a="$got" -v b="$want" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(b != 0 && d <= 1e-7 * (b < 0 ? -b : b)) }' ||
+                { echo "     $label row $row $q: sample $got, run $want"; good=0; }
+        done
+    done
+    [ $good -eq 1 ] && ok "$label" || bad "$label"
+}
+sample_is_run "a sample of the T-10 is the run of its draws (stages updated)" "$t10" \
+    'load.weight = normal(250 lb, 30 lb)' 'canopy.drag_coefficient = uniform(0.6, 0.8)' \
+    'canopy.k_factor = uniform(1.1, 1.5)' 'lines.length = uniform(20 ft, 30 ft)'
+sample_is_run "a sample of the G-11A (reefed) is the run of its draws" "$root/conf/systems/g11a.ini" \
+    'load.weight = normal(2200 lb, 100 lb)' 'canopy.nominal_diameter = uniform(95 ft, 105 ft)' \
+    'canopy.k_factor = uniform(1.1, 1.5)'
+sample_is_run "a sample of staged reefing (no update: made anew) is the run of its draws" \
+    "$root/conf/examples/cargo-reefed-staged.ini" 'load.weight = normal(2000 lb, 100 lb)' \
+    'canopy.drag_coefficient = uniform(0.5, 0.6)'
+
 # ---- malformed [dispersion] entries: file:line, exit 2 ----
 disp_bad() { # LABEL ENTRY EXPECTED
     { nominal; printf '[dispersion]\n%s\n' "$2"; } >"$work/bad.ini"

@@ -11,6 +11,23 @@
 #include <chuteperf/plugin.h>
 #include <gsl/gsl_errno.h>
 
+
+/* Brent's method on the same equations, for the comparison with Newton's. */
+static double brent_filling(double t, void *p)
+{
+    return chute_filling_residual(p, t);
+}
+
+struct eqn1_brent {
+    double len, v0, j;
+};
+
+static double eqn1_minus(double t, void *p)
+{
+    const struct eqn1_brent *e = p;
+    return chute_eqn1_distance(e->v0, e->j, 9.80665, t) - e->len;
+}
+
 #define FT 0.3048
 #define LBF 4.4482216152605
 #define SLUG_FT3 515.378818 /* kg/m^3 per slug/ft^3 */
@@ -175,6 +192,70 @@ static void test_filling(void)
                       "%s at D_o %g m, V_s %g m/s: residual %g m at t_f %.15g s",
                       models[m]->equation, d, v, chute_filling_residual(&c, t_f), t_f);
             }
+
+    /* The safeguarded Newton iteration that solves Eqns 3/18 and Eqn 1
+     * (chute_solve_newton, DESIGN's exception to "numerics from GSL") gives
+     * GSL's Brent roots (chute_solve_bracketed) to the solvers' tolerance,
+     * over masses, densities, canopies and speeds, and for Eqn 1 over
+     * lengths, speeds and ballistic coefficients; the cache of the altitude
+     * terms does not change a root (the same case solved after another). */
+    double worst = 0.0;
+    int compared = 0;
+    for (int m = 0; m < 2; m++)
+        for (double d = 3.0; d <= 120.0; d *= 1.9)
+            for (double dens = 0.3; dens <= 1.3; dens += 0.25)
+                for (double v = 12.0; v <= 200.0; v *= 1.45) {
+                    double cds = 0.7 * CHUTE_PI * d * d / 4.0, w = 0.03 * d * d * d + 50.0;
+                    double newton, brent;
+                    if (chute_filling_time(ws, models[m], w, dens, d, cds, 0.5, v, &newton, err,
+                                           sizeof err) != CHUTE_OK)
+                        continue;
+                    chute_filling_prepare(ws, models[m], w, dens, d, cds, 0.5, v, &c);
+                    double hi = 1.0;
+                    while (chute_filling_residual(&c, hi) <= 0.0)
+                        hi *= 2.0;
+                    CHECK(chute_solve_bracketed(ws, brent_filling, &c, 0.0, hi, 1e-13, 1e-13,
+                                                400, &brent, err, sizeof err) == CHUTE_OK,
+                          "Brent solves %s at D_o %g", models[m]->equation, d);
+                    /* each within abs 1e-12 + rel 1e-12 of the root: within twice that
+                     * of each other */
+                    double rel = fabs(newton - brent) / (2e-12 + 2e-12 * brent);
+                    worst = rel > worst ? rel : worst;
+                    compared++;
+                    /* solved again after another case: the cache gives the same root */
+                    double again, other;
+                    chute_filling_time(ws, models[m], w, dens * 0.9, d, cds, 0.5, v, &other, err,
+                                       sizeof err);
+                    chute_filling_time(ws, models[m], w, dens, d, cds, 0.5, v, &again, err,
+                                       sizeof err);
+                    CHECK(again == newton, "%s: the same root after another case (%.17g, %.17g)",
+                          models[m]->equation, again, newton);
+                }
+    CHECK(compared > 300 && worst <= 1.0,
+          "Newton's t_f is Brent's to within the two solvers' tolerances (%.3g of them) over %d "
+          "cases", worst, compared);
+    worst = 0.0;
+    compared = 0;
+    for (double len = 1.0; len <= 200.0; len *= 1.7)
+        for (double v0 = 0.0; v0 <= 150.0; v0 += 12.5)
+            for (double jj = 0.0; jj <= 0.5; jj += 0.05) {
+                double newton, brent;
+                if (chute_eqn1_time(ws, len, v0, jj, 9.80665, &newton, err, sizeof err) != CHUTE_OK)
+                    continue;
+                struct eqn1_brent e = {len, v0, jj};
+                double hi = sqrt(2.0 * len / 9.80665);
+                while (eqn1_minus(hi, &e) < 0.0)
+                    hi *= 2.0;
+                CHECK(chute_solve_bracketed(ws, eqn1_minus, &e, 0.0, hi, 1e-13, 1e-13, 400,
+                                            &brent, err, sizeof err) == CHUTE_OK,
+                      "Brent solves Eqn 1");
+                double rel = fabs(newton - brent) / (2e-12 + 2e-12 * brent);
+                worst = rel > worst ? rel : worst;
+                compared++;
+            }
+    CHECK(compared > 500 && worst <= 1.0,
+          "Newton's Eqn 1 time is Brent's to within the two solvers' tolerances (%.3g of them) "
+          "over %d cases", worst, compared);
 
     /* No root: a 1 kg load under a 60 m canopy can never fill it as modelled
      * (the right side tends to a limit below D_o). */

@@ -65,6 +65,7 @@ typedef struct reefed {
     chute_workspace *ws;
     chute_canopy_fill fill;
     const chute_system *sys; /* lives until destroy */
+    const reefed_config *cfg; /* the same */
     double t_reefed; /* T_r: share of the unreefed filling before the reefed inlet */
     double delay_s;
     double x_given, n;
@@ -72,21 +73,23 @@ typedef struct reefed {
     chute_opening_results results;
 } reefed;
 
-static int rf_create(const chute_host *host, const chute_system *sys, const void *config,
-                     void **self, char *err, size_t errlen)
+/* The checks and what is derived from the system and the config: from
+ * create (host given) and update (host NULL: no service is called). */
+static int rf_setup(reefed *s, const chute_host *host, char *err, size_t errlen)
 {
-    const reefed_config *c = config;
+    const reefed_config *c = s->cfg;
+    const chute_system *sys = s->sys;
     const chute_list *t = &c->curve_t, *a = &c->curve_area;
     if (t->n != a->n || t->n < 2) {
-        host->refuse_key(host->ctx, "inlet_curve_area");
+        CHUTE_REFUSE_KEY(host, "inlet_curve_area");
         return chute_refuse(err, errlen, CHUTE_ERR_INPUT,
                             "needs as many points as 'inlet_curve_time', at least 2 (got %d "
                             "and %d)", a->n, t->n);
     }
     for (int i = 1; i < t->n; i++)
         if (!(t->v[i] > t->v[i - 1]) || !(a->v[i] > a->v[i - 1])) {
-            host->refuse_key(host->ctx, t->v[i] > t->v[i - 1] ? "inlet_curve_area"
-                                                              : "inlet_curve_time");
+            CHUTE_REFUSE_KEY(host, t->v[i] > t->v[i - 1] ? "inlet_curve_area"
+                                                         : "inlet_curve_time");
             return chute_refuse(err, errlen, CHUTE_ERR_INPUT, "point %d does not rise", i + 1);
         }
     const char *why = chute_finite_mass_refusal(sys);
@@ -97,7 +100,7 @@ static int rf_create(const chute_host *host, const chute_system *sys, const void
     /* The reefed inlet's share of the canopy's area: (D_r / D_o)^2. */
     double d_r = c->reefing_line_m / CHUTE_PI;
     if (!(d_r < sys->nominal_diameter_m)) {
-        host->refuse_key(host->ctx, "reefing_line_length");
+        CHUTE_REFUSE_KEY(host, "reefing_line_length");
         return chute_refuse(err, errlen, CHUTE_ERR_INPUT,
                             "%g m reefs to an inlet %g m across, no smaller than the canopy "
                             "(D_o = %g m)", c->reefing_line_m, d_r, sys->nominal_diameter_m);
@@ -107,25 +110,35 @@ static int rf_create(const chute_host *host, const chute_system *sys, const void
     char msg[160];
     /* The curve gives area against time: read it the other way round. */
     if (chute_interpolate(a->v, t->v, a->n, ratio, &t_r, msg, sizeof msg) != CHUTE_OK) {
-        host->refuse_key(host->ctx, "inlet_curve_area");
+        CHUTE_REFUSE_KEY(host, "inlet_curve_area");
         return chute_refuse(err, errlen, CHUTE_ERR_INPUT,
                             "the reefed inlet ratio (L_r/pi/D_o)^2 = %.5g is not covered: %s",
                             ratio, msg);
     }
+    chute_canopy_fill_init(&s->fill, sys);
+    s->t_reefed = t_r;
+    s->delay_s = c->delay_s;
+    s->x_given = c->x;
+    s->n = c->pflanz_n;
+    return CHUTE_OK;
+}
+
+static int rf_create(const chute_host *host, const chute_system *sys, const void *config,
+                     void **self, char *err, size_t errlen)
+{
+    const reefed_config *c = config;
     reefed *s = calloc(1, sizeof *s);
     if (!s || !(s->ws = chute_workspace_new())) {
         free(s);
         snprintf(err, errlen, "out of memory");
         return CHUTE_ERR_MEMORY;
     }
-    chute_canopy_fill_init(&s->fill, sys);
     s->sys = sys;
-    s->t_reefed = t_r;
-    s->delay_s = c->delay_s;
-    s->x_given = c->x;
-    s->n = c->pflanz_n;
+    s->cfg = c;
     s->host = host;
-    int rc = chute_opening_declare(host, c->methods, c->design, 1, &s->results, err, errlen);
+    int rc = rf_setup(s, host, err, errlen);
+    if (rc == CHUTE_OK)
+        rc = chute_opening_declare(host, c->methods, c->design, 1, &s->results, err, errlen);
     if (rc != CHUTE_OK) {
         chute_workspace_free(s->ws);
         free(s);
@@ -133,6 +146,11 @@ static int rf_create(const chute_host *host, const chute_system *sys, const void
     }
     *self = s;
     return CHUTE_OK;
+}
+
+static int rf_update(void *self, char *err, size_t errlen)
+{
+    return rf_setup(self, NULL, err, errlen);
 }
 
 static int rf_run(void *self, chute_state *st, char *err, size_t errlen)
@@ -186,5 +204,5 @@ CHUTE_PLUGIN_DEFINE(.id = "reefed",
                     .summary = "reefed canopy inflation: to the reefed inlet, cutter delay, "
                                "disreef, full open (Section X)",
                     .params = params, .config_size = sizeof(reefed_config),
-                    .create = rf_create, .run = rf_run, .destroy = rf_destroy,
+                    .create = rf_create, .run = rf_run, .destroy = rf_destroy, .update = rf_update,
                     .contract = rf_contract);
