@@ -358,7 +358,13 @@ set_target_properties(abi_canopy_module_1_2 PROPERTIES OUTPUT_NAME abi_canopy_1_
 foreach(t abi_canopy_report abi_canopy_module_1_2)
   target_include_directories(${t} BEFORE PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/abi/1.2)
 endforeach()
-foreach(t abi_1_0 abi_load_cell abi_load_cell_twin abi_canopy_report abi_canopy_module_1_2)
+add_library(abi_load_share MODULE abi/plugin_1_3.c)
+set_target_properties(abi_load_share PROPERTIES OUTPUT_NAME load_share)
+foreach(t abi_load_share)
+  target_include_directories(${t} BEFORE PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/abi/1.3)
+endforeach()
+foreach(t abi_1_0 abi_load_cell abi_load_cell_twin abi_canopy_report abi_canopy_module_1_2
+          abi_load_share)
   target_link_libraries(${t} PRIVATE chuteperf)
   set_target_properties(${t} PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY "${ABI_PLUGIN_DIR}"
                         C_VISIBILITY_PRESET hidden)
@@ -367,18 +373,19 @@ set_target_properties(abi_1_0 PROPERTIES OUTPUT_NAME abi_1_0)
 
 # The layout of each released ABI, field by field, against today's; the
 # symbols libchuteperf exported in each release.
-foreach(minor 0 1 2)
+foreach(minor 0 1 2 3)
   add_library(abi_layout_1_${minor} OBJECT abi/layout_1_${minor}.c)
   target_include_directories(abi_layout_1_${minor} BEFORE PRIVATE
                              ${CMAKE_CURRENT_SOURCE_DIR}/abi/1.${minor} ${CMAKE_CURRENT_SOURCE_DIR}/abi)
 endforeach()
 add_executable(test_abi test_abi.c $<TARGET_OBJECTS:abi_layout_1_0> $<TARGET_OBJECTS:abi_layout_1_1>
-               $<TARGET_OBJECTS:abi_layout_1_2>)
+               $<TARGET_OBJECTS:abi_layout_1_2> $<TARGET_OBJECTS:abi_layout_1_3>)
 target_include_directories(test_abi PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(test_abi PRIVATE chuteperf ${CMAKE_DL_LIBS})
 add_test(NAME abi_layout COMMAND test_abi ${CMAKE_CURRENT_SOURCE_DIR}/abi/1.0/libchuteperf.symbols
          ${CMAKE_CURRENT_SOURCE_DIR}/abi/1.1/libchuteperf.symbols
-         ${CMAKE_CURRENT_SOURCE_DIR}/abi/1.2/libchuteperf.symbols)
+         ${CMAKE_CURRENT_SOURCE_DIR}/abi/1.2/libchuteperf.symbols
+         ${CMAKE_CURRENT_SOURCE_DIR}/abi/1.3/libchuteperf.symbols)
 
 # A host of a later minor: today's header with one more callback appended to
 # chute_plugin and the minor raised, the host's sources built against it.

@@ -127,5 +127,23 @@ run run "$work/r12.ini" --format csv && cut -d, -f2-13 "$work/out" >"$work/m.csv
 run list && grep -q '^canopy_report  *plugin' "$work/out" && grep -q '^abi_canopy_1_2  *module' "$work/out" &&
     ok "list: the 1.2 plugin and module" || bad "list 1.2"
 
+# ABI 1.3: a stage built against the released 1.3 headers, with an update
+# callback: run reports F_o over the load's weight; montecarlo updates the
+# one instance per sample (its count rises: 2, 3, 4 with one thread) and the
+# share follows each sample's drawn weight.
+sed 's/^chain = .*/chain = static_line, inflation, load_share, descent/' "$base" >"$work/s13.ini"
+run run "$work/s13.ini" --format csv --altitudes '6500 ft' --speeds '90 kt'
+[ $? -eq 0 ] && head -1 "$work/out" | grep -q ',load_share,updates$' &&
+    awk -F, 'NR == 2 { exit !($NF == 1 && $(NF - 1) > 4 && $(NF - 1) < 6) }' "$work/out" &&
+    ok "1.3 stage: loads and runs" || bad "1.3 stage run"
+printf '\n[dispersion]\nload.weight = uniform(200 lb, 300 lb)\n' >>"$work/s13.ini"
+run montecarlo "$work/s13.ini" --samples 3 --seed 4 --threads 1 --altitudes '6500 ft' --speeds '90 kt' \
+    --raw "$work/raw13.csv" -o "$work/mc13.txt"
+[ $? -eq 0 ] && [ "$(cut -d, -f1,"$(head -1 "$work/raw13.csv" | tr ',' '\n' | grep -nx updates | cut -d: -f1)" "$work/raw13.csv" | tail -n +2 | tr '\n' ' ')" = "0,2 1,3 2,4 " ] &&
+    awk -F, -v c="$(head -1 "$work/raw13.csv" | tr ',' '\n' | grep -nx load_share | cut -d: -f1)" \
+        -v f="$(head -1 "$work/raw13.csv" | tr ',' '\n' | grep -nx f_o_lbf | cut -d: -f1)" \
+        'NR > 1 { r = $f / $3 / $c; if (r < 0.9999999 || r > 1.0000001) bad = 1 } END { exit bad }' "$work/raw13.csv" &&
+    ok "1.3 stage: montecarlo updates it per sample, with each sample's weight" || bad "1.3 update"
+
 echo "abi: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]

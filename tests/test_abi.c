@@ -60,12 +60,24 @@ static const size_t today_1_2[] = {
 #include "abi/layout_1_2.inc"
 };
 
+#undef SIZE_chute_plugin
+
+/* ABI 1.3's: chute_plugin grew (update). */
+#define SIZE_chute_plugin CHUTE_PLUGIN_SIZE_1_3
+static const size_t today_1_3[] = {
+#include "abi/layout.inc"
+#include "abi/layout_1_1.inc"
+#include "abi/layout_1_2.inc"
+#include "abi/layout_1_3.inc"
+};
+
 #undef L
 #define L(x) #x,
 static const char *const names[] = {
 #include "abi/layout.inc"
 #include "abi/layout_1_1.inc"
 #include "abi/layout_1_2.inc"
+#include "abi/layout_1_3.inc"
 };
 
 extern const size_t abi_layout_1_0[];
@@ -74,6 +86,8 @@ extern const size_t abi_layout_1_1[];
 extern const size_t abi_layout_1_1_count;
 extern const size_t abi_layout_1_2[];
 extern const size_t abi_layout_1_2_count;
+extern const size_t abi_layout_1_3[];
+extern const size_t abi_layout_1_3_count;
 
 static void compare(const char *release, const size_t *then, size_t n_then, const size_t *now,
                     size_t n_now)
@@ -103,6 +117,11 @@ int main(int argc, char **argv)
             sizeof today_1_1 / sizeof today_1_1[0]);
     compare("1.2", abi_layout_1_2, abi_layout_1_2_count, today_1_2,
             sizeof today_1_2 / sizeof today_1_2[0]);
+    compare("1.3", abi_layout_1_3, abi_layout_1_3_count, today_1_3,
+            sizeof today_1_3 / sizeof today_1_3[0]);
+    CHECK(sizeof(chute_plugin) >= CHUTE_PLUGIN_SIZE_1_3 &&
+              CHUTE_PLUGIN_SIZE_1_3 > CHUTE_PLUGIN_SIZE_1_1,
+          "chute_plugin grew by appending (1.3)");
     /* A struct of today begins with each release's: appended fields only. */
     CHECK(sizeof(chute_state) >= CHUTE_STATE_SIZE_1_1 &&
               CHUTE_STATE_SIZE_1_1 > CHUTE_STATE_SIZE_1_0,

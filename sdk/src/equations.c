@@ -2,6 +2,7 @@
  * of AFFDL-TR-66-103; corrected forms follow the project's method notes
  * (docs/method-notes.md). */
 #include "chuteperf/physics.h"
+#include "internal.h"
 #include "chuteperf/plugin.h"
 
 #include <math.h>

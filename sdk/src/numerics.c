@@ -1,6 +1,7 @@
 /* Numerics wrappers over GSL: a preallocated Brent solver and the 24-point
  * Gauss-Legendre table, so that the per-case path allocates nothing. */
 #include "chuteperf/physics.h"
+#include "internal.h"
 #include "chuteperf/plugin.h"
 
 #include <gsl/gsl_errno.h>

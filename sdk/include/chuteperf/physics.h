@@ -172,23 +172,6 @@ extern const chute_filling_model chute_filling_eqn3;
 /* Eqn 18: circular flat canopy. */
 extern const chute_filling_model chute_filling_eqn18;
 
-/* ABI 1.3: the parts of the integrand that do not depend on V_s, kept in
- * a workspace from one case to the next (the cases of one altitude share
- * them): the inputs they were made from, and M(T_i)/R, den1 and num. */
-typedef struct chute_filling_cache {
-    int valid;
-    const void *model;
-    double total_mass_kg, rho_kgm3, d_o_m, cds_max_m2, cds_load_m2;
-    double m_over_r[CHUTE_GL_POINTS];
-    double num[CHUTE_GL_POINTS];
-    double den1[CHUTE_GL_POINTS];
-    double limit; /* sum num/den1 */
-} chute_filling_cache;
-
-/* The workspace's cache (chute_filling_prepare and chute_filling_time use
- * it; a stage never needs to). */
-chute_filling_cache *chute_workspace_filling_cache(chute_workspace *ws);
-
 /* The integrand of Eqn 3/18 split into its parts that do not depend on t_f,
  * computed once per case at the 24 Gauss-Legendre nodes. */
 typedef struct chute_filling_case {
