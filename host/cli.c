@@ -101,6 +101,7 @@ static const char usage_text[] =
     "  --speed V              launch speed of the timeline's case (\"90 kt\")\n"
     "  --timeline             plot the timeline of one case instead of the forces\n"
     "  --opening              plot C_k of each opening-force method against A\n"
+    "  --x SECTION.KEY        plot F_o and F_s against a key --vary varies\n"
     "  -h, --help             show this help\n"
     "  -V, --version          show the version\n"
     "\n"
@@ -120,6 +121,7 @@ typedef struct options {
     const char *speed;
     int timeline;         /* plot --timeline */
     int opening;          /* plot --opening */
+    const char *x_key;    /* plot --x section.key: a varied key on the x axis */
     config_set *sets;     /* --set section.key=VALUE, in order */
     size_t n_sets;
     const char **vary;    /* sweep --vary, in order */
@@ -1278,6 +1280,173 @@ static int plot_opening(const options *o, one_system *x, FILE *sf, int png, int 
     return CLI_OK;
 }
 
+/* plot --x section.key with --vary: F_o and F_s against the varied key,
+ * one curve per case and combination of the other varied keys, into the
+ * gnuplot script sf.  Every variant is read before anything is drawn. */
+static int plot_sweep(const options *o, const char *file, FILE *sf, int png, int *case_failed,
+                      loader **ld_out)
+{
+    char err[4400];
+    units *u = units_open(err, sizeof err);
+    if (!u) {
+        fprintf(stderr, "chuteperf: %s\n", err);
+        return CLI_BAD_INPUT;
+    }
+    loader *ld = open_loader();
+    *ld_out = ld;
+    int rc = CLI_OK;
+    sweep_axis *ax = calloc(o->n_vary ? o->n_vary : 1, sizeof *ax);
+    config_set *sets = calloc(o->n_sets + o->n_vary + 1, sizeof *sets);
+    double *values = calloc(o->n_vary ? o->n_vary : 1, sizeof *values);
+    double *xs = NULL, *fo = NULL, *fs = NULL;
+    char **titles = NULL;
+    size_t n_ax = 0, kx = 0, total = 1, n_x = 0, n_curves = 0, n_cases = 0;
+    config_system *base = NULL;
+    if (!ld || !ax || !sets || !values) {
+        rc = ld ? CLI_IO_ERROR : CLI_BAD_INPUT;
+        goto done;
+    }
+    memcpy(sets, o->sets, o->n_sets * sizeof *sets);
+    if (!(base = load_system(o, file, u, ld, err, sizeof err))) {
+        print_error(err);
+        rc = CLI_BAD_INPUT;
+        goto done;
+    }
+    if (override_conditions(o, u, base) != 0) {
+        rc = CLI_BAD_INPUT;
+        goto done;
+    }
+    int found = 0;
+    config_target xt;
+    char msg[1024];
+    if (config_find_target(base, o->x_key, strlen(o->x_key), &xt, msg, sizeof msg) != 0) {
+        fputs("chuteperf: plot --x: ", stderr);
+        print_error(msg);
+        rc = CLI_BAD_INPUT;
+        goto done;
+    }
+    for (size_t k = 0; k < o->n_vary; k++) {
+        if (sweep_axis_parse(&ax[k], o->vary[k], u, base, msg, sizeof msg) != 0) {
+            fputs("chuteperf: --vary '", stderr);
+            text_fputs_clean(o->vary[k], stderr);
+            fputs("': ", stderr);
+            print_error(msg);
+            rc = CLI_BAD_INPUT;
+            goto done;
+        }
+        n_ax++;
+        if (total > SWEEP_MAX_VARIANTS / ax[k].n) {
+            fprintf(stderr, "chuteperf: plot: more than %d variants\n", SWEEP_MAX_VARIANTS);
+            rc = CLI_BAD_INPUT;
+            goto done;
+        }
+        total *= ax[k].n;
+        if (ax[k].target.field == xt.field) {
+            found = 1;
+            kx = k;
+        }
+    }
+    if (!found) {
+        fputs("chuteperf: plot --x ", stderr);
+        text_fputs_clean(o->x_key, stderr);
+        fputs(": not a key of any --vary (give --vary '", stderr);
+        text_fputs_clean(o->x_key, stderr);
+        fputs("=FROM:TO:STEP')\n", stderr);
+        rc = CLI_BAD_INPUT;
+        goto done;
+    }
+    n_x = ax[kx].n;
+    n_cases = config_case_count(base);
+    n_curves = total / n_x * n_cases;
+    if (n_curves > 64) {
+        fprintf(stderr, "chuteperf: plot --x: %zu curves (cases x the other varied values), more "
+                        "than a chart shows (64): give fewer --altitudes, --speeds or values\n",
+                n_curves);
+        rc = CLI_BAD_INPUT;
+        goto done;
+    }
+    xs = calloc(n_x, sizeof *xs);
+    fo = calloc(n_x * n_curves, sizeof *fo);
+    fs = calloc(n_x * n_curves, sizeof *fs);
+    titles = calloc(n_curves, sizeof *titles);
+    if (!xs || !fo || !fs || !titles) {
+        rc = CLI_IO_ERROR;
+        goto done;
+    }
+    for (size_t v = 0; v < total; v++) {
+        config_system *cs;
+        chain *ch;
+        int vr = sweep_variant(o, file, NULL, 0, ax, n_ax, v, u, ld, sets, &cs, &ch, values);
+        if (vr != CLI_OK) {
+            chain_free(ch);
+            config_free(cs);
+            rc = vr;
+            goto done;
+        }
+        /* this variant's x index, and the index of its other values */
+        size_t idx = v, ix = 0, other = 0, mult = 1;
+        for (size_t k = n_ax; k-- > 0;) {
+            size_t i = idx % ax[k].n;
+            idx /= ax[k].n;
+            if (k == kx) {
+                ix = i;
+            } else {
+                other += i * mult;
+                mult *= ax[k].n;
+            }
+        }
+        xs[ix] = values[kx] * units_out_factor(o->units, ax[kx].target.param->dim);
+        for (size_t k = 0; k < n_cases; k++) {
+            report_case c;
+            config_case_at(cs, k, &c.release_altitude_m, &c.landing_altitude_m, &c.v0_ms);
+            c.status = chain_run(ch, c.release_altitude_m, c.landing_altitude_m, c.v0_ms, &c.st,
+                                 c.error, sizeof c.error);
+            if (c.status != CHUTE_OK && !*case_failed)
+                chart_case_failed(o, cs, &c);
+            *case_failed |= c.status != CHUTE_OK;
+            int ok = c.status == CHUTE_OK;
+            size_t curve = other * n_cases + k;
+            fo[curve * n_x + ix] = ok && (c.st.have & CHUTE_HAVE_F_O) ? c.st.f_o_n : NAN;
+            fs[curve * n_x + ix] = ok && (c.st.have & CHUTE_HAVE_F_S) ? c.st.f_s_n : NAN;
+            if (!titles[curve]) {
+                char t[600], name[96];
+                report_case_name(name, sizeof name, o->units, &c);
+                size_t len = (size_t)snprintf(t, sizeof t, "%s", name);
+                for (size_t a = 0; a < n_ax && len < sizeof t; a++)
+                    if (a != kx)
+                        len += (size_t)snprintf(t + len, sizeof t - len, ", %s.%s = %.6g",
+                                                ax[a].target.section, ax[a].target.key,
+                                                values[a] * units_out_factor(
+                                                                o->units, ax[a].target.param->dim));
+                titles[curve] = strdup(t);
+            }
+        }
+        chain_free(ch);
+        config_free(cs);
+    }
+    char label[256];
+    const char *unit = units_out_symbol(o->units, ax[kx].target.param->dim);
+    snprintf(label, sizeof label, "%s.%s%s%s%s", ax[kx].target.section, ax[kx].target.key,
+             *unit ? " (" : "", unit, *unit ? ")" : "");
+    report_gnuplot_sweep(sf, png, o->units, base, label, xs, n_x, fo, fs,
+                         (const char *const *)titles, n_curves);
+done:
+    for (size_t k = 0; k < n_ax; k++)
+        sweep_axis_free(&ax[k]);
+    for (size_t c = 0; titles && c < n_curves; c++)
+        free(titles[c]);
+    free(titles);
+    free(xs);
+    free(fo);
+    free(fs);
+    free(values);
+    free(sets);
+    free(ax);
+    config_free(base);
+    units_close(u);
+    return rc;
+}
+
 static int cmd_plot(const options *o, const char *file)
 {
     if (!o->output) {
@@ -1296,6 +1465,43 @@ static int cmd_plot(const options *o, const char *file)
         fprintf(stderr, "chuteperf: plot: gnuplot is not installed (Debian: apt-get install "
                         "gnuplot-nox)\n");
         return CLI_IO_ERROR;
+    }
+    if (o->n_vary && !o->x_key) {
+        fputs("chuteperf: plot: --vary draws with --x section.key, the varied key on the x "
+              "axis\n", stderr);
+        return CLI_BAD_INPUT;
+    }
+    if (o->x_key) {
+        if (o->timeline || o->opening) {
+            fputs("chuteperf: plot: --x draws a sweep, not --timeline or --opening\n", stderr);
+            return CLI_BAD_INPUT;
+        }
+        char *script = NULL;
+        size_t len = 0;
+        int failed = 0;
+        loader *ld = NULL;
+        FILE *sf = open_memstream(&script, &len);
+        int rc = sf ? plot_sweep(o, file, sf, png, &failed, &ld) : CLI_IO_ERROR;
+        if (sf && fclose(sf) != 0 && rc == CLI_OK)
+            rc = CLI_IO_ERROR;
+        output *out = NULL;
+        char *inputs[] = {(char *)file};
+        if (rc == CLI_OK)
+            rc = open_output(o, inputs, 1, ld, &out);
+        if (rc == CLI_OK) {
+            if (run_gnuplot(script, len, png, output_stream(out)) != 0) {
+                output_abort(out);
+                fputs("chuteperf: plot: '", stderr);
+                text_fputs_clean(o->output, stderr);
+                fputs("' not written\n", stderr);
+                rc = CLI_IO_ERROR;
+            } else {
+                rc = close_output(out);
+            }
+        }
+        free(script);
+        loader_free(ld);
+        return rc == CLI_OK && failed ? CLI_CASE_FAILED : rc;
     }
     one_system x;
     int rc = one_open(o, file, &x);
@@ -1541,7 +1747,7 @@ int cli_main(int argc, char **argv)
 {
     /* Once, for the process: GSL's statuses are checked, never aborted on. */
     chute_numerics_init();
-    options o = {REPORT_TABLE, UNITS_IMPERIAL, NULL, NULL, NULL, NULL, NULL, 0, 0, NULL, 0,
+    options o = {REPORT_TABLE, UNITS_IMPERIAL, NULL, NULL, NULL, NULL, NULL, 0, 0, NULL, NULL, 0,
                  NULL, 0, NULL, NULL, NULL, NULL, NULL, 0};
     char **args = calloc((size_t)argc + 1, sizeof *args);
     o.sets = calloc((size_t)argc + 1, sizeof *o.sets);
@@ -1556,7 +1762,7 @@ int cli_main(int argc, char **argv)
     int rc = CLI_BAD_INPUT;
     enum { OPT_FORMAT = 256, OPT_UNITS, OPT_ALTITUDES, OPT_SPEEDS, OPT_ALTITUDE, OPT_SPEED,
            OPT_TIMELINE, OPT_OPENING, OPT_SET, OPT_VARY, OPT_SAMPLES, OPT_SEED, OPT_THREADS,
-           OPT_RAW, OPT_SHARD, OPT_QUIET };
+           OPT_RAW, OPT_SHARD, OPT_QUIET, OPT_X };
     static const struct option longopts[] = {
         {"format", required_argument, NULL, OPT_FORMAT},
         {"units", required_argument, NULL, OPT_UNITS},
@@ -1575,6 +1781,7 @@ int cli_main(int argc, char **argv)
         {"raw", required_argument, NULL, OPT_RAW},
         {"shard", required_argument, NULL, OPT_SHARD},
         {"quiet", no_argument, NULL, OPT_QUIET},
+        {"x", required_argument, NULL, OPT_X},
         {"help", no_argument, NULL, 'h'},
         {"version", no_argument, NULL, 'V'},
         {NULL, 0, NULL, 0}};
@@ -1665,6 +1872,9 @@ int cli_main(int argc, char **argv)
             break;
         case OPT_QUIET:
             o.quiet = 1;
+            break;
+        case OPT_X:
+            o.x_key = val;
             break;
         case ':': {
             char name[64];

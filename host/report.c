@@ -1142,6 +1142,51 @@ void report_gnuplot_forces(FILE *out, int png, units_system us, const config_sys
     fputs("\n", out);
 }
 
+void report_gnuplot_sweep(FILE *out, int png, units_system us, const config_system *cs,
+                          const char *x_label, const double *x, size_t n_x, const double *f_o,
+                          const double *f_s, const char *const *titles, size_t n_curves)
+{
+    double ff = units_out_factor(us, CHUTE_DIM_FORCE);
+    const char *uf = units_out_symbol(us, CHUTE_DIM_FORCE);
+    gp_terminal(out, png);
+    char text[200];
+    gp_title(out, cs->name, ": opening and snatch forces against a varied key");
+    gp_set(out, "xlabel", x_label);
+    snprintf(text, sizeof text, "force (%s)", uf);
+    gp_set(out, "ylabel", text);
+    fputs("set yrange [0:*]\n", out);
+    int any_fs = 0;
+    for (size_t c = 0; c < n_curves; c++) {
+        fprintf(out, "$curve%zu << EOD\n", c);
+        for (size_t k = 0; k < n_x; k++) {
+            double fo = f_o[c * n_x + k], fs = f_s[c * n_x + k];
+            any_fs |= !isnan(fs);
+            fprintf(out, "%.8g %.8g %.8g\n", x[k], fo * ff, fs * ff);
+        }
+        fputs("EOD\n", out);
+    }
+    fputs("plot ", out);
+    for (size_t c = 0; c < n_curves; c++) {
+        fprintf(out, "%s$curve%zu using 1:2 with linespoints lw 2 lc %zu title ", c ? ", " : "",
+                c, c + 1);
+        report_gnuplot_string(out, "F_o, ");
+        fputc('.', out);
+        report_gnuplot_string(out, titles[c]);
+        if (any_fs) {
+            fprintf(out, ", $curve%zu using 1:3 with linespoints lw 2 dt 2 lc %zu title ", c,
+                    c + 1);
+            report_gnuplot_string(out, "F_s, ");
+            fputc('.', out);
+            report_gnuplot_string(out, titles[c]);
+        }
+    }
+    double strength = cs->system.line_count * cs->system.line_strength_n * ff;
+    fprintf(out, ", %.8g with lines lw 2 lc rgb 'black' title ", strength);
+    snprintf(text, sizeof text, "line strength Z P' = %.0f %s (nominal)", strength, uf);
+    report_gnuplot_string(out, text);
+    fputs("\n", out);
+}
+
 void report_gnuplot_opening(FILE *out, int png, const config_system *cs,
                             const report_opening_point *p, size_t n)
 {

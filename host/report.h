@@ -110,6 +110,15 @@ void report_gnuplot_opening(FILE *out, int png, const config_system *cs,
 
 void report_gnuplot_timeline(FILE *out, int png, units_system us, const config_system *cs,
                              const report_case *c);
+/* A sweep's chart (plot --x): F_o (and F_s where any point has it)
+ * against a varied key, one curve per case and combination of the other
+ * varied keys: x[0..n_x-1] in the output's units, f_o and f_s (N, NaN
+ * where not computed) by curve then x, titles[curve] naming each; with the
+ * lines' strength as a reference. */
+void report_gnuplot_sweep(FILE *out, int png, units_system us, const config_system *cs,
+                          const char *x_label, const double *x, size_t n_x, const double *f_o,
+                          const double *f_s, const char *const *titles, size_t n_curves);
+
 /* s as a gnuplot string expression that gnuplot takes literally. */
 void report_gnuplot_string(FILE *out, const char *s);
 

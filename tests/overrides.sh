@@ -162,5 +162,18 @@ check_sweep "sweep: the same key twice" "load.weight is varied twice" --vary 'lo
 check_sweep "sweep: --set and --vary of one key" "is set twice (first by --set" --set 'load.weight=3 lb' --vary 'load.weight=1 lb, 2 lb'
 check_sweep "sweep: --altitude refused" "give --altitudes" --vary 'load.weight=1 lb, 2 lb' --altitude '6500 ft'
 
+# plot --x: a varied key on the x axis, one curve per case
+if command -v gnuplot >/dev/null 2>&1; then
+    run 0 plot "$t10" --vary 'load.weight=200 lb:300 lb:50 lb' --x load.weight --altitudes '6500 ft' --speeds '90 kt, 120 kt' -o "$work/w.svg" &&
+        grep -q 'load.weight (lb)' "$work/w.svg" && [ "$(grep -c 'F_o, 6500 ft, [0-9]* kt' "$work/w.svg")" -eq 2 ] &&
+        ok "plot --x: F_o against the varied key, a curve per case" || bad "plot --x"
+    run 2 plot "$t10" --vary 'load.weight=200 lb:300 lb:50 lb' --x canopy.k_factor -o "$work/w.svg" &&
+        has err "not a key of any --vary" && ok "plot --x of a key not varied: refused" || bad "plot --x not varied"
+    run 2 plot "$t10" --vary 'load.weight=200 lb:300 lb:50 lb' -o "$work/w.svg" && has err "with --x" &&
+        ok "plot --vary without --x: refused" || bad "plot --vary without --x"
+else
+    bad "gnuplot is not installed: plot --x is not tested"
+fi
+
 echo "overrides: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]
