@@ -59,8 +59,8 @@ static const char usage_text[] =
     "  list               list the deployment methods found, with their summaries,\n"
     "                     and the canopy types\n"
     "  describe SECTION   print an INI template for a method (static_line, ...) or a\n"
-    "                     host section (system, conditions, load, canopy, lines,\n"
-    "                     strength); describe canopy:TYPE, a canopy type's\n"
+    "                     host section (system, conditions, atmosphere, load,\n"
+    "                     canopy, lines, strength); describe canopy:TYPE, a canopy type's\n"
     "                     constants with their sources\n"
     "  timeline FILE      the events of one case in order, with times, speeds and\n"
     "                     forces (--altitude, --speed; default the file's first case)\n"
@@ -1732,7 +1732,22 @@ static int cmd_describe(const options *o, const char *name)
         loader_free(ld);
         return CLI_IO_ERROR;
     }
-    if (host)
+    if (host && !strcmp(name, "dispersion"))
+        fputs("[dispersion]\n"
+              "; montecarlo's distributions: each key is section.key (section.key[i] for\n"
+              "; item i of a list) of a numeric parameter, conditions.release_altitude or\n"
+              "; conditions.speed (each replaces the file's list), or\n"
+              "; atmosphere.temperature_offset; each argument in the parameter's units:\n"
+              ";   normal(mean, standard deviation)\n"
+              ";   uniform(min, max)\n"
+              ";   truncnormal(mean, standard deviation, min, max)\n"
+              ";   lognormal(median, standard deviation of the natural log)\n"
+              ";   triangular(min, mode, max)\n"
+              "; a draw outside the parameter's range is an error (use truncnormal)\n"
+              "; load.weight = normal(250 lb, 15 lb)\n"
+              "; conditions.speed = uniform(110 kt, 130 kt)\n",
+              out);
+    else if (host)
         config_describe(out, name, NULL, host);
     else
         config_describe(out, p->id, p->summary, p->params);

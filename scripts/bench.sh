@@ -1,5 +1,14 @@
 #!/bin/sh
-# Figures, printed, never asserted (run by hand, after setup.sh):
+# The benchmark: figures, printed, never asserted (run by hand, after
+# setup.sh, on an otherwise idle machine: sh scripts/bench.sh):
+#  0. the per-case path in-process (build/tests/chuteperf_bench): microseconds
+#     per case and cases per second on one core for t10, g11a, halo and
+#     extraction-15ft; the whole-process time of a default run and of a
+#     one-case run (start-up); CSV rows per second (1,000,000 rows to
+#     /dev/null); Monte Carlo samples per second of
+#     conf/examples/t10-montecarlo.ini with 1 and 2 threads, and 10,000,000
+#     samples with 2 threads, with peak resident memory (and at 1,000,000,
+#     to show it does not grow);
 #  1. throughput of the per-case path: every shipped system over a sweep of
 #     64 release altitudes x 64 launch speeds (4,096 cases each), CSV to
 #     /dev/null, cases per second (start-up included) and peak memory;
@@ -32,6 +41,62 @@ measure() {
     awk -v s="$start" -v e="$end" -v l="$label" -v rss="$rss" \
         'BEGIN { printf "%-58s %8.3f s, peak RSS %s\n", l, e - s, rss }'
 }
+
+# rate LABEL COUNT UNIT COMMAND...: whole-process time, COUNT/time and peak RSS
+rate() {
+    label=$1 count=$2 unit=$3
+    shift 3
+    start=$(date +%s.%N)
+    if [ -x /usr/bin/time ]; then
+        /usr/bin/time -f "%M" -o "$work/rss" "$@" >/dev/null 2>&1 || true
+        rss="$(tail -n 1 "$work/rss") KiB"
+    else
+        "$@" >/dev/null 2>&1 || true
+        rss=unknown
+    fi
+    end=$(date +%s.%N)
+    awk -v s="$start" -v e="$end" -v l="$label" -v n="$count" -v u="$unit" -v rss="$rss" \
+        'BEGIN { t = e - s; printf "%-58s %8.3f s, %12.0f %s/s, peak RSS %s\n", l, t, n / t, u, rss }'
+}
+
+echo "== 0. the targets' figures"
+bench=build/tests/chuteperf_bench
+if [ -x "$bench" ]; then
+    CHUTEPERF_PLUGIN_PATH="$PWD/build/plugins" "$bench" conf/systems/t10.ini conf/systems/g11a.ini \
+        conf/systems/halo.ini conf/systems/extraction-15ft.ini
+else
+    echo "($bench is not built: cmake --build build)"
+fi
+# start-up: the mean of 50 whole-process runs (the clock read outside them)
+for what in default one; do
+    start=$(date +%s%N)
+    i=0
+    while [ $i -lt 50 ]; do
+        if [ $what = default ]; then
+            "$exe" run conf/systems/t10.ini >/dev/null
+        else
+            "$exe" run conf/systems/t10.ini --altitudes '6500 ft' --speeds '90 kt' >/dev/null
+        fi
+        i=$((i + 1))
+    done
+    end=$(date +%s%N)
+    awk -v s="$start" -v e="$end" -v w=$what 'BEGIN { printf "%-58s %8.2f ms (mean of 50)\n",
+        "whole process, " (w == "default" ? "a default run of t10.ini (12 cases)" : "a one-case run of t10.ini"),
+        (e - s) / 50 / 1e6 }'
+done
+a1000=$(i=0; while [ $i -lt 1000 ]; do printf '%s%d ft' "${sep:-}" $((1000 + 10 * i)); sep=', '; i=$((i + 1)); done)
+s1000=$(i=0; while [ $i -lt 1000 ]; do printf '%s%d.%d kt' "${sep:-}" $((60 + i / 10)) $((i % 10)); sep=', '; i=$((i + 1)); done)
+rate "CSV: t10.ini, 1,000 x 1,000 cases to /dev/null" 1000000 rows \
+    "$exe" run conf/systems/t10.ini --altitudes "$a1000" --speeds "$s1000" --format csv -o /dev/null
+mc=conf/examples/t10-montecarlo.ini
+rate "montecarlo t10-montecarlo.ini, 2,000,000 samples, 1 thread" 2000000 samples \
+    "$exe" montecarlo $mc --samples 2000000 --seed 1 --threads 1 --quiet -o /dev/null
+rate "montecarlo t10-montecarlo.ini, 2,000,000 samples, 2 threads" 2000000 samples \
+    "$exe" montecarlo $mc --samples 2000000 --seed 1 --threads 2 --quiet -o /dev/null
+rate "montecarlo t10-montecarlo.ini, 1,000,000 samples, 2 threads" 1000000 samples \
+    "$exe" montecarlo $mc --samples 1000000 --seed 1 --threads 2 --quiet -o /dev/null
+rate "montecarlo t10-montecarlo.ini, 10,000,000 samples, 2 threads" 10000000 samples \
+    "$exe" montecarlo $mc --samples 10000000 --seed 1 --threads 2 --quiet -o /dev/null
 
 echo "== 1. 4,096 cases per system, CSV"
 for f in conf/systems/*.ini; do
