@@ -211,14 +211,16 @@ static int open_output(const options *o, char *const *inputs, size_t n_inputs, c
         return CLI_IO_ERROR;
     }
     for (size_t i = 0; i < n_inputs; i++)
-        if (strcmp(inputs[i], "-") != 0)
-            all[n++] = inputs[i];
+        all[n++] = strcmp(inputs[i], "-") != 0 ? inputs[i]
+                                                : (char *)"/dev/stdin"; /* the file on it, if any */
     for (size_t i = 0; i < n_plugins; i++)
         all[n++] = (char *)loader_file(ld, i);
     all[n++] = "/proc/self/exe";
     if (loader_library_file())
         all[n++] = (char *)loader_library_file();
-    int rc = output_open(out, o->output, all, n, err, sizeof err);
+    /* -o -: standard output, as '-' is standard input for a system file */
+    const char *path = o->output && strcmp(o->output, "-") == 0 ? NULL : o->output;
+    int rc = output_open(out, path, all, n, err, sizeof err);
     free(all);
     if (rc != 0) {
         fputs("chuteperf: ", stderr);
@@ -509,7 +511,7 @@ static int sweep_variant(const options *o, const char *file, const char *text, s
         return CLI_BAD_INPUT;
     }
     for (size_t k = 0; k < n_ax; k++) {
-        config_target t;
+        config_target t = {0};
         char msg[512];
         if (config_find_target(*cs, ax[k].spec, strcspn(ax[k].spec, "="), &t, msg, sizeof msg))
             return CLI_BAD_INPUT;
@@ -600,6 +602,7 @@ static int cmd_sweep(const options *o, const char *file)
         snprintf(in[k].name, sizeof in[k].name, "%s_%s", ax[k].target.section,
                  ax[k].target.key);
         in[k].dim = ax[k].target.param->dim;
+        in[k].temperature = config_param_is_temperature(ax[k].target.param);
     }
     /* Every variant is valid before any is printed. */
     for (size_t v = 0; v < total; v++) {
@@ -685,7 +688,7 @@ static int whole_option(const char *name, const char *text, uint64_t lo, uint64_
     char *end;
     errno = 0;
     unsigned long long x = strtoull(text, &end, 10);
-    if (!*text || *end || errno || text[0] == '-' || x < lo || x > hi) {
+    if (!(*text >= '0' && *text <= '9') || *end || errno || x < lo || x > hi) {
         fprintf(stderr, "chuteperf: %s: '", name);
         text_fputs_clean(text, stderr);
         fprintf(stderr, "' is not a whole number from %llu to %llu\n", (unsigned long long)lo,
@@ -838,6 +841,28 @@ static int cmd_montecarlo(const options *o, const char *file)
         status = CLI_BAD_INPUT;
         goto done;
     }
+    /* a --set of a key the dispersion draws would be drawn over */
+    for (size_t i = 0; i < o->n_sets; i++)
+        for (size_t j = 0; j < d.n; j++) {
+            const char *t = o->sets[i].text, *eq = strchr(t, '=');
+            config_target a = {0}, b;
+            char msg[512];
+            if (!eq || config_find_target(base, t, (size_t)(eq - t), &a, msg, sizeof msg) != 0)
+                continue;
+            void *field;
+            if (d.items[j].what == DISPERSE_FIELD &&
+                dispersion_field(&d.items[j], base, &field, msg, sizeof msg) == 0 &&
+                field == a.field) {
+                (void)b;
+                fputs("chuteperf: --set '", stderr);
+                text_fputs_clean(t, stderr);
+                fputs("': [dispersion] draws '", stderr);
+                text_fputs_clean(d.items[j].name, stderr);
+                fputs("' for every sample: give its distribution instead\n", stderr);
+                status = CLI_BAD_INPUT;
+                goto done;
+            }
+        }
     uint64_t hash = fnv(1469598103934665603ull, text, len);
     for (size_t i = 0; i < o->n_sets; i++)
         hash = fnv(fnv(hash, "\n", 1), o->sets[i].text, strlen(o->sets[i].text));
@@ -863,8 +888,8 @@ static int cmd_montecarlo(const options *o, const char *file)
         status = rc == 2 ? CLI_BAD_INPUT : CLI_IO_ERROR;
         goto done;
     }
-    if (rc == 2) {
-        status = CLI_BAD_INPUT;
+    if (rc == 2 || rc == 3) { /* a bad draw, or --raw not written: no report */
+        status = rc == 2 ? CLI_BAD_INPUT : CLI_IO_ERROR;
         goto done;
     }
     for (size_t c = 0; rc == 1 && c < 1; c++)
@@ -1317,7 +1342,7 @@ static int plot_sweep(const options *o, const char *file, FILE *sf, int png, int
         goto done;
     }
     int found = 0;
-    config_target xt;
+    config_target xt = {0};
     char msg[1024];
     if (config_find_target(base, o->x_key, strlen(o->x_key), &xt, msg, sizeof msg) != 0) {
         fputs("chuteperf: plot --x: ", stderr);
@@ -1425,7 +1450,9 @@ static int plot_sweep(const options *o, const char *file, FILE *sf, int png, int
         config_free(cs);
     }
     char label[256];
-    const char *unit = units_out_symbol(o->units, ax[kx].target.param->dim);
+    const char *unit = config_param_is_temperature(ax[kx].target.param)
+                           ? "K"
+                           : units_out_symbol(o->units, ax[kx].target.param->dim);
     snprintf(label, sizeof label, "%s.%s%s%s%s", ax[kx].target.section, ax[kx].target.key,
              *unit ? " (" : "", unit, *unit ? ")" : "");
     report_gnuplot_sweep(sf, png, o->units, base, label, xs, n_x, fo, fs,
@@ -1805,17 +1832,36 @@ int cli_main(int argc, char **argv)
     opterr = 0;
     optind = 0; /* a fresh scan: cli_main may run more than once in a process */
     int opt;
+    /* how often each option was given: one that takes one value may not be
+     * given twice, and each is refused by a command it does not apply to */
+    int given[OPT_X + 1] = {0};
     while ((opt = getopt_long(argc, argv, ":ho:V", longopts, NULL)) != -1) {
         const char *val = optarg;
+        if (opt >= 0 && opt <= OPT_X)
+            given[opt]++;
+        if (opt != OPT_SET && opt != OPT_VARY && opt >= 0 && opt <= OPT_X && given[opt] == 2 &&
+            opt != 'h' && opt != 'V' && opt != OPT_TIMELINE && opt != OPT_OPENING &&
+            opt != OPT_QUIET) {
+            char name[64] = "-o";
+            for (int i = 0; longopts[i].name; i++)
+                if (longopts[i].val == opt)
+                    snprintf(name, sizeof name, "--%s", longopts[i].name);
+            rc = usage_error("option '%s' is given twice: give it once", name);
+            goto out;
+        }
         switch (opt) {
         case 'h':
             fputs(usage_text, stdout);
-            rc = CLI_OK;
+            rc = fflush(stdout) == 0 && !ferror(stdout) ? CLI_OK : CLI_IO_ERROR;
+            if (rc != CLI_OK)
+                fputs("chuteperf: --help: the usage could not be written\n", stderr);
             goto out;
         case 'V':
             printf("chuteperf %s (plugin ABI %d.%d)\n", CHUTEPERF_VERSION, CHUTE_ABI_MAJOR,
                    CHUTE_ABI_MINOR);
-            rc = CLI_OK;
+            rc = fflush(stdout) == 0 && !ferror(stdout) ? CLI_OK : CLI_IO_ERROR;
+            if (rc != CLI_OK)
+                fputs("chuteperf: --version: the version could not be written\n", stderr);
             goto out;
         case OPT_FORMAT:
             if (!strcmp(val, "table"))
@@ -1934,6 +1980,44 @@ int cli_main(int argc, char **argv)
         goto out;
     }
     const char *cmd = args[0];
+    {
+        /* the options that apply to some commands only */
+        static const struct {
+            int opt;
+            const char *name, *commands;
+        } only[] = {
+            {OPT_SET, "--set", " run check timeline plot sweep montecarlo "},
+            {OPT_VARY, "--vary", " sweep plot "},
+            {OPT_X, "--x", " plot "},
+            {OPT_SAMPLES, "--samples", " montecarlo "},
+            {OPT_SEED, "--seed", " montecarlo "},
+            {OPT_THREADS, "--threads", " montecarlo "},
+            {OPT_RAW, "--raw", " montecarlo "},
+            {OPT_SHARD, "--shard", " montecarlo "},
+            {OPT_QUIET, "--quiet", " montecarlo "},
+            {OPT_TIMELINE, "--timeline", " plot "},
+            {OPT_OPENING, "--opening", " plot "},
+            /* (timeline's and run's say which of the two they take) */
+            {OPT_ALTITUDES, "--altitudes", " run check timeline plot sweep montecarlo "},
+            {OPT_SPEEDS, "--speeds", " run check timeline plot sweep montecarlo "},
+            {OPT_ALTITUDE, "--altitude", " run check timeline plot sweep montecarlo "},
+            {OPT_SPEED, "--speed", " run check timeline plot sweep montecarlo "},
+        };
+        char padded[80];
+        snprintf(padded, sizeof padded, " %.60s ", cmd);
+        int known = strstr(" run check timeline plot sweep montecarlo merge list describe ",
+                           padded) != NULL;
+        for (size_t i = 0; known && i < sizeof only / sizeof only[0]; i++)
+            if (given[only[i].opt] && !strstr(only[i].commands, padded)) {
+                char msg[256];
+                snprintf(msg, sizeof msg, "%s does not apply to %s (it is for:%s)", only[i].name,
+                         cmd, only[i].commands);
+                msg[strlen(msg) - 2] = ')';
+                msg[strlen(msg) - 1] = '\0';
+                rc = usage_error("%s", msg);
+                goto out;
+            }
+    }
     if (!strcmp(cmd, "run") || !strcmp(cmd, "check")) {
         if (nargs < 2) {
             rc = usage_error("%s: no system file given", cmd);

@@ -239,8 +239,9 @@ static void doc_fail(ini_doc *d, int line, const char *fmt, ...)
     d->failed = 1;
     int n = line > 0   ? snprintf(d->err, d->errlen, "%s:%d: ", d->path, line)
             : line < 0 && (size_t)-line <= d->n_sets
-                ? snprintf(d->err, d->errlen, "%s: %s '%s': ", d->path,
-                           d->sets[-line - 1].option, d->sets[-line - 1].text)
+                ? snprintf(d->err, d->errlen, "%s: %s '%.200s%s': ", d->path,
+                           d->sets[-line - 1].option, d->sets[-line - 1].text,
+                           strlen(d->sets[-line - 1].text) > 200 ? "..." : "")
                 : snprintf(d->err, d->errlen, "%s: ", d->path);
     if (n < 0 || (size_t)n >= d->errlen)
         return;
@@ -622,7 +623,8 @@ static int doc_apply_sets(ini_doc *d)
         const char *text = d->sets[k].text;
         size_t len = strlen(text);
         if (len > CONFIG_MAX_LINE) {
-            doc_fail(d, line, "longer than %d characters", CONFIG_MAX_LINE);
+            doc_fail(d, line, "longer than %d characters, as no line of a system file may be",
+                     CONFIG_MAX_LINE);
             return -1;
         }
         int saved = d->line;
@@ -663,6 +665,12 @@ static int doc_apply_sets(ini_doc *d)
         char value[CONFIG_MAX_LINE + 1];
         const char *v0 = trim_left(eq + 1);
         size_t vlen = strlen(v0);
+        /* an inline comment, as in the file: ';' or '#' after a blank */
+        for (size_t i = 1; i < vlen; i++)
+            if ((v0[i] == ';' || v0[i] == '#') && (v0[i - 1] == ' ' || v0[i - 1] == '\t')) {
+                vlen = i;
+                break;
+            }
         while (vlen && (v0[vlen - 1] == ' ' || v0[vlen - 1] == '\t'))
             vlen--;
         memcpy(value, v0, vlen);
@@ -751,6 +759,11 @@ static int parse_temperature_difference(const char *value, double *k, char *msg,
     }
     *k = v * factor;
     return 0;
+}
+
+int config_param_is_temperature(const chute_param *p)
+{
+    return p->kind == CONFIG_PARAM_TEMPERATURE;
 }
 
 int config_parse_temperature_difference(const char *value, double *k, char *msg,
@@ -1745,7 +1758,9 @@ static void trim(const char **s, size_t *len)
 int config_find_target(config_system *cs, const char *text, size_t len, config_target *t,
                        char *msg, size_t msglen)
 {
+    int whole = t->whole_list;
     memset(t, 0, sizeof *t);
+    t->whole_list = whole;
     t->stage = -1;
     t->item = -1;
     trim(&text, &len);
@@ -1847,7 +1862,7 @@ int config_find_target(config_system *cs, const char *text, size_t len, config_t
         snprintf(msg, msglen, "[%s] '%s' is not a list: give it without [i]", t->section, t->key);
         return -1;
     }
-    if (list && t->item < 0) {
+    if (list && t->item < 0 && !t->whole_list) {
         snprintf(msg, msglen, "[%s] '%s' is a list: address one item, %s.%s[i]", t->section,
                  t->key, t->section, t->key);
         return -1;

@@ -158,6 +158,9 @@ int config_check_landing(double release_altitude_m, double height_above_ground_m
 int config_parse_temperature_difference(const char *value, double *k, char *msg,
                                         size_t msglen);
 
+/* Whether a host parameter is a temperature difference (K; its dim is NONE). */
+int config_param_is_temperature(const chute_param *p);
+
 /* The line of a host section's key in the system file, or of the section
  * when the file does not give the key; 0 when neither is known ([canopy]
  * only, for now: the section stages' refusals name). */
@@ -186,10 +189,12 @@ typedef struct config_target {
     int stage;                /* index of the stage whose section it is; -1: the host's */
     long item;                /* -1: the whole value; else the list item */
     void *field;              /* the double (int for INT) in cs the value is read into */
+    int whole_list;           /* set before the call: a list without [i] is found (item -1,
+                                 field its chute_list) rather than refused */
 } config_target;
 
 /* Find "section.key" or "section.key[i]" (text, blanks trimmed, up to len
- * bytes) in cs.  Returns 0, or -1 with the reason (a did-you-mean, a key
+ * bytes) in cs (t->whole_list set or cleared by the caller).  Returns 0, or -1 with the reason (a did-you-mean, a key
  * that is not a number) in msg. */
 int config_find_target(config_system *cs, const char *text, size_t len, config_target *t,
                        char *msg, size_t msglen);

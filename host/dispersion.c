@@ -174,7 +174,7 @@ int dispersion_field(const dispersion_item *it, config_system *cs, void **field,
     *field = NULL;
     if (it->what != DISPERSE_FIELD)
         return 0;
-    config_target t;
+    config_target t = {0};
     if (config_find_target(cs, it->name, strlen(it->name), &t, msg, msglen) != 0)
         return -1;
     *field = t.field;
@@ -216,7 +216,7 @@ int dispersion_parse(config_system *cs, units *u, dispersion *d, char *err, size
             else
                 d->speed = 1;
         } else {
-            config_target t;
+            config_target t = {0};
             if (config_find_target(cs, e->key, strlen(e->key), &t, msg, sizeof msg) != 0) {
                 snprintf(err, errlen, "%s: [dispersion] '%s': %s", where, e->key, msg);
                 return -1;

@@ -861,20 +861,25 @@ mc_state *mc_run(const mc_run_options *o, config_system *cs, const dispersion *d
     }
     if (sh.bad_sample != UINT64_MAX) {
         const dispersion_item *it = &d->items[sh.bad_item];
+        const char *sym = it->temperature            ? "K"
+                          : it->dim == CHUTE_DIM_NONE ? ""
+                                                      : units_si_symbol(it->dim);
+        char unit[24];
+        snprintf(unit, sizeof unit, "%s%s", *sym ? " " : "", sym);
         char where[4400];
         config_where(cs, it->line, where, sizeof where);
         fprintf(stderr, "%s: [dispersion] '%s' = %s: sample %" PRIu64 " (seed %" PRIu64
-                        ") drew %.10g %s, outside the parameter's range %g to %g %s (give a "
+                        ") drew %.10g%s, outside the parameter's range %g to %g%s (give a "
                         "truncnormal, or a narrower distribution)\n",
-                where, it->name, it->text, sh.bad_sample, o->seed, sh.bad_value,
-                it->temperature ? "K" : units_si_symbol(it->dim), it->lo, it->hi,
-                it->temperature ? "K" : units_si_symbol(it->dim));
+                where, it->name, it->text, sh.bad_sample, o->seed, sh.bad_value, unit, it->lo,
+                it->hi, unit);
         *status = 2;
     }
     if (sh.oom)
         failed_setup = 1;
-    if (sh.io_error) {
-        fputs("chuteperf: montecarlo: the --raw file could not be written\n", stderr);
+    if (sh.io_error || (o->raw && (fflush(o->raw) != 0 || ferror(o->raw)))) {
+        fprintf(stderr, "chuteperf: montecarlo: the --raw file could not be written (%s); "
+                        "nothing is written\n", errno ? strerror(errno) : "write error");
         *status = *status ? *status : 3;
     }
     for (int t = 0; t < threads; t++)
@@ -1027,7 +1032,12 @@ static void report_table(FILE *out, const mc_state *s, units_system us)
             const counts *n = &s->cnt[c * s->ne + k];
             double p, lo, hi;
             wilson(n->exceed, n->trials, &p, &lo, &hi);
-            fprintf(out, "P(%s > strength of the %s, %.6g %s) = %.6g [%.6g, %.6g]",
+            if (n->trials == 0) {
+                fprintf(out, "P(%s > strength of the %s): no sample computed it\n",
+                        s->q[e->q].symbol, e->member);
+                continue;
+            }
+            fprintf(out, "P(%s > strength of the %s, nominal %.6g %s) = %.6g [%.6g, %.6g]",
                     s->q[e->q].symbol, e->member,
                     e->strength_n * units_out_factor(us, CHUTE_DIM_FORCE),
                     units_out_symbol(us, CHUTE_DIM_FORCE), p, lo, hi);
@@ -1233,7 +1243,38 @@ static void put_text(FILE *f, const char *key, const char *s)
     fputc('\n', f);
 }
 
-int mc_state_write(FILE *f, const mc_state *s)
+static uint64_t fnv64(uint64_t h, const void *p, size_t n)
+{
+    for (const unsigned char *c = p; n--; c++)
+        h = (h ^ *c) * 1099511628211ull;
+    return h;
+}
+#define FNV_START 1469598103934665603ull
+
+static int state_body(FILE *f, const mc_state *s);
+
+/* The state, then "end <FNV-1a 64 of every byte before it>": merge refuses
+ * a state whose bytes changed. */
+int mc_state_write(FILE *out, const mc_state *s)
+{
+    char *buf = NULL;
+    size_t len = 0;
+    FILE *f = open_memstream(&buf, &len);
+    if (!f)
+        return -1;
+    int rc = state_body(f, s);
+    if (fclose(f) != 0)
+        rc = -1;
+    if (rc == 0) {
+        if (fwrite(buf, 1, len, out) != len)
+            rc = -1;
+        fprintf(out, "end %016" PRIx64 "\n", fnv64(FNV_START, buf, len));
+    }
+    free(buf);
+    return rc == 0 && !ferror(out) ? 0 : -1;
+}
+
+static int state_body(FILE *f, const mc_state *s)
 {
     fprintf(f, "chuteperf-montecarlo-state %d\n", MC_STATE_VERSION);
     fprintf(f, "system %016" PRIx64 "\nseed %" PRIu64 "\nsamples %" PRIu64 "\nblock %d\n",
@@ -1280,8 +1321,55 @@ int mc_state_write(FILE *f, const mc_state *s)
                 return -1;
         fseek(s->blocks, 0, SEEK_END);
     }
-    fputs("end\n", f);
     return ferror(f) ? -1 : 0;
+}
+
+/* The whole file: its last line "end <checksum>" of the bytes before it,
+ * and nothing after.  Returns 0, or -1 with err. */
+static int check_sum(FILE *f, const char *name, char *err, size_t errlen)
+{
+    rewind(f);
+    uint64_t h = FNV_START, want = 0;
+    char line[65536];
+    int ended = 0, first = 1;
+    while (fgets(line, sizeof line, f)) {
+        if (first && strncmp(line, "chuteperf-montecarlo-state ", 27) != 0) {
+            snprintf(err, errlen, "%s: not a chuteperf Monte Carlo state file", name);
+            return -1;
+        }
+        first = 0;
+        size_t n = strlen(line);
+        if (ended) {
+            snprintf(err, errlen, "%s: a damaged state file (text after its end)", name);
+            return -1;
+        }
+        if (!strncmp(line, "end ", 4) && n == 21 && line[20] == '\n') {
+            char *e;
+            want = strtoull(line + 4, &e, 16);
+            if (e != line + 20) {
+                snprintf(err, errlen, "%s: a damaged state file (its end)", name);
+                return -1;
+            }
+            ended = 1;
+            continue;
+        }
+        h = fnv64(h, line, n);
+    }
+    if (first) {
+        snprintf(err, errlen, "%s: not a chuteperf Monte Carlo state file (empty)", name);
+        return -1;
+    }
+    if (!ended) {
+        snprintf(err, errlen, "%s: a damaged state file (cut short: no end line)", name);
+        return -1;
+    }
+    if (h != want) {
+        snprintf(err, errlen, "%s: a damaged state file (its checksum does not match: changed "
+                              "since it was written)", name);
+        return -1;
+    }
+    rewind(f);
+    return 0;
 }
 
 /* n numbers of a line (hex floats as %a writes them), from *s on: strtod,
@@ -1354,7 +1442,7 @@ static mc_state *read_head(FILE *f, const char *name, char *err, size_t errlen)
         goto fail;
     }
     while (next_line(f, &line, &cap)) {
-        if (!strncmp(line, "B ", 2) || !strcmp(line, "end"))
+        if (!strncmp(line, "B ", 2) || !strncmp(line, "end ", 4))
             break;
         int ok = 1;
         if (!strncmp(line, "system ", 7))
@@ -1487,7 +1575,8 @@ mc_state *mc_merge(FILE *const *files, const char *const *names, size_t n, char 
     for (size_t i = 0; i < n; i++) {
         sf[i].f = files[i];
         sf[i].name = names[i];
-        if (!(sf[i].s = read_head(files[i], names[i], err, errlen)))
+        if (check_sum(files[i], names[i], err, errlen) != 0 ||
+            !(sf[i].s = read_head(files[i], names[i], err, errlen)))
             goto done;
         sf[i].k = sf[i].s->shard_k;
         mc_state *a = sf[0].s, *b = sf[i].s;
@@ -1495,12 +1584,14 @@ mc_state *mc_merge(FILE *const *files, const char *const *names, size_t n, char 
             snprintf(err, errlen, "%s: not the state of a shard (--shard K/N)", names[i]);
             goto done;
         }
-        const char *what = b->hash != a->hash || strcmp(b->path, a->path)  ? "system"
-                           : b->seed != a->seed                             ? "seed"
-                           : b->samples != a->samples                       ? "sample count"
-                           : b->shard_n != a->shard_n                       ? "number of shards"
-                           : b->nc != a->nc || b->nq != a->nq || b->ne != a->ne ? "system"
-                                                                            : NULL;
+        /* the system by the hash of its file's text and the --set values,
+         * not by the path it was named by */
+        const char *what = b->seed != a->seed                             ? "seed"
+                           : b->samples != a->samples                     ? "sample count"
+                           : b->shard_n != a->shard_n                     ? "number of shards"
+                           : b->hash != a->hash || b->nc != a->nc || b->nq != a->nq ||
+                                   b->ne != a->ne                         ? "system"
+                                                                          : NULL;
         if (what) {
             snprintf(err, errlen, "%s is a shard of another %s than %s", names[i], what,
                      names[0]);
@@ -1563,7 +1654,7 @@ mc_state *mc_merge(FILE *const *files, const char *const *names, size_t n, char 
         int in_blocks = 0;
         acc a;
         while (next_line(f, &line, &cap)) {
-            if (!strcmp(line, "end"))
+            if (!strncmp(line, "end ", 4))
                 break;
             if (strncmp(line, "B ", 2) != 0) {
                 if (in_blocks) {
@@ -1597,6 +1688,16 @@ mc_state *mc_merge(FILE *const *files, const char *const *names, size_t n, char 
                 a.m2 = v[1];
                 a.min = v[2];
                 a.max = v[3];
+                /* what a block of samples can hold */
+                if (a.n > MC_BLOCK ||
+                    (a.n > 0 && !(isfinite(a.mean) && isfinite(a.m2) && a.m2 >= 0.0 &&
+                                  a.min <= a.max &&
+                                  a.mean >= a.min - 1e-9 * fabs(a.min) &&
+                                  a.mean <= a.max + 1e-9 * fabs(a.max)))) {
+                    snprintf(err, errlen, "%s: a damaged state file (block %" PRIu64 ")",
+                             sf[i].name, idx);
+                    goto fail;
+                }
                 acc_merge(&out->total[j], &a);
             }
             expect++;
@@ -1607,6 +1708,34 @@ mc_state *mc_merge(FILE *const *files, const char *const *names, size_t n, char 
                  expect, (out->samples + MC_BLOCK - 1) / MC_BLOCK);
         goto fail;
     }
+    /* the counts agree: each histogram holds its quantity's samples, no
+     * count is above the samples */
+    for (size_t j = 0; j < out->nc * out->nq; j++) {
+        uint64_t held = 0;
+        const hist *h = &out->h[j];
+        for (uint32_t t = 0; t < H_TOP; t++)
+            for (uint32_t m = 0; h->mid[t] && m < H_MID; m++)
+                for (uint32_t p = 0; h->mid[t][m] && p < H_PAGE; p++)
+                    held += h->mid[t][m][p];
+        if (held != out->total[j].n || held > out->samples) {
+            snprintf(err, errlen, "the shards' histograms and sums disagree (%" PRIu64 " and %"
+                                  PRIu64 " samples): damaged states", held, out->total[j].n);
+            goto fail;
+        }
+    }
+    for (size_t j = 0; j < out->nc * out->ne; j++)
+        if (out->cnt[j].trials > out->samples || out->cnt[j].exceed > out->cnt[j].trials ||
+            out->cnt[j].negative > out->cnt[j].trials) {
+            snprintf(err, errlen, "the shards' counts are more than their samples: damaged "
+                                  "states");
+            goto fail;
+        }
+    for (size_t c = 0; c < out->nc; c++)
+        if (out->fail[c].n > out->samples) {
+            snprintf(err, errlen, "the shards count more failed samples than samples: damaged "
+                                  "states");
+            goto fail;
+        }
     goto done;
 oom:
     snprintf(err, errlen, "out of memory");

@@ -271,8 +271,8 @@ static void csv_header(const report *r)
     /* After the contract's columns, a sweep's varied keys */
     for (size_t k = 0; k < r->n_inputs; k++) {
         const report_input *in = &r->inputs[k];
-        fprintf(out, ",%s%s%s", in->name, in->dim == CHUTE_DIM_NONE ? "" : "_",
-                suffix(us, in->dim));
+        fprintf(out, ",%s%s%s", in->name, in->dim == CHUTE_DIM_NONE && !in->temperature ? "" : "_",
+                in->temperature ? "k" : suffix(us, in->dim));
     }
     /* then the declared results of every system. */
     for (size_t k = 0; k < r->n_cols; k++) {
@@ -421,7 +421,8 @@ static void table_begin(const report *r, const config_system *cs)
         const report_input *in = &r->inputs[k];
         fprintf(out, "%s%s = %.10g%s%s", k ? ", " : "variant: ", in->key,
                 r->input_values[k] * units_out_factor(r->us, in->dim),
-                in->dim == CHUTE_DIM_NONE ? "" : " ", units_out_symbol(r->us, in->dim));
+                in->dim == CHUTE_DIM_NONE && !in->temperature ? "" : " ",
+                in->temperature ? "K" : units_out_symbol(r->us, in->dim));
     }
     if (r->n_inputs)
         fputc('\n', out);
@@ -690,6 +691,10 @@ static void json_system_begin(FILE *out, units_system us, const report_input *in
     json_object_set_new(canopy, "type", json_string(cs->canopy_module->id));
     json_object_set_new(params, "canopy", canopy);
     json_object_set_new(params, "lines", json_params(config_host_table("lines"), &cs->system, 1));
+    if (cs->atmosphere_line != 0 || cs->temperature_offset_k != 0.0)
+        json_object_set_new(params, "atmosphere",
+                            json_pack("{s:o}", "temperature_offset",
+                                      json_qty(cs->temperature_offset_k, "K")));
     if (!isnan(cs->design_factor)) {
         json_t *strength = json_params(config_host_table("strength"), cs, 1);
         for (size_t i = 0; i < cs->n_members; i++) {
@@ -713,7 +718,8 @@ static void json_system_begin(FILE *out, units_system us, const report_input *in
         for (size_t k = 0; k < n_in; k++)
             json_object_set_new(v, in[k].key,
                                 json_qty(values[k] * units_out_factor(us, in[k].dim),
-                                         units_out_symbol(us, in[k].dim)));
+                                         in[k].temperature ? "K"
+                                                           : units_out_symbol(us, in[k].dim)));
         fputs(",\n      \"variant\": ", out);
         json_put(out, v);
     }

@@ -64,12 +64,14 @@ int sweep_axis_parse(sweep_axis *ax, const char *spec, units *u, config_system *
         snprintf(msg, msglen, "expected section.key=FROM:TO:STEP or section.key='V1, V2, ...'");
         return -1;
     }
+    ax->target.whole_list = 1; /* refused below, with the sweep's reason */
     if (config_find_target(base, spec, (size_t)(eq - spec), &ax->target, msg, msglen) != 0)
         return -1;
     const chute_param *p = ax->target.param;
     if (ax->target.item >= 0 || p->kind == CHUTE_PARAM_LIST) {
-        snprintf(msg, msglen, "[%s] '%s' is a list: a sweep varies a single value",
-                 ax->target.section, ax->target.key);
+        snprintf(msg, msglen, "[%s] '%s' is a list: a sweep varies a single value, not a list "
+                              "or its items (montecarlo's [dispersion] takes %s.%s[i])",
+                 ax->target.section, ax->target.key, ax->target.section, ax->target.key);
         return -1;
     }
     const char *values = eq + 1;
@@ -132,12 +134,16 @@ int sweep_axis_parse(sweep_axis *ax, const char *spec, units *u, config_system *
         for (int i = 0; i < 3; i++) {
             char q[400];
             snprintf(q, sizeof q, "%.*s", (int)plen[i], part[i]);
-            if (p->kind == CHUTE_PARAM_INT ? units_parse_count(q, &v[i], msg, msglen)
-                                           : units_parse_quantity(u, q, p->dim, &v[i], msg,
-                                                                  msglen))
+            if (config_param_is_temperature(p)
+                    ? config_parse_temperature_difference(q, &v[i], msg, msglen)
+                : p->kind == CHUTE_PARAM_INT
+                    ? units_parse_count(q, &v[i], msg, msglen)
+                    : units_parse_quantity(u, q, p->dim, &v[i], msg, msglen))
                 return -1;
         }
-        unit_out = p->dim == CHUTE_DIM_NONE ? "" : units_si_symbol(p->dim);
+        unit_out = config_param_is_temperature(p) ? "K"
+                   : p->dim == CHUTE_DIM_NONE     ? ""
+                                                  : units_si_symbol(p->dim);
     }
     double from = v[0], to = v[1], step = v[2];
     if (!(step != 0.0) || (to - from) * step < 0.0) {
@@ -154,8 +160,12 @@ int sweep_axis_parse(sweep_axis *ax, const char *spec, units *u, config_system *
     for (size_t i = 0; i < n; i++) {
         char item[256];
         double x = from + (double)i * step;
-        if (fabs(x) < 1e-12 * fabs(step))
+        /* a value that crosses zero by rounding is zero; the last one, TO
+         * where it lies on the grid */
+        if (i > 0 && fabs(x) < 1e-12 * fabs(step))
             x = 0.0;
+        if (i == n - 1 && fabs(x - to) <= 1e-9 * fabs(step))
+            x = to;
         snprintf(item, sizeof item, "%.15g%s%s", x, *unit_out ? " " : "", unit_out);
         if (push(ax, item, &cap) != 0)
             goto oom;

@@ -132,6 +132,23 @@ run 2 merge "$work/junk.state" && has err "not a chuteperf Monte Carlo state fil
 run 2 montecarlo "$mc" --shard 2/4 && has err "give -o STATE" && ok "--shard needs -o" || bad "shard -o"
 run 2 montecarlo "$mc" --shard 5/4 -o "$work/x" && has err "--shard K" && ok "--shard 5/4: refused" || bad "shard 5/4"
 
+# a state whose bytes changed, or cut short, is refused (its checksum)
+sed '0,/^B 0$/!{0,/^4096 /s/^4096 0x1\./4096 0x1.f/}' "$work/s1.state" >"$work/edited.state"
+cmp -s "$work/edited.state" "$work/s1.state" && echo "     (the edit changed nothing)"
+run 2 merge "$work/edited.state" "$work/s2.state" "$work/s3.state" "$work/s4.state" &&
+    has err "edited.state: a damaged state file (its checksum does not match" && [ ! -s "$work/out" ] &&
+    ok "merge refuses a state whose numbers were edited" || bad "merge edited"
+head -c -40 "$work/s2.state" >"$work/cut.state"
+run 2 merge "$work/s1.state" "$work/cut.state" "$work/s3.state" "$work/s4.state" &&
+    has err "cut.state: a damaged state file" && ok "merge refuses a state cut short" || bad "merge cut"
+run 2 montecarlo "$mc" --samples 100 --set 'load.weight=300 lb' && has err "\[dispersion\] draws 'load.weight'" &&
+    ok "--set of a dispersed key: refused" || bad "--set of a dispersed key"
+cp "$work/one.csv" "$work/prev.csv"
+run 3 montecarlo "$mc" --samples 20000 --seed 3 --format csv --raw /dev/full -o "$work/prev.csv" &&
+    cmp -s "$work/prev.csv" "$work/one.csv" && ok "--raw not written: exit 3, the report not replaced" || bad "--raw /dev/full"
+run 2 montecarlo "$mc" --vary 'load.weight=1 lb, 2 lb' && has err "does not apply to montecarlo" &&
+    ok "montecarlo refuses --vary" || bad "montecarlo --vary"
+
 # ---- the progress bar: on a terminal only, never with --quiet ----
 if command -v script >/dev/null 2>&1; then
     script -qec "'$exe' montecarlo '$mc' --samples 4000000 --seed 1 -o '$work/p.txt'" "$work/tty.log" >/dev/null 2>&1

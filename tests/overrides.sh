@@ -99,6 +99,28 @@ run 2 run "$t10" --speed '90 kt' && has err "give --speeds" && ok "run --speed: 
 run 2 timeline "$t10" --altitudes '6500 ft' && has err "give --altitude H and --speed V" && ok "timeline --altitudes: refused" || bad "timeline --altitudes"
 run 2 timeline "$t10" --speeds '90 kt' && has err "timeline computes one case" && ok "timeline --speeds: refused" || bad "timeline --speeds"
 
+# standard input's file is an input: -o may not write over it; -o - is stdout
+cp "$t10" "$work/victim.ini"
+"$exe" run - -o "$work/victim.ini" <"$work/victim.ini" >"$work/out" 2>"$work/err"
+[ $? -eq 2 ] && cmp -s "$work/victim.ini" "$t10" && grep -q "refusing to write the results over it" "$work/err" &&
+    ok "run - -o FILE < FILE: refused, the file intact" || bad "stdin file overwritten"
+run 0 run "$t10" --format csv -o - && head -1 "$work/out" | grep -q '^system,' && [ ! -e ./- ] &&
+    ok "-o -: standard output" || bad "-o -"
+# options that do not apply, or given twice
+run 2 run "$t10" --raw "$work/x.csv" && has err "\-\-raw does not apply to run" && ok "run --raw: refused" || bad "run --raw"
+run 2 run "$t10" --format csv --format json && has err "'--format' is given twice" && ok "an option given twice: refused" || bad "option twice"
+run 2 check "$t10" --vary 'load.weight=1 lb, 2 lb' && has err "\-\-vary does not apply to check" && ok "check --vary: refused" || bad "check --vary"
+"$exe" --help >/dev/full 2>"$work/err"; [ $? -eq 3 ] && ok "--help into a full device: exit 3" || bad "--help /dev/full"
+# a --set with a comment after a blank, as the file's line
+run 0 run "$t10" --set 'load.weight=300 lb ; heavier' --format csv && nofile "$work/out" >"$work/a" &&
+    run 0 run "$work/w300.ini" --format csv && nofile "$work/out" >"$work/b" && cmp -s "$work/a" "$work/b" &&
+    ok "--set: a comment after the value, as in a file" || bad "--set comment"
+# the temperature offset swept: its column in K
+run 0 sweep "$t10" --vary 'atmosphere.temperature_offset=-10 K:10 K:10 degC' --format csv --altitudes '6500 ft' --speeds '90 kt' &&
+    head -1 "$work/out" | grep -q ',atmosphere_temperature_offset_k$' &&
+    [ "$(cut -d, -f24 "$work/out" | tail -n +2 | tr '\n' ' ')" = "-10 0 10 " ] &&
+    ok "sweep of the temperature offset: mixed K and degC, a column in K" || bad "sweep temperature"
+
 # ---- sweep ----
 # one key: each variant's rows equal run --set of that value, with the
 # varied key's column after the contract's (its last is error)
