@@ -223,13 +223,29 @@ int chute_filling_time(chute_workspace *ws, const chute_filling_model *m,
                  "can fill (limit %.4g m)", m->equation, d_o_m, limit);
         return CHUTE_ERR_PHYSICS;
     }
-    /* The residual is concave and rises from -D_o at t_f = 0, so its
-     * tangent there, t_f sum(num / den0) = D_o, meets zero short of the
-     * root: the bracket runs from it to twice it, doubled until the residual
-     * has changed sign, and Newton's iteration starts from its low end. */
+    /* The residual is concave (den1 >= 0: (1+x) ln(1+x) >= x) and rises
+     * from -D_o at t_f = 0, so Newton's iterates from the left stay on the
+     * left and rise to the root: from the tangent at 0, t_f sum(num / den0)
+     * = D_o, each step is Newton's, and no bracket is needed.  Any sign of
+     * trouble (a step back, a residual above zero from rounding, no
+     * convergence in 60 steps) hands over to the bracketed iteration. */
     double slope0 = 0.0;
     for (size_t i = 0; i < CHUTE_GL_POINTS; i++)
         slope0 += c.num[i] / c.den0[i];
+    double x = d_o_m / slope0;
+    for (int iter = 0; iter < 60 && x > 0.0 && isfinite(x); iter++) {
+        double df, fx = filling_residual_cb(x, &c, &df);
+        if (!(fx <= 0.0) || !(df > 0.0))
+            break; /* rounding past the root, or not finite: the bracketed way */
+        double step = -fx / df;
+        if (!(step >= 0.0))
+            break;
+        x += step;
+        if (step <= 1e-12 + 1e-12 * x) {
+            *t_f_s = x;
+            return CHUTE_OK;
+        }
+    }
     double lo = d_o_m / slope0;
     if (!(lo > 0.0) || !isfinite(lo) || chute_filling_residual(&c, lo) > 0.0)
         lo = 0.0; /* rounding: the whole range */
