@@ -127,6 +127,20 @@ run run "$work/r12.ini" --format csv && cut -d, -f2-13 "$work/out" >"$work/m.csv
 run list && grep -q '^canopy_report  *plugin' "$work/out" && grep -q '^abi_canopy_1_2  *module' "$work/out" &&
     ok "list: the 1.2 plugin and module" || bad "list 1.2"
 
+# A 1.2 stage has no update callback: montecarlo makes it anew for each
+# sample, and each sample is still the run of its draws.
+{ cat "$work/r12.ini"; printf '\n[dispersion]\nload.weight = uniform(200 lb, 300 lb)\n'; } >"$work/mc12.ini"
+run montecarlo "$work/mc12.ini" --samples 3 --seed 5 --threads 1 --altitudes '6500 ft' --speeds '90 kt' \
+    --raw "$work/raw12.csv" -o "$work/mc12.txt"
+rc=$?
+w=$(sed -n 2p "$work/raw12.csv" | cut -d, -f3)
+fo=$(sed -n 2p "$work/raw12.csv" | cut -d, -f"$(head -1 "$work/raw12.csv" | tr ',' '\n' | grep -nx f_o_lbf | cut -d: -f1)")
+run run "$work/r12.ini" --set "load.weight=${w}lb" --altitudes '6500 ft' --speeds '90 kt' --format csv
+want=$(awk -F, -v c="$(head -1 "$work/out" | tr ',' '\n' | grep -nx f_o_lbf | cut -d: -f1)" 'NR == 2 { print $c }' "$work/out")
+[ $rc -eq 0 ] && awk -v a="$fo" -v b="$want" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(b > 0 && d <= 1e-7 * b) }' &&
+    ok "a 1.2 stage (no update) in montecarlo: made anew per sample, the sample the run of its draws" ||
+    bad "1.2 stage in montecarlo (F_o $fo, run $want)"
+
 # ABI 1.3: a stage built against the released 1.3 headers, with an update
 # callback: run reports F_o over the load's weight; montecarlo updates the
 # one instance per sample (its count rises: 2, 3, 4 with one thread) and the

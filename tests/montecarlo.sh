@@ -171,7 +171,7 @@ run 2 montecarlo "$work/wide.ini" --samples 1000 --seed 8 --threads 1 && [ "$(se
 rs=$root/conf/examples/ringsail-3-stage.ini
 { cat "$rs"; printf '\n[dispersion]\nstaged_reefing.drag_area_ratios[0] = uniform(0.05, 0.07)\n'; } >"$work/list.ini"
 run 0 montecarlo "$work/list.ini" --samples 50 --seed 2 --raw "$work/list.csv" --format csv &&
-    head -n 1 "$work/list.csv" | grep -q 'staged_reefing.drag_area_ratios\[0\]' && ok "a list item dispersed (a stage without update is made anew)" || bad "list item"
+    head -n 1 "$work/list.csv" | grep -q 'staged_reefing.drag_area_ratios\[0\]' && ok "a list item dispersed" || bad "list item"
 { nominal; printf '[dispersion]\natmosphere.temperature_offset = uniform(20 K, 20 K)\n'; } >"$work/hot.ini"
 run 0 montecarlo "$work/hot.ini" --samples 10 --format csv && v_e=$(awk -F, '$6 == "v_e" && $21 == ""' "$work/out" | cut -d, -f10) &&
     run 0 run "$mc" --set 'atmosphere.temperature_offset=20 K' --format csv && [ "$v_e" = "$(col "$work/out" v_e_fts)" ] &&
@@ -221,7 +221,7 @@ sample_is_run "a sample of the T-10 is the run of its draws (stages updated)" "$
 sample_is_run "a sample of the G-11A (reefed) is the run of its draws" "$root/conf/systems/g11a.ini" \
     'load.weight = normal(2200 lb, 100 lb)' 'canopy.nominal_diameter = uniform(95 ft, 105 ft)' \
     'canopy.k_factor = uniform(1.1, 1.5)'
-sample_is_run "a sample of staged reefing (no update: made anew) is the run of its draws" \
+sample_is_run "a sample of staged reefing is the run of its draws" \
     "$root/conf/examples/cargo-reefed-staged.ini" 'load.weight = normal(2000 lb, 100 lb)' \
     'canopy.drag_coefficient = uniform(0.5, 0.6)'
 

@@ -122,6 +122,8 @@ typedef struct sr {
     struct ode_ctx *ctx;
     gsl_odeiv2_system ode;
     gsl_odeiv2_driver *drv;
+    const chute_system *sys; /* create's, until destroy */
+    const struct sr_config *cfg;
 } sr;
 
 static int ode_rate(double u, const double y[], double dydt[], void *ctx);
@@ -132,37 +134,39 @@ static int per_stage(const chute_host *host, const chute_list *l, const char *ke
                      double def, const char *def_what, double *out, char *err, size_t errlen)
 {
     if (l->n != 0 && l->n != n) {
-        host->refuse_key(host->ctx, key);
+        CHUTE_REFUSE_KEY(host, key);
         return chute_refuse(err, errlen, CHUTE_ERR_INPUT,
                             "%d values for %d stages (the reefed ones and full open)", l->n, n);
     }
     for (int i = 0; i < n; i++) {
         out[i] = l->n ? l->v[i] : def;
         if (isnan(out[i])) {
-            host->refuse_key(host->ctx, key);
+            CHUTE_REFUSE_KEY(host, key);
             return chute_refuse(err, errlen, CHUTE_ERR_INPUT, "not given, and %s", def_what);
         }
     }
     return CHUTE_OK;
 }
 
-static int sr_create(const chute_host *host, const chute_system *sys, const void *config,
-                     void **self, char *err, size_t errlen)
+/* The checks and what is derived from the system and the config: from
+ * create (host given) and update (host NULL: no service is called). */
+static int sr_setup(sr *s, const chute_host *host, char *err, size_t errlen)
 {
-    const sr_config *c = config;
+    const sr_config *c = s->cfg;
+    const chute_system *sys = s->sys;
     if (isnan(sys->load_mass_kg))
         return chute_refuse(err, errlen, CHUTE_ERR_INPUT,
                             "the load's mass slows the opening: give [load]");
     /* The ratios, given or from the reefed drag areas. */
     const char *rkey = c->areas.n ? "reefed_drag_areas" : "drag_area_ratios";
     if (c->areas.n && c->ratios.n) {
-        host->refuse_key(host->ctx, "reefed_drag_areas");
+        CHUTE_REFUSE_KEY(host, "reefed_drag_areas");
         return chute_refuse(err, errlen, CHUTE_ERR_INPUT,
                             "give drag_area_ratios or reefed_drag_areas, not both");
     }
     int reefed = c->areas.n ? c->areas.n : c->ratios.n;
     if (reefed + 1 > MAX_STAGES) {
-        host->refuse_key(host->ctx, rkey);
+        CHUTE_REFUSE_KEY(host, rkey);
         return chute_refuse(err, errlen, CHUTE_ERR_INPUT, "%d reefed stages: at most %d",
                             reefed, MAX_STAGES - 1);
     }
@@ -173,14 +177,14 @@ static int sr_create(const chute_host *host, const chute_system *sys, const void
     for (int i = 0; i < reefed; i++) {
         lam[i] = c->areas.n ? c->areas.v[i] / full : c->ratios.v[i];
         if (c->areas.n && !(lam[i] < 1.0)) {
-            host->refuse_key(host->ctx, rkey);
+            CHUTE_REFUSE_KEY(host, rkey);
             return chute_refuse(err, errlen, CHUTE_ERR_INPUT,
                                 "stage %d's drag area %g m^2 is not below the full-open C_Do S_o "
                                 "= %g m^2", i + 1, c->areas.v[i], full);
         }
     }
     if (c->cutters.n != reefed) {
-        host->refuse_key(host->ctx, reefed > c->cutters.n ? "cutter_times" : rkey);
+        CHUTE_REFUSE_KEY(host, reefed > c->cutters.n ? "cutter_times" : rkey);
         return chute_refuse(err, errlen, CHUTE_ERR_INPUT,
                             "%d drag-area ratio%s and %d cutter time%s: one of each per reefed "
                             "stage", reefed, reefed == 1 ? "" : "s", c->cutters.n,
@@ -191,7 +195,7 @@ static int sr_create(const chute_host *host, const chute_system *sys, const void
         double begins = i ? c->cutters.v[i - 1] : 0.0;
         int skipped = i && lam[i] == lam[i - 1];
         if (!skipped && !(c->cutters.v[i] > begins) && !(i && c->cutters.v[i] < begins)) {
-            host->refuse_key(host->ctx, "cutter_times");
+            CHUTE_REFUSE_KEY(host, "cutter_times");
             return chute_refuse(err, errlen, CHUTE_ERR_INPUT,
                                 "stage %d's cutters fire at %g s, as the stage begins: it would "
                                 "not fill at all (to skip it, give it stage %d's ratio)",
@@ -200,36 +204,23 @@ static int sr_create(const chute_host *host, const chute_system *sys, const void
         if (i == 0)
             continue;
         if (lam[i] < lam[i - 1]) {
-            host->refuse_key(host->ctx, rkey);
+            CHUTE_REFUSE_KEY(host, rkey);
             return chute_refuse(err, errlen, CHUTE_ERR_INPUT,
                                 "stage %d's ratio %g is below stage %d's %g: the ratios may "
                                 "only rise from stage to stage (an equal one is a skipped "
                                 "stage)", i + 1, lam[i], i, lam[i - 1]);
         }
         if (c->cutters.v[i] < c->cutters.v[i - 1]) {
-            host->refuse_key(host->ctx, "cutter_times");
+            CHUTE_REFUSE_KEY(host, "cutter_times");
             return chute_refuse(err, errlen, CHUTE_ERR_INPUT,
                                 "stage %d's cutters fire at %g s, before stage %d's at %g s: "
                                 "the cutter times are in the order of the stages", i + 1,
                                 c->cutters.v[i], i, c->cutters.v[i - 1]);
         }
     }
-    sr *s = calloc(1, sizeof *s);
-    if (!s)
-        return chute_refuse(err, errlen, CHUTE_ERR_MEMORY, "out of memory");
-    s->host = host;
+    if (s->n_stages && s->n_stages != reefed + 1)
+        return chute_refuse(err, errlen, CHUTE_ERR_INPUT, "the number of stages changed");
     s->n_stages = reefed + 1;
-    s->ctx = calloc(1, sizeof *s->ctx);
-    s->ode = (gsl_odeiv2_system){ode_rate, NULL, 3, s->ctx};
-    /* rk8pd, error per step below 1e-10 m/s, rad, m and 1e-12 relative */
-    s->drv = s->ctx ? gsl_odeiv2_driver_alloc_y_new(&s->ode, gsl_odeiv2_step_rk8pd, 1e-3, 1e-10,
-                                                    1e-12)
-                    : NULL;
-    if (!s->drv) {
-        free(s->ctx);
-        free(s);
-        return chute_refuse(err, errlen, CHUTE_ERR_MEMORY, "out of memory");
-    }
     s->gravity = c->gravity;
     s->fill = fill;
     const chute_canopy_constants *k =
@@ -254,13 +245,11 @@ static int sr_create(const chute_host *host, const chute_system *sys, const void
                         errlen)) ||
         (rc = per_stage(host, &c->t_k, "overinflation_decay", s->n_stages, 0.0, "", v[4], err,
                         errlen))) {
-        sr_destroy(s);
         return rc;
     }
     for (int i = 0; i < reefed; i++)
         if (!(v[3][i] * lam[i] < 1.0)) {
-            host->refuse_key(host->ctx, "overinflation");
-            sr_destroy(s);
+            CHUTE_REFUSE_KEY(host, "overinflation");
             return chute_refuse(err, errlen, CHUTE_ERR_INPUT,
                                 "reefed stage %d over-inflates to %g x %g = %g of (C_D S)_0: a "
                                 "reefed canopy stays below its full-open drag area", i + 1,
@@ -275,8 +264,38 @@ static int sr_create(const chute_host *host, const chute_system *sys, const void
         p->e = v[2][i];
         p->o = v[3][i];
         p->t_k = v[4][i];
-        s->h_f[i] = s->h_t[i] = s->h_fill[i] = -1;
     }
+    return CHUTE_OK;
+}
+
+static int sr_create(const chute_host *host, const chute_system *sys, const void *config,
+                     void **self, char *err, size_t errlen)
+{
+    sr *s = calloc(1, sizeof *s);
+    if (!s)
+        return chute_refuse(err, errlen, CHUTE_ERR_MEMORY, "out of memory");
+    s->host = host;
+    s->ctx = calloc(1, sizeof *s->ctx);
+    s->ode = (gsl_odeiv2_system){ode_rate, NULL, 3, s->ctx};
+    /* rk8pd, error per step below 1e-10 m/s, rad, m and 1e-12 relative */
+    s->drv = s->ctx ? gsl_odeiv2_driver_alloc_y_new(&s->ode, gsl_odeiv2_step_rk8pd, 1e-3, 1e-10,
+                                                    1e-12)
+                    : NULL;
+    if (!s->drv) {
+        free(s->ctx);
+        free(s);
+        return chute_refuse(err, errlen, CHUTE_ERR_MEMORY, "out of memory");
+    }
+    s->sys = sys;
+    s->cfg = config;
+    int rc = sr_setup(s, host, err, errlen);
+    if (rc != CHUTE_OK) {
+        sr_destroy(s);
+        return rc;
+    }
+    int reefed = s->n_stages - 1;
+    for (int i = 0; i < s->n_stages; i++)
+        s->h_f[i] = s->h_t[i] = s->h_fill[i] = -1;
     /* Results: each reefed stage's, then full open's (the disreef peak). */
     for (int i = 0; i < s->n_stages && reefed > 0; i++) {
         char name[3][40], symbol[3][17], help[3][120];
@@ -599,8 +618,14 @@ CHUTE_FIXED_CONTRACT(sr_contract,
                      /* needs */ CHUTE_HAVE_V_S,
                      /* provides */ CHUTE_HAVE_T_F | CHUTE_HAVE_F_O | CHUTE_HAVE_T_O)
 
+static int sr_update(void *self, char *err, size_t errlen)
+{
+    return sr_setup(self, NULL, err, errlen);
+}
+
 CHUTE_PLUGIN_DEFINE(.id = "staged_reefing",
                     .summary = "a canopy opened through reefed stages (CPAS, DCLDYN: M6): each "
                                "stage's fill, peak and disreef peak",
                     .params = params, .config_size = sizeof(sr_config), .create = sr_create,
-                    .run = sr_run, .destroy = sr_destroy, .contract = sr_contract);
+                    .run = sr_run, .destroy = sr_destroy, .contract = sr_contract,
+                    .update = sr_update);
