@@ -355,7 +355,7 @@ typedef struct shared {
     uint64_t bad_sample;
     size_t bad_item;
     double bad_value;
-    int io_error, oom;
+    _Atomic int io_error, oom; /* set by any thread */
 } shared;
 
 typedef struct worker {
@@ -608,10 +608,11 @@ static void *work(void *arg)
                 sh->oom = 1;
         }
         int bad = 0;
-        for (uint64_t i = i0; i < i1 && !bad; i++) {
+        uint64_t i = i0;
+        for (; i < i1 && !bad; i++)
             bad = one_sample(w, i) != 0;
-            atomic_fetch_add(&sh->done_samples, 1);
-        }
+        /* once a block, not a sample: the threads would fight over the line */
+        atomic_fetch_add(&sh->done_samples, i - i0);
         for (size_t j = 0; j < ncq; j++) {
             acc *a = &w->a[j];
             if (a->n == 0)
