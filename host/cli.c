@@ -480,6 +480,39 @@ static char *slurp_stdin(size_t *len)
     return buf;
 }
 
+/* Every --vary against the base system, into ax[0..*n-1] (freed by the
+ * caller, *n of them parsed), and the variants they make (*total, at most
+ * SWEEP_MAX_VARIANTS).  Returns CLI_OK, or CLI_BAD_INPUT said on stderr. */
+static int parse_axes(const options *o, units *u, config_system *base, sweep_axis *ax,
+                      size_t *n, size_t *total)
+{
+    *total = 1;
+    for (size_t k = 0; k < o->n_vary; k++) {
+        char msg[1024];
+        if (sweep_axis_parse(&ax[k], o->vary[k], u, base, msg, sizeof msg) != 0) {
+            fputs("chuteperf: --vary '", stderr);
+            text_fputs_clean(o->vary[k], stderr);
+            fputs("': ", stderr);
+            print_error(msg);
+            return CLI_BAD_INPUT;
+        }
+        (*n)++;
+        for (size_t j = 0; j < k; j++)
+            if (!strcmp(ax[j].target.section, ax[k].target.section) &&
+                !strcmp(ax[j].target.key, ax[k].target.key)) {
+                fprintf(stderr, "chuteperf: --vary: %s.%s is varied twice\n",
+                        ax[k].target.section, ax[k].target.key);
+                return CLI_BAD_INPUT;
+            }
+        if (*total > SWEEP_MAX_VARIANTS / ax[k].n) {
+            fprintf(stderr, "chuteperf: more than %d variants\n", SWEEP_MAX_VARIANTS);
+            return CLI_BAD_INPUT;
+        }
+        *total *= ax[k].n;
+    }
+    return CLI_OK;
+}
+
 /* One variant of a sweep: the system with the --set values and the
  * variant's, its chain, and the varied keys' values (SI). */
 static int sweep_variant(const options *o, const char *file, const char *text, size_t text_len,
@@ -573,31 +606,9 @@ static int cmd_sweep(const options *o, const char *file)
         status = CLI_BAD_INPUT;
         goto done;
     }
-    for (size_t k = 0; k < o->n_vary; k++) {
-        char msg[1024];
-        if (sweep_axis_parse(&ax[k], o->vary[k], u, base, msg, sizeof msg) != 0) {
-            fputs("chuteperf: --vary '", stderr);
-            text_fputs_clean(o->vary[k], stderr);
-            fputs("': ", stderr);
-            print_error(msg);
-            status = CLI_BAD_INPUT;
-            goto done;
-        }
-        n_ax++;
-        for (size_t j = 0; j < k; j++)
-            if (!strcmp(ax[j].target.section, ax[k].target.section) &&
-                !strcmp(ax[j].target.key, ax[k].target.key)) {
-                fprintf(stderr, "chuteperf: --vary: %s.%s is varied twice\n",
-                        ax[k].target.section, ax[k].target.key);
-                status = CLI_BAD_INPUT;
-                goto done;
-            }
-        if (total > SWEEP_MAX_VARIANTS / ax[k].n) {
-            fprintf(stderr, "chuteperf: sweep: more than %d variants\n", SWEEP_MAX_VARIANTS);
-            status = CLI_BAD_INPUT;
-            goto done;
-        }
-        total *= ax[k].n;
+    if ((status = parse_axes(o, u, base, ax, &n_ax, &total)) != CLI_OK)
+        goto done;
+    for (size_t k = 0; k < n_ax; k++) {
         snprintf(in[k].key, sizeof in[k].key, "%s.%s", ax[k].target.section, ax[k].target.key);
         snprintf(in[k].name, sizeof in[k].name, "%s_%s", ax[k].target.section,
                  ax[k].target.key);
@@ -763,12 +774,6 @@ static char *read_whole(const char *file, size_t *len)
     return buf;
 }
 
-static uint64_t fnv(uint64_t h, const void *p, size_t n)
-{
-    for (const unsigned char *c = p; n--; c++)
-        h = (h ^ *c) * 1099511628211ull;
-    return h;
-}
 
 static int cmd_montecarlo(const options *o, const char *file)
 {
@@ -863,9 +868,9 @@ static int cmd_montecarlo(const options *o, const char *file)
                 goto done;
             }
         }
-    uint64_t hash = fnv(1469598103934665603ull, text, len);
+    uint64_t hash = mc_hash(MC_HASH_START, text, len);
     for (size_t i = 0; i < o->n_sets; i++)
-        hash = fnv(fnv(hash, "\n", 1), o->sets[i].text, strlen(o->sets[i].text));
+        hash = mc_hash(mc_hash(hash, "\n", 1), o->sets[i].text, strlen(o->sets[i].text));
     char *inputs[] = {(char *)file};
     if (o->raw) {
         options ro = *o;
@@ -1305,6 +1310,34 @@ static int plot_opening(const options *o, one_system *x, FILE *sf, int png, int 
     return CLI_OK;
 }
 
+/* The end of every plot: the gnuplot script sf (into *script, *len) is
+ * closed and, where rc is still CLI_OK, run into the chart's file.  Frees
+ * the script; returns the status. */
+static int write_chart(const options *o, const char *file, FILE *sf, char **script,
+                       size_t *len, int png, const loader *ld, int rc)
+{
+    if (sf && fclose(sf) != 0 && rc == CLI_OK)
+        rc = CLI_IO_ERROR;
+    output *out = NULL;
+    char *inputs[] = {(char *)file};
+    if (rc == CLI_OK)
+        rc = open_output(o, inputs, 1, ld, &out);
+    if (rc == CLI_OK) {
+        if (run_gnuplot(*script, *len, png, output_stream(out)) != 0) {
+            output_abort(out);
+            fputs("chuteperf: plot: '", stderr);
+            text_fputs_clean(o->output, stderr);
+            fputs("' not written\n", stderr);
+            rc = CLI_IO_ERROR;
+        } else {
+            rc = close_output(out);
+        }
+    }
+    free(*script);
+    *script = NULL;
+    return rc;
+}
+
 /* plot --x section.key with --vary: F_o and F_s against the varied key,
  * one curve per case and combination of the other varied keys, into the
  * gnuplot script sf.  Every variant is read before anything is drawn. */
@@ -1350,27 +1383,13 @@ static int plot_sweep(const options *o, const char *file, FILE *sf, int png, int
         rc = CLI_BAD_INPUT;
         goto done;
     }
-    for (size_t k = 0; k < o->n_vary; k++) {
-        if (sweep_axis_parse(&ax[k], o->vary[k], u, base, msg, sizeof msg) != 0) {
-            fputs("chuteperf: --vary '", stderr);
-            text_fputs_clean(o->vary[k], stderr);
-            fputs("': ", stderr);
-            print_error(msg);
-            rc = CLI_BAD_INPUT;
-            goto done;
-        }
-        n_ax++;
-        if (total > SWEEP_MAX_VARIANTS / ax[k].n) {
-            fprintf(stderr, "chuteperf: plot: more than %d variants\n", SWEEP_MAX_VARIANTS);
-            rc = CLI_BAD_INPUT;
-            goto done;
-        }
-        total *= ax[k].n;
+    if ((rc = parse_axes(o, u, base, ax, &n_ax, &total)) != CLI_OK)
+        goto done;
+    for (size_t k = 0; k < n_ax; k++)
         if (ax[k].target.field == xt.field) {
             found = 1;
             kx = k;
         }
-    }
     if (!found) {
         fputs("chuteperf: plot --x ", stderr);
         text_fputs_clean(o->x_key, stderr);
@@ -1509,24 +1528,7 @@ static int cmd_plot(const options *o, const char *file)
         loader *ld = NULL;
         FILE *sf = open_memstream(&script, &len);
         int rc = sf ? plot_sweep(o, file, sf, png, &failed, &ld) : CLI_IO_ERROR;
-        if (sf && fclose(sf) != 0 && rc == CLI_OK)
-            rc = CLI_IO_ERROR;
-        output *out = NULL;
-        char *inputs[] = {(char *)file};
-        if (rc == CLI_OK)
-            rc = open_output(o, inputs, 1, ld, &out);
-        if (rc == CLI_OK) {
-            if (run_gnuplot(script, len, png, output_stream(out)) != 0) {
-                output_abort(out);
-                fputs("chuteperf: plot: '", stderr);
-                text_fputs_clean(o->output, stderr);
-                fputs("' not written\n", stderr);
-                rc = CLI_IO_ERROR;
-            } else {
-                rc = close_output(out);
-            }
-        }
-        free(script);
+        rc = write_chart(o, file, sf, &script, &len, png, ld, rc);
         loader_free(ld);
         return rc == CLI_OK && failed ? CLI_CASE_FAILED : rc;
     }
@@ -1584,24 +1586,7 @@ static int cmd_plot(const options *o, const char *file)
         }
         free(points);
     }
-    if (sf && fclose(sf) != 0 && rc == CLI_OK)
-        rc = CLI_IO_ERROR;
-    output *out = NULL;
-    char *inputs[] = {(char *)file};
-    if (rc == CLI_OK)
-        rc = open_output(o, inputs, 1, x.ld, &out);
-    if (rc == CLI_OK) {
-        if (run_gnuplot(script, len, png, output_stream(out)) != 0) {
-            output_abort(out);
-            fputs("chuteperf: plot: '", stderr);
-            text_fputs_clean(o->output, stderr);
-            fputs("' not written\n", stderr);
-            rc = CLI_IO_ERROR;
-        } else {
-            rc = close_output(out);
-        }
-    }
-    free(script);
+    rc = write_chart(o, file, sf, &script, &len, png, x.ld, rc);
     one_close(&x);
     if (rc == CLI_OK && case_failed)
         rc = CLI_CASE_FAILED;

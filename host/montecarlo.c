@@ -185,14 +185,6 @@ static void fail_merge(failinfo *a, const failinfo *b)
     a->n += b->n;
 }
 
-static char *text_dup(const char *s)
-{
-    size_t n = strlen(s) + 1;
-    char *d = malloc(n);
-    if (d)
-        memcpy(d, s, n);
-    return d;
-}
 
 void mc_free(mc_state *s)
 {
@@ -710,8 +702,8 @@ mc_state *mc_run(const mc_run_options *o, config_system *cs, const dispersion *d
     if (!s)
         return NULL;
     char err[4400];
-    s->system_name = text_dup(cs->name);
-    s->path = text_dup(cs->path);
+    s->system_name = strdup(cs->name);
+    s->path = strdup(cs->path);
     s->hash = o->system_hash;
     s->seed = o->seed;
     s->samples = o->samples;
@@ -730,7 +722,7 @@ mc_state *mc_run(const mc_run_options *o, config_system *cs, const dispersion *d
     for (size_t k = 0; k < d->n; k++) {
         char line[400];
         snprintf(line, sizeof line, "%s = %s", d->items[k].name, d->items[k].text);
-        if (!(s->disp[k] = text_dup(line)))
+        if (!(s->disp[k] = strdup(line)))
             goto oom;
         s->nd++;
     }
@@ -1129,7 +1121,7 @@ static json_t *jtext(const char *s)
 {
     json_t *j = json_string(s);
     if (!j) {
-        char *copy = text_dup(s);
+        char *copy = strdup(s);
         if (copy)
             text_sanitize(copy, 0);
         j = json_string(copy ? copy : "?");
@@ -1244,13 +1236,12 @@ static void put_text(FILE *f, const char *key, const char *s)
     fputc('\n', f);
 }
 
-static uint64_t fnv64(uint64_t h, const void *p, size_t n)
+uint64_t mc_hash(uint64_t h, const void *p, size_t n)
 {
     for (const unsigned char *c = p; n--; c++)
         h = (h ^ *c) * 1099511628211ull;
     return h;
 }
-#define FNV_START 1469598103934665603ull
 
 static int state_body(FILE *f, const mc_state *s);
 
@@ -1269,7 +1260,7 @@ int mc_state_write(FILE *out, const mc_state *s)
     if (rc == 0) {
         if (fwrite(buf, 1, len, out) != len)
             rc = -1;
-        fprintf(out, "end %016" PRIx64 "\n", fnv64(FNV_START, buf, len));
+        fprintf(out, "end %016" PRIx64 "\n", mc_hash(MC_HASH_START, buf, len));
     }
     free(buf);
     return rc == 0 && !ferror(out) ? 0 : -1;
@@ -1330,7 +1321,7 @@ static int state_body(FILE *f, const mc_state *s)
 static int check_sum(FILE *f, const char *name, char *err, size_t errlen)
 {
     rewind(f);
-    uint64_t h = FNV_START, want = 0;
+    uint64_t h = MC_HASH_START, want = 0;
     char line[65536];
     int ended = 0, first = 1;
     while (fgets(line, sizeof line, f)) {
@@ -1354,7 +1345,7 @@ static int check_sum(FILE *f, const char *name, char *err, size_t errlen)
             ended = 1;
             continue;
         }
-        h = fnv64(h, line, n);
+        h = mc_hash(h, line, n);
     }
     if (first) {
         snprintf(err, errlen, "%s: not a chuteperf Monte Carlo state file (empty)", name);

@@ -67,6 +67,11 @@ int mc_state_write(FILE *f, const mc_state *s);
 mc_state *mc_merge(FILE *const *files, const char *const *names, size_t n, char *err,
                    size_t errlen);
 
+/* FNV-1a 64 of n bytes, on from h (MC_HASH_START to begin): the states'
+ * checksums and the system's hash. */
+#define MC_HASH_START 1469598103934665603ull
+uint64_t mc_hash(uint64_t h, const void *p, size_t n);
+
 /* 1 if some case of the state had a failed sample. */
 int mc_failed(const mc_state *s);
 

@@ -1,10 +1,24 @@
 # Shared by the shell tests of the opening loads (tests/opening.sh,
-# tests/staged.sh), which source it after setting exe, root and work: the
+# tests/staged.sh), --set and sweep (tests/overrides.sh) and Monte Carlo
+# (tests/montecarlo.sh), which source it after setting exe, root and work: the
 # counters, ok and bad, and the helpers that read a CSV and check a refusal.
 pass=0
 fail=0
 ok() { echo "ok   $1"; pass=$((pass + 1)); }
 bad() { echo "FAIL $1"; sed 's/^/     err: /' "$work/err" | head -5; fail=$((fail + 1)); }
+# expect WANT_STATUS ARGS...: chuteperf ARGS, stdout to $work/out, stderr to
+# $work/err; false (saying why) unless it exits WANT_STATUS
+expect() {
+    want=$1
+    shift
+    "$exe" "$@" >"$work/out" 2>"$work/err"
+    rc=$?
+    if [ "$rc" -eq "$want" ]; then return 0; fi
+    echo "     chuteperf $*: exit $rc, want $want; stderr: $(head -c 600 "$work/err")"
+    return 1
+}
+# has out|err PATTERN: $work/out or $work/err holds PATTERN (grep)
+has() { grep -q -- "$2" "$work/$1"; }
 # col FILE NAME [ROW]: the field of column NAME in row ROW (default 2) of a
 # CSV whose fields hold no commas, or NO_COLUMN
 col() {

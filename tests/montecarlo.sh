@@ -12,16 +12,8 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 . "$root/tests/lib.sh"
 
-run() {
-    want=$1
-    shift
-    "$exe" "$@" >"$work/out" 2>"$work/err"
-    rc=$?
-    if [ "$rc" -eq "$want" ]; then return 0; fi
-    echo "     chuteperf $*: exit $rc, want $want; stderr: $(head -c 600 "$work/err")"
-    return 1
-}
-has() { grep -q -- "$2" "$work/$1"; }
+# run WANT_STATUS ARGS...: lib.sh's expect
+run() { expect "$@"; }
 mc=$root/conf/examples/t10-montecarlo.ini
 t10=$root/conf/systems/t10.ini
 # the nominal T-10 without its dispersion section

@@ -10,17 +10,8 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 . "$root/tests/lib.sh"
 
-# run WANT_STATUS ARGS...: stdout to $work/out, stderr to $work/err
-run() {
-    want=$1
-    shift
-    "$exe" "$@" >"$work/out" 2>"$work/err"
-    rc=$?
-    if [ "$rc" -eq "$want" ]; then return 0; fi
-    echo "     chuteperf $*: exit $rc, want $want; stderr: $(cat "$work/err")"
-    return 1
-}
-has() { grep -q -- "$2" "$work/$1"; }
+# run WANT_STATUS ARGS...: lib.sh's expect
+run() { expect "$@"; }
 # the CSV without its file column (the last but one)
 nofile() { awk -F, 'BEGIN { OFS = "," } { $(NF - 1) = ""; print }' "$1"; }
 
@@ -191,6 +182,9 @@ if command -v gnuplot >/dev/null 2>&1; then
         ok "plot --x: F_o against the varied key, a curve per case" || bad "plot --x"
     run 2 plot "$t10" --vary 'load.weight=200 lb:300 lb:50 lb' --x canopy.k_factor -o "$work/w.svg" &&
         has err "not a key of any --vary" && ok "plot --x of a key not varied: refused" || bad "plot --x not varied"
+    run 2 plot "$t10" --vary 'load.weight=1 lb, 2 lb' --vary 'load.weight=3 lb, 4 lb' --x load.weight -o "$work/w.svg" &&
+        has err "load.weight is varied twice" && ok "plot: a key varied twice, refused as sweep refuses it" ||
+        bad "plot --vary twice"
     run 2 plot "$t10" --vary 'load.weight=200 lb:300 lb:50 lb' -o "$work/w.svg" && has err "with --x" &&
         ok "plot --vary without --x: refused" || bad "plot --vary without --x"
 else

@@ -70,12 +70,13 @@ void chute_gauss_legendre_point(const chute_workspace *ws, double a, double b,
     *w = (b - a) * ws->gl_w[i];
 }
 
-int chute_solve_newton(double (*f)(double, void *, double *), void *params, double lo,
-                       double hi, double x0, double abs_tol, double rel_tol, int max_iter,
-                       double *root, char *err, size_t errlen)
+/* What the values at a bracket's ends say before any iteration: a root at
+ * an end (CHUTE_OK, *root set), no root or no finite values (an error with
+ * err), or BRACKET_SEARCH: a sign change inside. */
+enum { BRACKET_SEARCH = -1000 };
+static int bracket_ends(double lo, double hi, double flo, double fhi, double *root, char *err,
+                        size_t errlen)
 {
-    double dlo, dhi;
-    double flo = f(lo, params, &dlo), fhi = f(hi, params, &dhi);
     if (!isfinite(flo) || !isfinite(fhi)) {
         snprintf(err, errlen, "equation is not finite at the ends of the bracket [%g, %g]", lo, hi);
         return CHUTE_ERR_NUMERIC;
@@ -92,6 +93,18 @@ int chute_solve_newton(double (*f)(double, void *, double *), void *params, doub
         snprintf(err, errlen, "no root in [%g, %g]", lo, hi);
         return CHUTE_ERR_PHYSICS;
     }
+    return BRACKET_SEARCH;
+}
+
+int chute_solve_newton(double (*f)(double, void *, double *), void *params, double lo,
+                       double hi, double x0, double abs_tol, double rel_tol, int max_iter,
+                       double *root, char *err, size_t errlen)
+{
+    double dlo, dhi;
+    double flo = f(lo, params, &dlo), fhi = f(hi, params, &dhi);
+    int ends = bracket_ends(lo, hi, flo, fhi, root, err, errlen);
+    if (ends != BRACKET_SEARCH)
+        return ends;
     /* a: the end where f < 0, b: where f > 0 (either may be the larger) */
     double a = flo < 0.0 ? lo : hi, b = flo < 0.0 ? hi : lo;
     double x, df, fx;
@@ -145,22 +158,9 @@ int chute_solve_bracketed(chute_workspace *ws, double (*f)(double, void *),
                           char *err, size_t errlen)
 {
     double flo = f(lo, params), fhi = f(hi, params);
-    if (!isfinite(flo) || !isfinite(fhi)) {
-        snprintf(err, errlen, "equation is not finite at the ends of the bracket [%g, %g]", lo, hi);
-        return CHUTE_ERR_NUMERIC;
-    }
-    if (flo == 0.0) {
-        *root = lo;
-        return CHUTE_OK;
-    }
-    if (fhi == 0.0) {
-        *root = hi;
-        return CHUTE_OK;
-    }
-    if ((flo < 0.0) == (fhi < 0.0)) {
-        snprintf(err, errlen, "no root in [%g, %g]", lo, hi);
-        return CHUTE_ERR_PHYSICS;
-    }
+    int ends = bracket_ends(lo, hi, flo, fhi, root, err, errlen);
+    if (ends != BRACKET_SEARCH)
+        return ends;
     gsl_function fn = {f, params};
     if (gsl_root_fsolver_set(ws->brent, &fn, lo, hi) != GSL_SUCCESS) {
         snprintf(err, errlen, "root solver refused the bracket [%g, %g]", lo, hi);
