@@ -3,7 +3,9 @@
 #include "chuteperf/physics.h"
 #include "text.h"
 
+#include <float.h>
 #include <math.h>
+#include <stddef.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -24,6 +26,17 @@ typedef struct stage {
     chute_contract contract;
 } stage;
 
+/* The name an event slot shows, with the string it was made from: the next
+ * case's event in that slot, from the same stage, the same pointer and the
+ * same bytes, is the same name, and is neither checked nor copied again (a
+ * case records the same few literals every time). */
+typedef struct event_name {
+    char shown[CHAIN_EVENT_NAME];
+    char raw[CHAIN_EVENT_NAME]; /* the bytes it was made from ("" when cut: no memo) */
+    const char *src;
+    const void *by; /* the stage that recorded it */
+} event_name;
+
 struct chain {
     size_t n;
     loader *ld; /* counts the instances, so it never unloads a plugin under one */
@@ -42,7 +55,7 @@ struct chain {
     /* The case being run: its stage, events and declared values. */
     const stage *current;
     chute_event *events;
-    char (*names)[CHAIN_EVENT_NAME];
+    event_name *names; /* each event's name, as shown, and where it came from */
     size_t n_events, cap_events;
     const char *event_error; /* why the events are bad: the case fails */
     char event_why[200];
@@ -55,6 +68,7 @@ struct chain {
     char warnings[CHUTE_CASE_WARNINGS][CHAIN_WARNING];
     size_t n_warnings, warnings_dropped;
 };
+
 
 /* The largest fill distance n = V_s t_f / D_o a case may have.  Published
  * values lie between about 4 and 15 (Knacke, Parachute Recovery Systems
@@ -396,18 +410,33 @@ static void host_event(void *ctx, const chute_event *e)
         chute_event *ne = realloc(c->events, cap * sizeof *ne);
         if (ne)
             c->events = ne;
-        char(*nn)[CHAIN_EVENT_NAME] = ne ? realloc(c->names, cap * sizeof *nn) : NULL;
+        event_name *nn = ne ? realloc(c->names, cap * sizeof *nn) : NULL;
         if (!ne || !nn) {
             c->event_error = "out of memory for its events";
             return;
         }
+        for (size_t i = c->cap_events; i < cap; i++)
+            nn[i].src = NULL;
         c->names = nn;
         c->cap_events = cap;
         for (size_t i = 0; i < c->n_events; i++)
-            c->events[i].what = c->names[i];
+            c->events[i].what = c->names[i].shown;
+    }
+    size_t i = c->n_events;
+    event_name *memo = &c->names[i];
+    /* The memo's pointer was checked (readable, its NUL within its segment)
+     * when the memo was made, so strcmp reads no further than that NUL. */
+    if (e->what && e->what == memo->src && memo->by == (const void *)c->current &&
+        strcmp(e->what, memo->raw) == 0 && isfinite(e->t_s) && e->t_s >= 0 &&
+        (i == 0 || e->t_s >= c->events[i - 1].t_s) && !isinf(e->v_load_ms) &&
+        !isinf(e->v_canopy_ms) && !isinf(e->force_n) && !(e->v_load_ms < 0) &&
+        !(e->v_canopy_ms < 0) && !(e->force_n < 0)) {
+        c->events[i] = *e;
+        c->events[i].what = memo->shown;
+        c->n_events++;
+        return;
     }
     const char *problem = c->current ? loader_text_problem(c->ld, c->current->p, e->what) : NULL;
-    size_t i = c->n_events;
     if (problem) {
         snprintf(c->event_why, sizeof c->event_why, "event %zu: its name %s", i + 1, problem);
     } else if (!isfinite(e->t_s) || e->t_s < 0 || (i > 0 && e->t_s < c->events[i - 1].t_s)) {
@@ -420,17 +449,21 @@ static void host_event(void *ctx, const chute_event *e)
     } else {
         /* the name copied, cut at CHAIN_EVENT_NAME - 1 bytes; printable
          * ASCII is kept as it is, anything else goes through text_sanitize */
-        char *name = c->names[i];
+        char *name = memo->shown;
         size_t len = strnlen(e->what, CHAIN_EVENT_NAME - 1);
         memcpy(name, e->what, len);
         name[len] = '\0';
+        int cut = e->what[len] != '\0';
+        memcpy(memo->raw, name, len + 1);
+        memo->src = cut ? NULL : e->what;
+        memo->by = c->current;
         for (size_t k = 0; k < len; k++)
             if ((unsigned char)name[k] < 0x20 || (unsigned char)name[k] >= 0x7F) {
                 text_sanitize(name, 0);
                 break;
             }
         c->events[i] = *e;
-        c->events[i].what = c->names[i];
+        c->events[i].what = memo->shown;
         c->n_events++;
         return;
     }
@@ -746,34 +779,76 @@ unsigned chain_provides(const chain *c)
  * speed, a force, a rate of descent, x; a declared time, speed or force) at
  * or below zero, and the times in their order.  Returns the offending field,
  * or NULL. */
+/* The state's numbers first_unphysical checks: where each lies, and the
+ * result bit that says it is set (0: always set, and only not negative). */
+static const struct state_field {
+    const char *name;
+    size_t offset;
+    unsigned bit;
+} state_fields[] = {
+    {"t_s", offsetof(chute_state, t_s), 0},
+    {"v_load_ms", offsetof(chute_state, v_load_ms), 0},
+    {"v_pack_ms", offsetof(chute_state, v_pack_ms), 0},
+    {"v_deploy_ms", offsetof(chute_state, v_deploy_ms), 0},
+    {"pack_drag_area_m2", offsetof(chute_state, pack_drag_area_m2), 0},
+    {"pack_mass_kg", offsetof(chute_state, pack_mass_kg), 0},
+    {"primary_drag_area_m2", offsetof(chute_state, primary_drag_area_m2), 0},
+    {"primary_mass_kg", offsetof(chute_state, primary_mass_kg), 0},
+#define X(id, name, symbol, dim, field, column, help)                                          \
+    {#field, offsetof(chute_state, field), CHUTE_HAVE_##id},
+    CHUTE_RESULTS(X)
+#undef X
+    {"x_factor", offsetof(chute_state, x_factor), CHUTE_HAVE_F_O}};
+
+/* the runs first_unphysical reads at once */
+_Static_assert(offsetof(chute_state, primary_mass_kg) - offsetof(chute_state, t_s) ==
+                   7 * sizeof(double),
+               "the kinematics are a run of 8 doubles");
+_Static_assert(offsetof(chute_state, x_factor) - offsetof(chute_state, t_dt_s) ==
+                   CHUTE_RESULT_COUNT * sizeof(double),
+               "the results and x are a run of doubles");
+
+static double state_field_value(const chute_state *st, size_t i)
+{
+    double v;
+    memcpy(&v, (const char *)st + state_fields[i].offset, sizeof v);
+    return v;
+}
+
 static const char *first_unphysical(const chain *c, const chute_state *st, const char **why)
 {
-    struct {
-        const char *name;
-        double v;
-        unsigned bit; /* 0: always set; a result: set with its bit */
-    } f[] = {{"t_s", st->t_s, 0},
-             {"v_load_ms", st->v_load_ms, 0},
-             {"v_pack_ms", st->v_pack_ms, 0},
-             {"v_deploy_ms", st->v_deploy_ms, 0},
-             {"pack_drag_area_m2", st->pack_drag_area_m2, 0},
-             {"pack_mass_kg", st->pack_mass_kg, 0},
-             {"primary_drag_area_m2", st->primary_drag_area_m2, 0},
-             {"primary_mass_kg", st->primary_mass_kg, 0},
-#define X(id, name, symbol, dim, field, column, help) {#field, st->field, CHUTE_HAVE_##id},
-             CHUTE_RESULTS(X)
-#undef X
-             {"x_factor", st->x_factor, CHUTE_HAVE_F_O}};
-    for (size_t i = 0; i < sizeof f / sizeof f[0]; i++) {
-        if (f[i].bit != 0 && !(st->have & f[i].bit))
+    /* every field at once, without a branch per field (this runs after each
+     * stage of each case): the kinematics and the results are each a run of
+     * doubles; the first bad field is looked for only when there is one */
+    /* On the bits: a double is finite and not negative when its bits, as an
+     * unsigned integer, lie below those of infinity (-0 is passed to the
+     * exact look, which lets it through); finite and positive when its bits
+     * less one do. */
+    const uint64_t inf_bits = 0x7FF0000000000000u;
+    uint64_t kin[8], res[CHUTE_RESULT_COUNT + 1], top = 0;
+    memcpy(kin, &st->t_s, sizeof kin);
+    memcpy(res, (const char *)st + offsetof(chute_state, t_dt_s), sizeof res);
+    for (size_t i = 0; i < 8; i++)
+        top = kin[i] > top ? kin[i] : top;
+    unsigned need = (st->have & ((1u << CHUTE_RESULT_COUNT) - 1)) |
+                    ((st->have & CHUTE_HAVE_F_O) ? 1u << CHUTE_RESULT_COUNT : 0u);
+    for (size_t i = 0; i <= CHUTE_RESULT_COUNT; i++) {
+        uint64_t b = ((need >> i) & 1) ? res[i] - 1 : 0; /* +0 wraps round: bad */
+        top = b > top ? b : top;
+    }
+    int bad = top >= inf_bits - 1; /* the kinematics' bound, or the results' less one */
+    for (size_t i = 0; bad && i < sizeof state_fields / sizeof state_fields[0]; i++) {
+        double v = state_field_value(st, i);
+        unsigned bit = state_fields[i].bit;
+        if (bit != 0 && !(st->have & bit))
             continue;
-        if (!isfinite(f[i].v)) {
+        if (!isfinite(v)) {
             *why = "a non-finite";
-            return f[i].name;
+            return state_fields[i].name;
         }
-        if (f[i].bit == 0 ? f[i].v < 0.0 : !(f[i].v > 0.0)) {
-            *why = f[i].bit == 0 ? "a negative" : "a zero or negative";
-            return f[i].name;
+        if (bit == 0 ? v < 0.0 : !(v > 0.0)) {
+            *why = bit == 0 ? "a negative" : "a zero or negative";
+            return state_fields[i].name;
         }
     }
     const unsigned dt_o = CHUTE_HAVE_T_DT | CHUTE_HAVE_T_O, o_t = CHUTE_HAVE_T_O | CHUTE_HAVE_T_T;
@@ -815,19 +890,22 @@ int chain_run(chain *c, double release_altitude_m, double landing_altitude_m, do
 static int run_stages(chain *c, double release_altitude_m, double landing_altitude_m,
                       double v0_ms, chute_state *st, char *err, size_t errlen)
 {
-    /* The conditions are const for stages: the state is made whole. */
-    const chute_state fresh = {.hdr = CHUTE_ABI_HEADER(chute_state),
-                               .release_altitude_m = release_altitude_m,
-                               .landing_altitude_m = landing_altitude_m,
-                               .v0_ms = v0_ms,
-                               .rho_kgm3 = system_density(c->cs, release_altitude_m),
-                               .phase = CHUTE_PHASE_RELEASED,
-                               .v_load_ms = v0_ms,
-                               .v_pack_ms = v0_ms,
-                               .v_deploy_ms = v0_ms,
-                               .event_sink = host_event,
-                               .event_ctx = c};
-    memcpy(st, &fresh, sizeof fresh);
+    /* The conditions are const for stages: the state is made whole, all
+     * but ABI 1.0's event array, which nothing reads (its count is zeroed). */
+    double rho = system_density(c->cs, release_altitude_m);
+    memset(st, 0, offsetof(chute_state, events));
+    st->hdr = (chute_abi_header)CHUTE_ABI_HEADER(chute_state);
+    memcpy((char *)st + offsetof(chute_state, release_altitude_m), &release_altitude_m,
+           sizeof(double));
+    memcpy((char *)st + offsetof(chute_state, landing_altitude_m), &landing_altitude_m,
+           sizeof(double));
+    memcpy((char *)st + offsetof(chute_state, v0_ms), &v0_ms, sizeof(double));
+    memcpy((char *)st + offsetof(chute_state, rho_kgm3), &rho, sizeof(double));
+    st->phase = CHUTE_PHASE_RELEASED;
+    st->v_load_ms = st->v_pack_ms = st->v_deploy_ms = v0_ms;
+    st->n_events = 0;
+    st->event_sink = host_event;
+    st->event_ctx = c;
     c->n_events = 0;
     c->last_event_t = 0.0;
     c->event_error = NULL;
@@ -876,9 +954,9 @@ static int run_stages(chain *c, double release_altitude_m, double landing_altitu
         }
         /* A stage built against ABI 1.0, whose conditions were not const,
          * may have written them. */
-        if (st->release_altitude_m != fresh.release_altitude_m ||
-            st->landing_altitude_m != fresh.landing_altitude_m || st->v0_ms != fresh.v0_ms ||
-            st->rho_kgm3 != fresh.rho_kgm3 || st->hdr.size != fresh.hdr.size ||
+        if (st->release_altitude_m != release_altitude_m ||
+            st->landing_altitude_m != landing_altitude_m || st->v0_ms != v0_ms ||
+            st->rho_kgm3 != rho || st->hdr.size != sizeof(chute_state) ||
             st->event_sink != host_event || st->event_ctx != c) {
             snprintf(err, errlen, "%s: the stage wrote the case's conditions, which are the "
                                   "host's", s->p->id);

@@ -136,6 +136,38 @@ int main(int argc, char **argv)
         config_free(cs);
     }
 
+    /* An event name in a buffer the stage rewrites before each case: each
+     * case shows the name of its own, cleaned where it is unclean. */
+    {
+        char ini[1024];
+        snprintf(ini, sizeof ini,
+                 "[system]\nname = names\nchain = changing_name\n[conditions]\n"
+                 "release_altitudes = 6500 ft\nheight_above_ground = 1500 ft\nspeeds = 60 kt\n"
+                 "[load]\nweight = 250 lb\ndrag_area = 6 ft^2\n[canopy]\ntype = extended_skirt\n"
+                 "nominal_diameter = 35 ft\ndrag_coefficient = 0.7\nk_factor = 1.3\n"
+                 "canopy_weight = 11.7 lb\nparachute_weight = 14.13 lb\n"
+                 "pack_drag_area = 1.925 ft^2\n[lines]\ncount = 30\nstrength = 375 lbf\n"
+                 "length = 25.5 ft\nelongation = 32 %%\n");
+        FILE *f = fmemopen(ini, strlen(ini), "r");
+        config_system *cs = config_load_stream("names.ini", f, u, ld, err, sizeof err);
+        fclose(f);
+        chain *c = cs ? chain_new(cs, err, sizeof err) : NULL;
+        CHECK(c != NULL, "changing_name: %s", err);
+        static const char *const want[] = {"first", "second ?[31m", "second ?[31m", "third",
+                                           "first"};
+        for (size_t k = 0; c && k < sizeof want / sizeof want[0]; k++) {
+            chute_state st;
+            int rc = chain_run(c, 1981.2, 1524.0, 30.87, &st, err, sizeof err);
+            size_t n;
+            const chute_event *e = chain_events(c, &n);
+            CHECK(rc == CHUTE_OK && n == 2 && strcmp(e[1].what, want[k]) == 0,
+                  "changing_name: case %zu shows '%s', not '%s'", k + 1,
+                  n == 2 ? e[1].what : "(none)", want[k]);
+        }
+        chain_free(c);
+        config_free(cs);
+    }
+
     /* Case warnings (ABI 1.2): from run, kept per case (8 at most, the rest
      * counted), cleaned, cleared by the next case; from create, the system
      * is refused. */

@@ -76,13 +76,36 @@ int chute_eqn1_time(chute_workspace *ws, double length_m, double v0_ms,
                  length_m, g_ms2);
         return CHUTE_ERR_INPUT;
     }
-    /* The distance rises monotonically from 0; free fall alone covers the
-     * length by sqrt(2 L / g).  In floating point that time can fall an ulp
-     * short of the root (with no drag the distance is g t^2 / 2 exactly), so
-     * the bracket grows until the residual has changed sign. */
     struct eqn1_params p = {length_m, v0_ms, j_per_m, g_ms2};
+    (void)ws;
+    /* The distance is convex in t (the norm of two convex, rising,
+     * non-negative terms) and rises from 0.  Its small-t form, t^2/2
+     * hypot(g, J V_o^2) = L, bounds it from above (ln(1+u) >= u - u^2/2), so
+     * that form's root x0 lies at or left of the root; one Newton step from
+     * the left of a convex function lands right of the root, and from there
+     * every step descends to it without a bracket.  Any sign of trouble (a
+     * step to the right after the first, a slope not positive, a residual
+     * not finite, 60 steps) hands over to the bracketed iteration. */
+    double x0 = sqrt(2.0 * length_m / hypot(g_ms2, j_per_m * v0_ms * v0_ms));
+    double x = x0, slope;
+    for (int iter = 0; iter < 60 && x > 0.0 && isfinite(x); iter++) {
+        double fx = eqn1_residual(x, &p, &slope);
+        if (!(slope > 0.0) || !isfinite(fx))
+            break;
+        double step = -fx / slope;
+        if (fabs(step) <= 1e-12 + 1e-12 * x && x + step > 0.0) {
+            *t_s = x + step;
+            return CHUTE_OK;
+        }
+        if (step > 0.0 && iter > 0)
+            break;
+        x += step;
+    }
+    /* The bracketed way.  Free fall alone covers the length by sqrt(2 L /
+     * g); in floating point that time can fall an ulp short of the root
+     * (with no drag the distance is g t^2 / 2 exactly), so the bracket grows
+     * until the residual has changed sign. */
     double hi = sqrt(2.0 * length_m / g_ms2);
-    double slope;
     for (int grow = 0; eqn1_residual(hi, &p, &slope) < 0.0; grow++) {
         if (grow == 60) {
             snprintf(err, errlen, "Eqn 1: no bracket for t below %g s", hi);
@@ -90,9 +113,6 @@ int chute_eqn1_time(chute_workspace *ws, double length_m, double v0_ms,
         }
         hi *= 2.0;
     }
-    (void)ws;
-    /* from the small-t form of the distance, t^2/2 hypot(g, J V_o^2) = L */
-    double x0 = sqrt(2.0 * length_m / hypot(g_ms2, j_per_m * v0_ms * v0_ms));
     int rc = chute_solve_newton(eqn1_residual, &p, 0.0, hi, x0, 1e-12, 1e-12, 200, t_s, err,
                                 errlen);
     if (rc != CHUTE_OK) {
@@ -141,19 +161,25 @@ static void filling_altitude_terms(const chute_workspace *ws, const chute_fillin
     k->valid = 1;
 }
 
-/* The cache of ws, made for these inputs where it was not. */
+/* The cache of ws made from these inputs, made in the oldest slot where
+ * none was. */
 static const chute_filling_cache *filling_cache(chute_workspace *ws,
                                                 const chute_filling_model *m,
                                                 double total_mass_kg, double rho_kgm3,
                                                 double d_o_m, double cds_max_m2,
                                                 double cds_load_m2)
 {
-    chute_filling_cache *k = chute_workspace_filling_cache(ws);
-    if (!(k->valid && k->model == (const void *)m && k->total_mass_kg == total_mass_kg &&
-          k->rho_kgm3 == rho_kgm3 && k->d_o_m == d_o_m && k->cds_max_m2 == cds_max_m2 &&
-          k->cds_load_m2 == cds_load_m2))
-        filling_altitude_terms(ws, m, total_mass_kg, rho_kgm3, d_o_m, cds_max_m2, cds_load_m2,
-                               k);
+    chute_filling_memo *memo = chute_workspace_filling_memo(ws);
+    for (size_t i = 0; i < CHUTE_FILLING_SLOTS; i++) {
+        const chute_filling_cache *k = &memo->slot[i];
+        if (k->valid && k->model == (const void *)m && k->rho_kgm3 == rho_kgm3 &&
+            k->total_mass_kg == total_mass_kg && k->d_o_m == d_o_m &&
+            k->cds_max_m2 == cds_max_m2 && k->cds_load_m2 == cds_load_m2)
+            return k;
+    }
+    chute_filling_cache *k = &memo->slot[memo->next];
+    memo->next = (memo->next + 1) % CHUTE_FILLING_SLOTS;
+    filling_altitude_terms(ws, m, total_mass_kg, rho_kgm3, d_o_m, cds_max_m2, cds_load_m2, k);
     return k;
 }
 
@@ -227,19 +253,29 @@ int chute_filling_time(chute_workspace *ws, const chute_filling_model *m,
      * from -D_o at t_f = 0, so Newton's iterates from the left stay on the
      * left and rise to the root: from the tangent at 0, t_f sum(num / den0)
      * = D_o, each step is Newton's, and no bracket is needed.  Any sign of
-     * trouble (a step back, a residual above zero from rounding, no
-     * convergence in 60 steps) hands over to the bracketed iteration. */
+     * trouble (a residual above zero by more than rounding, one not
+     * finite, no convergence in 60 steps) hands over to the bracketed
+     * iteration. */
     double slope0 = 0.0;
     for (size_t i = 0; i < CHUTE_GL_POINTS; i++)
         slope0 += c.num[i] / c.den0[i];
     double x = d_o_m / slope0;
     for (int iter = 0; iter < 60 && x > 0.0 && isfinite(x); iter++) {
         double df, fx = filling_residual_cb(x, &c, &df);
-        if (!(fx <= 0.0) || !(df > 0.0))
-            break; /* rounding past the root, or not finite: the bracketed way */
+        if (!(df > 0.0) || !isfinite(fx))
+            break; /* not finite: the bracketed way */
         double step = -fx / df;
-        if (!(step >= 0.0))
+        if (fx > 0.0) {
+            /* Past the root, by rounding at the last step: the tangent of a
+             * concave residual lies above it, so the root lies between
+             * x + step and x.  A step of the tolerance is converged; a
+             * larger one is trouble, for the bracketed way. */
+            if (-step <= 1e-12 + 1e-12 * x) {
+                *t_f_s = x + step;
+                return CHUTE_OK;
+            }
             break;
+        }
         x += step;
         if (step <= 1e-12 + 1e-12 * x) {
             *t_f_s = x;

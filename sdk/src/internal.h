@@ -18,8 +18,17 @@ typedef struct chute_filling_cache {
     double limit; /* sum num/den1 */
 } chute_filling_cache;
 
-/* The workspace's cache (chute_filling_time's; not exported). */
-__attribute__((visibility("hidden"))) chute_filling_cache *
-chute_workspace_filling_cache(chute_workspace *ws);
+/* The workspace's caches, one per recent altitude (or mass, or canopy), the
+ * oldest replaced: the cases of a few altitudes, taken in any order (a
+ * paired file, a sweep), each compute their terms once. */
+#define CHUTE_FILLING_SLOTS 4
+typedef struct chute_filling_memo {
+    chute_filling_cache slot[CHUTE_FILLING_SLOTS];
+    unsigned next; /* the slot replaced next */
+} chute_filling_memo;
+
+/* The workspace's caches (chute_filling_time's; not exported). */
+__attribute__((visibility("hidden"))) chute_filling_memo *
+chute_workspace_filling_memo(chute_workspace *ws);
 
 #endif

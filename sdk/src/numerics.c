@@ -19,7 +19,7 @@ struct chute_workspace {
     /* ABI 1.3: what the filling equation's integrand last took that does
      * not depend on V_s (equations.c), so that the cases of one altitude
      * share it */
-    chute_filling_cache fill;
+    chute_filling_memo fill;
 };
 
 void chute_numerics_init(void)
@@ -41,11 +41,13 @@ chute_workspace *chute_workspace_new(void)
     }
     for (size_t i = 0; i < CHUTE_GL_POINTS; i++)
         gsl_integration_glfixed_point(0.0, 1.0, i, &ws->gl_x[i], &ws->gl_w[i], ws->gl);
-    ws->fill.valid = 0;
+    for (size_t i = 0; i < CHUTE_FILLING_SLOTS; i++)
+        ws->fill.slot[i].valid = 0;
+    ws->fill.next = 0;
     return ws;
 }
 
-chute_filling_cache *chute_workspace_filling_cache(chute_workspace *ws)
+chute_filling_memo *chute_workspace_filling_memo(chute_workspace *ws)
 {
     return &ws->fill;
 }

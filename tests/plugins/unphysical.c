@@ -64,6 +64,16 @@ static int u_run(void *self, chute_state *st, char *err, size_t errlen)
     memcpy(self, "from the heap", 14); /* self is heap memory (create) */
     chute_record_event(st, self, 0.5, NAN, NAN, NAN);
     return CHUTE_OK;
+#elif defined(WRITES_CHANGING_NAME)
+    /* One writable buffer of the plugin's, rewritten before each case: each
+     * case's event has the name the buffer holds then (the host keeps the
+     * last case's name of each event, and must not keep it past a change). */
+    static char name[32];
+    static unsigned runs;
+    static const char *const texts[] = {"first", "second \033[31m", "second \033[31m", "third"};
+    snprintf(name, sizeof name, "%s", texts[runs++ % 4]);
+    chute_record_event(st, name, 0.5, NAN, NAN, NAN);
+    return CHUTE_OK;
 #elif defined(WRITES_MANY_EVENTS)
     /* 100 events: every one reaches the host (1.0 kept 16). */
     for (int i = 0; i < 100; i++)
