@@ -60,11 +60,7 @@ void margin_compute(const config_system *cs, const chain *ch, const chute_state 
     uint64_t have = 0;
     const double *values = ch ? chain_declared_values(ch, &have) : NULL;
     size_t n = ch ? chain_declared_count(ch) : 0;
-    for (size_t k = 0; k < CHAIN_MAX_DECLARED; k++) {
-        m->declared_strength_n[k] = NAN;
-        m->on_declared[k] = NAN;
-        if (k >= n)
-            continue;
+    for (size_t k = 0; k < n; k++) { /* the declared results' entries only */
         m->declared_strength_n[k] = margin_declared_strength(cs, chain_declared_at(ch, k));
         double load = have & ((uint64_t)1 << k) ? values[k] : NAN;
         m->on_declared[k] =

@@ -18,8 +18,9 @@ typedef struct margin_result {
     double strength_n[MARGIN_MEMBERS]; /* NaN where not given */
     double on_f_s[MARGIN_MEMBERS];   /* MS against F_s, NaN where not computed */
     double on_f_o[MARGIN_MEMBERS];   /* MS against F_o */
-    /* The declared results, by index: the strength of the member a load is
-     * on (NaN where none, or not given) and its margin (NaN where none). */
+    /* The declared results, by index below chain_declared_count (the rest
+     * are not written): the strength of the member a load is on (NaN where
+     * none, or not given) and its margin (NaN where none). */
     double declared_strength_n[CHAIN_MAX_DECLARED];
     double on_declared[CHAIN_MAX_DECLARED];
     double min_f_s, min_f_o;         /* smallest over the members, NaN if none */

@@ -43,10 +43,12 @@ static const builtin_result builtin_table[CHUTE_RESULT_COUNT] = {
 /* The built-in results in the report's order (V_s, V_e, t_Dt, ...). */
 static const builtin_result *builtin(int column)
 {
-    for (int i = 0; i < CHUTE_RESULT_COUNT; i++)
-        if (builtin_table[i].column == column)
-            return &builtin_table[i];
-    return NULL;
+    static const builtin_result *const by_column[CHUTE_RESULT_COUNT] = {
+#define X(id, name, symbol, dim, field, column, help) [column] = &builtin_table[CHUTE_RESULT_##id],
+        CHUTE_RESULTS(X)
+#undef X
+    };
+    return column >= 0 && column < CHUTE_RESULT_COUNT ? by_column[column] : NULL;
 }
 
 static double builtin_value(const chute_state *st, const builtin_result *b)
@@ -120,7 +122,17 @@ struct report {
     size_t warned, more; /* cases with a negative margin: warned of, and beyond */
     size_t n_lines;      /* table: warning lines kept for the system's end */
     char lines[WARN_LINES][WARN_LINE];
+    /* CSV: the text of each column's last number, which the next row
+     * copies when its number is the same (a sweep's rows repeat most) */
+    struct num_memo *memo;
 };
+
+#define ROW_MEMO_COLUMNS 256
+typedef struct num_memo {
+    uint64_t bits;
+    unsigned char len; /* 0: none yet (a number is never empty) */
+    char s[NUMFMT_G10_SIZE];
+} num_memo;
 
 /* The declared result of the system being written with the name and
  * dimension of column k of the run, or -1. */
@@ -306,6 +318,8 @@ static void csv_number(FILE *out, double v)
 /* A CSV row built in memory and written at once. */
 typedef struct row {
     FILE *out;
+    num_memo *memo; /* ROW_MEMO_COLUMNS of them, or NULL */
+    size_t col;     /* the numbers written so far */
     size_t n;
     char b[8192];
 } row;
@@ -335,14 +349,30 @@ static void row_num(row *w, double v)
     if (w->n + NUMFMT_G10_SIZE + 1 > sizeof w->b)
         row_flush(w);
     w->b[w->n++] = ',';
-    if (!isnan(v))
+    size_t col = w->col++;
+    if (isnan(v))
+        return;
+    if (!w->memo || col >= ROW_MEMO_COLUMNS) {
         w->n += numfmt_g10(w->b + w->n, v);
+        return;
+    }
+    num_memo *m = &w->memo[col];
+    uint64_t bits;
+    memcpy(&bits, &v, sizeof bits);
+    if (m->len == 0 || m->bits != bits) {
+        m->len = (unsigned char)numfmt_g10(m->s, v);
+        m->bits = bits;
+    }
+    memcpy(w->b + w->n, m->s, sizeof m->s); /* the buffer has the room */
+    w->n += m->len;
 }
 
 static void csv_row(const report *r, const report_case *c)
 {
     row w;
     w.out = r->out;
+    w.memo = r->memo;
+    w.col = 0;
     w.n = 0;
     double fl = units_out_factor(r->us, CHUTE_DIM_LENGTH);
     double fv = units_out_factor(r->us, CHUTE_DIM_SPEED);
@@ -825,6 +855,8 @@ report *report_begin_inputs(FILE *out, FILE *warn, report_format fmt, units_syst
     report *r = calloc(1, sizeof *r);
     if (!r)
         return NULL;
+    if (fmt == REPORT_CSV)
+        r->memo = calloc(ROW_MEMO_COLUMNS, sizeof *r->memo); /* none: every number formatted */
     if (n_in) {
         r->inputs = malloc(n_in * sizeof *r->inputs);
         if (!r->inputs) {
@@ -957,6 +989,7 @@ void report_end(report *r)
     free(r->col_index);
     free(r->csv_name);
     free(r->csv_path);
+    free(r->memo);
     free(r);
 }
 

@@ -60,7 +60,9 @@ static double eqn1_residual(double t, void *p, double *df)
 {
     const struct eqn1_params *e = p;
     double a = 0.5 * e->g * t * t, b = drag_lag(e->v0, e->j, t);
-    double h = hypot(a, b);
+    /* a and b are lengths of a deployment, far from overflow: the root
+     * without hypot's extra care (a fifth of a case's time) */
+    double h = sqrt(a * a + b * b);
     double u = e->j * e->v0 * t;
     double db = e->v0 * u / (1.0 + u);
     *df = h > 0.0 ? (a * e->g * t + b * db) / h : 0.0;
@@ -86,7 +88,8 @@ int chute_eqn1_time(chute_workspace *ws, double length_m, double v0_ms,
      * every step descends to it without a bracket.  Any sign of trouble (a
      * step to the right after the first, a slope not positive, a residual
      * not finite, 60 steps) hands over to the bracketed iteration. */
-    double x0 = sqrt(2.0 * length_m / hypot(g_ms2, j_per_m * v0_ms * v0_ms));
+    double jv2 = j_per_m * v0_ms * v0_ms;
+    double x0 = sqrt(2.0 * length_m / sqrt(g_ms2 * g_ms2 + jv2 * jv2));
     double x = x0, slope;
     for (int iter = 0; iter < 60 && x > 0.0 && isfinite(x); iter++) {
         double fx = eqn1_residual(x, &p, &slope);
@@ -142,6 +145,7 @@ static void filling_altitude_terms(const chute_workspace *ws, const chute_fillin
     double p = m->p_coeff * cds_max_m2 + cds_load_m2; /* P */
     double s = m->s_coeff * cds_max_m2;            /* S */
     k->limit = 0.0;
+    k->slope_per_speed = 0.0;
     for (size_t i = 0; i < CHUTE_GL_POINTS; i++) {
         double t, w;
         chute_gauss_legendre_point(ws, 0.0, m->t_end, i, &t, &w);
@@ -151,6 +155,7 @@ static void filling_altitude_terms(const chute_workspace *ws, const chute_fillin
         /* rho/2 { S/N (M/N ln(M/R) - T) + P T / R }, the factor of t_f */
         k->den1[i] = 0.5 * rho_kgm3 * (s / n * (mm / n * log(mm / r) - t) + p * t / r);
         k->limit += k->num[i] / k->den1[i];
+        k->slope_per_speed += k->num[i] / k->m_over_r[i];
     }
     k->model = m;
     k->total_mass_kg = total_mass_kg;
@@ -256,9 +261,7 @@ int chute_filling_time(chute_workspace *ws, const chute_filling_model *m,
      * trouble (a residual above zero by more than rounding, one not
      * finite, no convergence in 60 steps) hands over to the bracketed
      * iteration. */
-    double slope0 = 0.0;
-    for (size_t i = 0; i < CHUTE_GL_POINTS; i++)
-        slope0 += c.num[i] / c.den0[i];
+    double slope0 = v_s_ms * k->slope_per_speed; /* sum num / den0 */
     double x = d_o_m / slope0;
     for (int iter = 0; iter < 60 && x > 0.0 && isfinite(x); iter++) {
         double df, fx = filling_residual_cb(x, &c, &df);

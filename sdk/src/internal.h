@@ -16,6 +16,7 @@ typedef struct chute_filling_cache {
     double num[CHUTE_GL_POINTS];
     double den1[CHUTE_GL_POINTS];
     double limit; /* sum num/den1 */
+    double slope_per_speed; /* sum num R/M: the residual's slope at 0 is V_s times it */
 } chute_filling_cache;
 
 /* The workspace's caches, one per recent altitude (or mass, or canopy), the
