@@ -715,10 +715,12 @@ int chain_update(chain *c, char *err, size_t errlen)
     chain_derive(c);
     for (size_t i = 0; i < c->n; i++) {
         stage *s = &c->st[i];
-        char msg[512] = "";
+        char msg[512];
+        msg[0] = '\0'; /* not the whole buffer: this runs for every stage of every sample */
         c->misuse[0] = '\0';
         int rc = s->p->update(s->self, msg, sizeof msg);
-        clean_message(msg, sizeof msg);
+        if (msg[0])
+            clean_message(msg, sizeof msg);
         if (c->misuse[0]) {
             snprintf(err, errlen, "%s: %s", s->p->id, c->misuse);
             return CHUTE_ERR_INPUT;
@@ -942,7 +944,8 @@ static int run_stages(chain *c, double release_altitude_m, double landing_altitu
         c->current = s;
         int rc = s->p->run(s->self, st, msg, sizeof msg);
         c->current = NULL;
-        clean_message(msg, sizeof msg);
+        if (msg[0])
+            clean_message(msg, sizeof msg);
         if (c->misuse[0]) {
             snprintf(err, errlen, "%s: %s", s->p->id, c->misuse);
             return CHUTE_ERR_INPUT;

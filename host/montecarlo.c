@@ -348,9 +348,21 @@ typedef struct shared {
     size_t bad_item;
     double bad_value;
     _Atomic int io_error, oom; /* set by any thread */
+    /* Each thread makes its own system and chain (setup_worker), in turn,
+     * then waits for go: its allocations come from its own arena, so no
+     * cache line holds what two threads write for every sample. */
+    mc_loader load;
+    void *load_ctx;
+    const config_system *cs; /* the run's system, for the quantities */
+    int setup_status;        /* an exit status a setup chose (2), or 0 */
+    int go;
+    const struct worker *first; /* the worker that describes the quantities */
 } shared;
 
 typedef struct worker {
+    /* Apart from the next worker's by more than a cache line, either side:
+     * the threads write their own workers for every sample. */
+    char pad_before[128];
     shared *sh;
     config_system *cs;
     chain *ch;
@@ -368,6 +380,8 @@ typedef struct worker {
     char *raw_buf;
     size_t raw_len;
     pthread_t thread;
+    int ready; /* setup_worker: 1 done, -1 failed, 0 not yet */
+    char pad_after[128];
 } worker;
 
 static double quantity_value(const worker *w, const quantity *q)
@@ -570,10 +584,63 @@ static void merge_ready(shared *sh)
     pthread_cond_broadcast(&sh->cv);
 }
 
+/* The thread's own system, chain and accumulators (made in the thread, so
+ * in its own arena).  0, or -1 with the message written (and
+ * sh->setup_status 2 for a refused system). */
+static int setup_worker(worker *x, int first)
+{
+    shared *sh = x->sh;
+    mc_state *s = sh->s;
+    const dispersion *d = sh->d;
+    char err[4400];
+    if (!(x->cs = sh->load(sh->load_ctx, err, sizeof err)) ||
+        !(x->ch = chain_new(x->cs, err, sizeof err))) {
+        text_fputs_clean(err, stderr);
+        fputc('\n', stderr);
+        sh->setup_status = 2;
+        return -1;
+    }
+    if (first && (describe_quantities(s, sh->cs, x->ch) != 0 || state_alloc(s) != 0))
+        return -1;
+    size_t ncq = s->nc * s->nq > 0 ? s->nc * s->nq : 1;
+    x->updatable = chain_updatable(x->ch);
+    chain_keep_events(x->ch, 0);
+    x->fields = calloc(d->n ? d->n : 1, sizeof *x->fields);
+    x->vals = calloc(d->n ? d->n : 1, sizeof *x->vals);
+    x->shift = calloc(ncq, sizeof *x->shift);
+    x->s1 = calloc(ncq, sizeof *x->s1);
+    x->s2 = calloc(ncq, sizeof *x->s2);
+    x->a = calloc(ncq, sizeof *x->a);
+    x->fail = calloc(s->nc ? s->nc : 1, sizeof *x->fail);
+    x->h = calloc(ncq, sizeof *x->h);
+    x->cnt = calloc(s->nc * s->ne > 0 ? s->nc * s->ne : 1, sizeof *x->cnt);
+    if (!x->fields || !x->vals || !x->shift || !x->s1 || !x->s2 || !x->a || !x->fail ||
+        !x->h || !x->cnt)
+        return -1;
+    for (size_t k = 0; k < d->n; k++) {
+        char msg[512];
+        if (dispersion_field(&d->items[k], x->cs, &x->fields[k], msg, sizeof msg) != 0) {
+            fprintf(stderr, "chuteperf: %s\n", msg);
+            sh->setup_status = 2;
+            return -1;
+        }
+    }
+    return 0;
+}
+
 static void *work(void *arg)
 {
     worker *w = arg;
     shared *sh = w->sh;
+    int ok = setup_worker(w, w == sh->first) == 0;
+    pthread_mutex_lock(&sh->mu);
+    w->ready = ok ? 1 : -1;
+    pthread_cond_broadcast(&sh->cv);
+    while (ok && !sh->go && !atomic_load(&sh->stop))
+        pthread_cond_wait(&sh->cv, &sh->mu);
+    pthread_mutex_unlock(&sh->mu);
+    if (!ok || atomic_load(&sh->stop))
+        return NULL;
     mc_state *s = sh->s;
     size_t ncq = s->nc * s->nq;
     for (;;) {
@@ -701,7 +768,6 @@ mc_state *mc_run(const mc_run_options *o, config_system *cs, const dispersion *d
     mc_state *s = calloc(1, sizeof *s);
     if (!s)
         return NULL;
-    char err[4400];
     s->system_name = strdup(cs->name);
     s->path = strdup(cs->path);
     s->hash = o->system_hash;
@@ -734,49 +800,29 @@ mc_state *mc_run(const mc_run_options *o, config_system *cs, const dispersion *d
     pthread_mutex_init(&sh.mu, NULL);
     pthread_cond_init(&sh.cv, NULL);
     int failed_setup = 0;
-    /* Each thread's system and chain, made here, one after the other. */
+    sh.load = load;
+    sh.load_ctx = load_ctx;
+    sh.cs = cs;
+    sh.first = w;
+    /* Each thread's system and chain, made by the thread, one after the
+     * other (their messages in order); the threads wait for go. */
+    int started = 0;
     for (int t = 0; t < threads && !failed_setup; t++) {
-        worker *x = &w[t];
-        x->sh = &sh;
-        if (!(x->cs = load(load_ctx, err, sizeof err)) ||
-            !(x->ch = chain_new(x->cs, err, sizeof err))) {
-            text_fputs_clean(err, stderr);
-            fputc('\n', stderr);
-            *status = 2;
+        w[t].sh = &sh;
+        if (pthread_create(&w[t].thread, NULL, work, &w[t]) != 0) {
             failed_setup = 1;
             break;
         }
-        if (t == 0 && (describe_quantities(s, cs, x->ch) != 0 || state_alloc(s) != 0))
+        started++;
+        pthread_mutex_lock(&sh.mu);
+        while (w[t].ready == 0)
+            pthread_cond_wait(&sh.cv, &sh.mu);
+        if (w[t].ready < 0)
             failed_setup = 1;
-        if (failed_setup)
-            break;
-        size_t ncq = s->nc * s->nq > 0 ? s->nc * s->nq : 1;
-        x->updatable = chain_updatable(x->ch);
-        chain_keep_events(x->ch, 0);
-        x->fields = calloc(d->n ? d->n : 1, sizeof *x->fields);
-        x->vals = calloc(d->n ? d->n : 1, sizeof *x->vals);
-        x->shift = calloc(ncq, sizeof *x->shift);
-        x->s1 = calloc(ncq, sizeof *x->s1);
-        x->s2 = calloc(ncq, sizeof *x->s2);
-        x->a = calloc(ncq, sizeof *x->a);
-        x->fail = calloc(s->nc ? s->nc : 1, sizeof *x->fail);
-        x->h = calloc(ncq, sizeof *x->h);
-        x->cnt = calloc(s->nc * s->ne > 0 ? s->nc * s->ne : 1, sizeof *x->cnt);
-        if (!x->fields || !x->vals || !x->shift || !x->s1 || !x->s2 || !x->a || !x->fail ||
-            !x->h || !x->cnt) {
-            failed_setup = 1;
-            break;
-        }
-        for (size_t k = 0; k < d->n; k++) {
-            char msg[512];
-            if (dispersion_field(&d->items[k], x->cs, &x->fields[k], msg, sizeof msg) != 0) {
-                fprintf(stderr, "chuteperf: %s\n", msg);
-                *status = 2;
-                failed_setup = 1;
-                break;
-            }
-        }
+        pthread_mutex_unlock(&sh.mu);
     }
+    if (sh.setup_status)
+        *status = sh.setup_status;
     if (!failed_setup && o->shard_n && !(s->blocks = tmpfile()))
         failed_setup = 1;
     sh.window = 4 * (uint64_t)threads + 4;
@@ -810,15 +856,10 @@ mc_state *mc_run(const mc_run_options *o, config_system *cs, const dispersion *d
         struct timespec ts;
         clock_gettime(CLOCK_MONOTONIC, &ts);
         double t0 = (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-        int started = 0;
-        for (int t = 0; t < threads; t++) {
-            if (pthread_create(&w[t].thread, NULL, work, &w[t]) != 0) {
-                atomic_store(&sh.stop, 1);
-                failed_setup = 1;
-                break;
-            }
-            started++;
-        }
+        pthread_mutex_lock(&sh.mu);
+        sh.go = 1;
+        pthread_cond_broadcast(&sh.cv);
+        pthread_mutex_unlock(&sh.mu);
         uint64_t total = (s->b1 - s->b0) * MC_BLOCK;
         if (total > o->samples - s->b0 * MC_BLOCK)
             total = o->samples - s->b0 * MC_BLOCK;
@@ -851,6 +892,14 @@ mc_state *mc_run(const mc_run_options *o, config_system *cs, const dispersion *d
                 s->cnt[j].negative += w[t].cnt[j].negative;
             }
         }
+    } else {
+        /* the threads made wait for go are stopped */
+        pthread_mutex_lock(&sh.mu);
+        atomic_store(&sh.stop, 1);
+        pthread_cond_broadcast(&sh.cv);
+        pthread_mutex_unlock(&sh.mu);
+        for (int t = 0; t < started; t++)
+            pthread_join(w[t].thread, NULL);
     }
     if (sh.bad_sample != UINT64_MAX) {
         const dispersion_item *it = &d->items[sh.bad_item];
