@@ -26,6 +26,8 @@ typedef struct stage {
     chute_contract contract;
 } stage;
 
+#define CHAIN_ATM_MEMO 4
+
 /* The name an event slot shows, with the string it was made from: the next
  * case's event in that slot, from the same stage, the same pointer and the
  * same bytes, is the same name, and is neither checked nor copied again (a
@@ -64,6 +66,9 @@ struct chain {
     uint64_t values_have;
     int events_off;      /* chain_keep_events(c, 0): the events are counted, not kept */
     double last_event_t; /* the time of the last event, while they are off */
+    /* system_density's memo: the standard atmosphere at recent altitudes */
+    double atm_alt[CHAIN_ATM_MEMO], atm_t[CHAIN_ATM_MEMO], atm_p[CHAIN_ATM_MEMO];
+    size_t atm_n, atm_next;
     /* The case's warnings (chute_host.case_warning), "<stage>: <message>". */
     char warnings[CHUTE_CASE_WARNINGS][CHAIN_WARNING];
     size_t n_warnings, warnings_dropped;
@@ -143,25 +148,42 @@ const char *chain_warning(const chain *c, size_t i, size_t *n, size_t *dropped)
 }
 
 /* The density of the system's atmosphere: the standard one, or a day
- * warmer by [atmosphere] temperature_offset at the same pressure. */
-static double system_density(const config_system *cs, double altitude_m)
+ * warmer by [atmosphere] temperature_offset at the same pressure.  The
+ * standard temperature and pressure of the last few altitudes are kept
+ * (a case asks for the same ones, and so does each Monte Carlo sample). */
+static double system_density(chain *c, double altitude_m)
 {
-    if (cs->temperature_offset_k == 0.0)
-        return chain_density(altitude_m);
-    double t, p;
-    chute_atmosphere_ussa1976(altitude_m, &t, &p);
-    return p / (CHUTE_GAS_CONSTANT_AIR * (t + cs->temperature_offset_k));
+    size_t i = 0;
+    while (i < c->atm_n && c->atm_alt[i] != altitude_m)
+        i++;
+    if (i == c->atm_n) {
+        double t, p;
+        if (isnan(chute_atmosphere_ussa1976(altitude_m, &t, &p)))
+            return NAN; /* outside the model */
+        if (c->atm_n < CHAIN_ATM_MEMO) {
+            i = c->atm_n++;
+        } else {
+            i = c->atm_next;
+            c->atm_next = (c->atm_next + 1) % CHAIN_ATM_MEMO;
+        }
+        c->atm_alt[i] = altitude_m;
+        c->atm_t[i] = t;
+        c->atm_p[i] = p;
+    }
+    double dt = c->cs->temperature_offset_k;
+    /* chute_density_ussa1976's quotient where there is no offset */
+    return c->atm_p[i] / (CHUTE_GAS_CONSTANT_AIR * (dt == 0.0 ? c->atm_t[i] : c->atm_t[i] + dt));
 }
 
-double chain_system_density(const chain *c, double altitude_m)
+double chain_system_density(chain *c, double altitude_m)
 {
-    return system_density(c->cs, altitude_m);
+    return system_density(c, altitude_m);
 }
 
 static double host_density(void *ctx, double altitude_m)
 {
     const stage *s = ctx;
-    return system_density(s->c->cs, altitude_m);
+    return system_density(s->c, altitude_m);
 }
 
 /* A string a plugin passes to a host service during the call (a declared
@@ -894,7 +916,7 @@ static int run_stages(chain *c, double release_altitude_m, double landing_altitu
 {
     /* The conditions are const for stages: the state is made whole, all
      * but ABI 1.0's event array, which nothing reads (its count is zeroed). */
-    double rho = system_density(c->cs, release_altitude_m);
+    double rho = system_density(c, release_altitude_m);
     memset(st, 0, offsetof(chute_state, events));
     st->hdr = (chute_abi_header)CHUTE_ABI_HEADER(chute_state);
     memcpy((char *)st + offsetof(chute_state, release_altitude_m), &release_altitude_m,

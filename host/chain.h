@@ -68,7 +68,7 @@ double chain_density(double altitude_m);
 /* The density of the chain's system's atmosphere at a geometric altitude:
  * the standard one, or with [atmosphere] temperature_offset, a day warmer by
  * that much at the standard pressure, rho = p / (R (T + dT)). */
-double chain_system_density(const chain *c, double altitude_m);
+double chain_system_density(chain *c, double altitude_m);
 
 /* Whether the cases' events are kept (the default) for chain_events, or
  * only checked (Monte Carlo, which reports none of them). */
