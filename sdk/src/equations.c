@@ -134,8 +134,23 @@ const chute_filling_model chute_filling_eqn3 = {
 const chute_filling_model chute_filling_eqn18 = {
     "Eqn 18", 1.873, 2.96, 0.0886, 0.3, 0.020624, 0.0000264, 0.003733, 0.12237};
 
-/* The parts of the integrand that do not depend on V_s, at the nodes. */
-static void filling_altitude_terms(const chute_workspace *ws, const chute_filling_model *m,
+/* The model's terms at the nodes, into nd. */
+static void filling_model_nodes(const chute_workspace *ws, const chute_filling_model *m,
+                                chute_filling_nodes *nd)
+{
+    for (size_t i = 0; i < CHUTE_GL_POINTS; i++) {
+        double t, w;
+        chute_gauss_legendre_point(ws, 0.0, m->t_end, i, &t, &w);
+        nd->t[i] = t;
+        nd->num[i] = w * ((m->a2 * t + m->a1) * t + m->a0);
+        nd->k_t[i] = m->k_n * t + m->k_0;
+    }
+    nd->model = m;
+}
+
+/* The parts of the integrand that do not depend on V_s, at the nodes (the
+ * model's own from nd). */
+static void filling_altitude_terms(const chute_filling_model *m, const chute_filling_nodes *nd,
                                    double total_mass_kg, double rho_kgm3, double d_o_m,
                                    double cds_max_m2, double cds_load_m2, chute_filling_cache *k)
 {
@@ -144,19 +159,17 @@ static void filling_altitude_terms(const chute_workspace *ws, const chute_fillin
     double r = total_mass_kg + m->k_0 * air;       /* R = M at T = 0 */
     double p = m->p_coeff * cds_max_m2 + cds_load_m2; /* P */
     double s = m->s_coeff * cds_max_m2;            /* S */
-    k->limit = 0.0;
     k->slope_per_speed = 0.0;
     for (size_t i = 0; i < CHUTE_GL_POINTS; i++) {
-        double t, w;
-        chute_gauss_legendre_point(ws, 0.0, m->t_end, i, &t, &w);
-        double mm = total_mass_kg + air * (m->k_n * t + m->k_0); /* M(T) */
-        k->num[i] = w * ((m->a2 * t + m->a1) * t + m->a0);
+        double t = nd->t[i];
+        double mm = total_mass_kg + air * nd->k_t[i]; /* M(T) */
+        k->num[i] = nd->num[i];
         k->m_over_r[i] = mm / r;
         /* rho/2 { S/N (M/N ln(M/R) - T) + P T / R }, the factor of t_f */
         k->den1[i] = 0.5 * rho_kgm3 * (s / n * (mm / n * log(mm / r) - t) + p * t / r);
-        k->limit += k->num[i] / k->den1[i];
         k->slope_per_speed += k->num[i] / k->m_over_r[i];
     }
+    k->limit = NAN; /* filling_limit, where it is needed */
     k->model = m;
     k->total_mass_kg = total_mass_kg;
     k->rho_kgm3 = rho_kgm3;
@@ -166,25 +179,47 @@ static void filling_altitude_terms(const chute_workspace *ws, const chute_fillin
     k->valid = 1;
 }
 
+/* As t_f grows the right side of the filling equation tends to
+ * sum(num/den1): where that does not exceed D_o, no filling time satisfies
+ * it. */
+static double filling_limit(chute_filling_cache *k)
+{
+    if (isnan(k->limit)) {
+        double limit = 0.0;
+        for (size_t i = 0; i < CHUTE_GL_POINTS; i++)
+            limit += k->num[i] / k->den1[i];
+        k->limit = limit;
+    }
+    return k->limit;
+}
+
 /* The cache of ws made from these inputs, made in the oldest slot where
- * none was. */
-static const chute_filling_cache *filling_cache(chute_workspace *ws,
-                                                const chute_filling_model *m,
-                                                double total_mass_kg, double rho_kgm3,
-                                                double d_o_m, double cds_max_m2,
-                                                double cds_load_m2)
+ * none was (from the model's nodes, made where they were not). */
+static chute_filling_cache *filling_cache(chute_workspace *ws, const chute_filling_model *m,
+                                          double total_mass_kg, double rho_kgm3, double d_o_m,
+                                          double cds_max_m2, double cds_load_m2)
 {
     chute_filling_memo *memo = chute_workspace_filling_memo(ws);
     for (size_t i = 0; i < CHUTE_FILLING_SLOTS; i++) {
-        const chute_filling_cache *k = &memo->slot[i];
+        chute_filling_cache *k = &memo->slot[i];
         if (k->valid && k->model == (const void *)m && k->rho_kgm3 == rho_kgm3 &&
             k->total_mass_kg == total_mass_kg && k->d_o_m == d_o_m &&
             k->cds_max_m2 == cds_max_m2 && k->cds_load_m2 == cds_load_m2)
             return k;
     }
+    const chute_filling_nodes *nd = NULL;
+    for (size_t i = 0; i < CHUTE_FILLING_MODELS && !nd; i++)
+        if (memo->nodes[i].model == (const void *)m)
+            nd = &memo->nodes[i];
+    if (!nd) {
+        chute_filling_nodes *fresh = &memo->nodes[memo->next_nodes];
+        memo->next_nodes = (memo->next_nodes + 1) % CHUTE_FILLING_MODELS;
+        filling_model_nodes(ws, m, fresh);
+        nd = fresh;
+    }
     chute_filling_cache *k = &memo->slot[memo->next];
     memo->next = (memo->next + 1) % CHUTE_FILLING_SLOTS;
-    filling_altitude_terms(ws, m, total_mass_kg, rho_kgm3, d_o_m, cds_max_m2, cds_load_m2, k);
+    filling_altitude_terms(m, nd, total_mass_kg, rho_kgm3, d_o_m, cds_max_m2, cds_load_m2, k);
     return k;
 }
 
@@ -203,8 +238,10 @@ void chute_filling_prepare(const chute_workspace *ws, const chute_filling_model 
                            double cds_max_m2, double cds_load_m2, double v_s_ms,
                            chute_filling_case *c)
 {
+    chute_filling_nodes nd;
     chute_filling_cache k;
-    filling_altitude_terms(ws, m, total_mass_kg, rho_kgm3, d_o_m, cds_max_m2, cds_load_m2, &k);
+    filling_model_nodes(ws, m, &nd);
+    filling_altitude_terms(m, &nd, total_mass_kg, rho_kgm3, d_o_m, cds_max_m2, cds_load_m2, &k);
     filling_case(&k, v_s_ms, c);
 }
 
@@ -242,25 +279,17 @@ int chute_filling_time(chute_workspace *ws, const chute_filling_model *m,
         return CHUTE_ERR_INPUT;
     }
     chute_filling_case c;
-    const chute_filling_cache *k =
+    chute_filling_cache *k =
         filling_cache(ws, m, total_mass_kg, rho_kgm3, d_o_m, cds_max_m2, cds_load_m2);
     filling_case(k, v_s_ms, &c);
-    /* As t_f grows the right side tends to sum(num/den1): if that does not
-     * exceed D_o, no filling time satisfies the equation. */
-    double limit = k->limit;
-    if (!(limit > d_o_m)) {
-        snprintf(err, errlen,
-                 "%s has no root: the canopy (D_o = %.4g m) is larger than any filling time "
-                 "can fill (limit %.4g m)", m->equation, d_o_m, limit);
-        return CHUTE_ERR_PHYSICS;
-    }
     /* The residual is concave (den1 >= 0: (1+x) ln(1+x) >= x) and rises
      * from -D_o at t_f = 0, so Newton's iterates from the left stay on the
      * left and rise to the root: from the tangent at 0, t_f sum(num / den0)
      * = D_o, each step is Newton's, and no bracket is needed.  Any sign of
      * trouble (a residual above zero by more than rounding, one not
      * finite, no convergence in 60 steps) hands over to the bracketed
-     * iteration. */
+     * iteration, after the test for a root: where there is none, the
+     * iterates rise without converging. */
     double slope0 = v_s_ms * k->slope_per_speed; /* sum num / den0 */
     double x = d_o_m / slope0;
     for (int iter = 0; iter < 60 && x > 0.0 && isfinite(x); iter++) {
@@ -284,6 +313,13 @@ int chute_filling_time(chute_workspace *ws, const chute_filling_model *m,
             *t_f_s = x;
             return CHUTE_OK;
         }
+    }
+    double limit = filling_limit(k);
+    if (!(limit > d_o_m)) {
+        snprintf(err, errlen,
+                 "%s has no root: the canopy (D_o = %.4g m) is larger than any filling time "
+                 "can fill (limit %.4g m)", m->equation, d_o_m, limit);
+        return CHUTE_ERR_PHYSICS;
     }
     double lo = d_o_m / slope0;
     if (!(lo > 0.0) || !isfinite(lo) || chute_filling_residual(&c, lo) > 0.0)

@@ -15,7 +15,7 @@ typedef struct chute_filling_cache {
     double m_over_r[CHUTE_GL_POINTS];
     double num[CHUTE_GL_POINTS];
     double den1[CHUTE_GL_POINTS];
-    double limit; /* sum num/den1 */
+    double limit; /* sum num/den1, NaN until asked for (filling_limit) */
     double slope_per_speed; /* sum num R/M: the residual's slope at 0 is V_s times it */
 } chute_filling_cache;
 
@@ -23,9 +23,18 @@ typedef struct chute_filling_cache {
  * oldest replaced: the cases of a few altitudes, taken in any order (a
  * paired file, a sweep), each compute their terms once. */
 #define CHUTE_FILLING_SLOTS 4
+/* What depends on the model alone, at the nodes: the node T, the numerator
+ * w (a2 T^2 + a1 T + a0), and k_n T + k_0 (M(T) = M + rho D_o^3 that). */
+typedef struct chute_filling_nodes {
+    const void *model; /* NULL: none yet */
+    double t[CHUTE_GL_POINTS], num[CHUTE_GL_POINTS], k_t[CHUTE_GL_POINTS];
+} chute_filling_nodes;
+#define CHUTE_FILLING_MODELS 2
 typedef struct chute_filling_memo {
     chute_filling_cache slot[CHUTE_FILLING_SLOTS];
     unsigned next; /* the slot replaced next */
+    chute_filling_nodes nodes[CHUTE_FILLING_MODELS];
+    unsigned next_nodes;
 } chute_filling_memo;
 
 /* The workspace's caches (chute_filling_time's; not exported). */

@@ -44,6 +44,9 @@ chute_workspace *chute_workspace_new(void)
     for (size_t i = 0; i < CHUTE_FILLING_SLOTS; i++)
         ws->fill.slot[i].valid = 0;
     ws->fill.next = 0;
+    for (size_t i = 0; i < CHUTE_FILLING_MODELS; i++)
+        ws->fill.nodes[i].model = NULL;
+    ws->fill.next_nodes = 0;
     return ws;
 }
 
