@@ -69,6 +69,19 @@ static double eqn1_residual(double t, void *p, double *df)
     return h - e->length;
 }
 
+/* Whether Newton's iteration, converging quadratically, has converged with
+ * this step: the next step, predicted from this one and the one before it
+ * (the next is about step^3 / before^2), lies a thousand times below the
+ * tolerance 1e-12 (1 + x), so x + step is the root to rounding and the
+ * residual need not be evaluated again to show it. */
+static int newton_done(double step, double before, double x)
+{
+    if (!(fabs(before) > 0.0) || !(fabs(step) < fabs(before)))
+        return 0;
+    double next = fabs(step) * (step / before) * (step / before);
+    return next <= 1e-15 * (1.0 + x);
+}
+
 int chute_eqn1_time(chute_workspace *ws, double length_m, double v0_ms,
                     double j_per_m, double g_ms2, double *t_s, char *err,
                     size_t errlen)
@@ -90,19 +103,21 @@ int chute_eqn1_time(chute_workspace *ws, double length_m, double v0_ms,
      * not finite, 60 steps) hands over to the bracketed iteration. */
     double jv2 = j_per_m * v0_ms * v0_ms;
     double x0 = sqrt(2.0 * length_m / sqrt(g_ms2 * g_ms2 + jv2 * jv2));
-    double x = x0, slope;
+    double x = x0, slope, before = NAN;
     for (int iter = 0; iter < 60 && x > 0.0 && isfinite(x); iter++) {
         double fx = eqn1_residual(x, &p, &slope);
         if (!(slope > 0.0) || !isfinite(fx))
             break;
         double step = -fx / slope;
-        if (fabs(step) <= 1e-12 + 1e-12 * x && x + step > 0.0) {
+        if ((fabs(step) <= 1e-12 + 1e-12 * x || newton_done(step, before, x)) &&
+            x + step > 0.0) {
             *t_s = x + step;
             return CHUTE_OK;
         }
         if (step > 0.0 && iter > 0)
             break;
         x += step;
+        before = step;
     }
     /* The bracketed way.  Free fall alone covers the length by sqrt(2 L /
      * g); in floating point that time can fall an ulp short of the root
@@ -150,25 +165,35 @@ static void filling_model_nodes(const chute_workspace *ws, const chute_filling_m
 
 /* The parts of the integrand that do not depend on V_s, at the nodes (the
  * model's own from nd). */
-static void filling_altitude_terms(const chute_filling_model *m, const chute_filling_nodes *nd,
-                                   double total_mass_kg, double rho_kgm3, double d_o_m,
-                                   double cds_max_m2, double cds_load_m2, chute_filling_cache *k)
+static void filling_altitude_terms(const chute_filling_model *m,
+                                   const chute_filling_nodes *restrict nd, double total_mass_kg,
+                                   double rho_kgm3, double d_o_m, double cds_max_m2,
+                                   double cds_load_m2, chute_filling_cache *restrict k)
 {
     double air = rho_kgm3 * d_o_m * d_o_m * d_o_m; /* rho D_o^3, kg */
     double n = m->k_n * air;                       /* N */
     double r = total_mass_kg + m->k_0 * air;       /* R = M at T = 0 */
     double p = m->p_coeff * cds_max_m2 + cds_load_m2; /* P */
     double s = m->s_coeff * cds_max_m2;            /* S */
-    k->slope_per_speed = 0.0;
+    /* In loops of their own, so that the compiler does the divisions two at
+     * a time; every value is the same expression as in one loop. */
+    double mm_n[CHUTE_GL_POINTS], pt_r[CHUTE_GL_POINTS], per[CHUTE_GL_POINTS];
+    double s_n = s / n;
     for (size_t i = 0; i < CHUTE_GL_POINTS; i++) {
-        double t = nd->t[i];
         double mm = total_mass_kg + air * nd->k_t[i]; /* M(T) */
         k->num[i] = nd->num[i];
         k->m_over_r[i] = mm / r;
-        /* rho/2 { S/N (M/N ln(M/R) - T) + P T / R }, the factor of t_f */
-        k->den1[i] = 0.5 * rho_kgm3 * (s / n * (mm / n * log(mm / r) - t) + p * t / r);
-        k->slope_per_speed += k->num[i] / k->m_over_r[i];
+        mm_n[i] = mm / n;
+        pt_r[i] = p * nd->t[i] / r;
     }
+    for (size_t i = 0; i < CHUTE_GL_POINTS; i++) {
+        /* rho/2 { S/N (M/N ln(M/R) - T) + P T / R }, the factor of t_f */
+        k->den1[i] = 0.5 * rho_kgm3 * (s_n * (mm_n[i] * log(k->m_over_r[i]) - nd->t[i]) + pt_r[i]);
+        per[i] = k->num[i] / k->m_over_r[i];
+    }
+    k->slope_per_speed = 0.0;
+    for (size_t i = 0; i < CHUTE_GL_POINTS; i++)
+        k->slope_per_speed += per[i];
     k->limit = NAN; /* filling_limit, where it is needed */
     k->model = m;
     k->total_mass_kg = total_mass_kg;
@@ -257,14 +282,35 @@ double chute_filling_residual(const chute_filling_case *c, double t_f_s)
 static double filling_residual_cb(double t_f, void *p, double *df)
 {
     const chute_filling_case *c = p;
+    /* the divisions first, apart from the sums, whose order they keep: the
+     * compiler does them two at a time */
+    double q[CHUTE_GL_POINTS];
+    for (size_t i = 0; i < CHUTE_GL_POINTS; i++)
+        q[i] = 1.0 / (c->den0[i] + t_f * c->den1[i]);
     double sum = 0.0, slope = 0.0;
     for (size_t i = 0; i < CHUTE_GL_POINTS; i++) {
-        double q = 1.0 / (c->den0[i] + t_f * c->den1[i]);
-        sum += c->num[i] * q;
-        slope += c->num[i] * c->den0[i] * q * q;
+        sum += c->num[i] * q[i];
+        slope += c->num[i] * c->den0[i] * q[i] * q[i];
     }
     *df = slope;
     return t_f * sum - c->d_o_m;
+}
+
+/* filling_residual_cb of the case made from k at the V_s of den0, read
+ * from the cache itself (no copy of the case). */
+static double filling_residual_cached(double t_f, const chute_filling_cache *restrict k,
+                                      const double *restrict den0, double *df)
+{
+    double q[CHUTE_GL_POINTS];
+    for (size_t i = 0; i < CHUTE_GL_POINTS; i++)
+        q[i] = 1.0 / (den0[i] + t_f * k->den1[i]);
+    double sum = 0.0, slope = 0.0;
+    for (size_t i = 0; i < CHUTE_GL_POINTS; i++) {
+        sum += k->num[i] * q[i];
+        slope += k->num[i] * den0[i] * q[i] * q[i];
+    }
+    *df = slope;
+    return t_f * sum - k->d_o_m;
 }
 
 int chute_filling_time(chute_workspace *ws, const chute_filling_model *m,
@@ -278,10 +324,11 @@ int chute_filling_time(chute_workspace *ws, const chute_filling_model *m,
                  m->equation, v_s_ms);
         return CHUTE_ERR_INPUT;
     }
-    chute_filling_case c;
     chute_filling_cache *k =
         filling_cache(ws, m, total_mass_kg, rho_kgm3, d_o_m, cds_max_m2, cds_load_m2);
-    filling_case(k, v_s_ms, &c);
+    double den0[CHUTE_GL_POINTS]; /* the case's M/(R V_s): filling_case's */
+    for (size_t i = 0; i < CHUTE_GL_POINTS; i++)
+        den0[i] = k->m_over_r[i] / v_s_ms;
     /* The residual is concave (den1 >= 0: (1+x) ln(1+x) >= x) and rises
      * from -D_o at t_f = 0, so Newton's iterates from the left stay on the
      * left and rise to the root: from the tangent at 0, t_f sum(num / den0)
@@ -291,9 +338,9 @@ int chute_filling_time(chute_workspace *ws, const chute_filling_model *m,
      * iteration, after the test for a root: where there is none, the
      * iterates rise without converging. */
     double slope0 = v_s_ms * k->slope_per_speed; /* sum num / den0 */
-    double x = d_o_m / slope0;
+    double x = d_o_m / slope0, before = NAN;
     for (int iter = 0; iter < 60 && x > 0.0 && isfinite(x); iter++) {
-        double df, fx = filling_residual_cb(x, &c, &df);
+        double df, fx = filling_residual_cached(x, k, den0, &df);
         if (!(df > 0.0) || !isfinite(fx))
             break; /* not finite: the bracketed way */
         double step = -fx / df;
@@ -309,11 +356,14 @@ int chute_filling_time(chute_workspace *ws, const chute_filling_model *m,
             break;
         }
         x += step;
-        if (step <= 1e-12 + 1e-12 * x) {
+        if (step <= 1e-12 + 1e-12 * x || newton_done(step, before, x)) {
             *t_f_s = x;
             return CHUTE_OK;
         }
+        before = step;
     }
+    chute_filling_case c;
+    filling_case(k, v_s_ms, &c);
     double limit = filling_limit(k);
     if (!(limit > d_o_m)) {
         snprintf(err, errlen,
