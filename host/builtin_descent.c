@@ -3,6 +3,7 @@
 #include "builtin.h"
 
 #include "chuteperf/physics.h"
+#include "chuteperf/stage.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -79,6 +80,54 @@ static int descent_run(void *self, chute_state *st, char *err, size_t errlen)
     return CHUTE_OK;
 }
 
+/* simulate: the canopy and the load descend as one body, the lines rigid,
+ * with the inflated canopy's drag area (as Eqn 6, the load's drag left out)
+ * and the enclosed air, to the ground (the host's event). */
+static int descent_sim_begin(void *self, const chute_state *st, chute_sim_point *p, char *err,
+                             size_t errlen)
+{
+    (void)self;
+    (void)st;
+    (void)p;
+    (void)err;
+    (void)errlen;
+    return CHUTE_OK;
+}
+
+static int descent_sim_bodies(void *self, const chute_sim_point *p, chute_sim_bodies *b,
+                              char *err, size_t errlen)
+{
+    const descent *s = self;
+    const chute_system *sys = s->sys;
+    if (isnan(sys->load_mass_kg))
+        return chute_refuse(err, errlen, CHUTE_ERR_INPUT, "a descent needs the [load]");
+    b->link = CHUTE_SIM_TOGETHER;
+    b->load_mass_kg = sys->load_mass_kg + sys->parachute_mass_kg - sys->canopy_mass_kg;
+    b->load_drag_area_m2 = 0.0; /* as Eqn 6: the canopy's drag alone */
+    b->pack_mass_kg = sys->canopy_mass_kg;
+    b->pack_drag_area_m2 = sys->cd0 * CHUTE_PI * sys->nominal_diameter_m * sys->nominal_diameter_m /
+                           4.0;
+    b->air_mass_kg = chute_sim_air_mass(sys, p->rho_pack_kgm3, 1.0, NULL);
+    b->event_name = NULL; /* the ground ends it */
+    return CHUTE_OK;
+}
+
+static int descent_sim_event(void *self, chute_sim_point *p, int *ends, char *err,
+                             size_t errlen)
+{
+    (void)self;
+    (void)p;
+    (void)err;
+    (void)errlen;
+    *ends = 1;
+    return CHUTE_OK;
+}
+
+static const chute_simulation descent_simulation = {.hdr = CHUTE_ABI_HEADER(chute_simulation),
+                                                    .begin = descent_sim_begin,
+                                                    .bodies = descent_sim_bodies,
+                                                    .event = descent_sim_event};
+
 static void descent_destroy(void *self)
 {
     free(self);
@@ -101,4 +150,5 @@ const chute_plugin builtin_descent = {
     .run = descent_run,
     .destroy = descent_destroy,
     .contract = descent_contract,
-    .update = descent_update};
+    .update = descent_update,
+    .simulation = &descent_simulation};

@@ -64,6 +64,9 @@ typedef struct inflation {
     double x_given;
     double n;
     double xk;
+    /* simulate: the filling time at the simulated V_s, the drag areas from
+     * the pack's to the inflated one's, the growth exponent, the masses */
+    double sim_t_f, sim_cds0, sim_cds1, sim_j, sim_load_mass, sim_canopy_mass;
 } inflation;
 
 /* The checks and what is derived from the system and the config: from
@@ -167,6 +170,84 @@ static int inflation_run(void *self, chute_state *st, char *err, size_t errlen)
     return CHUTE_OK;
 }
 
+/* simulate: from line stretch the canopy's drag area grows from the pack's
+ * to the inflated one's as (t/t_f)^j, j the canopy type's growth exponent
+ * (pflanz_n where the type gives none), t_f by the canopy's law at the
+ * simulated V_s, the enclosed air with it; full open at t_f. */
+static int inflation_sim_begin(void *self, const chute_state *st, chute_sim_point *p,
+                               char *err, size_t errlen)
+{
+    (void)st;
+    inflation *s = self;
+    const chute_system *sys = s->sys;
+    const chute_canopy_fill *f = &s->fill;
+    double v = sqrt(p->load.vx_ms * p->load.vx_ms + p->load.vz_ms * p->load.vz_ms);
+    double rho = p->rho_load_kgm3;
+    if (s->mass == MASS_INFINITE) {
+        s->sim_t_f = chute_filling_time_infinite_mass(f->d_o_m, rho, v);
+    } else {
+        int rc = chute_system_filling_time(s->ws, f, sys, rho, v, &s->sim_t_f, err, errlen);
+        if (rc != CHUTE_OK)
+            return rc;
+    }
+    if (!(s->sim_t_f > 0.0) || !isfinite(s->sim_t_f))
+        return chute_refuse(err, errlen, CHUTE_ERR_PHYSICS,
+                            "no filling time at the simulated V_s = %.4g m/s", v);
+    const chute_canopy_constants *c = sys->hdr.size >= CHUTE_SYSTEM_SIZE_1_2 ? sys->canopy : NULL;
+    s->sim_j = c && isfinite(c->growth_exponent.value) ? c->growth_exponent.value : s->n;
+    s->sim_cds0 = sys->pack_drag_area_m2 < f->cds_max_m2 ? sys->pack_drag_area_m2 : 0.0;
+    s->sim_cds1 = f->cds_max_m2;
+    s->sim_canopy_mass = sys->canopy_mass_kg;
+    s->sim_load_mass = isnan(sys->load_mass_kg)
+                           ? NAN
+                           : sys->load_mass_kg + sys->parachute_mass_kg - sys->canopy_mass_kg;
+    if (!(s->sim_load_mass > 0.0) || !(s->sim_canopy_mass > 0.0))
+        return chute_refuse(err, errlen, CHUTE_ERR_INPUT,
+                            "the simulation needs the load's and the canopy's masses");
+    return CHUTE_OK;
+}
+
+static int inflation_sim_bodies(void *self, const chute_sim_point *p, chute_sim_bodies *b,
+                                char *err, size_t errlen)
+{
+    (void)err;
+    (void)errlen;
+    const inflation *s = self;
+    double tau = p->t_stage_s / s->sim_t_f;
+    tau = tau < 0.0 ? 0.0 : tau > 1.0 ? 1.0 : tau;
+    double grow = pow(tau, s->sim_j);
+    double cds = s->sim_cds0 + (s->sim_cds1 - s->sim_cds0) * grow;
+    double fraction = cds / s->sim_cds1, per_fraction;
+    double air = chute_sim_air_mass(s->sys, p->rho_pack_kgm3, fraction, &per_fraction);
+    double dgrow = tau > 0.0 && tau < 1.0 ? s->sim_j * grow / tau / s->sim_t_f : 0.0;
+    chute_sim_lines(s->sys, s->sim_load_mass, s->sim_canopy_mass + air, b);
+    b->load_mass_kg = s->sim_load_mass;
+    b->load_drag_area_m2 = s->sys->load_drag_area_m2;
+    b->pack_mass_kg = s->sim_canopy_mass;
+    b->pack_drag_area_m2 = cds;
+    b->air_mass_kg = air;
+    b->air_mass_rate_kgs = per_fraction * (s->sim_cds1 - s->sim_cds0) / s->sim_cds1 * dgrow;
+    b->event = p->t_stage_s - s->sim_t_f;
+    b->event_name = "canopy fully open";
+    return CHUTE_OK;
+}
+
+static int inflation_sim_event(void *self, chute_sim_point *p, int *ends, char *err,
+                               size_t errlen)
+{
+    (void)self;
+    (void)p;
+    (void)err;
+    (void)errlen;
+    *ends = 1;
+    return CHUTE_OK;
+}
+
+static const chute_simulation inflation_simulation = {.hdr = CHUTE_ABI_HEADER(chute_simulation),
+                                                      .begin = inflation_sim_begin,
+                                                      .bodies = inflation_sim_bodies,
+                                                      .event = inflation_sim_event};
+
 static void inflation_destroy(void *self)
 {
     inflation *s = self;
@@ -194,4 +275,5 @@ const chute_plugin builtin_inflation = {
     .run = inflation_run,
     .destroy = inflation_destroy,
     .contract = inflation_contract,
-    .update = inflation_update};
+    .update = inflation_update,
+    .simulation = &inflation_simulation};

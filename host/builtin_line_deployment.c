@@ -62,6 +62,8 @@ typedef struct line_deployment {
     double pack_cds_m2;    /* (C_D S)_c of Eqn 15 */
     const chute_system *sys;            /* create's, until destroy */
     const line_deployment_config *cfg;
+    /* simulate: the two bodies the stage before handed over */
+    double sim_load_mass_kg, sim_load_cds_m2, sim_pack_mass_kg, sim_pack_cds_m2;
 } line_deployment;
 
 static int ld_setup(line_deployment *s, const chute_host *host, char *err, size_t errlen)
@@ -152,6 +154,58 @@ static int ld_run(void *self, chute_state *st, char *err, size_t errlen)
     return CHUTE_OK;
 }
 
+/* simulate: the pack flies off the load on its own drag until the lines and
+ * risers (the payout length) are out: line stretch. */
+static int ld_sim_begin(void *self, const chute_state *st, chute_sim_point *p, char *err,
+                        size_t errlen)
+{
+    (void)p;
+    line_deployment *s = self;
+    if (st->primary_constant_speed)
+        return chute_refuse(err, errlen, CHUTE_ERR_INPUT,
+                            "the simulation does not yet fly the aircraft as the primary "
+                            "body (an extraction)");
+    if (!(st->pack_mass_kg > 0.0) || !(st->primary_mass_kg > 0.0))
+        return chute_refuse(err, errlen, CHUTE_ERR_INPUT,
+                            "the stage before left no masses for the two bodies");
+    s->sim_load_mass_kg = st->primary_mass_kg;
+    s->sim_load_cds_m2 = st->primary_drag_area_m2;
+    s->sim_pack_mass_kg = st->pack_mass_kg;
+    s->sim_pack_cds_m2 = st->pack_drag_area_m2;
+    return CHUTE_OK;
+}
+
+static int ld_sim_bodies(void *self, const chute_sim_point *p, chute_sim_bodies *b, char *err,
+                         size_t errlen)
+{
+    (void)err;
+    (void)errlen;
+    const line_deployment *s = self;
+    b->link = CHUTE_SIM_APART;
+    b->load_mass_kg = s->sim_load_mass_kg;
+    b->load_drag_area_m2 = s->sim_load_cds_m2;
+    b->pack_mass_kg = s->sim_pack_mass_kg;
+    b->pack_drag_area_m2 = s->sim_pack_cds_m2;
+    b->event = chute_sim_distance(p) - s->length_m;
+    b->event_name = "lines stretched";
+    return CHUTE_OK;
+}
+
+static int ld_sim_event(void *self, chute_sim_point *p, int *ends, char *err, size_t errlen)
+{
+    (void)self;
+    (void)p;
+    (void)err;
+    (void)errlen;
+    *ends = 1;
+    return CHUTE_OK;
+}
+
+static const chute_simulation ld_simulation = {.hdr = CHUTE_ABI_HEADER(chute_simulation),
+                                               .begin = ld_sim_begin,
+                                               .bodies = ld_sim_bodies,
+                                               .event = ld_sim_event};
+
 static void ld_destroy(void *self)
 {
     line_deployment *s = self;
@@ -183,4 +237,5 @@ const chute_plugin builtin_line_deployment = {
     .run = ld_run,
     .destroy = ld_destroy,
     .contract = ld_contract,
-    .update = ld_update};
+    .update = ld_update,
+    .simulation = &ld_simulation};

@@ -66,6 +66,9 @@ struct chain {
     uint64_t values_have;
     int events_off;      /* chain_keep_events(c, 0): the events are counted, not kept */
     double last_event_t; /* the time of the last event, while they are off */
+    /* chain_run_capture: where each stage's state before it goes, or NULL */
+    chute_state *capture;
+    size_t captured;
     /* system_density's memo: the standard atmosphere at recent altitudes */
     double atm_alt[CHAIN_ATM_MEMO], atm_t[CHAIN_ATM_MEMO], atm_p[CHAIN_ATM_MEMO];
     size_t atm_n, atm_next;
@@ -237,8 +240,9 @@ static const char *reserved_name(const char *name, chute_dimension dim)
 static int same_column(const char *a, chute_dimension da, const char *b, chute_dimension db)
 {
     static const char *const imperial[CHUTE_DIM_COUNT_] = {"", "_ft", "_ft2", "_lb", "_lbf",
-                                                           "_fts", "_s"};
-    static const char *const si[CHUTE_DIM_COUNT_] = {"", "_m", "_m2", "_kg", "_n", "_ms", "_s"};
+                                                           "_fts", "_s", "_deg"};
+    static const char *const si[CHUTE_DIM_COUNT_] = {"", "_m", "_m2", "_kg", "_n", "_ms", "_s",
+                                                     "_deg"};
     if ((unsigned)da >= CHUTE_DIM_COUNT_ || (unsigned)db >= CHUTE_DIM_COUNT_)
         return 0; /* refused for its dimension */
     for (int u = 0; u < 2; u++) {
@@ -963,6 +967,10 @@ static int run_stages(chain *c, double release_altitude_m, double landing_altitu
                      s->p->id, b);
             return CHUTE_ERR_INPUT;
         }
+        if (c->capture) {
+            memcpy(&c->capture[i], st, sizeof *st);
+            c->captured = i + 1;
+        }
         c->current = s;
         int rc = s->p->run(s->self, st, msg, sizeof msg);
         c->current = NULL;
@@ -1049,4 +1057,46 @@ static int run_stages(chain *c, double release_altitude_m, double landing_altitu
         }
     }
     return CHUTE_OK;
+}
+
+/* ---- For simulate ----------------------------------------------------------- */
+
+int chain_run_capture(chain *c, double release_altitude_m, double landing_altitude_m,
+                      double v0_ms, chute_state *before, size_t *reached, chute_state *st,
+                      char *err, size_t errlen)
+{
+    c->capture = before;
+    c->captured = 0;
+    int rc = chain_run(c, release_altitude_m, landing_altitude_m, v0_ms, st, err, errlen);
+    *reached = c->captured;
+    c->capture = NULL;
+    return rc;
+}
+
+size_t chain_stage_count(const chain *c)
+{
+    return c->n;
+}
+
+const char *chain_stage_id(const chain *c, size_t i)
+{
+    return i < c->n ? c->st[i].p->id : NULL;
+}
+
+const chute_simulation *chain_stage_simulation(const chain *c, size_t i)
+{
+    if (i >= c->n)
+        return NULL;
+    const chute_plugin *p = c->st[i].p;
+    return p->hdr.minor >= 4 && p->hdr.size >= CHUTE_PLUGIN_SIZE_1_4 ? p->simulation : NULL;
+}
+
+void *chain_stage_self(const chain *c, size_t i)
+{
+    return i < c->n ? c->st[i].self : NULL;
+}
+
+int chain_stage_leaves(const chain *c, size_t i)
+{
+    return i < c->n && c->st[i].has_contract ? c->st[i].contract.leaves : -1;
 }

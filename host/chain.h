@@ -70,6 +70,22 @@ double chain_density(double altitude_m);
  * that much at the standard pressure, rho = p / (R (T + dT)). */
 double chain_system_density(chain *c, double altitude_m);
 
+/* chain_run, keeping in before[i] the state each stage i began from (the
+ * closed form's hand-over), *reached of them: all of them where every stage
+ * ran, whatever the case's status. */
+int chain_run_capture(chain *c, double release_altitude_m, double landing_altitude_m,
+                      double v0_ms, chute_state *before, size_t *reached, chute_state *st,
+                      char *err, size_t errlen);
+
+/* The stages, for simulate: their number, ids, simulation callbacks (NULL
+ * for a stage without: one of an ABI before 1.4, or that takes no part),
+ * instances, and the phase each leaves (-1: no contract). */
+size_t chain_stage_count(const chain *c);
+const char *chain_stage_id(const chain *c, size_t i);
+const chute_simulation *chain_stage_simulation(const chain *c, size_t i);
+void *chain_stage_self(const chain *c, size_t i);
+int chain_stage_leaves(const chain *c, size_t i);
+
 /* Whether the cases' events are kept (the default) for chain_events, or
  * only checked (Monte Carlo, which reports none of them). */
 void chain_keep_events(chain *c, int keep);

@@ -9,6 +9,7 @@
 #include "dispersion.h"
 #include "montecarlo.h"
 #include "report.h"
+#include "simulate.h"
 #include "sweep.h"
 #include "text.h"
 #include "units.h"
@@ -62,6 +63,12 @@ static const char usage_text[] =
     "                     host section (system, conditions, atmosphere, load,\n"
     "                     canopy, lines, strength); describe canopy:TYPE, a canopy type's\n"
     "                     constants with their sources\n"
+    "  simulate FILE      integrate the two bodies (load, canopy) in time through\n"
+    "                     every stage, with gravity and the path angle: the run\n"
+    "                     columns plus altitude lost to full open, path angles,\n"
+    "                     each stage's peak line tension and whether the canopy\n"
+    "                     opens above the ground (every case, or --altitude and\n"
+    "                     --speed for one)\n"
     "  timeline FILE      the events of one case in order, with times, speeds and\n"
     "                     forces (--altitude, --speed; default the file's first case)\n"
     "  plot FILE -o F.svg|F.png\n"
@@ -73,7 +80,8 @@ static const char usage_text[] =
     "                     (needs gnuplot: Debian package gnuplot-nox)\n"
     "\n"
     "Options:\n"
-    "  --format table|csv|json  output format of run and timeline (default: table)\n"
+    "  --format table|csv|json  output format of run, simulate and timeline\n"
+    "                         (default: table)\n"
     "  --units imperial|si    output units (default: imperial: ft, ft/s, s, lbf;\n"
     "                         si: m, m/s, s, N)\n"
     "  -o, --output FILE      write the results to FILE instead of standard output;\n"
@@ -93,12 +101,17 @@ static const char usage_text[] =
     "  --raw FILE             montecarlo: every sample, as CSV\n"
     "  --shard K/N            montecarlo: shard K of N, its state to -o STATE\n"
     "  --quiet                no progress bar (drawn on a terminal only)\n"
+    "  --history FILE         simulate: the time history of the one case as CSV\n"
+    "  --tolerance REL        simulate: the integrator's relative tolerance\n"
+    "                         (default 1e-10)\n"
     "  --altitudes LIST       release altitudes for run, overriding [conditions]\n"
     "                         (e.g. \"6500 ft, 11500 ft\")\n"
     "  --speeds LIST          launch speeds for run, overriding [conditions]\n"
     "                         (e.g. \"60 kt, 90 kt\")\n"
-    "  --altitude H           release altitude of the timeline's case (\"6500 ft\")\n"
-    "  --speed V              launch speed of the timeline's case (\"90 kt\")\n"
+    "  --altitude H           release altitude of the timeline's (or simulate's) case\n"
+    "                         (\"6500 ft\")\n"
+    "  --speed V              launch speed of the timeline's (or simulate's) case\n"
+    "                         (\"90 kt\")\n"
     "  --timeline             plot the timeline of one case instead of the forces\n"
     "  --opening              plot C_k of each opening-force method against A\n"
     "  --x SECTION.KEY        plot F_o and F_s against a key --vary varies\n"
@@ -129,6 +142,8 @@ typedef struct options {
     /* montecarlo */
     const char *samples, *seed, *threads, *raw, *shard;
     int quiet;
+    const char *history;   /* simulate --history FILE */
+    const char *tolerance; /* simulate --tolerance REL */
 } options;
 
 /* The name standard input has in messages ("run -"). */
@@ -200,8 +215,19 @@ static void print_error(const char *msg)
 /* Open -o (or standard output) once the inputs are known to be good.  What
  * the command reads may not be written over: its input files, and the
  * program itself, libchuteperf and every plugin it has loaded. */
+static int open_output_at(const char *dest, char *const *inputs, size_t n_inputs,
+                          const loader *ld, output **out);
+
 static int open_output(const options *o, char *const *inputs, size_t n_inputs, const loader *ld,
                        output **out)
+{
+    return open_output_at(o->output, inputs, n_inputs, ld, out);
+}
+
+/* The destination dest (NULL or "-": standard output), refused where it is
+ * one of the inputs, the plugins or the program. */
+static int open_output_at(const char *dest, char *const *inputs, size_t n_inputs,
+                          const loader *ld, output **out)
 {
     char err[4400];
     size_t n_plugins = ld ? loader_file_count(ld) : 0, n = 0;
@@ -219,7 +245,7 @@ static int open_output(const options *o, char *const *inputs, size_t n_inputs, c
     if (loader_library_file())
         all[n++] = (char *)loader_library_file();
     /* -o -: standard output, as '-' is standard input for a system file */
-    const char *path = o->output && strcmp(o->output, "-") == 0 ? NULL : o->output;
+    const char *path = dest && strcmp(dest, "-") == 0 ? NULL : dest;
     int rc = output_open(out, path, all, n, err, sizeof err);
     free(all);
     if (rc != 0) {
@@ -1022,9 +1048,20 @@ static int one_open(const options *o, const char *file, one_system *x)
     return CLI_OK;
 }
 
+static int one_case_conditions(const options *o, one_system *x, report_case *c);
+
 /* The case of --altitude and --speed (default: the file's first case),
  * computed. */
 static int one_case(const options *o, one_system *x, report_case *c)
+{
+    int rc = one_case_conditions(o, x, c);
+    if (rc == CLI_OK)
+        compute_case(o, x->cs, x->ch, c);
+    return rc;
+}
+
+/* The conditions of that case. */
+static int one_case_conditions(const options *o, one_system *x, report_case *c)
 {
     char msg[512];
     const config_system *cs = x->cs;
@@ -1050,8 +1087,158 @@ static int one_case(const options *o, one_system *x, report_case *c)
         fprintf(stderr, "chuteperf: --speed: %s\n", msg);
         return CLI_BAD_INPUT;
     }
-    compute_case(o, cs, x->ch, c);
     return CLI_OK;
+}
+
+/* The quantities simulate adds to the contract's, in its columns' order. */
+static size_t sim_extras(const chain *ch, report_extra *x, size_t max)
+{
+    size_t n = 0;
+    x[n++] = (report_extra){"altitude_loss", CHUTE_DIM_LENGTH, 0};
+    x[n++] = (report_extra){"path_angle_line_stretch", CHUTE_DIM_ANGLE, 0};
+    x[n++] = (report_extra){"path_angle_open", CHUTE_DIM_ANGLE, 0};
+    for (size_t i = 0; i < chain_stage_count(ch) && n + 3 <= max; i++) {
+        x[n] = (report_extra){"", CHUTE_DIM_FORCE, 0};
+        snprintf(x[n++].name, sizeof x->name, "peak_tension_%s", chain_stage_id(ch, i));
+        x[n] = (report_extra){"", CHUTE_DIM_TIME, 0};
+        snprintf(x[n++].name, sizeof x->name, "t_peak_tension_%s", chain_stage_id(ch, i));
+    }
+    x[n++] = (report_extra){"opens_above_ground", CHUTE_DIM_NONE, 1};
+    return n;
+}
+
+static int cmd_simulate(const options *o, const char *file)
+{
+    if ((o->altitude || o->speed) && (o->altitudes || o->speeds)) {
+        fputs("chuteperf: simulate: give either --altitude and --speed (one case) or "
+              "--altitudes and --speeds (a grid), not both\nTry 'chuteperf --help'.\n",
+              stderr);
+        return CLI_BAD_INPUT;
+    }
+    double tol = 1e-10;
+    if (o->tolerance) {
+        char *end;
+        tol = strtod(o->tolerance, &end);
+        if (end == o->tolerance || *end || !(tol >= 1e-14 && tol <= 1e-3)) {
+            fprintf(stderr, "chuteperf: simulate: --tolerance '%s': expected the integrator's "
+                            "relative tolerance, a number from 1e-14 to 1e-3 (default "
+                            "1e-10)\nTry 'chuteperf --help'.\n", o->tolerance);
+            return CLI_BAD_INPUT;
+        }
+    }
+    one_system x;
+    int rc = one_open(o, file, &x);
+    if (rc != CLI_OK)
+        return rc;
+    char err[2048];
+    if (sim_check(x.ch, err, sizeof err) != 0) {
+        char msg[2400];
+        snprintf(msg, sizeof msg, "chuteperf: %s: simulate: %s", x.cs->path, err);
+        print_error(msg);
+        one_close(&x);
+        return CLI_BAD_INPUT;
+    }
+    /* the cases: the file's grid, or the one of --altitude and --speed */
+    size_t n_cases = (o->altitude || o->speed) ? 1 : config_case_count(x.cs);
+    report_case first;
+    if ((o->altitude || o->speed) && one_case_conditions(o, &x, &first) != CLI_OK) {
+        one_close(&x);
+        return CLI_BAD_INPUT;
+    }
+    if (o->history && n_cases != 1) {
+        fprintf(stderr, "chuteperf: simulate: --history writes the history of one case, and "
+                        "the file has %zu: give --altitude H and --speed V\nTry 'chuteperf "
+                        "--help'.\n", n_cases);
+        one_close(&x);
+        return CLI_BAD_INPUT;
+    }
+    report_extra extras[3 + 2 * CONFIG_MAX_CHAIN + 1];
+    size_t n_extras = sim_extras(x.ch, extras, sizeof extras / sizeof extras[0]);
+    output *out = NULL, *hist = NULL;
+    char *inputs[] = {(char *)file};
+    rc = open_output(o, inputs, 1, x.ld, &out);
+    if (rc == CLI_OK && o->history) {
+        if (o->output && strcmp(o->output, o->history) == 0) {
+            fputs("chuteperf: simulate: --history and -o name the same file\n", stderr);
+            rc = CLI_BAD_INPUT;
+        } else {
+            rc = open_output_at(o->history, inputs, 1, x.ld, &hist);
+        }
+    }
+    report *r = rc == CLI_OK ? report_begin(output_stream(out), stderr, o->format, o->units,
+                                            NULL, 0)
+                             : NULL;
+    if (rc == CLI_OK && (!r || report_set_extras(r, extras, n_extras) != 0)) {
+        fputs("chuteperf: out of memory\n", stderr);
+        rc = CLI_IO_ERROR;
+    }
+    int failed = 0;
+    if (rc == CLI_OK) {
+        sim_options so = {.rel_tol = tol, .abs_tol = tol * 10.0,
+                          .history = hist ? output_stream(hist) : NULL, .us = o->units,
+                          .gravity_ms2 = NAN};
+        if (so.history)
+            sim_history_header(so.history, o->units);
+        report_system_begin(r, x.cs, NULL);
+        for (size_t k = 0; k < n_cases; k++) {
+            report_case c;
+            memset(&c, 0, sizeof c);
+            if (o->altitude || o->speed) {
+                c.release_altitude_m = first.release_altitude_m;
+                c.landing_altitude_m = first.landing_altitude_m;
+                c.v0_ms = first.v0_ms;
+            } else {
+                config_case_at(x.cs, k, &c.release_altitude_m, &c.landing_altitude_m, &c.v0_ms);
+            }
+            static sim_result res;
+            c.status = sim_case(x.ch, x.cs, c.release_altitude_m, c.landing_altitude_m, c.v0_ms,
+                                &so, &res, c.error, sizeof c.error);
+            memcpy(&c.st, &res.st, sizeof c.st);
+            margin_compute(x.cs, NULL, &c.st, &c.margin);
+            double values[3 + 2 * CONFIG_MAX_CHAIN + 1];
+            size_t v = 0;
+            int ok = c.status == CHUTE_OK;
+            values[v++] = ok ? res.altitude_loss_m : NAN;
+            values[v++] = ok && (c.st.have & CHUTE_HAVE_T_DT) ? res.angle_line_stretch_rad : NAN;
+            values[v++] = ok && res.opens_above_ground ? res.angle_open_rad : NAN;
+            for (size_t i = 0; i < chain_stage_count(x.ch) && v + 3 <= n_extras + 0; i++) {
+                int any = ok && res.peak_tension_n[i] > 0.0;
+                values[v++] = any ? res.peak_tension_n[i] : NAN;
+                values[v++] = any ? res.t_peak_tension_s[i] : NAN;
+            }
+            values[v++] = ok ? res.opens_above_ground : NAN;
+            c.extra = values;
+            char name[96], msg[1400];
+            report_case_name(name, sizeof name, o->units, &c);
+            if (!ok) {
+                failed = 1;
+                snprintf(msg, sizeof msg, "chuteperf: %s: case %s: %s", x.cs->path, name,
+                         c.error);
+                print_error(msg);
+            } else if (!res.opens_above_ground) {
+                snprintf(msg, sizeof msg, "chuteperf: warning: %s: case %s: the canopy is not "
+                                          "open before the load reaches the ground",
+                         x.cs->path, name);
+                print_error(msg);
+            }
+            report_case_row(r, &c);
+        }
+        report_system_end(r);
+        report_end(r);
+        r = NULL;
+        rc = hist ? close_output(hist) : CLI_OK;
+        hist = NULL;
+        int rc2 = close_output(out);
+        out = NULL;
+        rc = rc != CLI_OK ? rc : rc2;
+        if (rc == CLI_OK && failed)
+            rc = CLI_CASE_FAILED;
+    }
+    report_end(r);
+    output_abort(hist);
+    output_abort(out);
+    one_close(&x);
+    return rc;
 }
 
 static int cmd_timeline(const options *o, const char *file)
@@ -1775,7 +1962,7 @@ int cli_main(int argc, char **argv)
     /* Once, for the process: GSL's statuses are checked, never aborted on. */
     chute_numerics_init();
     options o = {REPORT_TABLE, UNITS_IMPERIAL, NULL, NULL, NULL, NULL, NULL, 0, 0, NULL, NULL, 0,
-                 NULL, 0, NULL, NULL, NULL, NULL, NULL, 0};
+                 NULL, 0, NULL, NULL, NULL, NULL, NULL, 0, NULL, NULL};
     char **args = calloc((size_t)argc + 1, sizeof *args);
     o.sets = calloc((size_t)argc + 1, sizeof *o.sets);
     o.vary = calloc((size_t)argc + 1, sizeof *o.vary);
@@ -1789,7 +1976,7 @@ int cli_main(int argc, char **argv)
     int rc = CLI_BAD_INPUT;
     enum { OPT_FORMAT = 256, OPT_UNITS, OPT_ALTITUDES, OPT_SPEEDS, OPT_ALTITUDE, OPT_SPEED,
            OPT_TIMELINE, OPT_OPENING, OPT_SET, OPT_VARY, OPT_SAMPLES, OPT_SEED, OPT_THREADS,
-           OPT_RAW, OPT_SHARD, OPT_QUIET, OPT_X };
+           OPT_RAW, OPT_SHARD, OPT_QUIET, OPT_X, OPT_HISTORY, OPT_TOLERANCE, OPT_LAST_ };
     static const struct option longopts[] = {
         {"format", required_argument, NULL, OPT_FORMAT},
         {"units", required_argument, NULL, OPT_UNITS},
@@ -1808,6 +1995,8 @@ int cli_main(int argc, char **argv)
         {"raw", required_argument, NULL, OPT_RAW},
         {"shard", required_argument, NULL, OPT_SHARD},
         {"quiet", no_argument, NULL, OPT_QUIET},
+        {"history", required_argument, NULL, OPT_HISTORY},
+        {"tolerance", required_argument, NULL, OPT_TOLERANCE},
         {"x", required_argument, NULL, OPT_X},
         {"help", no_argument, NULL, 'h'},
         {"version", no_argument, NULL, 'V'},
@@ -1819,12 +2008,12 @@ int cli_main(int argc, char **argv)
     int opt;
     /* how often each option was given: one that takes one value may not be
      * given twice, and each is refused by a command it does not apply to */
-    int given[OPT_X + 1] = {0};
+    int given[OPT_LAST_] = {0};
     while ((opt = getopt_long(argc, argv, ":ho:V", longopts, NULL)) != -1) {
         const char *val = optarg;
-        if (opt >= 0 && opt <= OPT_X)
+        if (opt >= 0 && opt < OPT_LAST_)
             given[opt]++;
-        if (opt != OPT_SET && opt != OPT_VARY && opt >= 0 && opt <= OPT_X && given[opt] == 2 &&
+        if (opt != OPT_SET && opt != OPT_VARY && opt >= 0 && opt < OPT_LAST_ && given[opt] == 2 &&
             opt != 'h' && opt != 'V' && opt != OPT_TIMELINE && opt != OPT_OPENING &&
             opt != OPT_QUIET) {
             char name[64] = "-o";
@@ -1922,6 +2111,12 @@ int cli_main(int argc, char **argv)
         case OPT_X:
             o.x_key = val;
             break;
+        case OPT_HISTORY:
+            o.history = val;
+            break;
+        case OPT_TOLERANCE:
+            o.tolerance = val;
+            break;
         case ':': {
             char name[64];
             snprintf(name, sizeof name, "%s", argv[optind - 1]);
@@ -1971,7 +2166,9 @@ int cli_main(int argc, char **argv)
             int opt;
             const char *name, *commands;
         } only[] = {
-            {OPT_SET, "--set", " run check timeline plot sweep montecarlo "},
+            {OPT_SET, "--set", " run check timeline plot sweep montecarlo simulate "},
+            {OPT_HISTORY, "--history", " simulate "},
+            {OPT_TOLERANCE, "--tolerance", " simulate "},
             {OPT_VARY, "--vary", " sweep plot "},
             {OPT_X, "--x", " plot "},
             {OPT_SAMPLES, "--samples", " montecarlo "},
@@ -1983,14 +2180,15 @@ int cli_main(int argc, char **argv)
             {OPT_TIMELINE, "--timeline", " plot "},
             {OPT_OPENING, "--opening", " plot "},
             /* (timeline's and run's say which of the two they take) */
-            {OPT_ALTITUDES, "--altitudes", " run check timeline plot sweep montecarlo "},
-            {OPT_SPEEDS, "--speeds", " run check timeline plot sweep montecarlo "},
-            {OPT_ALTITUDE, "--altitude", " run check timeline plot sweep montecarlo "},
-            {OPT_SPEED, "--speed", " run check timeline plot sweep montecarlo "},
+            {OPT_ALTITUDES, "--altitudes", " run check timeline plot sweep montecarlo simulate "},
+            {OPT_SPEEDS, "--speeds", " run check timeline plot sweep montecarlo simulate "},
+            {OPT_ALTITUDE, "--altitude", " run check timeline plot sweep montecarlo simulate "},
+            {OPT_SPEED, "--speed", " run check timeline plot sweep montecarlo simulate "},
         };
         char padded[80];
         snprintf(padded, sizeof padded, " %.60s ", cmd);
-        int known = strstr(" run check timeline plot sweep montecarlo merge list describe ",
+        int known = strstr(" run check timeline plot sweep montecarlo merge list describe "
+                           "simulate ",
                            padded) != NULL;
         for (size_t i = 0; known && i < sizeof only / sizeof only[0]; i++)
             if (given[only[i].opt] && !strstr(only[i].commands, padded)) {
@@ -2039,6 +2237,12 @@ int cli_main(int argc, char **argv)
             goto out;
         }
         rc = cmd_list(&o);
+    } else if (!strcmp(cmd, "simulate")) {
+        if (nargs != 2) {
+            rc = usage_error("%s", "simulate takes one system file");
+            goto out;
+        }
+        rc = cmd_simulate(&o, args[1]);
     } else if (!strcmp(cmd, "timeline")) {
         if (nargs != 2) {
             rc = usage_error("%s", "timeline takes one system file");

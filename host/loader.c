@@ -478,13 +478,58 @@ static const char *code_problem(const objmap *m, uintptr_t fn)
 
 /* ---- The checks ---------------------------------------------------------- */
 
+/* Why the plugin's simulation (ABI 1.4) cannot be used (NULL when it can,
+ * or has none): its struct must lie in the plugin's segments, with this
+ * major's header, a minor not newer, the frozen size of 1.4 at least, and
+ * its three callbacks in its code. */
+static const char *simulation_problem(const objmap *m, const chute_plugin *p, char *why,
+                                      size_t len)
+{
+    if (!(p->hdr.minor >= 4 && p->hdr.size >= CHUTE_PLUGIN_SIZE_1_4) || !p->simulation)
+        return NULL;
+    const chute_simulation *sim = p->simulation;
+    const char *bad = region_problem(m, sim, sizeof(chute_abi_header), alignof(chute_simulation));
+    if (bad)
+        return bad;
+    if (sim->hdr.major != CHUTE_ABI_MAJOR || sim->hdr.minor > CHUTE_ABI_MINOR ||
+        sim->hdr.minor < 4 || sim->hdr.size < CHUTE_SIMULATION_SIZE_1_4) {
+        snprintf(why, len, "has the header %u.%u, %u bytes: it needs %d.4 to %d.%d and at "
+                           "least %zu bytes", sim->hdr.major, sim->hdr.minor, sim->hdr.size,
+                 CHUTE_ABI_MAJOR, CHUTE_ABI_MAJOR, CHUTE_ABI_MINOR,
+                 (size_t)CHUTE_SIMULATION_SIZE_1_4);
+        return why;
+    }
+    if ((bad = region_problem(m, sim, CHUTE_SIMULATION_SIZE_1_4, alignof(chute_simulation))))
+        return bad;
+    const struct {
+        const char *name;
+        uintptr_t addr;
+    } cb[] = {{"begin", (uintptr_t)sim->begin},
+              {"bodies", (uintptr_t)sim->bodies},
+              {"event", (uintptr_t)sim->event}};
+    for (size_t i = 0; i < sizeof cb / sizeof cb[0]; i++) {
+        if (!cb[i].addr) {
+            snprintf(why, len, "has no callback '%s' (begin, bodies and event are mandatory)",
+                     cb[i].name);
+            return why;
+        }
+        if ((bad = code_problem(m, cb[i].addr))) {
+            snprintf(why, len, "has its callback '%s' (%#jx), which %s", cb[i].name,
+                     (uintmax_t)cb[i].addr, bad);
+            return why;
+        }
+    }
+    return NULL;
+}
+
 /* The frozen size of chute_plugin in each minor of this major: a plugin of
  * minor m is at least this large (CHUTE_PLUGIN_SIZE_1_0, ...). */
 static size_t plugin_size_of_minor(unsigned minor)
 {
     return minor == 0 ? CHUTE_PLUGIN_SIZE_1_0
            : minor < 3 ? CHUTE_PLUGIN_SIZE_1_1
-                       : CHUTE_PLUGIN_SIZE_1_3;
+           : minor < 4 ? CHUTE_PLUGIN_SIZE_1_3
+                       : CHUTE_PLUGIN_SIZE_1_4;
 }
 
 /* The major must be this host's and the minor not newer; the size at least
@@ -733,6 +778,11 @@ static int check_plugin(const chute_plugin *p, const objmap *m, const char *what
         (bad = code_problem(m, (uintptr_t)p->update))) {
         snprintf(err, errlen, "%s: its callback 'update' (%#jx) %s", what,
                  (uintmax_t)(uintptr_t)p->update, bad);
+        return -1;
+    }
+    char simwhy[256];
+    if ((bad = simulation_problem(m, p, simwhy, sizeof simwhy))) {
+        snprintf(err, errlen, "%s: its simulation %s", what, bad);
         return -1;
     }
     if (p->config_size > MAX_CONFIG_SIZE) {

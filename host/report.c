@@ -60,8 +60,8 @@ static double builtin_value(const chute_state *st, const builtin_result *b)
 const char *report_suffix(units_system us, chute_dimension dim)
 {
     static const char *const imperial[CHUTE_DIM_COUNT_] = {"", "ft", "ft2", "lb", "lbf", "fts",
-                                                           "s"};
-    static const char *const si[CHUTE_DIM_COUNT_] = {"", "m", "m2", "kg", "n", "ms", "s"};
+                                                           "s", "deg"};
+    static const char *const si[CHUTE_DIM_COUNT_] = {"", "m", "m2", "kg", "n", "ms", "s", "deg"};
     return (unsigned)dim >= CHUTE_DIM_COUNT_ ? "" : us == UNITS_SI ? si[dim] : imperial[dim];
 }
 
@@ -109,6 +109,10 @@ struct report {
     report_input *inputs;
     size_t n_inputs;
     const double *input_values;
+    /* simulate's quantities beyond the contract */
+    report_extra *extras;
+    size_t n_extras;
+    int header_done; /* CSV: the header is written */
     /* The system being written, its name and path as CSV fields, and the
      * declared result of each column (-1: none) */
     char *csv_name, *csv_path;
@@ -286,6 +290,12 @@ static void csv_header(const report *r)
         fprintf(out, ",%s%s%s", in->name, in->dim == CHUTE_DIM_NONE && !in->temperature ? "" : "_",
                 in->temperature ? "k" : suffix(us, in->dim));
     }
+    /* then the extra quantities (simulate's), */
+    for (size_t k = 0; k < r->n_extras; k++) {
+        const report_extra *e = &r->extras[k];
+        int bare = e->yes_no || e->dim == CHUTE_DIM_NONE;
+        fprintf(out, ",%s%s%s", e->name, bare ? "" : "_", bare ? "" : suffix(us, e->dim));
+    }
     /* then the declared results of every system. */
     for (size_t k = 0; k < r->n_cols; k++) {
         const report_column *c = &r->cols[k];
@@ -405,6 +415,15 @@ static void csv_row(const report *r, const report_case *c)
     }
     for (size_t k = 0; k < r->n_inputs; k++)
         row_num(&w, r->input_values[k] * units_out_factor(r->us, r->inputs[k].dim));
+    for (size_t k = 0; k < r->n_extras; k++) {
+        double v = c->extra ? c->extra[k] : NAN;
+        if (r->extras[k].yes_no) {
+            row_bytes(&w, isnan(v) ? "," : v != 0.0 ? ",yes" : ",no", isnan(v) ? 1 : v != 0.0 ? 4 : 3);
+            w.col++;
+        } else {
+            row_num(&w, v * units_out_factor(r->us, r->extras[k].dim));
+        }
+    }
     uint64_t have = 0;
     const double *values = r->ch ? chain_declared_values(r->ch, &have) : NULL;
     for (size_t k = 0; k < r->n_cols; k++) {
@@ -756,7 +775,8 @@ static void json_system_begin(FILE *out, units_system us, const report_input *in
     fputs(",\n      \"cases\": [", out);
 }
 
-static void json_case(FILE *out, units_system us, const report_case *c, int first)
+static void json_case(FILE *out, units_system us, const report_case *c, int first,
+                      const report_extra *extras, size_t n_extras)
 {
     double fl = units_out_factor(us, CHUTE_DIM_LENGTH);
     double fv = units_out_factor(us, CHUTE_DIM_SPEED);
@@ -820,12 +840,26 @@ static void json_case(FILE *out, units_system us, const report_case *c, int firs
                                         json_qty(ev[e].v_load_ms * fv, uv), "v_canopy",
                                         json_qty(ev[e].v_canopy_ms * fv, uv), "force",
                                         json_qty(ev[e].force_n * ff, uf)));
+    json_t *extra = NULL;
+    if (n_extras) {
+        extra = json_object();
+        for (size_t k = 0; k < n_extras; k++) {
+            double v = c->extra ? c->extra[k] : NAN;
+            json_object_set_new(extra, extras[k].name,
+                                extras[k].yes_no
+                                    ? (isnan(v) ? json_null() : json_boolean(v != 0.0))
+                                    : json_qty(v * units_out_factor(us, extras[k].dim),
+                                               units_out_symbol(us, extras[k].dim)));
+        }
+    }
     json_t *one = json_pack("{s:o, s:o, s:o, s:s, s:o, s:o, s:o, s:o}", "release_altitude",
                             json_qty(c->release_altitude_m * fl, ul), "landing_altitude",
                             json_qty(c->landing_altitude_m * fl, ul), "v0",
                             json_qty(c->v0_ms * fv, uv), "status", ok ? "ok" : "failed",
                             "error", ok ? json_null() : json_text(c->error), "results", results,
                             "margins", margins, "events", events);
+    if (extra)
+        json_object_set_new(one, "simulation", extra);
     fputs(first ? "\n        " : ",\n        ", out);
     json_put(out, one);
 }
@@ -887,11 +921,18 @@ report *report_begin_inputs(FILE *out, FILE *warn, report_format fmt, units_syst
         free(r);
         return NULL;
     }
-    if (fmt == REPORT_CSV)
-        csv_header(r);
-    else if (fmt == REPORT_JSON)
-        json_begin(out, us);
+    if (fmt == REPORT_JSON)
+        json_begin(out, us); /* the CSV's header waits for report_set_extras: csv_begun */
     return r;
+}
+
+/* The CSV's header, once, before the first system (or at the end of a run
+ * of none). */
+static void csv_begun(report *r)
+{
+    if (r->fmt == REPORT_CSV && !r->header_done)
+        csv_header(r);
+    r->header_done = 1;
 }
 
 size_t report_columns_add(report_column **cols, size_t n, const chain *ch)
@@ -932,6 +973,7 @@ static char *csv_field(const char *s, size_t *len)
 
 void report_system_begin(report *r, const config_system *cs, const chain *ch)
 {
+    csv_begun(r);
     r->cs = cs;
     r->ch = ch;
     if (r->fmt == REPORT_CSV) {
@@ -956,14 +998,51 @@ void report_system_begin(report *r, const config_system *cs, const chain *ch)
                           r->n_systems == 0);
 }
 
+/* The table's line of a case's extra quantities. */
+static void table_extras(const report *r, const report_case *c)
+{
+    if (!r->n_extras || !c->extra || c->status != CHUTE_OK)
+        return;
+    fputs("         ", r->out);
+    for (size_t k = 0; k < r->n_extras; k++) {
+        const report_extra *e = &r->extras[k];
+        double v = c->extra[k];
+        if (isnan(v))
+            continue;
+        if (e->yes_no)
+            fprintf(r->out, "%s %s: %s", k ? "," : "", e->name, v != 0.0 ? "yes" : "no");
+        else
+            fprintf(r->out, "%s %s %.4g%s%s", k ? "," : "", e->name,
+                    v * units_out_factor(r->us, e->dim), e->dim == CHUTE_DIM_NONE ? "" : " ",
+                    units_out_symbol(r->us, e->dim));
+    }
+    fputc('\n', r->out);
+}
+
+int report_set_extras(report *r, const report_extra *extras, size_t n)
+{
+    free(r->extras);
+    r->extras = n ? malloc(n * sizeof *extras) : NULL;
+    if (n && !r->extras) {
+        r->n_extras = 0;
+        return -1;
+    }
+    if (n)
+        memcpy(r->extras, extras, n * sizeof *extras);
+    r->n_extras = n;
+    return 0;
+}
+
 void report_case_row(report *r, const report_case *c)
 {
-    if (r->fmt == REPORT_TABLE)
+    if (r->fmt == REPORT_TABLE) {
         table_row(r, c);
+        table_extras(r, c);
+    }
     else if (r->fmt == REPORT_CSV)
         csv_row(r, c);
     else
-        json_case(r->out, r->us, c, r->n_cases == 0);
+        json_case(r->out, r->us, c, r->n_cases == 0, r->extras, r->n_extras);
     warn_margins(r, c);
     r->n_cases++;
 }
@@ -982,6 +1061,7 @@ void report_end(report *r)
 {
     if (!r)
         return;
+    csv_begun(r);
     if (r->fmt == REPORT_JSON)
         json_end(r->out);
     free(r->cols);
@@ -990,6 +1070,7 @@ void report_end(report *r)
     free(r->csv_name);
     free(r->csv_path);
     free(r->memo);
+    free(r->extras);
     free(r);
 }
 
@@ -1014,7 +1095,7 @@ void report_timeline(FILE *out, report_format fmt, units_system us, const config
         /* The run document, with this one case. */
         json_begin(out, us);
         json_system_begin(out, us, NULL, 0, NULL, cs, 1);
-        json_case(out, us, c, 1);
+        json_case(out, us, c, 1, NULL, 0);
         json_system_end(out);
         json_end(out);
         return;

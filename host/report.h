@@ -19,6 +19,16 @@
 
 typedef enum report_format { REPORT_TABLE = 0, REPORT_CSV = 1, REPORT_JSON = 2 } report_format;
 
+/* A quantity beyond the contract's that a command reports for each case
+ * (simulate's): its CSV column "<name>_<unit suffix>" (or "<name>" for a
+ * yes/no or dimensionless one) after the contract's columns, a "extra"
+ * object in JSON, a line under the case in the table. */
+typedef struct report_extra {
+    char name[96];
+    chute_dimension dim;
+    int yes_no; /* 1: the value is 1 (yes) or 0 (no) */
+} report_extra;
+
 typedef struct report_case {
     double release_altitude_m;
     double landing_altitude_m;
@@ -28,6 +38,7 @@ typedef struct report_case {
     chute_state st;
     const chain *ch;  /* that ran it: its events and declared results */
     margin_result margin; /* of a computed case */
+    const double *extra;  /* report_set_extras' values, SI (NaN: none), or NULL */
 } report_case;
 
 /* A column of declared results in the CSV: the union, in the order first
@@ -71,6 +82,9 @@ report *report_begin_inputs(FILE *out, FILE *warn, report_format fmt, units_syst
 /* The values (SI) of the varied keys for the systems begun from here on
  * (one per input of report_begin_inputs; read until the next call). */
 void report_variant(report *r, const double *values);
+/* The extra quantities of every case of the run (before report_system_begin;
+ * n of them, copied). */
+int report_set_extras(report *r, const report_extra *extras, size_t n);
 void report_system_begin(report *r, const config_system *cs, const chain *ch);
 void report_case_row(report *r, const report_case *c);
 void report_system_end(report *r);

@@ -16,15 +16,16 @@
 /* ---- Tables --------------------------------------------------------------- */
 
 static const char *const dim_names[CHUTE_DIM_COUNT_] = {
-    "dimensionless", "length", "area", "mass", "force", "speed", "time"};
+    "dimensionless", "length", "area", "mass", "force", "speed", "time", "angle"};
 static const char *const dim_articles[CHUTE_DIM_COUNT_] = {
-    "a dimensionless value", "a length", "an area", "a mass", "a force", "a speed", "a time"};
+    "a dimensionless value", "a length", "an area", "a mass", "a force", "a speed", "a time",
+    "an angle"};
 static const char *const si_symbols[CHUTE_DIM_COUNT_] = {
-    "1", "m", "m^2", "kg", "N", "m/s", "s"};
+    "1", "m", "m^2", "kg", "N", "m/s", "s", "rad"};
 /* Examples shown when a unit is missing. */
 static const char *const dim_examples[CHUTE_DIM_COUNT_] = {
     "0.7", "'35 ft' or '10.7 m'", "'6 ft^2' or '0.56 m^2'", "'250 lb' or '113 kg'",
-    "'375 lbf' or '1668 N'", "'60 kt', '101 ft/s' or '30.9 m/s'", "'2 s'"};
+    "'375 lbf' or '1668 N'", "'60 kt', '101 ft/s' or '30.9 m/s'", "'2 s'", "'45 deg'"};
 /* The units engineers use for each dimension, as a user writes them. */
 static const char *const dim_common[CHUTE_DIM_COUNT_] = {
     "a plain number or a percentage ('32 %')",
@@ -33,7 +34,8 @@ static const char *const dim_common[CHUTE_DIM_COUNT_] = {
     "lb, oz, slug, kg, g, or a weight as a force: lbf, N",
     "lbf, kip, N, kN, daN, kgf",
     "kt, mph, ft/s, fps, km/h, m/s",
-    "s, ms, min, h"};
+    "s, ms, min, h",
+    "deg, rad"};
 /* The unit names those are made of: the candidates of "did you mean". */
 #define MAX_WORDS 16
 static const char *const dim_words[CHUTE_DIM_COUNT_][MAX_WORDS] = {
@@ -43,7 +45,8 @@ static const char *const dim_words[CHUTE_DIM_COUNT_][MAX_WORDS] = {
     {"lb", "lbs", "oz", "slug", "kg", "g", "lbf", "N", NULL},
     {"lbf", "kip", "N", "kN", "daN", "kgf", NULL},
     {"kt", "kn", "kts", "knots", "mph", "fps", "ft", "m", "km", "mi", "s", "sec", "h", "hr", NULL},
-    {"s", "sec", "ms", "min", "h", "hr", NULL}};
+    {"s", "sec", "ms", "min", "h", "hr", NULL},
+    {"deg", "degree", "rad", "radian", NULL}};
 
 /* Spellings of the field that udunits2 does not know, or knows as something
  * else ("mph" is a milli-phot, "nmi" a nano-mile, "oz" a fluid ounce), and
@@ -812,7 +815,8 @@ static int same_dimension(const ut_unit *a, const ut_unit *b)
 /* The dimension of a unit among the program's, or -1. */
 static int dimension_of(units *u, const ut_unit *given)
 {
-    for (int d = 1; d < CHUTE_DIM_COUNT_; d++)
+    /* not the angle: udunits2's radian is dimensionless */
+    for (int d = 1; d < CHUTE_DIM_ANGLE; d++)
         if (same_dimension(given, u->si[d]))
             return d;
     return -1;
@@ -945,9 +949,10 @@ int units_parse_quantity(units *u, const char *text, chute_dimension dim,
  * 0.3048 m, a pound-force of 4.4482216152605 N, a knot of 1852/3600 m/s),
  * worked out once when the unit database is read (units_open): the report
  * holds no conversion constants of its own. */
+/* An angle is reported in degrees in both systems. */
 static const char *const imperial_out[CHUTE_DIM_COUNT_] = {"1", "ft", "ft^2", "lb", "lbf", "ft/s",
-                                                           "s"};
-static double imperial_factor[CHUTE_DIM_COUNT_] = {NAN, NAN, NAN, NAN, NAN, NAN, NAN};
+                                                           "s", "arc_degree"};
+static double imperial_factor[CHUTE_DIM_COUNT_] = {NAN, NAN, NAN, NAN, NAN, NAN, NAN, NAN};
 static double knot_factor = NAN;
 
 /* The factor from SI into `to`: how many `to` one SI unit of dim is. */
@@ -974,7 +979,7 @@ static int output_factors(units *u)
 
 double units_out_factor(units_system sys, chute_dimension dim)
 {
-    if (sys == UNITS_SI)
+    if (sys == UNITS_SI && dim != CHUTE_DIM_ANGLE)
         return 1.0;
     return (unsigned)dim < CHUTE_DIM_COUNT_ ? imperial_factor[dim] : NAN;
 }
@@ -986,8 +991,9 @@ double units_knots_per_ms(void)
 
 const char *units_out_symbol(units_system sys, chute_dimension dim)
 {
-    static const char *const imperial[CHUTE_DIM_COUNT_] = {"", "ft", "ft^2", "lb", "lbf", "ft/s", "s"};
-    static const char *const si[CHUTE_DIM_COUNT_] = {"", "m", "m^2", "kg", "N", "m/s", "s"};
+    static const char *const imperial[CHUTE_DIM_COUNT_] = {"", "ft", "ft^2", "lb", "lbf", "ft/s", "s",
+                                                           "deg"};
+    static const char *const si[CHUTE_DIM_COUNT_] = {"", "m", "m^2", "kg", "N", "m/s", "s", "deg"};
     if ((unsigned)dim >= CHUTE_DIM_COUNT_)
         return "?";
     return sys == UNITS_SI ? si[dim] : imperial[dim];

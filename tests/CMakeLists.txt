@@ -398,8 +398,8 @@ string(REGEX MATCH "#define CHUTE_ABI_MINOR ([0-9]+)" ABI_MINOR_LINE "${ABI_HEAD
 math(EXPR ABI_NEXT_MINOR "${CMAKE_MATCH_1} + 1")
 string(REPLACE "${ABI_MINOR_LINE}" "#define CHUTE_ABI_MINOR ${ABI_NEXT_MINOR}" ABI_HEADER
        "${ABI_HEADER}")
-string(REPLACE "    int (*update)(void *self, char *err, size_t errlen);\n} chute_plugin;"
-       "    int (*update)(void *self, char *err, size_t errlen);\n    int (*future_callback)(void *self);\n} chute_plugin;"
+string(REPLACE "    const chute_simulation *simulation;\n} chute_plugin;"
+       "    const chute_simulation *simulation;\n    int (*future_callback)(void *self);\n} chute_plugin;"
        ABI_FUTURE "${ABI_HEADER}")
 if(ABI_FUTURE STREQUAL ABI_HEADER)
   message(FATAL_ERROR "tests/CMakeLists.txt: the future header could not be made from plugin.h")
@@ -441,6 +441,8 @@ add_test(NAME staged_reefing COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/staged.sh
 add_test(NAME overrides COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/overrides.sh
          $<TARGET_FILE:chuteperf_exe> ${PROJECT_SOURCE_DIR})
 add_test(NAME montecarlo COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/montecarlo.sh
+         $<TARGET_FILE:chuteperf_exe> ${PROJECT_SOURCE_DIR})
+add_test(NAME simulate COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/simulate.sh
          $<TARGET_FILE:chuteperf_exe> ${PROJECT_SOURCE_DIR})
 add_test(NAME cluster_doc COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cluster.sh
          $<TARGET_FILE:chuteperf_exe> ${PROJECT_SOURCE_DIR})

@@ -101,6 +101,53 @@ static int ff_run(void *self, chute_state *st, char *err, size_t errlen)
     return CHUTE_OK;
 }
 
+/* simulate: the case starts in the free fall, at its terminal speed (or the
+ * case's), straight down, at the opening altitude: the ripcord is pulled
+ * there, at once. */
+static int ff_sim_begin(void *self, const chute_state *st, chute_sim_point *p, char *err,
+                        size_t errlen)
+{
+    (void)err;
+    (void)errlen;
+    const free_fall *s = self;
+    double v = s->mode == VT_COMPUTED
+                   ? chute_terminal_velocity(s->weight_n, p->rho_load_kgm3, s->drag_area_m2)
+                   : st->v0_ms;
+    p->load.vx_ms = p->pack.vx_ms = 0.0;
+    p->load.vz_ms = p->pack.vz_ms = -v;
+    return CHUTE_OK;
+}
+
+static int ff_sim_bodies(void *self, const chute_sim_point *p, chute_sim_bodies *b, char *err,
+                         size_t errlen)
+{
+    (void)err;
+    (void)errlen;
+    const free_fall *s = self;
+    b->link = CHUTE_SIM_TOGETHER;
+    b->load_mass_kg = s->sys->load_mass_kg;
+    b->load_drag_area_m2 = s->drag_area_m2;
+    b->pack_mass_kg = s->sys->parachute_mass_kg;
+    b->event = p->t_stage_s; /* at once */
+    b->event_name = "ripcord pulled at terminal velocity";
+    return CHUTE_OK;
+}
+
+static int ff_sim_event(void *self, chute_sim_point *p, int *ends, char *err, size_t errlen)
+{
+    (void)self;
+    (void)p;
+    (void)err;
+    (void)errlen;
+    *ends = 1;
+    return CHUTE_OK;
+}
+
+static const chute_simulation ff_simulation = {.hdr = CHUTE_ABI_HEADER(chute_simulation),
+                                               .begin = ff_sim_begin,
+                                               .bodies = ff_sim_bodies,
+                                               .event = ff_sim_event};
+
 static void ff_destroy(void *self)
 {
     free(self);
@@ -119,4 +166,4 @@ CHUTE_PLUGIN_DEFINE(.id = "free_fall",
                                "(Section V)",
                     .params = params, .config_size = sizeof(free_fall_config),
                     .create = ff_create, .run = ff_run, .destroy = ff_destroy, .update = ff_update,
-                    .contract = ff_contract);
+                    .contract = ff_contract, .simulation = &ff_simulation);

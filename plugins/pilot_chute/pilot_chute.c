@@ -91,6 +91,7 @@ typedef struct pilot {
     double canopy_pack_mass_kg, canopy_primary_mass_kg; /* W_c + pilot, W_b + W_p */
     const chute_system *sys; /* create's, until destroy */
     const pilot_config *cfg;
+    double sim_t_fp; /* simulate: the pilot chute's filling time, 0 where neglected */
 } pilot;
 
 /* The checks and what is derived from the system and the config: from
@@ -202,6 +203,58 @@ static int pc_run(void *self, chute_state *st, char *err, size_t errlen)
     return CHUTE_OK;
 }
 
+/* simulate: the pilot chute fills in t_fp (Eqn 8) with the pack still on
+ * the load, the two slowing as one on the load's drag (as Eqn 2); then it
+ * has the pack off, and line deployment follows.  Where its filling is
+ * neglected, that is at once. */
+static int pc_sim_begin(void *self, const chute_state *st, chute_sim_point *p, char *err,
+                        size_t errlen)
+{
+    (void)st;
+    pilot *s = self;
+    s->sim_t_fp = 0.0;
+    if (s->filling_time == FILL_EQN8) {
+        double v = sqrt(p->load.vx_ms * p->load.vx_ms + p->load.vz_ms * p->load.vz_ms);
+        s->sim_t_fp = chute_pilot_filling_time(s->diameter_m, v, s->porosity);
+        if (!(s->sim_t_fp > 0.0))
+            return chute_refuse(err, errlen, CHUTE_ERR_PHYSICS,
+                                "Eqn 8 has no positive filling time at %g m/s", v);
+    }
+    return CHUTE_OK;
+}
+
+static int pc_sim_bodies(void *self, const chute_sim_point *p, chute_sim_bodies *b, char *err,
+                         size_t errlen)
+{
+    (void)err;
+    (void)errlen;
+    const pilot *s = self;
+    b->link = CHUTE_SIM_TOGETHER;
+    b->load_mass_kg = s->load_mass_kg;
+    b->load_drag_area_m2 = s->load_cds_m2;
+    b->pack_mass_kg = s->mass_kg - s->load_mass_kg > 0.0 ? s->mass_kg - s->load_mass_kg
+                                                         : s->pack_mass_kg;
+    b->event = p->t_stage_s - s->sim_t_fp;
+    b->event_name = s->filling_time == FILL_EQN8 ? "pilot chute open"
+                                                 : "pilot chute open (its filling neglected)";
+    return CHUTE_OK;
+}
+
+static int pc_sim_event(void *self, chute_sim_point *p, int *ends, char *err, size_t errlen)
+{
+    (void)self;
+    (void)p;
+    (void)err;
+    (void)errlen;
+    *ends = 1;
+    return CHUTE_OK;
+}
+
+static const chute_simulation pc_simulation = {.hdr = CHUTE_ABI_HEADER(chute_simulation),
+                                               .begin = pc_sim_begin,
+                                               .bodies = pc_sim_bodies,
+                                               .event = pc_sim_event};
+
 static void pc_destroy(void *self)
 {
     free(self);
@@ -221,4 +274,4 @@ CHUTE_PLUGIN_DEFINE(.id = "pilot_chute",
                                "V_d from Eqn 2",
                     .params = params, .config_size = sizeof(pilot_config),
                     .create = pc_create, .run = pc_run, .destroy = pc_destroy, .update = pc_update,
-                    .contract = pc_contract);
+                    .contract = pc_contract, .simulation = &pc_simulation);

@@ -51,6 +51,8 @@ typedef struct static_line {
     double load_mass_kg;  /* W_b / g: the primary body of line deployment */
     const chute_system *sys; /* create's, until destroy */
     const static_line_config *cfg;
+    /* simulate: the aircraft's path, from the release point at V_o */
+    double sim_vx, sim_vz, sim_z0;
 } static_line;
 
 /* The checks and what is derived from the system and the config: from
@@ -137,6 +139,76 @@ static int sl_run(void *self, chute_state *st, char *err, size_t errlen)
     return CHUTE_OK;
 }
 
+/* simulate.  bag_on_load: the load falls away from the aircraft, which
+ * holds the static line and the canopy's apex (the pack body, held at the
+ * aircraft's speed), until L_1 + L_s + D_o/2 are out (Eqn 1a's length):
+ * line stretch, where the canopy is let go at the lines' length from the
+ * load, at the aircraft's speed.  canopy_first: the pack rides on the load
+ * until the load is L_1 from the aircraft: the static line is taut, line
+ * deployment next. */
+static int sl_sim_begin(void *self, const chute_state *st, chute_sim_point *p, char *err,
+                        size_t errlen)
+{
+    (void)st;
+    (void)err;
+    (void)errlen;
+    static_line *s = self;
+    s->sim_vx = p->load.vx_ms;
+    s->sim_vz = p->load.vz_ms;
+    s->sim_z0 = p->load.z_m;
+    return CHUTE_OK;
+}
+
+static int sl_sim_bodies(void *self, const chute_sim_point *p, chute_sim_bodies *b, char *err,
+                         size_t errlen)
+{
+    (void)err;
+    (void)errlen;
+    const static_line *s = self;
+    if (s->mode == MODE_BAG_ON_LOAD) {
+        b->link = CHUTE_SIM_HELD;
+        b->load_mass_kg = s->mass_kg;
+        b->load_drag_area_m2 = s->load_cds_m2;
+        b->pack_mass_kg = s->pack_mass_kg; /* held: no force moves it */
+        b->event = chute_sim_distance(p) - s->path_m;
+        b->event_name = "lines stretched";
+    } else {
+        b->link = CHUTE_SIM_TOGETHER;
+        b->load_mass_kg = s->load_mass_kg;
+        b->load_drag_area_m2 = s->load_cds_m2;
+        b->pack_mass_kg = s->pack_mass_kg;
+        double ax = s->sim_vx * p->t_s, az = s->sim_z0 + s->sim_vz * p->t_s; /* the aircraft */
+        double dx = ax - p->load.x_m, dz = az - p->load.z_m;
+        b->event = sqrt(dx * dx + dz * dz) - s->path_m;
+        b->event_name = "static line taut";
+    }
+    return CHUTE_OK;
+}
+
+static int sl_sim_event(void *self, chute_sim_point *p, int *ends, char *err, size_t errlen)
+{
+    (void)err;
+    (void)errlen;
+    const static_line *s = self;
+    if (s->mode == MODE_BAG_ON_LOAD) {
+        /* the canopy, let go at the lines' length from the load, toward the
+         * aircraft, at the aircraft's speed */
+        double d = chute_sim_distance(p);
+        double reach = s->sys->line_length_m + (s->sys->riser_length_m > 0.0 ? s->sys->riser_length_m : 0.0);
+        if (d > 0.0 && reach < d) {
+            p->pack.x_m = p->load.x_m + (p->pack.x_m - p->load.x_m) * reach / d;
+            p->pack.z_m = p->load.z_m + (p->pack.z_m - p->load.z_m) * reach / d;
+        }
+    }
+    *ends = 1;
+    return CHUTE_OK;
+}
+
+static const chute_simulation sl_simulation = {.hdr = CHUTE_ABI_HEADER(chute_simulation),
+                                               .begin = sl_sim_begin,
+                                               .bodies = sl_sim_bodies,
+                                               .event = sl_sim_event};
+
 static void sl_destroy(void *self)
 {
     static_line *s = self;
@@ -168,4 +240,4 @@ CHUTE_PLUGIN_DEFINE(.id = "static_line",
                                "load) or Eqn 1 over L_1",
                     .params = params, .config_size = sizeof(static_line_config),
                     .create = sl_create, .run = sl_run, .destroy = sl_destroy, .update = sl_update,
-                    .contract = sl_contract);
+                    .contract = sl_contract, .simulation = &sl_simulation);

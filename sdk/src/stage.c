@@ -353,3 +353,44 @@ int chute_opening_publish(const struct chute_host *host, const chute_opening_res
     *design_n = chute_opening_design_load(&oc, r->design, &which);
     return CHUTE_OK;
 }
+
+/* ---- The simulation (ABI 1.4) ---------------------------------------------- */
+
+void chute_sim_lines(const chute_system *sys, double load_mass_kg, double canopy_mass_kg,
+                     chute_sim_bodies *b)
+{
+    double stretch = sys->line_length_m * sys->line_elongation;
+    if (sys->riser_length_m > 0.0 && isfinite(sys->riser_elongation))
+        stretch += sys->riser_length_m * sys->riser_elongation;
+    double k = sys->line_count * sys->line_strength_n / stretch;
+    double mu = load_mass_kg * canopy_mass_kg / (load_mass_kg + canopy_mass_kg);
+    b->link = CHUTE_SIM_LINE;
+    b->line_length_m = sys->line_length_m + (sys->riser_length_m > 0.0 ? sys->riser_length_m : 0.0);
+    b->line_stiffness_npm = k;
+    b->line_damping_nspm = 2.0 * 0.1 * sqrt(k * mu);
+}
+
+double chute_sim_distance(const chute_sim_point *p)
+{
+    double dx = p->pack.x_m - p->load.x_m, dz = p->pack.z_m - p->load.z_m;
+    return sqrt(dx * dx + dz * dz);
+}
+
+double chute_sim_air_mass(const chute_system *sys, double rho_kgm3, double fraction,
+                          double *per_fraction)
+{
+    const chute_canopy_constants *c =
+        sys->hdr.size >= CHUTE_SYSTEM_SIZE_1_2 ? sys->canopy : NULL;
+    double ka = c && isfinite(c->added_mass_coefficient.value) ? c->added_mass_coefficient.value
+                                                               : 0.0;
+    /* no air where the type gives no k_a or no D_p / D_o: nothing is guessed */
+    double ratio = c && isfinite(c->projected_diameter_ratio.value)
+                       ? c->projected_diameter_ratio.value
+                       : 0.0;
+    double dp = ratio * sys->nominal_diameter_m;
+    double full = ka * rho_kgm3 * CHUTE_PI / 6.0 * dp * dp * dp;
+    double f = fraction < 0.0 ? 0.0 : fraction > 1.0 ? 1.0 : fraction;
+    if (per_fraction)
+        *per_fraction = fraction > 0.0 && fraction < 1.0 ? 1.5 * full * sqrt(f) : 0.0;
+    return full * f * sqrt(f);
+}

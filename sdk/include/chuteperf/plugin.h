@@ -1,4 +1,4 @@
-/* chuteperf plugin ABI, version 1.2.
+/* chuteperf plugin ABI, version 1.4.
  *
  * A deployment-method plugin is a shared object that exports exactly one data
  * symbol, `chute_plugin_entry_v1`, of type `chute_plugin`, declared with
@@ -36,6 +36,16 @@
  * (<chuteperf/stage.h>) chute_system_filling_time and the methods side by
  * side with their results (chute_opening_declare, chute_opening_publish).
  *
+ * What 1.3 adds to 1.2: the per-sample update (chute_plugin.update), and in
+ * libchuteperf chute_solve_newton, chute_atmosphere_ussa1976,
+ * CHUTE_REFUSE_KEY and CHUTE_GAS_CONSTANT_AIR.
+ *
+ * What 1.4 adds to 1.3: the time-domain simulation (`chuteperf simulate`):
+ * a stage takes part through chute_plugin.simulation, its begin, bodies
+ * and event callbacks (a stage without them is refused by simulate, and
+ * still runs in run, sweep and montecarlo); the dimension CHUTE_DIM_ANGLE
+ * (radians; reported in degrees).
+ *
  * Lifetime and threads, callback by callback:
  *   - the host dlopen()s the plugin and checks, before it touches anything
  *     else, the entry symbol's size and its header, then every pointer the
@@ -69,7 +79,7 @@ extern "C" {
 #endif
 
 #define CHUTE_ABI_MAJOR 1
-#define CHUTE_ABI_MINOR 3
+#define CHUTE_ABI_MINOR 4
 
 /* Head of every boundary struct. */
 typedef struct chute_abi_header {
@@ -107,6 +117,8 @@ typedef enum chute_dimension {
     CHUTE_DIM_FORCE,    /* N */
     CHUTE_DIM_SPEED,    /* m/s */
     CHUTE_DIM_TIME,     /* s */
+    CHUTE_DIM_ANGLE,    /* ABI 1.4: rad (reported in degrees); a plugin of an
+                           earlier minor may not declare it */
     CHUTE_DIM_COUNT_    /* number of dimensions; not a dimension */
 } chute_dimension;
 
@@ -516,6 +528,105 @@ typedef struct chute_contract {
         return CHUTE_OK;                                                             \
     }
 
+/* ---- The time-domain simulation (ABI 1.4) -------------------------------- */
+
+/* `chuteperf simulate` integrates two bodies in the vertical plane through
+ * every stage of the chain: the load (the primary body) and the pack, which
+ * becomes the canopy.  The host owns the equations of motion: gravity on
+ * each body's own mass, the air along the path (each body's density at its
+ * own altitude, the system's atmosphere), each body's drag against its
+ * velocity (the air at rest), the momentum of the air a canopy takes in,
+ * and the lines as a spring-damper that pulls only when stretched.  A stage
+ * that takes part says, at any point of its phase, what its two bodies are
+ * (chute_sim_bodies) and where it ends: an event function that rises
+ * through zero there (the host locates it within 1e-6 s, and ends the case
+ * where the load reaches the ground first).
+ *
+ * The host calls a stage's simulation callbacks from one thread, between
+ * create and destroy, outside run; they may write the instance, and must
+ * not allocate, print, log or call a host service. */
+
+typedef struct chute_sim_body {
+    double x_m;   /* horizontal distance from the release point, along the path */
+    double z_m;   /* altitude, MSL */
+    double vx_ms; /* velocity: horizontal (along the path) */
+    double vz_ms; /* and vertical, up positive */
+} chute_sim_body;
+
+/* How the two bodies move, as a stage says at a point. */
+typedef enum chute_sim_link {
+    CHUTE_SIM_TOGETHER = 0, /* one body: the pack on the load (or the canopy and the load
+                               descending as one): masses and drag areas add, the pack
+                               moves with the load */
+    CHUTE_SIM_HELD = 1,     /* the pack held by the aircraft (a static line): it flies on
+                               at its speed, no force on it */
+    CHUTE_SIM_APART = 2,    /* apart, no force between them (the lines paying out) */
+    CHUTE_SIM_LINE = 3      /* joined by the lines: a spring-damper when stretched */
+} chute_sim_link;
+
+#define CHUTE_SIM_AUX 4 /* a stage's own states, integrated with the bodies */
+
+/* A point of the simulation as a stage sees it. */
+typedef struct chute_sim_point {
+    chute_abi_header hdr;
+    double t_s;       /* since release */
+    double t_stage_s; /* since the stage began */
+    chute_sim_body load, pack;
+    double rho_load_kgm3, rho_pack_kgm3; /* the air at each body */
+    double aux[CHUTE_SIM_AUX];           /* the stage's states */
+} chute_sim_point;
+
+/* What a stage says at a point: the host zeroes it (and fills the header)
+ * before each call.  Masses in kg, drag areas in m^2, all finite; a mass
+ * above zero. */
+typedef struct chute_sim_bodies {
+    chute_abi_header hdr;
+    int link;                 /* chute_sim_link */
+    double load_mass_kg;      /* the primary body */
+    double load_drag_area_m2;
+    double pack_mass_kg;      /* the pack or canopy's own mass: gravity acts on it */
+    double pack_drag_area_m2;
+    double air_mass_kg;       /* the air the canopy encloses: inertia, no weight */
+    double air_mass_rate_kgs; /* its rate of growth: the momentum of the air taken in */
+    double line_length_m;     /* LINE: unstretched, the load to the canopy */
+    double line_stiffness_npm; /* LINE: of the lines and risers together, N/m */
+    double line_damping_nspm;  /* LINE: N s/m, 0 for none */
+    double aux_rate[CHUTE_SIM_AUX]; /* d/dt of the stage's states */
+    /* The event function: the stage's next event is where it rises through
+     * zero (from below); event_name names it (a string of the plugin's, or
+     * NULL for none: a stage that ends only at the ground) */
+    double event;
+    const char *event_name;
+} chute_sim_bodies;
+
+/* The callbacks of a stage that takes part in `simulate`. */
+typedef struct chute_simulation {
+    chute_abi_header hdr;
+    /* Mandatory.  The stage begins at point p (t_stage_s 0, aux zeroed): st
+     * is the case as the closed form has it where this stage begins (its
+     * conditions, and what the stages before it computed: the masses and
+     * drag areas they hand over).  Keep what bodies needs in the instance;
+     * set p->aux's initial values; a stage that starts its bodies anew (a
+     * free fall at its terminal speed) may set p->load and p->pack.  An
+     * event function at or above zero here is an event at once. */
+    int (*begin)(void *self, const chute_state *st, chute_sim_point *p, char *err,
+                 size_t errlen);
+    /* Mandatory.  The bodies, the states' rates and the event function at
+     * point p (also at points the integrator then rejects). */
+    int (*bodies)(void *self, const chute_sim_point *p, chute_sim_bodies *out, char *err,
+                  size_t errlen);
+    /* Mandatory.  The event function reached zero at p (the host has
+     * recorded the event; *ends is 1): leave it to end the stage there, set
+     * it 0 to go on (a disreef: the stage changes what bodies says).  The
+     * stage may change p->aux, and p->load and p->pack (the canopy let go at
+     * the static line's end). */
+    int (*event)(void *self, chute_sim_point *p, int *ends, char *err, size_t errlen);
+} chute_simulation;
+
+#define CHUTE_SIMULATION_SIZE_1_4 CHUTE_SIZE_THROUGH(chute_simulation, event)
+#define CHUTE_SIM_POINT_SIZE_1_4 CHUTE_SIZE_THROUGH(chute_sim_point, aux)
+#define CHUTE_SIM_BODIES_SIZE_1_4 CHUTE_SIZE_THROUGH(chute_sim_bodies, event_name)
+
 /* ---- The plugin --------------------------------------------------------- */
 
 /* Every callback returns a chute_status; on failure it writes a message into
@@ -550,11 +661,16 @@ typedef struct chute_plugin {
      * CHUTE_OK fails the sample, with the reason in err.  Without it the
      * host creates the stage anew for each sample (slower, as correct). */
     int (*update)(void *self, char *err, size_t errlen);
+    /* ABI 1.4, optional.  The stage's part in `simulate` (a struct of the
+     * plugin's, with its own header).  Without it simulate refuses the
+     * chain, saying which stage. */
+    const chute_simulation *simulation;
 } chute_plugin;
 
 #define CHUTE_PLUGIN_SIZE_1_0 CHUTE_SIZE_THROUGH(chute_plugin, destroy)
 #define CHUTE_PLUGIN_SIZE_1_1 CHUTE_SIZE_THROUGH(chute_plugin, contract)
 #define CHUTE_PLUGIN_SIZE_1_3 CHUTE_SIZE_THROUGH(chute_plugin, update)
+#define CHUTE_PLUGIN_SIZE_1_4 CHUTE_SIZE_THROUGH(chute_plugin, simulation)
 
 /* The one symbol a plugin exports. */
 #define CHUTE_PLUGIN_ENTRY chute_plugin_entry_v1

@@ -199,6 +199,30 @@ int chute_refuse(char *err, size_t errlen, int status, const char *fmt, ...)
 #endif
     ;
 
+/* ---- The simulation (ABI 1.4) ------------------------------------------ */
+
+struct chute_sim_bodies;
+struct chute_sim_point;
+
+/* The lines and risers of sys as the simulation's spring-damper, into b:
+ * link LINE, the length L_s + L_R, the stiffness Z P' / (L_s xi' + L_R
+ * xi'_riser) (the stretch of Eqn 16 at the lines' strength; the risers'
+ * where their elongation is given), and the damping of a ratio 0.1 of the
+ * critical for the two bodies' reduced mass (load_mass_kg, canopy_mass_kg:
+ * the canopy's with its air). */
+void chute_sim_lines(const struct chute_system *sys, double load_mass_kg, double canopy_mass_kg,
+                     struct chute_sim_bodies *b);
+
+/* The distance between p's load and pack, m. */
+double chute_sim_distance(const struct chute_sim_point *p);
+
+/* The air a canopy of sys encloses when its drag area is `fraction` of the
+ * inflated one (0 to 1): k_a rho (pi / 6) D_p^3 fraction^(3/2), with k_a and
+ * D_p / D_o the canopy type's (0 where the type gives either none); and, into
+ * *per_fraction, its derivative by the fraction. */
+double chute_sim_air_mass(const struct chute_system *sys, double rho_kgm3, double fraction,
+                          double *per_fraction);
+
 #ifdef __cplusplus
 }
 #endif

@@ -1,0 +1,668 @@
+#include "simulate.h"
+
+#include "numfmt.h"
+
+#include "chuteperf/physics.h"
+
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_odeiv2.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define G0 9.80665         /* standard gravity, m/s^2 */
+#define DIM 12             /* load (4), pack (4), the stage's states (4) */
+#define LOCATE_S 1e-6      /* events located to this */
+#define MAX_TIME_S 1.0e5   /* a case that has not ended by then has failed */
+#define MAX_STEPS 20000000 /* nor in this many steps */
+
+/* The integration of one case: the stage being flown and where it began. */
+typedef struct sim_run {
+    chain *ch;
+    double g;      /* gravity */
+    double hist_t; /* the time of the last history row written (-1: none) */
+    const chute_simulation *sim;
+    void *self;
+    double t_stage0;
+    int failed;
+    char why[400];
+} sim_run;
+
+int sim_check(const chain *ch, char *err, size_t errlen)
+{
+    for (size_t i = 0; i < chain_stage_count(ch); i++) {
+        if (!chain_stage_simulation(ch, i)) {
+            snprintf(err, errlen,
+                     "stage '%s' takes no part in the simulation (it has no ABI 1.4 simulation "
+                     "callbacks); `run` still computes it in closed form",
+                     chain_stage_id(ch, i));
+            return -1;
+        }
+        if (chain_stage_leaves(ch, i) < 0) {
+            snprintf(err, errlen, "stage '%s' states no contract, so the simulation cannot "
+                                  "tell where line stretch and full open are",
+                     chain_stage_id(ch, i));
+            return -1;
+        }
+    }
+    return 0;
+}
+
+static void fail(sim_run *r, const char *why)
+{
+    if (!r->failed) {
+        snprintf(r->why, sizeof r->why, "%s", why);
+        r->failed = 1;
+    }
+}
+
+static double clamp_altitude(double z)
+{
+    return !(z >= CHUTE_ATMOSPHERE_MIN_M) ? CHUTE_ATMOSPHERE_MIN_M
+           : z > CHUTE_ATMOSPHERE_MAX_M   ? CHUTE_ATMOSPHERE_MAX_M
+                                          : z;
+}
+
+/* The point the stage sees at (t, y). */
+static int point_at(sim_run *r, double t, const double *y, chute_sim_point *p)
+{
+    memset(p, 0, sizeof *p);
+    p->hdr = (chute_abi_header)CHUTE_ABI_HEADER(chute_sim_point);
+    p->t_s = t;
+    p->t_stage_s = t - r->t_stage0;
+    p->load = (chute_sim_body){y[0], y[1], y[2], y[3]};
+    p->pack = (chute_sim_body){y[4], y[5], y[6], y[7]};
+    memcpy(p->aux, y + 8, sizeof p->aux);
+    /* A trial step of the integrator may reach outside the atmosphere model:
+     * the air at its edge there (the step is then rejected for its error);
+     * an accepted point outside it fails the case (accepted_in_air). */
+    double zl = clamp_altitude(y[1]), zp = clamp_altitude(y[5]);
+    p->rho_load_kgm3 = chain_system_density(r->ch, zl);
+    p->rho_pack_kgm3 = chain_system_density(r->ch, zp);
+    if (!(p->rho_load_kgm3 > 0.0) || !(p->rho_pack_kgm3 > 0.0)) {
+        char why[160];
+        snprintf(why, sizeof why, "a body left the atmosphere model (altitude %.6g m or %.6g m)",
+                 y[1], y[5]);
+        fail(r, why);
+        return -1;
+    }
+    return 0;
+}
+
+/* The stage's bodies at (t, y), checked; the point too. */
+static int bodies_at(sim_run *r, double t, const double *y, chute_sim_point *p,
+                     chute_sim_bodies *b)
+{
+    if (point_at(r, t, y, p) != 0)
+        return -1;
+    memset(b, 0, sizeof *b);
+    b->hdr = (chute_abi_header)CHUTE_ABI_HEADER(chute_sim_bodies);
+    char msg[300] = "";
+    int rc = r->sim->bodies(r->self, p, b, msg, sizeof msg);
+    msg[sizeof msg - 1] = '\0';
+    if (rc != CHUTE_OK) {
+        fail(r, msg[0] ? msg : "its bodies callback failed, giving no reason");
+        return -1;
+    }
+    int ok = b->link >= CHUTE_SIM_TOGETHER && b->link <= CHUTE_SIM_LINE &&
+             b->load_mass_kg > 0.0 && isfinite(b->load_mass_kg) &&
+             b->load_drag_area_m2 >= 0.0 && isfinite(b->load_drag_area_m2) &&
+             b->pack_mass_kg > 0.0 && isfinite(b->pack_mass_kg) &&
+             b->pack_drag_area_m2 >= 0.0 && isfinite(b->pack_drag_area_m2) &&
+             b->air_mass_kg >= 0.0 && isfinite(b->air_mass_kg) &&
+             isfinite(b->air_mass_rate_kgs) &&
+             (b->link != CHUTE_SIM_LINE ||
+              (b->line_length_m > 0.0 && isfinite(b->line_length_m) &&
+               b->line_stiffness_npm > 0.0 && isfinite(b->line_stiffness_npm) &&
+               b->line_damping_nspm >= 0.0 && isfinite(b->line_damping_nspm))) &&
+             (!b->event_name || isfinite(b->event));
+    for (int k = 0; k < CHUTE_SIM_AUX; k++)
+        ok = ok && isfinite(b->aux_rate[k]);
+    if (!ok) {
+        fail(r, "its bodies callback gave a link, mass, drag area, line or rate that is not "
+                "finite or not physical (a mass at or below zero, a negative drag area)");
+        return -1;
+    }
+    return 0;
+}
+
+/* The lines' tension at y (0 unless joined and stretched), and its rate term. */
+static double tension_of(const chute_sim_bodies *b, const double *y)
+{
+    if (b->link != CHUTE_SIM_LINE)
+        return 0.0;
+    double dx = y[4] - y[0], dz = y[5] - y[1];
+    double d = sqrt(dx * dx + dz * dz);
+    if (!(d > b->line_length_m))
+        return 0.0;
+    double rate = (dx * (y[6] - y[2]) + dz * (y[7] - y[3])) / d;
+    double t = b->line_stiffness_npm * (d - b->line_length_m) + b->line_damping_nspm * rate;
+    return t > 0.0 ? t : 0.0;
+}
+
+static int derivs(double t, const double y[], double dydt[], void *params)
+{
+    sim_run *r = params;
+    chute_sim_point p;
+    chute_sim_bodies b;
+    if (bodies_at(r, t, y, &p, &b) != 0)
+        return GSL_EBADFUNC;
+    double vl = sqrt(y[2] * y[2] + y[3] * y[3]), vp = sqrt(y[6] * y[6] + y[7] * y[7]);
+    dydt[0] = y[2];
+    dydt[1] = y[3];
+    dydt[4] = y[6];
+    dydt[5] = y[7];
+    if (b.link == CHUTE_SIM_TOGETHER) {
+        double m = b.load_mass_kg + b.pack_mass_kg, inertia = m + b.air_mass_kg;
+        double k = 0.5 * p.rho_load_kgm3 * vl * (b.load_drag_area_m2 + b.pack_drag_area_m2);
+        dydt[2] = (-k * y[2] - b.air_mass_rate_kgs * y[2]) / inertia;
+        dydt[3] = (-m * r->g - k * y[3] - b.air_mass_rate_kgs * y[3]) / inertia;
+        dydt[6] = dydt[2];
+        dydt[7] = dydt[3];
+        dydt[4] = y[2]; /* the pack rides with the load */
+        dydt[5] = y[3];
+    } else {
+        double kl = 0.5 * p.rho_load_kgm3 * vl * b.load_drag_area_m2;
+        double kp = 0.5 * p.rho_pack_kgm3 * vp * b.pack_drag_area_m2;
+        double fxl = -kl * y[2], fzl = -b.load_mass_kg * r->g - kl * y[3];
+        double fxp = -kp * y[6] - b.air_mass_rate_kgs * y[6];
+        double fzp = -b.pack_mass_kg * r->g - kp * y[7] - b.air_mass_rate_kgs * y[7];
+        double tension = tension_of(&b, y);
+        if (tension > 0.0) {
+            double dx = y[4] - y[0], dz = y[5] - y[1];
+            double d = sqrt(dx * dx + dz * dz);
+            fxl += tension * dx / d;
+            fzl += tension * dz / d;
+            fxp -= tension * dx / d;
+            fzp -= tension * dz / d;
+        }
+        dydt[2] = fxl / b.load_mass_kg;
+        dydt[3] = fzl / b.load_mass_kg;
+        if (b.link == CHUTE_SIM_HELD) {
+            dydt[6] = dydt[7] = 0.0; /* on at the aircraft's speed */
+        } else {
+            double inertia = b.pack_mass_kg + b.air_mass_kg;
+            dydt[6] = fxp / inertia;
+            dydt[7] = fzp / inertia;
+        }
+    }
+    for (int k = 0; k < CHUTE_SIM_AUX; k++)
+        dydt[8 + k] = b.aux_rate[k];
+    return GSL_SUCCESS;
+}
+
+void sim_history_header(FILE *out, units_system us)
+{
+    if (us == UNITS_SI)
+        fputs("t_s,x_load_m,z_load_m,v_load_ms,x_canopy_m,z_canopy_m,v_canopy_ms,tension_n,"
+              "drag_area_m2,q_pa\n", out);
+    else
+        fputs("t_s,x_load_ft,z_load_ft,v_load_fts,x_canopy_ft,z_canopy_ft,v_canopy_fts,"
+              "tension_lbf,drag_area_ft2,q_psf\n", out);
+}
+
+static void history_row(sim_run *r, const sim_options *o, double t, const double *y,
+                        const chute_sim_point *p, const chute_sim_bodies *b)
+{
+    /* a row a nanosecond after the last (steps shrink where a line goes
+     * slack or taut) would print the same time: it is left out */
+    if (!o->history || (r->hist_t >= 0.0 && !(t - r->hist_t >= 1e-9 * (1.0 + t))))
+        return;
+    r->hist_t = t;
+    double fl = units_out_factor(o->us, CHUTE_DIM_LENGTH);
+    double fv = units_out_factor(o->us, CHUTE_DIM_SPEED);
+    double ff = units_out_factor(o->us, CHUTE_DIM_FORCE);
+    double fa = units_out_factor(o->us, CHUTE_DIM_AREA);
+    double vl = sqrt(y[2] * y[2] + y[3] * y[3]), vp = sqrt(y[6] * y[6] + y[7] * y[7]);
+    double area = b->link == CHUTE_SIM_TOGETHER ? b->load_drag_area_m2 + b->pack_drag_area_m2
+                                                : b->pack_drag_area_m2;
+    double q = 0.5 * p->rho_pack_kgm3 * vp * vp;
+    double v[10] = {t,      y[0] * fl, y[1] * fl, vl * fv, y[4] * fl, y[5] * fl, vp * fv,
+                    tension_of(b, y) * ff, area * fa, q * ff / fa};
+    char buf[NUMFMT_G10_SIZE];
+    for (int k = 0; k < 10; k++) {
+        numfmt_g10(buf, v[k]);
+        fputs(buf, o->history);
+        fputc(k == 9 ? '\n' : ',', o->history);
+    }
+}
+
+static void add_event(sim_result *res, const char *what, double t, const double *y,
+                      const chute_sim_bodies *b)
+{
+    if (res->n_events == SIM_EVENTS)
+        return;
+    sim_event *e = &res->events[res->n_events++];
+    e->t_s = t;
+    e->z_load_m = y[1];
+    e->v_load_ms = sqrt(y[2] * y[2] + y[3] * y[3]);
+    e->tension_n = tension_of(b, y);
+    snprintf(e->what, sizeof e->what, "%s", what);
+}
+
+/* A sample of the tension for the peaks: its time, state and value. */
+typedef struct tension_sample {
+    double t, y[DIM], tension;
+} tension_sample;
+
+/* The tension at time tau between samples a and b (b the later), by one
+ * re-integrated step from the one before tau; NaN where that fails. */
+static double tension_between(sim_run *r, gsl_odeiv2_step *probe, gsl_odeiv2_system *sys,
+                              const tension_sample *a, const tension_sample *b, double tau)
+{
+    const tension_sample *from = tau <= b->t ? a : b;
+    double yt[DIM], yerr[DIM];
+    memcpy(yt, from->y, sizeof yt);
+    if (tau > from->t &&
+        gsl_odeiv2_step_apply(probe, from->t, tau - from->t, yt, yerr, NULL, NULL, sys) !=
+            GSL_SUCCESS)
+        return NAN;
+    chute_sim_point p;
+    chute_sim_bodies bd;
+    if (bodies_at(r, tau, yt, &p, &bd) != 0)
+        return NAN;
+    return tension_of(&bd, yt);
+}
+
+/* The peak of the tension between samples s[0] and s[2], whose middle one
+ * is the largest of the three: golden-section search to LOCATE_S, on
+ * re-integrated steps.  Its time into *t_peak. */
+static double tension_peak(sim_run *r, gsl_odeiv2_step *probe, gsl_odeiv2_system *sys,
+                           const tension_sample s[3], double *t_peak)
+{
+    const double k = 0.3819660112501051; /* 2 - the golden ratio */
+    double lo = s[0].t, hi = s[2].t, best = s[1].tension, t_best = s[1].t;
+    double x1 = lo + k * (hi - lo), x2 = hi - k * (hi - lo);
+    /* the samples before and after x: s[0]-s[1] or s[1]-s[2] */
+    double f1 = tension_between(r, probe, sys, x1 <= s[1].t ? &s[0] : &s[1], &s[x1 <= s[1].t ? 1 : 2], x1);
+    double f2 = tension_between(r, probe, sys, x2 <= s[1].t ? &s[0] : &s[1], &s[x2 <= s[1].t ? 1 : 2], x2);
+    for (int it = 0; it < 60 && hi - lo > LOCATE_S && isfinite(f1) && isfinite(f2); it++) {
+        if (f1 >= f2) {
+            hi = x2;
+            x2 = x1;
+            f2 = f1;
+            x1 = lo + k * (hi - lo);
+            f1 = tension_between(r, probe, sys, x1 <= s[1].t ? &s[0] : &s[1],
+                                 &s[x1 <= s[1].t ? 1 : 2], x1);
+        } else {
+            lo = x1;
+            x1 = x2;
+            f1 = f2;
+            x2 = hi - k * (hi - lo);
+            f2 = tension_between(r, probe, sys, x2 <= s[1].t ? &s[0] : &s[1],
+                                 &s[x2 <= s[1].t ? 1 : 2], x2);
+        }
+        if (f1 > best) {
+            best = f1;
+            t_best = x1;
+        }
+        if (f2 > best) {
+            best = f2;
+            t_best = x2;
+        }
+    }
+    *t_peak = t_best;
+    return best;
+}
+
+/* The bodies and states a stage left in p, into y; -1 where one is not
+ * finite. */
+static int take_point(double *y, const chute_sim_point *p)
+{
+    double v[DIM] = {p->load.x_m, p->load.z_m, p->load.vx_ms, p->load.vz_ms,
+                     p->pack.x_m, p->pack.z_m, p->pack.vx_ms, p->pack.vz_ms,
+                     p->aux[0],   p->aux[1],   p->aux[2],     p->aux[3]};
+    for (int k = 0; k < DIM; k++)
+        if (!isfinite(v[k]))
+            return -1;
+    memcpy(y, v, sizeof v);
+    return 0;
+}
+
+static double path_angle(const double *y)
+{
+    return atan2(-y[3], y[2]); /* below the horizontal, of the load */
+}
+
+int sim_case(chain *ch, const config_system *cs, double release_altitude_m,
+             double landing_altitude_m, double v0_ms, const sim_options *o, sim_result *res,
+             char *err, size_t errlen)
+{
+    memset(res, 0, sizeof *res);
+    size_t n = chain_stage_count(ch);
+    if (sim_check(ch, err, errlen) != 0)
+        return CHUTE_ERR_INPUT;
+    /* The closed form's hand-over to each stage (masses, drag areas). */
+    chute_state before[CONFIG_MAX_CHAIN], closed;
+    size_t reached = 0;
+    char why[600];
+    int crc = chain_run_capture(ch, release_altitude_m, landing_altitude_m, v0_ms, before,
+                                &reached, &closed, why, sizeof why);
+    if (reached < n) {
+        snprintf(err, errlen, "the closed form, which gives the stages their hand-over, "
+                              "failed: %s", why);
+        return crc != CHUTE_OK ? crc : CHUTE_ERR_INPUT;
+    }
+    double gamma = cs->system.path_angle_rad;
+    double y[DIM] = {0.0, release_altitude_m, v0_ms * cos(gamma), -v0_ms * sin(gamma),
+                     0.0, release_altitude_m, v0_ms * cos(gamma), -v0_ms * sin(gamma),
+                     0, 0, 0, 0};
+    sim_run run = {.ch = ch, .g = isnan(o->gravity_ms2) ? G0 : o->gravity_ms2, .hist_t = -1.0};
+    gsl_odeiv2_system sys = {derivs, NULL, DIM, &run};
+    gsl_odeiv2_step *step = gsl_odeiv2_step_alloc(gsl_odeiv2_step_rk8pd, DIM);
+    gsl_odeiv2_step *probe = gsl_odeiv2_step_alloc(gsl_odeiv2_step_rk8pd, DIM);
+    gsl_odeiv2_control *con = gsl_odeiv2_control_y_new(o->abs_tol, o->rel_tol);
+    gsl_odeiv2_evolve *ev = gsl_odeiv2_evolve_alloc(DIM);
+    if (!step || !probe || !con || !ev) {
+        snprintf(err, errlen, "out of memory for the integrator");
+        gsl_odeiv2_evolve_free(ev);
+        gsl_odeiv2_control_free(con);
+        gsl_odeiv2_step_free(probe);
+        gsl_odeiv2_step_free(step);
+        return CHUTE_ERR_MEMORY;
+    }
+    chute_state *st = &res->st;
+    /* the conditions and the header; the results are the simulation's */
+    memcpy(st, &closed, sizeof closed);
+    st->have = 0;
+    res->opens_above_ground = 1;
+    double t = 0.0, h = 1e-3;
+    int rc = CHUTE_OK, down = 0, prev_link = CHUTE_SIM_TOGETHER;
+    /* F_s: the first peak of the tension after line stretch; F_o the largest
+     * after it, to full open */
+    int stretched = 0, fs_found = 0, opened = 0;
+    double t_ls = NAN, v_s = NAN, rho_s = NAN, t_prev_tension = 0.0, f_s = 0.0, f_o = 0.0;
+    chute_sim_point p;
+    chute_sim_bodies b;
+    tension_sample samples[3]; /* the last three */
+    size_t n_samples = 0;
+    for (size_t i = 0; i < n && rc == CHUTE_OK && !down; i++) {
+        n_samples = 0;
+        run.sim = chain_stage_simulation(ch, i);
+        run.self = chain_stage_self(ch, i);
+        run.t_stage0 = t;
+        const char *id = chain_stage_id(ch, i);
+        memset(y + 8, 0, CHUTE_SIM_AUX * sizeof(double));
+        if (point_at(&run, t, y, &p) != 0) {
+            rc = CHUTE_ERR_PHYSICS;
+            break;
+        }
+        char msg[300] = "";
+        int brc = run.sim->begin(run.self, &before[i], &p, msg, sizeof msg);
+        msg[sizeof msg - 1] = '\0';
+        if (brc != CHUTE_OK) {
+            snprintf(err, errlen, "%s: %s", id, msg[0] ? msg : "its begin failed, giving no "
+                                                               "reason");
+            rc = brc;
+            break;
+        }
+        if (take_point(y, &p) != 0) {
+            snprintf(err, errlen, "%s: its begin left a body's position or velocity, or a "
+                                  "state, not finite", id);
+            rc = CHUTE_ERR_PHYSICS;
+            break;
+        }
+        if (bodies_at(&run, t, y, &p, &b) != 0) {
+            rc = CHUTE_ERR_PHYSICS;
+            break;
+        }
+        if (b.link == CHUTE_SIM_TOGETHER && prev_link != CHUTE_SIM_TOGETHER) {
+            /* the two become one: momentum kept, at the load */
+            double ml = b.load_mass_kg, mp = b.pack_mass_kg + b.air_mass_kg;
+            for (int k = 2; k < 4; k++)
+                y[k] = y[k + 4] = (ml * y[k] + mp * y[k + 4]) / (ml + mp);
+            y[4] = y[0];
+            y[5] = y[1];
+        }
+        prev_link = b.link;
+        if (i == 0)
+            history_row(&run, o, t, y, &p, &b); /* the release */
+        gsl_odeiv2_evolve_reset(ev);
+        if (h > 1e-4)
+            h = 1e-4; /* a new stage may be stiffer: its first step is small */
+        double g_prev = b.event_name ? b.event : -1.0;
+        double ground_prev = landing_altitude_m - y[1];
+        int ended = 0, at_once = b.event_name && b.event >= 0.0;
+        while (!ended && rc == CHUTE_OK) {
+            if (at_once) {
+                /* the stage's event is due where it begins */
+                at_once = 0;
+                add_event(res, b.event_name, t, y, &b);
+                int ends = 1;
+                msg[0] = '\0';
+                int erc = run.sim->event(run.self, &p, &ends, msg, sizeof msg);
+                msg[sizeof msg - 1] = '\0';
+                if (erc != CHUTE_OK || take_point(y, &p) != 0) {
+                    snprintf(err, errlen, "%s: %s", id, msg[0] ? msg : "its event failed");
+                    rc = erc != CHUTE_OK ? erc : CHUTE_ERR_PHYSICS;
+                    break;
+                }
+                if (ends) {
+                    ended = 1;
+                    break;
+                }
+                if (bodies_at(&run, t, y, &p, &b) != 0) {
+                    snprintf(err, errlen, "%s: %s", id, run.why);
+                    rc = CHUTE_ERR_PHYSICS;
+                    break;
+                }
+                g_prev = b.event_name && b.event < 0.0 ? b.event : -1.0;
+                continue;
+            }
+            double t0 = t, y0[DIM];
+            memcpy(y0, y, sizeof y0);
+            int s = gsl_odeiv2_evolve_apply(ev, con, step, &sys, &t, MAX_TIME_S, &h, y);
+            res->n_steps++;
+            if (s != GSL_SUCCESS || run.failed) {
+                snprintf(err, errlen, "%s: %s", id,
+                         run.failed ? run.why : "the integration failed (no step size kept its error within the tolerance)");
+                rc = run.failed ? CHUTE_ERR_PHYSICS : CHUTE_ERR_NUMERIC;
+                break;
+            }
+            if (t >= MAX_TIME_S || res->n_steps > MAX_STEPS) {
+                snprintf(err, errlen, "%s: the stage had not ended %.6g s after release (%zu "
+                                      "steps): its event never came", id, t, res->n_steps);
+                rc = CHUTE_ERR_NUMERIC;
+                break;
+            }
+            if (!(y[1] >= CHUTE_ATMOSPHERE_MIN_M && y[1] <= CHUTE_ATMOSPHERE_MAX_M &&
+                  y[5] >= CHUTE_ATMOSPHERE_MIN_M && y[5] <= CHUTE_ATMOSPHERE_MAX_M)) {
+                snprintf(err, errlen, "%s: a body left the atmosphere model at %.6g s "
+                                      "(altitude %.6g m or %.6g m)", id, t, y[1], y[5]);
+                rc = CHUTE_ERR_PHYSICS;
+                break;
+            }
+            if (bodies_at(&run, t, y, &p, &b) != 0) {
+                snprintf(err, errlen, "%s: %s", id, run.why);
+                rc = CHUTE_ERR_PHYSICS;
+                break;
+            }
+            double g_now = b.event_name ? b.event : -1.0, ground_now = landing_altitude_m - y[1];
+            int cross_stage = b.event_name && g_prev < 0.0 && g_now >= 0.0;
+            int cross_ground = ground_prev < 0.0 && ground_now >= 0.0;
+            if (cross_stage || cross_ground) {
+                /* Bisection on one re-integrated step from (t0, y0): the
+                 * earliest time either function has risen through zero. */
+                double lo = 0.0, hi = t - t0, yt[DIM], yerr[DIM];
+                int ground_first = cross_ground;
+                while (hi - lo > LOCATE_S) {
+                    double mid = 0.5 * (lo + hi);
+                    memcpy(yt, y0, sizeof yt);
+                    if (gsl_odeiv2_step_apply(probe, t0, mid, yt, yerr, NULL, NULL, &sys) !=
+                            GSL_SUCCESS ||
+                        bodies_at(&run, t0 + mid, yt, &p, &b) != 0)
+                        break;
+                    int gs = b.event_name && g_prev < 0.0 && b.event >= 0.0;
+                    int gg = ground_prev < 0.0 && landing_altitude_m - yt[1] >= 0.0;
+                    if (gs || gg) {
+                        hi = mid;
+                        ground_first = gg;
+                    } else {
+                        lo = mid;
+                    }
+                }
+                memcpy(yt, y0, sizeof yt);
+                if (run.failed ||
+                    gsl_odeiv2_step_apply(probe, t0, hi, yt, yerr, NULL, NULL, &sys) !=
+                        GSL_SUCCESS ||
+                    bodies_at(&run, t0 + hi, yt, &p, &b) != 0) {
+                    snprintf(err, errlen, "%s: locating its event: %s", id,
+                             run.failed ? run.why : "the step failed");
+                    rc = CHUTE_ERR_NUMERIC;
+                    break;
+                }
+                t = t0 + hi;
+                memcpy(y, yt, sizeof yt);
+                gsl_odeiv2_evolve_reset(ev);
+                cross_ground = ground_first;
+                cross_stage = !ground_first;
+            }
+            /* The tension's peaks: each local maximum of the samples found
+             * between its neighbours by golden-section search.  F_s is the
+             * first after line stretch, F_o the largest after it, to full
+             * open; a stage's peak the largest in it. */
+            double tension = tension_of(&b, y);
+            if (cross_stage || cross_ground) {
+                n_samples = 0; /* the samples restart at an event */
+            }
+            tension_sample *cur = &samples[n_samples < 3 ? n_samples : 2];
+            if (n_samples == 3) {
+                samples[0] = samples[1];
+                samples[1] = samples[2];
+            }
+            cur->t = t;
+            memcpy(cur->y, y, sizeof cur->y);
+            cur->tension = tension;
+            if (n_samples < 3)
+                n_samples++;
+            double peak = NAN, t_peak = NAN;
+            if (n_samples == 3 && samples[1].tension > 0.0 &&
+                samples[1].tension >= samples[0].tension && samples[1].tension > samples[2].tension) {
+                peak = tension_peak(&run, probe, &sys, samples, &t_peak);
+                if (run.failed) {
+                    snprintf(err, errlen, "%s: %s", id, run.why);
+                    rc = CHUTE_ERR_PHYSICS;
+                    break;
+                }
+            }
+            if (!(peak > tension)) {
+                peak = tension; /* the sample itself, where it is the larger */
+                t_peak = t;
+            }
+            if (peak > res->peak_tension_n[i]) {
+                res->peak_tension_n[i] = peak;
+                res->t_peak_tension_s[i] = t_peak;
+            }
+            if (stretched && !opened) {
+                if (!fs_found) {
+                    if (n_samples == 3 && samples[1].tension > samples[2].tension &&
+                        samples[1].tension >= samples[0].tension && samples[1].tension > 0.0) {
+                        f_s = peak;
+                        fs_found = 1;
+                    }
+                    t_prev_tension = tension > t_prev_tension ? tension : t_prev_tension;
+                } else if (peak > f_o) {
+                    f_o = peak;
+                }
+            }
+            history_row(&run, o, t, y, &p, &b);
+            g_prev = b.event_name ? b.event : -1.0;
+            ground_prev = landing_altitude_m - y[1];
+            if (cross_ground) {
+                add_event(res, opened ? "the load on the ground" : "the load on the ground "
+                                                                    "before full open",
+                          t, y, &b);
+                down = 1;
+                break;
+            }
+            if (cross_stage) {
+                add_event(res, b.event_name, t, y, &b);
+                int ends = 1;
+                msg[0] = '\0';
+                int erc = run.sim->event(run.self, &p, &ends, msg, sizeof msg);
+                msg[sizeof msg - 1] = '\0';
+                if (erc != CHUTE_OK || take_point(y, &p) != 0) {
+                    snprintf(err, errlen, "%s: %s", id, msg[0] ? msg : "its event failed");
+                    rc = erc != CHUTE_OK ? erc : CHUTE_ERR_PHYSICS;
+                    break;
+                }
+                if (ends) {
+                    ended = 1;
+                } else {
+                    gsl_odeiv2_evolve_reset(ev);
+                    if (bodies_at(&run, t, y, &p, &b) != 0) {
+                        snprintf(err, errlen, "%s: %s", id, run.why);
+                        rc = CHUTE_ERR_PHYSICS;
+                        break;
+                    }
+                    g_prev = b.event_name ? b.event : -1.0;
+                    if (!(g_prev < 0.0))
+                        g_prev = -1.0; /* the stage's next event, from below */
+                }
+            }
+        }
+        if (rc != CHUTE_OK)
+            break;
+        int leaves = chain_stage_leaves(ch, i);
+        if (ended && leaves == CHUTE_PHASE_LINE_STRETCH && !stretched) {
+            stretched = 1;
+            t_ls = t;
+            v_s = sqrt(y[2] * y[2] + y[3] * y[3]);
+            rho_s = p.rho_load_kgm3;
+            res->angle_line_stretch_rad = path_angle(y);
+            st->t_dt_s = t;
+            st->v_s_ms = v_s;
+            st->have |= CHUTE_HAVE_T_DT | CHUTE_HAVE_V_S;
+        }
+        if (ended && leaves == CHUTE_PHASE_OPEN && !opened) {
+            opened = 1;
+            res->altitude_loss_m = release_altitude_m - y[1];
+            res->angle_open_rad = path_angle(y);
+            st->t_o_s = t;
+            st->have |= CHUTE_HAVE_T_O;
+            if (stretched) {
+                st->t_f_s = t - t_ls;
+                st->have |= CHUTE_HAVE_T_F;
+            }
+        }
+        if (ended && leaves == CHUTE_PHASE_DOWN)
+            down = 1;
+    }
+    if (rc == CHUTE_OK) {
+        if (!opened) {
+            res->opens_above_ground = 0;
+            res->altitude_loss_m = release_altitude_m - y[1];
+            res->angle_open_rad = NAN;
+        }
+        if (down && opened) {
+            st->t_t_s = t;
+            st->v_e_ms = sqrt(y[2] * y[2] + y[3] * y[3]);
+            st->have |= CHUTE_HAVE_T_T | CHUTE_HAVE_V_E;
+        }
+        if (stretched && !fs_found && t_prev_tension > 0.0)
+            f_s = t_prev_tension; /* rising to the end: its last value */
+        if (stretched && f_s > 0.0) {
+            st->f_s_n = f_s;
+            st->have |= CHUTE_HAVE_F_S;
+        }
+        if (opened && f_o > 0.0) {
+            st->f_o_n = f_o;
+            st->have |= CHUTE_HAVE_F_O;
+            double cds = cs->system.cd0 * M_PI * 0.25 * cs->system.nominal_diameter_m *
+                         cs->system.nominal_diameter_m;
+            double q = 0.5 * rho_s * v_s * v_s;
+            st->x_factor = cds > 0.0 && q > 0.0 ? f_o / (cds * q) : NAN;
+            if (!isfinite(st->x_factor))
+                st->have &= ~(unsigned)CHUTE_HAVE_F_O;
+        }
+        st->phase = down ? CHUTE_PHASE_DOWN : opened ? CHUTE_PHASE_OPEN : st->phase;
+        st->t_s = t;
+    }
+    gsl_odeiv2_evolve_free(ev);
+    gsl_odeiv2_control_free(con);
+    gsl_odeiv2_step_free(probe);
+    gsl_odeiv2_step_free(step);
+    if (rc != CHUTE_OK)
+        st->have = 0;
+    return rc;
+}

@@ -1,0 +1,173 @@
+#!/bin/sh
+# simulate: the run columns and the simulation's own, --history (its
+# columns, time rising, touchdown at the landing zone), a stage without
+# simulation callbacks refused (exit 2, saying which), a canopy not open
+# before the ground (exit 0, "no", a warning naming the case), halving the
+# tolerance, the closed form's limits, memory that does not grow with the
+# cases, and the misuses of the options.
+#
+# usage: simulate.sh CHUTEPERF REPO_ROOT
+set -u
+exe=$1
+root=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+. "$root/tests/lib.sh"
+t10=$root/conf/systems/t10.ini
+one="--altitude 6500ft --speed 120kt"
+
+# ---- the columns: run's first, then the simulation's ----
+if expect 0 simulate "$t10" $one --format csv; then
+    head -1 "$work/out" >"$work/sim.head"
+    "$exe" run "$t10" --altitudes 6500ft --speeds 120kt --format csv | head -1 >"$work/run.head"
+    runcols=$(cat "$work/run.head")
+    case $(cat "$work/sim.head") in
+    "$runcols",altitude_loss_ft,path_angle_line_stretch_deg,path_angle_open_deg,*opens_above_ground)
+        ok "the CSV has run's columns, then the simulation's" ;;
+    *) bad "columns: $(cat "$work/sim.head")" ;;
+    esac
+    for c in peak_tension_inflation_lbf t_peak_tension_inflation_s; do
+        if grep -q ",$c," "$work/sim.head"; then ok "column $c"; else bad "no column $c"; fi
+    done
+    cp "$work/out" "$work/t10.csv"
+    loss=$(col "$work/t10.csv" altitude_loss_ft)
+    opens=$(col "$work/t10.csv" opens_above_ground)
+    fo=$(col "$work/t10.csv" f_o_lbf)
+    if awk -v l="$loss" -v f="$fo" 'BEGIN { exit !(l > 10 && l < 500 && f > 500 && f < 20000) }' && [ "$opens" = yes ]; then
+        ok "T-10 at 6500 ft, 120 kt: opens above the ground, $loss ft lost, F_o $fo lbf"
+    else
+        bad "T-10: loss '$loss', opens '$opens', F_o '$fo'"
+    fi
+else
+    bad "simulate t10"
+fi
+
+# ---- every shipped system whose stages take part, in three formats ----
+for f in "$root"/conf/systems/*.ini "$root"/conf/examples/*.ini; do
+    "$exe" simulate "$f" --format csv >"$work/out" 2>"$work/err"
+    rc=$?
+    if [ $rc -eq 0 ]; then
+        ok "$(basename "$f"): simulated"
+    elif [ $rc -eq 2 ] && grep -q "takes no part in the simulation" "$work/err"; then
+        ok "$(basename "$f"): refused, exit 2 ($(grep -o "stage '[a-z_]*'" "$work/err"))"
+    else
+        bad "$(basename "$f"): exit $rc"
+    fi
+done
+for fmt in table json; do
+    if expect 0 simulate "$t10" $one --format $fmt && has out altitude_loss; then
+        ok "--format $fmt has the simulation's quantities"
+    else
+        bad "--format $fmt"
+    fi
+done
+if expect 0 simulate "$t10" $one --format json && python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); c=d["systems"][0]["cases"][0]; assert c["simulation"]["opens_above_ground"] is True; assert c["simulation"]["altitude_loss"]["unit"] == "ft"' "$work/out" 2>"$work/err"; then
+    ok "JSON: simulation.opens_above_ground true, altitude_loss in ft"
+else
+    bad "JSON's simulation object"
+fi
+
+# ---- a stage without simulation callbacks ----
+if expect 2 simulate "$root/conf/systems/g11a.ini" && has err "stage 'extraction' takes no part in the simulation" && [ ! -s "$work/out" ]; then
+    ok "a stage without callbacks: exit 2, named, nothing printed"
+else
+    bad "g11a refusal"
+fi
+if expect 0 run "$root/conf/systems/g11a.ini"; then ok "... and run still computes it"; else bad "run g11a"; fi
+
+# ---- --history ----
+if expect 0 simulate "$t10" $one --history "$work/h.csv" -o /dev/null; then
+    want="t_s,x_load_ft,z_load_ft,v_load_fts,x_canopy_ft,z_canopy_ft,v_canopy_fts,tension_lbf,drag_area_ft2,q_psf"
+    if [ "$(head -1 "$work/h.csv")" = "$want" ]; then ok "--history: the columns"; else bad "--history header: $(head -1 "$work/h.csv")"; fi
+    if awk -F, 'NR > 2 && $1 <= prev { bad = 1 } NR > 1 { prev = $1 } END { exit bad }' "$work/h.csv"; then
+        ok "--history: time rises row by row ($(wc -l <"$work/h.csv") rows)"
+    else
+        bad "--history: time not rising"
+    fi
+    last=$(tail -1 "$work/h.csv" | cut -d, -f3)
+    if awk -v z="$last" 'BEGIN { d = z - 5000; exit !(d < 0.01 && d > -0.01) }'; then
+        ok "--history: touchdown at the landing zone (z = $last ft)"
+    else
+        bad "--history: last altitude $last ft, not 5000"
+    fi
+    first=$(sed -n 2p "$work/h.csv" | cut -d, -f1-3)
+    if [ "$first" = "0,0,6500" ]; then ok "--history: from the release point"; else bad "--history first row $first"; fi
+else
+    bad "--history"
+fi
+if expect 0 simulate "$t10" $one --history "$work/h.si.csv" --units si -o /dev/null &&
+    [ "$(head -1 "$work/h.si.csv")" = "t_s,x_load_m,z_load_m,v_load_ms,x_canopy_m,z_canopy_m,v_canopy_ms,tension_n,drag_area_m2,q_pa" ]; then
+    ok "--history --units si: SI names"
+else
+    bad "--history --units si"
+fi
+if expect 2 simulate "$t10" --history "$work/many.csv" && has err "history of one case" && [ ! -e "$work/many.csv" ]; then
+    ok "--history of a grid: refused, nothing written"
+else
+    bad "--history of a grid"
+fi
+if expect 2 simulate "$t10" $one --history "$work/same.csv" -o "$work/same.csv" && has err "same file"; then
+    ok "--history and -o the same file: refused"
+else
+    bad "--history = -o"
+fi
+if expect 2 run "$t10" --history "$work/x.csv" && has err "does not apply to run"; then
+    ok "--history does not apply to run"
+else
+    bad "run --history"
+fi
+if expect 2 simulate "$t10" $one --altitudes 6500ft && has err "not both"; then
+    ok "--altitude with --altitudes: refused"
+else
+    bad "--altitude and --altitudes"
+fi
+for tol in 0 1e-2 abc; do
+    if expect 2 simulate "$t10" $one --tolerance $tol && has err "tolerance"; then ok "--tolerance $tol: refused"; else bad "--tolerance $tol"; fi
+done
+
+# ---- not open before the ground: exit 0, "no", a warning naming the case ----
+if expect 0 simulate "$t10" $one --set 'conditions.height_above_ground=40 ft' --format csv &&
+    [ "$(col "$work/out" opens_above_ground)" = no ] &&
+    has err "warning: .*t10.ini: case 6500 ft, 120 kt: the canopy is not open before the load reaches the ground"; then
+    ok "a 40 ft drop: opens_above_ground no, a warning naming the case, exit 0"
+else
+    bad "40 ft drop: $(cat "$work/out" | tail -1)"
+fi
+
+# ---- halving the tolerance moves peak forces and times by under 0.5 % ----
+"$exe" simulate "$t10" $one --format csv --tolerance 1e-8 >"$work/a.csv" 2>/dev/null
+"$exe" simulate "$t10" $one --format csv --tolerance 5e-9 >"$work/b.csv" 2>/dev/null
+for c in f_s_lbf f_o_lbf t_dt_s t_f_s t_o_s t_t_s altitude_loss_ft t_peak_tension_inflation_s; do
+    a=$(col "$work/a.csv" $c)
+    b=$(col "$work/b.csv" $c)
+    if awk -v a="$a" -v b="$b" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(b > 0 && d <= 0.005 * b) }'; then
+        ok "tolerance halved: $c $a -> $b"
+    else
+        bad "tolerance halved: $c $a -> $b"
+    fi
+done
+
+# ---- a steep path: the load's path at line stretch is steeper still ----
+if expect 0 simulate "$t10" $one --set 'conditions.path_angle=45 deg' --format csv; then
+    a=$(col "$work/out" path_angle_line_stretch_deg)
+    if awk -v a="$a" 'BEGIN { exit !(a > 45 && a < 90) }'; then ok "path_angle 45 deg: line stretch at $a deg"; else bad "steep: $a deg"; fi
+else
+    bad "steep path"
+fi
+
+# ---- memory does not grow with the cases ----
+alts=$(i=0; while [ $i -lt 8 ]; do printf '%s%d ft' "${sep:-}" $((2000 + 500 * i)); sep=', '; i=$((i + 1)); done)
+sep=
+s16=$(i=0; while [ $i -lt 16 ]; do printf '%s%d kt' "${sep:-}" $((70 + 5 * i)); sep=', '; i=$((i + 1)); done)
+sep=
+s256=$(i=0; while [ $i -lt 256 ]; do printf '%s%d.%d kt' "${sep:-}" $((70 + i / 4)) $((i % 4 * 25)); sep=', '; i=$((i + 1)); done)
+if [ -x /usr/bin/time ]; then
+    /usr/bin/time -f %M -o "$work/m1" "$exe" simulate "$t10" --altitudes "$alts" --speeds "$s16" --format csv -o /dev/null
+    /usr/bin/time -f %M -o "$work/m2" "$exe" simulate "$t10" --altitudes "$alts" --speeds "$s256" --format csv -o /dev/null
+    m1=$(tail -1 "$work/m1")
+    m2=$(tail -1 "$work/m2")
+    if [ "$m2" -le $((m1 + 1024)) ]; then ok "128 and 2,048 cases: $m1 and $m2 KiB"; else bad "memory grows: $m1 -> $m2 KiB"; fi
+fi
+
+echo "simulate: $pass passed, $fail failed"
+[ "$fail" -eq 0 ]
