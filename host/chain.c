@@ -324,6 +324,10 @@ static int host_declare_result(void *ctx, const chute_result_decl *d, char *err,
     if ((unsigned)d->dim >= CHUTE_DIM_COUNT_)
         return declare_fail(s, err, errlen, "result '%s': unknown dimension %d", r.name,
                             (int)d->dim);
+    if (d->dim == CHUTE_DIM_ANGLE && s->p->hdr.minor < 4)
+        return declare_fail(s, err, errlen, "result '%s': dimension %d, an angle, came with "
+                                             "ABI 1.4, and the stage declares %d.%d", r.name,
+                            (int)d->dim, s->p->hdr.major, s->p->hdr.minor);
     if (d->member < CHUTE_MEMBER_NONE || d->member > CHUTE_MEMBER_OTHER)
         return declare_fail(s, err, errlen, "result '%s': member %d is not a chute_member",
                             r.name, d->member);

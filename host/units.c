@@ -35,7 +35,7 @@ static const char *const dim_common[CHUTE_DIM_COUNT_] = {
     "lbf, kip, N, kN, daN, kgf",
     "kt, mph, ft/s, fps, km/h, m/s",
     "s, ms, min, h",
-    "deg, rad"};
+    "deg, degree, rad, radian"};
 /* The unit names those are made of: the candidates of "did you mean". */
 #define MAX_WORDS 16
 static const char *const dim_words[CHUTE_DIM_COUNT_][MAX_WORDS] = {
@@ -848,6 +848,37 @@ static int wrong_dimension(units *u, value *v, const ut_unit *given, const char 
                dim_names[dim], dim_common[dim]);
 }
 
+/* An angle (ABI 1.4's CHUTE_DIM_ANGLE): a number and deg or rad (udunits2
+ * takes a radian for a pure number, so the two are read here); radians. */
+static int parse_angle_quantity(const char *text, double *rad, char *err, size_t errlen)
+{
+    static const struct {
+        const char *name;
+        double factor;
+    } names[] = {{"deg", CHUTE_PI / 180.0},    {"degree", CHUTE_PI / 180.0},
+                 {"degrees", CHUTE_PI / 180.0}, {"\xC2\xB0", CHUTE_PI / 180.0},
+                 {"rad", 1.0},                 {"radian", 1.0},
+                 {"radians", 1.0}};
+    char *end;
+    errno = 0;
+    double v = strtod(text, &end);
+    if (end == text || errno || !isfinite(v)) {
+        snprintf(err, errlen, "'%s' is not an angle: a number and its unit, as in '30 deg'",
+                 text);
+        return -1;
+    }
+    while (*end == ' ' || *end == '\t')
+        end++;
+    for (size_t i = 0; i < sizeof names / sizeof names[0]; i++)
+        if (strcmp(end, names[i].name) == 0) {
+            *rad = v * names[i].factor;
+            return 0;
+        }
+    snprintf(err, errlen, "'%s': %s", text,
+             *end ? "an angle's unit is deg or rad" : "an angle needs its unit: deg or rad");
+    return -1;
+}
+
 int units_parse_quantity(units *u, const char *text, chute_dimension dim,
                          double *si, char *err, size_t errlen)
 {
@@ -858,6 +889,8 @@ int units_parse_quantity(units *u, const char *text, chute_dimension dim,
         snprintf(err, errlen, "unknown dimension %d", (int)dim);
         return -1;
     }
+    if (dim == CHUTE_DIM_ANGLE)
+        return parse_angle_quantity(text, si, err, errlen);
     value_init(&v, text, err, errlen);
     if (check_comment(&v) != 0 || parse_leading_number(&v, &x, &unit_text) != 0)
         return -1;

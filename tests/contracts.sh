@@ -111,7 +111,7 @@ refused name_system "result 'system': the name is one of the output's own column
 system name_suffix "$c" name_suffix
 refused name_suffix "result 'peak_lbf': the name ends in a unit suffix of the CSV's columns"
 system dim_count "$c" dim_count
-refused dim_count "result 'liar_load': unknown dimension 7"
+refused dim_count "result 'liar_load': unknown dimension 8"
 system name_margin "$c" name_margin
 refused name_margin "result 'margin_f_o': the name begins like a margin's column"
 system name_long "$c" name_long
