@@ -893,7 +893,8 @@ static const char *first_unphysical(const chain *c, const chute_state *st, const
         if (!(c->values_have & ((uint64_t)1 << k)))
             continue;
         double v = c->values[k];
-        int positive = c->declared[k].dim != CHUTE_DIM_NONE;
+        /* an angle may be zero or negative (a path above the horizontal) */
+        int positive = c->declared[k].dim != CHUTE_DIM_NONE && c->declared[k].dim != CHUTE_DIM_ANGLE;
         if (!isfinite(v) || (positive && !(v > 0.0))) {
             *why = isfinite(v) ? "a zero or negative" : "a non-finite";
             return c->declared[k].name;

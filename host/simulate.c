@@ -657,6 +657,9 @@ int sim_case(chain *ch, const config_system *cs, double release_altitude_m,
         }
         st->phase = down ? CHUTE_PHASE_DOWN : opened ? CHUTE_PHASE_OPEN : st->phase;
         st->t_s = t;
+        res->t_end_s = t;
+        res->load_end = (chute_sim_body){y[0], y[1], y[2], y[3]};
+        res->pack_end = (chute_sim_body){y[4], y[5], y[6], y[7]};
     }
     gsl_odeiv2_evolve_free(ev);
     gsl_odeiv2_control_free(con);

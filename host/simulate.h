@@ -37,6 +37,8 @@ typedef struct sim_result {
     double angle_line_stretch_rad, angle_open_rad; /* the load's path below the horizontal */
     double peak_tension_n[CONFIG_MAX_CHAIN], t_peak_tension_s[CONFIG_MAX_CHAIN];
     size_t n_steps;          /* accepted integrator steps */
+    double t_end_s;          /* where the integration ended */
+    chute_sim_body load_end, pack_end; /* the bodies there */
     sim_event events[SIM_EVENTS];
     size_t n_events;
 } sim_result;

@@ -363,8 +363,11 @@ set_target_properties(abi_load_share PROPERTIES OUTPUT_NAME load_share)
 foreach(t abi_load_share)
   target_include_directories(${t} BEFORE PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/abi/1.3)
 endforeach()
+add_library(abi_sim_probe MODULE abi/plugin_1_4.c)
+set_target_properties(abi_sim_probe PROPERTIES OUTPUT_NAME sim_probe)
+target_include_directories(abi_sim_probe BEFORE PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/abi/1.4)
 foreach(t abi_1_0 abi_load_cell abi_load_cell_twin abi_canopy_report abi_canopy_module_1_2
-          abi_load_share)
+          abi_load_share abi_sim_probe)
   target_link_libraries(${t} PRIVATE chuteperf)
   set_target_properties(${t} PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY "${ABI_PLUGIN_DIR}"
                         C_VISIBILITY_PRESET hidden)
@@ -373,19 +376,21 @@ set_target_properties(abi_1_0 PROPERTIES OUTPUT_NAME abi_1_0)
 
 # The layout of each released ABI, field by field, against today's; the
 # symbols libchuteperf exported in each release.
-foreach(minor 0 1 2 3)
+foreach(minor 0 1 2 3 4)
   add_library(abi_layout_1_${minor} OBJECT abi/layout_1_${minor}.c)
   target_include_directories(abi_layout_1_${minor} BEFORE PRIVATE
                              ${CMAKE_CURRENT_SOURCE_DIR}/abi/1.${minor} ${CMAKE_CURRENT_SOURCE_DIR}/abi)
 endforeach()
 add_executable(test_abi test_abi.c $<TARGET_OBJECTS:abi_layout_1_0> $<TARGET_OBJECTS:abi_layout_1_1>
-               $<TARGET_OBJECTS:abi_layout_1_2> $<TARGET_OBJECTS:abi_layout_1_3>)
+               $<TARGET_OBJECTS:abi_layout_1_2> $<TARGET_OBJECTS:abi_layout_1_3>
+               $<TARGET_OBJECTS:abi_layout_1_4>)
 target_include_directories(test_abi PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(test_abi PRIVATE chuteperf ${CMAKE_DL_LIBS})
 add_test(NAME abi_layout COMMAND test_abi ${CMAKE_CURRENT_SOURCE_DIR}/abi/1.0/libchuteperf.symbols
          ${CMAKE_CURRENT_SOURCE_DIR}/abi/1.1/libchuteperf.symbols
          ${CMAKE_CURRENT_SOURCE_DIR}/abi/1.2/libchuteperf.symbols
-         ${CMAKE_CURRENT_SOURCE_DIR}/abi/1.3/libchuteperf.symbols)
+         ${CMAKE_CURRENT_SOURCE_DIR}/abi/1.3/libchuteperf.symbols
+         ${CMAKE_CURRENT_SOURCE_DIR}/abi/1.4/libchuteperf.symbols)
 
 # A host of a later minor: today's header with one more callback appended to
 # chute_plugin and the minor raised, the host's sources built against it.
@@ -464,3 +469,12 @@ add_test(NAME abi_conditions_read_only COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/ab
 # The benchmark's in-process part (scripts/bench.sh runs it; no test does).
 add_executable(chuteperf_bench ${PROJECT_SOURCE_DIR}/bench/bench.c)
 target_link_libraries(chuteperf_bench PRIVATE chuteperf_core)
+
+# The simulation against the closed forms where they are exact, the energy
+# of free flight and Eqn 6's rate of descent (tests/test_simulate.c), with
+# the shipped plugins and the ABI 1.4 test stage sim_probe.
+add_executable(test_simulate test_simulate.c)
+target_link_libraries(test_simulate PRIVATE chuteperf_core)
+add_dependencies(test_simulate abi_sim_probe)
+add_test(NAME simulate_verification COMMAND test_simulate
+         "${PROJECT_BINARY_DIR}/plugins:${ABI_PLUGIN_DIR}")

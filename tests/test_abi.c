@@ -71,6 +71,21 @@ static const size_t today_1_3[] = {
 #include "abi/layout_1_3.inc"
 };
 
+#undef SIZE_chute_plugin
+
+/* ABI 1.4's: chute_plugin grew (simulation); the simulation's structs. */
+#define SIZE_chute_plugin CHUTE_PLUGIN_SIZE_1_4
+#define SIZE_chute_sim_point CHUTE_SIM_POINT_SIZE_1_4
+#define SIZE_chute_sim_bodies CHUTE_SIM_BODIES_SIZE_1_4
+#define SIZE_chute_simulation CHUTE_SIMULATION_SIZE_1_4
+static const size_t today_1_4[] = {
+#include "abi/layout.inc"
+#include "abi/layout_1_1.inc"
+#include "abi/layout_1_2.inc"
+#include "abi/layout_1_3.inc"
+#include "abi/layout_1_4.inc"
+};
+
 #undef L
 #define L(x) #x,
 static const char *const names[] = {
@@ -78,6 +93,7 @@ static const char *const names[] = {
 #include "abi/layout_1_1.inc"
 #include "abi/layout_1_2.inc"
 #include "abi/layout_1_3.inc"
+#include "abi/layout_1_4.inc"
 };
 
 extern const size_t abi_layout_1_0[];
@@ -88,6 +104,8 @@ extern const size_t abi_layout_1_2[];
 extern const size_t abi_layout_1_2_count;
 extern const size_t abi_layout_1_3[];
 extern const size_t abi_layout_1_3_count;
+extern const size_t abi_layout_1_4[];
+extern const size_t abi_layout_1_4_count;
 
 static void compare(const char *release, const size_t *then, size_t n_then, const size_t *now,
                     size_t n_now)
@@ -119,6 +137,11 @@ int main(int argc, char **argv)
             sizeof today_1_2 / sizeof today_1_2[0]);
     compare("1.3", abi_layout_1_3, abi_layout_1_3_count, today_1_3,
             sizeof today_1_3 / sizeof today_1_3[0]);
+    compare("1.4", abi_layout_1_4, abi_layout_1_4_count, today_1_4,
+            sizeof today_1_4 / sizeof today_1_4[0]);
+    CHECK(sizeof(chute_plugin) >= CHUTE_PLUGIN_SIZE_1_4 &&
+              CHUTE_PLUGIN_SIZE_1_4 > CHUTE_PLUGIN_SIZE_1_3,
+          "chute_plugin grew by appending (1.4)");
     CHECK(sizeof(chute_plugin) >= CHUTE_PLUGIN_SIZE_1_3 &&
               CHUTE_PLUGIN_SIZE_1_3 > CHUTE_PLUGIN_SIZE_1_1,
           "chute_plugin grew by appending (1.3)");
