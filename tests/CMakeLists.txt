@@ -437,6 +437,11 @@ foreach(name liar liar_twin liar_nc)
 endforeach()
 target_compile_definitions(liar_liar_twin PRIVATE TWIN)
 target_compile_definitions(liar_liar_nc PRIVATE NO_CONTRACT)
+# docs/simulation.md is generated (scripts/simulation_doc.sh): stale, it fails.
+add_test(NAME simulation_doc COMMAND sh -c
+  "sh \"$2/scripts/simulation_doc.sh\" \"$1\" \"$2\" simulation.md && diff -u \"$2/docs/simulation.md\" simulation.md && echo 'simulation_doc: 1 passed, 0 failed'"
+  sh $<TARGET_FILE:chuteperf_exe> ${PROJECT_SOURCE_DIR})
+
 # docs/opening-loads.md is generated (scripts/opening_loads.sh): stale, it fails.
 add_test(NAME opening_loads_doc COMMAND sh -c
   "sh \"$2/scripts/opening_loads.sh\" \"$1\" \"$2\" opening-loads.md && diff -u \"$2/docs/opening-loads.md\" opening-loads.md && echo 'opening_loads_doc: 1 passed, 0 failed'"

@@ -61,7 +61,8 @@ for fmt in table json; do
         bad "--format $fmt"
     fi
 done
-if expect 0 simulate "$t10" $one --format json && python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); c=d["systems"][0]["cases"][0]; assert c["simulation"]["opens_above_ground"] is True; assert c["simulation"]["altitude_loss"]["unit"] == "ft"' "$work/out" 2>"$work/err"; then
+if expect 0 simulate "$t10" $one --format json && has out '"simulation": {"altitude_loss": {"value": [0-9.]*, "unit": "ft"}' &&
+    has out '"opens_above_ground": true'; then
     ok "JSON: simulation.opens_above_ground true, altitude_loss in ft"
 else
     bad "JSON's simulation object"
