@@ -104,6 +104,10 @@ static const char usage_text[] =
     "  --history FILE         simulate: the time history of the one case as CSV\n"
     "  --tolerance REL        simulate: the integrator's relative tolerance\n"
     "                         (default 1e-10)\n"
+    "  --simulate             timeline, plot --timeline: the simulated case (its\n"
+    "                         events; the chart draws its history)\n"
+    "  --ground-check         run: each case also simulated, for its altitude lost\n"
+    "                         to full open and whether it opens above the ground\n"
     "  --altitudes LIST       release altitudes for run, overriding [conditions]\n"
     "                         (e.g. \"6500 ft, 11500 ft\")\n"
     "  --speeds LIST          launch speeds for run, overriding [conditions]\n"
@@ -144,6 +148,8 @@ typedef struct options {
     int quiet;
     const char *history;   /* simulate --history FILE */
     const char *tolerance; /* simulate --tolerance REL */
+    int ground_check;      /* run --ground-check */
+    int simulate;          /* timeline and plot --timeline: --simulate */
 } options;
 
 /* The name standard input has in messages ("run -"). */
@@ -327,6 +333,9 @@ static int override_conditions(const options *o, units *u, config_system *cs)
 static void compute_case(const options *o, const config_system *cs, chain *ch,
                          report_case *c)
 {
+    c->extra = NULL;  /* the chain's events, no extra quantities */
+    c->events = NULL;
+    c->n_events = 0;
     c->status = chain_run(ch, c->release_altitude_m, c->landing_altitude_m, c->v0_ms, &c->st,
                           c->error, sizeof c->error);
     c->ch = ch;
@@ -352,6 +361,35 @@ static void compute_case(const options *o, const config_system *cs, chain *ch,
         snprintf(msg, sizeof msg, "chuteperf: %s: case %s: %s", cs->path, name, c->error);
         print_error(msg);
     }
+}
+
+/* --ground-check: the altitude lost to full open and whether the canopy
+ * opens above the ground, from a simulation of the computed case c, into
+ * values; -1 (said) where the simulation fails. */
+static int ground_check_case(const options *o, const config_system *cs, chain *ch,
+                             const report_case *c, double values[2])
+{
+    static sim_result res; /* large; one case at a time */
+    char err[600], name[96], msg[1400];
+    sim_options so = {.rel_tol = 1e-10, .abs_tol = 1e-9, .us = o->units, .gravity_ms2 = NAN};
+    int rc = sim_case(ch, cs, c->release_altitude_m, c->landing_altitude_m, c->v0_ms, &so, &res,
+                      err, sizeof err);
+    report_case_name(name, sizeof name, o->units, c);
+    if (rc != CHUTE_OK) {
+        snprintf(msg, sizeof msg, "chuteperf: %s: case %s: --ground-check: %s", cs->path, name,
+                 err);
+        print_error(msg);
+        return -1;
+    }
+    values[0] = res.altitude_loss_m;
+    values[1] = res.opens_above_ground;
+    if (!res.opens_above_ground) {
+        snprintf(msg, sizeof msg, "chuteperf: warning: %s: case %s: the canopy is not open "
+                                  "before the load reaches the ground (simulated)",
+                 cs->path, name);
+        print_error(msg);
+    }
+    return 0;
 }
 
 static int cmd_run(const options *o, int nfiles, char **files, int check_only)
@@ -411,6 +449,14 @@ static int cmd_run(const options *o, int nfiles, char **files, int check_only)
             goto done;
         }
         dispersion_free(&d);
+        if (o->ground_check && !check_only && sim_check(chains[i], err, sizeof err) != 0) {
+            char msg[2400];
+            snprintf(msg, sizeof msg, "chuteperf: %s: --ground-check simulates every case: %s",
+                     systems[i]->path, err);
+            print_error(msg);
+            status = CLI_BAD_INPUT;
+            goto done;
+        }
     }
     status = open_output(o, files, (size_t)nfiles, ld, &out);
     if (status != CLI_OK)
@@ -432,7 +478,10 @@ static int cmd_run(const options *o, int nfiles, char **files, int check_only)
             n_cols = report_columns_add(&cols, n_cols, chains[i]);
         report *r = report_begin(f, stderr, o->format, o->units, cols, n_cols);
         free(cols);
-        if (!r) {
+        static const report_extra ground[] = {{"altitude_loss", CHUTE_DIM_LENGTH, 0},
+                                              {"opens_above_ground", CHUTE_DIM_NONE, 1}};
+        if (!r || (o->ground_check && report_set_extras(r, ground, 2) != 0)) {
+            report_end(r);
             status = CLI_IO_ERROR;
             goto done;
         }
@@ -444,8 +493,15 @@ static int cmd_run(const options *o, int nfiles, char **files, int check_only)
                 report_case c;
                 config_case_at(cs, k, &c.release_altitude_m, &c.landing_altitude_m, &c.v0_ms);
                 compute_case(o, cs, chains[i], &c);
+                c.extra = NULL;
                 if (c.status != CHUTE_OK)
                     status = CLI_CASE_FAILED;
+                double values[2] = {NAN, NAN};
+                if (o->ground_check && c.status == CHUTE_OK) {
+                    if (ground_check_case(o, cs, chains[i], &c, values) != 0)
+                        status = CLI_CASE_FAILED;
+                    c.extra = values;
+                }
                 report_case_row(r, &c);
             }
             report_system_end(r);
@@ -1241,6 +1297,56 @@ static int cmd_simulate(const options *o, const char *file)
     return rc;
 }
 
+/* --simulate: the case of --altitude and --speed simulated into c, its
+ * events (kept in *events, SIM_EVENTS of them) c's; with rows, the history
+ * in the output's units (malloc'd).  CLI_OK, or an exit status (said). */
+static int one_simulated(const options *o, one_system *x, report_case *c, chute_event *events,
+                         char **rows)
+{
+    char err[2048];
+    if (sim_check(x->ch, err, sizeof err) != 0) {
+        char msg[2400];
+        snprintf(msg, sizeof msg, "chuteperf: %s: --simulate: %s", x->cs->path, err);
+        print_error(msg);
+        return CLI_BAD_INPUT;
+    }
+    int rc = one_case_conditions(o, x, c);
+    if (rc != CLI_OK)
+        return rc;
+    static sim_result res; /* its events' names live on in it, for c */
+    size_t len = 0;
+    FILE *h = rows ? open_memstream(rows, &len) : NULL;
+    if (rows && !h) {
+        fputs("chuteperf: out of memory\n", stderr);
+        return CLI_IO_ERROR;
+    }
+    sim_options so = {.rel_tol = 1e-10, .abs_tol = 1e-9, .history = h, .us = o->units,
+                      .gravity_ms2 = NAN};
+    c->status = sim_case(x->ch, x->cs, c->release_altitude_m, c->landing_altitude_m, c->v0_ms,
+                         &so, &res, c->error, sizeof c->error);
+    if (h)
+        fclose(h);
+    memcpy(&c->st, &res.st, sizeof c->st);
+    margin_compute(x->cs, NULL, &c->st, &c->margin);
+    c->ch = NULL; /* not the chain's events: the simulation's */
+    for (size_t i = 0; i < res.n_events; i++) {
+        const sim_event *e = &res.events[i];
+        memcpy(&events[i], &(chute_event){.t_s = e->t_s, .v_load_ms = e->v_load_ms,
+                                           .v_canopy_ms = e->v_pack_ms, .force_n = e->tension_n},
+               sizeof events[i]);
+        events[i].what = e->what;
+    }
+    c->events = events;
+    c->n_events = res.n_events;
+    if (c->status != CHUTE_OK) {
+        char name[96], msg[1400];
+        report_case_name(name, sizeof name, o->units, c);
+        snprintf(msg, sizeof msg, "chuteperf: %s: case %s: %s", x->cs->path, name, c->error);
+        print_error(msg);
+    }
+    return CLI_OK;
+}
+
 static int cmd_timeline(const options *o, const char *file)
 {
     one_system x;
@@ -1250,7 +1356,13 @@ static int cmd_timeline(const options *o, const char *file)
     report_case c;
     output *out = NULL;
     char *inputs[] = {(char *)file};
-    rc = one_case(o, &x, &c);
+    chute_event events[SIM_EVENTS];
+    if (o->simulate) {
+        memset(&c, 0, sizeof c);
+        rc = one_simulated(o, &x, &c, events, NULL);
+    } else {
+        rc = one_case(o, &x, &c);
+    }
     if (rc == CLI_OK)
         rc = open_output(o, inputs, 1, x.ld, &out);
     if (rc == CLI_OK) {
@@ -1476,7 +1588,7 @@ static int plot_opening(const options *o, one_system *x, FILE *sf, int png, int 
     if (!p)
         return CLI_IO_ERROR;
     for (size_t i = 0; i < n; i++) {
-        report_case c;
+        report_case c = {0};
         config_case_at(cs, i, &c.release_altitude_m, &c.landing_altitude_m, &c.v0_ms);
         c.status = chain_run(x->ch, c.release_altitude_m, c.landing_altitude_m, c.v0_ms, &c.st,
                              c.error, sizeof c.error);
@@ -1628,7 +1740,7 @@ static int plot_sweep(const options *o, const char *file, FILE *sf, int png, int
         }
         xs[ix] = values[kx] * units_out_factor(o->units, ax[kx].target.param->dim);
         for (size_t k = 0; k < n_cases; k++) {
-            report_case c;
+            report_case c = {0};
             config_case_at(cs, k, &c.release_altitude_m, &c.landing_altitude_m, &c.v0_ms);
             c.status = chain_run(ch, c.release_altitude_m, c.landing_altitude_m, c.v0_ms, &c.st,
                                  c.error, sizeof c.error);
@@ -1699,6 +1811,11 @@ static int cmd_plot(const options *o, const char *file)
                         "gnuplot-nox)\n");
         return CLI_IO_ERROR;
     }
+    if (o->simulate && !o->timeline) {
+        fputs("chuteperf: plot: --simulate draws the simulated history of one case: give "
+              "--timeline with it\nTry 'chuteperf --help'.\n", stderr);
+        return CLI_BAD_INPUT;
+    }
     if (o->n_vary && !o->x_key) {
         fputs("chuteperf: plot: --vary draws with --x section.key, the varied key on the x "
               "axis\n", stderr);
@@ -1731,6 +1848,15 @@ static int cmd_plot(const options *o, const char *file)
         rc = CLI_IO_ERROR;
     } else if (o->opening) {
         rc = plot_opening(o, &x, sf, png, &case_failed);
+    } else if (o->timeline && o->simulate) {
+        report_case c = {0};
+        chute_event events[SIM_EVENTS];
+        char *rows = NULL;
+        rc = one_simulated(o, &x, &c, events, &rows);
+        case_failed = c.status != CHUTE_OK;
+        if (rc == CLI_OK)
+            report_gnuplot_history(sf, png, o->units, x.cs, &c, rows ? rows : "");
+        free(rows);
     } else if (o->timeline) {
         report_case c;
         rc = one_case(o, &x, &c);
@@ -1754,7 +1880,7 @@ static int cmd_plot(const options *o, const char *file)
         } else {
             for (size_t a = 0; a < na; a++)
                 for (size_t k = 0; k < ns; k++) {
-                    report_case c;
+                    report_case c = {0};
                     c.release_altitude_m = cfg->release_altitudes_m[a];
                     c.landing_altitude_m = c.release_altitude_m - cfg->height_above_ground_m;
                     c.v0_ms = ns > 1 ? lo + (hi - lo) * (double)k / (double)(ns - 1) : lo;
@@ -1962,7 +2088,7 @@ int cli_main(int argc, char **argv)
     /* Once, for the process: GSL's statuses are checked, never aborted on. */
     chute_numerics_init();
     options o = {REPORT_TABLE, UNITS_IMPERIAL, NULL, NULL, NULL, NULL, NULL, 0, 0, NULL, NULL, 0,
-                 NULL, 0, NULL, NULL, NULL, NULL, NULL, 0, NULL, NULL};
+                 NULL, 0, NULL, NULL, NULL, NULL, NULL, 0, NULL, NULL, 0, 0};
     char **args = calloc((size_t)argc + 1, sizeof *args);
     o.sets = calloc((size_t)argc + 1, sizeof *o.sets);
     o.vary = calloc((size_t)argc + 1, sizeof *o.vary);
@@ -1976,7 +2102,8 @@ int cli_main(int argc, char **argv)
     int rc = CLI_BAD_INPUT;
     enum { OPT_FORMAT = 256, OPT_UNITS, OPT_ALTITUDES, OPT_SPEEDS, OPT_ALTITUDE, OPT_SPEED,
            OPT_TIMELINE, OPT_OPENING, OPT_SET, OPT_VARY, OPT_SAMPLES, OPT_SEED, OPT_THREADS,
-           OPT_RAW, OPT_SHARD, OPT_QUIET, OPT_X, OPT_HISTORY, OPT_TOLERANCE, OPT_LAST_ };
+           OPT_RAW, OPT_SHARD, OPT_QUIET, OPT_X, OPT_HISTORY, OPT_TOLERANCE, OPT_GROUND_CHECK,
+           OPT_SIMULATE, OPT_LAST_ };
     static const struct option longopts[] = {
         {"format", required_argument, NULL, OPT_FORMAT},
         {"units", required_argument, NULL, OPT_UNITS},
@@ -1997,6 +2124,8 @@ int cli_main(int argc, char **argv)
         {"quiet", no_argument, NULL, OPT_QUIET},
         {"history", required_argument, NULL, OPT_HISTORY},
         {"tolerance", required_argument, NULL, OPT_TOLERANCE},
+        {"ground-check", no_argument, NULL, OPT_GROUND_CHECK},
+        {"simulate", no_argument, NULL, OPT_SIMULATE},
         {"x", required_argument, NULL, OPT_X},
         {"help", no_argument, NULL, 'h'},
         {"version", no_argument, NULL, 'V'},
@@ -2015,7 +2144,7 @@ int cli_main(int argc, char **argv)
             given[opt]++;
         if (opt != OPT_SET && opt != OPT_VARY && opt >= 0 && opt < OPT_LAST_ && given[opt] == 2 &&
             opt != 'h' && opt != 'V' && opt != OPT_TIMELINE && opt != OPT_OPENING &&
-            opt != OPT_QUIET) {
+            opt != OPT_QUIET && opt != OPT_GROUND_CHECK && opt != OPT_SIMULATE) {
             char name[64] = "-o";
             for (int i = 0; longopts[i].name; i++)
                 if (longopts[i].val == opt)
@@ -2117,6 +2246,12 @@ int cli_main(int argc, char **argv)
         case OPT_TOLERANCE:
             o.tolerance = val;
             break;
+        case OPT_GROUND_CHECK:
+            o.ground_check = 1;
+            break;
+        case OPT_SIMULATE:
+            o.simulate = 1;
+            break;
         case ':': {
             char name[64];
             snprintf(name, sizeof name, "%s", argv[optind - 1]);
@@ -2169,6 +2304,8 @@ int cli_main(int argc, char **argv)
             {OPT_SET, "--set", " run check timeline plot sweep montecarlo simulate "},
             {OPT_HISTORY, "--history", " simulate "},
             {OPT_TOLERANCE, "--tolerance", " simulate "},
+            {OPT_GROUND_CHECK, "--ground-check", " run "},
+            {OPT_SIMULATE, "--simulate", " timeline plot "},
             {OPT_VARY, "--vary", " sweep plot "},
             {OPT_X, "--x", " plot "},
             {OPT_SAMPLES, "--samples", " montecarlo "},

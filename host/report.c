@@ -832,7 +832,9 @@ static void json_case(FILE *out, units_system us, const report_case *c, int firs
     }
     json_t *events = json_array();
     size_t n_events = 0;
-    const chute_event *ev = c->ch ? chain_events(c->ch, &n_events) : NULL;
+    const chute_event *ev = c->events ? c->events : c->ch ? chain_events(c->ch, &n_events) : NULL;
+    if (c->events)
+        n_events = c->n_events;
     for (size_t e = 0; e < n_events; e++)
         json_array_append_new(events,
                               json_pack("{s:o, s:o, s:o, s:o, s:o}", "what", json_text(ev[e].what),
@@ -1101,7 +1103,9 @@ void report_timeline(FILE *out, report_format fmt, units_system us, const config
         return;
     }
     size_t n_events = 0;
-    const chute_event *events = c->ch ? chain_events(c->ch, &n_events) : NULL;
+    const chute_event *events = c->events ? c->events : c->ch ? chain_events(c->ch, &n_events) : NULL;
+    if (c->events)
+        n_events = c->n_events;
     if (fmt == REPORT_CSV) {
         fprintf(out, "system,event,t_s,v_load_%s,v_canopy_%s,force_%s\n",
                 suffix(us, CHUTE_DIM_SPEED), suffix(us, CHUTE_DIM_SPEED),
@@ -1396,12 +1400,44 @@ void report_gnuplot_timeline(FILE *out, int png, units_system us, const config_s
     /* The events where the method gives the speeds; a marker at each. */
     fputs("$events << EOD\n", out);
     size_t n_events = 0;
-    const chute_event *events = c->ch ? chain_events(c->ch, &n_events) : NULL;
+    const chute_event *events = c->events ? c->events : c->ch ? chain_events(c->ch, &n_events) : NULL;
+    if (c->events)
+        n_events = c->n_events;
     for (size_t i = 0; i < n_events; i++) {
         const chute_event *e = &events[i];
         fprintf(out, "%.8g %.8g %.8g\n", e->t_s, e->v_load_ms * fv, e->v_canopy_ms * fv);
     }
     fputs("EOD\nset datafile missing 'NaN'\n", out);
-    fputs("plot $events using 1:2 with linespoints lw 2 pt 7 title 'load (primary body)', "
-          "$events using 1:3 with linespoints lw 2 pt 5 dt 2 title 'pack and canopy'\n", out);
+    /* points only: between two events the closed form models nothing (the
+     * descent's speed is not a straight line from full open to touchdown):
+     * plot --timeline --simulate draws the history */
+    fputs("plot $events using 1:2 with points pt 7 ps 1.2 title 'load (primary body), at "
+          "the events the method models', "
+          "$events using 1:3 with points pt 5 ps 1.2 title 'pack and canopy'\n", out);
+}
+
+void report_gnuplot_history(FILE *out, int png, units_system us, const config_system *cs,
+                            const report_case *c, const char *rows)
+{
+    double fv = units_out_factor(us, CHUTE_DIM_SPEED);
+    const char *uv = units_out_symbol(us, CHUTE_DIM_SPEED);
+    gp_terminal(out, png);
+    char name[96], text[160];
+    report_case_name(name, sizeof name, us, c);
+    snprintf(text, sizeof text, ": speeds of load and canopy, simulated, case %s", name);
+    gp_title(out, cs->name, text);
+    gp_set(out, "xlabel", "time since release (s)");
+    snprintf(text, sizeof text, "speed (%s)", uv);
+    gp_set(out, "ylabel", text);
+    fputs("set yrange [0:*]\n$history << EOD\n", out);
+    for (const char *p = rows; *p; p++)
+        fputc(*p == ',' ? ' ' : *p, out); /* numbers only: the history's rows */
+    fputs("EOD\n$events << EOD\n", out);
+    for (size_t i = 0; c->events && i < c->n_events; i++)
+        fprintf(out, "%.8g %.8g %.8g\n", c->events[i].t_s, c->events[i].v_load_ms * fv,
+                c->events[i].v_canopy_ms * fv);
+    fputs("EOD\n", out);
+    fputs("plot $history using 1:4 with lines lw 2 title 'load (primary body)', "
+          "$history using 1:7 with lines lw 2 dt 2 title 'pack and canopy', "
+          "$events using 1:2 with points pt 7 title 'events'\n", out);
 }

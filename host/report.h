@@ -39,6 +39,9 @@ typedef struct report_case {
     const chain *ch;  /* that ran it: its events and declared results */
     margin_result margin; /* of a computed case */
     const double *extra;  /* report_set_extras' values, SI (NaN: none), or NULL */
+    /* the case's events, where they are not the chain's (simulate's), or NULL */
+    const chute_event *events;
+    size_t n_events;
 } report_case;
 
 /* A column of declared results in the CSV: the union, in the order first
@@ -123,6 +126,11 @@ typedef struct report_opening_point {
 void report_gnuplot_opening(FILE *out, int png, const config_system *cs,
                             const report_opening_point *p, size_t n);
 
+/* The simulated history of the case (rows "t,x_load,z_load,v_load,x_canopy,
+ * z_canopy,v_canopy,..." in us, simulate --history's) as the speeds' lines,
+ * with the case's events as points. */
+void report_gnuplot_history(FILE *out, int png, units_system us, const config_system *cs,
+                            const report_case *c, const char *rows);
 void report_gnuplot_timeline(FILE *out, int png, units_system us, const config_system *cs,
                              const report_case *c);
 /* A sweep's chart (plot --x): F_o (and F_s where any point has it)

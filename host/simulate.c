@@ -236,6 +236,7 @@ static void add_event(sim_result *res, const char *what, double t, const double 
     e->t_s = t;
     e->z_load_m = y[1];
     e->v_load_ms = sqrt(y[2] * y[2] + y[3] * y[3]);
+    e->v_pack_ms = sqrt(y[6] * y[6] + y[7] * y[7]);
     e->tension_n = tension_of(b, y);
     snprintf(e->what, sizeof e->what, "%s", what);
 }
@@ -415,8 +416,10 @@ int sim_case(chain *ch, const config_system *cs, double release_altitude_m,
             y[5] = y[1];
         }
         prev_link = b.link;
-        if (i == 0)
+        if (i == 0) {
             history_row(&run, o, t, y, &p, &b); /* the release */
+            add_event(res, "release", t, y, &b);
+        }
         gsl_odeiv2_evolve_reset(ev);
         if (h > 1e-4)
             h = 1e-4; /* a new stage may be stiffer: its first step is small */

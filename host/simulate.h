@@ -26,7 +26,7 @@ typedef struct sim_options {
 #define SIM_EVENTS 64
 
 typedef struct sim_event {
-    double t_s, z_load_m, v_load_ms, tension_n;
+    double t_s, z_load_m, v_load_ms, v_pack_ms, tension_n;
     char what[96];
 } sim_event;
 

@@ -170,5 +170,61 @@ if [ -x /usr/bin/time ]; then
     if [ "$m2" -le $((m1 + 1024)) ]; then ok "128 and 2,048 cases: $m1 and $m2 KiB"; else bad "memory grows: $m1 -> $m2 KiB"; fi
 fi
 
+
+# ---- run --ground-check: the closed form's columns, then the simulation's two ----
+if expect 0 run "$t10" --ground-check --format csv &&
+    head -1 "$work/out" | grep -q ',file,error,altitude_loss_ft,opens_above_ground$' &&
+    [ "$(col "$work/out" opens_above_ground 3)" = yes ]; then
+    "$exe" run "$t10" --format csv >"$work/plain.csv"
+    if [ "$(col "$work/out" f_o_lbf 3)" = "$(col "$work/plain.csv" f_o_lbf 3)" ]; then
+        ok "run --ground-check: run's numbers, then altitude_loss_ft and opens_above_ground"
+    else
+        bad "--ground-check changed run's numbers"
+    fi
+else
+    bad "run --ground-check"
+fi
+if expect 0 run "$t10" --ground-check --set 'conditions.height_above_ground=60 ft' --altitudes 6500ft --format csv &&
+    [ "$(col "$work/out" opens_above_ground)" = no ] && has err "not open before the load reaches the ground (simulated)"; then
+    ok "run --ground-check: a 60 ft drop flagged, exit 0"
+else
+    bad "--ground-check 60 ft"
+fi
+if expect 2 run "$root/conf/systems/g11a.ini" --ground-check && has err "ground-check simulates every case: stage 'extraction'"; then
+    ok "run --ground-check of a chain that cannot be simulated: exit 2"
+else
+    bad "--ground-check g11a"
+fi
+if expect 2 simulate "$t10" --ground-check && has err "does not apply to simulate"; then ok "--ground-check is run's"; else bad "simulate --ground-check"; fi
+
+# ---- timeline --simulate: the simulated events, from release to the ground ----
+if expect 0 timeline "$t10" --simulate --altitude 6500ft --speed 120kt --format csv &&
+    [ "$(sed -n 2p "$work/out" | cut -d, -f2)" = release ] &&
+    grep -q ',lines stretched,' "$work/out" && grep -q ',canopy fully open,' "$work/out" &&
+    [ "$(tail -1 "$work/out" | cut -d, -f2)" = "the load on the ground" ]; then
+    ok "timeline --simulate: release, line stretch, full open, the ground"
+else
+    bad "timeline --simulate: $(tr '\n' ';' <"$work/out")"
+fi
+
+# ---- the charts: no line across what the closed form does not model ----
+mkdir -p "$work/fakebin"
+printf '#!/bin/sh\ncat >"%s/script.gp"\nprintf "<svg/>\\n"\n' "$work" >"$work/fakebin/gnuplot"
+chmod +x "$work/fakebin/gnuplot"
+if PATH="$work/fakebin:$PATH" "$exe" plot "$t10" --timeline -o "$work/tl.svg" 2>"$work/err" &&
+    grep -q '^plot \$events using 1:2 with points' "$work/script.gp" && ! grep -q 'lines' "$work/script.gp"; then
+    ok "plot --timeline (closed form): the events as points, no line between them"
+else
+    bad "plot --timeline draws lines: $(grep '^plot' "$work/script.gp")"
+fi
+if PATH="$work/fakebin:$PATH" "$exe" plot "$t10" --timeline --simulate -o "$work/tl.svg" 2>"$work/err" &&
+    grep -q 'plot \$history using 1:4 with lines' "$work/script.gp" &&
+    [ "$(sed -n '/^\$history << EOD$/,/^EOD$/p' "$work/script.gp" | wc -l)" -gt 100 ]; then
+    ok "plot --timeline --simulate: the history's lines ($(sed -n '/^\$history << EOD$/,/^EOD$/p' "$work/script.gp" | wc -l) rows)"
+else
+    bad "plot --timeline --simulate"
+fi
+if expect 2 plot "$t10" --simulate -o "$work/x.svg" && has err "give --timeline"; then ok "plot --simulate without --timeline: refused"; else bad "plot --simulate alone"; fi
+
 echo "simulate: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]
