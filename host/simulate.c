@@ -462,7 +462,7 @@ int sim_case(chain *ch, const config_system *cs, double release_altitude_m,
                 rc = run.failed ? CHUTE_ERR_PHYSICS : CHUTE_ERR_NUMERIC;
                 break;
             }
-            if (t >= MAX_TIME_S || res->n_steps > MAX_STEPS) {
+            if (t >= MAX_TIME_S || res->n_steps > (o->max_steps ? o->max_steps : MAX_STEPS)) {
                 snprintf(err, errlen, "%s: the stage had not ended %.6g s after release (%zu "
                                       "steps): its event never came", id, t, res->n_steps);
                 rc = CHUTE_ERR_NUMERIC;

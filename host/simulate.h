@@ -21,6 +21,7 @@ typedef struct sim_options {
     /* gravity, m/s^2: standard gravity unless a verification takes it away
      * (0 for the closed forms that carry none); NaN means standard */
     double gravity_ms2;
+    size_t max_steps; /* the integrator's steps a case may take (0: 20,000,000) */
 } sim_options;
 
 #define SIM_EVENTS 64

@@ -4,8 +4,9 @@
  * methods' own parameter tables, each value: a real or int within
  * [min, max] (log-uniform where the range spans decades), an enum choice, a
  * boolean, a list.  The system text is written in SI units and run through
- * the same config, chain and checks as a file.  Properties: no crash, no
- * NaN or infinity in a result, every failure a status with a message. */
+ * the same config, chain and checks as a file, and simulated where every
+ * stage takes part.  Properties: no crash, no NaN or infinity in a result,
+ * every failure a status with a message. */
 #include "fuzz_common.h"
 
 #include <math.h>
@@ -135,6 +136,6 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         if (p->params[0].key)
             n += emit_table(text + n, sizeof text - n, id, p->params, &b);
     }
-    fuzz_system_text(text, n, 1);
+    fuzz_system_text(text, n, 1, 1); /* closed form and simulation */
     return 0;
 }

@@ -8,6 +8,7 @@
 #include "chuteperf/physics.h"
 #include "config.h"
 #include "loader.h"
+#include "simulate.h"
 #include "units.h"
 
 #include <math.h>
@@ -60,7 +61,28 @@ static inline void fuzz_check_run(int rc, const chute_state *st, const char *err
 }
 
 /* Parse a system file held in memory, create its chain, run its cases. */
-static inline void fuzz_system_text(const char *text, size_t len, int max_cases)
+/* A simulated case: a failure is a status with a message; a computed one's
+ * results are finite and positive, its altitude loss finite. */
+static inline void fuzz_simulate(chain *c, const config_system *cs, double alt, double landing,
+                                 double v0)
+{
+    char err[2048] = "";
+    if (sim_check(c, err, sizeof err) != 0)
+        return;
+    static sim_result r;
+    sim_options o = {.rel_tol = 1e-7, .abs_tol = 1e-6, .us = UNITS_SI, .gravity_ms2 = NAN,
+                     .max_steps = 20000};
+    int rc = sim_case(c, cs, alt, landing, v0, &o, &r, err, sizeof err);
+    if (rc != CHUTE_OK) {
+        FUZZ_ASSERT(err[0] != '\0', "a failed simulation without a message");
+        return;
+    }
+    fuzz_check_run(rc, &r.st, err);
+    FUZZ_ASSERT(isfinite(r.altitude_loss_m), "a simulation's altitude loss not finite");
+    FUZZ_ASSERT(r.opens_above_ground == 0 || r.opens_above_ground == 1, "opens_above_ground");
+}
+
+static inline void fuzz_system_text(const char *text, size_t len, int max_cases, int simulate)
 {
     char err[2048] = "";
     FILE *f = fmemopen((void *)text, len, "rb");
@@ -86,6 +108,8 @@ static inline void fuzz_system_text(const char *text, size_t len, int max_cases)
         err[0] = '\0';
         int rc = chain_run(c, alt, landing, v0, &st, err, sizeof err);
         fuzz_check_run(rc, &st, err);
+        if (simulate)
+            fuzz_simulate(c, cs, alt, landing, v0);
     }
     chain_free(c);
     config_free(cs);

@@ -11,6 +11,6 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     fuzz_setup();
     if (size > 64 * 1024)
         return 0;
-    fuzz_system_text((const char *)data, size, 4);
+    fuzz_system_text((const char *)data, size, 4, 0);
     return 0;
 }
