@@ -76,6 +76,10 @@ set(BROKEN_PLUGINS
   "create_small|DEFECT_CREATE_SMALL"
   "run_data|DEFECT_RUN_DATA"
   "destroy_free|DEFECT_DESTROY_FREE"
+  # ABI 1.4's simulation struct.
+  "sim_no_begin|DEFECT_SIM_NO_BEGIN"
+  "sim_old_header|DEFECT_SIM_OLD_HEADER"
+  "sim_outside|DEFECT_SIM_OUTSIDE"
   "config_huge|DEFECT_CONFIG_HUGE"
   # Text that must not reach a terminal or JSON.
   "summary_escape|DEFECT_SUMMARY_ESCAPE"

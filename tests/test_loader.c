@@ -125,6 +125,9 @@ static void test_broken(void)
     refused(ld, "create_small", "its callback 'create' (0x1000) points outside");
     refused(ld, "run_data", "its callback 'run' (0x");
     refused(ld, "run_data", ") points at data, not code");
+    refused(ld, "sim_no_begin", "its simulation has no callback 'begin'");
+    refused(ld, "sim_old_header", "its simulation has the header 1.3");
+    refused(ld, "sim_outside", "its simulation points outside the plugin's mapped segments");
     refused(ld, "destroy_free", "its callback 'destroy' (0x");
     refused(ld, "destroy_free", outside);
     refused(ld, "config_huge", "its config_size 1099511627776 is more than the 1048576 bytes");

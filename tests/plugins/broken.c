@@ -274,6 +274,35 @@ static const unsigned char binary_id[] = {0x1b, '[', '2', 'J', 0xff, 'x', 0};
 #define DESTROY b_destroy
 #endif
 
+/* ABI 1.4's simulation: a struct without its begin, one with a 1.3 header,
+ * one outside the plugin. */
+#if defined(DEFECT_SIM_NO_BEGIN) || defined(DEFECT_SIM_OLD_HEADER)
+static int b_sim_bodies(void *self, const chute_sim_point *p, chute_sim_bodies *b, char *err,
+                        size_t errlen)
+{
+    (void)self, (void)p, (void)b, (void)err, (void)errlen;
+    return CHUTE_OK;
+}
+static int b_sim_event(void *self, chute_sim_point *p, int *ends, char *err, size_t errlen)
+{
+    (void)self, (void)p, (void)ends, (void)err, (void)errlen;
+    return CHUTE_OK;
+}
+static const chute_simulation b_simulation = {
+#if defined(DEFECT_SIM_OLD_HEADER)
+    .hdr = {CHUTE_ABI_MAJOR, 3, (uint32_t)sizeof(chute_simulation)},
+#else
+    .hdr = CHUTE_ABI_HEADER(chute_simulation),
+#endif
+    .bodies = b_sim_bodies,
+    .event = b_sim_event};
+#define SIMULATION (&b_simulation)
+#elif defined(DEFECT_SIM_OUTSIDE)
+#define SIMULATION ((const chute_simulation *)0x10)
+#else
+#define SIMULATION NULL
+#endif
+
 /* Not CHUTE_PLUGIN_DEFINE: the header and the symbol's name are what the
  * defects change. */
 CHUTE_EXPORT const chute_plugin ENTRY_NAME = {
@@ -284,4 +313,5 @@ CHUTE_EXPORT const chute_plugin ENTRY_NAME = {
     .config_size = CONFIG_SIZE,
     .create = CREATE,
     .run = RUN,
-    .destroy = DESTROY};
+    .destroy = DESTROY,
+    .simulation = SIMULATION};
