@@ -2,7 +2,9 @@
  * the laws of motion:
  *   - a static line over a horizontal path without gravity: the time to
  *     line stretch is Eqn 1's with g = 0, V t - ln(1 + J V t)/J = L, and the
- *     load's speed there Eqn 2's, within 0.1 %;
+ *     load's speed there Eqn 2's, within 0.1 %; with gravity, a load of
+ *     little drag (where Eqn 1's separate fall and drag lag are exact) lines
+ *     stretched at Eqn 1's time within 0.1 %;
  *   - line deployment without gravity (the pack off the load at once, by the
  *     ABI 1.4 test stage sim_probe): Eqn 9's time, Eqn 10's V_s and Eqn 11's
  *     pack speed, within 0.1 %;
@@ -113,6 +115,23 @@ int main(int argc, char **argv)
               v2);
         printf("Eqn 1 (g = 0): t %.9g s (closed form %.9g); Eqn 2: V %.9g m/s (%.9g)\n",
                r.st.t_dt_s, t1, r.st.v_s_ms, v2);
+        chain_free(ch);
+        config_free(cs);
+    }
+
+    /* Eqn 1 with its fall: a heavy load of little drag, whose vertical speed
+     * the drag hardly touches (the limit where Eqn 1's separate fall and
+     * drag lag are exact). */
+    if (simulate("static_line", "0.05 ft^2", "[static_line]\nlength = 15 ft\nmode = bag_on_load\n",
+                 NAN, &r, &cs, &ch) == 0) {
+        chute_state st;
+        double alt, land, v0;
+        config_case_at(cs, 0, &alt, &land, &v0);
+        int rc = chain_run(ch, alt, land, v0, &st, err, sizeof err);
+        CHECK(rc == CHUTE_OK, "closed form: %s", err);
+        CHECK(within(r.st.t_dt_s, st.t_dt_s, 1e-3), "Eqn 1 with its fall: t %.9g s, want %.9g s",
+              r.st.t_dt_s, st.t_dt_s);
+        printf("Eqn 1 with its fall: t %.9g s (closed form %.9g)\n", r.st.t_dt_s, st.t_dt_s);
         chain_free(ch);
         config_free(cs);
     }
