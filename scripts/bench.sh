@@ -16,7 +16,10 @@
 #     (under 32 MB), of 131,072 (32 files of 4,096) and of 200 files, which
 #     must not grow with the cases;
 #  3. linear parsing: the time to refuse a file of 80,000 keys and one of
-#     80,000 sections.
+#     80,000 sections;
+#  4. simulate: milliseconds per case of every shipped system whose stages
+#     all take part (8 altitudes x 8 speeds, whole process), and peak memory
+#     of 64 and 4,096 cases of the T-10.
 set -eu
 cd "$(dirname "$0")/.."
 exe=build/chuteperf
@@ -131,3 +134,21 @@ measure "80,000 keys, the last a duplicate: refused" "$exe" run "$work/dup.ini"
 awk 'BEGIN { for (i = 0; i < 80000; i++) printf "[s%d]\n", i; print "[s0]" }' >"$work/sections.ini"
 measure "80,000 sections, the last a duplicate: refused" "$exe" run "$work/sections.ini"
 ls -l "$work/keys.ini" | awk '{ printf "(the file of 80,000 keys is %d bytes)\n", $5 }'
+
+echo "== 4. simulate: milliseconds per case"
+a8=$(i=0; while [ $i -lt 8 ]; do printf '%s%d ft' "${sep:-}" $((2000 + 1500 * i)); sep=', '; i=$((i + 1)); done)
+sep=
+s8=$(i=0; while [ $i -lt 8 ]; do printf '%s%d kt' "${sep:-}" $((70 + 15 * i)); sep=', '; i=$((i + 1)); done)
+for f in conf/systems/*.ini conf/examples/*.ini; do
+    "$exe" simulate "$f" --altitude 6500ft --speed 120kt -o /dev/null 2>/dev/null || continue
+    start=$(date +%s.%N)
+    "$exe" simulate "$f" --altitudes "$a8" --speeds "$s8" --format csv -o /dev/null 2>/dev/null || true
+    end=$(date +%s.%N)
+    awk -v s="$start" -v e="$end" -v f="$f" 'BEGIN { printf "%-58s %8.3f ms per case\n", f, (e - s) * 1000 / 64 }'
+done
+sep=
+a64=$(i=0; while [ $i -lt 64 ]; do printf '%s%d ft' "${sep:-}" $((1500 + 500 * i)); sep=', '; i=$((i + 1)); done)
+sep=
+s64=$(i=0; while [ $i -lt 64 ]; do printf '%s%d kt' "${sep:-}" $((60 + 3 * i)); sep=', '; i=$((i + 1)); done)
+measure "simulate t10.ini, 64 cases" "$exe" simulate conf/systems/t10.ini --altitudes "$a8" --speeds "$s8" --format csv
+measure "simulate t10.ini, 4,096 cases" "$exe" simulate conf/systems/t10.ini --altitudes "$a64" --speeds "$s64" --format csv
