@@ -367,11 +367,12 @@ static void compute_case(const options *o, const config_system *cs, chain *ch,
  * opens above the ground, from a simulation of the computed case c, into
  * values; -1 (said) where the simulation fails. */
 static int ground_check_case(const options *o, const config_system *cs, chain *ch,
-                             const report_case *c, double values[2])
+                             sim_workspace *ws, const report_case *c, double values[2])
 {
     static sim_result res; /* large; one case at a time */
     char err[600], name[96], msg[1400];
-    sim_options so = {.rel_tol = 1e-10, .abs_tol = 1e-9, .us = o->units, .gravity_ms2 = NAN};
+    sim_options so = {.rel_tol = 1e-10, .abs_tol = 1e-9, .us = o->units, .gravity_ms2 = NAN,
+                      .ws = ws};
     int rc = sim_case(ch, cs, c->release_altitude_m, c->landing_altitude_m, c->v0_ms, &so, &res,
                       err, sizeof err);
     report_case_name(name, sizeof name, o->units, c);
@@ -480,8 +481,10 @@ static int cmd_run(const options *o, int nfiles, char **files, int check_only)
         free(cols);
         static const report_extra ground[] = {{"altitude_loss", CHUTE_DIM_LENGTH, 0},
                                               {"opens_above_ground", CHUTE_DIM_NONE, 1}};
-        if (!r || (o->ground_check && report_set_extras(r, ground, 2) != 0)) {
+        sim_workspace *ws = o->ground_check ? sim_workspace_new() : NULL;
+        if (!r || (o->ground_check && (!ws || report_set_extras(r, ground, 2) != 0))) {
             report_end(r);
+            sim_workspace_free(ws);
             status = CLI_IO_ERROR;
             goto done;
         }
@@ -498,7 +501,7 @@ static int cmd_run(const options *o, int nfiles, char **files, int check_only)
                     status = CLI_CASE_FAILED;
                 double values[2] = {NAN, NAN};
                 if (o->ground_check && c.status == CHUTE_OK) {
-                    if (ground_check_case(o, cs, chains[i], &c, values) != 0)
+                    if (ground_check_case(o, cs, chains[i], ws, &c, values) != 0)
                         status = CLI_CASE_FAILED;
                     c.extra = values;
                 }
@@ -507,6 +510,7 @@ static int cmd_run(const options *o, int nfiles, char **files, int check_only)
             report_system_end(r);
         }
         report_end(r);
+        sim_workspace_free(ws);
     }
     {
         /* A failed case still leaves the output complete: its row carries
@@ -1232,7 +1236,7 @@ static int cmd_simulate(const options *o, const char *file)
     if (rc == CLI_OK) {
         sim_options so = {.rel_tol = tol, .abs_tol = tol * 10.0,
                           .history = hist ? output_stream(hist) : NULL, .us = o->units,
-                          .gravity_ms2 = NAN};
+                          .gravity_ms2 = NAN, .ws = sim_workspace_new()};
         if (so.history)
             sim_history_header(so.history, o->units);
         report_system_begin(r, x.cs, NULL);
@@ -1279,6 +1283,7 @@ static int cmd_simulate(const options *o, const char *file)
             }
             report_case_row(r, &c);
         }
+        sim_workspace_free(so.ws);
         report_system_end(r);
         report_end(r);
         r = NULL;

@@ -28,6 +28,43 @@ typedef struct sim_run {
     char why[400];
 } sim_run;
 
+struct sim_workspace {
+    gsl_odeiv2_step *step, *probe; /* the integration's, and the event location's */
+    gsl_odeiv2_control *con;
+    gsl_odeiv2_evolve *ev;
+};
+
+void sim_workspace_free(sim_workspace *w)
+{
+    if (!w)
+        return;
+    if (w->ev)
+        gsl_odeiv2_evolve_free(w->ev);
+    if (w->con)
+        gsl_odeiv2_control_free(w->con);
+    if (w->probe)
+        gsl_odeiv2_step_free(w->probe);
+    if (w->step)
+        gsl_odeiv2_step_free(w->step);
+    free(w);
+}
+
+sim_workspace *sim_workspace_new(void)
+{
+    sim_workspace *w = calloc(1, sizeof *w);
+    if (!w)
+        return NULL;
+    w->step = gsl_odeiv2_step_alloc(gsl_odeiv2_step_rk8pd, DIM);
+    w->probe = gsl_odeiv2_step_alloc(gsl_odeiv2_step_rk8pd, DIM);
+    w->con = gsl_odeiv2_control_y_new(1e-9, 1e-10);
+    w->ev = gsl_odeiv2_evolve_alloc(DIM);
+    if (!w->step || !w->probe || !w->con || !w->ev) {
+        sim_workspace_free(w);
+        return NULL;
+    }
+    return w;
+}
+
 int sim_check(const chain *ch, char *err, size_t errlen)
 {
     for (size_t i = 0; i < chain_stage_count(ch); i++) {
@@ -350,18 +387,20 @@ int sim_case(chain *ch, const config_system *cs, double release_altitude_m,
                      0, 0, 0, 0};
     sim_run run = {.ch = ch, .g = isnan(o->gravity_ms2) ? G0 : o->gravity_ms2, .hist_t = -1.0};
     gsl_odeiv2_system sys = {derivs, NULL, DIM, &run};
-    gsl_odeiv2_step *step = gsl_odeiv2_step_alloc(gsl_odeiv2_step_rk8pd, DIM);
-    gsl_odeiv2_step *probe = gsl_odeiv2_step_alloc(gsl_odeiv2_step_rk8pd, DIM);
-    gsl_odeiv2_control *con = gsl_odeiv2_control_y_new(o->abs_tol, o->rel_tol);
-    gsl_odeiv2_evolve *ev = gsl_odeiv2_evolve_alloc(DIM);
-    if (!step || !probe || !con || !ev) {
+    sim_workspace *own = o->ws ? NULL : sim_workspace_new();
+    sim_workspace *w = o->ws ? o->ws : own;
+    if (!w) {
         snprintf(err, errlen, "out of memory for the integrator");
-        gsl_odeiv2_evolve_free(ev);
-        gsl_odeiv2_control_free(con);
-        gsl_odeiv2_step_free(probe);
-        gsl_odeiv2_step_free(step);
         return CHUTE_ERR_MEMORY;
     }
+    gsl_odeiv2_step *step = w->step, *probe = w->probe;
+    gsl_odeiv2_control *con = w->con;
+    gsl_odeiv2_evolve *ev = w->ev;
+    /* the tolerances of this case: y's, not its derivative's */
+    gsl_odeiv2_control_init(con, o->abs_tol, o->rel_tol, 1.0, 0.0);
+    gsl_odeiv2_step_reset(step);
+    gsl_odeiv2_step_reset(probe);
+    gsl_odeiv2_evolve_reset(ev);
     chute_state *st = &res->st;
     /* the conditions and the header; the results are the simulation's */
     memcpy(st, &closed, sizeof closed);
@@ -664,10 +703,7 @@ int sim_case(chain *ch, const config_system *cs, double release_altitude_m,
         res->load_end = (chute_sim_body){y[0], y[1], y[2], y[3]};
         res->pack_end = (chute_sim_body){y[4], y[5], y[6], y[7]};
     }
-    gsl_odeiv2_evolve_free(ev);
-    gsl_odeiv2_control_free(con);
-    gsl_odeiv2_step_free(probe);
-    gsl_odeiv2_step_free(step);
+    sim_workspace_free(own);
     if (rc != CHUTE_OK)
         st->have = 0;
     return rc;

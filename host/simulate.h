@@ -14,6 +14,12 @@
 
 #include <stdio.h>
 
+/* The integrator's GSL objects, made once for a command's cases (a case
+ * allocates nothing else). */
+typedef struct sim_workspace sim_workspace;
+sim_workspace *sim_workspace_new(void);
+void sim_workspace_free(sim_workspace *w);
+
 typedef struct sim_options {
     double rel_tol, abs_tol; /* of the integrator's step control (1e-10, 1e-9 by default) */
     FILE *history;           /* the time history as CSV rows (no header), or NULL */
@@ -22,6 +28,7 @@ typedef struct sim_options {
      * (0 for the closed forms that carry none); NaN means standard */
     double gravity_ms2;
     size_t max_steps; /* the integrator's steps a case may take (0: 20,000,000) */
+    sim_workspace *ws; /* sim_workspace_new's, or NULL: made and freed for the case */
 } sim_options;
 
 #define SIM_EVENTS 64
