@@ -859,12 +859,13 @@ static int parse_angle_quantity(const char *text, double *rad, char *err, size_t
                  {"degrees", CHUTE_PI / 180.0}, {"\xC2\xB0", CHUTE_PI / 180.0},
                  {"rad", 1.0},                 {"radian", 1.0},
                  {"radians", 1.0}};
+    char q[64];
+    excerpt(q, sizeof q, text, strlen(text)); /* the text as a message may show it */
     char *end;
     errno = 0;
     double v = strtod(text, &end);
     if (end == text || errno || !isfinite(v)) {
-        snprintf(err, errlen, "'%s' is not an angle: a number and its unit, as in '30 deg'",
-                 text);
+        snprintf(err, errlen, "'%s' is not an angle: a number and its unit, as in '30 deg'", q);
         return -1;
     }
     while (*end == ' ' || *end == '\t')
@@ -874,7 +875,7 @@ static int parse_angle_quantity(const char *text, double *rad, char *err, size_t
             *rad = v * names[i].factor;
             return 0;
         }
-    snprintf(err, errlen, "'%s': %s", text,
+    snprintf(err, errlen, "'%s': %s", q,
              *end ? "an angle's unit is deg or rad" : "an angle needs its unit: deg or rad");
     return -1;
 }

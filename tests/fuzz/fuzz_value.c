@@ -155,6 +155,14 @@ static void check_value(const char *text, chute_dimension dim)
         FUZZ_ASSERT(ul == 0 || percent, "'%s' accepted as dimensionless with a unit", text);
         FUZZ_ASSERT(v == (percent ? x / 100.0 : x), "'%s' is %.17g, not %.17g", text, v,
                     percent ? x / 100.0 : x);
+    } else if (dim == CHUTE_DIM_ANGLE) {
+        /* ABI 1.4's angle: a number and one of the angle's units, nothing else */
+        static const char *const angle_units[] = {"deg", "degree", "degrees", "\xC2\xB0",
+                                                  "rad", "radian", "radians"};
+        int known = 0;
+        for (size_t i = 0; i < sizeof angle_units / sizeof angle_units[0]; i++)
+            known |= strcmp(unit, angle_units[i]) == 0;
+        FUZZ_ASSERT(known, "'%s' accepted as an angle with the unit '%s'", text, unit);
     } else {
         FUZZ_ASSERT(has_letter(unit), "'%s' accepted without a unit", text);
         check_unit_names(text, unit);
