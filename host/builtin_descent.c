@@ -81,8 +81,8 @@ static int descent_run(void *self, chute_state *st, char *err, size_t errlen)
 }
 
 /* simulate: the canopy and the load descend as one body, the lines rigid,
- * with the inflated canopy's drag area (as Eqn 6, the load's drag left out)
- * and the enclosed air, to the ground (the host's event). */
+ * with the inflated canopy's drag area and the load's (Eqn 6 leaves the
+ * load's out) and the enclosed air, to the ground (the host's event). */
 static int descent_sim_begin(void *self, const chute_state *st, chute_sim_point *p, char *err,
                              size_t errlen)
 {
@@ -103,7 +103,7 @@ static int descent_sim_bodies(void *self, const chute_sim_point *p, chute_sim_bo
         return chute_refuse(err, errlen, CHUTE_ERR_INPUT, "a descent needs the [load]");
     b->link = CHUTE_SIM_TOGETHER;
     b->load_mass_kg = sys->load_mass_kg + sys->parachute_mass_kg - sys->canopy_mass_kg;
-    b->load_drag_area_m2 = 0.0; /* as Eqn 6: the canopy's drag alone */
+    b->load_drag_area_m2 = sys->load_drag_area_m2;
     b->pack_mass_kg = sys->canopy_mass_kg;
     b->pack_drag_area_m2 = sys->cd0 * CHUTE_PI * sys->nominal_diameter_m * sys->nominal_diameter_m /
                            4.0;

@@ -195,7 +195,12 @@ static int inflation_sim_begin(void *self, const chute_state *st, chute_sim_poin
                             "no filling time at the simulated V_s = %.4g m/s", v);
     const chute_canopy_constants *c = sys->hdr.size >= CHUTE_SYSTEM_SIZE_1_2 ? sys->canopy : NULL;
     s->sim_j = c && isfinite(c->growth_exponent.value) ? c->growth_exponent.value : s->n;
-    s->sim_cds0 = sys->pack_drag_area_m2 < f->cds_max_m2 ? sys->pack_drag_area_m2 : 0.0;
+    if (!(sys->pack_drag_area_m2 < f->cds_max_m2))
+        return chute_refuse(err, errlen, CHUTE_ERR_INPUT,
+                            "the pack's drag area (%.4g m^2) is not below the inflated canopy's "
+                            "(%.4g m^2): the canopy could not grow from it",
+                            sys->pack_drag_area_m2, f->cds_max_m2);
+    s->sim_cds0 = sys->pack_drag_area_m2;
     s->sim_cds1 = f->cds_max_m2;
     s->sim_canopy_mass = sys->canopy_mass_kg;
     s->sim_load_mass = isnan(sys->load_mass_kg)

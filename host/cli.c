@@ -365,22 +365,24 @@ static void compute_case(const options *o, const config_system *cs, chain *ch,
 
 /* --ground-check: the altitude lost to full open and whether the canopy
  * opens above the ground, from a simulation of the computed case c, into
- * values; -1 (said) where the simulation fails. */
+ * values; CHUTE_OK, or the simulation's failing status with why in err
+ * (said on stderr too). */
 static int ground_check_case(const options *o, const config_system *cs, chain *ch,
-                             sim_workspace *ws, const report_case *c, double values[2])
+                             sim_workspace *ws, const report_case *c, double values[2],
+                             char *err, size_t errlen)
 {
     static sim_result res; /* large; one case at a time */
-    char err[600], name[96], msg[1400];
+    char name[96], msg[1400];
     sim_options so = {.rel_tol = 1e-10, .abs_tol = 1e-9, .us = o->units, .gravity_ms2 = NAN,
                       .ws = ws};
     int rc = sim_case(ch, cs, c->release_altitude_m, c->landing_altitude_m, c->v0_ms, &so, &res,
-                      err, sizeof err);
+                      err, errlen);
     report_case_name(name, sizeof name, o->units, c);
     if (rc != CHUTE_OK) {
         snprintf(msg, sizeof msg, "chuteperf: %s: case %s: --ground-check: %s", cs->path, name,
                  err);
         print_error(msg);
-        return -1;
+        return rc;
     }
     values[0] = res.altitude_loss_m;
     values[1] = res.opens_above_ground;
@@ -501,8 +503,15 @@ static int cmd_run(const options *o, int nfiles, char **files, int check_only)
                     status = CLI_CASE_FAILED;
                 double values[2] = {NAN, NAN};
                 if (o->ground_check && c.status == CHUTE_OK) {
-                    if (ground_check_case(o, cs, chains[i], ws, &c, values) != 0)
+                    char why[480];
+                    int grc = ground_check_case(o, cs, chains[i], ws, &c, values, why,
+                                                sizeof why);
+                    if (grc != CHUTE_OK) {
+                        /* the case fails: its row says why */
                         status = CLI_CASE_FAILED;
+                        c.status = grc;
+                        snprintf(c.error, sizeof c.error, "--ground-check: %s", why);
+                    }
                     c.extra = values;
                 }
                 report_case_row(r, &c);
@@ -1150,6 +1159,20 @@ static int one_case_conditions(const options *o, one_system *x, report_case *c)
     return CLI_OK;
 }
 
+/* The simulation's events as the report's (their names r's). */
+static void sim_events(const sim_result *r, chute_event *events)
+{
+    for (size_t i = 0; i < r->n_events; i++) {
+        const sim_event *e = &r->events[i];
+        memset(&events[i], 0, sizeof events[i]);
+        events[i].what = e->what;
+        events[i].t_s = e->t_s;
+        events[i].v_load_ms = e->v_load_ms;
+        events[i].v_canopy_ms = e->v_pack_ms;
+        events[i].force_n = e->tension_n;
+    }
+}
+
 /* The quantities simulate adds to the contract's, in its columns' order. */
 static size_t sim_extras(const chain *ch, report_extra *x, size_t max)
 {
@@ -1179,9 +1202,9 @@ static int cmd_simulate(const options *o, const char *file)
     if (o->tolerance) {
         char *end;
         tol = strtod(o->tolerance, &end);
-        if (end == o->tolerance || *end || !(tol >= 1e-14 && tol <= 1e-3)) {
+        if (end == o->tolerance || *end || !(tol >= 1e-12 && tol <= 1e-3)) {
             fprintf(stderr, "chuteperf: simulate: --tolerance '%s': expected the integrator's "
-                            "relative tolerance, a number from 1e-14 to 1e-3 (default "
+                            "relative tolerance, a number from 1e-12 to 1e-3 (default "
                             "1e-10)\nTry 'chuteperf --help'.\n", o->tolerance);
             return CLI_BAD_INPUT;
         }
@@ -1218,8 +1241,16 @@ static int cmd_simulate(const options *o, const char *file)
     char *inputs[] = {(char *)file};
     rc = open_output(o, inputs, 1, x.ld, &out);
     if (rc == CLI_OK && o->history) {
-        if (o->output && strcmp(o->output, o->history) == 0) {
-            fputs("chuteperf: simulate: --history and -o name the same file\n", stderr);
+        int to_stdout = !o->output || strcmp(o->output, "-") == 0;
+        struct stat a, b;
+        if (strcmp(o->history, "-") == 0 ? to_stdout
+                                         : (o->output && (strcmp(o->output, o->history) == 0 ||
+                                                          (stat(o->output, &a) == 0 &&
+                                                           stat(o->history, &b) == 0 &&
+                                                           a.st_dev == b.st_dev &&
+                                                           a.st_ino == b.st_ino)))) {
+            fputs("chuteperf: simulate: --history and the report would go to the same file: "
+                  "give each its own (-o FILE for the report)\n", stderr);
             rc = CLI_BAD_INPUT;
         } else {
             rc = open_output_at(o->history, inputs, 1, x.ld, &hist);
@@ -1255,6 +1286,10 @@ static int cmd_simulate(const options *o, const char *file)
                                 &so, &res, c.error, sizeof c.error);
             memcpy(&c.st, &res.st, sizeof c.st);
             margin_compute(x.cs, NULL, &c.st, &c.margin);
+            chute_event events[SIM_EVENTS];
+            sim_events(&res, events);
+            c.events = events;
+            c.n_events = res.n_events;
             double values[3 + 2 * CONFIG_MAX_CHAIN + 1];
             size_t v = 0;
             int ok = c.status == CHUTE_OK;
@@ -1287,11 +1322,21 @@ static int cmd_simulate(const options *o, const char *file)
         report_system_end(r);
         report_end(r);
         r = NULL;
+        /* The history of a failed case is not kept (it would stop part way);
+         * one that cannot be written leaves the report unwritten too. */
+        if (hist && failed) {
+            fputs("chuteperf: simulate: the case failed: no history is written\n", stderr);
+            output_abort(hist);
+            hist = NULL;
+        }
         rc = hist ? close_output(hist) : CLI_OK;
         hist = NULL;
-        int rc2 = close_output(out);
+        if (rc != CLI_OK) {
+            output_abort(out);
+        } else {
+            rc = close_output(out);
+        }
         out = NULL;
-        rc = rc != CLI_OK ? rc : rc2;
         if (rc == CLI_OK && failed)
             rc = CLI_CASE_FAILED;
     }
@@ -1334,13 +1379,7 @@ static int one_simulated(const options *o, one_system *x, report_case *c, chute_
     memcpy(&c->st, &res.st, sizeof c->st);
     margin_compute(x->cs, NULL, &c->st, &c->margin);
     c->ch = NULL; /* not the chain's events: the simulation's */
-    for (size_t i = 0; i < res.n_events; i++) {
-        const sim_event *e = &res.events[i];
-        memcpy(&events[i], &(chute_event){.t_s = e->t_s, .v_load_ms = e->v_load_ms,
-                                           .v_canopy_ms = e->v_pack_ms, .force_n = e->tension_n},
-               sizeof events[i]);
-        events[i].what = e->what;
-    }
+    sim_events(&res, events);
     c->events = events;
     c->n_events = res.n_events;
     if (c->status != CHUTE_OK) {

@@ -120,8 +120,8 @@ static const chute_param conditions_table[] = {
      CHUTE_PARAM_ENUM, CHUTE_DIM_NONE, CHUTE_PARAM_DEFAULT, 0, 1, 0, combine_choices,
      offsetof(config_system, paired)},
     {"path_angle", "the flight path's angle below the horizontal at release (deg or rad; "
-                   "negative: climbing), for momentum_impulse (M4); the closed-form stages fly "
-                   "horizontally",
+                   "negative: climbing), for simulate and momentum_impulse (M4); the "
+                   "closed-form stages fly horizontally",
      CONFIG_PARAM_ANGLE, CHUTE_DIM_NONE, CHUTE_PARAM_DEFAULT, -90, 90, 0, NULL,
      offsetof(config_system, system.path_angle_rad)},
     CHUTE_PARAM_END};

@@ -225,6 +225,12 @@ static int derivs(double t, const double y[], double dydt[], void *params)
     }
     for (int k = 0; k < CHUTE_SIM_AUX; k++)
         dydt[8 + k] = b.aux_rate[k];
+    for (int k = 0; k < DIM; k++)
+        if (!isfinite(dydt[k])) {
+            fail(r, "the equations of motion gave a rate that is not finite (a body's mass far "
+                    "too small for the lines' stiffness, or a state that diverged)");
+            return GSL_EBADFUNC;
+        }
     return GSL_SUCCESS;
 }
 
@@ -357,6 +363,24 @@ static int take_point(double *y, const chute_sim_point *p)
     return 0;
 }
 
+/* A peak of the tension as an event, in its place by time (the speeds and
+ * the altitude those of the event before it: a peak is a force). */
+static void add_peak_event(sim_result *res, const char *what, double t, double tension)
+{
+    if (res->n_events == SIM_EVENTS)
+        return;
+    size_t i = res->n_events;
+    while (i > 0 && res->events[i - 1].t_s > t) {
+        res->events[i] = res->events[i - 1];
+        i--;
+    }
+    sim_event *e = &res->events[i];
+    *e = (sim_event){.t_s = t, .z_load_m = NAN, .v_load_ms = NAN, .v_pack_ms = NAN,
+                     .tension_n = tension};
+    snprintf(e->what, sizeof e->what, "%s", what);
+    res->n_events++;
+}
+
 static double path_angle(const double *y)
 {
     return atan2(-y[3], y[2]); /* below the horizontal, of the load */
@@ -412,6 +436,7 @@ int sim_case(chain *ch, const config_system *cs, double release_altitude_m,
      * after it, to full open */
     int stretched = 0, fs_found = 0, opened = 0;
     double t_ls = NAN, v_s = NAN, rho_s = NAN, t_prev_tension = 0.0, f_s = 0.0, f_o = 0.0;
+    double t_f_s_peak = NAN, t_f_o_peak = NAN;
     chute_sim_point p;
     chute_sim_bodies b;
     tension_sample samples[3]; /* the last three */
@@ -501,16 +526,34 @@ int sim_case(chain *ch, const config_system *cs, double release_altitude_m,
                 rc = run.failed ? CHUTE_ERR_PHYSICS : CHUTE_ERR_NUMERIC;
                 break;
             }
-            if (t >= MAX_TIME_S || res->n_steps > (o->max_steps ? o->max_steps : MAX_STEPS)) {
-                snprintf(err, errlen, "%s: the stage had not ended %.6g s after release (%zu "
-                                      "steps): its event never came", id, t, res->n_steps);
+            if (t >= MAX_TIME_S) {
+                snprintf(err, errlen, "%s: the stage had not ended %.6g s after release: its "
+                                      "event never came", id, t);
                 rc = CHUTE_ERR_NUMERIC;
                 break;
             }
+            if (res->n_steps > (o->max_steps ? o->max_steps : MAX_STEPS)) {
+                snprintf(err, errlen, "%s: the integration took %zu steps to %.6g s after "
+                                      "release without ending the stage (a tolerance too tight "
+                                      "for the stiffness of the lines: try --tolerance 1e-8)",
+                         id, res->n_steps, t);
+                rc = CHUTE_ERR_NUMERIC;
+                break;
+            }
+            for (int k = 0; k < DIM; k++)
+                if (!isfinite(y[k])) {
+                    snprintf(err, errlen, "%s: the integration diverged at %.6g s (a state "
+                                          "not finite)", id, t);
+                    rc = CHUTE_ERR_NUMERIC;
+                    break;
+                }
+            if (rc != CHUTE_OK)
+                break;
             if (!(y[1] >= CHUTE_ATMOSPHERE_MIN_M && y[1] <= CHUTE_ATMOSPHERE_MAX_M &&
                   y[5] >= CHUTE_ATMOSPHERE_MIN_M && y[5] <= CHUTE_ATMOSPHERE_MAX_M)) {
-                snprintf(err, errlen, "%s: a body left the atmosphere model at %.6g s "
-                                      "(altitude %.6g m or %.6g m)", id, t, y[1], y[5]);
+                snprintf(err, errlen, "%s: a body left the atmosphere model (-5 km to 86 km) at "
+                                      "%.6g s (the load at %.6g m, the canopy at %.6g m)", id, t,
+                         y[1], y[5]);
                 rc = CHUTE_ERR_PHYSICS;
                 break;
             }
@@ -600,11 +643,13 @@ int sim_case(chain *ch, const config_system *cs, double release_altitude_m,
                     if (n_samples == 3 && samples[1].tension > samples[2].tension &&
                         samples[1].tension >= samples[0].tension && samples[1].tension > 0.0) {
                         f_s = peak;
+                        t_f_s_peak = t_peak;
                         fs_found = 1;
                     }
                     t_prev_tension = tension > t_prev_tension ? tension : t_prev_tension;
                 } else if (peak > f_o) {
                     f_o = peak;
+                    t_f_o_peak = t_peak;
                 }
             }
             history_row(&run, o, t, y, &p, &b);
@@ -657,6 +702,12 @@ int sim_case(chain *ch, const config_system *cs, double release_altitude_m,
             st->have |= CHUTE_HAVE_T_DT | CHUTE_HAVE_V_S;
         }
         if (ended && leaves == CHUTE_PHASE_OPEN && !opened) {
+            if (stretched && !fs_found && t_prev_tension > 0.0) {
+                /* the tension rose to full open without a first peak: one
+                 * load, the snatch and the opening force alike */
+                f_s = f_o = t_prev_tension;
+                fs_found = 1;
+            }
             opened = 1;
             res->altitude_loss_m = release_altitude_m - y[1];
             res->angle_open_rad = path_angle(y);
@@ -672,9 +723,15 @@ int sim_case(chain *ch, const config_system *cs, double release_altitude_m,
     }
     if (rc == CHUTE_OK) {
         if (!opened) {
+            /* no full open: no altitude lost to it; the time down is the
+             * ground's, the speed there no rate of descent */
             res->opens_above_ground = 0;
-            res->altitude_loss_m = release_altitude_m - y[1];
+            res->altitude_loss_m = NAN;
             res->angle_open_rad = NAN;
+            if (down) {
+                st->t_t_s = t;
+                st->have |= CHUTE_HAVE_T_T;
+            }
         }
         if (down && opened) {
             st->t_t_s = t;
@@ -687,6 +744,11 @@ int sim_case(chain *ch, const config_system *cs, double release_altitude_m,
             st->f_s_n = f_s;
             st->have |= CHUTE_HAVE_F_S;
         }
+        if (stretched && f_s > 0.0 && isfinite(t_f_s_peak))
+            add_peak_event(res, "snatch force (first peak of the line tension)", t_f_s_peak, f_s);
+        if (opened && f_o > 0.0 && isfinite(t_f_o_peak))
+            add_peak_event(res, "opening force (largest peak of the line tension)", t_f_o_peak,
+                           f_o);
         if (opened && f_o > 0.0) {
             st->f_o_n = f_o;
             st->have |= CHUTE_HAVE_F_O;

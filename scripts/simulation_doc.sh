@@ -34,7 +34,8 @@ callbacks is named with that stage; `run` still computes it.
 The closed forms fly every deployment along a horizontal path and carry gravity only
 in the static line's fall (Eqn 1) and the descent (Eqn 6). The simulation keeps
 gravity, the density along the path, the path angle, the lines' elasticity (a
-spring-damper, stiffness Z P' / (L_s xi'), a tenth of critical damping) and the air
+spring-damper, stiffness Z P' / (L_s xi' + L_R xi'_riser), a tenth of critical
+damping) and the air
 the canopy takes in. What the tables below show:
 
 - **The snatch velocity** agrees within a few per cent at 120 kt and above. Below, the
@@ -54,9 +55,9 @@ the canopy takes in. What the tables below show:
   form's Eqns 14-16 put the lines' whole energy into it. The simulation's damped lines
   take it more gently (10 to 17 % below at aircraft speeds). Where the method neglects it
   (the T-10's bag on the load), the simulation still gives one.
-- **The rate of descent** agrees within 1 to 3 %: both are the canopy's drag against
-  the weight, the closed form at the mean density of the drop, the simulation at the
-  landing zone's. **The time down** is shorter in the simulation: it counts the height
+- **The rate of descent** agrees within 1 to 4 %. Both balance the weight by drag: the
+  closed form by the canopy's alone at the mean density of the drop, the simulation by
+  the canopy's and the load's at the landing zone's density. **The time down** is shorter in the simulation: it counts the height
   lost while the canopy opens, which Eqn 7 does not.
 - **Low speed, steep paths and light loads** are where the closed form is weakest.
   Gravity speeds a slow deployment up (the rocket's V_s is half as much again as its

@@ -122,7 +122,7 @@ if expect 2 simulate "$t10" $one --altitudes 6500ft && has err "not both"; then
 else
     bad "--altitude and --altitudes"
 fi
-for tol in 0 1e-2 abc; do
+for tol in 0 1e-2 1e-14 abc; do
     if expect 2 simulate "$t10" $one --tolerance $tol && has err "tolerance"; then ok "--tolerance $tol: refused"; else bad "--tolerance $tol"; fi
 done
 
@@ -225,6 +225,67 @@ else
     bad "plot --timeline --simulate"
 fi
 if expect 2 plot "$t10" --simulate -o "$work/x.svg" && has err "give --timeline"; then ok "plot --simulate without --timeline: refused"; else bad "plot --simulate alone"; fi
+
+# ---- the hostile review's cases ----
+if expect 1 run "$t10" --altitudes 2500ft --speeds 120kt --set canopy.canopy_weight=0.01lb --ground-check --format csv &&
+    tail -1 "$work/out" | grep -q '"--ground-check: inflation: ' && has err "ground-check: inflation"; then
+    ok "run --ground-check: a simulation that fails fails the case, its row saying why (exit 1)"
+else
+    bad "ground-check failure: $(tail -1 "$work/out" | cut -c1-200)"
+fi
+if expect 1 simulate "$t10" --altitude 2500ft --speed 120kt --set canopy.canopy_weight=0.01lb --history "$work/failed.csv" -o "$work/failed.out" &&
+    [ ! -e "$work/failed.csv" ] && has err "no history is written" && ! has err "nan"; then
+    ok "a failed case: no history written, no NaN in the message"
+else
+    bad "failed case's history: $(head -c 300 "$work/err")"
+fi
+if expect 1 simulate "$t10" $one --set 'canopy.pack_drag_area=700 ft^2' && has err "pack's drag area"; then
+    ok "a pack drag area above the inflated canopy's: the case fails, saying why"
+else
+    bad "pack drag area: $(head -c 200 "$work/err")"
+fi
+"$exe" simulate "$t10" --altitude 6500ft --speed 60kt --set 'lines.strength=1 lbf' --format csv >"$work/soft.csv" 2>/dev/null
+if [ -n "$(col "$work/soft.csv" f_o_lbf)" ] && [ "$(col "$work/soft.csv" f_o_lbf)" = "$(col "$work/soft.csv" f_s_lbf)" ]; then
+    ok "soft lines, no first peak: F_s and F_o the one load ($(col "$work/soft.csv" f_o_lbf) lbf)"
+else
+    bad "soft lines: F_s '$(col "$work/soft.csv" f_s_lbf)' F_o '$(col "$work/soft.csv" f_o_lbf)'"
+fi
+for a in 0.1 20; do
+    "$exe" simulate "$t10" $one --set "load.drag_area=$a ft^2" --format csv >"$work/ve$a.csv" 2>/dev/null
+done
+if [ "$(col "$work/ve0.1.csv" v_e_fts)" != "$(col "$work/ve20.csv" v_e_fts)" ]; then
+    ok "the descent counts the load's drag: V_e $(col "$work/ve0.1.csv" v_e_fts) and $(col "$work/ve20.csv" v_e_fts) ft/s"
+else
+    bad "V_e does not change with the load's drag area"
+fi
+if expect 0 simulate "$t10" $one --set 'conditions.height_above_ground=40 ft' --format csv &&
+    [ -z "$(col "$work/out" altitude_loss_ft)" ] && [ -n "$(col "$work/out" t_t_s)" ]; then
+    ok "not open: no altitude loss to full open, t_T the time to the ground"
+else
+    bad "not open: loss '$(col "$work/out" altitude_loss_ft)', t_T '$(col "$work/out" t_t_s)'"
+fi
+: >"$work/rep.csv"
+ln -s "$work/rep.csv" "$work/link.csv"
+if expect 2 simulate "$t10" $one --history "$work/link.csv" -o "$work/rep.csv" && has err "same file"; then
+    ok "--history a link to the report: refused"
+else
+    bad "--history link"
+fi
+if expect 2 simulate "$t10" $one --history - && has err "same file"; then ok "--history - with the report on stdout: refused"; else bad "--history -"; fi
+echo keep >"$work/keep.csv"
+if [ -w /dev/full ] && expect 3 simulate "$t10" $one --history /dev/full -o "$work/keep.csv" &&
+    [ "$(cat "$work/keep.csv")" = keep ]; then
+    ok "--history unwritable: exit 3, the report's file left as it was"
+elif [ ! -w /dev/full ]; then
+    ok "(no /dev/full here)"
+else
+    bad "--history /dev/full: keep.csv now '$(head -c 80 "$work/keep.csv")'"
+fi
+if expect 0 timeline "$t10" --simulate $one --format csv && grep -q ',opening force (largest peak of the line tension),' "$work/out"; then
+    ok "timeline --simulate lists the opening force's peak"
+else
+    bad "timeline --simulate peaks"
+fi
 
 echo "simulate: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]

@@ -11,7 +11,8 @@
  *   - two bodies in free flight under gravity alone keep their energy to
  *     1e-9;
  *   - the T-10's descent reaches Eqn 6's V_e at the landing zone's density
- *     (the same weight and drag area) within 0.5 %.
+ *     (the same weight and drag areas: the canopy's and the load's) within
+ *     0.5 %.
  *
  * usage: test_simulate PLUGIN_PATH (the directories of the shipped plugins
  * and of sim_probe, ':'-separated) */
@@ -189,7 +190,10 @@ int main(int argc, char **argv)
         const chute_system *sys = &cs->system;
         double rho = chain_system_density(ch, 5000 * 0.3048);
         double w = (sys->load_mass_kg + sys->parachute_mass_kg) * 9.80665;
-        double ve = chute_descent_velocity(w, sys->nominal_diameter_m, sys->cd0, rho);
+        /* Eqn 6 with the simulation's drag area: the canopy's and the load's */
+        double cds = sys->cd0 * M_PI * 0.25 * sys->nominal_diameter_m * sys->nominal_diameter_m +
+                     sys->load_drag_area_m2;
+        double ve = sqrt(2.0 * w / (rho * cds));
         CHECK(r.st.have & CHUTE_HAVE_V_E, "no rate of descent");
         CHECK(within(r.st.v_e_ms, ve, 5e-3), "V_e %.9g m/s at touchdown, Eqn 6 %.9g m/s",
               r.st.v_e_ms, ve);
