@@ -139,12 +139,22 @@ echo "== 4. simulate: milliseconds per case"
 a8=$(i=0; while [ $i -lt 8 ]; do printf '%s%d ft' "${sep:-}" $((2000 + 1500 * i)); sep=', '; i=$((i + 1)); done)
 sep=
 s8=$(i=0; while [ $i -lt 8 ]; do printf '%s%d kt' "${sep:-}" $((70 + 15 * i)); sep=', '; i=$((i + 1)); done)
+sep=
+a64p=$(i=0; while [ $i -lt 64 ]; do printf '%s%d ft' "${sep:-}" $((9000 + 500 * (i % 8))); sep=', '; i=$((i + 1)); done)
+sep=
+s64p=$(i=0; while [ $i -lt 64 ]; do printf '%s%d ft/s' "${sep:-}" $((110 + i)); sep=', '; i=$((i + 1)); done)
 for f in conf/systems/*.ini conf/examples/*.ini; do
     "$exe" simulate "$f" --altitude 6500ft --speed 120kt -o /dev/null 2>/dev/null || continue
+    # 64 cases: 8 altitudes x 8 speeds, or 64 pairs for a paired file
+    n=64
+    set -- --altitudes "$a8" --speeds "$s8"
+    if grep -q '^combine *= *paired' "$f"; then
+        set -- --altitudes "$a64p" --speeds "$s64p"
+    fi
     start=$(date +%s.%N)
-    "$exe" simulate "$f" --altitudes "$a8" --speeds "$s8" --format csv -o /dev/null 2>/dev/null || true
+    "$exe" simulate "$f" "$@" --format csv -o /dev/null 2>/dev/null || true
     end=$(date +%s.%N)
-    awk -v s="$start" -v e="$end" -v f="$f" 'BEGIN { printf "%-58s %8.3f ms per case\n", f, (e - s) * 1000 / 64 }'
+    awk -v s="$start" -v e="$end" -v f="$f" -v n="$n" 'BEGIN { printf "%-58s %8.3f ms per case (%d cases)\n", f, (e - s) * 1000 / n, n }'
 done
 sep=
 a64=$(i=0; while [ $i -lt 64 ]; do printf '%s%d ft' "${sep:-}" $((1500 + 500 * i)); sep=', '; i=$((i + 1)); done)
