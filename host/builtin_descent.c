@@ -112,21 +112,9 @@ static int descent_sim_bodies(void *self, const chute_sim_point *p, chute_sim_bo
     return CHUTE_OK;
 }
 
-static int descent_sim_event(void *self, chute_sim_point *p, int *ends, char *err,
-                             size_t errlen)
-{
-    (void)self;
-    (void)p;
-    (void)err;
-    (void)errlen;
-    *ends = 1;
-    return CHUTE_OK;
-}
-
 static const chute_simulation descent_simulation = {.hdr = CHUTE_ABI_HEADER(chute_simulation),
                                                     .begin = descent_sim_begin,
-                                                    .bodies = descent_sim_bodies,
-                                                    .event = descent_sim_event};
+                                                    .bodies = descent_sim_bodies};
 
 static void descent_destroy(void *self)
 {

@@ -237,21 +237,9 @@ static int inflation_sim_bodies(void *self, const chute_sim_point *p, chute_sim_
     return CHUTE_OK;
 }
 
-static int inflation_sim_event(void *self, chute_sim_point *p, int *ends, char *err,
-                               size_t errlen)
-{
-    (void)self;
-    (void)p;
-    (void)err;
-    (void)errlen;
-    *ends = 1;
-    return CHUTE_OK;
-}
-
 static const chute_simulation inflation_simulation = {.hdr = CHUTE_ABI_HEADER(chute_simulation),
                                                       .begin = inflation_sim_begin,
-                                                      .bodies = inflation_sim_bodies,
-                                                      .event = inflation_sim_event};
+                                                      .bodies = inflation_sim_bodies};
 
 static void inflation_destroy(void *self)
 {

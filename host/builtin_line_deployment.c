@@ -191,20 +191,9 @@ static int ld_sim_bodies(void *self, const chute_sim_point *p, chute_sim_bodies 
     return CHUTE_OK;
 }
 
-static int ld_sim_event(void *self, chute_sim_point *p, int *ends, char *err, size_t errlen)
-{
-    (void)self;
-    (void)p;
-    (void)err;
-    (void)errlen;
-    *ends = 1;
-    return CHUTE_OK;
-}
-
 static const chute_simulation ld_simulation = {.hdr = CHUTE_ABI_HEADER(chute_simulation),
                                                .begin = ld_sim_begin,
-                                               .bodies = ld_sim_bodies,
-                                               .event = ld_sim_event};
+                                               .bodies = ld_sim_bodies};
 
 static void ld_destroy(void *self)
 {

@@ -481,7 +481,7 @@ static const char *code_problem(const objmap *m, uintptr_t fn)
 /* Why the plugin's simulation (ABI 1.4) cannot be used (NULL when it can,
  * or has none): its struct must lie in the plugin's segments, with this
  * major's header, a minor not newer, the frozen size of 1.4 at least, and
- * its three callbacks in its code. */
+ * its callbacks in its code (begin and bodies mandatory, event optional). */
 static const char *simulation_problem(const objmap *m, const chute_plugin *p, char *why,
                                       size_t len)
 {
@@ -504,12 +504,15 @@ static const char *simulation_problem(const objmap *m, const chute_plugin *p, ch
     const struct {
         const char *name;
         uintptr_t addr;
-    } cb[] = {{"begin", (uintptr_t)sim->begin},
-              {"bodies", (uintptr_t)sim->bodies},
-              {"event", (uintptr_t)sim->event}};
+        int optional;
+    } cb[] = {{"begin", (uintptr_t)sim->begin, 0},
+              {"bodies", (uintptr_t)sim->bodies, 0},
+              {"event", (uintptr_t)sim->event, 1}};
     for (size_t i = 0; i < sizeof cb / sizeof cb[0]; i++) {
+        if (!cb[i].addr && cb[i].optional)
+            continue;
         if (!cb[i].addr) {
-            snprintf(why, len, "has no callback '%s' (begin, bodies and event are mandatory)",
+            snprintf(why, len, "has no callback '%s' (begin and bodies are mandatory)",
                      cb[i].name);
             return why;
         }

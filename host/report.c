@@ -1383,20 +1383,27 @@ void report_gnuplot_opening(FILE *out, int png, const config_system *cs,
     fputs("\n", out);
 }
 
+/* The terminal, title and axes of a chart of the speeds of load and canopy
+ * against time for case c (`how`: "", or "simulated, "). */
+static void gp_speeds_chart(FILE *out, int png, units_system us, const config_system *cs,
+                            const report_case *c, const char *how)
+{
+    gp_terminal(out, png);
+    char name[96], text[200];
+    report_case_name(name, sizeof name, us, c);
+    snprintf(text, sizeof text, ": speeds of load and canopy, %scase %s", how, name);
+    gp_title(out, cs->name, text);
+    gp_set(out, "xlabel", "time since release (s)");
+    snprintf(text, sizeof text, "speed (%s)", units_out_symbol(us, CHUTE_DIM_SPEED));
+    gp_set(out, "ylabel", text);
+    fputs("set yrange [0:*]\n", out);
+}
+
 void report_gnuplot_timeline(FILE *out, int png, units_system us, const config_system *cs,
                              const report_case *c)
 {
     double fv = units_out_factor(us, CHUTE_DIM_SPEED);
-    const char *uv = units_out_symbol(us, CHUTE_DIM_SPEED);
-    gp_terminal(out, png);
-    char name[96], text[160];
-    report_case_name(name, sizeof name, us, c);
-    snprintf(text, sizeof text, ": speeds of load and canopy, case %s", name);
-    gp_title(out, cs->name, text);
-    gp_set(out, "xlabel", "time since release (s)");
-    snprintf(text, sizeof text, "speed (%s)", uv);
-    gp_set(out, "ylabel", text);
-    fputs("set yrange [0:*]\n", out);
+    gp_speeds_chart(out, png, us, cs, c, "");
     /* The events where the method gives the speeds; a marker at each. */
     fputs("$events << EOD\n", out);
     size_t n_events = 0;
@@ -1420,18 +1427,12 @@ void report_gnuplot_history(FILE *out, int png, units_system us, const config_sy
                             const report_case *c, const char *rows)
 {
     double fv = units_out_factor(us, CHUTE_DIM_SPEED);
-    const char *uv = units_out_symbol(us, CHUTE_DIM_SPEED);
-    gp_terminal(out, png);
-    char name[96], text[160];
-    report_case_name(name, sizeof name, us, c);
-    snprintf(text, sizeof text, ": speeds of load and canopy, simulated, case %s", name);
-    gp_title(out, cs->name, text);
-    gp_set(out, "xlabel", "time since release (s)");
-    snprintf(text, sizeof text, "speed (%s)", uv);
-    gp_set(out, "ylabel", text);
-    fputs("set yrange [0:*]\n$history << EOD\n", out);
+    gp_speeds_chart(out, png, us, cs, c, "simulated, ");
+    fputs("$history << EOD\n", out);
+    /* The history's rows are numbers; anything else (none is written) would
+     * be gnuplot's to read, so only a number's characters pass. */
     for (const char *p = rows; *p; p++)
-        fputc(*p == ',' ? ' ' : *p, out); /* numbers only: the history's rows */
+        fputc(*p == ',' ? ' ' : strchr("0123456789.eE+-\n", *p) ? *p : '?', out);
     fputs("EOD\n$events << EOD\n", out);
     for (size_t i = 0; c->events && i < c->n_events; i++)
         fprintf(out, "%.8g %.8g %.8g\n", c->events[i].t_s, c->events[i].v_load_ms * fv,

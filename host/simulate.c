@@ -381,6 +381,32 @@ static void add_peak_event(sim_result *res, const char *what, double t, double t
     res->n_events++;
 }
 
+/* The stage's event at point p (y): recorded, then the stage's event
+ * callback (none: the event ends the stage), whose changes to the bodies
+ * and states go back into y.  CHUTE_OK with *ends, or a failing status with
+ * why in err. */
+static int stage_event(sim_run *r, sim_result *res, chute_sim_point *p, const chute_sim_bodies *b,
+                       double t, double *y, const char *id, int *ends, char *err, size_t errlen)
+{
+    add_event(res, b->event_name, t, y, b);
+    *ends = 1;
+    if (!r->sim->event)
+        return CHUTE_OK;
+    char msg[300] = "";
+    int rc = r->sim->event(r->self, p, ends, msg, sizeof msg);
+    msg[sizeof msg - 1] = '\0';
+    if (rc != CHUTE_OK) {
+        snprintf(err, errlen, "%s: %s", id, msg[0] ? msg : "its event callback failed, giving no reason");
+        return rc;
+    }
+    if (take_point(y, p) != 0) {
+        snprintf(err, errlen, "%s: its event callback left a body's position or velocity, or a "
+                              "state, not finite", id);
+        return CHUTE_ERR_PHYSICS;
+    }
+    return CHUTE_OK;
+}
+
 static double path_angle(const double *y)
 {
     return atan2(-y[3], y[2]); /* below the horizontal, of the load */
@@ -494,16 +520,9 @@ int sim_case(chain *ch, const config_system *cs, double release_altitude_m,
             if (at_once) {
                 /* the stage's event is due where it begins */
                 at_once = 0;
-                add_event(res, b.event_name, t, y, &b);
-                int ends = 1;
-                msg[0] = '\0';
-                int erc = run.sim->event(run.self, &p, &ends, msg, sizeof msg);
-                msg[sizeof msg - 1] = '\0';
-                if (erc != CHUTE_OK || take_point(y, &p) != 0) {
-                    snprintf(err, errlen, "%s: %s", id, msg[0] ? msg : "its event failed");
-                    rc = erc != CHUTE_OK ? erc : CHUTE_ERR_PHYSICS;
+                int ends;
+                if ((rc = stage_event(&run, res, &p, &b, t, y, id, &ends, err, errlen)) != CHUTE_OK)
                     break;
-                }
                 if (ends) {
                     ended = 1;
                     break;
@@ -663,16 +682,9 @@ int sim_case(chain *ch, const config_system *cs, double release_altitude_m,
                 break;
             }
             if (cross_stage) {
-                add_event(res, b.event_name, t, y, &b);
-                int ends = 1;
-                msg[0] = '\0';
-                int erc = run.sim->event(run.self, &p, &ends, msg, sizeof msg);
-                msg[sizeof msg - 1] = '\0';
-                if (erc != CHUTE_OK || take_point(y, &p) != 0) {
-                    snprintf(err, errlen, "%s: %s", id, msg[0] ? msg : "its event failed");
-                    rc = erc != CHUTE_OK ? erc : CHUTE_ERR_PHYSICS;
+                int ends;
+                if ((rc = stage_event(&run, res, &p, &b, t, y, id, &ends, err, errlen)) != CHUTE_OK)
                     break;
-                }
                 if (ends) {
                     ended = 1;
                 } else {

@@ -133,20 +133,9 @@ static int ff_sim_bodies(void *self, const chute_sim_point *p, chute_sim_bodies 
     return CHUTE_OK;
 }
 
-static int ff_sim_event(void *self, chute_sim_point *p, int *ends, char *err, size_t errlen)
-{
-    (void)self;
-    (void)p;
-    (void)err;
-    (void)errlen;
-    *ends = 1;
-    return CHUTE_OK;
-}
-
 static const chute_simulation ff_simulation = {.hdr = CHUTE_ABI_HEADER(chute_simulation),
                                                .begin = ff_sim_begin,
-                                               .bodies = ff_sim_bodies,
-                                               .event = ff_sim_event};
+                                               .bodies = ff_sim_bodies};
 
 static void ff_destroy(void *self)
 {

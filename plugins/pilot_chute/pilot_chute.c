@@ -240,20 +240,9 @@ static int pc_sim_bodies(void *self, const chute_sim_point *p, chute_sim_bodies 
     return CHUTE_OK;
 }
 
-static int pc_sim_event(void *self, chute_sim_point *p, int *ends, char *err, size_t errlen)
-{
-    (void)self;
-    (void)p;
-    (void)err;
-    (void)errlen;
-    *ends = 1;
-    return CHUTE_OK;
-}
-
 static const chute_simulation pc_simulation = {.hdr = CHUTE_ABI_HEADER(chute_simulation),
                                                .begin = pc_sim_begin,
-                                               .bodies = pc_sim_bodies,
-                                               .event = pc_sim_event};
+                                               .bodies = pc_sim_bodies};
 
 static void pc_destroy(void *self)
 {

@@ -137,20 +137,9 @@ static int p_sim_bodies(void *self, const chute_sim_point *p, chute_sim_bodies *
     return CHUTE_OK;
 }
 
-static int p_sim_event(void *self, chute_sim_point *p, int *ends, char *err, size_t errlen)
-{
-    (void)self;
-    (void)p;
-    (void)err;
-    (void)errlen;
-    *ends = 1;
-    return CHUTE_OK;
-}
-
 static const chute_simulation p_simulation = {.hdr = CHUTE_ABI_HEADER(chute_simulation),
                                               .begin = p_sim_begin,
-                                              .bodies = p_sim_bodies,
-                                              .event = p_sim_event};
+                                              .bodies = p_sim_bodies};
 
 CHUTE_PLUGIN_DEFINE(.id = "sim_probe",
                     .summary = "ABI 1.4 test stage: the simulation's callbacks and an angle",

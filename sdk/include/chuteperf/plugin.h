@@ -615,11 +615,11 @@ typedef struct chute_simulation {
      * point p (also at points the integrator then rejects). */
     int (*bodies)(void *self, const chute_sim_point *p, chute_sim_bodies *out, char *err,
                   size_t errlen);
-    /* Mandatory.  The event function reached zero at p (the host has
-     * recorded the event; *ends is 1): leave it to end the stage there, set
-     * it 0 to go on (a disreef: the stage changes what bodies says).  The
-     * stage may change p->aux, and p->load and p->pack (the canopy let go at
-     * the static line's end). */
+    /* Optional (NULL: the event ends the stage).  The event function
+     * reached zero at p (the host has recorded the event; *ends is 1): leave
+     * it to end the stage there, set it 0 to go on (a disreef: the stage
+     * changes what bodies says).  The stage may change p->aux, and p->load
+     * and p->pack (the canopy let go at the static line's end). */
     int (*event)(void *self, chute_sim_point *p, int *ends, char *err, size_t errlen);
 } chute_simulation;
 
