@@ -67,6 +67,7 @@ typedef struct inflation {
     /* simulate: the filling time at the simulated V_s, the drag areas from
      * the pack's to the inflated one's, the growth exponent, the masses */
     double sim_t_f, sim_cds0, sim_cds1, sim_j, sim_load_mass, sim_canopy_mass;
+    int sim_held;
 } inflation;
 
 /* The checks and what is derived from the system and the config: from
@@ -177,7 +178,6 @@ static int inflation_run(void *self, chute_state *st, char *err, size_t errlen)
 static int inflation_sim_begin(void *self, const chute_state *st, chute_sim_point *p,
                                char *err, size_t errlen)
 {
-    (void)st;
     inflation *s = self;
     const chute_system *sys = s->sys;
     const chute_canopy_fill *f = &s->fill;
@@ -203,7 +203,10 @@ static int inflation_sim_begin(void *self, const chute_state *st, chute_sim_poin
     s->sim_cds0 = sys->pack_drag_area_m2;
     s->sim_cds1 = f->cds_max_m2;
     s->sim_canopy_mass = sys->canopy_mass_kg;
-    s->sim_load_mass = isnan(sys->load_mass_kg)
+    /* the aircraft as the primary (an extraction chute): held by the host */
+    s->sim_held = st->primary_constant_speed;
+    s->sim_load_mass = s->sim_held ? INFINITY
+                       : isnan(sys->load_mass_kg)
                            ? NAN
                            : sys->load_mass_kg + sys->parachute_mass_kg - sys->canopy_mass_kg;
     if (!(s->sim_load_mass > 0.0) || !(s->sim_canopy_mass > 0.0))
@@ -227,7 +230,7 @@ static int inflation_sim_bodies(void *self, const chute_sim_point *p, chute_sim_
     double dgrow = tau > 0.0 && tau < 1.0 ? s->sim_j * grow / tau / s->sim_t_f : 0.0;
     chute_sim_lines(s->sys, s->sim_load_mass, s->sim_canopy_mass + air, b);
     b->load_mass_kg = s->sim_load_mass;
-    b->load_drag_area_m2 = s->sys->load_drag_area_m2;
+    b->load_drag_area_m2 = s->sim_held ? 0.0 : s->sys->load_drag_area_m2;
     b->pack_mass_kg = s->sim_canopy_mass;
     b->pack_drag_area_m2 = cds;
     b->air_mass_kg = air;

@@ -161,15 +161,13 @@ static int ld_sim_begin(void *self, const chute_state *st, chute_sim_point *p, c
 {
     (void)p;
     line_deployment *s = self;
-    if (st->primary_constant_speed)
-        return chute_refuse(err, errlen, CHUTE_ERR_INPUT,
-                            "the simulation does not yet fly the aircraft as the primary "
-                            "body (an extraction)");
-    if (!(st->pack_mass_kg > 0.0) || !(st->primary_mass_kg > 0.0))
+    if (!(st->pack_mass_kg > 0.0) ||
+        !(st->primary_constant_speed || st->primary_mass_kg > 0.0))
         return chute_refuse(err, errlen, CHUTE_ERR_INPUT,
                             "the stage before left no masses for the two bodies");
-    s->sim_load_mass_kg = st->primary_mass_kg;
-    s->sim_load_cds_m2 = st->primary_drag_area_m2;
+    /* the aircraft as the primary: the host holds it (its mass not read) */
+    s->sim_load_mass_kg = st->primary_constant_speed ? INFINITY : st->primary_mass_kg;
+    s->sim_load_cds_m2 = st->primary_constant_speed ? 0.0 : st->primary_drag_area_m2;
     s->sim_pack_mass_kg = st->pack_mass_kg;
     s->sim_pack_cds_m2 = st->pack_drag_area_m2;
     return CHUTE_OK;

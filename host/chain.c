@@ -68,7 +68,7 @@ struct chain {
     double last_event_t; /* the time of the last event, while they are off */
     /* chain_run_capture: where each stage's state before it goes, or NULL */
     chute_state *capture;
-    size_t captured;
+    size_t captured, capture_stop;
     /* system_density's memo: the standard atmosphere at recent altitudes */
     double atm_alt[CHAIN_ATM_MEMO], atm_t[CHAIN_ATM_MEMO], atm_p[CHAIN_ATM_MEMO];
     size_t atm_n, atm_next;
@@ -975,6 +975,8 @@ static int run_stages(chain *c, double release_altitude_m, double landing_altitu
         if (c->capture) {
             memcpy(&c->capture[i], st, sizeof *st);
             c->captured = i + 1;
+            if (i == c->capture_stop)
+                return CHUTE_OK; /* the hand-over wanted ends here */
         }
         c->current = s;
         int rc = s->p->run(s->self, st, msg, sizeof msg);
@@ -1066,11 +1068,12 @@ static int run_stages(chain *c, double release_altitude_m, double landing_altitu
 
 /* ---- For simulate ----------------------------------------------------------- */
 
-int chain_run_capture(chain *c, double release_altitude_m, double landing_altitude_m,
+int chain_run_capture(chain *c, size_t stop, double release_altitude_m, double landing_altitude_m,
                       double v0_ms, chute_state *before, size_t *reached, chute_state *st,
                       char *err, size_t errlen)
 {
     c->capture = before;
+    c->capture_stop = stop;
     c->captured = 0;
     int rc = chain_run(c, release_altitude_m, landing_altitude_m, v0_ms, st, err, errlen);
     *reached = c->captured;

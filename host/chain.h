@@ -72,8 +72,10 @@ double chain_system_density(chain *c, double altitude_m);
 
 /* chain_run, keeping in before[i] the state each stage i began from (the
  * closed form's hand-over), *reached of them: all of them where every stage
- * ran, whatever the case's status. */
-int chain_run_capture(chain *c, double release_altitude_m, double landing_altitude_m,
+ * ran, whatever the case's status.  It stops, with CHUTE_OK, when it has
+ * kept the state stage `stop` begins from, without running it or any after
+ * it (stop >= the stage count: the whole chain). */
+int chain_run_capture(chain *c, size_t stop, double release_altitude_m, double landing_altitude_m,
                       double v0_ms, chute_state *before, size_t *reached, chute_state *st,
                       char *err, size_t errlen);
 

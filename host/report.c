@@ -1006,15 +1006,18 @@ static void table_extras(const report *r, const report_case *c)
     if (!r->n_extras || !c->extra || c->status != CHUTE_OK)
         return;
     fputs("         ", r->out);
+    int first = 1; /* the comma goes between the quantities given */
     for (size_t k = 0; k < r->n_extras; k++) {
         const report_extra *e = &r->extras[k];
         double v = c->extra[k];
         if (isnan(v))
             continue;
+        const char *sep = first ? "" : ",";
+        first = 0;
         if (e->yes_no)
-            fprintf(r->out, "%s %s: %s", k ? "," : "", e->name, v != 0.0 ? "yes" : "no");
+            fprintf(r->out, "%s %s: %s", sep, e->name, v != 0.0 ? "yes" : "no");
         else
-            fprintf(r->out, "%s %s %.4g%s%s", k ? "," : "", e->name,
+            fprintf(r->out, "%s %s %.4g%s%s", sep, e->name,
                     v * units_out_factor(r->us, e->dim), e->dim == CHUTE_DIM_NONE ? "" : " ",
                     units_out_symbol(r->us, e->dim));
     }

@@ -24,6 +24,7 @@ typedef struct sim_run {
     const chute_simulation *sim;
     void *self;
     double t_stage0;
+    int held; /* the load is the aircraft: on at its velocity, no force moves it */
     int failed;
     char why[400];
 } sim_run;
@@ -141,9 +142,10 @@ static int bodies_at(sim_run *r, double t, const double *y, chute_sim_point *p,
         fail(r, msg[0] ? msg : "its bodies callback failed, giving no reason");
         return -1;
     }
+    /* a held load's mass and drag area are not read */
     int ok = b->link >= CHUTE_SIM_TOGETHER && b->link <= CHUTE_SIM_LINE &&
-             b->load_mass_kg > 0.0 && isfinite(b->load_mass_kg) &&
-             b->load_drag_area_m2 >= 0.0 && isfinite(b->load_drag_area_m2) &&
+             (r->held || (b->load_mass_kg > 0.0 && isfinite(b->load_mass_kg) &&
+                          b->load_drag_area_m2 >= 0.0 && isfinite(b->load_drag_area_m2))) &&
              b->pack_mass_kg > 0.0 && isfinite(b->pack_mass_kg) &&
              b->pack_drag_area_m2 >= 0.0 && isfinite(b->pack_drag_area_m2) &&
              b->air_mass_kg >= 0.0 && isfinite(b->air_mass_kg) &&
@@ -189,7 +191,11 @@ static int derivs(double t, const double y[], double dydt[], void *params)
     dydt[1] = y[3];
     dydt[4] = y[6];
     dydt[5] = y[7];
-    if (b.link == CHUTE_SIM_TOGETHER) {
+    if (b.link == CHUTE_SIM_TOGETHER && r->held) {
+        dydt[2] = dydt[3] = dydt[6] = dydt[7] = 0.0; /* the pack in the aircraft */
+        dydt[4] = y[2];
+        dydt[5] = y[3];
+    } else if (b.link == CHUTE_SIM_TOGETHER) {
         double m = b.load_mass_kg + b.pack_mass_kg, inertia = m + b.air_mass_kg;
         double k = 0.5 * p.rho_load_kgm3 * vl * (b.load_drag_area_m2 + b.pack_drag_area_m2);
         dydt[2] = (-k * y[2] - b.air_mass_rate_kgs * y[2]) / inertia;
@@ -213,8 +219,8 @@ static int derivs(double t, const double y[], double dydt[], void *params)
             fxp -= tension * dx / d;
             fzp -= tension * dz / d;
         }
-        dydt[2] = fxl / b.load_mass_kg;
-        dydt[3] = fzl / b.load_mass_kg;
+        dydt[2] = r->held ? 0.0 : fxl / b.load_mass_kg;
+        dydt[3] = r->held ? 0.0 : fzl / b.load_mass_kg;
         if (b.link == CHUTE_SIM_HELD) {
             dydt[6] = dydt[7] = 0.0; /* on at the aircraft's speed */
         } else {
@@ -409,7 +415,7 @@ static int stage_event(sim_run *r, sim_result *res, chute_sim_point *p, const ch
 
 static double path_angle(const double *y)
 {
-    return atan2(-y[3], y[2]); /* below the horizontal, of the load */
+    return atan2(-y[3], y[2]) + 0.0; /* below the horizontal, of the load (no -0) */
 }
 
 int sim_case(chain *ch, const config_system *cs, double release_altitude_m,
@@ -420,16 +426,29 @@ int sim_case(chain *ch, const config_system *cs, double release_altitude_m,
     size_t n = chain_stage_count(ch);
     if (sim_check(ch, err, errlen) != 0)
         return CHUTE_ERR_INPUT;
-    /* The closed form's hand-over to each stage (masses, drag areas). */
+    /* The closed form's hand-over to each stage (masses, drag areas), up to
+     * the stage that opens the canopy: it and the stages after it begin
+     * from the state it began with (its own closed form, and a failure of
+     * it, such as a canopy that would not open above the ground, are not
+     * the simulation's). */
+    size_t stop = 0;
+    while (stop < n && chain_stage_leaves(ch, stop) != CHUTE_PHASE_OPEN &&
+           chain_stage_leaves(ch, stop) != CHUTE_PHASE_DOWN)
+        stop++;
     chute_state before[CONFIG_MAX_CHAIN], closed;
     size_t reached = 0;
     char why[600];
-    int crc = chain_run_capture(ch, release_altitude_m, landing_altitude_m, v0_ms, before,
+    int crc = chain_run_capture(ch, stop, release_altitude_m, landing_altitude_m, v0_ms, before,
                                 &reached, &closed, why, sizeof why);
-    if (reached < n) {
+    if (reached < (stop < n ? stop + 1 : n) || (stop < n && crc != CHUTE_OK)) {
         snprintf(err, errlen, "the closed form, which gives the stages their hand-over, "
                               "failed: %s", why);
         return crc != CHUTE_OK ? crc : CHUTE_ERR_INPUT;
+    }
+    if (stop < n) {
+        memcpy(&closed, &before[stop], sizeof closed); /* (its conditions are const) */
+        for (size_t i = stop + 1; i < n; i++)
+            memcpy(&before[i], &closed, sizeof closed);
     }
     double gamma = cs->system.path_angle_rad;
     double y[DIM] = {0.0, release_altitude_m, v0_ms * cos(gamma), -v0_ms * sin(gamma),
@@ -472,6 +491,11 @@ int sim_case(chain *ch, const config_system *cs, double release_altitude_m,
         run.sim = chain_stage_simulation(ch, i);
         run.self = chain_stage_self(ch, i);
         run.t_stage0 = t;
+        /* The closed form flies this stage with the aircraft as the primary
+         * body, at constant speed (set as the stage begins, or by the stage
+         * itself: the extraction): so does the simulation. */
+        run.held = before[i].primary_constant_speed ||
+                   (i < stop && (i + 1 < n ? before[i + 1] : closed).primary_constant_speed);
         const char *id = chain_stage_id(ch, i);
         memset(y + 8, 0, CHUTE_SIM_AUX * sizeof(double));
         if (point_at(&run, t, y, &p) != 0) {
@@ -498,10 +522,11 @@ int sim_case(chain *ch, const config_system *cs, double release_altitude_m,
             break;
         }
         if (b.link == CHUTE_SIM_TOGETHER && prev_link != CHUTE_SIM_TOGETHER) {
-            /* the two become one: momentum kept, at the load */
+            /* the two become one: momentum kept (a held load's speed), at
+             * the load */
             double ml = b.load_mass_kg, mp = b.pack_mass_kg + b.air_mass_kg;
             for (int k = 2; k < 4; k++)
-                y[k] = y[k + 4] = (ml * y[k] + mp * y[k + 4]) / (ml + mp);
+                y[k] = y[k + 4] = run.held ? y[k] : (ml * y[k] + mp * y[k + 4]) / (ml + mp);
             y[4] = y[0];
             y[5] = y[1];
         }
@@ -721,7 +746,9 @@ int sim_case(chain *ch, const config_system *cs, double release_altitude_m,
                 fs_found = 1;
             }
             opened = 1;
-            res->altitude_loss_m = release_altitude_m - y[1];
+            /* a held load is the aircraft, whose velocity never changed
+             * (the held point may have moved to an extraction line's end) */
+            res->altitude_loss_m = run.held ? -y[3] * t + 0.0 : release_altitude_m - y[1];
             res->angle_open_rad = path_angle(y);
             st->t_o_s = t;
             st->have |= CHUTE_HAVE_T_O;

@@ -17,9 +17,10 @@
 #     must not grow with the cases;
 #  3. linear parsing: the time to refuse a file of 80,000 keys and one of
 #     80,000 sections;
-#  4. simulate: milliseconds per case of every shipped system whose stages
-#     all take part (8 altitudes x 8 speeds, whole process), and peak memory
-#     of 64 and 4,096 cases of the T-10.
+#  4. simulate: milliseconds per case of every shipped system (8 altitudes
+#     x 8 speeds, 1500 ft above the ground, whole process; a case that fails
+#     is counted and said), and
+#     peak memory of 64 and 4,096 cases of the T-10.
 set -eu
 cd "$(dirname "$0")/.."
 exe=build/chuteperf
@@ -144,7 +145,12 @@ a64p=$(i=0; while [ $i -lt 64 ]; do printf '%s%d ft' "${sep:-}" $((9000 + 500 * 
 sep=
 s64p=$(i=0; while [ $i -lt 64 ]; do printf '%s%d ft/s' "${sep:-}" $((110 + i)); sep=', '; i=$((i + 1)); done)
 for f in conf/systems/*.ini conf/examples/*.ini; do
-    "$exe" simulate "$f" --altitude 6500ft --speed 120kt -o /dev/null 2>/dev/null || continue
+    # one height above the ground for all, under the grid's lowest release
+    agl="conditions.height_above_ground=1500 ft"
+    if ! "$exe" simulate "$f" --altitude 6500ft --speed 120kt --set "$agl" -o /dev/null 2>/dev/null; then
+        echo "$f: does not simulate at 6500 ft, 120 kt"
+        continue
+    fi
     # 64 cases: 8 altitudes x 8 speeds, or 64 pairs for a paired file
     n=64
     set -- --altitudes "$a8" --speeds "$s8"
@@ -152,9 +158,9 @@ for f in conf/systems/*.ini conf/examples/*.ini; do
         set -- --altitudes "$a64p" --speeds "$s64p"
     fi
     start=$(date +%s.%N)
-    "$exe" simulate "$f" "$@" --format csv -o /dev/null 2>/dev/null || true
+    failed=$("$exe" simulate "$f" "$@" --set "$agl" --format csv -o /dev/null 2>&1 >/dev/null | grep -v '^chuteperf: warning:' | grep -c ': case ' || true)
     end=$(date +%s.%N)
-    awk -v s="$start" -v e="$end" -v f="$f" -v n="$n" 'BEGIN { printf "%-58s %8.3f ms per case (%d cases)\n", f, (e - s) * 1000 / n, n }'
+    awk -v s="$start" -v e="$end" -v f="$f" -v n="$n" -v k="$failed" 'BEGIN { printf "%-58s %8.3f ms per case (%d cases%s)\n", f, (e - s) * 1000 / n, n, (k > 0 ? sprintf(", %d failed", k) : "") }'
 done
 sep=
 a64=$(i=0; while [ $i -lt 64 ]; do printf '%s%d ft' "${sep:-}" $((1500 + 500 * i)); sep=', '; i=$((i + 1)); done)

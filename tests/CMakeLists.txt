@@ -457,7 +457,7 @@ add_test(NAME overrides COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/overrides.sh
 add_test(NAME montecarlo COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/montecarlo.sh
          $<TARGET_FILE:chuteperf_exe> ${PROJECT_SOURCE_DIR})
 add_test(NAME simulate COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/simulate.sh
-         $<TARGET_FILE:chuteperf_exe> ${PROJECT_SOURCE_DIR})
+         $<TARGET_FILE:chuteperf_exe> ${PROJECT_SOURCE_DIR} ${ABI_PLUGIN_DIR})
 add_test(NAME cluster_doc COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cluster.sh
          $<TARGET_FILE:chuteperf_exe> ${PROJECT_SOURCE_DIR})
 add_test(NAME opening_methods COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/opening.sh

@@ -6,10 +6,11 @@
 # tolerance, the closed form's limits, memory that does not grow with the
 # cases, and the misuses of the options.
 #
-# usage: simulate.sh CHUTEPERF REPO_ROOT
+# usage: simulate.sh CHUTEPERF REPO_ROOT ABI_PLUGIN_DIR
 set -u
 exe=$1
 root=$2
+abi_plugins=$3
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 . "$root/tests/lib.sh"
@@ -42,14 +43,17 @@ else
     bad "simulate t10"
 fi
 
-# ---- every shipped system whose stages take part, in three formats ----
+# ---- every shipped system simulates, every case opening above the ground
+# with its F_o and t_o ----
 for f in "$root"/conf/systems/*.ini "$root"/conf/examples/*.ini; do
     "$exe" simulate "$f" --format csv >"$work/out" 2>"$work/err"
     rc=$?
-    if [ $rc -eq 0 ]; then
-        ok "$(basename "$f"): simulated"
-    elif [ $rc -eq 2 ] && grep -q "takes no part in the simulation" "$work/err"; then
-        ok "$(basename "$f"): refused, exit 2 ($(grep -o "stage '[a-z_]*'" "$work/err"))"
+    # (a quoted name, which may hold commas, is set aside first)
+    sed 's/^"[^"]*"/name/' "$work/out" >"$work/out.plain"
+    if [ $rc -eq 0 ] && awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+            { n++; if ($c["opens_above_ground"] != "yes" || !($c["f_o_lbf"] > 0) || !($c["t_o_s"] > 0)) bad = 1 }
+            END { exit bad || n == 0 }' "$work/out.plain"; then
+        ok "$(basename "$f"): simulated, $(($(wc -l <"$work/out") - 1)) cases open with F_o and t_o"
     else
         bad "$(basename "$f"): exit $rc"
     fi
@@ -68,13 +72,89 @@ else
     bad "JSON's simulation object"
 fi
 
-# ---- a stage without simulation callbacks ----
-if expect 2 simulate "$root/conf/systems/g11a.ini" && has err "stage 'extraction' takes no part in the simulation" && [ ! -s "$work/out" ]; then
+# ---- a stage without simulation callbacks (the ABI 1.3 test stage) ----
+sed 's/^chain = .*/chain = static_line, inflation, load_share, descent/' "$t10" >"$work/nosim.ini"
+export CHUTEPERF_PLUGIN_PATH="${CHUTEPERF_PLUGIN_PATH:+$CHUTEPERF_PLUGIN_PATH:}$abi_plugins"
+if expect 2 simulate "$work/nosim.ini" && has err "stage 'load_share' takes no part in the simulation" && [ ! -s "$work/out" ]; then
     ok "a stage without callbacks: exit 2, named, nothing printed"
 else
-    bad "g11a refusal"
+    bad "load_share refusal"
 fi
-if expect 0 run "$root/conf/systems/g11a.ini"; then ok "... and run still computes it"; else bad "run g11a"; fi
+if expect 0 run "$work/nosim.ini"; then ok "... and run still computes it"; else bad "run load_share"; fi
+
+# ---- the aircraft as the primary (an extraction chute's own deployment):
+# held at V_o, no altitude lost; the held point moves once, to the taut
+# extraction line's end ----
+ex=$root/conf/systems/extraction-15ft.ini
+if expect 0 simulate "$ex" --altitude 6500ft --speed 150kt --history "$work/ex.csv" --format csv &&
+    [ "$(col "$work/out" altitude_loss_ft)" = 0 ] &&
+    awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+        NR == 2 { v = $c["v_load_fts"]; if (!(v > 253.17 && v < 253.18) || $c["z_load_ft"] != 6500) bad = 1 }
+        { if ($c["v_load_fts"] != v) bad = 1; z[$c["z_load_ft"]] = 1; if ($c["tension_lbf"] > 0) taut = 1 }
+        END { for (k in z) nz++; exit bad || nz != 2 || !taut }' "$work/ex.csv"; then
+    ok "extraction chute: the aircraft held at V_o (every row), 0 ft lost, the held point moved once"
+else
+    bad "extraction chute held"
+fi
+
+# ---- reefed: the cutters fire `delay` after line stretch, the drag area
+# held at the reefed inlet until they do ----
+event_time() { awk -v what="$2" 'index($0, what) { print $1; exit }' "$1"; }
+g11=$root/conf/systems/g11a.ini
+if expect 0 timeline --simulate "$g11" --altitude 6500ft --speed 150kt; then
+    ls=$(event_time "$work/out" "lines stretched")
+    dr=$(event_time "$work/out" "disreef (reefing cutters fire)")
+    op=$(event_time "$work/out" "canopy fully open")
+    if awk -v a="$ls" -v b="$dr" -v c="$op" 'BEGIN { d = b - a - 2; exit !(a > 0 && d < 0.0011 && d > -0.0011 && c > b) }'; then
+        ok "g11a: disreef 2 s after line stretch ($ls s, $dr s), full open after ($op s)"
+    else
+        bad "g11a events: line stretch '$ls', disreef '$dr', open '$op'"
+    fi
+    if expect 0 simulate "$g11" --altitude 6500ft --speed 150kt --history "$work/g11.csv" -o /dev/null &&
+        awk -F, -v ls="$ls" 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+            $1 > ls + 1.2 && $1 < ls + 1.95 { if (held == "") held = $c["drag_area_ft2"]; else if ($c["drag_area_ft2"] != held) bad = 1; n++ }
+            $1 > ls + 2.5 && $1 < ls + 3 && !($c["drag_area_ft2"] > 2 * held) { bad = 1 }
+            END { exit bad || n < 2 || !(held > 12.25) }' "$work/g11.csv"; then
+        ok "g11a: the drag area held at the reefed inlet until disreef, growing after"
+    else
+        bad "g11a reefed hold"
+    fi
+else
+    bad "timeline --simulate g11a"
+fi
+
+# ---- staged reefing: each stage's cutters at their times after line
+# stretch; stage 1 holds lambda_1 (C_D S)_0 once its over-inflation decays ----
+rs=$root/conf/examples/ringsail-3-stage.ini
+if expect 0 timeline --simulate "$rs"; then
+    ls=$(event_time "$work/out" "lines stretched")
+    c1=$(event_time "$work/out" "reefed stage 1's cutters fire")
+    c2=$(event_time "$work/out" "reefed stage 2's cutters fire")
+    if awk -v a="$ls" -v b="$c1" -v c="$c2" 'BEGIN { d = b - a - 10; e = c - a - 16; exit !(a > 0 && d * d < 1.3e-6 && e * e < 1.3e-6) }' &&
+        expect 0 simulate "$rs" --history "$work/rs.csv" -o /dev/null &&
+        awk -F, -v ls="$ls" 'BEGIN { want = 0.06 * 0.80 * atan2(0, -1) / 4 * 116 * 116 }
+            NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+            $1 > ls + 5 && $1 < ls + 9.9 { d = $c["drag_area_ft2"] / want - 1; if (d * d > 1e-12) bad = 1; n++ }
+            END { exit bad || n < 1 }' "$work/rs.csv"; then
+        ok "ringsail: cutters 10 s and 16 s after line stretch ($c1 s, $c2 s); stage 1 at 0.06 (C_D S)_0"
+    else
+        bad "ringsail stages: line stretch '$ls', cutters '$c1' '$c2'"
+    fi
+else
+    bad "timeline --simulate ringsail"
+fi
+
+# ---- where the closed form's opening fails (the ringsail would reach the
+# ground reefed), the simulation still flies the case: exit 0, "no", a
+# warning ----
+low="--altitudes 6500ft --speeds 120kt --set conditions.height_above_ground=1500ft"
+if expect 1 run "$rs" $low && has err "reaches the ground before the canopy is open" &&
+    expect 0 simulate "$rs" $low --format csv && [ "$(col "$work/out" opens_above_ground)" = no ] &&
+    has err "case 6500 ft, 120 kt: the canopy is not open before the load reaches the ground"; then
+    ok "ringsail 1500 ft above the ground: run fails the case, simulate gives 'no' with a warning"
+else
+    bad "ringsail low"
+fi
 
 # ---- --history ----
 if expect 0 simulate "$t10" $one --history "$work/h.csv" -o /dev/null; then
@@ -135,18 +215,30 @@ else
     bad "40 ft drop: $(cat "$work/out" | tail -1)"
 fi
 
-# ---- halving the tolerance moves peak forces and times by under 0.5 % ----
-"$exe" simulate "$t10" $one --format csv --tolerance 1e-8 >"$work/a.csv" 2>/dev/null
-"$exe" simulate "$t10" $one --format csv --tolerance 5e-9 >"$work/b.csv" 2>/dev/null
-for c in f_s_lbf f_o_lbf t_dt_s t_f_s t_o_s t_t_s altitude_loss_ft t_peak_tension_inflation_s; do
-    a=$(col "$work/a.csv" $c)
-    b=$(col "$work/b.csv" $c)
-    if awk -v a="$a" -v b="$b" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(b > 0 && d <= 0.005 * b) }'; then
-        ok "tolerance halved: $c $a -> $b"
-    else
-        bad "tolerance halved: $c $a -> $b"
-    fi
-done
+# ---- halving the tolerance moves peak forces and times by under 0.5 %: the
+# T-10, an extraction chute behind the aircraft, a reefed and a staged canopy ----
+halve() { # FILE COLUMNS...
+    f=$1
+    shift
+    "$exe" simulate "$f" $one --format csv --tolerance 1e-8 >"$work/a.csv" 2>/dev/null
+    "$exe" simulate "$f" $one --format csv --tolerance 5e-9 >"$work/b.csv" 2>/dev/null
+    for c in "$@"; do
+        a=$(col "$work/a.csv" $c)
+        b=$(col "$work/b.csv" $c)
+        if awk -v a="$a" -v b="$b" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(b > 0 && d <= 0.005 * b) }'; then
+            ok "$(basename "$f"): tolerance halved: $c $a -> $b"
+        else
+            bad "$(basename "$f"): tolerance halved: $c $a -> $b"
+        fi
+    done
+}
+halve "$t10" f_s_lbf f_o_lbf t_dt_s t_f_s t_o_s t_t_s altitude_loss_ft t_peak_tension_inflation_s
+halve "$ex" f_s_lbf f_o_lbf t_dt_s t_f_s t_o_s t_peak_tension_inflation_s
+halve "$g11" f_s_lbf f_o_lbf t_dt_s t_f_s t_o_s t_t_s altitude_loss_ft t_peak_tension_reefed_s
+one_saved=$one
+one="--altitude 10000ft --speed 150kt"
+halve "$rs" f_s_lbf f_o_lbf t_dt_s t_f_s t_o_s t_t_s altitude_loss_ft t_peak_tension_staged_reefing_s
+one=$one_saved
 
 # ---- a steep path: the load's path at line stretch is steeper still ----
 if expect 0 simulate "$t10" $one --set 'conditions.path_angle=45 deg' --format csv; then
@@ -190,10 +282,10 @@ if expect 0 run "$t10" --ground-check --set 'conditions.height_above_ground=60 f
 else
     bad "--ground-check 60 ft"
 fi
-if expect 2 run "$root/conf/systems/g11a.ini" --ground-check && has err "ground-check simulates every case: stage 'extraction'"; then
+if expect 2 run "$work/nosim.ini" --ground-check && has err "ground-check simulates every case: stage 'load_share'"; then
     ok "run --ground-check of a chain that cannot be simulated: exit 2"
 else
-    bad "--ground-check g11a"
+    bad "--ground-check load_share"
 fi
 if expect 2 simulate "$t10" --ground-check && has err "does not apply to simulate"; then ok "--ground-check is run's"; else bad "simulate --ground-check"; fi
 

@@ -170,6 +170,67 @@ static int ex_run(void *self, chute_state *st, char *err, size_t errlen)
     return CHUTE_OK;
 }
 
+/* simulate.  role = extraction_chute: the aircraft (the load, held by the
+ * host at V_o, as the closed form's J_b = 0) flies on while the bag, on its
+ * own drag and weight, extends the extraction line; at L_ex the line is
+ * taut, and the held point moves to its far end, at the bag, where the
+ * lines then pay out against it (the line taken as rigid: its end keeps the
+ * aircraft's velocity).  role = platform: time 0 is the platform leaving the
+ * ramp, the open extraction chute already pulling the canopy's bag: the
+ * stage hands over at once (t_1 = 0), the platform and the bag with the
+ * extraction chute apart. */
+static int ex_sim_begin(void *self, const chute_state *st, chute_sim_point *p, char *err,
+                        size_t errlen)
+{
+    (void)self;
+    (void)st;
+    (void)p;
+    (void)err;
+    (void)errlen;
+    return CHUTE_OK;
+}
+
+static int ex_sim_bodies(void *self, const chute_sim_point *p, chute_sim_bodies *b, char *err,
+                         size_t errlen)
+{
+    (void)err;
+    (void)errlen;
+    const extraction *s = self;
+    b->link = CHUTE_SIM_APART;
+    b->pack_mass_kg = s->pack_mass_kg;
+    b->pack_drag_area_m2 = s->pack_cds_m2;
+    if (s->role == ROLE_EXTRACTION_CHUTE) {
+        b->load_mass_kg = INFINITY; /* the aircraft: held, not read */
+        b->event = chute_sim_distance(p) - s->line_length_m;
+        b->event_name = "extraction line taut";
+    } else {
+        b->load_mass_kg = s->primary_mass_kg;
+        b->load_drag_area_m2 = s->primary_cds_m2;
+        b->event = p->t_stage_s; /* at once */
+        b->event_name = "the platform leaves the ramp";
+    }
+    return CHUTE_OK;
+}
+
+static int ex_sim_event(void *self, chute_sim_point *p, int *ends, char *err, size_t errlen)
+{
+    (void)err;
+    (void)errlen;
+    const extraction *s = self;
+    if (s->role == ROLE_EXTRACTION_CHUTE) {
+        /* the held point: the taut line's far end, at the bag */
+        p->load.x_m = p->pack.x_m;
+        p->load.z_m = p->pack.z_m;
+    }
+    *ends = 1;
+    return CHUTE_OK;
+}
+
+static const chute_simulation ex_simulation = {.hdr = CHUTE_ABI_HEADER(chute_simulation),
+                                               .begin = ex_sim_begin,
+                                               .bodies = ex_sim_bodies,
+                                               .event = ex_sim_event};
+
 static void ex_destroy(void *self)
 {
     extraction *s = self;
@@ -192,4 +253,4 @@ CHUTE_PLUGIN_DEFINE(.id = "extraction",
                                "(Sections VIII, X)",
                     .params = params, .config_size = sizeof(extraction_config),
                     .create = ex_create, .run = ex_run, .destroy = ex_destroy, .update = ex_update,
-                    .contract = ex_contract);
+                    .contract = ex_contract, .simulation = &ex_simulation);

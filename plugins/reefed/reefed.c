@@ -71,6 +71,10 @@ typedef struct reefed {
     double x_given, n;
     const chute_host *host;
     chute_opening_results results;
+    /* simulate: this case's filling (from begin) */
+    double sim_t_fu, sim_reefed_at, sim_disreef, sim_t_f, sim_j, sim_cds0, sim_cds1;
+    double sim_load_mass;
+    int sim_disreefed;
 } reefed;
 
 /* The checks and what is derived from the system and the config: from
@@ -184,6 +188,112 @@ static int rf_run(void *self, chute_state *st, char *err, size_t errlen)
     return CHUTE_OK;
 }
 
+/* simulate: from line stretch the canopy fills as an unreefed one does, its
+ * progress tau = t / t_f,u (t_f,u by the canopy's law at the simulated V_s)
+ * and its drag area growing from the pack's as tau^j (j the canopy type's
+ * growth exponent, pflanz_n where it gives none), the enclosed air with it;
+ * at the reefed inlet (tau = T_r) the progress stops until the cutters fire,
+ * `delay` after line stretch (or at once, where the canopy reached the inlet
+ * later: the closed form's max), and goes on to full open at t_f. */
+static int rf_sim_begin(void *self, const chute_state *st, chute_sim_point *p, char *err,
+                        size_t errlen)
+{
+    (void)st;
+    reefed *s = self;
+    const chute_system *sys = s->sys;
+    const chute_canopy_fill *f = &s->fill;
+    double v = sqrt(p->load.vx_ms * p->load.vx_ms + p->load.vz_ms * p->load.vz_ms);
+    int rc = chute_system_filling_time(s->ws, f, sys, p->rho_load_kgm3, v, &s->sim_t_fu, err,
+                                       errlen);
+    if (rc != CHUTE_OK)
+        return rc;
+    if (!(s->sim_t_fu > 0.0) || !isfinite(s->sim_t_fu))
+        return chute_refuse(err, errlen, CHUTE_ERR_PHYSICS,
+                            "no filling time at the simulated V_s = %.4g m/s", v);
+    if (!(sys->pack_drag_area_m2 < f->cds_max_m2))
+        return chute_refuse(err, errlen, CHUTE_ERR_INPUT,
+                            "the pack's drag area (%.4g m^2) is not below the inflated canopy's "
+                            "(%.4g m^2): the canopy could not grow from it",
+                            sys->pack_drag_area_m2, f->cds_max_m2);
+    const chute_canopy_constants *c = sys->hdr.size >= CHUTE_SYSTEM_SIZE_1_2 ? sys->canopy : NULL;
+    s->sim_j = c && isfinite(c->growth_exponent.value) ? c->growth_exponent.value : s->n;
+    s->sim_reefed_at = s->t_reefed * s->sim_t_fu;
+    s->sim_disreef = s->delay_s > s->sim_reefed_at ? s->delay_s : s->sim_reefed_at;
+    s->sim_t_f = s->sim_disreef + (1.0 - s->t_reefed) * s->sim_t_fu;
+    s->sim_cds0 = sys->pack_drag_area_m2;
+    s->sim_cds1 = f->cds_max_m2;
+    s->sim_load_mass = sys->load_mass_kg + sys->parachute_mass_kg - sys->canopy_mass_kg;
+    s->sim_disreefed = 0;
+    if (!(s->sim_load_mass > 0.0) || !(sys->canopy_mass_kg > 0.0))
+        return chute_refuse(err, errlen, CHUTE_ERR_INPUT,
+                            "the simulation needs the load's and the canopy's masses");
+    return CHUTE_OK;
+}
+
+static int rf_sim_bodies(void *self, const chute_sim_point *p, chute_sim_bodies *b, char *err,
+                         size_t errlen)
+{
+    (void)err;
+    (void)errlen;
+    const reefed *s = self;
+    double t = p->t_stage_s, tau, rate;
+    if (t < s->sim_reefed_at) {
+        tau = t / s->sim_t_fu;
+        rate = 1.0 / s->sim_t_fu;
+    } else if (!s->sim_disreefed) {
+        tau = s->t_reefed; /* held at the reefed inlet */
+        rate = 0.0;
+    } else {
+        tau = s->t_reefed + (t - s->sim_disreef) / s->sim_t_fu;
+        rate = 1.0 / s->sim_t_fu;
+    }
+    if (tau > 1.0) {
+        tau = 1.0;
+        rate = 0.0;
+    }
+    if (!(tau > 0.0)) {
+        tau = 0.0;
+        rate = 0.0;
+    }
+    double grow = pow(tau, s->sim_j);
+    double dgrow = tau > 0.0 ? s->sim_j * grow / tau * rate : 0.0;
+    double cds = s->sim_cds0 + (s->sim_cds1 - s->sim_cds0) * grow, per_fraction;
+    double air = chute_sim_air_mass(s->sys, p->rho_pack_kgm3, cds / s->sim_cds1, &per_fraction);
+    chute_sim_lines(s->sys, s->sim_load_mass, s->sys->canopy_mass_kg + air, b);
+    b->load_mass_kg = s->sim_load_mass;
+    b->load_drag_area_m2 = s->sys->load_drag_area_m2;
+    b->pack_mass_kg = s->sys->canopy_mass_kg;
+    b->pack_drag_area_m2 = cds;
+    b->air_mass_kg = air;
+    b->air_mass_rate_kgs = per_fraction * (s->sim_cds1 - s->sim_cds0) / s->sim_cds1 * dgrow;
+    if (!s->sim_disreefed) {
+        b->event = t - s->sim_disreef;
+        b->event_name = "disreef (reefing cutters fire)";
+    } else {
+        b->event = t - s->sim_t_f;
+        b->event_name = "canopy fully open";
+    }
+    return CHUTE_OK;
+}
+
+static int rf_sim_event(void *self, chute_sim_point *p, int *ends, char *err, size_t errlen)
+{
+    (void)p;
+    (void)err;
+    (void)errlen;
+    reefed *s = self;
+    if (!s->sim_disreefed) {
+        s->sim_disreefed = 1; /* on to full open */
+        *ends = 0;
+    }
+    return CHUTE_OK;
+}
+
+static const chute_simulation rf_simulation = {.hdr = CHUTE_ABI_HEADER(chute_simulation),
+                                               .begin = rf_sim_begin,
+                                               .bodies = rf_sim_bodies,
+                                               .event = rf_sim_event};
+
 static void rf_destroy(void *self)
 {
     reefed *s = self;
@@ -205,4 +315,4 @@ CHUTE_PLUGIN_DEFINE(.id = "reefed",
                                "disreef, full open (Section X)",
                     .params = params, .config_size = sizeof(reefed_config),
                     .create = rf_create, .run = rf_run, .destroy = rf_destroy, .update = rf_update,
-                    .contract = rf_contract);
+                    .contract = rf_contract, .simulation = &rf_simulation);

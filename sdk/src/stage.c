@@ -363,7 +363,9 @@ void chute_sim_lines(const chute_system *sys, double load_mass_kg, double canopy
     if (sys->riser_length_m > 0.0 && isfinite(sys->riser_elongation))
         stretch += sys->riser_length_m * sys->riser_elongation;
     double k = sys->line_count * sys->line_strength_n / stretch;
-    double mu = load_mass_kg * canopy_mass_kg / (load_mass_kg + canopy_mass_kg);
+    /* a held load (INFINITY): the canopy's own mass */
+    double mu = isinf(load_mass_kg) ? canopy_mass_kg
+                                    : load_mass_kg * canopy_mass_kg / (load_mass_kg + canopy_mass_kg);
     b->link = CHUTE_SIM_LINE;
     b->line_length_m = sys->line_length_m + (sys->riser_length_m > 0.0 ? sys->riser_length_m : 0.0);
     b->line_stiffness_npm = k;

@@ -52,6 +52,8 @@ static const char *const chains[] = {
     "extraction, line_deployment, inflation, descent",
     "extraction, line_deployment, reefed, descent",
     "extraction, line_deployment, inflation",
+    "static_line, staged_reefing, descent",
+    "extraction, line_deployment, staged_reefing, descent",
 };
 
 static size_t emit_table(char *out, size_t cap, const char *section, const chute_param *t,

@@ -542,6 +542,13 @@ typedef struct chute_contract {
  * through zero there (the host locates it within 1e-6 s, and ends the case
  * where the load reaches the ground first).
  *
+ * Where the closed form flies a stage with the aircraft as the primary body
+ * (chute_state.primary_constant_speed set as the stage begins, or by the
+ * stage itself: an extraction), the load is held: it flies on at its
+ * velocity, no force moves it, and its mass and drag area are not read (the
+ * lines pull on the pack alone).  A stage may move the held point, as the
+ * extraction moves it to the end of the taut extraction line.
+ *
  * The host calls a stage's simulation callbacks from one thread, between
  * create and destroy, outside run; they may write the instance, and must
  * not allocate, print, log or call a host service. */
@@ -605,7 +612,9 @@ typedef struct chute_simulation {
     /* Mandatory.  The stage begins at point p (t_stage_s 0, aux zeroed): st
      * is the case as the closed form has it where this stage begins (its
      * conditions, and what the stages before it computed: the masses and
-     * drag areas they hand over).  Keep what bodies needs in the instance;
+     * drag areas they hand over; where the closed form failed in the stage
+     * that opens the canopy, or after it, a later stage gets the state that
+     * stage began with).  Keep what bodies needs in the instance;
      * set p->aux's initial values; a stage that starts its bodies anew (a
      * free fall at its terminal speed) may set p->load and p->pack.  An
      * event function at or above zero here is an event at once. */

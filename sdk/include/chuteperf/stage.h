@@ -209,7 +209,8 @@ struct chute_sim_point;
  * xi'_riser) (the stretch of Eqn 16 at the lines' strength; the risers'
  * where their elongation is given), and the damping of a ratio 0.1 of the
  * critical for the two bodies' reduced mass (load_mass_kg, canopy_mass_kg:
- * the canopy's with its air). */
+ * the canopy's with its air; load_mass_kg INFINITY for a held load, the
+ * aircraft: the canopy's mass alone). */
 void chute_sim_lines(const struct chute_system *sys, double load_mass_kg, double canopy_mass_kg,
                      struct chute_sim_bodies *b);
 
