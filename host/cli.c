@@ -11,6 +11,7 @@
 #include "report.h"
 #include "simulate.h"
 #include "sweep.h"
+#include "suggest.h"
 #include "text.h"
 #include "units.h"
 
@@ -25,6 +26,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -108,6 +110,10 @@ static const char usage_text[] =
     "                         events; the chart draws its history)\n"
     "  --ground-check         run: each case also simulated, for its altitude lost\n"
     "                         to full open and whether it opens above the ground\n"
+    "  --fail-on-negative-margin\n"
+    "                         run: exit 4 when every case was computed and some\n"
+    "                         margin of safety is negative (after printing all)\n"
+    "  --require-margin M     run: the same for margins below M (0.25: MS >= 0.25)\n"
     "  --altitudes LIST       release altitudes for run, overriding [conditions]\n"
     "                         (e.g. \"6500 ft, 11500 ft\")\n"
     "  --speeds LIST          launch speeds for run, overriding [conditions]\n"
@@ -126,7 +132,9 @@ static const char usage_text[] =
     "by ':'), then next to the executable, then in the installed plugin directory.\n"
     "\n"
     "Exit status: 0 all cases computed; 1 a case failed (the others are printed);\n"
-    "2 bad usage, system file or plugin (nothing is printed); 3 output not written.\n";
+    "2 bad usage, system file or plugin (nothing is printed); 3 output not written;\n"
+    "4 run --fail-on-negative-margin or --require-margin: all computed, a margin\n"
+    "below the bound (1 wins over 4).\n";
 
 typedef struct options {
     report_format format;
@@ -149,6 +157,10 @@ typedef struct options {
     const char *history;   /* simulate --history FILE */
     const char *tolerance; /* simulate --tolerance REL */
     int ground_check;      /* run --ground-check */
+    /* run --fail-on-negative-margin (bound 0), --require-margin M: the
+     * bound some margin of a case falls below for exit 4 (NaN: no gate) */
+    double margin_bound;
+    const char *margin_option; /* which of the two set it, for messages */
     int simulate;          /* timeline and plot --timeline: --simulate */
 } options;
 
@@ -395,6 +407,17 @@ static int ground_check_case(const options *o, const config_system *cs, chain *c
     return 0;
 }
 
+/* The smallest margin of a computed case: of its members against F_s and
+ * F_o, and of the loads the stages declare (NaN where it has none). */
+static double case_min_margin(const margin_result *m)
+{
+    double v[3] = {m->min_f_s, m->min_f_o, m->min_declared}, lo = NAN;
+    for (int k = 0; k < 3; k++)
+        if (!isnan(v[k]) && (isnan(lo) || v[k] < lo))
+            lo = v[k];
+    return lo;
+}
+
 static int cmd_run(const options *o, int nfiles, char **files, int check_only)
 {
     char err[2048];
@@ -420,13 +443,34 @@ static int cmd_run(const options *o, int nfiles, char **files, int check_only)
      * computed: bad input never leaves partial output.  What is kept per
      * file is its parsed system and its chain; the cases are streamed. */
     for (int i = 0; i < nfiles; i++) {
-        for (int k = 0; k < i; k++)
+        for (int k = 0; k < i; k++) {
             if (strcmp(files[i], "-") == 0 && strcmp(files[k], "-") == 0) {
                 fputs("chuteperf: '-' (standard input) is given twice: it can be read once\n",
                       stderr);
                 status = CLI_BAD_INPUT;
                 goto done;
             }
+            /* the same file twice (by its name, or another name for it):
+             * its cases would be printed twice, a slip of the command line */
+            struct stat a, b;
+            if (strcmp(files[i], "-") != 0 && strcmp(files[k], "-") != 0 &&
+                (strcmp(files[i], files[k]) == 0 ||
+                 (stat(files[i], &a) == 0 && stat(files[k], &b) == 0 && a.st_dev == b.st_dev &&
+                  a.st_ino == b.st_ino))) {
+                fputs("chuteperf: ", stderr);
+                text_fputs_clean(files[i], stderr);
+                if (strcmp(files[i], files[k]) == 0)
+                    fputs(" is given twice: give each system file once\n", stderr);
+                else {
+                    fputs(" and ", stderr);
+                    text_fputs_clean(files[k], stderr);
+                    fputs(" are the same file, given twice: give each system file once\n",
+                          stderr);
+                }
+                status = CLI_BAD_INPUT;
+                goto done;
+            }
+        }
         systems[i] = load_system(o, files[i], u, ld, err, sizeof err);
         if (!systems[i]) {
             print_error(err);
@@ -452,6 +496,15 @@ static int cmd_run(const options *o, int nfiles, char **files, int check_only)
             goto done;
         }
         dispersion_free(&d);
+        if (!isnan(o->margin_bound) && isnan(systems[i]->design_factor)) {
+            fprintf(stderr, "chuteperf: ");
+            text_fputs_clean(systems[i]->path, stderr);
+            fprintf(stderr, ": %s: the file has no [strength] section, so no margin of safety "
+                            "to check (give [strength] design_factor and the strengths)\n",
+                    o->margin_option);
+            status = CLI_BAD_INPUT;
+            goto done;
+        }
         if (o->ground_check && !check_only && sim_check(chains[i], err, sizeof err) != 0) {
             char msg[2400];
             snprintf(msg, sizeof msg, "chuteperf: %s: --ground-check simulates every case: %s",
@@ -490,6 +543,8 @@ static int cmd_run(const options *o, int nfiles, char **files, int check_only)
             status = CLI_IO_ERROR;
             goto done;
         }
+        size_t n_low = 0, n_cases = 0; /* cases with a margin below the gate's bound */
+        double lowest = INFINITY;
         for (int i = 0; i < nfiles; i++) {
             const config_system *cs = systems[i];
             report_system_begin(r, cs, chains[i]);
@@ -499,8 +554,16 @@ static int cmd_run(const options *o, int nfiles, char **files, int check_only)
                 config_case_at(cs, k, &c.release_altitude_m, &c.landing_altitude_m, &c.v0_ms);
                 compute_case(o, cs, chains[i], &c);
                 c.extra = NULL;
+                n_cases++;
                 if (c.status != CHUTE_OK)
                     status = CLI_CASE_FAILED;
+                else if (!isnan(o->margin_bound)) {
+                    double m = case_min_margin(&c.margin);
+                    if (m < lowest)
+                        lowest = m;
+                    if (m < o->margin_bound)
+                        n_low++;
+                }
                 double values[2] = {NAN, NAN};
                 if (o->ground_check && c.status == CHUTE_OK) {
                     char why[480];
@@ -520,6 +583,13 @@ static int cmd_run(const options *o, int nfiles, char **files, int check_only)
         }
         report_end(r);
         sim_workspace_free(ws);
+        if (n_low && status == CLI_OK) {
+            /* after everything is printed; a failed case's 1 wins */
+            fprintf(stderr, "chuteperf: %s: %zu of %zu cases have a margin of safety below %g "
+                            "(the lowest %.3g): exit 4\n",
+                    o->margin_option, n_low, n_cases, o->margin_bound, lowest);
+            status = CLI_MARGIN;
+        }
     }
     {
         /* A failed case still leaves the output complete: its row carries
@@ -2131,8 +2201,7 @@ int cli_main(int argc, char **argv)
 {
     /* Once, for the process: GSL's statuses are checked, never aborted on. */
     chute_numerics_init();
-    options o = {REPORT_TABLE, UNITS_IMPERIAL, NULL, NULL, NULL, NULL, NULL, 0, 0, NULL, NULL, 0,
-                 NULL, 0, NULL, NULL, NULL, NULL, NULL, 0, NULL, NULL, 0, 0};
+    options o = {.format = REPORT_TABLE, .units = UNITS_IMPERIAL, .margin_bound = NAN};
     char **args = calloc((size_t)argc + 1, sizeof *args);
     o.sets = calloc((size_t)argc + 1, sizeof *o.sets);
     o.vary = calloc((size_t)argc + 1, sizeof *o.vary);
@@ -2147,7 +2216,7 @@ int cli_main(int argc, char **argv)
     enum { OPT_FORMAT = 256, OPT_UNITS, OPT_ALTITUDES, OPT_SPEEDS, OPT_ALTITUDE, OPT_SPEED,
            OPT_TIMELINE, OPT_OPENING, OPT_SET, OPT_VARY, OPT_SAMPLES, OPT_SEED, OPT_THREADS,
            OPT_RAW, OPT_SHARD, OPT_QUIET, OPT_X, OPT_HISTORY, OPT_TOLERANCE, OPT_GROUND_CHECK,
-           OPT_SIMULATE, OPT_LAST_ };
+           OPT_SIMULATE, OPT_FAIL_NEGATIVE, OPT_REQUIRE_MARGIN, OPT_LAST_ };
     static const struct option longopts[] = {
         {"format", required_argument, NULL, OPT_FORMAT},
         {"units", required_argument, NULL, OPT_UNITS},
@@ -2170,6 +2239,8 @@ int cli_main(int argc, char **argv)
         {"tolerance", required_argument, NULL, OPT_TOLERANCE},
         {"ground-check", no_argument, NULL, OPT_GROUND_CHECK},
         {"simulate", no_argument, NULL, OPT_SIMULATE},
+        {"fail-on-negative-margin", no_argument, NULL, OPT_FAIL_NEGATIVE},
+        {"require-margin", required_argument, NULL, OPT_REQUIRE_MARGIN},
         {"x", required_argument, NULL, OPT_X},
         {"help", no_argument, NULL, 'h'},
         {"version", no_argument, NULL, 'V'},
@@ -2188,7 +2259,8 @@ int cli_main(int argc, char **argv)
             given[opt]++;
         if (opt != OPT_SET && opt != OPT_VARY && opt >= 0 && opt < OPT_LAST_ && given[opt] == 2 &&
             opt != 'h' && opt != 'V' && opt != OPT_TIMELINE && opt != OPT_OPENING &&
-            opt != OPT_QUIET && opt != OPT_GROUND_CHECK && opt != OPT_SIMULATE) {
+            opt != OPT_QUIET && opt != OPT_GROUND_CHECK && opt != OPT_SIMULATE &&
+            opt != OPT_FAIL_NEGATIVE) {
             char name[64] = "-o";
             for (int i = 0; longopts[i].name; i++)
                 if (longopts[i].val == opt)
@@ -2228,7 +2300,28 @@ int cli_main(int argc, char **argv)
             else if (!strcmp(val, "si"))
                 o.units = UNITS_SI;
             else {
-                rc = usage_error("--units: '%s' is not one of: imperial, si", val);
+                /* the likely slip: a name of either system, or a misspelling */
+                static const struct {
+                    const char *word, *means;
+                } names[] = {{"metric", "si"},     {"mks", "si"},          {"SI", "si"},
+                             {"Si", "si"},         {"international", "si"}, {"us", "imperial"},
+                             {"US", "imperial"},   {"english", "imperial"}, {"fps", "imperial"},
+                             {"customary", "imperial"}, {"Imperial", "imperial"},
+                             {"british", "imperial"}, {"ft", "imperial"}, {"m", "si"}};
+                const char *meant = NULL;
+                for (size_t i = 0; i < sizeof names / sizeof names[0] && !meant; i++)
+                    if (strcasecmp(val, names[i].word) == 0)
+                        meant = names[i].means;
+                if (!meant)
+                    meant = suggest_better(val, "imperial", suggest_better(val, "si", NULL));
+                char msg[200];
+                if (meant)
+                    snprintf(msg, sizeof msg, "--units: '%.60s' is not one of: imperial, si (did "
+                                              "you mean %s?)", val, meant);
+                else
+                    snprintf(msg, sizeof msg, "--units: '%.60s' is not one of: imperial (ft, "
+                                              "ft/s, lbf), si (m, m/s, N)", val);
+                rc = usage_error("%s", msg);
                 goto out;
             }
             break;
@@ -2296,6 +2389,23 @@ int cli_main(int argc, char **argv)
         case OPT_SIMULATE:
             o.simulate = 1;
             break;
+        case OPT_FAIL_NEGATIVE:
+            break; /* after the loop, with --require-margin */
+        case OPT_REQUIRE_MARGIN: {
+            char *end = NULL;
+            errno = 0;
+            double m = strtod(val, &end);
+            while (end && (*end == ' ' || *end == '\t'))
+                end++;
+            if (!*val || !end || *end || errno || !(m >= -1.0 && m <= 100.0)) {
+                rc = usage_error("--require-margin: '%s' is not a margin of safety from -1 to "
+                                 "100 (a plain number: 0.25 for MS >= 0.25)", val);
+                goto out;
+            }
+            o.margin_bound = m;
+            o.margin_option = "--require-margin";
+            break;
+        }
         case ':': {
             char name[64];
             snprintf(name, sizeof name, "%s", argv[optind - 1]);
@@ -2332,6 +2442,15 @@ int cli_main(int argc, char **argv)
             goto out;
         }
     }
+    if (given[OPT_FAIL_NEGATIVE] && given[OPT_REQUIRE_MARGIN]) {
+        rc = usage_error("%s", "--fail-on-negative-margin is --require-margin 0: give one of "
+                               "the two");
+        goto out;
+    }
+    if (given[OPT_FAIL_NEGATIVE]) {
+        o.margin_bound = 0.0;
+        o.margin_option = "--fail-on-negative-margin";
+    }
     for (int i = optind; i < argc; i++)
         args[nargs++] = argv[i];
     if (nargs == 0) {
@@ -2349,6 +2468,8 @@ int cli_main(int argc, char **argv)
             {OPT_HISTORY, "--history", " simulate "},
             {OPT_TOLERANCE, "--tolerance", " simulate "},
             {OPT_GROUND_CHECK, "--ground-check", " run "},
+            {OPT_FAIL_NEGATIVE, "--fail-on-negative-margin", " run "},
+            {OPT_REQUIRE_MARGIN, "--require-margin", " run "},
             {OPT_SIMULATE, "--simulate", " timeline plot "},
             {OPT_VARY, "--vary", " sweep plot "},
             {OPT_X, "--x", " plot "},

@@ -613,6 +613,37 @@ static entry *doc_get(ini_doc *d, const char *section, const char *key)
     return *slot ? &d->entries[*slot - 1] : NULL;
 }
 
+/* A --set without the dot between section and key, as in
+ * "canopy_nominal_diameter=30 ft": where what comes before '=' starts with a
+ * section's name (the host's, or one the file has) and a '_', '-', ':' or a
+ * blank, the spelling that was meant, into out; else 0. */
+static int set_slip(const ini_doc *d, const char *text, const char *eq, char *out, size_t outlen)
+{
+    const char *s0 = trim_left(text);
+    size_t n = (size_t)(eq - s0), best = 0;
+    const char *sec = NULL;
+    for (size_t i = 0; i < N_HOST_SECTIONS + d->n_sections; i++) {
+        const char *name = i < N_HOST_SECTIONS ? host_sections[i].name
+                                               : d->sections[i - N_HOST_SECTIONS].name;
+        size_t len = strlen(name);
+        if (len > best && len + 1 < n && strncmp(s0, name, len) == 0 &&
+            strchr("_-: \t", s0[len])) {
+            best = len;
+            sec = name;
+        }
+    }
+    if (!sec)
+        return 0;
+    const char *k = s0 + best + 1;
+    while (*k == ' ' || *k == '\t')
+        k++;
+    size_t klen = (size_t)(eq - k);
+    while (klen && (k[klen - 1] == ' ' || k[klen - 1] == '\t'))
+        klen--;
+    snprintf(out, outlen, "%s.%.*s=%.60s", sec, (int)(klen < 64 ? klen : 64), k, trim_left(eq + 1));
+    return klen > 0;
+}
+
 /* --set section.key=VALUE, each in place of the file's value (or beside
  * the file's keys), read as a line of the file would be; its messages name
  * the option (line -(k + 1)). */
@@ -643,7 +674,11 @@ static int doc_apply_sets(ini_doc *d)
         while (klen && (k0[klen - 1] == ' ' || k0[klen - 1] == '\t'))
             klen--;
         if (!eq || !dot || dot < s0 || slen == 0 || klen == 0) {
-            doc_fail(d, line, "expected section.key=VALUE, as in load.weight=250 lb");
+            char meant[200];
+            if (eq && !dot && set_slip(d, text, eq, meant, sizeof meant))
+                doc_fail(d, line, "expected section.key=VALUE: did you mean '%s'?", meant);
+            else
+                doc_fail(d, line, "expected section.key=VALUE, as in load.weight=250 lb");
             return -1;
         }
         if (slen > 48) {
@@ -1213,9 +1248,17 @@ static int check_sections(ini_doc *d, loader *ld, const config_system *cs)
         for (size_t k = 0; k < cs->n_stages; k++)
             best = suggest_better(name, cs->stages[k].id, best);
         const char *method = loader_valid_id(name) ? loader_suggest(ld, name) : NULL;
-        if (method && strcmp(method, name) == 0)
+        if (method && strcmp(method, name) == 0) {
+            char chain_ids[400] = "";
+            for (size_t k = 0; k < cs->n_stages; k++) {
+                size_t w = strlen(chain_ids);
+                snprintf(chain_ids + w, sizeof chain_ids - w, "%s%s", k ? ", " : "",
+                         cs->stages[k].id);
+            }
             doc_fail(d, d->sections[i].line,
-                     "section [%s] configures a method that is not in the chain", name);
+                     "section [%s] configures a method that is not in the chain (%s)", name,
+                     chain_ids);
+        }
         else if (best)
             doc_fail(d, d->sections[i].line, "unknown section [%s] (did you mean [%s]?)", name,
                      best);

@@ -160,6 +160,8 @@ add_test(NAME bad_input COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/bad_input.sh
          $<TARGET_FILE:chuteperf_exe> ${PROJECT_SOURCE_DIR} ${BROKEN_DIR})
 add_test(NAME cli COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli.sh
          $<TARGET_FILE:chuteperf_exe> ${PROJECT_SOURCE_DIR})
+add_test(NAME usability COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/usability.sh
+         $<TARGET_FILE:chuteperf_exe> ${PROJECT_SOURCE_DIR})
 # Install, build the SDK example out of tree, run it.  Skipped in sanitizer
 # builds: the example is built without the sanitizer runtime.
 if(NOT CHUTEPERF_SANITIZE)

@@ -71,7 +71,8 @@ run run "$base" "$work/cell.ini" --format csv && [ "$(grep -c '^system,' "$work/
     sed -n 2p "$work/out" | grep -q ',,,,,$' && ok "CSV of two files: one header, empty where a system has none" ||
     bad "CSV union"
 
-run run "$work/cell.ini" "$work/cell.ini" --format csv &&
+cp "$work/cell.ini" "$work/cell2.ini" # (the same file twice is refused)
+run run "$work/cell.ini" "$work/cell2.ini" --format csv &&
     [ "$(head -n 1 "$work/out" | tr ',' '\n' | grep -c '^f_drogue_lbf$')" -eq 1 ] &&
     [ "$(head -n 1 "$work/out" | tr ',' '\n' | grep -c '^fill_share$')" -eq 1 ] &&
     ok "CSV of two files declaring the same results: each column once" || bad "CSV union, same results"

@@ -54,7 +54,7 @@ run 2 run "$t10" --sp=60kt && has err "ambiguous option '--sp': --speeds, --spee
     ok "an ambiguous abbreviation names the options" || bad "ambiguous abbreviation"
 run 0 run "$t10" --form=csv --un si && head -n 1 "$work/out" | grep -q '^system,release_altitude_m,' &&
     ok "long options abbreviated (--form=csv --un si)" || bad "abbreviated options"
-run 2 --units furlongs run "$t10" && has err "'furlongs' is not one of: imperial, si" && ok "bad --units" || bad "bad --units"
+run 2 --units furlongs run "$t10" && has err "'furlongs' is not one of: imperial (ft, ft/s, lbf), si (m, m/s, N)" && ok "bad --units" || bad "bad --units"
 
 # The CSV contract: exact column names, one row per case, altitude then speed.
 run 0 run "$t10" --format csv --units imperial &&
