@@ -57,11 +57,24 @@ static int descent_update(void *self, char *err, size_t errlen)
     return descent_setup(self, err, errlen);
 }
 
+/* The aircraft as the primary body (an extraction chute's own deployment):
+ * nothing descends under the canopy. */
+static int descent_refuses(const chute_state *st, char *err, size_t errlen)
+{
+    if (!st->primary_constant_speed)
+        return CHUTE_OK;
+    return chute_refuse(err, errlen, CHUTE_ERR_INPUT,
+                        "the primary body is the aircraft (an extraction chute's own "
+                        "deployment, [extraction] role = extraction_chute): nothing descends "
+                        "under the canopy; end the chain at its inflation");
+}
+
 static int descent_run(void *self, chute_state *st, char *err, size_t errlen)
 {
-    (void)err;
-    (void)errlen;
     const descent *s = self;
+    int rc = descent_refuses(st, err, errlen);
+    if (rc != CHUTE_OK)
+        return rc;
     /* Eqn 6: rho_ave is the mean of the densities at the release altitude
      * and the landing zone (method notes; the density at mid-height differs
      * by under 0.1 %). */
@@ -87,11 +100,8 @@ static int descent_sim_begin(void *self, const chute_state *st, chute_sim_point 
                              size_t errlen)
 {
     (void)self;
-    (void)st;
     (void)p;
-    (void)err;
-    (void)errlen;
-    return CHUTE_OK;
+    return descent_refuses(st, err, errlen);
 }
 
 static int descent_sim_bodies(void *self, const chute_sim_point *p, chute_sim_bodies *b,

@@ -104,8 +104,8 @@ static const char usage_text[] =
     "  --shard K/N            montecarlo: shard K of N, its state to -o STATE\n"
     "  --quiet                no progress bar (drawn on a terminal only)\n"
     "  --history FILE         simulate: the time history of the one case as CSV\n"
-    "  --tolerance REL        simulate: the integrator's relative tolerance\n"
-    "                         (default 1e-10)\n"
+    "  --tolerance REL        simulate (and timeline --simulate, run --ground-check):\n"
+    "                         the integrator's relative tolerance (default 1e-10)\n"
     "  --simulate             timeline, plot --timeline: the simulated case (its\n"
     "                         events; the chart draws its history)\n"
     "  --ground-check         run: each case also simulated, for its altitude lost\n"
@@ -155,7 +155,7 @@ typedef struct options {
     const char *samples, *seed, *threads, *raw, *shard;
     int quiet;
     const char *history;   /* simulate --history FILE */
-    const char *tolerance; /* simulate --tolerance REL */
+    double tolerance; /* the simulation's --tolerance REL (default 1e-10) */
     int ground_check;      /* run --ground-check */
     /* run --fail-on-negative-margin (bound 0), --require-margin M: the
      * bound some margin of a case falls below for exit 4 (NaN: no gate) */
@@ -385,8 +385,8 @@ static int ground_check_case(const options *o, const config_system *cs, chain *c
 {
     static sim_result res; /* large; one case at a time */
     char name[96], msg[1400];
-    sim_options so = {.rel_tol = 1e-10, .abs_tol = 1e-9, .us = o->units, .gravity_ms2 = NAN,
-                      .ws = ws};
+    sim_options so = {.rel_tol = o->tolerance, .abs_tol = o->tolerance * 10.0, .us = o->units,
+                      .gravity_ms2 = NAN, .ws = ws};
     int rc = sim_case(ch, cs, c->release_altitude_m, c->landing_altitude_m, c->v0_ms, &so, &res,
                       err, errlen);
     report_case_name(name, sizeof name, o->units, c);
@@ -1268,17 +1268,7 @@ static int cmd_simulate(const options *o, const char *file)
               stderr);
         return CLI_BAD_INPUT;
     }
-    double tol = 1e-10;
-    if (o->tolerance) {
-        char *end;
-        tol = strtod(o->tolerance, &end);
-        if (end == o->tolerance || *end || !(tol >= 1e-12 && tol <= 1e-3)) {
-            fprintf(stderr, "chuteperf: simulate: --tolerance '%s': expected the integrator's "
-                            "relative tolerance, a number from 1e-12 to 1e-3 (default "
-                            "1e-10)\nTry 'chuteperf --help'.\n", o->tolerance);
-            return CLI_BAD_INPUT;
-        }
-    }
+    double tol = o->tolerance;
     one_system x;
     int rc = one_open(o, file, &x);
     if (rc != CLI_OK)
@@ -1440,8 +1430,8 @@ static int one_simulated(const options *o, one_system *x, report_case *c, chute_
         fputs("chuteperf: out of memory\n", stderr);
         return CLI_IO_ERROR;
     }
-    sim_options so = {.rel_tol = 1e-10, .abs_tol = 1e-9, .history = h, .us = o->units,
-                      .gravity_ms2 = NAN};
+    sim_options so = {.rel_tol = o->tolerance, .abs_tol = o->tolerance * 10.0, .history = h,
+                      .us = o->units, .gravity_ms2 = NAN};
     c->status = sim_case(x->ch, x->cs, c->release_altitude_m, c->landing_altitude_m, c->v0_ms,
                          &so, &res, c->error, sizeof c->error);
     if (h)
@@ -2201,7 +2191,8 @@ int cli_main(int argc, char **argv)
 {
     /* Once, for the process: GSL's statuses are checked, never aborted on. */
     chute_numerics_init();
-    options o = {.format = REPORT_TABLE, .units = UNITS_IMPERIAL, .margin_bound = NAN};
+    options o = {.format = REPORT_TABLE, .units = UNITS_IMPERIAL, .margin_bound = NAN,
+                 .tolerance = 1e-10};
     char **args = calloc((size_t)argc + 1, sizeof *args);
     o.sets = calloc((size_t)argc + 1, sizeof *o.sets);
     o.vary = calloc((size_t)argc + 1, sizeof *o.vary);
@@ -2380,9 +2371,17 @@ int cli_main(int argc, char **argv)
         case OPT_HISTORY:
             o.history = val;
             break;
-        case OPT_TOLERANCE:
-            o.tolerance = val;
+        case OPT_TOLERANCE: {
+            char *end = NULL;
+            double tol = strtod(val, &end);
+            if (end == val || *end || !(tol >= 1e-12 && tol <= 1e-3)) {
+                rc = usage_error("--tolerance '%s': expected the integrator's relative tolerance, "
+                                 "a number from 1e-12 to 1e-3 (default 1e-10)", val);
+                goto out;
+            }
+            o.tolerance = tol;
             break;
+        }
         case OPT_GROUND_CHECK:
             o.ground_check = 1;
             break;
@@ -2466,7 +2465,7 @@ int cli_main(int argc, char **argv)
         } only[] = {
             {OPT_SET, "--set", " run check timeline plot sweep montecarlo simulate "},
             {OPT_HISTORY, "--history", " simulate "},
-            {OPT_TOLERANCE, "--tolerance", " simulate "},
+            {OPT_TOLERANCE, "--tolerance", " simulate timeline plot run "},
             {OPT_GROUND_CHECK, "--ground-check", " run "},
             {OPT_FAIL_NEGATIVE, "--fail-on-negative-margin", " run "},
             {OPT_REQUIRE_MARGIN, "--require-margin", " run "},
@@ -2502,6 +2501,11 @@ int cli_main(int argc, char **argv)
                 rc = usage_error("%s", msg);
                 goto out;
             }
+    }
+    if (given[OPT_TOLERANCE] && strcmp(cmd, "simulate") != 0 && !o.simulate && !o.ground_check) {
+        rc = usage_error("%s", "--tolerance is the simulation's: for simulate, timeline "
+                               "--simulate, plot --timeline --simulate and run --ground-check");
+        goto out;
     }
     if (!strcmp(cmd, "run") || !strcmp(cmd, "check")) {
         if (nargs < 2) {

@@ -1632,9 +1632,13 @@ int config_check_landing(double release_altitude_m, double height_above_ground_m
     }
     double landing = release_altitude_m - height_above_ground_m;
     if (landing < CONFIG_LOWEST_LAND_M) {
-        snprintf(err, errlen, "a release at %g m MSL puts the landing zone at %g m, below the "
-                              "lowest land on Earth (%g m, the Dead Sea shore)",
-                 release_altitude_m, landing, CONFIG_LOWEST_LAND_M);
+        const double ft = 0.3048;
+        snprintf(err, errlen, "a release at %.6g ft (%.6g m) MSL, %.6g ft ([conditions] "
+                              "height_above_ground) above the landing zone, puts the landing "
+                              "zone at %.6g ft (%.6g m), below the lowest land on Earth (%g ft, "
+                              "the Dead Sea shore): lower height_above_ground, or release higher",
+                 release_altitude_m / ft, release_altitude_m, height_above_ground_m / ft,
+                 landing / ft, landing, round(CONFIG_LOWEST_LAND_M / ft));
         return -1;
     }
     return 0;

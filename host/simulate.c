@@ -25,6 +25,14 @@ typedef struct sim_run {
     void *self;
     double t_stage0;
     int held; /* the load is the aircraft: on at its velocity, no force moves it */
+    /* the aircraft's path (release point, velocity), for the history of a
+     * held load: the held point may be an extraction line's end */
+    double air_z0, air_vx, air_vz;
+    /* the lines are out (a stage that left line stretch has ended): where the
+     * two fly as one, the canopy trails the load by trail_m and the link
+     * carries the load's share of the forces */
+    int lines_out;
+    double trail_m;
     int failed;
     char why[400];
 } sim_run;
@@ -179,6 +187,21 @@ static double tension_of(const chute_sim_bodies *b, const double *y)
     return t > 0.0 ? t : 0.0;
 }
 
+/* Where the two fly as one (TOGETHER) once the lines are out: the force the
+ * canopy's lines put on the load, |m_l a - (gravity and drag on the load)|,
+ * a the one body's acceleration dydt (of derivs). */
+static double together_tension(const sim_run *r, const chute_sim_bodies *b,
+                               const chute_sim_point *p, const double *y, const double *dydt)
+{
+    if (b->link != CHUTE_SIM_TOGETHER || !r->lines_out || r->held)
+        return 0.0;
+    double vl = sqrt(y[2] * y[2] + y[3] * y[3]);
+    double kl = 0.5 * p->rho_load_kgm3 * vl * b->load_drag_area_m2;
+    double fx = b->load_mass_kg * dydt[2] + kl * y[2];
+    double fz = b->load_mass_kg * dydt[3] + b->load_mass_kg * r->g + kl * y[3];
+    return sqrt(fx * fx + fz * fz);
+}
+
 static int derivs(double t, const double y[], double dydt[], void *params)
 {
     sim_run *r = params;
@@ -250,6 +273,19 @@ void sim_history_header(FILE *out, units_system us)
               "tension_lbf,drag_area_ft2,q_psf\n", out);
 }
 
+/* The link's tension at (t, y): the lines' where they are apart, the load's
+ * share where the two fly as one; 0 where the lines are not out. */
+static double link_tension(sim_run *r, double t, const double *y, const chute_sim_point *p,
+                           const chute_sim_bodies *b)
+{
+    if (b->link != CHUTE_SIM_TOGETHER)
+        return tension_of(b, y);
+    double dydt[DIM];
+    if (!r->lines_out || r->held || derivs(t, y, dydt, r) != GSL_SUCCESS)
+        return 0.0;
+    return together_tension(r, b, p, y, dydt);
+}
+
 static void history_row(sim_run *r, const sim_options *o, double t, const double *y,
                         const chute_sim_point *p, const chute_sim_bodies *b)
 {
@@ -266,8 +302,17 @@ static void history_row(sim_run *r, const sim_options *o, double t, const double
     double area = b->link == CHUTE_SIM_TOGETHER ? b->load_drag_area_m2 + b->pack_drag_area_m2
                                                 : b->pack_drag_area_m2;
     double q = 0.5 * p->rho_pack_kgm3 * vp * vp;
-    double v[10] = {t,      y[0] * fl, y[1] * fl, vl * fv, y[4] * fl, y[5] * fl, vp * fv,
-                    tension_of(b, y) * ff, area * fa, q * ff / fa};
+    double tension = link_tension(r, t, y, p, b);
+    /* a held load is the aircraft: its own path, not the held point's */
+    double xl = r->held ? r->air_vx * t : y[0], zl = r->held ? r->air_z0 + r->air_vz * t : y[1];
+    double xc = y[4], zc = y[5];
+    if (b->link == CHUTE_SIM_TOGETHER && r->lines_out && !r->held && vl > 0.0) {
+        /* one body: the canopy drawn trailing the load by the lines' length */
+        xc = y[0] - r->trail_m * y[2] / vl;
+        zc = y[1] - r->trail_m * y[3] / vl;
+    }
+    double v[10] = {t,      xl * fl, zl * fl, vl * fv, xc * fl, zc * fl, vp * fv,
+                    tension * ff, area * fa, q * ff / fa};
     char buf[NUMFMT_G10_SIZE];
     for (int k = 0; k < 10; k++) {
         numfmt_g10(buf, v[k]);
@@ -311,7 +356,7 @@ static double tension_between(sim_run *r, gsl_odeiv2_step *probe, gsl_odeiv2_sys
     chute_sim_bodies bd;
     if (bodies_at(r, tau, yt, &p, &bd) != 0)
         return NAN;
-    return tension_of(&bd, yt);
+    return link_tension(r, tau, yt, &p, &bd);
 }
 
 /* The peak of the tension between samples s[0] and s[2], whose middle one
@@ -454,7 +499,8 @@ int sim_case(chain *ch, const config_system *cs, double release_altitude_m,
     double y[DIM] = {0.0, release_altitude_m, v0_ms * cos(gamma), -v0_ms * sin(gamma),
                      0.0, release_altitude_m, v0_ms * cos(gamma), -v0_ms * sin(gamma),
                      0, 0, 0, 0};
-    sim_run run = {.ch = ch, .g = isnan(o->gravity_ms2) ? G0 : o->gravity_ms2, .hist_t = -1.0};
+    sim_run run = {.ch = ch, .g = isnan(o->gravity_ms2) ? G0 : o->gravity_ms2, .hist_t = -1.0,
+                   .air_z0 = release_altitude_m, .air_vx = y[2], .air_vz = y[3]};
     gsl_odeiv2_system sys = {derivs, NULL, DIM, &run};
     sim_workspace *own = o->ws ? NULL : sim_workspace_new();
     sim_workspace *w = o->ws ? o->ws : own;
@@ -527,6 +573,7 @@ int sim_case(chain *ch, const config_system *cs, double release_altitude_m,
             double ml = b.load_mass_kg, mp = b.pack_mass_kg + b.air_mass_kg;
             for (int k = 2; k < 4; k++)
                 y[k] = y[k + 4] = run.held ? y[k] : (ml * y[k] + mp * y[k + 4]) / (ml + mp);
+            run.trail_m = sqrt((y[4] - y[0]) * (y[4] - y[0]) + (y[5] - y[1]) * (y[5] - y[1]));
             y[4] = y[0];
             y[5] = y[1];
         }
@@ -650,7 +697,7 @@ int sim_case(chain *ch, const config_system *cs, double release_altitude_m,
              * between its neighbours by golden-section search.  F_s is the
              * first after line stretch, F_o the largest after it, to full
              * open; a stage's peak the largest in it. */
-            double tension = tension_of(&b, y);
+            double tension = link_tension(&run, t, y, &p, &b);
             if (cross_stage || cross_ground) {
                 n_samples = 0; /* the samples restart at an event */
             }
@@ -728,6 +775,8 @@ int sim_case(chain *ch, const config_system *cs, double release_altitude_m,
         if (rc != CHUTE_OK)
             break;
         int leaves = chain_stage_leaves(ch, i);
+        if (ended && leaves >= CHUTE_PHASE_LINE_STRETCH)
+            run.lines_out = 1;
         if (ended && leaves == CHUTE_PHASE_LINE_STRETCH && !stretched) {
             stretched = 1;
             t_ls = t;
@@ -785,10 +834,14 @@ int sim_case(chain *ch, const config_system *cs, double release_altitude_m,
         }
         if (stretched && f_s > 0.0 && isfinite(t_f_s_peak))
             add_peak_event(res, "snatch force (first peak of the line tension)", t_f_s_peak, f_s);
-        if (opened && f_o > 0.0 && isfinite(t_f_o_peak))
-            add_peak_event(res, "opening force (largest peak of the line tension)", t_f_o_peak,
-                           f_o);
-        if (opened && f_o > 0.0) {
+        /* F_o: to full open, or to the ground where the canopy did not open
+         * before it (a load the lines carried all the same) */
+        if (stretched && f_o > 0.0 && isfinite(t_f_o_peak))
+            add_peak_event(res, opened ? "opening force (largest peak of the line tension)"
+                                       : "largest peak of the line tension (not open before "
+                                         "the ground)",
+                           t_f_o_peak, f_o);
+        if (stretched && f_o > 0.0) {
             st->f_o_n = f_o;
             st->have |= CHUTE_HAVE_F_O;
             double cds = cs->system.cd0 * M_PI * 0.25 * cs->system.nominal_diameter_m *

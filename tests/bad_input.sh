@@ -81,7 +81,7 @@ edit empty_value 's/^drag_area = .*/drag_area =/' ":10: [load] 'drag_area': no v
 edit canopy_heavier 's/^canopy_weight = .*/canopy_weight = 20 lb/' ":16: [canopy] 'canopy_weight': the canopy cannot weigh more than the complete parachute"
 edit paired_mismatch 's/^speeds = .*/speeds = 60 kt, 90 kt, 150 kt/; /^speeds = /a combine = paired' ":8: [conditions] 'combine': paired needs as many speeds as release altitudes (3 speeds, 2 altitudes)"
 edit bad_combine '/^speeds = /a combine = zip' ":8: [conditions] 'combine': 'zip' is not one of: cross, paired"
-edit landing_below_model 's/^height_above_ground = .*/height_above_ground = 30000 ft/' ":6: [conditions] 'height_above_ground': a release at 1981.2 m MSL puts the landing zone at -7162.8 m, below the lowest land on Earth (-430 m"
+edit landing_below_model 's/^height_above_ground = .*/height_above_ground = 30000 ft/' ":6: [conditions] 'height_above_ground': a release at 6500 ft (1981.2 m) MSL, 30000 ft ([conditions] height_above_ground) above the landing zone, puts the landing zone at -23500 ft (-7162.8 m), below the lowest land on Earth (-1411 ft"
 
 edit empty_key '1a = 5' ":2: a key is missing before '='"
 edit unterminated_section 's/^\[load\]/[load/' ":8: syntax error: expected '[section]', 'key = value' or a comment"
@@ -215,7 +215,7 @@ fi
 # A landing zone on Earth: above zero height, not below the Dead Sea shore.
 edit zero_height 's/^height_above_ground = .*/height_above_ground = 0 ft/' ":6: [conditions] 'height_above_ground': the height of release above the landing zone must be above zero (got 0 m)"
 edit negative_height 's/^height_above_ground = .*/height_above_ground = -10 m/' ":6: [conditions] 'height_above_ground': '-10 m' is below the minimum 0 m"
-edit landing_below_dead_sea 's/^release_altitudes = .*/release_altitudes = 100 m/; s/^height_above_ground = .*/height_above_ground = 531 m/' ":6: [conditions] 'height_above_ground': a release at 100 m MSL puts the landing zone at -431 m, below the lowest land on Earth"
+edit landing_below_dead_sea 's/^release_altitudes = .*/release_altitudes = 100 m/; s/^height_above_ground = .*/height_above_ground = 531 m/' ":6: [conditions] 'height_above_ground': a release at 328.084 ft (100 m) MSL, 1742.13 ft ([conditions] height_above_ground) above the landing zone, puts the landing zone at -1414.04 ft (-431 m), below the lowest land on Earth"
 sed 's/^release_altitudes = .*/release_altitudes = 100 m/; s/^height_above_ground = .*/height_above_ground = 530 m/' "$base" >"$work/dead_sea.ini"
 if "$exe" check "$work/dead_sea.ini" >/dev/null 2>"$work/err"; then
     echo "ok   a landing zone at -430 m is accepted"; pass=$((pass + 1))
@@ -224,7 +224,7 @@ else
 fi
 # The same limits on the command line.
 "$exe" run "$base" --altitudes "1000 ft, 0 m" >"$work/out" 2>"$work/err"
-if [ $? -eq 2 ] && [ ! -s "$work/out" ] && grep -q "^chuteperf: --altitudes: item 2: a release at 0 m MSL puts the landing zone at -457.2 m, below the lowest land" "$work/err"; then
+if [ $? -eq 2 ] && [ ! -s "$work/out" ] && grep -q "^chuteperf: --altitudes: item 2: a release at 0 ft (0 m) MSL, 1500 ft (\[conditions\] height_above_ground) above the landing zone, puts the landing zone at -1500 ft (-457.2 m), below the lowest land" "$work/err"; then
     echo "ok   --altitudes below the lowest land"; pass=$((pass + 1))
 else
     echo "FAIL --altitudes below the lowest land: $(cat "$work/err")"; fail=$((fail + 1))

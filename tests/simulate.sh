@@ -83,18 +83,79 @@ fi
 if expect 0 run "$work/nosim.ini"; then ok "... and run still computes it"; else bad "run load_share"; fi
 
 # ---- the aircraft as the primary (an extraction chute's own deployment):
-# held at V_o, no altitude lost; the held point moves once, to the taut
-# extraction line's end ----
+# held at V_o, no altitude lost; the history's load columns are the
+# aircraft's (level, x = V_o t) while the canopy falls behind it ----
 ex=$root/conf/systems/extraction-15ft.ini
 if expect 0 simulate "$ex" --altitude 6500ft --speed 150kt --history "$work/ex.csv" --format csv &&
     [ "$(col "$work/out" altitude_loss_ft)" = 0 ] &&
     awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
-        NR == 2 { v = $c["v_load_fts"]; if (!(v > 253.17 && v < 253.18) || $c["z_load_ft"] != 6500) bad = 1 }
-        { if ($c["v_load_fts"] != v) bad = 1; z[$c["z_load_ft"]] = 1; if ($c["tension_lbf"] > 0) taut = 1 }
-        END { for (k in z) nz++; exit bad || nz != 2 || !taut }' "$work/ex.csv"; then
-    ok "extraction chute: the aircraft held at V_o (every row), 0 ft lost, the held point moved once"
+        NR == 2 { v = $c["v_load_fts"]; if (!(v > 253.17 && v < 253.18)) bad = 1 }
+        { d = $c["x_load_ft"] - v * $1; if ($c["v_load_fts"] != v || $c["z_load_ft"] != 6500 || d * d > 1e-6) bad = 1
+          if ($c["tension_lbf"] > 0) taut = 1; if ($c["z_canopy_ft"] < 6499) fell = 1 }
+        END { exit bad || !taut || !fell }' "$work/ex.csv"; then
+    ok "extraction chute: the aircraft at V_o on its level path in every row, 0 ft lost, the canopy below it"
 else
     bad "extraction chute held"
+fi
+# ... and a descent after it is refused, saying why (nothing descends)
+sed 's/^chain = .*/chain = extraction, line_deployment, inflation, descent/' "$ex" >"$work/exd.ini"
+printf '[load]\nweight = 500 lb\ndrag_area = 5 ft^2\n' >>"$work/exd.ini"
+if expect 1 run "$work/exd.ini" --altitudes 6500ft --speeds 120kt && has err "nothing descends" &&
+    expect 1 simulate "$work/exd.ini" --altitude 6500ft --speed 120kt && has err "nothing descends"; then
+    ok "an extraction chute's chain with a descent: each case fails, saying nothing descends"
+else
+    bad "extraction chute descent"
+fi
+
+# ---- reefed cutters that fire before the canopy reaches the reefed inlet:
+# the disreef event at the delay, not held; the closed form's t_f ----
+if expect 0 timeline --simulate "$root/conf/systems/g11a.ini" --altitude 6500ft --speed 60kt --set 'reefed.delay=0.001 s'; then
+    ls=$(awk 'index($0, "lines stretched") { print $1; exit }' "$work/out")
+    dr=$(awk 'index($0, "disreef (reefing cutters fire)") { print $1; exit }' "$work/out")
+    if awk -v a="$ls" -v b="$dr" 'BEGIN { d = b - a - 0.001; exit !(d * d < 1.1e-6) }' &&
+        expect 0 timeline "$root/conf/systems/g11a.ini" --altitude 6500ft --speed 60kt --set 'reefed.delay=0.001 s' &&
+        awk 'index($0, "lines stretched") { a = $1 } index($0, "disreef (reefing") { b = $1 } END { d = b - a - 0.001; exit !(d * d < 1.1e-6) }' "$work/out"; then
+        ok "reefed.delay 0.001 s: disreef 0.001 s after line stretch, simulated ($ls -> $dr s) and closed form"
+    else
+        bad "reefed short delay: line stretch '$ls', disreef '$dr'"
+    fi
+else
+    bad "timeline --simulate g11a short delay"
+fi
+
+# ---- a canopy not open before the ground still has its largest line
+# tension as F_o, against which the margins are taken ----
+if expect 0 simulate "$root/conf/examples/ringsail-3-stage.ini" --speed 400kt --altitude 11500ft \
+    --set conditions.height_above_ground=1500ft --format csv &&
+    [ "$(col "$work/out" opens_above_ground)" = no ] &&
+    awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i } NR == 2 { exit !($c["f_o_lbf"] > $c["f_s_lbf"] && $c["f_o_lbf"] == $c["peak_tension_staged_reefing_lbf"] && $c["margin_f_o"] < 0) }' "$work/out"; then
+    ok "not open before the ground: F_o is the largest line tension, $(col "$work/out" f_o_lbf) lbf"
+else
+    bad "F_o of a canopy not open"
+fi
+# ---- staged reefing whose last stage does not over-inflate (o = 1): full
+# open at the first full open, whatever its decay time ----
+ring=$root/conf/examples/ringsail-3-stage.ini
+if expect 0 timeline --simulate "$ring" --set 'staged_reefing.overinflation=1.1, 1.1, 1' \
+    --set 'staged_reefing.overinflation_decay=0.5 s, 0.5 s, 1 s' && ! has out "settles" &&
+    expect 0 simulate "$ring" --set 'staged_reefing.overinflation=1.1, 1.1, 1' \
+    --set 'staged_reefing.overinflation_decay=0.5 s, 0.5 s, 1 s' --format csv &&
+    awk -v t="$(col "$work/out" t_o_s)" -v ls="$(col "$work/out" t_dt_s)" -v f="$(col "$work/out" t_f_s)" \
+        'BEGIN { d = t - ls - f; exit !(d * d < 1e-12) }'; then
+    ok "staged, o = 1 on the last stage: no settling, t_o = t_Dt + t_f"
+else
+    bad "staged o = 1"
+fi
+
+# ---- the descent: one body, the lines carrying the load's weight, the
+# canopy drawn above the load (no jump at full open) ----
+if expect 0 simulate "$root/conf/systems/g11a.ini" --altitude 6500ft --speed 120kt --history "$work/gd.csv" -o /dev/null &&
+    awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+        { dz = $c["z_canopy_ft"] - $c["z_load_ft"]; if (NR > 2 && (pz - dz) * (pz - dz) > 400) jump = 1; pz = dz; last = $c["tension_lbf"]; gap = dz }
+        END { exit jump || !(last > 3400 && last < 3600) || !(gap > 90 && gap < 110) }' "$work/gd.csv"; then
+    ok "descent: no jump of the canopy, the lines at the load's weight on the ground, the canopy 95 ft above"
+else
+    bad "descent history"
 fi
 
 # ---- reefed: the cutters fire `delay` after line stretch, the drag area

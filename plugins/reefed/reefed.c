@@ -72,7 +72,7 @@ typedef struct reefed {
     const chute_host *host;
     chute_opening_results results;
     /* simulate: this case's filling (from begin) */
-    double sim_t_fu, sim_reefed_at, sim_disreef, sim_t_f, sim_j, sim_cds0, sim_cds1;
+    double sim_t_fu, sim_reefed_at, sim_disreef, sim_resume, sim_t_f, sim_j, sim_cds0, sim_cds1;
     double sim_load_mass;
     int sim_disreefed;
 } reefed;
@@ -178,7 +178,8 @@ static int rf_run(void *self, chute_state *st, char *err, size_t errlen)
      * that is the filling time of the Pflanz ballistic parameter. */
     double x = chute_canopy_x(f, st->rho_kgm3, v, t_f, s->n, s->x_given);
     chute_record_event(st, "reefed inflation begins", st->t_s, v, v, NAN);
-    chute_record_event(st, "disreef (reefing cutters fire)", st->t_s + disreef, NAN, NAN, NAN);
+    /* the cutters fire at `delay`, before the reefed inlet or after it */
+    chute_record_event(st, "disreef (reefing cutters fire)", st->t_s + s->delay_s, NAN, NAN, NAN);
     double f_o = chute_opening_force(f->cds_max_m2, st->rho_kgm3, v, x, f->k);
     rc = chute_opening_publish(s->host, &s->results, f, s->sys, st->rho_kgm3, v, t_f, f_o, &f_o,
                                err, errlen);
@@ -193,8 +194,9 @@ static int rf_run(void *self, chute_state *st, char *err, size_t errlen)
  * and its drag area growing from the pack's as tau^j (j the canopy type's
  * growth exponent, pflanz_n where it gives none), the enclosed air with it;
  * at the reefed inlet (tau = T_r) the progress stops until the cutters fire,
- * `delay` after line stretch (or at once, where the canopy reached the inlet
- * later: the closed form's max), and goes on to full open at t_f. */
+ * `delay` after line stretch (the disreef event; where they fire before the
+ * canopy reaches the inlet it is not held), and goes on to full open at the
+ * closed form's t_f = max(delay, T_r t_f,u) + (1 - T_r) t_f,u. */
 static int rf_sim_begin(void *self, const chute_state *st, chute_sim_point *p, char *err,
                         size_t errlen)
 {
@@ -218,8 +220,11 @@ static int rf_sim_begin(void *self, const chute_state *st, chute_sim_point *p, c
     const chute_canopy_constants *c = sys->hdr.size >= CHUTE_SYSTEM_SIZE_1_2 ? sys->canopy : NULL;
     s->sim_j = c && isfinite(c->growth_exponent.value) ? c->growth_exponent.value : s->n;
     s->sim_reefed_at = s->t_reefed * s->sim_t_fu;
-    s->sim_disreef = s->delay_s > s->sim_reefed_at ? s->delay_s : s->sim_reefed_at;
-    s->sim_t_f = s->sim_disreef + (1.0 - s->t_reefed) * s->sim_t_fu;
+    /* the cutters fire at `delay`; the canopy is held only if it reached the
+     * reefed inlet first, and goes on from there at the later of the two */
+    s->sim_disreef = s->delay_s;
+    s->sim_resume = s->delay_s > s->sim_reefed_at ? s->delay_s : s->sim_reefed_at;
+    s->sim_t_f = s->sim_resume + (1.0 - s->t_reefed) * s->sim_t_fu;
     s->sim_cds0 = sys->pack_drag_area_m2;
     s->sim_cds1 = f->cds_max_m2;
     s->sim_load_mass = sys->load_mass_kg + sys->parachute_mass_kg - sys->canopy_mass_kg;
@@ -244,7 +249,7 @@ static int rf_sim_bodies(void *self, const chute_sim_point *p, chute_sim_bodies 
         tau = s->t_reefed; /* held at the reefed inlet */
         rate = 0.0;
     } else {
-        tau = s->t_reefed + (t - s->sim_disreef) / s->sim_t_fu;
+        tau = s->t_reefed + (t - s->sim_resume) / s->sim_t_fu;
         rate = 1.0 / s->sim_t_fu;
     }
     if (tau > 1.0) {

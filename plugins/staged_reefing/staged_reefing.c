@@ -722,7 +722,8 @@ static int sr_sim_event(void *self, chute_sim_point *p, int *ends, char *err, si
         return sr_sim_enter(s, s->sim_i + 1, p->t_stage_s, sim_speed(&p->load),
                             ratio_at(law, u > 0.0 ? u : 0.0), err, errlen);
     }
-    if (!s->sim_settling && law->t_grow + law->t_k > law->t_f) {
+    /* (with o = 1 nothing over-inflates: the decay is of nothing) */
+    if (!s->sim_settling && law->o > 1.0 && law->t_grow + law->t_k > law->t_f) {
         s->sim_settling = 1; /* on through the over-inflation */
         *ends = 0;
     }
