@@ -73,9 +73,11 @@ static const char usage_text[] =
     "                     --speed for one)\n"
     "  timeline FILE      the events of one case in order, with times, speeds and\n"
     "                     forces (--altitude, --speed; default the file's first case)\n"
-    "  plot FILE -o F.svg|F.png\n"
+    "  plot FILE... -o F.svg|F.png\n"
     "                     chart of F_o and F_s against launch speed, one curve per\n"
-    "                     release altitude, with the line strength; with --timeline,\n"
+    "                     system and release altitude, the file's cases as points,\n"
+    "                     the strengths as references; --script F.gp also writes\n"
+    "                     the gnuplot script; with --timeline (one file),\n"
     "                     the speeds of load and canopy against time for one case;\n"
     "                     with --opening, the opening-shock factor C_k of each\n"
     "                     opening-force method against Pflanz's A\n"
@@ -110,6 +112,7 @@ static const char usage_text[] =
     "                         events; the chart draws its history)\n"
     "  --ground-check         run: each case also simulated, for its altitude lost\n"
     "                         to full open and whether it opens above the ground\n"
+    "  --script F.gp          plot: also write the gnuplot script it ran\n"
     "  --fail-on-negative-margin\n"
     "                         run: exit 4 when every case was computed and some\n"
     "                         margin of safety is negative (after printing all)\n"
@@ -162,6 +165,7 @@ typedef struct options {
     double margin_bound;
     const char *margin_option; /* which of the two set it, for messages */
     int simulate;          /* timeline and plot --timeline: --simulate */
+    const char *script;    /* plot --script F.gp */
 } options;
 
 /* The name standard input has in messages ("run -"). */
@@ -1716,26 +1720,39 @@ static int plot_opening(const options *o, one_system *x, FILE *sf, int png, int 
 /* The end of every plot: the gnuplot script sf (into *script, *len) is
  * closed and, where rc is still CLI_OK, run into the chart's file.  Frees
  * the script; returns the status. */
-static int write_chart(const options *o, const char *file, FILE *sf, char **script,
-                       size_t *len, int png, const loader *ld, int rc)
+static int write_chart(const options *o, char *const *files, size_t n_files, FILE *sf,
+                       char **script, size_t *len, int png, const loader *ld, int rc)
 {
     if (sf && fclose(sf) != 0 && rc == CLI_OK)
         rc = CLI_IO_ERROR;
-    output *out = NULL;
-    char *inputs[] = {(char *)file};
+    output *out = NULL, *gp = NULL;
     if (rc == CLI_OK)
-        rc = open_output(o, inputs, 1, ld, &out);
+        rc = open_output(o, files, n_files, ld, &out);
+    /* --script F.gp: the script gnuplot ran, written once the chart is */
+    if (rc == CLI_OK && o->script)
+        rc = open_output_at(o->script, files, n_files, ld, &gp);
     if (rc == CLI_OK) {
         if (run_gnuplot(*script, *len, png, output_stream(out)) != 0) {
-            output_abort(out);
             fputs("chuteperf: plot: '", stderr);
             text_fputs_clean(o->output, stderr);
             fputs("' not written\n", stderr);
             rc = CLI_IO_ERROR;
         } else {
+            if (gp)
+                fwrite(*script, 1, *len, output_stream(gp));
             rc = close_output(out);
+            out = NULL;
+            if (gp) {
+                int grc = rc == CLI_OK ? close_output(gp) : CLI_IO_ERROR;
+                if (rc != CLI_OK)
+                    output_abort(gp);
+                gp = NULL;
+                rc = rc == CLI_OK ? grc : rc;
+            }
         }
     }
+    output_abort(out);
+    output_abort(gp);
     free(*script);
     *script = NULL;
     return rc;
@@ -1896,8 +1913,45 @@ done:
     return rc;
 }
 
-static int cmd_plot(const options *o, const char *file)
+/* A name that is a chart's or a script's, not a system file's: the slip of
+ * `plot t10.ini t10.svg` without -o. */
+static int chart_name(const char *name)
 {
+    static const char *const ext[] = {".svg", ".png", ".gp", ".pdf", ".eps", ".jpg", ".jpeg"};
+    const char *dot = strrchr(name, '.');
+    for (size_t i = 0; dot && i < sizeof ext / sizeof ext[0]; i++)
+        if (strcasecmp(dot, ext[i]) == 0)
+            return 1;
+    return 0;
+}
+
+/* The forces chart of the n files: each system's curves over its speeds
+ * (or its pairs alone, for a paired file) and its cases. */
+static int plot_forces(const options *o, int n, char **files, FILE *sf, int png,
+                       int *case_failed, one_system *xs);
+
+static int cmd_plot(const options *o, int nfiles, char **files)
+{
+    for (int i = 0; i < nfiles; i++)
+        if (chart_name(files[i])) {
+            fputs("chuteperf: plot: '", stderr);
+            text_fputs_clean(files[i], stderr);
+            fputs("' is the name of a chart or a script, not of a system file: give the chart "
+                  "with -o (plot FILE... -o chart.svg)\nTry 'chuteperf --help'.\n", stderr);
+            return CLI_BAD_INPUT;
+        }
+    const char *file = files[0];
+    if (nfiles > 1 && (o->timeline || o->opening || o->x_key)) {
+        fprintf(stderr, "chuteperf: plot %s takes one system file; several share the forces "
+                        "chart only\nTry 'chuteperf --help'.\n",
+                o->timeline ? "--timeline" : o->opening ? "--opening" : "--x");
+        return CLI_BAD_INPUT;
+    }
+    if (o->script && o->output && strcmp(o->script, o->output) == 0) {
+        fputs("chuteperf: plot: --script and -o name the same file: the script and the chart "
+              "are two files\n", stderr);
+        return CLI_BAD_INPUT;
+    }
     if (!o->output) {
         fprintf(stderr, "chuteperf: plot: give the chart's file with -o (chart.svg or chart.png)\n");
         return CLI_BAD_INPUT;
@@ -1936,9 +1990,56 @@ static int cmd_plot(const options *o, const char *file)
         loader *ld = NULL;
         FILE *sf = open_memstream(&script, &len);
         int rc = sf ? plot_sweep(o, file, sf, png, &failed, &ld) : CLI_IO_ERROR;
-        rc = write_chart(o, file, sf, &script, &len, png, ld, rc);
+        char *inputs[] = {(char *)file};
+        rc = write_chart(o, inputs, 1, sf, &script, &len, png, ld, rc);
         loader_free(ld);
         return rc == CLI_OK && failed ? CLI_CASE_FAILED : rc;
+    }
+    if (!o->timeline && !o->opening) {
+        one_system *xs = calloc((size_t)nfiles, sizeof *xs);
+        if (!xs)
+            return CLI_IO_ERROR;
+        int rc = CLI_OK, n_open = 0;
+        for (int i = 0; i < nfiles && rc == CLI_OK; i++) {
+            for (int k = 0; k < i && rc == CLI_OK; k++) {
+                struct stat a, b;
+                if (strcmp(files[i], files[k]) == 0 ||
+                    (stat(files[i], &a) == 0 && stat(files[k], &b) == 0 &&
+                     a.st_dev == b.st_dev && a.st_ino == b.st_ino)) {
+                    fputs("chuteperf: plot: ", stderr);
+                    text_fputs_clean(files[i], stderr);
+                    fputs(" is given twice: give each system file once\n", stderr);
+                    rc = CLI_BAD_INPUT;
+                }
+            }
+            if (rc == CLI_OK && strcmp(files[i], "-") == 0 && nfiles > 1) {
+                fputs("chuteperf: plot: '-' (standard input) with other files: give files\n",
+                      stderr);
+                rc = CLI_BAD_INPUT;
+            }
+            if (rc == CLI_OK && (rc = one_open(o, files[i], &xs[i])) == CLI_OK)
+                n_open = i + 1;
+        }
+        char *script = NULL;
+        size_t len = 0;
+        int case_failed = 0;
+        FILE *sf = rc == CLI_OK ? open_memstream(&script, &len) : NULL;
+        if (rc == CLI_OK && !sf)
+            rc = CLI_IO_ERROR;
+        if (rc == CLI_OK)
+            rc = plot_forces(o, nfiles, files, sf, png, &case_failed, xs);
+        if (sf || rc == CLI_OK) {
+            /* every file's loader holds its plugins: any of them may not be
+             * the chart; the first's are checked, the files are all inputs */
+            rc = write_chart(o, files, (size_t)nfiles, sf, &script, &len, png, xs[0].ld, rc);
+        }
+        free(script);
+        for (int i = n_open; i-- > 0;)
+            one_close(&xs[i]);
+        free(xs);
+        if (rc == CLI_OK && case_failed)
+            rc = CLI_CASE_FAILED;
+        return rc;
     }
     one_system x;
     int rc = one_open(o, file, &x);
@@ -1967,46 +2068,82 @@ static int cmd_plot(const options *o, const char *file)
         case_failed = c.status != CHUTE_OK;
         if (rc == CLI_OK)
             report_gnuplot_timeline(sf, png, o->units, x.cs, &c);
-    } else {
-        /* The forces are drawn over the file's speed range, more finely than
-         * its list: PLOT_SPEEDS speeds per release altitude. */
-        enum { PLOT_SPEEDS = 31 };
-        const config_system *cfg = x.cs;
-        double lo = cfg->speeds_ms[0], hi = lo;
-        for (size_t i = 1; i < cfg->n_speeds; i++) {
-            lo = cfg->speeds_ms[i] < lo ? cfg->speeds_ms[i] : lo;
-            hi = cfg->speeds_ms[i] > hi ? cfg->speeds_ms[i] : hi;
-        }
-        size_t ns = hi > lo ? PLOT_SPEEDS : 1, na = cfg->n_altitudes;
-        report_point *points = calloc(na * ns, sizeof *points);
-        if (!points) {
-            rc = CLI_IO_ERROR;
-        } else {
-            for (size_t a = 0; a < na; a++)
-                for (size_t k = 0; k < ns; k++) {
-                    report_case c = {0};
-                    c.release_altitude_m = cfg->release_altitudes_m[a];
-                    c.landing_altitude_m = c.release_altitude_m - cfg->height_above_ground_m;
-                    c.v0_ms = ns > 1 ? lo + (hi - lo) * (double)k / (double)(ns - 1) : lo;
-                    c.status = chain_run(x.ch, c.release_altitude_m, c.landing_altitude_m,
-                                         c.v0_ms, &c.st, c.error, sizeof c.error);
-                    if (c.status != CHUTE_OK && !case_failed)
-                        chart_case_failed(o, cfg, &c);
-                    case_failed |= c.status != CHUTE_OK;
-                    int ok = c.status == CHUTE_OK;
-                    points[a * ns + k] = (report_point){
-                        c.release_altitude_m, c.v0_ms,
-                        ok && (c.st.have & CHUTE_HAVE_F_O) ? c.st.f_o_n : NAN,
-                        ok && (c.st.have & CHUTE_HAVE_F_S) ? c.st.f_s_n : NAN};
-                }
-            report_gnuplot_forces(sf, png, o->units, cfg, points, na, ns);
-        }
-        free(points);
     }
-    rc = write_chart(o, file, sf, &script, &len, png, x.ld, rc);
+    rc = write_chart(o, files, 1, sf, &script, &len, png, x.ld, rc);
     one_close(&x);
     if (rc == CLI_OK && case_failed)
         rc = CLI_CASE_FAILED;
+    return rc;
+}
+
+/* The speeds of a system's curves: PLOT_SPEEDS across its speeds' range. */
+enum { PLOT_SPEEDS = 31 };
+
+static int plot_forces(const options *o, int n, char **files, FILE *sf, int png,
+                       int *case_failed, one_system *xs)
+{
+    (void)files;
+    report_series *series = calloc((size_t)n, sizeof *series);
+    report_point **curves = calloc((size_t)n, sizeof *curves);
+    report_point **cases = calloc((size_t)n, sizeof *cases);
+    int rc = series && curves && cases ? CLI_OK : CLI_IO_ERROR;
+    for (int i = 0; i < n && rc == CLI_OK; i++) {
+        const config_system *cfg = xs[i].cs;
+        chain *ch = xs[i].ch;
+        double lo = cfg->speeds_ms[0], hi = lo;
+        for (size_t k = 1; k < cfg->n_speeds; k++) {
+            lo = cfg->speeds_ms[k] < lo ? cfg->speeds_ms[k] : lo;
+            hi = cfg->speeds_ms[k] > hi ? cfg->speeds_ms[k] : hi;
+        }
+        size_t ns = hi > lo ? PLOT_SPEEDS : 1, na = cfg->n_altitudes, nc = config_case_count(cfg);
+        /* a paired file: its pairs only (a curve across an altitude's speeds
+         * would draw cases the file does not have) */
+        int paired = cfg->paired;
+        curves[i] = paired ? NULL : calloc(na * ns, sizeof **curves);
+        cases[i] = calloc(nc ? nc : 1, sizeof **cases);
+        if ((!paired && !curves[i]) || !cases[i]) {
+            rc = CLI_IO_ERROR;
+            break;
+        }
+        report_case c;
+        for (size_t a = 0; !paired && a < na; a++)
+            for (size_t k = 0; k < ns; k++) {
+                memset(&c, 0, sizeof c);
+                c.release_altitude_m = cfg->release_altitudes_m[a];
+                c.landing_altitude_m = c.release_altitude_m - cfg->height_above_ground_m;
+                c.v0_ms = ns > 1 ? lo + (hi - lo) * (double)k / (double)(ns - 1) : lo;
+                c.status = chain_run(ch, c.release_altitude_m, c.landing_altitude_m, c.v0_ms,
+                                     &c.st, c.error, sizeof c.error);
+                int ok = c.status == CHUTE_OK;
+                curves[i][a * ns + k] = (report_point){
+                    c.release_altitude_m, c.v0_ms,
+                    ok && (c.st.have & CHUTE_HAVE_F_O) ? c.st.f_o_n : NAN,
+                    ok && (c.st.have & CHUTE_HAVE_F_S) ? c.st.f_s_n : NAN};
+            }
+        for (size_t k = 0; k < nc; k++) {
+            memset(&c, 0, sizeof c);
+            config_case_at(cfg, k, &c.release_altitude_m, &c.landing_altitude_m, &c.v0_ms);
+            c.status = chain_run(ch, c.release_altitude_m, c.landing_altitude_m, c.v0_ms, &c.st,
+                                 c.error, sizeof c.error);
+            if (c.status != CHUTE_OK)
+                chart_case_failed(o, cfg, &c); /* each failed case of the file, named */
+            *case_failed |= c.status != CHUTE_OK;
+            int ok = c.status == CHUTE_OK;
+            cases[i][k] = (report_point){c.release_altitude_m, c.v0_ms,
+                                         ok && (c.st.have & CHUTE_HAVE_F_O) ? c.st.f_o_n : NAN,
+                                         ok && (c.st.have & CHUTE_HAVE_F_S) ? c.st.f_s_n : NAN};
+        }
+        series[i] = (report_series){cfg, curves[i], na, ns, cases[i], nc};
+    }
+    if (rc == CLI_OK)
+        report_gnuplot_forces(sf, png, o->units, series, (size_t)n);
+    for (int i = 0; curves && cases && i < n; i++) {
+        free(curves[i]);
+        free(cases[i]);
+    }
+    free(curves);
+    free(cases);
+    free(series);
     return rc;
 }
 
@@ -2207,7 +2344,7 @@ int cli_main(int argc, char **argv)
     enum { OPT_FORMAT = 256, OPT_UNITS, OPT_ALTITUDES, OPT_SPEEDS, OPT_ALTITUDE, OPT_SPEED,
            OPT_TIMELINE, OPT_OPENING, OPT_SET, OPT_VARY, OPT_SAMPLES, OPT_SEED, OPT_THREADS,
            OPT_RAW, OPT_SHARD, OPT_QUIET, OPT_X, OPT_HISTORY, OPT_TOLERANCE, OPT_GROUND_CHECK,
-           OPT_SIMULATE, OPT_FAIL_NEGATIVE, OPT_REQUIRE_MARGIN, OPT_LAST_ };
+           OPT_SIMULATE, OPT_FAIL_NEGATIVE, OPT_REQUIRE_MARGIN, OPT_SCRIPT, OPT_LAST_ };
     static const struct option longopts[] = {
         {"format", required_argument, NULL, OPT_FORMAT},
         {"units", required_argument, NULL, OPT_UNITS},
@@ -2232,6 +2369,7 @@ int cli_main(int argc, char **argv)
         {"simulate", no_argument, NULL, OPT_SIMULATE},
         {"fail-on-negative-margin", no_argument, NULL, OPT_FAIL_NEGATIVE},
         {"require-margin", required_argument, NULL, OPT_REQUIRE_MARGIN},
+        {"script", required_argument, NULL, OPT_SCRIPT},
         {"x", required_argument, NULL, OPT_X},
         {"help", no_argument, NULL, 'h'},
         {"version", no_argument, NULL, 'V'},
@@ -2390,6 +2528,13 @@ int cli_main(int argc, char **argv)
             break;
         case OPT_FAIL_NEGATIVE:
             break; /* after the loop, with --require-margin */
+        case OPT_SCRIPT:
+            if (!*val) {
+                rc = usage_error("%s", "--script needs a file name");
+                goto out;
+            }
+            o.script = val;
+            break;
         case OPT_REQUIRE_MARGIN: {
             char *end = NULL;
             errno = 0;
@@ -2469,6 +2614,7 @@ int cli_main(int argc, char **argv)
             {OPT_GROUND_CHECK, "--ground-check", " run "},
             {OPT_FAIL_NEGATIVE, "--fail-on-negative-margin", " run "},
             {OPT_REQUIRE_MARGIN, "--require-margin", " run "},
+            {OPT_SCRIPT, "--script", " plot "},
             {OPT_SIMULATE, "--simulate", " timeline plot "},
             {OPT_VARY, "--vary", " sweep plot "},
             {OPT_X, "--x", " plot "},
@@ -2558,13 +2704,13 @@ int cli_main(int argc, char **argv)
             goto out;
         rc = cmd_timeline(&o, args[1]);
     } else if (!strcmp(cmd, "plot")) {
-        if (nargs != 2) {
-            rc = usage_error("%s", "plot takes one system file");
+        if (nargs < 2) {
+            rc = usage_error("%s", "plot: no system file given");
             goto out;
         }
         if (refuse_case_options(&o, o.timeline ? "plot --timeline" : "plot", o.timeline) != 0)
             goto out;
-        rc = cmd_plot(&o, args[1]);
+        rc = cmd_plot(&o, nargs - 1, args + 1);
     } else if (!strcmp(cmd, "describe")) {
         if (nargs != 2) {
             rc = usage_error("%s", "describe takes one method or section name, or "

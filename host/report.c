@@ -1187,15 +1187,24 @@ void report_gnuplot_string(FILE *out, const char *s)
     fputc('\'', out);
 }
 
-static void gp_terminal(FILE *out, int png)
+/* The terminal of a chart w x h pixels, its legend beside it on the right
+ * or (a chart with many entries) below it: off the data either way. */
+static void gp_terminal_sized(FILE *out, int png, int w, int h, int key_below)
 {
     /* No `set output`: the chart goes to gnuplot's standard output, which
      * the host reads; gnuplot is given no file name at all. */
     if (png)
-        fputs("set terminal pngcairo size 1000,650 font 'DejaVu Sans,11' noenhanced\n", out);
+        fprintf(out, "set terminal pngcairo size %d,%d font 'DejaVu Sans,11' noenhanced\n", w, h);
     else
-        fputs("set terminal svg size 1000,650 font 'DejaVu Sans,11' noenhanced\n", out);
-    fputs("set grid\nset key left top box opaque\n", out);
+        fprintf(out, "set terminal svg size %d,%d font 'DejaVu Sans,11' noenhanced\n", w, h);
+    fputs(key_below ? "set grid\nset key outside below center vertical box noopaque\n"
+                    : "set grid\nset key outside right top vertical box noopaque\n",
+          out);
+}
+
+static void gp_terminal(FILE *out, int png)
+{
+    gp_terminal_sized(out, png, 1000, 650, 0);
 }
 
 static void gp_set(FILE *out, const char *what, const char *text)
@@ -1216,8 +1225,124 @@ static void gp_title(FILE *out, const char *name, const char *rest)
     fputc('\n', out);
 }
 
-void report_gnuplot_forces(FILE *out, int png, units_system us, const config_system *cs,
-                           const report_point *points, size_t n_alt, size_t n_speed)
+/* The charts' styles, readable in greyscale and by colour-blind readers:
+ * the Okabe-Ito colours, each curve with its own dash pattern and point
+ * shape as well (F_o solid-ish and filled points, F_s dotted and open). */
+static const char *const gp_colours[] = {"#0072B2", "#D55E00", "#009E73", "#CC79A7",
+                                         "#E69F00", "#56B4E9", "#000000"};
+static const char *const gp_dash_fo[] = {"1", "(16,5)", "(16,4,4,4)", "(8,4,2,4,2,4)",
+                                         "(24,6)"};
+static const char *const gp_dash_fs[] = {"(4,4)", "(2,3)", "(6,3,1,3)", "(1,2)", "(10,3,1,3,1,3)"};
+static const int gp_point_fo[] = {7, 5, 9, 11, 13};
+static const int gp_point_fs[] = {6, 4, 8, 10, 12};
+#define GP_N(a) (sizeof a / sizeof a[0])
+
+/* A reference force (a strength, or a strength over the design factor). */
+typedef struct gp_ref {
+    double value; /* in the output's units */
+    int dashed;
+    char text[200];
+} gp_ref;
+
+/* The y range [0, top], top 15 % above the largest of the data (so that the
+ * data fill the chart), and the references: each inside the range a
+ * labelled line across it (its label at the left, where the forces are
+ * low; a second one close above another's at the right), each above it a
+ * label with an arrow up in the margin above the chart, the value said.
+ * No data: gnuplot's own range. */
+static void gp_range_and_refs(FILE *out, double ymax, const gp_ref *refs, size_t n)
+{
+    double top = ymax > 0.0 && isfinite(ymax) ? 1.15 * ymax : NAN;
+    if (isnan(top))
+        fputs("set yrange [0:*]\n", out);
+    else
+        fprintf(out, "set yrange [0:%.6g]\n", top);
+    size_t n_above = 0;
+    for (size_t i = 0; i < n; i++)
+        n_above += refs[i].value > 0.0 && !isnan(top) && refs[i].value > top;
+    if (n_above) /* the title at the top, then a line per reference above the chart */
+        fprintf(out, "set tmargin %.1f\nset title offset 0,%.1f\n", 4.0 + 1.3 * (double)n_above,
+                1.3 * (double)n_above);
+    double last_left = -INFINITY;
+    size_t above = 0;
+    for (size_t i = 0; i < n; i++) {
+        const gp_ref *r = &refs[i];
+        if (!(r->value > 0.0))
+            continue;
+        if (isnan(top) || r->value <= top) {
+            fprintf(out, "set arrow from graph 0, first %.8g to graph 1, first %.8g nohead front "
+                         "lw %s lc rgb '#000000' dt %s\n",
+                    r->value, r->value, r->dashed ? "1.5" : "2", r->dashed ? "(8,4)" : "1");
+            int right = !isnan(top) && fabs(r->value - last_left) < 0.06 * top;
+            fputs("set label ", out);
+            report_gnuplot_string(out, r->text);
+            fprintf(out, " at graph %s, first %.8g offset 0,0.7 %s front\n",
+                    right ? "0.99" : "0.01", r->value, right ? "right" : "left");
+            if (!right)
+                last_left = r->value;
+        } else {
+            /* above the chart: in the margin over it, with an arrow up */
+            char text[260];
+            snprintf(text, sizeof text, "\xe2\x86\x91 %s (above the chart)", r->text);
+            fputs("set label ", out);
+            report_gnuplot_string(out, text);
+            fprintf(out, " at graph 0, graph 1 offset 0,%.1f left front\n",
+                    1.0 + 1.3 * (double)(n_above - 1 - above++));
+        }
+    }
+}
+
+/* The strength references of a system: Z P' and Z P' / design factor,
+ * into refs (at most 2), named with the system where several are drawn. */
+static size_t gp_strength_refs(const config_system *cs, units_system us, int named, gp_ref *refs)
+{
+    double ff = units_out_factor(us, CHUTE_DIM_FORCE);
+    const char *uf = units_out_symbol(us, CHUTE_DIM_FORCE);
+    double strength = cs->system.line_count * cs->system.line_strength_n * ff;
+    char who[120] = "";
+    if (named)
+        snprintf(who, sizeof who, "%.100s: ", cs->name);
+    size_t n = 0;
+    refs[n] = (gp_ref){.value = strength};
+    snprintf(refs[n++].text, sizeof refs[0].text, "%sline strength Z P' = %.0f %s", who, strength,
+             uf);
+    if (!isnan(cs->design_factor)) {
+        refs[n] = (gp_ref){.value = strength / cs->design_factor, .dashed = 1};
+        snprintf(refs[n++].text, sizeof refs[0].text, "%sZ P' / design factor %g = %.0f %s", who,
+                 cs->design_factor, strength / cs->design_factor, uf);
+    }
+    return n;
+}
+
+/* One curve's style: colour, dash and point by its index k. */
+static void gp_style(FILE *out, size_t k, int fs, int points)
+{
+    const char *c = gp_colours[k % GP_N(gp_colours)];
+    if (points)
+        fprintf(out, "pt %d ps 1.3 lc rgb '%s'", fs ? gp_point_fs[k % GP_N(gp_point_fs)]
+                                                   : gp_point_fo[k % GP_N(gp_point_fo)], c);
+    else
+        fprintf(out, "lw %s lc rgb '%s' dt %s", fs ? "1.5" : "2.5", c,
+                fs ? gp_dash_fs[k % GP_N(gp_dash_fs)] : gp_dash_fo[k % GP_N(gp_dash_fo)]);
+}
+
+static void gp_key_entry(FILE *out, size_t k, int fs, int points_only, const char *title)
+{
+    int pt = fs ? gp_point_fs[k % GP_N(gp_point_fs)] : gp_point_fo[k % GP_N(gp_point_fo)];
+    fputs(", keyentry with ", out);
+    if (points_only) {
+        fprintf(out, "points pt %d ps 1.3 lc rgb '%s'", pt, gp_colours[k % GP_N(gp_colours)]);
+    } else {
+        fputs("linespoints ", out);
+        gp_style(out, k, fs, 0);
+        fprintf(out, " pt %d ps 1.3", pt);
+    }
+    fputs(" title ", out);
+    report_gnuplot_string(out, title);
+}
+
+void report_gnuplot_forces(FILE *out, int png, units_system us, const report_series *series,
+                           size_t n_series)
 {
     double fl = units_out_factor(us, CHUTE_DIM_LENGTH);
     double ff = units_out_factor(us, CHUTE_DIM_FORCE);
@@ -1225,46 +1350,114 @@ void report_gnuplot_forces(FILE *out, int png, units_system us, const config_sys
     const char *uf = units_out_symbol(us, CHUTE_DIM_FORCE);
     double f0 = us == UNITS_SI ? 1.0 : units_knots_per_ms();
     const char *u0 = us == UNITS_SI ? "m/s" : "kt";
-    gp_terminal(out, png);
-    char text[160];
-    gp_title(out, cs->name, ": opening and snatch forces");
-    snprintf(text, sizeof text, "launch speed V_o (%s, true airspeed)", u0);
+    /* the legend's entries: beside a chart of one system, below one of several */
+    size_t entries = 0;
+    for (size_t si = 0; si < n_series; si++)
+        entries += 2 * (series[si].curve ? series[si].n_alt : 1);
+    if (n_series == 1)
+        gp_terminal(out, png);
+    else
+        gp_terminal_sized(out, png, 1100, 560 + 19 * (int)entries, 1);
+    char text[400];
+    if (n_series == 1)
+        gp_title(out, series[0].cs->name, ": opening and snatch forces");
+    else {
+        snprintf(text, sizeof text, "opening and snatch forces of %zu systems", n_series);
+        gp_set(out, "title", text);
+    }
+    snprintf(text, sizeof text, "launch speed V_o (%s, true airspeed); lines: the method "
+                                "between the cases, points: the file's cases", u0);
     gp_set(out, "xlabel", text);
     snprintf(text, sizeof text, "force (%s)", uf);
     gp_set(out, "ylabel", text);
-    fputs("set yrange [0:*]\n", out);
-    /* One data block per release altitude: speed, F_o, F_s (NaN = gap). */
+    /* The data: per system, one block per release altitude of the curves
+     * (speed, F_o, F_s; NaN a gap) and one of the file's cases (speed,
+     * F_o, F_s, altitude). */
+    double ymax = 0.0;
     int any_fs = 0;
-    for (size_t a = 0; a < n_alt; a++) {
-        fprintf(out, "$alt%zu << EOD\n", a);
-        for (size_t k = 0; k < n_speed; k++) {
-            const report_point *p = &points[a * n_speed + k];
-            any_fs |= !isnan(p->f_s_n);
-            fprintf(out, "%.8g %.8g %.8g\n", p->v0_ms * f0, p->f_o_n * ff, p->f_s_n * ff);
+    for (size_t si = 0; si < n_series; si++) {
+        const report_series *sr = &series[si];
+        for (size_t a = 0; sr->curve && a < sr->n_alt; a++) {
+            fprintf(out, "$s%zua%zu << EOD\n", si, a);
+            for (size_t k = 0; k < sr->n_speed; k++) {
+                const report_point *p = &sr->curve[a * sr->n_speed + k];
+                any_fs |= !isnan(p->f_s_n);
+                ymax = fmax(ymax, fmax(isnan(p->f_o_n) ? 0.0 : p->f_o_n * ff,
+                                       isnan(p->f_s_n) ? 0.0 : p->f_s_n * ff));
+                fprintf(out, "%.8g %.8g %.8g\n", p->v0_ms * f0, p->f_o_n * ff, p->f_s_n * ff);
+            }
+            fputs("EOD\n", out);
         }
-        fputs("EOD\n", out);
+        for (size_t a = 0; a < (sr->curve ? sr->n_alt : 1); a++) {
+            fprintf(out, "$s%zuc%zu << EOD\n", si, a);
+            for (size_t k = 0; k < sr->n_cases; k++) {
+                const report_point *p = &sr->cases[k];
+                if (sr->curve && p->release_altitude_m != sr->curve[a * sr->n_speed].release_altitude_m)
+                    continue;
+                any_fs |= !isnan(p->f_s_n);
+                ymax = fmax(ymax, fmax(isnan(p->f_o_n) ? 0.0 : p->f_o_n * ff,
+                                       isnan(p->f_s_n) ? 0.0 : p->f_s_n * ff));
+                fprintf(out, "%.8g %.8g %.8g %.0f\n", p->v0_ms * f0, p->f_o_n * ff,
+                        p->f_s_n * ff, p->release_altitude_m * fl);
+            }
+            fputs("EOD\n", out);
+        }
     }
-    double strength = cs->system.line_count * cs->system.line_strength_n * ff;
+    /* The references: each system's, the same values once. */
+    gp_ref refs[2 * 8];
+    size_t n_refs = 0;
+    for (size_t si = 0; si < n_series && n_refs + 2 <= GP_N(refs); si++) {
+        gp_ref mine[2];
+        size_t m = gp_strength_refs(series[si].cs, us, n_series > 1, mine);
+        for (size_t k = 0; k < m; k++) {
+            int dup = 0;
+            for (size_t j = 0; j < n_refs; j++)
+                dup |= fabs(refs[j].value - mine[k].value) <= 1e-9 * mine[k].value;
+            if (!dup)
+                refs[n_refs++] = mine[k];
+        }
+    }
+    gp_range_and_refs(out, ymax, refs, n_refs);
     fputs("plot ", out);
-    for (size_t a = 0; a < n_alt; a++) {
-        double alt = points[a * n_speed].release_altitude_m * fl;
-        fprintf(out, "%s$alt%zu using 1:2 with lines lw 2 lc %zu title ", a ? ", " : "", a, a + 1);
-        snprintf(text, sizeof text, "F_o, release at %.0f %s", alt, ul);
-        report_gnuplot_string(out, text);
-        if (any_fs) {
-            fprintf(out, ", $alt%zu using 1:3 with lines lw 2 dt 2 lc %zu title ", a, a + 1);
-            snprintf(text, sizeof text, "F_s, release at %.0f %s", alt, ul);
-            report_gnuplot_string(out, text);
+    int first = 1;
+    size_t k = 0; /* the curve's index: its style */
+    for (size_t si = 0; si < n_series; si++) {
+        const report_series *sr = &series[si];
+        char who[160] = "";
+        if (n_series > 1)
+            snprintf(who, sizeof who, "%.120s, ", sr->cs->name);
+        if (!sr->curve) {
+            /* a paired file: its pairs only, each labelled with its altitude */
+            for (int fs = 0; fs <= any_fs; fs++) {
+                fprintf(out, "%s$s%zuc0 using 1:%d with points ", first ? "" : ", ", si, 2 + fs);
+                first = 0;
+                gp_style(out, k, fs, 1);
+                fputs(" notitle", out);
+                fprintf(out, ", $s%zuc0 using 1:%d:(sprintf('%%.0f %s', $4)) with labels offset "
+                             "char 0,1 font ',9' notitle", si, 2 + fs, ul);
+                snprintf(text, sizeof text, "%s, %sthe file's pairs (release altitude by each)",
+                         fs ? "F_s" : "F_o", who);
+                gp_key_entry(out, k, fs, 1, text);
+            }
+            k++;
+            continue;
         }
-    }
-    fprintf(out, ", %.8g with lines lw 2 lc rgb 'black' title ", strength);
-    snprintf(text, sizeof text, "line strength Z P' = %.0f %s", strength, uf);
-    report_gnuplot_string(out, text);
-    if (!isnan(cs->design_factor)) {
-        fprintf(out, ", %.8g with lines lw 1 dt 3 lc rgb 'black' title ",
-                strength / cs->design_factor);
-        snprintf(text, sizeof text, "Z P' / design factor %g", cs->design_factor);
-        report_gnuplot_string(out, text);
+        for (size_t a = 0; a < sr->n_alt; a++, k++) {
+            double alt = sr->curve[a * sr->n_speed].release_altitude_m * fl;
+            for (int fs = 0; fs <= any_fs; fs++) {
+                fprintf(out, "%s$s%zua%zu using 1:%d with lines ", first ? "" : ", ", si, a,
+                        2 + fs);
+                first = 0;
+                gp_style(out, k, fs, 0);
+                fputs(" notitle", out);
+                fprintf(out, ", $s%zuc%zu using 1:%d with points ", si, a, 2 + fs);
+                gp_style(out, k, fs, 1);
+                fputs(" notitle", out);
+                snprintf(text, sizeof text, "%s, %s%.0f %s", fs ? "F_s" : "F_o",
+                         n_series > 1 ? who : "release at ", alt, ul);
+                gp_key_entry(out, k, fs, 0, text);
+            }
+        }
     }
     fputs("\n", out);
 }
@@ -1281,36 +1474,39 @@ void report_gnuplot_sweep(FILE *out, int png, units_system us, const config_syst
     gp_set(out, "xlabel", x_label);
     snprintf(text, sizeof text, "force (%s)", uf);
     gp_set(out, "ylabel", text);
-    fputs("set yrange [0:*]\n", out);
     int any_fs = 0;
+    double ymax = 0.0;
     for (size_t c = 0; c < n_curves; c++) {
         fprintf(out, "$curve%zu << EOD\n", c);
         for (size_t k = 0; k < n_x; k++) {
             double fo = f_o[c * n_x + k], fs = f_s[c * n_x + k];
             any_fs |= !isnan(fs);
+            ymax = fmax(ymax, fmax(isnan(fo) ? 0.0 : fo * ff, isnan(fs) ? 0.0 : fs * ff));
             fprintf(out, "%.8g %.8g %.8g\n", x[k], fo * ff, fs * ff);
         }
         fputs("EOD\n", out);
     }
+    /* the strengths as references, as the forces chart has them (the
+     * nominal system's: a varied key may change them) */
+    gp_ref refs[2];
+    size_t n_refs = gp_strength_refs(cs, us, 0, refs);
+    for (size_t i = 0; i < n_refs; i++) {
+        size_t len = strlen(refs[i].text);
+        snprintf(refs[i].text + len, sizeof refs[i].text - len, " (nominal)");
+    }
+    gp_range_and_refs(out, ymax, refs, n_refs);
     fputs("plot ", out);
     for (size_t c = 0; c < n_curves; c++) {
-        fprintf(out, "%s$curve%zu using 1:2 with linespoints lw 2 lc %zu title ", c ? ", " : "",
-                c, c + 1);
-        report_gnuplot_string(out, "F_o, ");
-        fputc('.', out);
-        report_gnuplot_string(out, titles[c]);
-        if (any_fs) {
-            fprintf(out, ", $curve%zu using 1:3 with linespoints lw 2 dt 2 lc %zu title ", c,
-                    c + 1);
-            report_gnuplot_string(out, "F_s, ");
+        for (int fs = 0; fs <= any_fs; fs++) {
+            fprintf(out, "%s$curve%zu using 1:%d with linespoints ", c || fs ? ", " : "", c, 2 + fs);
+            gp_style(out, c, fs, 0);
+            fprintf(out, " pt %d ps 1.3 title ",
+                    fs ? gp_point_fs[c % GP_N(gp_point_fs)] : gp_point_fo[c % GP_N(gp_point_fo)]);
+            report_gnuplot_string(out, fs ? "F_s, " : "F_o, ");
             fputc('.', out);
             report_gnuplot_string(out, titles[c]);
         }
     }
-    double strength = cs->system.line_count * cs->system.line_strength_n * ff;
-    fprintf(out, ", %.8g with lines lw 2 lc rgb 'black' title ", strength);
-    snprintf(text, sizeof text, "line strength Z P' = %.0f %s (nominal)", strength, uf);
-    report_gnuplot_string(out, text);
     fputs("\n", out);
 }
 

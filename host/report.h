@@ -112,8 +112,24 @@ typedef struct report_point {
  * strength as a reference; or the speeds of load and canopy at the events
  * of one case against time.  Every text is passed as a single-quoted
  * gnuplot string, so nothing in it is substituted or executed. */
-void report_gnuplot_forces(FILE *out, int png, units_system us, const config_system *cs,
-                           const report_point *points, size_t n_alt, size_t n_speed);
+/* One system of the forces chart: its curves (n_alt blocks of n_speed
+ * points, the method between the file's speeds; NULL for a paired file,
+ * whose pairs alone are drawn) and its file's cases (n_cases). */
+typedef struct report_series {
+    const config_system *cs;
+    const report_point *curve;
+    size_t n_alt, n_speed;
+    const report_point *cases;
+    size_t n_cases;
+} report_series;
+
+/* The forces chart of n_series systems: F_o and F_s against launch speed,
+ * one curve per system and release altitude, the file's cases as points,
+ * the y range to the data and each system's strength and strength over
+ * the design factor as labelled references (at the top edge where they
+ * lie above it), the legend beside the chart. */
+void report_gnuplot_forces(FILE *out, int png, units_system us, const report_series *series,
+                           size_t n_series);
 /* One case of the opening chart: its A and each method's C_k (NaN where
  * not computed). */
 typedef struct report_opening_point {

@@ -98,7 +98,7 @@ for units in imperial si; do
     # chart's V_o is in kt (imperial) or m/s, its F_o in lbf or N.
     awk -F, -v u="$units" 'NR > 1 && $2 == 6500 || (u == "si" && NR > 1 && $2 == 1981.2) {
             v = u == "si" ? $4 : $4 * 0.3048 * 3600 / 1852; printf "%.6g %.6g\n", v, $12 }' "$work/data.csv" >"$work/want"
-    sed -n '/^\$alt0 << EOD$/,/^EOD$/p' "$work/script.gp" | sed '1d;$d' |
+    sed -n '/^\$s0a0 << EOD$/,/^EOD$/p' "$work/script.gp" | sed '1d;$d' |
         awk '{ printf "%.6g %.6g\n", $1, $2 }' >"$work/got"
     # The chart sweeps finer than the file's speeds: each case of the CSV
     # is one of its points.
@@ -164,6 +164,74 @@ fi
 PATH="$work/fakebin:$PATH" "$exe" plot "$root/conf/systems/t10.ini" --opening -o "$work/ck2.svg" >"$work/out" 2>"$work/err"
 [ $? -eq 2 ] && [ ! -e "$work/ck2.svg" ] && grep -q "computes no method beside haak under finite mass: give \[inflation\] (or \[reefed\]) opening_force = all" "$work/err" &&
     ok "plot --opening of a file computing haak alone: exit 2, nothing written" || bad "plot --opening haak only"
+
+# ---- Charts a reader can read (read from --script, the real gnuplot) ----
+t10=$root/conf/systems/t10.ini
+# blocks NAME: the rows of the data block $NAME of script.gp
+block() { sed -n "/^\\\$$1 << EOD\$/,/^EOD\$/p" "$2" | sed '1d;$d'; }
+"$exe" plot "$t10" -o "$work/r.svg" --script "$work/r.gp" >"$work/out" 2>"$work/err"
+top=$(sed -n 's/^set yrange \[0:\(.*\)\]$/\1/p' "$work/r.gp")
+fmax=$(cat "$work/r.gp" | awk '/^\$s0[ac][0-9]* << EOD$/ { on = 1; next } /^EOD$/ { on = 0 } on && $2 + 0 > m { m = $2 + 0 } END { print m }')
+if [ -s "$work/r.svg" ] && awk -v t="$top" -v m="$fmax" 'BEGIN { exit !(t >= m && t <= 1.2 * m && t < 11250) }' &&
+    grep -q "Z P'.\"'\".' = 11250 lbf (above the chart)" "$work/r.gp" &&
+    grep -q "design factor 1.5 = 7500 lbf (above the chart)" "$work/r.gp"; then
+    ok "the y range follows the data (0 to $top lbf, the largest $fmax), the strengths said above it"
+else
+    bad "y range: top '$top', largest '$fmax'"
+fi
+grep -q '^set key outside' "$work/r.gp" && ok "the legend sits outside the chart" || bad "legend placement"
+# every curve its own colour and dash; its points the file's cases
+styles=$(grep '^plot ' "$work/r.gp" | grep -o "with lines lw [0-9.]* lc rgb '[^']*' dt [^ ]*" | sed 's/.*lc rgb //')
+if [ "$(echo "$styles" | wc -l)" -eq 3 ] && [ "$(echo "$styles" | sort -u | wc -l)" -eq 3 ] &&
+    [ "$(echo "$styles" | sed 's/.* dt //' | sort -u | wc -l)" -eq 3 ]; then
+    ok "three curves, each with its own colour and its own dash pattern"
+else
+    bad "curve styles: $styles"
+fi
+"$exe" run "$t10" --format csv | awk -F, 'NR > 1 && $2 == 6500 { printf "%.6g %.6g\n", $4 * 0.3048 * 3600 / 1852, $12 }' >"$work/cases"
+block s0c0 "$work/r.gp" | awk '{ printf "%.6g %.6g\n", $1, $2 }' >"$work/pts"
+cmp -s "$work/cases" "$work/pts" && ok "the points are the file's cases (6500 ft: $(wc -l <"$work/pts"))" ||
+    bad "case points: want $(tr '\n' ';' <"$work/cases") got $(tr '\n' ';' <"$work/pts")"
+# the strength inside the range: a labelled line across the chart
+"$exe" plot "$t10" --set 'lines.strength=60 lbf' -o "$work/w.svg" --script "$work/w.gp" 2>/dev/null
+if grep -q "^set arrow from graph 0, first 1800 to graph 1, first 1800 nohead" "$work/w.gp" &&
+    grep -q "^set label 'line strength Z P'.\"'\".' = 1800 lbf' at graph 0.01, first 1800" "$work/w.gp"; then
+    ok "a strength inside the range: a line across the chart, labelled"
+else
+    bad "strength inside the range"
+fi
+# several files on one chart: a curve per system and altitude
+g13=$root/conf/systems/g13.ini
+if "$exe" plot "$t10" "$g13" -o "$work/two.svg" --script "$work/two.gp" 2>"$work/err" &&
+    [ "$(grep -c '^\$s0a[0-9] << EOD$' "$work/two.gp")" -eq 3 ] && [ "$(grep -c '^\$s1a[0-9] << EOD$' "$work/two.gp")" -eq 3 ] &&
+    grep -q "F_o, T-10 personnel parachute, 6500 ft" "$work/two.gp" && grep -q "F_o, G-13 cargo parachute, 20000 ft" "$work/two.gp" &&
+    grep -q "G-13 cargo parachute: Z P'.\"'\".' / design factor 1.5 = 5333 lbf" "$work/two.gp" &&
+    [ "$(grep '^plot ' "$work/two.gp" | grep -o 'with lines ' | wc -l)" -eq 6 ]; then
+    ok "two files on one chart: six curves, each system's strengths"
+else
+    bad "two files on one chart: $(head -2 "$work/err")"
+fi
+# a paired file: its pairs only
+halo=$root/conf/systems/halo.ini
+if "$exe" plot "$halo" -o "$work/halo.svg" --script "$work/halo.gp" 2>/dev/null &&
+    ! grep -q '^\$s0a' "$work/halo.gp" && ! grep '^plot ' "$work/halo.gp" | grep -q 'with lines' &&
+    [ "$(block s0c0 "$work/halo.gp" | wc -l)" -eq 3 ] &&
+    [ "$(block s0c0 "$work/halo.gp" | awk '{ print $4 }' | tr '\n' ' ')" = "9000 14000 19000 " ]; then
+    ok "a paired file: its three pairs as points, no curve"
+else
+    bad "paired chart"
+fi
+# the slips: a chart's name where a system file goes; several files with
+# --timeline; --script the chart's own name
+"$exe" plot "$t10" t10.svg >"$work/out" 2>"$work/err"
+[ $? -eq 2 ] && grep -q "'t10.svg' is the name of a chart or a script, not of a system file: give the chart with -o" "$work/err" &&
+    [ ! -e t10.svg ] && ok "plot t10.ini t10.svg: exit 2, the -o slip named" || bad "plot t10.svg slip: $(cat "$work/err")"
+"$exe" plot "$t10" "$g13" --timeline -o "$work/tl.svg" >"$work/out" 2>"$work/err"
+[ $? -eq 2 ] && grep -q "plot --timeline takes one system file" "$work/err" && ok "plot --timeline of two files: exit 2" || bad "timeline two files"
+"$exe" plot "$t10" -o "$work/same.svg" --script "$work/same.svg" >"$work/out" 2>"$work/err"
+[ $? -eq 2 ] && [ ! -e "$work/same.svg" ] && ok "--script the chart's own name: exit 2" || bad "--script = -o"
+"$exe" plot "$t10" "$t10" -o "$work/dup.svg" >"$work/out" 2>"$work/err"
+[ $? -eq 2 ] && grep -q "is given twice" "$work/err" && ok "plot of a file given twice: exit 2" || bad "plot twice"
 
 echo "plot: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]
