@@ -1859,7 +1859,9 @@ static int plot_sweep(const options *o, const char *file, FILE *sf, int png, int
                 mult *= ax[k].n;
             }
         }
-        xs[ix] = values[kx] * units_out_factor(o->units, ax[kx].target.param->dim);
+        xs[ix] = values[kx] * (config_param_is_temperature(ax[kx].target.param)
+                                   ? units_out_temp_factor(o->units)
+                                   : units_out_factor(o->units, ax[kx].target.param->dim));
         for (size_t k = 0; k < n_cases; k++) {
             report_case c = {0};
             config_case_at(cs, k, &c.release_altitude_m, &c.landing_altitude_m, &c.v0_ms);
@@ -1890,7 +1892,7 @@ static int plot_sweep(const options *o, const char *file, FILE *sf, int png, int
     }
     char label[256];
     const char *unit = config_param_is_temperature(ax[kx].target.param)
-                           ? "K"
+                           ? units_out_temp_symbol(o->units)
                            : units_out_symbol(o->units, ax[kx].target.param->dim);
     snprintf(label, sizeof label, "%s.%s%s%s%s", ax[kx].target.section, ax[kx].target.key,
              *unit ? " (" : "", unit, *unit ? ")" : "");

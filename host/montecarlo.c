@@ -433,7 +433,7 @@ static void raw_number(FILE *f, double v)
 
 static double item_factor(units_system us, const dispersion_item *it)
 {
-    return it->temperature ? 1.0 : units_out_factor(us, it->dim);
+    return it->temperature ? units_out_temp_factor(us) : units_out_factor(us, it->dim);
 }
 
 /* One sample: its draws into the thread's system, each case through the
@@ -839,7 +839,8 @@ mc_state *mc_run(const mc_run_options *o, config_system *cs, const dispersion *d
         fputs("sample,case", o->raw);
         for (size_t k = 0; k < d->n; k++) {
             const dispersion_item *it = &d->items[k];
-            const char *suffix = it->temperature ? "k" : report_suffix(o->us, it->dim);
+            const char *suffix = it->temperature ? units_out_temp_suffix(o->us)
+                                                 : report_suffix(o->us, it->dim);
             fputc(',', o->raw);
             report_csv_string(o->raw, it->name);
             fprintf(o->raw, "%s%s", *suffix ? "_" : "", suffix);

@@ -284,11 +284,15 @@ static void csv_header(const report *r)
     fprintf(out, ",line_strength_%s,margin_f_s,margin_f_o,riser_margin_f_s,riser_margin_f_o,"
                  "extraction_line_margin_f_s,extraction_line_margin_f_o,design_factor,x,file,"
                  "error", f);
-    /* After the contract's columns, a sweep's varied keys */
+    /* After the contract's columns, imperial's launch speed in knots, as the
+     * table has it (the contract's v0_fts holds it in ft/s) */
+    if (us == UNITS_IMPERIAL)
+        fputs(",v0_kt", out);
+    /* then a sweep's varied keys */
     for (size_t k = 0; k < r->n_inputs; k++) {
         const report_input *in = &r->inputs[k];
         fprintf(out, ",%s%s%s", in->name, in->dim == CHUTE_DIM_NONE && !in->temperature ? "" : "_",
-                in->temperature ? "k" : suffix(us, in->dim));
+                in->temperature ? units_out_temp_suffix(us) : suffix(us, in->dim));
     }
     /* then the extra quantities (simulate's), */
     for (size_t k = 0; k < r->n_extras; k++) {
@@ -413,8 +417,12 @@ static void csv_row(const report *r, const report_case *c)
         row_flush(&w);
         csv_string(r->out, c->error);
     }
+    if (r->us == UNITS_IMPERIAL)
+        row_num(&w, c->v0_ms * units_knots_per_ms());
     for (size_t k = 0; k < r->n_inputs; k++)
-        row_num(&w, r->input_values[k] * units_out_factor(r->us, r->inputs[k].dim));
+        row_num(&w, r->input_values[k] * (r->inputs[k].temperature
+                                              ? units_out_temp_factor(r->us)
+                                              : units_out_factor(r->us, r->inputs[k].dim)));
     for (size_t k = 0; k < r->n_extras; k++) {
         double v = c->extra ? c->extra[k] : NAN;
         if (r->extras[k].yes_no) {
@@ -469,9 +477,10 @@ static void table_begin(const report *r, const config_system *cs)
     for (size_t k = 0; k < r->n_inputs; k++) {
         const report_input *in = &r->inputs[k];
         fprintf(out, "%s%s = %.10g%s%s", k ? ", " : "variant: ", in->key,
-                r->input_values[k] * units_out_factor(r->us, in->dim),
+                r->input_values[k] * (in->temperature ? units_out_temp_factor(r->us)
+                                                      : units_out_factor(r->us, in->dim)),
                 in->dim == CHUTE_DIM_NONE && !in->temperature ? "" : " ",
-                in->temperature ? "K" : units_out_symbol(r->us, in->dim));
+                in->temperature ? units_out_temp_symbol(r->us) : units_out_symbol(r->us, in->dim));
     }
     if (r->n_inputs)
         fputc('\n', out);
@@ -640,11 +649,17 @@ static void json_begin(FILE *out, units_system us)
     fputs(",\n  \"atmosphere\": ", out);
     json_put(out, json_string("US Standard Atmosphere 1976, density at geometric altitude"));
     fputs(",\n  \"units\": ", out);
-    json_put(out, json_pack("{s:s, s:s, s:s, s:s, s:s}", "length",
-                            units_out_symbol(us, CHUTE_DIM_LENGTH), "speed",
-                            units_out_symbol(us, CHUTE_DIM_SPEED), "time", "s", "force",
-                            units_out_symbol(us, CHUTE_DIM_FORCE), "parameters",
-                            "SI, as resolved"));
+    /* one unit system for every number of the output: said once here, and
+     * beside each value */
+    json_put(out, json_pack("{s:s, s:s, s:s, s:s, s:s, s:s, s:s, s:s, s:s}", "system",
+                            us == UNITS_SI ? "si" : "imperial", "length",
+                            units_out_symbol(us, CHUTE_DIM_LENGTH), "area",
+                            units_out_symbol(us, CHUTE_DIM_AREA), "mass",
+                            units_out_symbol(us, CHUTE_DIM_MASS), "force",
+                            units_out_symbol(us, CHUTE_DIM_FORCE), "speed",
+                            units_out_symbol(us, CHUTE_DIM_SPEED), "time", "s", "angle",
+                            units_out_symbol(us, CHUTE_DIM_ANGLE), "temperature_difference",
+                            units_out_temp_symbol(us)));
     fputs(",\n  \"systems\": [", out);
 }
 
@@ -653,18 +668,19 @@ static void json_end(FILE *out)
     fputs("\n  ]\n}\n", out);
 }
 
-/* One parameter table's values, read from base through its offsets, in SI
- * (a LIST field in the layout of the plugin's minor). */
-static json_t *json_params(const chute_param *t, const void *base, int minor)
+/* One parameter table's values, read from base through its offsets, in the
+ * output's units (a LIST field in the layout of the plugin's minor). */
+static json_t *json_params(const chute_param *t, const void *base, int minor, units_system us)
 {
     json_t *o = json_object();
     for (const chute_param *p = t; p->key; p++) {
         const char *field = (const char *)base + p->offset;
-        const char *unit = p->dim == CHUTE_DIM_NONE ? "" : units_si_symbol(p->dim);
+        const char *unit = p->dim == CHUTE_DIM_NONE ? "" : units_out_symbol(us, p->dim);
+        double f = p->dim == CHUTE_DIM_NONE ? 1.0 : units_out_factor(us, p->dim);
         json_t *v;
         switch (p->kind) {
         case CHUTE_PARAM_REAL:
-            v = json_qty(*(const double *)field, unit);
+            v = json_qty(*(const double *)field * f, unit);
             break;
         case CHUTE_PARAM_INT:
             v = json_integer(*(const int *)field);
@@ -688,7 +704,7 @@ static json_t *json_params(const chute_param *t, const void *base, int minor)
             const double *values = minor ? l->v : ((const chute_list_1_0 *)field)->v;
             json_t *a = json_array();
             for (int i = 0; i < l->n; i++)
-                json_array_append_new(a, json_real(values[i]));
+                json_array_append_new(a, json_real(values[i] * f));
             v = json_pack("{s:o, s:s}", "value", a, "unit", unit);
             break;
         }
@@ -700,11 +716,11 @@ static json_t *json_params(const chute_param *t, const void *base, int minor)
     return o;
 }
 
-static json_t *json_list(const double *v, size_t n, const char *unit)
+static json_t *json_list(const double *v, size_t n, double factor, const char *unit)
 {
     json_t *a = json_array();
     for (size_t i = 0; i < n; i++)
-        json_array_append_new(a, json_real(v[i]));
+        json_array_append_new(a, json_real(v[i] * factor));
     return json_pack("{s:o, s:s}", "value", a, "unit", unit);
 }
 
@@ -727,29 +743,39 @@ static void json_system_begin(FILE *out, units_system us, const report_input *in
     fputs(",\n      \"chain\": ", out);
     json_put(out, stages);
     fputs(",\n      \"conditions\": ", out);
+    double fl = units_out_factor(us, CHUTE_DIM_LENGTH), fv = units_out_factor(us, CHUTE_DIM_SPEED);
+    const char *ul = units_out_symbol(us, CHUTE_DIM_LENGTH), *uv = units_out_symbol(us, CHUTE_DIM_SPEED);
     json_put(out, json_pack("{s:o, s:o, s:o, s:s, s:o}", "release_altitudes",
-                            json_list(cs->release_altitudes_m, cs->n_altitudes, "m"),
-                            "height_above_ground", json_qty(cs->height_above_ground_m, "m"),
-                            "speeds", json_list(cs->speeds_ms, cs->n_speeds, "m/s"), "combine",
+                            json_list(cs->release_altitudes_m, cs->n_altitudes, fl, ul),
+                            "height_above_ground", json_qty(cs->height_above_ground_m * fl, ul),
+                            "speeds", json_list(cs->speeds_ms, cs->n_speeds, fv, uv), "combine",
                             cs->paired ? "paired" : "cross", "path_angle",
-                            json_qty(cs->system.path_angle_rad, "rad")));
+                            json_qty(cs->system.path_angle_rad *
+                                         units_out_factor(us, CHUTE_DIM_ANGLE),
+                                     units_out_symbol(us, CHUTE_DIM_ANGLE))));
     json_t *params = json_object();
     if (!isnan(cs->system.load_mass_kg))
-        json_object_set_new(params, "load", json_params(config_host_table("load"), &cs->system, 1));
-    json_t *canopy = json_params(config_host_table("canopy"), cs, 1);
+        json_object_set_new(params, "load",
+                            json_params(config_host_table("load"), &cs->system, 1, us));
+    json_t *canopy = json_params(config_host_table("canopy"), cs, 1, us);
     json_object_set_new(canopy, "type", json_string(cs->canopy_module->id));
     json_object_set_new(params, "canopy", canopy);
-    json_object_set_new(params, "lines", json_params(config_host_table("lines"), &cs->system, 1));
+    json_object_set_new(params, "lines",
+                        json_params(config_host_table("lines"), &cs->system, 1, us));
     if (cs->atmosphere_line != 0 || cs->temperature_offset_k != 0.0)
         json_object_set_new(params, "atmosphere",
                             json_pack("{s:o}", "temperature_offset",
-                                      json_qty(cs->temperature_offset_k, "K")));
+                                      json_qty(cs->temperature_offset_k * units_out_temp_factor(us),
+                                               units_out_temp_symbol(us))));
     if (!isnan(cs->design_factor)) {
-        json_t *strength = json_params(config_host_table("strength"), cs, 1);
+        json_t *strength = json_params(config_host_table("strength"), cs, 1, us);
         for (size_t i = 0; i < cs->n_members; i++) {
             char key[96];
             snprintf(key, sizeof key, "%s_strength", cs->members[i].name);
-            json_object_set_new(strength, key, json_qty(cs->members[i].strength_n, "N"));
+            json_object_set_new(strength, key,
+                                json_qty(cs->members[i].strength_n *
+                                             units_out_factor(us, CHUTE_DIM_FORCE),
+                                         units_out_symbol(us, CHUTE_DIM_FORCE)));
         }
         json_object_set_new(params, "strength", strength);
     }
@@ -757,7 +783,7 @@ static void json_system_begin(FILE *out, units_system us, const report_input *in
         const chute_plugin *p = cs->stages[i].plugin;
         if (p->params[0].key)
             json_object_set_new(params, cs->stages[i].id,
-                                json_params(p->params, cs->stages[i].config, p->hdr.minor));
+                                json_params(p->params, cs->stages[i].config, p->hdr.minor, us));
     }
     fputs(",\n      \"parameters\": ", out);
     json_put(out, params);
@@ -766,8 +792,10 @@ static void json_system_begin(FILE *out, units_system us, const report_input *in
         json_t *v = json_object();
         for (size_t k = 0; k < n_in; k++)
             json_object_set_new(v, in[k].key,
-                                json_qty(values[k] * units_out_factor(us, in[k].dim),
-                                         in[k].temperature ? "K"
+                                json_qty(values[k] * (in[k].temperature
+                                                          ? units_out_temp_factor(us)
+                                                          : units_out_factor(us, in[k].dim)),
+                                         in[k].temperature ? units_out_temp_symbol(us)
                                                            : units_out_symbol(us, in[k].dim)));
         fputs(",\n      \"variant\": ", out);
         json_put(out, v);
@@ -860,6 +888,8 @@ static void json_case(FILE *out, units_system us, const report_case *c, int firs
                             json_qty(c->v0_ms * fv, uv), "status", ok ? "ok" : "failed",
                             "error", ok ? json_null() : json_text(c->error), "results", results,
                             "margins", margins, "events", events);
+    if (us == UNITS_IMPERIAL) /* the table's knots, as the CSV's v0_kt */
+        json_object_set_new(one, "v0_kt", json_qty(c->v0_ms * units_knots_per_ms(), "kt"));
     if (extra)
         json_object_set_new(one, "simulation", extra);
     fputs(first ? "\n        " : ",\n        ", out);

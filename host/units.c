@@ -1032,3 +1032,18 @@ const char *units_out_symbol(units_system sys, chute_dimension dim)
         return "?";
     return sys == UNITS_SI ? si[dim] : imperial[dim];
 }
+
+double units_out_temp_factor(units_system sys)
+{
+    return sys == UNITS_SI ? 1.0 : 1.8;
+}
+
+const char *units_out_temp_symbol(units_system sys)
+{
+    return sys == UNITS_SI ? "K" : "degF";
+}
+
+const char *units_out_temp_suffix(units_system sys)
+{
+    return sys == UNITS_SI ? "k" : "degf";
+}

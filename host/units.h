@@ -56,5 +56,11 @@ double units_out_factor(units_system sys, chute_dimension dim);
  * Both are worked out by units_open: NaN before it. */
 double units_knots_per_ms(void);
 const char *units_out_symbol(units_system sys, chute_dimension dim);
+/* A temperature difference (the atmosphere's offset) in the output's units:
+ * K for si, degF for imperial (1.8 per K); the symbol, and a column's
+ * suffix. */
+double units_out_temp_factor(units_system sys);
+const char *units_out_temp_symbol(units_system sys);
+const char *units_out_temp_suffix(units_system sys);
 
 #endif

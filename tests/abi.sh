@@ -45,10 +45,10 @@ run run "$work/old_ringsail.ini" --format csv
 sed 's/^chain = .*/chain = static_line, inflation, load_cell, descent/' "$base" >"$work/cell.ini"
 printf '[strength]\ndesign_factor = 1.5\ndrogue_bridle_strength = 1000 lbf\n' >>"$work/cell.ini"
 run run "$work/cell.ini" --format csv &&
-    head -n 1 "$work/out" | grep -q ',file,error,f_drogue_lbf,margin_f_drogue,fill_share,weight_count$' &&
-    awk -F, 'NR > 1 { f = $12 / 2; if (($24 - f) / f > 1e-9 || (f - $24) / f > 1e-9) bad = 1;
-                      ms = 1000 / (1.5 * $24) - 1; if ((ms - $25) > 1e-8 || ($25 - ms) > 1e-8) bad = 1;
-                      r = $8 / $9; if (r - $26 > 1e-9 || $26 - r > 1e-9 || $27 != "") bad = 1; n++ }
+    head -n 1 "$work/out" | grep -q ',file,error,v0_kt,f_drogue_lbf,margin_f_drogue,fill_share,weight_count$' &&
+    awk -F, 'NR > 1 { f = $12 / 2; if (($25 - f) / f > 1e-9 || (f - $25) / f > 1e-9) bad = 1;
+                      ms = 1000 / (1.5 * $25) - 1; if ((ms - $26) > 1e-8 || ($26 - ms) > 1e-8) bad = 1;
+                      r = $8 / $9; if (r - $27 > 1e-9 || $27 - r > 1e-9 || $28 != "") bad = 1; n++ }
              END { exit bad || n != 4 }' "$work/out" &&
     ok "CSV: the declared results after the contract's columns, the load's margin" || bad "CSV declared"
 run run "$work/cell.ini" --format csv --units si &&
@@ -62,13 +62,13 @@ run run "$work/cell.ini" --format json &&
     grep -q '"f_drogue": {"strength": {"value": 1000.0, "unit": "lbf"}, "margin": ' "$work/out" &&
     grep -q '"fill_share": {"value": [0-9.e+]*, "unit": ""}' "$work/out" &&
     grep -q '"weight_count": null' "$work/out" &&
-    grep -q '"drogue_bridle_strength": {"value": 4448.221615, "unit": "N"}' "$work/out" &&
+    grep -q '"drogue_bridle_strength": {"value": 1000.0, "unit": "lbf"}' "$work/out" &&
     ok "JSON: declared results and the load's margin" || bad "JSON declared"
 run run "$work/cell.ini" --format json --units si && grep -q '"f_drogue": {"value": [0-9.e+]*, "unit": "N"}' "$work/out" &&
     ok "JSON in SI" || bad "JSON SI declared"
 # Files with and without the results: one header, the union of the columns.
 run run "$base" "$work/cell.ini" --format csv && [ "$(grep -c '^system,' "$work/out")" -eq 1 ] &&
-    sed -n 2p "$work/out" | grep -q ',,,,,$' && ok "CSV of two files: one header, empty where a system has none" ||
+    sed -n 2p "$work/out" | grep -q ',,[0-9.]*,,,,$' && ok "CSV of two files: one header, empty where a system has none" ||
     bad "CSV union"
 
 cp "$work/cell.ini" "$work/cell2.ini" # (the same file twice is refused)

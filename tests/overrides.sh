@@ -13,7 +13,7 @@ trap 'rm -rf "$work"' EXIT
 # run WANT_STATUS ARGS...: lib.sh's expect
 run() { expect "$@"; }
 # the CSV without its file column (the last but one)
-nofile() { awk -F, 'BEGIN { OFS = "," } { $(NF - 1) = ""; print }' "$1"; }
+nofile() { awk -F, 'BEGIN { OFS = "," } NR == 1 { for (i = 1; i <= NF; i++) if ($i == "file") f = i } { $f = ""; print }' "$1"; }
 
 t10=$root/conf/systems/t10.ini
 
@@ -76,7 +76,7 @@ run 0 timeline "$t10" --set 'load.weight=300 lb' --format csv && cp "$work/out" 
 # run - reads standard input, named <stdin>
 "$exe" run - --format csv <"$t10" >"$work/a" 2>"$work/err" && nofile "$work/a" >"$work/a2" &&
     "$exe" run "$t10" --format csv >"$work/b" && nofile "$work/b" >"$work/b2" &&
-    cmp -s "$work/a2" "$work/b2" && grep -q ',<stdin>,$' "$work/a" && ok "run - reads standard input" ||
+    cmp -s "$work/a2" "$work/b2" && grep -q ',<stdin>,,[0-9.]*$' "$work/a" && ok "run - reads standard input" ||
     bad "run -"
 printf '[system]\nname = x\n' | "$exe" run - >"$work/out" 2>"$work/err"
 [ $? -eq 2 ] && grep -q "^<stdin>" "$work/err" && ok "run -: messages name <stdin>" || bad "run - messages"
@@ -106,17 +106,20 @@ run 2 check "$t10" --vary 'load.weight=1 lb, 2 lb' && has err "\-\-vary does not
 run 0 run "$t10" --set 'load.weight=300 lb ; heavier' --format csv && nofile "$work/out" >"$work/a" &&
     run 0 run "$work/w300.ini" --format csv && nofile "$work/out" >"$work/b" && cmp -s "$work/a" "$work/b" &&
     ok "--set: a comment after the value, as in a file" || bad "--set comment"
-# the temperature offset swept: its column in K
-run 0 sweep "$t10" --vary 'atmosphere.temperature_offset=-10 K:10 K:10 degC' --format csv --altitudes '6500 ft' --speeds '90 kt' &&
+# the temperature offset swept: its column in K (si) or degF (imperial)
+run 0 sweep "$t10" --vary 'atmosphere.temperature_offset=-10 K:10 K:10 degC' --format csv --altitudes '6500 ft' --speeds '90 kt' --units si &&
     head -1 "$work/out" | grep -q ',atmosphere_temperature_offset_k$' &&
     [ "$(cut -d, -f24 "$work/out" | tail -n +2 | tr '\n' ' ')" = "-10 0 10 " ] &&
-    ok "sweep of the temperature offset: mixed K and degC, a column in K" || bad "sweep temperature"
+    run 0 sweep "$t10" --vary 'atmosphere.temperature_offset=-10 K:10 K:10 degC' --format csv --altitudes '6500 ft' --speeds '90 kt' &&
+    head -1 "$work/out" | grep -q ',v0_kt,atmosphere_temperature_offset_degf$' &&
+    [ "$(cut -d, -f25 "$work/out" | tail -n +2 | tr '\n' ' ')" = "-18 0 18 " ] &&
+    ok "sweep of the temperature offset: mixed K and degC, a column in K (si) or degF (imperial)" || bad "sweep temperature"
 
 # ---- sweep ----
 # one key: each variant's rows equal run --set of that value, with the
 # varied key's column after the contract's (its last is error)
 run 0 sweep "$t10" --vary 'load.weight=200 lb:300 lb:50 lb' --format csv &&
-    head -n 1 "$work/out" | grep -q ',file,error,load_weight_lb$' && cp "$work/out" "$work/sw" &&
+    head -n 1 "$work/out" | grep -q ',file,error,v0_kt,load_weight_lb$' && cp "$work/out" "$work/sw" &&
     ok "sweep: the varied key's column follows the contract's" || bad "sweep column"
 [ "$(wc -l <"$work/sw")" -eq 37 ] && ok "sweep: 3 variants x 12 cases" || bad "sweep row count"
 same=1
@@ -128,19 +131,19 @@ for w in 200 250 300; do
 done
 [ $same -eq 1 ] && ok "sweep of one key equals the runs of the same values" || bad "sweep vs run"
 run 0 sweep "$t10" --vary 'load.weight=200 lb:300 lb:40 lb' --format csv --altitudes '6500 ft' --speeds '90 kt' &&
-    [ "$(cut -d, -f24 "$work/out" | tail -n +2 | tr '\n' ' ')" = "200 240 280 " ] &&
+    [ "$(cut -d, -f25 "$work/out" | tail -n +2 | tr '\n' ' ')" = "200 240 280 " ] &&
     ok "sweep: TO off the grid is left out" || bad "sweep off grid"
 run 0 sweep "$t10" --vary 'canopy.drag_coefficient=0.8:0.6:-0.1' --format csv --altitudes '6500 ft' --speeds '90 kt' &&
-    [ "$(cut -d, -f24 "$work/out" | tail -n +2 | tr '\n' ' ')" = "0.8 0.7 0.6 " ] &&
+    [ "$(cut -d, -f25 "$work/out" | tail -n +2 | tr '\n' ' ')" = "0.8 0.7 0.6 " ] &&
     ok "sweep: a falling range, dimensionless" || bad "sweep falling range"
 run 0 sweep "$t10" --vary 'load.weight=250 lb, 120 kg' --format csv --altitudes '6500 ft' --speeds '90 kt' &&
-    [ "$(cut -d, -f24 "$work/out" | tail -n +2 | tr '\n' ' ')" = "250 264.5547146 " ] &&
+    [ "$(cut -d, -f25 "$work/out" | tail -n +2 | tr '\n' ' ')" = "250 264.5547146 " ] &&
     ok "sweep: a list of values, each with its unit" || bad "sweep list"
 run 0 sweep "$t10" --vary 'load.weight=113.398 kg:300 lb:50 lb' --format csv --units si --altitudes '6500 ft' --speeds '90 kt' &&
     head -n 1 "$work/out" | grep -q ',load_weight_kg$' &&
     [ "$(tail -n +2 "$work/out" | wc -l)" -eq 2 ] && ok "sweep: mixed units in SI; the column in the output's units" || bad "sweep mixed units"
 run 0 sweep "$t10" --vary 'load.weight=200 lb, 300 lb' --vary 'inflation.pflanz_n=2:3:1' --format csv --altitudes '6500 ft' --speeds '90 kt' &&
-    [ "$(tail -n +2 "$work/out" | cut -d, -f24,25 | tr '\n' ' ')" = "200,2 200,3 300,2 300,3 " ] &&
+    [ "$(tail -n +2 "$work/out" | cut -d, -f25,26 | tr '\n' ' ')" = "200,2 200,3 300,2 300,3 " ] &&
     ok "sweep: the full factorial, the first --vary the slowest" || bad "sweep factorial"
 run 0 sweep "$t10" --vary 'load.weight=200 lb, 300 lb' --format json --altitudes '6500 ft' --speeds '90 kt' &&
     grep -q '"variant": {"load.weight": {"value": 300.0, "unit": "lb"}}' "$work/out" &&

@@ -326,7 +326,7 @@ fi
 
 # ---- run --ground-check: the closed form's columns, then the simulation's two ----
 if expect 0 run "$t10" --ground-check --format csv &&
-    head -1 "$work/out" | grep -q ',file,error,altitude_loss_ft,opens_above_ground$' &&
+    head -1 "$work/out" | grep -q ',file,error,v0_kt,altitude_loss_ft,opens_above_ground$' &&
     [ "$(col "$work/out" opens_above_ground 3)" = yes ]; then
     "$exe" run "$t10" --format csv >"$work/plain.csv"
     if [ "$(col "$work/out" f_o_lbf 3)" = "$(col "$work/plain.csv" f_o_lbf 3)" ]; then

@@ -70,19 +70,25 @@ static int csv_fields(char *line, char **f, int cap)
     return n;
 }
 
-/* SI per unit of a column, from its name's suffix. */
-static double column_factor(const char *name)
+/* The columns' unit suffixes, imperial and SI, and SI per imperial unit. */
+static const struct {
+    const char *imperial, *si;
+    double factor;
+} sfx[] = {{"_fts", "_ms", FT},        {"_ft2", "_m2", FT * FT}, {"_ft", "_m", FT},
+           {"_lbf", "_n", LBF},        {"_lb", "_kg", LB},       {"_degf", "_k", 1.0 / 1.8}};
+
+/* SI per unit of a column, from its name's suffix; its SI name into si. */
+static double column_factor(const char *name, char *si, size_t len)
 {
-    static const struct {
-        const char *imperial, *si;
-        double factor;
-    } sfx[] = {{"_fts", "_ms", FT}, {"_ft", "_m", FT}, {"_lbf", "_n", LBF}};
     size_t n = strlen(name);
     for (size_t i = 0; i < sizeof sfx / sizeof sfx[0]; i++) {
         size_t k = strlen(sfx[i].imperial);
-        if (n > k && strcmp(name + n - k, sfx[i].imperial) == 0)
+        if (n > k && strcmp(name + n - k, sfx[i].imperial) == 0) {
+            snprintf(si, len, "%.*s%s", (int)(n - k), name, sfx[i].si);
             return sfx[i].factor;
+        }
     }
+    snprintf(si, len, "%s", name);
     return 1.0;
 }
 
@@ -115,15 +121,41 @@ static void csv_parse(csv *c, char *text)
         csv_fields(line, c->rows[c->n_rows++], 64);
 }
 
+static int column_of(const csv *c, const char *name)
+{
+    for (int h = 0; h < c->n_head; h++)
+        if (strcmp(c->head[h], name) == 0)
+            return h;
+    return -1;
+}
+
+/* Every imperial column against the SI one of the same quantity (its name
+ * with the SI suffix, in the same place but for imperial's v0_kt, which
+ * is checked against v0_fts). */
 static void compare_csv(const char *file, const csv *imp, const csv *si)
 {
-    CHECK(imp->n_head == si->n_head && imp->n_rows == si->n_rows && imp->n_rows > 0,
+    int kt = column_of(imp, "v0_kt");
+    CHECK(kt >= 0 && column_of(si, "v0_kt") < 0, "%s: v0_kt in the imperial CSV alone", file);
+    CHECK(imp->n_head == si->n_head + 1 && imp->n_rows == si->n_rows && imp->n_rows > 0,
           "%s: CSV shapes %d x %d and %d x %d", file, imp->n_rows, imp->n_head, si->n_rows,
           si->n_head);
-    for (int k = 0; k < imp->n_head && k < si->n_head; k++) {
-        double factor = column_factor(imp->head[k]);
+    int fts = column_of(imp, "v0_fts");
+    for (int r = 0; kt >= 0 && fts >= 0 && r < imp->n_rows; r++)
+        CHECK(close_enough(field(imp->rows[r][kt]) * KT, field(imp->rows[r][fts]) * FT, 1e-9),
+              "%s row %d: v0_kt %s is not v0_fts %s", file, r, imp->rows[r][kt],
+              imp->rows[r][fts]);
+    for (int k = 0; k < imp->n_head; k++) {
+        if (k == kt)
+            continue;
+        char si_name[128];
+        double factor = column_factor(imp->head[k], si_name, sizeof si_name);
+        int j = column_of(si, si_name);
+        CHECK(j == (kt >= 0 && k > kt ? k - 1 : k), "%s: column %s has no SI twin %s in its "
+              "place", file, imp->head[k], si_name);
+        if (j < 0)
+            continue;
         for (int r = 0; r < imp->n_rows && r < si->n_rows; r++) {
-            const char *a = imp->rows[r][k], *b = si->rows[r][k];
+            const char *a = imp->rows[r][k], *b = si->rows[r][j];
             char *end;
             double x = strtod(a, &end);
             if (!*a || *end) { /* empty or text: the same in both */
@@ -143,9 +175,10 @@ static double unit_factor(const char *u)
     static const struct {
         const char *unit;
         double factor;
-    } units[] = {{"", 1}, {"s", 1}, {"m", 1}, {"m/s", 1}, {"N", 1}, {"kg", 1}, {"m^2", 1}, {"rad", 1},
-                 {"ft", FT}, {"ft/s", FT}, {"lbf", LBF}, {"lb", LB}, {"ft^2", FT * FT},
-                 {"kt", KT}};
+    } units[] = {{"", 1},          {"s", 1},        {"m", 1},          {"m/s", 1},
+                 {"N", 1},         {"kg", 1},       {"m^2", 1},        {"deg", 1},
+                 {"K", 1},         {"ft", FT},      {"ft/s", FT},      {"lbf", LBF},
+                 {"lb", LB},       {"ft^2", FT * FT}, {"kt", KT},      {"degF", 1.0 / 1.8}};
     for (size_t i = 0; i < sizeof units / sizeof units[0]; i++)
         if (strcmp(u, units[i].unit) == 0)
             return units[i].factor;
@@ -157,6 +190,25 @@ static int n_json_compared;
 /* Walk the imperial and the SI document side by side. */
 static void compare_json(const char *file, const char *path, json_t *a, json_t *b)
 {
+    if (json_is_object(a) && json_is_array(json_object_get(a, "value")) &&
+        json_object_get(a, "unit")) {
+        /* a list of quantities in one unit */
+        const char *ua = json_string_value(json_object_get(a, "unit"));
+        const char *ub = json_string_value(json_object_get(b, "unit"));
+        double fa = ua ? unit_factor(ua) : NAN, fb = ub ? unit_factor(ub) : NAN;
+        json_t *la = json_object_get(a, "value"), *lb = json_object_get(b, "value");
+        CHECK(!isnan(fa) && !isnan(fb) && json_is_array(lb) &&
+                  json_array_size(la) == json_array_size(lb),
+              "%s %s: unknown units '%s', '%s', or lists of different lengths", file, path,
+              ua ? ua : "?", ub ? ub : "?");
+        for (size_t i = 0; json_is_array(lb) && i < json_array_size(la) && i < json_array_size(lb); i++) {
+            double va = json_number_value(json_array_get(la, i)), vb = json_number_value(json_array_get(lb, i));
+            CHECK(close_enough(va * fa, vb * fb, 1e-9), "%s %s[%zu]: %.10g %s is not %.10g %s",
+                  file, path, i, va, ua ? ua : "?", vb, ub ? ub : "?");
+            n_json_compared++;
+        }
+        return;
+    }
     if (json_is_object(a) && json_object_get(a, "value") && json_object_get(a, "unit") &&
         json_is_number(json_object_get(a, "value"))) {
         const char *ua = json_string_value(json_object_get(a, "unit"));
@@ -178,11 +230,20 @@ static void compare_json(const char *file, const char *path, json_t *a, json_t *
     if (json_is_object(a)) {
         const char *key;
         json_t *va;
-        CHECK(json_object_size(a) == json_object_size(b), "%s %s: keys differ", file, path);
+        /* imperial's v0_kt (the table's knots) has no SI twin: it is v0 */
+        json_t *kt = json_object_get(a, "v0_kt");
+        CHECK(json_object_size(a) == json_object_size(b) + (kt != NULL), "%s %s: keys differ",
+              file, path);
+        if (kt) {
+            double v_kt = json_number_value(json_object_get(kt, "value"));
+            double v_ft = json_number_value(json_object_get(json_object_get(a, "v0"), "value"));
+            CHECK(!json_object_get(b, "v0_kt") && close_enough(v_kt * KT, v_ft * FT, 1e-9),
+                  "%s %s: v0_kt %.10g is not v0 %.10g ft/s", file, path, v_kt, v_ft);
+        }
         json_object_foreach(a, key, va) {
             snprintf(sub, sizeof sub, "%s.%s", path, key);
-            if (strcmp(sub, ".units") == 0)
-                continue; /* the unit system itself, by design */
+            if (strcmp(sub, ".units") == 0 || strcmp(key, "v0_kt") == 0)
+                continue; /* the unit system itself, by design; v0_kt above */
             json_t *vb = json_object_get(b, key);
             CHECK(vb != NULL, "%s %s: missing in SI", file, sub);
             if (vb)
@@ -217,7 +278,8 @@ static void compare_table(const char *file, const char *units, char *table, cons
     for (int k = 0; k < 9; k++) {
         idx[k] = -1;
         for (int h = 0; h < c->n_head; h++)
-            if (strncmp(c->head[h], cols[k], strlen(cols[k])) == 0)
+            if (strncmp(c->head[h], cols[k], strlen(cols[k])) == 0 &&
+                strcmp(c->head[h], "v0_kt") != 0) /* the contract's v0, not the knots' */
                 idx[k] = h;
     }
     int margin_cols[2][3] = {{-1, -1, -1}, {-1, -1, -1}};
@@ -314,8 +376,14 @@ int main(int argc, char **argv)
             json_error_t e;
             json_t *a = json_loads(ji, 0, &e), *b = json_loads(js, 0, &e);
             CHECK(a && b, "%s: JSON does not parse", file);
-            if (a && b)
+            if (a && b) {
+                /* the unit system, said once */
+                const char *sa = json_string_value(json_object_get(json_object_get(a, "units"), "system"));
+                const char *sb = json_string_value(json_object_get(json_object_get(b, "units"), "system"));
+                CHECK(sa && sb && !strcmp(sa, "imperial") && !strcmp(sb, "si"),
+                      "%s: JSON units.system '%s' and '%s'", file, sa ? sa : "?", sb ? sb : "?");
                 compare_json(file, "", a, b);
+            }
             json_decref(a);
             json_decref(b);
             csv_parse(&imp, ci);
