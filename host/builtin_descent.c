@@ -132,11 +132,13 @@ static void descent_destroy(void *self)
 }
 
 /* From full open (its contract: the host checks the chain) to the ground. */
-CHUTE_FIXED_CONTRACT(descent_contract,
-                     /* accepts */ CHUTE_PHASE_BIT(CHUTE_PHASE_OPEN),
-                     /* leaves */ CHUTE_PHASE_DOWN,
-                     /* needs */ CHUTE_HAVE_T_O,
-                     /* provides */ CHUTE_HAVE_V_E | CHUTE_HAVE_T_T)
+CHUTE_FIXED_CONTRACT_INPUTS(descent_contract,
+                            /* accepts */ CHUTE_PHASE_BIT(CHUTE_PHASE_OPEN),
+                            /* leaves */ CHUTE_PHASE_DOWN,
+                            /* needs */ CHUTE_HAVE_T_O,
+                            /* provides */ CHUTE_HAVE_V_E | CHUTE_HAVE_T_T,
+                            /* ignores */ CHUTE_INPUT_SPEED | CHUTE_INPUT_K_FACTOR,
+                            /* replaces */ 0)
 
 const chute_plugin builtin_descent = {
     .hdr = CHUTE_ABI_HEADER(chute_plugin),

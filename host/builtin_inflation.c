@@ -253,12 +253,23 @@ static void inflation_destroy(void *self)
     free(s);
 }
 
-/* From line stretch (V_s known) to full open. */
-CHUTE_FIXED_CONTRACT(inflation_contract,
-                     /* accepts */ CHUTE_PHASE_BIT(CHUTE_PHASE_LINE_STRETCH),
-                     /* leaves */ CHUTE_PHASE_OPEN,
-                     /* needs */ CHUTE_HAVE_V_S,
-                     /* provides */ CHUTE_HAVE_T_F | CHUTE_HAVE_F_O | CHUTE_HAVE_T_O)
+/* From line stretch (V_s known) to full open; Eqn 4's K under finite mass
+ * only (an extraction chute gives x K here). */
+static int inflation_contract(void *self, chute_contract *out)
+{
+    const inflation *s = self;
+    out->accepts = CHUTE_PHASE_BIT(CHUTE_PHASE_LINE_STRETCH);
+    out->leaves = CHUTE_PHASE_OPEN;
+    out->needs = CHUTE_HAVE_V_S;
+    out->provides = CHUTE_HAVE_T_F | CHUTE_HAVE_F_O | CHUTE_HAVE_T_O;
+    out->ignores = CHUTE_INPUT_SPEED | (s->mass == MASS_INFINITE ? CHUTE_INPUT_K_FACTOR : 0);
+    return CHUTE_OK;
+}
+
+/* What describe and new say beyond the table (ABI 1.5). */
+static const chute_param_note inflation_notes[] = {
+    {"xk", "mass = infinite", "1.05", "Haak 1966, Section XI (ringslot extraction chutes)"},
+    CHUTE_NOTE_END};
 
 const chute_plugin builtin_inflation = {
     .hdr = CHUTE_ABI_HEADER(chute_plugin),
@@ -272,4 +283,6 @@ const chute_plugin builtin_inflation = {
     .destroy = inflation_destroy,
     .contract = inflation_contract,
     .update = inflation_update,
-    .simulation = &inflation_simulation};
+    .simulation = &inflation_simulation,
+    .notes = inflation_notes,
+};

@@ -211,6 +211,7 @@ static int ld_contract(void *self, chute_contract *out)
     out->leaves = CHUTE_PHASE_LINE_STRETCH;
     out->needs = 0;
     out->provides = CHUTE_HAVE_T_DT | CHUTE_HAVE_V_S | (s->snatch_force ? CHUTE_HAVE_F_S : 0); /* mutate: '0' -> '1' is the same program: bit 1 is CHUTE_HAVE_T_DT, already set */
+    out->ignores = CHUTE_INPUT_SPEED | CHUTE_INPUT_K_FACTOR; /* the hand-off's speeds */
     return CHUTE_OK;
 }
 

@@ -24,6 +24,7 @@ typedef struct stage {
     char refused_key[72];              /* refuse_key from create, or "" */
     int has_contract;
     chute_contract contract;
+    unsigned reads; /* the host inputs it reads (CHUTE_INPUT_*) */
 } stage;
 
 #define CHAIN_ATM_MEMO 4
@@ -66,6 +67,7 @@ struct chain {
     uint64_t values_have;
     int events_off;      /* chain_keep_events(c, 0): the events are counted, not kept */
     double last_event_t; /* the time of the last event, while they are off */
+    unsigned inputs, replaces; /* the stages' host inputs (CHUTE_INPUT_*) */
     /* chain_run_capture: where each stage's state before it goes, or NULL */
     chute_state *capture;
     size_t captured, capture_stop;
@@ -702,6 +704,27 @@ chain *chain_new(const config_system *cs, char *err, size_t errlen)
             }
             s->has_contract = 1;
         }
+        /* The host inputs it reads and replaces (ABI 1.5): a stage of an
+         * earlier minor, or without a contract, reads them all. */
+        if (!s->has_contract || s->p->hdr.minor < 5) {
+            s->contract.ignores = 0;
+            s->contract.replaces = 0;
+        }
+        s->reads = CHUTE_INPUTS_ALL & ~s->contract.ignores;
+        s->contract.replaces &= CHUTE_INPUTS_ALL;
+        /* an input a stage before replaced is that stage's, not the file's
+         * (a pilot chute after a free fall's own terminal velocity) */
+        s->reads &= ~c->replaces;
+        c->inputs |= s->reads;
+        c->replaces |= s->contract.replaces;
+    }
+    /* The launch speed, where a stage reads it. */
+    if ((c->inputs & CHUTE_INPUT_SPEED) && !cs->speeds_given) {
+        snprintf(err, errlen, "%s: [conditions] 'speeds' is required: stage '%s' reads the launch "
+                              "speed (give speeds = 90 kt, or --speeds)",
+                 WHERE(cs->conditions_line), chain_input_reader(c, CHUTE_INPUT_SPEED));
+        chain_free(c);
+        return NULL;
     }
     /* A member's strength given for a load no stage declares. */
     for (size_t m = 0; m < cs->n_members; m++) {
@@ -802,6 +825,55 @@ const double *chain_declared_values(const chain *c, uint64_t *have)
 unsigned chain_provides(const chain *c)
 {
     return c->provides;
+}
+
+unsigned chain_inputs(const chain *c)
+{
+    return c->inputs;
+}
+
+unsigned chain_replaces(const chain *c)
+{
+    return c->replaces;
+}
+
+const char *chain_input_reader(const chain *c, unsigned bit)
+{
+    for (size_t i = 0; i < c->n; i++)
+        if (c->st[i].reads & bit)
+            return c->st[i].p->id;
+    return NULL;
+}
+
+const char *chain_input_replacer(const chain *c, unsigned bit)
+{
+    for (size_t i = 0; i < c->n; i++)
+        if (c->st[i].contract.replaces & bit)
+            return c->st[i].p->id;
+    return NULL;
+}
+
+void chain_warn_unread(const chain *c, FILE *out)
+{
+    const config_system *cs = c->cs;
+    char where[4200];
+    if (!(c->inputs & CHUTE_INPUT_SPEED) && cs->speeds_line) {
+        const char *by = chain_input_replacer(c, CHUTE_INPUT_SPEED);
+        fprintf(out, "chuteperf: warning: %s: [conditions] 'speeds' is ignored: no stage of the "
+                     "chain reads the launch speed",
+                config_where(cs, cs->speeds_line, where, sizeof where));
+        if (by)
+            fprintf(out, " (%s deploys at a speed of its own, which V_o shows)", by);
+        fputc('\n', out);
+    }
+    /* [canopy] k_factor is the canopy table's key of that name */
+    const chute_param *t = config_host_table("canopy");
+    for (int k = 0; t[k].key && k < 16; k++)
+        if (strcmp(t[k].key, "k_factor") == 0 && cs->canopy_key_line[k] &&
+            !(c->inputs & CHUTE_INPUT_K_FACTOR))
+            fprintf(out, "chuteperf: warning: %s: [canopy] 'k_factor' is ignored: no stage of the "
+                         "chain uses Eqn 4's K\n",
+                    config_where(cs, cs->canopy_key_line[k], where, sizeof where));
 }
 
 /* ---- A case ---------------------------------------------------------------- */
@@ -939,6 +1011,7 @@ static int run_stages(chain *c, double release_altitude_m, double landing_altitu
     st->n_events = 0;
     st->event_sink = host_event;
     st->event_ctx = c;
+    st->v0_used_ms = NAN; /* the case's V_o, unless a stage replaces it */
     c->n_events = 0;
     c->last_event_t = 0.0;
     c->event_error = NULL;
@@ -994,9 +1067,11 @@ static int run_stages(chain *c, double release_altitude_m, double landing_altitu
         }
         /* A stage built against ABI 1.0, whose conditions were not const,
          * may have written them. */
-        if (st->release_altitude_m != release_altitude_m ||
-            st->landing_altitude_m != landing_altitude_m || st->v0_ms != v0_ms ||
-            st->rho_kgm3 != rho || st->hdr.size != sizeof(chute_state) ||
+        /* (by their bits: a launch speed no stage reads is NaN) */
+        if (memcmp(&st->release_altitude_m, &release_altitude_m, sizeof(double)) != 0 ||
+            memcmp(&st->landing_altitude_m, &landing_altitude_m, sizeof(double)) != 0 ||
+            memcmp(&st->v0_ms, &v0_ms, sizeof(double)) != 0 ||
+            memcmp(&st->rho_kgm3, &rho, sizeof(double)) != 0 || st->hdr.size != sizeof(chute_state) ||
             st->event_sink != host_event || st->event_ctx != c) {
             snprintf(err, errlen, "%s: the stage wrote the case's conditions, which are the "
                                   "host's", s->p->id);

@@ -11,6 +11,7 @@
 #include "config.h"
 
 #include <stddef.h>
+#include <stdio.h>
 #include <stdint.h>
 
 typedef struct chain chain;
@@ -61,6 +62,16 @@ const double *chain_declared_values(const chain *c, uint64_t *have);
 /* The built-in results (CHUTE_HAVE_* bits) the chain's contracts say it
  * computes; every bit where a stage states no contract (ABI 1.0). */
 unsigned chain_provides(const chain *c);
+
+/* The host inputs (CHUTE_INPUT_*) the chain's stages read and replace (a
+ * stage of ABI 1.0 to 1.4 reads them all), the first stage that reads or
+ * replaces one (NULL: none), and the warnings for the inputs the file gives
+ * that no stage reads, each naming the file, line and key. */
+unsigned chain_inputs(const chain *c);
+unsigned chain_replaces(const chain *c);
+const char *chain_input_reader(const chain *c, unsigned bit);
+const char *chain_input_replacer(const chain *c, unsigned bit);
+void chain_warn_unread(const chain *c, FILE *out);
 
 /* Atmosphere used by the host: US Standard Atmosphere 1976. */
 double chain_density(double altitude_m);

@@ -61,6 +61,10 @@ static const char usage_text[] =
     "                     nothing\n"
     "  list               list the deployment methods found, with their summaries,\n"
     "                     and the canopy types\n"
+    "  new --chain A,B,... [--canopy TYPE]\n"
+    "                     write a complete system file to start from: every section\n"
+    "                     the chain needs, every required key with a typical value\n"
+    "                     and its source, optional keys commented out\n"
     "  describe SECTION   print an INI template for a method (static_line, ...) or a\n"
     "                     host section (system, conditions, atmosphere, load,\n"
     "                     canopy, lines, strength); describe canopy:TYPE, a canopy type's\n"
@@ -166,6 +170,7 @@ typedef struct options {
     const char *margin_option; /* which of the two set it, for messages */
     int simulate;          /* timeline and plot --timeline: --simulate */
     const char *script;    /* plot --script F.gp */
+    const char *chain, *canopy; /* new --chain A,B,... --canopy TYPE */
 } options;
 
 /* The name standard input has in messages ("run -"). */
@@ -333,6 +338,19 @@ static int override_conditions(const options *o, units *u, config_system *cs)
         free(cs->speeds_ms);
         cs->speeds_ms = v;
         cs->n_speeds = (size_t)n;
+        cs->speeds_given = 1;
+    } else if (o->speed) {
+        cs->speeds_given = 1; /* the one case's, --speed */
+    } else if (!cs->speeds_given && cs->paired && cs->n_speeds != cs->n_altitudes) {
+        /* no speeds (the chain finds its own): one per altitude, as before */
+        double *v = malloc(cs->n_altitudes * sizeof *v);
+        if (!v)
+            return -1;
+        for (size_t i = 0; i < cs->n_altitudes; i++)
+            v[i] = NAN;
+        free(cs->speeds_ms);
+        cs->speeds_ms = v;
+        cs->n_speeds = cs->n_altitudes;
     }
     if (cs->paired && cs->n_altitudes != cs->n_speeds) {
         fputs("chuteperf: ", stderr);
@@ -491,6 +509,7 @@ static int cmd_run(const options *o, int nfiles, char **files, int check_only)
             status = CLI_BAD_INPUT;
             goto done;
         }
+        chain_warn_unread(chains[i], stderr);
         /* [dispersion] is montecarlo's; a malformed one is an error here too */
         dispersion d;
         if (dispersion_parse(systems[i], u, &d, err, sizeof err) != 0) {
@@ -541,6 +560,9 @@ static int cmd_run(const options *o, int nfiles, char **files, int check_only)
         static const report_extra ground[] = {{"altitude_loss", CHUTE_DIM_LENGTH, 0},
                                               {"opens_above_ground", CHUTE_DIM_NONE, 1}};
         sim_workspace *ws = o->ground_check ? sim_workspace_new() : NULL;
+        for (int i = 0; r && i < nfiles; i++)
+            if (chain_replaces(chains[i]) & CHUTE_INPUT_SPEED)
+                report_set_v0_input(r);
         if (!r || (o->ground_check && (!ws || report_set_extras(r, ground, 2) != 0))) {
             report_end(r);
             sim_workspace_free(ws);
@@ -712,6 +734,8 @@ static int sweep_variant(const options *o, const char *file, const char *text, s
             print_error(err);
         return CLI_BAD_INPUT;
     }
+    if (v == 0)
+        chain_warn_unread(*ch, stderr); /* once, for the first variant */
     for (size_t k = 0; k < n_ax; k++) {
         config_target t = {0};
         char msg[512];
@@ -1008,6 +1032,7 @@ static int cmd_montecarlo(const options *o, const char *file)
             status = CLI_BAD_INPUT;
             goto done;
         }
+        chain_warn_unread(ch, stderr);
         chain_free(ch);
     }
     if (dispersion_parse(base, u, &d, err, sizeof err) != 0) {
@@ -1188,6 +1213,7 @@ static int one_open(const options *o, const char *file, one_system *x)
         one_close(x);
         return CLI_BAD_INPUT;
     }
+    chain_warn_unread(x->ch, stderr);
     return CLI_OK;
 }
 
@@ -2118,7 +2144,7 @@ static int plot_forces(const options *o, int n, char **files, FILE *sf, int png,
                                      &c.st, c.error, sizeof c.error);
                 int ok = c.status == CHUTE_OK;
                 curves[i][a * ns + k] = (report_point){
-                    c.release_altitude_m, c.v0_ms,
+                    c.release_altitude_m, report_case_v0(&c), /* the speed used */
                     ok && (c.st.have & CHUTE_HAVE_F_O) ? c.st.f_o_n : NAN,
                     ok && (c.st.have & CHUTE_HAVE_F_S) ? c.st.f_s_n : NAN};
             }
@@ -2131,7 +2157,7 @@ static int plot_forces(const options *o, int n, char **files, FILE *sf, int png,
                 chart_case_failed(o, cfg, &c); /* each failed case of the file, named */
             *case_failed |= c.status != CHUTE_OK;
             int ok = c.status == CHUTE_OK;
-            cases[i][k] = (report_point){c.release_altitude_m, c.v0_ms,
+            cases[i][k] = (report_point){c.release_altitude_m, report_case_v0(&c),
                                          ok && (c.st.have & CHUTE_HAVE_F_O) ? c.st.f_o_n : NAN,
                                          ok && (c.st.have & CHUTE_HAVE_F_S) ? c.st.f_s_n : NAN};
         }
@@ -2275,8 +2301,59 @@ static int describe_canopy(const options *o, const char *type)
     return rc;
 }
 
+/* A plugin's notes on its parameters (ABI 1.5), where its struct has them. */
+static const chute_param_note *plugin_notes(const chute_plugin *p)
+{
+    return p->hdr.minor >= 5 && p->hdr.size >= CHUTE_PLUGIN_SIZE_1_5 ? p->notes : NULL;
+}
+
+struct describe_list {
+    FILE *out;
+};
+
+static void describe_list_cb(void *ctx, const loader_entry *e)
+{
+    struct describe_list *d = ctx;
+    if ((e->kind == LOADER_ENTRY_BUILTIN || e->kind == LOADER_ENTRY_PLUGIN) && !e->canopy)
+        fprintf(d->out, "  %-18s %s\n", e->id, e->plugin->summary);
+}
+
+/* describe with no argument: the sections a system file may have. */
+static int describe_sections(const options *o)
+{
+    loader *ld = open_loader();
+    if (!ld)
+        return CLI_BAD_INPUT;
+    char *buf = NULL;
+    size_t len = 0;
+    FILE *out = open_memstream(&buf, &len);
+    if (!out) {
+        loader_free(ld);
+        return CLI_IO_ERROR;
+    }
+    fputs("The sections of a system file (chuteperf describe SECTION for one's keys):\n\n"
+          "host sections:\n", out);
+    const char *summary;
+    for (size_t i = 0; i < config_host_section_count(); i++) {
+        const char *name = config_host_section(i, &summary);
+        fprintf(out, "  %-18s %s\n", name, summary);
+    }
+    fputs("\none section per stage of the chain, named by the method's id:\n", out);
+    struct describe_list d = {out};
+    loader_scan(ld, describe_list_cb, &d);
+    fputs("\ncanopy:TYPE gives a canopy type's constants (chuteperf list names the types);\n"
+          "chuteperf new --chain A,B,... writes a whole file to start from.\n", out);
+    fclose(out);
+    int rc = emit(o, ld, buf, len);
+    free(buf);
+    loader_free(ld);
+    return rc;
+}
+
 static int cmd_describe(const options *o, const char *name)
 {
+    if (!name)
+        return describe_sections(o);
     if (strncmp(name, "canopy:", 7) == 0)
         return describe_canopy(o, name + 7);
     char *buf = NULL;
@@ -2316,13 +2393,195 @@ static int cmd_describe(const options *o, const char *name)
               "; conditions.speed = uniform(110 kt, 130 kt)\n",
               out);
     else if (host)
-        config_describe(out, name, NULL, host);
+        config_describe(out, name, NULL, host, config_host_notes(name), NULL);
     else
-        config_describe(out, p->id, p->summary, p->params);
+        config_describe(out, p->id, p->summary, p->params, plugin_notes(p), NULL);
     fclose(out);
     int rc = emit(o, ld, buf, len);
     free(buf);
     loader_free(ld);
+    return rc;
+}
+
+/* new --chain A,B,... [--canopy TYPE]: the text of a complete system file
+ * (every section the chain needs, every required key with a typical value
+ * and its source, optional keys commented out) into out; include and omit
+ * as config_describe's. */
+/* A key new sets in a stage's section (its search of a choice the chain
+ * needs: static_line's mode before line deployment). */
+typedef struct new_override {
+    const char *section, *key, *value;
+} new_override;
+
+static int new_text(FILE *out, const char *chain_ids, const char *canopy, loader *ld,
+                    const char *const *include, const char *const *omit,
+                    const new_override *ov, char *err, size_t errlen)
+{
+    fprintf(out, "; A system file to start from, written by chuteperf new --chain %s --canopy %s.\n"
+                 "; Every required key has a typical value with its source: replace them with\n"
+                 "; your system's.  Optional keys are commented out: remove the ';' to give\n"
+                 "; one.  `chuteperf describe SECTION` says more of each key; `chuteperf check\n"
+                 "; FILE` checks the file.\n\n", chain_ids, canopy);
+    /* (a name without commas: a CSV's first field) */
+    const char *sys_values[] = {"name", "new system: replace with its name", "chain", chain_ids,
+                                NULL};
+    config_template t = {sys_values, include, omit};
+    config_describe(out, "system", NULL, config_host_table("system"), NULL, &t);
+    static const char *const host[] = {"conditions", "load", "canopy", "lines", "strength"};
+    const char *canopy_values[] = {"type", canopy, NULL};
+    for (size_t i = 0; i < sizeof host / sizeof host[0]; i++) {
+        config_template h = {!strcmp(host[i], "canopy") ? canopy_values : NULL, include, omit};
+        fputc('\n', out);
+        config_describe(out, host[i], NULL, config_host_table(host[i]),
+                        config_host_notes(host[i]), &h);
+    }
+    char ids[600];
+    snprintf(ids, sizeof ids, "%s", chain_ids);
+    for (char *save = NULL, *id = strtok_r(ids, ", ", &save); id;
+         id = strtok_r(NULL, ", ", &save)) {
+        const chute_plugin *p;
+        if (loader_find(ld, id, &p, err, errlen) != 0)
+            return -1;
+        if (!p->params[0].key)
+            continue; /* a stage without keys needs no section */
+        const char *vals[3] = {NULL, NULL, NULL};
+        if (ov && ov->section && !strcmp(ov->section, p->id)) {
+            vals[0] = ov->key;
+            vals[1] = ov->value;
+        }
+        config_template st = {vals, include, omit};
+        fputc('\n', out);
+        config_describe(out, p->id, p->summary, p->params, plugin_notes(p), &st);
+    }
+    return 0;
+}
+
+/* The file of new_text, read and its chain made as check would: 0, or -1
+ * with why in err; the chain's host inputs in *inputs. */
+static int new_check(const char *text, size_t len, units *u, loader *ld, unsigned *inputs,
+                     char *err, size_t errlen)
+{
+    FILE *f = fmemopen((void *)text, len ? len : 1, "r");
+    if (!f) {
+        snprintf(err, errlen, "out of memory");
+        return -1;
+    }
+    config_system *cs = config_load_stream("<new>", f, u, ld, err, errlen);
+    fclose(f);
+    chain *ch = cs ? chain_new(cs, err, errlen) : NULL;
+    if (ch)
+        *inputs = chain_inputs(ch);
+    int ok = ch != NULL;
+    chain_free(ch);
+    config_free(cs);
+    return ok ? 0 : -1;
+}
+
+static int cmd_new(const options *o)
+{
+    if (!o->chain) {
+        fputs("chuteperf: new: give the chain, --chain static_line,inflation,descent (chuteperf "
+              "describe lists the methods)\nTry 'chuteperf --help'.\n", stderr);
+        return CLI_BAD_INPUT;
+    }
+    const char *canopy = o->canopy ? o->canopy : "extended_skirt";
+    char err[4400];
+    units *u = units_open(err, sizeof err);
+    if (!u) {
+        fprintf(stderr, "chuteperf: %s\n", err);
+        return CLI_BAD_INPUT;
+    }
+    loader *ld = open_loader();
+    if (!ld) {
+        units_close(u);
+        return CLI_BAD_INPUT;
+    }
+    /* "a,b, c" as the file writes it: "a, b, c" */
+    char spec[600] = "";
+    char ids[600];
+    snprintf(ids, sizeof ids, "%s", o->chain);
+    for (char *save = NULL, *id = strtok_r(ids, ", ", &save); id;
+         id = strtok_r(NULL, ", ", &save)) {
+        size_t w = strlen(spec);
+        snprintf(spec + w, sizeof spec - w, "%s%s", w ? ", " : "", id);
+    }
+    /* First with every key a stage may read, then without the ones the
+     * chain's stages say they do not (K, the launch speeds) */
+    static const char *const all[] = {"k_factor", "speeds", NULL};
+    const char *omit[3] = {NULL, NULL, NULL};
+    char *text = NULL;
+    size_t len = 0;
+    int rc = CLI_OK;
+    new_override ov = {NULL, NULL, NULL};
+    for (int pass = 0; pass < 2 && rc == CLI_OK; pass++) {
+        unsigned inputs = 0;
+        int grc = -1;
+        /* the typical values, else one stage's choice changed (the first
+         * that makes the chain join: a static line's mode, say) */
+        for (size_t si = 0, pi = 0, ci = 0;;) {
+            free(text);
+            text = NULL;
+            FILE *out = open_memstream(&text, &len);
+            if (!out) {
+                rc = CLI_IO_ERROR;
+                break;
+            }
+            grc = new_text(out, spec, canopy, ld, all, omit, &ov, err, sizeof err);
+            fclose(out);
+            char why[4400];
+            if (grc == 0 && new_check(text, len, u, ld, &inputs, why, sizeof why) == 0)
+                break;
+            if (grc == 0 && !ov.section)
+                snprintf(err, sizeof err, "%s", why); /* the typical values' failure */
+            if (grc != 0 || pass)
+                break;
+            /* the next choice to try: stage si, its parameter pi, choice ci */
+            const chute_plugin *p = NULL;
+            int found = 0;
+            char idb[600];
+            while (!found) {
+                snprintf(idb, sizeof idb, "%s", spec);
+                char *save = NULL, *id = strtok_r(idb, ", ", &save);
+                for (size_t k = 0; id && k < si; k++)
+                    id = strtok_r(NULL, ", ", &save);
+                if (!id || loader_find(ld, id, &p, why, sizeof why) != 0)
+                    break;
+                const chute_param *q = &p->params[pi];
+                if (!q->key) {
+                    si++, pi = 0, ci = 0;
+                    continue;
+                }
+                if (q->kind != CHUTE_PARAM_ENUM || !q->choices[ci]) {
+                    pi++, ci = 0;
+                    continue;
+                }
+                ov = (new_override){p->id, q->key, q->choices[ci++]};
+                found = 1;
+            }
+            if (!found) {
+                grc = -1;
+                break;
+            }
+        }
+        if (rc != CLI_OK)
+            break;
+        if (grc != 0 || (pass && new_check(text, len, u, ld, &inputs, err, sizeof err) != 0)) {
+            fputs("chuteperf: new: ", stderr);
+            print_error(err);
+            rc = CLI_BAD_INPUT;
+            break;
+        }
+        size_t n = 0;
+        if (!(inputs & CHUTE_INPUT_K_FACTOR))
+            omit[n++] = "k_factor";
+        if (!(inputs & CHUTE_INPUT_SPEED))
+            omit[n++] = "speeds";
+    }
+    if (rc == CLI_OK)
+        rc = emit(o, ld, text, len);
+    free(text);
+    loader_free(ld);
+    units_close(u);
     return rc;
 }
 
@@ -2346,7 +2605,8 @@ int cli_main(int argc, char **argv)
     enum { OPT_FORMAT = 256, OPT_UNITS, OPT_ALTITUDES, OPT_SPEEDS, OPT_ALTITUDE, OPT_SPEED,
            OPT_TIMELINE, OPT_OPENING, OPT_SET, OPT_VARY, OPT_SAMPLES, OPT_SEED, OPT_THREADS,
            OPT_RAW, OPT_SHARD, OPT_QUIET, OPT_X, OPT_HISTORY, OPT_TOLERANCE, OPT_GROUND_CHECK,
-           OPT_SIMULATE, OPT_FAIL_NEGATIVE, OPT_REQUIRE_MARGIN, OPT_SCRIPT, OPT_LAST_ };
+           OPT_SIMULATE, OPT_FAIL_NEGATIVE, OPT_REQUIRE_MARGIN, OPT_SCRIPT, OPT_CHAIN,
+           OPT_CANOPY, OPT_LAST_ };
     static const struct option longopts[] = {
         {"format", required_argument, NULL, OPT_FORMAT},
         {"units", required_argument, NULL, OPT_UNITS},
@@ -2372,6 +2632,8 @@ int cli_main(int argc, char **argv)
         {"fail-on-negative-margin", no_argument, NULL, OPT_FAIL_NEGATIVE},
         {"require-margin", required_argument, NULL, OPT_REQUIRE_MARGIN},
         {"script", required_argument, NULL, OPT_SCRIPT},
+        {"chain", required_argument, NULL, OPT_CHAIN},
+        {"canopy", required_argument, NULL, OPT_CANOPY},
         {"x", required_argument, NULL, OPT_X},
         {"help", no_argument, NULL, 'h'},
         {"version", no_argument, NULL, 'V'},
@@ -2530,6 +2792,12 @@ int cli_main(int argc, char **argv)
             break;
         case OPT_FAIL_NEGATIVE:
             break; /* after the loop, with --require-margin */
+        case OPT_CHAIN:
+            o.chain = val;
+            break;
+        case OPT_CANOPY:
+            o.canopy = val;
+            break;
         case OPT_SCRIPT:
             if (!*val) {
                 rc = usage_error("%s", "--script needs a file name");
@@ -2617,6 +2885,8 @@ int cli_main(int argc, char **argv)
             {OPT_FAIL_NEGATIVE, "--fail-on-negative-margin", " run "},
             {OPT_REQUIRE_MARGIN, "--require-margin", " run "},
             {OPT_SCRIPT, "--script", " plot "},
+            {OPT_CHAIN, "--chain", " new "},
+            {OPT_CANOPY, "--canopy", " new "},
             {OPT_SIMULATE, "--simulate", " timeline plot "},
             {OPT_VARY, "--vary", " sweep plot "},
             {OPT_X, "--x", " plot "},
@@ -2637,7 +2907,7 @@ int cli_main(int argc, char **argv)
         char padded[80];
         snprintf(padded, sizeof padded, " %.60s ", cmd);
         int known = strstr(" run check timeline plot sweep montecarlo merge list describe "
-                           "simulate ",
+                           "simulate new ",
                            padded) != NULL;
         for (size_t i = 0; known && i < sizeof only / sizeof only[0]; i++)
             if (given[only[i].opt] && !strstr(only[i].commands, padded)) {
@@ -2713,13 +2983,20 @@ int cli_main(int argc, char **argv)
         if (refuse_case_options(&o, o.timeline ? "plot --timeline" : "plot", o.timeline) != 0)
             goto out;
         rc = cmd_plot(&o, nargs - 1, args + 1);
-    } else if (!strcmp(cmd, "describe")) {
-        if (nargs != 2) {
-            rc = usage_error("%s", "describe takes one method or section name, or "
-                                   "canopy:TYPE");
+    } else if (!strcmp(cmd, "new")) {
+        if (nargs != 1) {
+            rc = usage_error("new takes no file: it writes one (to standard output, or -o "
+                             "FILE), got '%s'", args[1]);
             goto out;
         }
-        rc = cmd_describe(&o, args[1]);
+        rc = cmd_new(&o);
+    } else if (!strcmp(cmd, "describe")) {
+        if (nargs > 2) {
+            rc = usage_error("%s", "describe takes one method or section name, or "
+                                   "canopy:TYPE (none: the list of sections)");
+            goto out;
+        }
+        rc = cmd_describe(&o, nargs == 2 ? args[1] : NULL);
     } else {
         rc = usage_error("unknown command '%s'", cmd);
     }

@@ -113,8 +113,8 @@ static const chute_param conditions_table[] = {
      CHUTE_PARAM_LIST, CHUTE_DIM_LENGTH, CHUTE_PARAM_REQUIRED, -1000, 80000, 0, NULL, 0},
     {"height_above_ground", "height of release above the landing zone (1500 ft in the report)",
      CHUTE_PARAM_REAL, CHUTE_DIM_LENGTH, CHUTE_PARAM_REQUIRED, 0, 80000, 0, NULL, 0},
-    {"speeds", "launch speeds V_o (true airspeed)", CHUTE_PARAM_LIST,
-     CHUTE_DIM_SPEED, CHUTE_PARAM_REQUIRED, 0.1, 2000, 0, NULL, 0},
+    {"speeds", "launch speeds V_o (true airspeed)", CHUTE_PARAM_LIST, CHUTE_DIM_SPEED,
+     CHUTE_PARAM_OPTIONAL, 0.1, 2000, 0, NULL, 0},
     {"combine", "cross: every altitude with every speed; paired: the n-th altitude with the "
                 "n-th speed (a free fall's terminal velocity per opening altitude)",
      CHUTE_PARAM_ENUM, CHUTE_DIM_NONE, CHUTE_PARAM_DEFAULT, 0, 1, 0, combine_choices,
@@ -159,6 +159,79 @@ static const struct {
     {"system", system_table}, {"conditions", conditions_table}, {"load", load_table},
     {"canopy", canopy_table}, {"lines", lines_table},  {"strength", strength_table}};
 #define N_HOST_SECTIONS (sizeof host_sections / sizeof host_sections[0])
+
+/* The host sections' notes: when a key becomes required, a typical value
+ * and its source (describe, new).  The typical values are the T-10's. */
+static const chute_param_note conditions_notes[] = {
+    {"release_altitudes", NULL, "6500 ft, 11500 ft, 20000 ft", "Haak 1966, Section II-B"},
+    {"height_above_ground", NULL, "1500 ft", "Haak 1966, Section II-B"},
+    {"speeds", "a stage of the chain reads the launch speed (all but free_fall with "
+               "terminal_velocity = computed)", "60 kt, 90 kt, 120 kt, 150 kt",
+     "Haak 1966, Section II-B"},
+    CHUTE_NOTE_END};
+static const chute_param_note load_notes[] = {
+    {"weight", NULL, "250 lb", "Haak 1966, Section II-A (T-10)"},
+    {"drag_area", NULL, "6.0 ft^2", "Haak 1966, Section II-A (T-10)"},
+    CHUTE_NOTE_END};
+static const chute_param_note canopy_notes[] = {
+    {"nominal_diameter", NULL, "35 ft", "Haak 1966, Section II-A (T-10)"},
+    {"drag_coefficient", NULL, "0.70", "Haak 1966, Section II-A (T-10)"},
+    {"canopy_weight", NULL, "11.70 lb", "Haak 1966, Section II-A (T-10)"},
+    {"parachute_weight", NULL, "14.13 lb", "Haak 1966, Section II-A (T-10)"},
+    {"pack_drag_area", NULL, "1.925 ft^2", "Haak 1966, Section II-A (T-10)"},
+    {"k_factor", "a stage uses Eqn 4's K (inflation with mass = finite, reefed)", "1.3",
+     "Haak 1966, Section II-A (T-10)"},
+    CHUTE_NOTE_END};
+static const chute_param_note lines_notes[] = {
+    {"count", NULL, "30", "Haak 1966, Section II-A (T-10)"},
+    {"strength", NULL, "375 lbf", "Haak 1966, Section II-A (T-10, MIL-C-5040 Type II)"},
+    {"length", NULL, "25.5 ft", "Haak 1966, Section II-A (T-10)"},
+    {"elongation", NULL, "32 %", "Haak 1966, Section II-A (T-10)"},
+    {"riser_elongation", "[line_deployment] snatch_stretch = lines_and_risers", "21 %",
+     "Haak 1966, Section X-A (G-11A risers, MIL-W-27265 Type XVIII)"},
+    CHUTE_NOTE_END};
+static const chute_param_note strength_notes[] = {
+    {"design_factor", NULL, "1.5", "assumed: the report gives none (replace it with your "
+                                   "programme's)"},
+    CHUTE_NOTE_END};
+
+static const struct {
+    const char *name;
+    const chute_param_note *notes;
+    const char *summary;
+} host_summaries[] = {
+    {"system", NULL, "the system's name and its chain of stages"},
+    {"conditions", conditions_notes, "the cases: release altitudes, height above the landing "
+                                     "zone, launch speeds"},
+    {"atmosphere", NULL, "the standard atmosphere, warmer or colder by an offset"},
+    {"load", load_notes, "the suspended load (the primary body)"},
+    {"canopy", canopy_notes, "the main canopy: type, size, drag, weights, the pack"},
+    {"lines", lines_notes, "the suspension lines and risers"},
+    {"strength", strength_notes, "the margins of safety: the design factor, the members' "
+                                 "strengths"},
+    {"dispersion", NULL, "montecarlo's distributions of the other sections' keys"}};
+
+const chute_param_note *config_host_notes(const char *section)
+{
+    for (size_t i = 0; i < sizeof host_summaries / sizeof host_summaries[0]; i++)
+        if (strcmp(host_summaries[i].name, section) == 0)
+            return host_summaries[i].notes;
+    return NULL;
+}
+
+size_t config_host_section_count(void)
+{
+    return sizeof host_summaries / sizeof host_summaries[0];
+}
+
+const char *config_host_section(size_t i, const char **summary)
+{
+    if (i >= sizeof host_summaries / sizeof host_summaries[0])
+        return NULL;
+    if (summary)
+        *summary = host_summaries[i].summary;
+    return host_summaries[i].name;
+}
 
 const chute_param *config_host_table(const char *section)
 {
@@ -1484,9 +1557,35 @@ static config_system *load_stream(const char *path, FILE *f, const config_set *s
     if (reject_unknown_keys(&d, "system", system_table) != 0)
         goto fail;
     if (parse_list_entry(&d, u, "conditions", "release_altitudes", &cs->release_altitudes_m,
-                         &cs->n_altitudes) != 0 ||
-        parse_list_entry(&d, u, "conditions", "speeds", &cs->speeds_ms, &cs->n_speeds) != 0)
+                         &cs->n_altitudes) != 0)
         goto fail;
+    for (size_t i = 0; i < d.n_sections; i++)
+        if (strcmp(d.sections[i].name, "conditions") == 0)
+            cs->conditions_line = d.sections[i].line;
+    {
+        /* speeds: required by the chain where a stage reads the launch speed
+         * (chain_new checks it, with the stages' contracts); without them,
+         * each altitude has one speed the chain finds itself (NaN) */
+        entry *e = doc_get(&d, "conditions", "speeds");
+        if (e) {
+            if (parse_list_entry(&d, u, "conditions", "speeds", &cs->speeds_ms, &cs->n_speeds) != 0)
+                goto fail;
+            cs->speeds_given = 1;
+            cs->speeds_line = e->line;
+        } else {
+            int paired = 0;
+            entry *c = doc_get(&d, "conditions", "combine");
+            paired = c && strstr(c->value, "paired") != NULL;
+            cs->n_speeds = paired ? cs->n_altitudes : 1;
+            cs->speeds_ms = malloc(cs->n_speeds * sizeof *cs->speeds_ms);
+            if (!cs->speeds_ms) {
+                doc_fail(&d, 0, "out of memory");
+                goto fail;
+            }
+            for (size_t i = 0; i < cs->n_speeds; i++)
+                cs->speeds_ms[i] = NAN;
+        }
+    }
     {
         entry *h = require(&d, "conditions", "height_above_ground");
         if (!h)
@@ -1718,13 +1817,74 @@ void choices_text(char *buf, size_t len, const chute_param *p, unsigned bits)
             n += (size_t)snprintf(buf + n, len - n, "%s%s", n ? ", " : "", p->choices[i]);
 }
 
+static const chute_param_note *note_of(const chute_param_note *notes, const char *key)
+{
+    for (const chute_param_note *n = notes; n && n->key; n++)
+        if (strcmp(n->key, key) == 0)
+            return n;
+    return NULL;
+}
+
+static const char *given_value(const char *const *values, const char *key)
+{
+    for (size_t i = 0; values && values[i]; i += 2)
+        if (strcmp(values[i], key) == 0)
+            return values[i + 1];
+    return NULL;
+}
+
+static int listed(const char *const *keys, const char *key)
+{
+    for (size_t i = 0; keys && keys[i]; i++)
+        if (strcmp(keys[i], key) == 0)
+            return 1;
+    return 0;
+}
+
+/* A "key = value" condition of a note (required_when), held where the
+ * section's written value of key is that value. */
+static int condition_holds(const char *cond, const chute_param *params,
+                           const chute_param_note *notes, const char *const *values)
+{
+    char key[64], want[96];
+    if (!cond || sscanf(cond, " %63[a-z0-9_] = %95[^\n]", key, want) != 2)
+        return 0;
+    size_t n = strlen(want);
+    while (n && (want[n - 1] == ' ' || want[n - 1] == '\t'))
+        want[--n] = '\0';
+    const chute_param *p = NULL;
+    for (const chute_param *q = params; q->key; q++)
+        if (strcmp(q->key, key) == 0)
+            p = q;
+    if (!p)
+        return 0;
+    const char *v = given_value(values, key);
+    const chute_param_note *nt = note_of(notes, key);
+    if (!v && nt && nt->typical)
+        v = nt->typical;
+    char def[96] = "";
+    if (!v && p->need == CHUTE_PARAM_DEFAULT) {
+        if (p->kind == CHUTE_PARAM_ENUM)
+            v = p->choices[(int)p->default_value];
+        else if (p->kind == CHUTE_PARAM_BOOL)
+            v = p->default_value != 0 ? "yes" : "no";
+        else {
+            snprintf(def, sizeof def, "%g", p->default_value);
+            v = def;
+        }
+    }
+    return v && strcmp(v, want) == 0;
+}
+
 void config_describe(FILE *out, const char *section, const char *summary,
-                     const chute_param *params)
+                     const chute_param *params, const chute_param_note *notes,
+                     const config_template *t)
 {
     fprintf(out, "[%s]\n", section);
     if (summary)
         fprintf(out, "; %s\n", summary);
     for (const chute_param *p = params; p->key; p++) {
+        const chute_param_note *nt = note_of(notes, p->key);
         char range[320] = "";
         char lo[64], hi[64];
         if (p->kind == CHUTE_PARAM_REAL || p->kind == CHUTE_PARAM_INT ||
@@ -1753,9 +1913,14 @@ void config_describe(FILE *out, const char *section, const char *summary,
         } else {
             snprintf(range, sizeof range, "yes or no");
         }
-        const char *need = p->need == CHUTE_PARAM_REQUIRED   ? "required"
-                           : p->need == CHUTE_PARAM_OPTIONAL ? "optional"
-                                                             : "default below";
+        char need_text[300];
+        snprintf(need_text, sizeof need_text, "%s%s%s",
+                 p->need == CHUTE_PARAM_REQUIRED   ? "required"
+                 : p->need == CHUTE_PARAM_OPTIONAL ? "optional"
+                                                   : t ? "default" : "default below",
+                 nt && nt->required_when ? "; required when " : "",
+                 nt && nt->required_when ? nt->required_when : "");
+        const char *need = need_text;
         fprintf(out, "; %s\n", p->help);
         if (p->kind == CHUTE_PARAM_ENUM || p->kind == CONFIG_PARAM_CANOPY ||
             p->kind == CHUTE_PARAM_CHOICES) {
@@ -1786,7 +1951,23 @@ void config_describe(FILE *out, const char *section, const char *summary,
             snprintf(def, sizeof def, "%s", p->default_value != 0 ? "yes" : "no");
         else
             format_si(def, sizeof def, p->default_value, p->dim);
-        fprintf(out, "%s%s = %s\n", p->need == CHUTE_PARAM_DEFAULT ? "" : "", p->key, def);
+        if (nt && nt->typical)
+            fprintf(out, ";   typical: %s%s%s\n", nt->typical, nt->source ? "; source: " : "",
+                    nt->source ? nt->source : "");
+        if (!t) {
+            fprintf(out, "%s = %s\n", p->key, def);
+            continue;
+        }
+        /* new: the value given, or a required key's (or one whose condition
+         * holds) typical value; the rest commented out */
+        const char *v = given_value(t->values, p->key);
+        int wanted = v || listed(t->include, p->key) ||
+                     ((p->need == CHUTE_PARAM_REQUIRED ||
+                       condition_holds(nt ? nt->required_when : NULL, params, notes, t->values)) &&
+                      !listed(t->omit, p->key));
+        if (!v)
+            v = nt && nt->typical ? nt->typical : def;
+        fprintf(out, "%s%s = %s\n", wanted && !listed(t->omit, p->key) ? "" : "; ", p->key, v);
     }
 }
 

@@ -63,6 +63,13 @@ typedef struct config_system {
     double height_above_ground_m; /* release altitude minus landing zone */
     double *speeds_ms;
     size_t n_speeds;
+    /* [conditions] speeds given (by the file, or --speeds, --speed): 0 where
+     * no stage of the chain reads the launch speed and none is given, when
+     * each altitude has one speed, NaN (the chain's own: a free fall's
+     * computed terminal velocity); the lines of [conditions] and of speeds
+     * (0: none) */
+    int speeds_given;
+    int conditions_line, speeds_line;
     int paired; /* 0: every altitude with every speed; 1: pairwise */
     config_stage stages[CONFIG_MAX_CHAIN];
     size_t n_stages;
@@ -166,9 +173,27 @@ int config_param_is_temperature(const chute_param *p);
  * only, for now: the section stages' refusals name). */
 int config_host_line(const config_system *cs, const char *section, const char *key);
 
-/* Print an INI template for a section from its parameter table. */
+/* What `new` writes into a template: values[] the keys given (key, value
+ * pairs, NULL-ended: the chain, the canopy type), include[] and omit[] keys
+ * written or commented out whatever their notes say (NULL-ended). */
+typedef struct config_template {
+    const char *const *values;
+    const char *const *include;
+    const char *const *omit;
+} config_template;
+
+/* The INI template of a section: each key with its help, range, need (and
+ * when it becomes required, from notes), typical value and source; t NULL:
+ * describe's (key = default); else new's, a file to start from (required
+ * keys with their typical values, the rest commented out). */
 void config_describe(FILE *out, const char *section, const char *summary,
-                     const chute_param *params);
+                     const chute_param *params, const chute_param_note *notes,
+                     const config_template *t);
+
+/* The host sections: notes, and the list of them with a line each. */
+const chute_param_note *config_host_notes(const char *section);
+size_t config_host_section_count(void);
+const char *config_host_section(size_t i, const char **summary);
 
 /* The host's own sections, for `describe` and the README. */
 const chute_param *config_host_table(const char *section);

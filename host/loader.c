@@ -525,6 +525,63 @@ static const char *simulation_problem(const objmap *m, const chute_plugin *p, ch
     return NULL;
 }
 
+/* The notes on the parameters (ABI 1.5), where the struct reaches them:
+ * the table inside the plugin, ended within MAX_PARAMS entries, each key
+ * one of its parameters (once), each text given a clean line. */
+static int check_notes(const chute_plugin *p, const objmap *m, const char *what, char *err,
+                       size_t errlen)
+{
+    if (!(p->hdr.minor >= 5 && p->hdr.size >= CHUTE_PLUGIN_SIZE_1_5) || !p->notes)
+        return 0;
+    char why[96], shown[200];
+    const char *bad;
+    for (size_t n = 0;; n++) {
+        const chute_param_note *q =
+            (const chute_param_note *)((uintptr_t)p->notes + (uintptr_t)n * sizeof *q);
+        if ((bad = region_problem(m, q, sizeof *q, alignof(chute_param_note)))) {
+            snprintf(err, errlen, "%s: its notes table %s%s", what,
+                     n ? "runs outside the plugin's mapped segments (is its end missing?): " : "",
+                     bad);
+            return -1;
+        }
+        if (!q->key)
+            return 0;
+        if (n == MAX_PARAMS) {
+            snprintf(err, errlen, "%s: more than %d notes (is the table's end missing?)", what,
+                     MAX_PARAMS);
+            return -1;
+        }
+        if ((bad = string_problem(m, q->key))) {
+            snprintf(err, errlen, "%s: note %zu: its key %s", what, n + 1, bad);
+            return -1;
+        }
+        int known = 0;
+        for (const chute_param *r = p->params; r->key && !known; r++)
+            known = strcmp(r->key, q->key) == 0;
+        if (!known) {
+            snprintf(err, errlen, "%s: note %zu is on '%s', which is not one of its parameters",
+                     what, n + 1, show(shown, sizeof shown, q->key));
+            return -1;
+        }
+        for (const chute_param_note *r = p->notes; r != q; r++)
+            if (strcmp(r->key, q->key) == 0) {
+                snprintf(err, errlen, "%s: two notes on '%s'", what, q->key);
+                return -1;
+            }
+        const char *texts[3] = {q->required_when, q->typical, q->source};
+        static const char *const names[3] = {"required_when", "typical", "source"};
+        for (int k = 0; k < 3; k++) {
+            if (!texts[k])
+                continue;
+            if ((bad = string_problem(m, texts[k])) || (bad = text_problem(texts[k], why, sizeof why))) {
+                snprintf(err, errlen, "%s: the note on '%s': its %s %s", what, q->key, names[k],
+                         bad);
+                return -1;
+            }
+        }
+    }
+}
+
 /* The frozen size of chute_plugin in each minor of this major: a plugin of
  * minor m is at least this large (CHUTE_PLUGIN_SIZE_1_0, ...). */
 static size_t plugin_size_of_minor(unsigned minor)
@@ -532,7 +589,8 @@ static size_t plugin_size_of_minor(unsigned minor)
     return minor == 0 ? CHUTE_PLUGIN_SIZE_1_0
            : minor < 3 ? CHUTE_PLUGIN_SIZE_1_1
            : minor < 4 ? CHUTE_PLUGIN_SIZE_1_3
-                       : CHUTE_PLUGIN_SIZE_1_4;
+           : minor < 5 ? CHUTE_PLUGIN_SIZE_1_4
+                       : CHUTE_PLUGIN_SIZE_1_5;
 }
 
 /* The major must be this host's and the minor not newer; the size at least
@@ -837,7 +895,7 @@ static int check_plugin(const chute_plugin *p, const objmap *m, const char *what
         if (check_param(p, q, m, what, err, errlen) != 0)
             return -1;
     }
-    return 0;
+    return check_notes(p, m, what, err, errlen);
 }
 
 int loader_check_plugin(const chute_plugin *p, const char *what, char *err, size_t errlen)

@@ -112,6 +112,7 @@ struct report {
     /* simulate's quantities beyond the contract */
     report_extra *extras;
     size_t n_extras;
+    int v0_input; /* report_set_v0_input: the file's launch speed beside the one used */
     int header_done; /* CSV: the header is written */
     /* The system being written, its name and path as CSV fields, and the
      * declared result of each column (-1: none) */
@@ -182,14 +183,28 @@ void report_csv_string(FILE *out, const char *s)
         fputc('"', out);
 }
 
+double report_case_v0(const report_case *c)
+{
+    /* a stage's own launch speed (ABI 1.5), where one replaced the case's */
+    return c->st.v0_used_ms > 0.0 && isfinite(c->st.v0_used_ms) ? c->st.v0_used_ms : c->v0_ms;
+}
+
 void report_case_name(char *buf, size_t len, units_system us, const report_case *c)
 {
-    if (us == UNITS_SI)
+    /* the case as the file gives it: no speed where it gives none */
+    if (isnan(c->v0_ms)) {
+        if (us == UNITS_SI)
+            snprintf(buf, len, "%g m", c->release_altitude_m);
+        else
+            snprintf(buf, len, "%.0f ft",
+                     c->release_altitude_m * units_out_factor(UNITS_IMPERIAL, CHUTE_DIM_LENGTH));
+    } else if (us == UNITS_SI) {
         snprintf(buf, len, "%g m, %g m/s", c->release_altitude_m, c->v0_ms);
-    else
+    } else {
         snprintf(buf, len, "%.0f ft, %.4g kt",
                  c->release_altitude_m * units_out_factor(UNITS_IMPERIAL, CHUTE_DIM_LENGTH),
                  c->v0_ms * units_knots_per_ms());
+    }
 }
 
 /* ---- Margin warnings ------------------------------------------------- */
@@ -288,6 +303,9 @@ static void csv_header(const report *r)
      * table has it (the contract's v0_fts holds it in ft/s) */
     if (us == UNITS_IMPERIAL)
         fputs(",v0_kt", out);
+    /* the file's launch speed, where a stage deploys at one of its own */
+    if (r->v0_input)
+        fprintf(out, ",v0_input_%s", suffix(us, CHUTE_DIM_SPEED));
     /* then a sweep's varied keys */
     for (size_t k = 0; k < r->n_inputs; k++) {
         const report_input *in = &r->inputs[k];
@@ -395,7 +413,7 @@ static void csv_row(const report *r, const report_case *c)
     row_bytes(&w, r->csv_name, r->csv_name_len);
     row_num(&w, c->release_altitude_m * fl);
     row_num(&w, c->landing_altitude_m * fl);
-    row_num(&w, c->v0_ms * fv);
+    row_num(&w, report_case_v0(c) * fv); /* the speed used */
     for (int k = 0; k < CHUTE_RESULT_COUNT; k++) {
         const builtin_result *b = builtin(k);
         row_num(&w, st->have & b->bit ? builtin_value(st, b) * units_out_factor(r->us, b->dim)
@@ -418,7 +436,9 @@ static void csv_row(const report *r, const report_case *c)
         csv_string(r->out, c->error);
     }
     if (r->us == UNITS_IMPERIAL)
-        row_num(&w, c->v0_ms * units_knots_per_ms());
+        row_num(&w, report_case_v0(c) * units_knots_per_ms());
+    if (r->v0_input)
+        row_num(&w, c->v0_ms * fv); /* the file's, where a stage replaced it */
     for (size_t k = 0; k < r->n_inputs; k++)
         row_num(&w, r->input_values[k] * (r->inputs[k].temperature
                                               ? units_out_temp_factor(r->us)
@@ -474,6 +494,9 @@ static void table_begin(const report *r, const config_system *cs)
     for (size_t i = 0; i < cs->n_stages; i++)
         fprintf(out, "%s%s", i ? ", " : "", cs->stages[i].id);
     fputc('\n', out);
+    const char *own = r->ch ? chain_input_replacer(r->ch, CHUTE_INPUT_SPEED) : NULL;
+    if (own)
+        fprintf(out, "V_o: the speed %s deploys at, in place of the file's launch speed\n", own);
     for (size_t k = 0; k < r->n_inputs; k++) {
         const report_input *in = &r->inputs[k];
         fprintf(out, "%s%s = %.10g%s%s", k ? ", " : "variant: ", in->key,
@@ -522,7 +545,7 @@ static void table_row(report *r, const report_case *c)
             fprintf(out, " %8s", "MS other");
         fputc('\n', out);
     }
-    fprintf(out, "%9.4g", c->v0_ms * f0);
+    fprintf(out, "%9.4g", report_case_v0(c) * f0);
     if (c->status != CHUTE_OK) {
         fputs("  error: ", out);
         text_fputs_clean(c->error, out);
@@ -804,7 +827,7 @@ static void json_system_begin(FILE *out, units_system us, const report_input *in
 }
 
 static void json_case(FILE *out, units_system us, const report_case *c, int first,
-                      const report_extra *extras, size_t n_extras)
+                      const report_extra *extras, size_t n_extras, int v0_input)
 {
     double fl = units_out_factor(us, CHUTE_DIM_LENGTH);
     double fv = units_out_factor(us, CHUTE_DIM_SPEED);
@@ -885,11 +908,13 @@ static void json_case(FILE *out, units_system us, const report_case *c, int firs
     json_t *one = json_pack("{s:o, s:o, s:o, s:s, s:o, s:o, s:o, s:o}", "release_altitude",
                             json_qty(c->release_altitude_m * fl, ul), "landing_altitude",
                             json_qty(c->landing_altitude_m * fl, ul), "v0",
-                            json_qty(c->v0_ms * fv, uv), "status", ok ? "ok" : "failed",
+                            json_qty(report_case_v0(c) * fv, uv), "status", ok ? "ok" : "failed",
                             "error", ok ? json_null() : json_text(c->error), "results", results,
                             "margins", margins, "events", events);
     if (us == UNITS_IMPERIAL) /* the table's knots, as the CSV's v0_kt */
-        json_object_set_new(one, "v0_kt", json_qty(c->v0_ms * units_knots_per_ms(), "kt"));
+        json_object_set_new(one, "v0_kt", json_qty(report_case_v0(c) * units_knots_per_ms(), "kt"));
+    if (v0_input) /* the file's speed (null: none given), where a stage replaced it */
+        json_object_set_new(one, "v0_input", json_qty(c->v0_ms * fv, uv));
     if (extra)
         json_object_set_new(one, "simulation", extra);
     fputs(first ? "\n        " : ",\n        ", out);
@@ -1054,6 +1079,11 @@ static void table_extras(const report *r, const report_case *c)
     fputc('\n', r->out);
 }
 
+void report_set_v0_input(report *r)
+{
+    r->v0_input = 1;
+}
+
 int report_set_extras(report *r, const report_extra *extras, size_t n)
 {
     free(r->extras);
@@ -1077,7 +1107,7 @@ void report_case_row(report *r, const report_case *c)
     else if (r->fmt == REPORT_CSV)
         csv_row(r, c);
     else
-        json_case(r->out, r->us, c, r->n_cases == 0, r->extras, r->n_extras);
+        json_case(r->out, r->us, c, r->n_cases == 0, r->extras, r->n_extras, r->v0_input);
     warn_margins(r, c);
     r->n_cases++;
 }
@@ -1130,7 +1160,7 @@ void report_timeline(FILE *out, report_format fmt, units_system us, const config
         /* The run document, with this one case. */
         json_begin(out, us);
         json_system_begin(out, us, NULL, 0, NULL, cs, 1);
-        json_case(out, us, c, 1, NULL, 0);
+        json_case(out, us, c, 1, NULL, 0, 0);
         json_system_end(out);
         json_end(out);
         return;

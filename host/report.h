@@ -88,6 +88,15 @@ void report_variant(report *r, const double *values);
 /* The extra quantities of every case of the run (before report_system_begin;
  * n of them, copied). */
 int report_set_extras(report *r, const report_extra *extras, size_t n);
+
+/* The CSV's v0_input_* column and JSON's v0_input: the file's launch speed
+ * beside V_o, the speed used (before the first case; where a chain of the
+ * run has a stage that replaces the launch speed, ABI 1.5). */
+void report_set_v0_input(report *r);
+
+/* The case's launch speed as used: a stage's own (chute_state.v0_used_ms)
+ * where one replaced the case's, else the case's. */
+double report_case_v0(const report_case *c);
 void report_system_begin(report *r, const config_system *cs, const chain *ch);
 void report_case_row(report *r, const report_case *c);
 void report_system_end(report *r);

@@ -80,6 +80,10 @@ set(BROKEN_PLUGINS
   "sim_no_begin|DEFECT_SIM_NO_BEGIN"
   "sim_old_header|DEFECT_SIM_OLD_HEADER"
   "sim_outside|DEFECT_SIM_OUTSIDE"
+  # ABI 1.5's notes on the parameters.
+  "note_unknown_key|DEFECT_NOTE_UNKNOWN_KEY"
+  "note_escape|DEFECT_NOTE_ESCAPE"
+  "note_outside|DEFECT_NOTE_OUTSIDE"
   "config_huge|DEFECT_CONFIG_HUGE"
   # Text that must not reach a terminal or JSON.
   "summary_escape|DEFECT_SUMMARY_ESCAPE"
@@ -372,8 +376,11 @@ endforeach()
 add_library(abi_sim_probe MODULE abi/plugin_1_4.c)
 set_target_properties(abi_sim_probe PROPERTIES OUTPUT_NAME sim_probe)
 target_include_directories(abi_sim_probe BEFORE PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/abi/1.4)
+add_library(abi_own_speed MODULE abi/plugin_1_5.c)
+set_target_properties(abi_own_speed PROPERTIES OUTPUT_NAME own_speed)
+target_include_directories(abi_own_speed BEFORE PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/abi/1.5)
 foreach(t abi_1_0 abi_load_cell abi_load_cell_twin abi_canopy_report abi_canopy_module_1_2
-          abi_load_share abi_sim_probe)
+          abi_load_share abi_sim_probe abi_own_speed)
   target_link_libraries(${t} PRIVATE chuteperf)
   set_target_properties(${t} PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY "${ABI_PLUGIN_DIR}"
                         C_VISIBILITY_PRESET hidden)
@@ -382,21 +389,22 @@ set_target_properties(abi_1_0 PROPERTIES OUTPUT_NAME abi_1_0)
 
 # The layout of each released ABI, field by field, against today's; the
 # symbols libchuteperf exported in each release.
-foreach(minor 0 1 2 3 4)
+foreach(minor 0 1 2 3 4 5)
   add_library(abi_layout_1_${minor} OBJECT abi/layout_1_${minor}.c)
   target_include_directories(abi_layout_1_${minor} BEFORE PRIVATE
                              ${CMAKE_CURRENT_SOURCE_DIR}/abi/1.${minor} ${CMAKE_CURRENT_SOURCE_DIR}/abi)
 endforeach()
 add_executable(test_abi test_abi.c $<TARGET_OBJECTS:abi_layout_1_0> $<TARGET_OBJECTS:abi_layout_1_1>
                $<TARGET_OBJECTS:abi_layout_1_2> $<TARGET_OBJECTS:abi_layout_1_3>
-               $<TARGET_OBJECTS:abi_layout_1_4>)
+               $<TARGET_OBJECTS:abi_layout_1_4> $<TARGET_OBJECTS:abi_layout_1_5>)
 target_include_directories(test_abi PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(test_abi PRIVATE chuteperf ${CMAKE_DL_LIBS})
 add_test(NAME abi_layout COMMAND test_abi ${CMAKE_CURRENT_SOURCE_DIR}/abi/1.0/libchuteperf.symbols
          ${CMAKE_CURRENT_SOURCE_DIR}/abi/1.1/libchuteperf.symbols
          ${CMAKE_CURRENT_SOURCE_DIR}/abi/1.2/libchuteperf.symbols
          ${CMAKE_CURRENT_SOURCE_DIR}/abi/1.3/libchuteperf.symbols
-         ${CMAKE_CURRENT_SOURCE_DIR}/abi/1.4/libchuteperf.symbols)
+         ${CMAKE_CURRENT_SOURCE_DIR}/abi/1.4/libchuteperf.symbols
+         ${CMAKE_CURRENT_SOURCE_DIR}/abi/1.5/libchuteperf.symbols)
 
 # A host of a later minor: today's header with one more callback appended to
 # chute_plugin and the minor raised, the host's sources built against it.
@@ -409,8 +417,8 @@ string(REGEX MATCH "#define CHUTE_ABI_MINOR ([0-9]+)" ABI_MINOR_LINE "${ABI_HEAD
 math(EXPR ABI_NEXT_MINOR "${CMAKE_MATCH_1} + 1")
 string(REPLACE "${ABI_MINOR_LINE}" "#define CHUTE_ABI_MINOR ${ABI_NEXT_MINOR}" ABI_HEADER
        "${ABI_HEADER}")
-string(REPLACE "    const chute_simulation *simulation;\n} chute_plugin;"
-       "    const chute_simulation *simulation;\n    int (*future_callback)(void *self);\n} chute_plugin;"
+string(REPLACE "    const chute_param_note *notes;\n} chute_plugin;"
+       "    const chute_param_note *notes;\n    int (*future_callback)(void *self);\n} chute_plugin;"
        ABI_FUTURE "${ABI_HEADER}")
 if(ABI_FUTURE STREQUAL ABI_HEADER)
   message(FATAL_ERROR "tests/CMakeLists.txt: the future header could not be made from plugin.h")

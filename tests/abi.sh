@@ -160,5 +160,26 @@ run montecarlo "$work/s13.ini" --samples 3 --seed 4 --threads 1 --altitudes '650
         'NR > 1 { r = $f / $3 / $c; if (r < 0.9999999 || r > 1.0000001) bad = 1 } END { exit bad }' "$work/raw13.csv" &&
     ok "1.3 stage: montecarlo updates it per sample, with each sample's weight" || bad "1.3 update"
 
+# ABI 1.5: a stage built against the released 1.5 headers that deploys at a
+# speed of its own (contract: it ignores and replaces the launch speed) and
+# has notes: `new` writes its typical speed and no [conditions] speeds (no
+# stage reads them), run shows its speed as V_o, describe its notes.
+own="own_speed,pilot_chute,line_deployment,inflation,descent"
+run new --chain "$own" -o "$work/own.ini"
+[ $? -eq 0 ] && grep -q '^speed = 130 ft/s$' "$work/own.ini" && grep -q '^; speeds = ' "$work/own.ini" &&
+    run run "$work/own.ini" --format csv && [ "$(sed -n 2p "$work/out" | cut -d, -f4)" = 130 ] &&
+    head -1 "$work/out" | grep -q ',v0_input_fts$' && ! grep -q warning "$work/err" &&
+    ok "1.5 stage: its own speed is V_o, no speeds needed, its notes give new its typical value" ||
+    bad "1.5 stage own_speed"
+run describe own_speed
+[ $? -eq 0 ] && grep -q "optional; required when speed = 200 ft/s or more" "$work/out" &&
+    grep -q "typical: 2 ft; source: the ABI 1.5 test stage" "$work/out" &&
+    ok "1.5 stage: describe gives its notes" || bad "1.5 describe"
+printf '[conditions]\nspeeds = 90 kt\n' >/dev/null
+sed 's/^; speeds = .*/speeds = 90 kt/' "$work/own.ini" >"$work/own2.ini"
+run run "$work/own2.ini"
+[ $? -eq 0 ] && grep -q "own2.ini:[0-9]*: \[conditions\] 'speeds' is ignored: no stage of the chain reads the launch speed (own_speed deploys" "$work/err" &&
+    ok "1.5 stage: speeds given anyway are warned about" || bad "1.5 ignored speeds"
+
 echo "abi: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]

@@ -315,7 +315,12 @@ sep=
 s16=$(i=0; while [ $i -lt 16 ]; do printf '%s%d kt' "${sep:-}" $((70 + 5 * i)); sep=', '; i=$((i + 1)); done)
 sep=
 s256=$(i=0; while [ $i -lt 256 ]; do printf '%s%d.%d kt' "${sep:-}" $((70 + i / 4)) $((i % 4 * 25)); sep=', '; i=$((i + 1)); done)
-if [ -x /usr/bin/time ]; then
+# (not under ASan: its allocator's own pools warm up over the first few
+# thousand cases, 22 MB at 128 cases to 23.5 MB from 4,096 on, level after;
+# the gcc build's process is the program's memory, and is measured)
+if nm -D "$exe" 2>/dev/null | grep -q __asan_init || ldd "$exe" 2>/dev/null | grep -q libasan; then
+    echo "skip memory growth under AddressSanitizer (measured in the gcc build)"
+elif [ -x /usr/bin/time ]; then
     /usr/bin/time -f %M -o "$work/m1" "$exe" simulate "$t10" --altitudes "$alts" --speeds "$s16" --format csv -o /dev/null
     /usr/bin/time -f %M -o "$work/m2" "$exe" simulate "$t10" --altitudes "$alts" --speeds "$s256" --format csv -o /dev/null
     m1=$(tail -1 "$work/m1")

@@ -86,6 +86,24 @@ static const size_t today_1_4[] = {
 #include "abi/layout_1_4.inc"
 };
 
+#undef SIZE_chute_plugin
+#undef SIZE_chute_state
+#undef SIZE_chute_contract
+
+/* ABI 1.5's: chute_contract (ignores, replaces), chute_state (v0_used_ms)
+ * and chute_plugin (notes) grew. */
+#define SIZE_chute_plugin CHUTE_PLUGIN_SIZE_1_5
+#define SIZE_chute_state CHUTE_STATE_SIZE_1_5
+#define SIZE_chute_contract CHUTE_CONTRACT_SIZE_1_5
+static const size_t today_1_5[] = {
+#include "abi/layout.inc"
+#include "abi/layout_1_1.inc"
+#include "abi/layout_1_2.inc"
+#include "abi/layout_1_3.inc"
+#include "abi/layout_1_4.inc"
+#include "abi/layout_1_5.inc"
+};
+
 #undef L
 #define L(x) #x,
 static const char *const names[] = {
@@ -94,6 +112,7 @@ static const char *const names[] = {
 #include "abi/layout_1_2.inc"
 #include "abi/layout_1_3.inc"
 #include "abi/layout_1_4.inc"
+#include "abi/layout_1_5.inc"
 };
 
 extern const size_t abi_layout_1_0[];
@@ -106,6 +125,8 @@ extern const size_t abi_layout_1_3[];
 extern const size_t abi_layout_1_3_count;
 extern const size_t abi_layout_1_4[];
 extern const size_t abi_layout_1_4_count;
+extern const size_t abi_layout_1_5[];
+extern const size_t abi_layout_1_5_count;
 
 static void compare(const char *release, const size_t *then, size_t n_then, const size_t *now,
                     size_t n_now)
@@ -139,6 +160,15 @@ int main(int argc, char **argv)
             sizeof today_1_3 / sizeof today_1_3[0]);
     compare("1.4", abi_layout_1_4, abi_layout_1_4_count, today_1_4,
             sizeof today_1_4 / sizeof today_1_4[0]);
+    compare("1.5", abi_layout_1_5, abi_layout_1_5_count, today_1_5,
+            sizeof today_1_5 / sizeof today_1_5[0]);
+    CHECK(sizeof(chute_plugin) >= CHUTE_PLUGIN_SIZE_1_5 &&
+              CHUTE_PLUGIN_SIZE_1_5 > CHUTE_PLUGIN_SIZE_1_4 &&
+              sizeof(chute_state) >= CHUTE_STATE_SIZE_1_5 &&
+              CHUTE_STATE_SIZE_1_5 > CHUTE_STATE_SIZE_1_1 &&
+              sizeof(chute_contract) >= CHUTE_CONTRACT_SIZE_1_5 &&
+              CHUTE_CONTRACT_SIZE_1_5 > CHUTE_CONTRACT_SIZE_1_1,
+          "chute_plugin, chute_state and chute_contract grew by appending (1.5)");
     CHECK(sizeof(chute_plugin) >= CHUTE_PLUGIN_SIZE_1_4 &&
               CHUTE_PLUGIN_SIZE_1_4 > CHUTE_PLUGIN_SIZE_1_3,
           "chute_plugin grew by appending (1.4)");

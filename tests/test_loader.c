@@ -128,6 +128,9 @@ static void test_broken(void)
     refused(ld, "sim_no_begin", "its simulation has no callback 'begin'");
     refused(ld, "sim_old_header", "its simulation has the header 1.3");
     refused(ld, "sim_outside", "its simulation points outside the plugin's mapped segments");
+    refused(ld, "note_unknown_key", "note 1 is on 'no_such_key', which is not one of its parameters");
+    refused(ld, "note_escape", "the note on 'a': its typical ");
+    refused(ld, "note_outside", "its notes table points outside the plugin's mapped segments");
     refused(ld, "destroy_free", "its callback 'destroy' (0x");
     refused(ld, "destroy_free", outside);
     refused(ld, "config_huge", "its config_size 1099511627776 is more than the 1048576 bytes");

@@ -74,5 +74,95 @@ slip "a file given twice" "t10.ini is given twice: give each system file once" r
 ln -s "$t10" "$work/again.ini"
 slip "a file given twice under two names" "are the same file, given twice" run "$t10" "$work/again.ini"
 
+# ---- describe: the sections with no argument; "required when" and typical
+# values with their sources ----
+if expect 0 describe && has out "^  conditions " && has out "^  canopy " && has out "^  static_line " &&
+    has out "^  pilot_chute "; then
+    ok "describe with no argument lists the host sections and the methods"
+else
+    bad "describe, no argument"
+fi
+if expect 0 describe pilot_chute && has out "optional; required when filling_time = eqn8" &&
+    has out "typical: 0.07; source: " && expect 0 describe extraction &&
+    has out "optional; required when role = platform" && expect 0 describe canopy &&
+    has out "typical: 35 ft; source: Haak 1966, Section II-A (T-10)" &&
+    expect 0 describe conditions && has out "required when a stage of the chain reads the launch speed"; then
+    ok "describe: 'required when ...' and typical values with their sources"
+else
+    bad "describe notes"
+fi
+
+# ---- new: a file for every chain shape the project ships, each passing
+# check and run as it stands ----
+for f in "$root"/conf/systems/*.ini "$root"/conf/examples/*.ini; do
+    sed -n 's/^chain = //p' "$f" | tr -d ' '
+done | sort -u >"$work/shapes"
+n=0
+while read -r shape; do
+    n=$((n + 1))
+    if expect 0 new --chain "$shape" --canopy flat_circular -o "$work/new$n.ini" &&
+        expect 0 check "$work/new$n.ini" && expect 0 run "$work/new$n.ini" &&
+        ! grep -q "warning: .*ignored" "$work/err" &&
+        for id in $(echo "$shape" | tr ',' ' '); do
+            case $id in line_deployment | descent) ;; *) grep -q "^\[$id\]$" "$work/new$n.ini" || exit 1 ;; esac
+        done; then
+        ok "new --chain $shape: check and run accept it"
+    else
+        bad "new --chain $shape"
+    fi
+done <"$work/shapes"
+[ "$n" -ge 9 ] && ok "new: $n chain shapes" || bad "new: only $n chain shapes"
+# the keys a chain does not read are left out, with no warning
+if expect 0 new --chain free_fall,pilot_chute,line_deployment,inflation,descent -o "$work/ff.ini" &&
+    grep -q "^speeds = " "$work/ff.ini" &&
+    sed 's/^terminal_velocity = .*/terminal_velocity = computed/' "$work/ff.ini" >"$work/ffc.ini" &&
+    expect 0 new --chain extraction,line_deployment,inflation -o "$work/ex.ini"; then
+    ok "new: a free fall's file gives speeds (it reads them, from_conditions)"
+else
+    bad "new free fall"
+fi
+slip "new without --chain" "new: give the chain" new
+slip "new with an unknown method" "unknown method 'stati_line'" new --chain stati_line,inflation,descent
+slip "new given a file" "new takes no file" new "$t10"
+
+# ---- columns that say what was used: a free fall's own terminal velocity
+# is V_o, the file's speed beside it; speeds not required; given, warned ----
+halo=$root/conf/systems/halo.ini
+sed 's/^terminal_velocity = .*/terminal_velocity = computed/' "$halo" >"$work/vt.ini"
+if expect 0 run "$work/vt.ini" --format csv && head -1 "$work/out" | grep -q ',error,v0_kt,v0_input_fts$' &&
+    sed 's/^"[^"]*"/name/' "$work/out" | awk -F, 'NR == 1 { next } { if (!($4 > 200 && $4 < 260) || ($NF != 125 && $NF != 133.8 && $NF != 155.4)) bad = 1; n++ } END { exit bad || n != 3 }'; then
+    ok "free fall, computed V_T: v0_fts is the speed used (over 200 ft/s), v0_input_fts the file's"
+else
+    bad "free fall columns"
+fi
+if has err "vt.ini:[0-9]*: \[conditions\] 'speeds' is ignored: no stage of the chain reads the launch speed (free_fall deploys at a speed of its own"; then
+    ok "the file's ignored speeds: a warning naming the file, line and key"
+else
+    bad "ignored speeds warning"
+fi
+grep -v '^speeds\|^combine' "$work/vt.ini" >"$work/vt2.ini"
+if expect 0 run "$work/vt2.ini" --format csv && ! has err "warning" && [ "$(wc -l <"$work/out")" -eq 4 ] &&
+    sed 's/^"[^"]*"/name/' "$work/out" | awk -F, 'NR > 1 { if (!($4 > 200) || $NF != "") bad = 1 } END { exit bad }' &&
+    expect 0 run "$work/vt2.ini" && has out "V_o: the speed free_fall deploys at"; then
+    ok "no speeds, none needed: one case per altitude, V_o the free fall's, no warning"
+else
+    bad "free fall without speeds"
+fi
+grep -v '^speeds' "$t10" >"$work/nospeeds.ini"
+slip "speeds left out where a stage reads them" "\[conditions\] 'speeds' is required: stage 'static_line' reads the launch speed" run "$work/nospeeds.ini"
+if expect 0 run "$work/nospeeds.ini" --speeds "90 kt" && expect 0 timeline "$work/nospeeds.ini" --speed "90 kt"; then
+    ok "... and --speeds or --speed gives them"
+else
+    bad "--speeds for a file without speeds"
+fi
+ex=$root/conf/systems/extraction-15ft.ini
+sed 's/^type = ringslot/type = ringslot\nk_factor = 1.3/' "$ex" >"$work/exk.ini"
+if expect 0 run "$work/exk.ini" && has err "exk.ini:[0-9]*: \[canopy\] 'k_factor' is ignored: no stage of the chain uses Eqn 4's K" &&
+    expect 0 run "$t10" && ! has err "ignored"; then
+    ok "a K no stage uses (an infinite-mass extraction chute): warned, naming the line"
+else
+    bad "ignored k_factor"
+fi
+
 echo "usability: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]

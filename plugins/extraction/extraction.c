@@ -241,11 +241,26 @@ static void ex_destroy(void *self)
 }
 
 /* At release; it leaves the lines paying out. */
-CHUTE_FIXED_CONTRACT(ex_contract,
+CHUTE_FIXED_CONTRACT_INPUTS(ex_contract,
                      /* accepts */ CHUTE_PHASE_BIT(CHUTE_PHASE_RELEASED),
                      /* leaves */ CHUTE_PHASE_DEPLOYING,
                      /* needs */ 0,
-                     /* provides */ 0)
+                     /* provides */ 0,
+                     /* ignores */ CHUTE_INPUT_K_FACTOR,
+                     /* replaces */ 0)
+
+/* What describe and new say beyond the table: when a key becomes required,
+ * a typical value and its source (ABI 1.5). */
+static const chute_param_note ex_notes[] = {
+    {"role", NULL, "platform",
+     "Haak 1966, Sections VIII, X (G-12D, G-11A platforms)"},
+    {"line_length", "role = extraction_chute", "60 ft",
+     "Haak 1966, Section XI-A (15 ft chute)"},
+    {"chute_drag_area", "role = platform", "62.2 ft^2",
+     "Haak 1966, Sections X-B, XI-A-2 (15 ft chute)"},
+    {"chute_weight", "role = platform", "6.06 lb",
+     "Haak 1966, Section XI-A-1 (15 ft chute)"},
+    CHUTE_NOTE_END};
 
 CHUTE_PLUGIN_DEFINE(.id = "extraction",
                     .summary = "extraction parachute: its own deployment behind the aircraft "
@@ -253,4 +268,4 @@ CHUTE_PLUGIN_DEFINE(.id = "extraction",
                                "(Sections VIII, X)",
                     .params = params, .config_size = sizeof(extraction_config),
                     .create = ex_create, .run = ex_run, .destroy = ex_destroy, .update = ex_update,
-                    .contract = ex_contract, .simulation = &ex_simulation);
+                    .contract = ex_contract, .simulation = &ex_simulation, .notes = ex_notes);

@@ -97,6 +97,8 @@ static int ff_run(void *self, chute_state *st, char *err, size_t errlen)
     st->v_load_ms = v;
     st->v_pack_ms = v;
     st->v_deploy_ms = v;
+    if (s->mode == VT_COMPUTED && st->hdr.size >= CHUTE_STATE_SIZE_1_5)
+        st->v0_used_ms = v; /* the speed it deploys at, in place of the case's */
     chute_record_event(st, "ripcord pulled at terminal velocity", st->t_s, v, v, NAN);
     return CHUTE_OK;
 }
@@ -143,16 +145,31 @@ static void ff_destroy(void *self)
 }
 
 /* At release, which it leaves at the opening altitude and terminal speed:
- * a pilot chute next. */
-CHUTE_FIXED_CONTRACT(ff_contract,
-                     /* accepts */ CHUTE_PHASE_BIT(CHUTE_PHASE_RELEASED),
-                     /* leaves */ CHUTE_PHASE_RELEASED,
-                     /* needs */ 0,
-                     /* provides */ 0)
+ * a pilot chute next.  A computed terminal velocity replaces the case's
+ * launch speed (which it does not read). */
+static int ff_contract(void *self, chute_contract *out)
+{
+    const free_fall *s = self;
+    out->accepts = CHUTE_PHASE_BIT(CHUTE_PHASE_RELEASED);
+    out->leaves = CHUTE_PHASE_RELEASED;
+    out->needs = 0;
+    out->provides = 0;
+    int computed = s->mode == VT_COMPUTED;
+    out->ignores = CHUTE_INPUT_K_FACTOR | (computed ? CHUTE_INPUT_SPEED : 0);
+    out->replaces = computed ? CHUTE_INPUT_SPEED : 0;
+    return CHUTE_OK;
+}
+
+/* What describe and new say beyond the table: when a key becomes required,
+ * a typical value and its source (ABI 1.5). */
+static const chute_param_note ff_notes[] = {
+    {"terminal_velocity", NULL, "from_conditions",
+     "Haak 1966, Section V-B (HALO)"},
+    CHUTE_NOTE_END};
 
 CHUTE_PLUGIN_DEFINE(.id = "free_fall",
                     .summary = "free fall at terminal velocity to the opening altitude "
                                "(Section V)",
                     .params = params, .config_size = sizeof(free_fall_config),
                     .create = ff_create, .run = ff_run, .destroy = ff_destroy, .update = ff_update,
-                    .contract = ff_contract, .simulation = &ff_simulation);
+                    .contract = ff_contract, .simulation = &ff_simulation, .notes = ff_notes);

@@ -251,16 +251,30 @@ static void pc_destroy(void *self)
 
 /* At release (it opens the pack) or after a static line pulled it out; it
  * leaves the pack off the load, line deployment next. */
-CHUTE_FIXED_CONTRACT(pc_contract,
-                     /* accepts */ CHUTE_PHASE_BIT(CHUTE_PHASE_RELEASED) |
-                         CHUTE_PHASE_BIT(CHUTE_PHASE_DEPLOYING),
-                     /* leaves */ CHUTE_PHASE_DEPLOYING,
-                     /* needs */ 0,
-                     /* provides */ 0)
+CHUTE_FIXED_CONTRACT_INPUTS(pc_contract,
+                            /* accepts */ CHUTE_PHASE_BIT(CHUTE_PHASE_RELEASED) |
+                                CHUTE_PHASE_BIT(CHUTE_PHASE_DEPLOYING),
+                            /* leaves */ CHUTE_PHASE_DEPLOYING,
+                            /* needs */ 0,
+                            /* provides */ 0,
+                            /* ignores */ CHUTE_INPUT_K_FACTOR,
+                            /* replaces */ 0)
+
+/* What describe and new say beyond the table: when a key becomes required,
+ * a typical value and its source (ABI 1.5). */
+static const chute_param_note pc_notes[] = {
+    {"diameter", NULL, "40 in",
+     "Haak 1966, Section V-A (HALO)"},
+    {"drag_coefficient", "drag_joins_pack = yes", "0.75",
+     "Haak 1966, Section IX-A (G-12D)"},
+    {"drag_joins_pack", NULL, "no", "Haak 1966, Table II (T-10 reserve)"},
+    {"porosity", "filling_time = eqn8", "0.07",
+     "what Haak 1966, Table II implies (method notes)"},
+    CHUTE_NOTE_END};
 
 CHUTE_PLUGIN_DEFINE(.id = "pilot_chute",
                     .summary = "pilot parachute: fills in t_fp (Eqn 8) and pulls the pack off; "
                                "V_d from Eqn 2",
                     .params = params, .config_size = sizeof(pilot_config),
                     .create = pc_create, .run = pc_run, .destroy = pc_destroy, .update = pc_update,
-                    .contract = pc_contract, .simulation = &pc_simulation);
+                    .contract = pc_contract, .simulation = &pc_simulation, .notes = pc_notes);

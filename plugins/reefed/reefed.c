@@ -309,15 +309,30 @@ static void rf_destroy(void *self)
 }
 
 /* In place of inflation: from line stretch to full open. */
-CHUTE_FIXED_CONTRACT(rf_contract,
-                     /* accepts */ CHUTE_PHASE_BIT(CHUTE_PHASE_LINE_STRETCH),
-                     /* leaves */ CHUTE_PHASE_OPEN,
-                     /* needs */ CHUTE_HAVE_V_S,
-                     /* provides */ CHUTE_HAVE_T_F | CHUTE_HAVE_F_O | CHUTE_HAVE_T_O)
+CHUTE_FIXED_CONTRACT_INPUTS(rf_contract,
+                            /* accepts */ CHUTE_PHASE_BIT(CHUTE_PHASE_LINE_STRETCH),
+                            /* leaves */ CHUTE_PHASE_OPEN,
+                            /* needs */ CHUTE_HAVE_V_S,
+                            /* provides */ CHUTE_HAVE_T_F | CHUTE_HAVE_F_O | CHUTE_HAVE_T_O,
+                            /* ignores */ CHUTE_INPUT_SPEED,
+                            /* replaces */ 0)
+
+/* What describe and new say beyond the table: when a key becomes required,
+ * a typical value and its source (ABI 1.5). */
+static const chute_param_note rf_notes[] = {
+    {"reefing_line_length", NULL, "20.5 ft",
+     "Haak 1966, Section X-A (G-11A)"},
+    {"delay", NULL, "2 s",
+     "Haak 1966, Section X-B (G-11A)"},
+    {"inlet_curve_time", NULL, "0, 0.113, 1",
+     "a fitted stand-in for Haak 1966, Fig 10 (conf/systems/g11a.ini)"},
+    {"inlet_curve_area", NULL, "0, 0.0042580, 1",
+     "a fitted stand-in for Haak 1966, Fig 10 (conf/systems/g11a.ini)"},
+    CHUTE_NOTE_END};
 
 CHUTE_PLUGIN_DEFINE(.id = "reefed",
                     .summary = "reefed canopy inflation: to the reefed inlet, cutter delay, "
                                "disreef, full open (Section X)",
                     .params = params, .config_size = sizeof(reefed_config),
                     .create = rf_create, .run = rf_run, .destroy = rf_destroy, .update = rf_update,
-                    .contract = rf_contract, .simulation = &rf_simulation);
+                    .contract = rf_contract, .simulation = &rf_simulation, .notes = rf_notes);

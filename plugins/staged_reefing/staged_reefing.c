@@ -746,20 +746,31 @@ static void sr_destroy(void *self)
 }
 
 /* In place of inflation: from line stretch to full open. */
-CHUTE_FIXED_CONTRACT(sr_contract,
-                     /* accepts */ CHUTE_PHASE_BIT(CHUTE_PHASE_LINE_STRETCH),
-                     /* leaves */ CHUTE_PHASE_OPEN,
-                     /* needs */ CHUTE_HAVE_V_S,
-                     /* provides */ CHUTE_HAVE_T_F | CHUTE_HAVE_F_O | CHUTE_HAVE_T_O)
+CHUTE_FIXED_CONTRACT_INPUTS(sr_contract,
+                            /* accepts */ CHUTE_PHASE_BIT(CHUTE_PHASE_LINE_STRETCH),
+                            /* leaves */ CHUTE_PHASE_OPEN,
+                            /* needs */ CHUTE_HAVE_V_S,
+                            /* provides */ CHUTE_HAVE_T_F | CHUTE_HAVE_F_O | CHUTE_HAVE_T_O,
+                            /* ignores */ CHUTE_INPUT_SPEED | CHUTE_INPUT_K_FACTOR,
+                            /* replaces */ 0)
 
 static int sr_update(void *self, char *err, size_t errlen)
 {
     return sr_setup(self, NULL, err, errlen);
 }
 
+/* What describe and new say beyond the table: when a key becomes required,
+ * a typical value and its source (ABI 1.5). */
+static const chute_param_note sr_notes[] = {
+    {"drag_area_ratios", NULL, "0.06, 0.20",
+     "illustrative, of the order published for CPAS (conf/examples/ringsail-3-stage.ini)"},
+    {"cutter_times", "drag_area_ratios or reefed_drag_areas is given: one per reefed stage", "10 s, 16 s",
+     "illustrative (conf/examples/ringsail-3-stage.ini)"},
+    CHUTE_NOTE_END};
+
 CHUTE_PLUGIN_DEFINE(.id = "staged_reefing",
                     .summary = "a canopy opened through reefed stages (CPAS, DCLDYN: M6): each "
                                "stage's fill, peak and disreef peak",
                     .params = params, .config_size = sizeof(sr_config), .create = sr_create,
                     .run = sr_run, .destroy = sr_destroy, .contract = sr_contract,
-                    .update = sr_update, .simulation = &sr_simulation);
+                    .update = sr_update, .simulation = &sr_simulation, .notes = sr_notes);

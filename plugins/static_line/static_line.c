@@ -225,6 +225,7 @@ static int sl_contract(void *self, chute_contract *out)
     const static_line *s = self;
     out->accepts = CHUTE_PHASE_BIT(CHUTE_PHASE_RELEASED);
     out->needs = 0;
+    out->ignores = CHUTE_INPUT_K_FACTOR;
     if (s->mode == MODE_BAG_ON_LOAD) {
         out->leaves = CHUTE_PHASE_LINE_STRETCH;
         out->provides = CHUTE_HAVE_T_DT | CHUTE_HAVE_V_S;
@@ -235,9 +236,18 @@ static int sl_contract(void *self, chute_contract *out)
     return CHUTE_OK;
 }
 
+/* What describe and new say beyond the table: when a key becomes required,
+ * a typical value and its source (ABI 1.5). */
+static const chute_param_note sl_notes[] = {
+    {"length", NULL, "15 ft",
+     "Haak 1966, Section II-A (T-10)"},
+    {"mode", NULL, "bag_on_load",
+     "Haak 1966, Section II-C (T-10)"},
+    CHUTE_NOTE_END};
+
 CHUTE_PLUGIN_DEFINE(.id = "static_line",
                     .summary = "static line from the aircraft: Eqn 1a to line stretch (bag on "
                                "load) or Eqn 1 over L_1",
                     .params = params, .config_size = sizeof(static_line_config),
                     .create = sl_create, .run = sl_run, .destroy = sl_destroy, .update = sl_update,
-                    .contract = sl_contract, .simulation = &sl_simulation);
+                    .contract = sl_contract, .simulation = &sl_simulation, .notes = sl_notes);

@@ -303,6 +303,20 @@ static const chute_simulation b_simulation = {
 #define SIMULATION NULL
 #endif
 
+/* ABI 1.5's notes: one on a key the plugin does not have, one whose typical
+ * value holds an escape, a table outside the plugin. */
+#if defined(DEFECT_NOTE_UNKNOWN_KEY)
+static const chute_param_note b_notes[] = {{"no_such_key", NULL, "1", "here"}, CHUTE_NOTE_END};
+#define NOTES b_notes
+#elif defined(DEFECT_NOTE_ESCAPE)
+static const chute_param_note b_notes[] = {{"a", NULL, "1\033[2J", "here"}, CHUTE_NOTE_END};
+#define NOTES b_notes
+#elif defined(DEFECT_NOTE_OUTSIDE)
+#define NOTES ((const chute_param_note *)0x10)
+#else
+#define NOTES NULL
+#endif
+
 /* Not CHUTE_PLUGIN_DEFINE: the header and the symbol's name are what the
  * defects change. */
 CHUTE_EXPORT const chute_plugin ENTRY_NAME = {
@@ -314,4 +328,5 @@ CHUTE_EXPORT const chute_plugin ENTRY_NAME = {
     .create = CREATE,
     .run = RUN,
     .destroy = DESTROY,
-    .simulation = SIMULATION};
+    .simulation = SIMULATION,
+    .notes = NOTES};

@@ -46,6 +46,13 @@
  * still runs in run, sweep and montecarlo); the dimension CHUTE_DIM_ANGLE
  * (radians; reported in degrees).
  *
+ * What 1.5 adds to 1.4: the host inputs a stage does not read, and the ones
+ * it replaces (chute_contract.ignores, .replaces: the launch speed, the
+ * opening-force factor K), the launch speed a stage used in place of the case's
+ * (chute_state.v0_used_ms), and notes on the parameters
+ * (chute_plugin.notes: when an optional one becomes required, a typical
+ * value and its source) for `describe` and `new`.
+ *
  * Lifetime and threads, callback by callback:
  *   - the host dlopen()s the plugin and checks, before it touches anything
  *     else, the entry symbol's size and its header, then every pointer the
@@ -79,7 +86,7 @@ extern "C" {
 #endif
 
 #define CHUTE_ABI_MAJOR 1
-#define CHUTE_ABI_MINOR 4
+#define CHUTE_ABI_MINOR 5
 
 /* Head of every boundary struct. */
 typedef struct chute_abi_header {
@@ -425,10 +432,17 @@ typedef struct chute_state {
      * (the host's; a stage never calls it itself). */
     void (*event_sink)(void *ctx, const chute_event *event);
     void *event_ctx;
+    /* ABI 1.5: the launch speed the chain deployed at in place of the
+     * case's V_o, set by the stage that replaced it (its contract's
+     * replaces has CHUTE_INPUT_SPEED: a free fall's computed terminal
+     * velocity), which the report's V_o then shows; NaN (the host's) where
+     * the case's V_o was used.  Only where hdr.size reaches it. */
+    double v0_used_ms;
 } chute_state;
 
 #define CHUTE_STATE_SIZE_1_0 CHUTE_SIZE_THROUGH(chute_state, events)
 #define CHUTE_STATE_SIZE_1_1 CHUTE_SIZE_THROUGH(chute_state, event_ctx)
+#define CHUTE_STATE_SIZE_1_5 CHUTE_SIZE_THROUGH(chute_state, v0_used_ms)
 
 /* ---- Host services ------------------------------------------------------ */
 
@@ -501,15 +515,33 @@ typedef struct chute_host {
  * host holds the stage to it in every case: a case whose stage leaves
  * another phase, or lacks a result it provides, fails.  Phases only
  * advance: `leaves` is no earlier than any phase it accepts. */
+/* ABI 1.5: host inputs of the system file (a key no stage of the chain
+ * reads is not required, and one given is warned about).  A stage says the
+ * ones it does not read, so that a stage which says nothing (of an earlier
+ * minor, or recompiled unchanged) reads them all. */
+#define CHUTE_INPUT_SPEED (1u << 0)    /* [conditions] speeds: the case's launch speed,
+                                          chute_state.v0_ms, or the speeds of the
+                                          released state (after a stage that replaced
+                                          it, the speeds are that stage's) */
+#define CHUTE_INPUT_K_FACTOR (1u << 1) /* [canopy] k_factor: Eqn 4's K */
+#define CHUTE_INPUTS_ALL (CHUTE_INPUT_SPEED | CHUTE_INPUT_K_FACTOR)
+
 typedef struct chute_contract {
     chute_abi_header hdr;
     unsigned accepts;   /* the phases it may start from: bits 1u << chute_phase */
     int leaves;         /* the phase it leaves (chute_phase) */
     unsigned needs;     /* CHUTE_HAVE_* bits it reads, computed by a stage before it */
     unsigned provides;  /* CHUTE_HAVE_* bits it sets in every computed case */
+    /* ABI 1.5 (where hdr.size reaches them; zero, as the host leaves them:
+     * reads every input, replaces none).  CHUTE_INPUT_* bits: the inputs it
+     * does not read, and the ones it replaces (it sets the matching field
+     * of the state: v0_used_ms for the speed). */
+    unsigned ignores;
+    unsigned replaces;
 } chute_contract;
 
 #define CHUTE_CONTRACT_SIZE_1_1 CHUTE_SIZE_THROUGH(chute_contract, provides)
+#define CHUTE_CONTRACT_SIZE_1_5 CHUTE_SIZE_THROUGH(chute_contract, replaces)
 #define CHUTE_PHASE_BIT(phase) (1u << (phase))
 
 /* Defines `static int FN(void *self, chute_contract *out)` for a stage whose
@@ -525,6 +557,22 @@ typedef struct chute_contract {
         out->leaves = (leaves_);                                                     \
         out->needs = (needs_);                                                       \
         out->provides = (provides_);                                                 \
+        return CHUTE_OK;                                                             \
+    }
+
+/* ABI 1.5: the same with the host inputs it does not read (ignores_) and
+ * the ones it replaces (replaces_), CHUTE_INPUT_* bits. */
+#define CHUTE_FIXED_CONTRACT_INPUTS(fn, accepts_, leaves_, needs_, provides_, ignores_,    \
+                                    replaces_)                                             \
+    static int fn(void *self, chute_contract *out)                                   \
+    {                                                                                \
+        (void)self;                                                                  \
+        out->accepts = (accepts_);                                                   \
+        out->leaves = (leaves_);                                                     \
+        out->needs = (needs_);                                                       \
+        out->provides = (provides_);                                                 \
+        out->ignores = (ignores_);                                                   \
+        out->replaces = (replaces_);                                                 \
         return CHUTE_OK;                                                             \
     }
 
@@ -636,6 +684,22 @@ typedef struct chute_simulation {
 #define CHUTE_SIM_POINT_SIZE_1_4 CHUTE_SIZE_THROUGH(chute_sim_point, aux)
 #define CHUTE_SIM_BODIES_SIZE_1_4 CHUTE_SIZE_THROUGH(chute_sim_bodies, event_name)
 
+/* ---- Notes on the parameters (ABI 1.5) ------------------------------------ */
+
+/* What `describe` and `new` say of a parameter beyond its table entry: when
+ * an optional one becomes required, a typical value as the system file
+ * writes it (with its unit), and where that value comes from.  Each may be
+ * NULL.  A table of them is ended by CHUTE_NOTE_END; a key must be one of the
+ * plugin's parameters. */
+typedef struct chute_param_note {
+    const char *key;
+    const char *required_when; /* "role = platform", "filling_time = eqn8" */
+    const char *typical;       /* "60 ft", "finite" */
+    const char *source;        /* "Haak 1966, Table X (G-11A)" */
+} chute_param_note;
+
+#define CHUTE_NOTE_END { NULL, NULL, NULL, NULL }
+
 /* ---- The plugin --------------------------------------------------------- */
 
 /* Every callback returns a chute_status; on failure it writes a message into
@@ -674,12 +738,15 @@ typedef struct chute_plugin {
      * plugin's, with its own header).  Without it simulate refuses the
      * chain, saying which stage. */
     const chute_simulation *simulation;
+    /* ABI 1.5, optional.  Notes on the parameters, ended by CHUTE_NOTE_END. */
+    const chute_param_note *notes;
 } chute_plugin;
 
 #define CHUTE_PLUGIN_SIZE_1_0 CHUTE_SIZE_THROUGH(chute_plugin, destroy)
 #define CHUTE_PLUGIN_SIZE_1_1 CHUTE_SIZE_THROUGH(chute_plugin, contract)
 #define CHUTE_PLUGIN_SIZE_1_3 CHUTE_SIZE_THROUGH(chute_plugin, update)
 #define CHUTE_PLUGIN_SIZE_1_4 CHUTE_SIZE_THROUGH(chute_plugin, simulation)
+#define CHUTE_PLUGIN_SIZE_1_5 CHUTE_SIZE_THROUGH(chute_plugin, notes)
 
 /* The one symbol a plugin exports. */
 #define CHUTE_PLUGIN_ENTRY chute_plugin_entry_v1
