@@ -429,6 +429,14 @@ static int ground_check_case(const options *o, const config_system *cs, chain *c
     return 0;
 }
 
+/* Two names of one file: the same name, or the same device and inode. */
+static int same_file(const char *a, const char *b)
+{
+    struct stat sa, sb;
+    return strcmp(a, b) == 0 || (stat(a, &sa) == 0 && stat(b, &sb) == 0 &&
+                                 sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino);
+}
+
 /* The smallest margin of a computed case: of its members against F_s and
  * F_o, and of the loads the stages declare (NaN where it has none). */
 static double case_min_margin(const margin_result *m)
@@ -474,11 +482,8 @@ static int cmd_run(const options *o, int nfiles, char **files, int check_only)
             }
             /* the same file twice (by its name, or another name for it):
              * its cases would be printed twice, a slip of the command line */
-            struct stat a, b;
             if (strcmp(files[i], "-") != 0 && strcmp(files[k], "-") != 0 &&
-                (strcmp(files[i], files[k]) == 0 ||
-                 (stat(files[i], &a) == 0 && stat(files[k], &b) == 0 && a.st_dev == b.st_dev &&
-                  a.st_ino == b.st_ino))) {
+                same_file(files[i], files[k])) {
                 fputs("chuteperf: ", stderr);
                 text_fputs_clean(files[i], stderr);
                 if (strcmp(files[i], files[k]) == 0)
@@ -2030,10 +2035,7 @@ static int cmd_plot(const options *o, int nfiles, char **files)
         int rc = CLI_OK, n_open = 0;
         for (int i = 0; i < nfiles && rc == CLI_OK; i++) {
             for (int k = 0; k < i && rc == CLI_OK; k++) {
-                struct stat a, b;
-                if (strcmp(files[i], files[k]) == 0 ||
-                    (stat(files[i], &a) == 0 && stat(files[k], &b) == 0 &&
-                     a.st_dev == b.st_dev && a.st_ino == b.st_ino)) {
+                if (same_file(files[i], files[k])) {
                     fputs("chuteperf: plot: ", stderr);
                     text_fputs_clean(files[i], stderr);
                     fputs(" is given twice: give each system file once\n", stderr);

@@ -550,18 +550,11 @@ typedef struct chute_contract {
  *                          CHUTE_PHASE_LINE_STRETCH, CHUTE_HAVE_V_S, 0)
  * (accepts, leaves, needs, provides, as in chute_contract). */
 #define CHUTE_FIXED_CONTRACT(fn, accepts_, leaves_, needs_, provides_)                \
-    static int fn(void *self, chute_contract *out)                                   \
-    {                                                                                \
-        (void)self;                                                                  \
-        out->accepts = (accepts_);                                                   \
-        out->leaves = (leaves_);                                                     \
-        out->needs = (needs_);                                                       \
-        out->provides = (provides_);                                                 \
-        return CHUTE_OK;                                                             \
-    }
+    CHUTE_FIXED_CONTRACT_INPUTS(fn, accepts_, leaves_, needs_, provides_, 0, 0)
 
 /* ABI 1.5: the same with the host inputs it does not read (ignores_) and
- * the ones it replaces (replaces_), CHUTE_INPUT_* bits. */
+ * the ones it replaces (replaces_), CHUTE_INPUT_* bits (CHUTE_FIXED_CONTRACT:
+ * none, it reads every input). */
 #define CHUTE_FIXED_CONTRACT_INPUTS(fn, accepts_, leaves_, needs_, provides_, ignores_,    \
                                     replaces_)                                             \
     static int fn(void *self, chute_contract *out)                                   \
