@@ -61,14 +61,15 @@ static const char usage_text[] =
     "                     nothing\n"
     "  list               list the deployment methods found, with their summaries,\n"
     "                     and the canopy types\n"
-    "  new --chain A,B,... [--canopy TYPE]\n"
+    "  new --chain A,B,... [--canopy TYPE (default extended_skirt)]\n"
     "                     write a complete system file to start from: every section\n"
     "                     the chain needs, every required key with a typical value\n"
     "                     and its source, optional keys commented out\n"
     "  describe SECTION   print an INI template for a method (static_line, ...) or a\n"
     "                     host section (system, conditions, atmosphere, load,\n"
-    "                     canopy, lines, strength); describe canopy:TYPE, a canopy type's\n"
-    "                     constants with their sources\n"
+    "                     canopy, lines, strength, dispersion); describe canopy:TYPE,\n"
+    "                     a canopy type's constants with their sources; describe\n"
+    "                     alone, the list of sections\n"
     "  simulate FILE      integrate the two bodies (load, canopy) in time through\n"
     "                     every stage, with gravity and the path angle: the run\n"
     "                     columns plus altitude lost to full open, path angles,\n"
@@ -88,7 +89,8 @@ static const char usage_text[] =
     "                     (needs gnuplot: Debian package gnuplot-nox)\n"
     "\n"
     "Options:\n"
-    "  --format table|csv|json  output format of run, simulate and timeline\n"
+    "  --format table|csv|json  output format of run, sweep, montecarlo, simulate and\n"
+    "                         timeline\n"
     "                         (default: table)\n"
     "  --units imperial|si    output units (default: imperial: ft, ft/s, s, lbf;\n"
     "                         si: m, m/s, s, N)\n"
@@ -117,6 +119,8 @@ static const char usage_text[] =
     "  --ground-check         run: each case also simulated, for its altitude lost\n"
     "                         to full open and whether it opens above the ground\n"
     "  --script F.gp          plot: also write the gnuplot script it ran\n"
+    "  --chain A,B,...        new: the chain of the file to write\n"
+    "  --canopy TYPE          new: its canopy type\n"
     "  --fail-on-negative-margin\n"
     "                         run: exit 4 when every case was computed and some\n"
     "                         margin of safety is negative (after printing all)\n"
@@ -176,10 +180,27 @@ typedef struct options {
 /* The name standard input has in messages ("run -"). */
 static const char stdin_name[] = "<stdin>";
 
+/* A name that is a chart's or a script's, not a system file's: the slip of
+ * `plot t10.ini t10.svg` without -o. */
+static int chart_name(const char *name)
+{
+    static const char *const ext[] = {".svg", ".png", ".gp", ".pdf", ".eps", ".jpg", ".jpeg"};
+    const char *dot = strrchr(name, '.');
+    for (size_t i = 0; dot && i < sizeof ext / sizeof ext[0]; i++)
+        if (strcasecmp(dot, ext[i]) == 0)
+            return 1;
+    return 0;
+}
+
 /* Read a system file ("-": standard input) with the --set values. */
 static config_system *load_system(const options *o, const char *file, units *u, loader *ld,
                                   char *err, size_t errlen)
 {
+    if (chart_name(file)) {
+        snprintf(err, errlen, "'%.300s' is the name of a chart or a script, not of a system file",
+                 file);
+        return NULL;
+    }
     if (strcmp(file, "-") == 0)
         return config_load_with(stdin_name, stdin, o->sets, o->n_sets, u, ld, err, errlen);
     return config_load_with(file, NULL, o->sets, o->n_sets, u, ld, err, errlen);
@@ -429,6 +450,31 @@ static int ground_check_case(const options *o, const config_system *cs, chain *c
     return 0;
 }
 
+/* Where no stage of the chain reads the launch speed (a free fall's own
+ * terminal velocity), each altitude is one case, whatever speeds the file
+ * or --speeds gives (warned about): not one row per ignored speed. */
+static void settle_speeds(const options *o, config_system *cs, const chain *ch)
+{
+    if (chain_inputs(ch) & CHUTE_INPUT_SPEED)
+        return;
+    if (o->speeds)
+        fprintf(stderr, "chuteperf: warning: --speeds is ignored: no stage of the chain reads "
+                        "the launch speed\n");
+    /* paired: one per altitude already (each its file's speed, v0_input);
+     * one speed: one case per altitude too */
+    if (cs->paired || cs->n_speeds <= 1)
+        return;
+    size_t n = 1;
+    double *v = malloc(n * sizeof *v);
+    if (!v)
+        return; /* (the cases stay as given) */
+    for (size_t i = 0; i < n; i++)
+        v[i] = NAN;
+    free(cs->speeds_ms);
+    cs->speeds_ms = v;
+    cs->n_speeds = n;
+}
+
 /* Two names of one file: the same name, or the same device and inode. */
 static int same_file(const char *a, const char *b)
 {
@@ -515,6 +561,7 @@ static int cmd_run(const options *o, int nfiles, char **files, int check_only)
             goto done;
         }
         chain_warn_unread(chains[i], stderr);
+        settle_speeds(o, systems[i], chains[i]);
         /* [dispersion] is montecarlo's; a malformed one is an error here too */
         dispersion d;
         if (dispersion_parse(systems[i], u, &d, err, sizeof err) != 0) {
@@ -614,12 +661,14 @@ static int cmd_run(const options *o, int nfiles, char **files, int check_only)
         }
         report_end(r);
         sim_workspace_free(ws);
-        if (n_low && status == CLI_OK) {
+        if (n_low) {
             /* after everything is printed; a failed case's 1 wins */
             fprintf(stderr, "chuteperf: %s: %zu of %zu cases have a margin of safety below %g "
-                            "(the lowest %.3g): exit 4\n",
-                    o->margin_option, n_low, n_cases, o->margin_bound, lowest);
-            status = CLI_MARGIN;
+                            "(the lowest %.3g): %s\n",
+                    o->margin_option, n_low, n_cases, o->margin_bound, lowest,
+                    status == CLI_OK ? "exit 4" : "exit 1, for the failed case, wins");
+            if (status == CLI_OK)
+                status = CLI_MARGIN;
         }
     }
     {
@@ -741,6 +790,7 @@ static int sweep_variant(const options *o, const char *file, const char *text, s
     }
     if (v == 0)
         chain_warn_unread(*ch, stderr); /* once, for the first variant */
+    settle_speeds(v == 0 ? o : &(options){.speeds = NULL}, *cs, *ch);
     for (size_t k = 0; k < n_ax; k++) {
         config_target t = {0};
         char msg[512];
@@ -1219,6 +1269,10 @@ static int one_open(const options *o, const char *file, one_system *x)
         return CLI_BAD_INPUT;
     }
     chain_warn_unread(x->ch, stderr);
+    settle_speeds(o, x->cs, x->ch);
+    if (o->speed && !(chain_inputs(x->ch) & CHUTE_INPUT_SPEED))
+        fprintf(stderr, "chuteperf: warning: --speed is ignored: no stage of the chain reads the "
+                        "launch speed\n");
     return CLI_OK;
 }
 
@@ -1261,6 +1315,8 @@ static int one_case_conditions(const options *o, one_system *x, report_case *c)
         fprintf(stderr, "chuteperf: --speed: %s\n", msg);
         return CLI_BAD_INPUT;
     }
+    if (!(chain_inputs(x->ch) & CHUTE_INPUT_SPEED))
+        c->v0_ms = NAN; /* (warned in one_open): the chain finds its own */
     return CLI_OK;
 }
 
@@ -1946,18 +2002,6 @@ done:
     return rc;
 }
 
-/* A name that is a chart's or a script's, not a system file's: the slip of
- * `plot t10.ini t10.svg` without -o. */
-static int chart_name(const char *name)
-{
-    static const char *const ext[] = {".svg", ".png", ".gp", ".pdf", ".eps", ".jpg", ".jpeg"};
-    const char *dot = strrchr(name, '.');
-    for (size_t i = 0; dot && i < sizeof ext / sizeof ext[0]; i++)
-        if (strcasecmp(dot, ext[i]) == 0)
-            return 1;
-    return 0;
-}
-
 /* The forces chart of the n files: each system's curves over its speeds
  * (or its pairs alone, for a paired file) and its cases. */
 static int plot_forces(const options *o, int n, char **files, FILE *sf, int png,
@@ -1979,6 +2023,16 @@ static int cmd_plot(const options *o, int nfiles, char **files)
                         "chart only\nTry 'chuteperf --help'.\n",
                 o->timeline ? "--timeline" : o->opening ? "--opening" : "--x");
         return CLI_BAD_INPUT;
+    }
+    if (o->script) {
+        const char *dot = strrchr(o->script, '.');
+        if (!dot || strcmp(dot, ".gp") != 0) {
+            fputs("chuteperf: plot: --script '", stderr);
+            text_fputs_clean(o->script, stderr);
+            fputs("': the script's file name ends in .gp (a gnuplot script; no other file is "
+                  "overwritten with one)\n", stderr);
+            return CLI_BAD_INPUT;
+        }
     }
     if (o->script && o->output && strcmp(o->script, o->output) == 0) {
         fputs("chuteperf: plot: --script and -o name the same file: the script and the chart "
@@ -2419,11 +2473,16 @@ static int new_text(FILE *out, const char *chain_ids, const char *canopy, loader
                     const char *const *include, const char *const *omit,
                     const new_override *ov, char *err, size_t errlen)
 {
+    char shell[600];
+    snprintf(shell, sizeof shell, "%s", chain_ids);
+    for (char *c = shell, *w = shell; ; c++) /* "a, b" as the command line had it: "a,b" */
+        if (*c != ' ' && !(*w++ = *c))
+            break;
     fprintf(out, "; A system file to start from, written by chuteperf new --chain %s --canopy %s.\n"
                  "; Every required key has a typical value with its source: replace them with\n"
                  "; your system's.  Optional keys are commented out: remove the ';' to give\n"
                  "; one.  `chuteperf describe SECTION` says more of each key; `chuteperf check\n"
-                 "; FILE` checks the file.\n\n", chain_ids, canopy);
+                 "; FILE` checks the file.\n\n", shell, canopy);
     /* (a name without commas: a CSV's first field) */
     const char *sys_values[] = {"name", "new system: replace with its name", "chain", chain_ids,
                                 NULL};
@@ -2468,7 +2527,7 @@ static int new_check(const char *text, size_t len, units *u, loader *ld, unsigne
         snprintf(err, errlen, "out of memory");
         return -1;
     }
-    config_system *cs = config_load_stream("<new>", f, u, ld, err, errlen);
+    config_system *cs = config_load_stream("the file new would write", f, u, ld, err, errlen);
     fclose(f);
     chain *ch = cs ? chain_new(cs, err, errlen) : NULL;
     if (ch)
@@ -2510,6 +2569,14 @@ static int cmd_new(const options *o)
     /* First with every key a stage may read, then without the ones the
      * chain's stages say they do not (K, the launch speeds) */
     static const char *const all[] = {"k_factor", "speeds", NULL};
+    /* with a canopy type that gives no fill constant or growth exponent */
+    static const char *const more[] = {"k_factor", "speeds", "fill_constant", "growth_exponent",
+                                       NULL};
+    /* or the stage's own, where the type takes none of its own (Haak's
+     * filling equation): staged reefing's per stage */
+    static const char *const stage_own[] = {"k_factor", "speeds", "fill_constants",
+                                            "growth_exponents", NULL};
+    const char *const *inc = all;
     const char *omit[3] = {NULL, NULL, NULL};
     char *text = NULL;
     size_t len = 0;
@@ -2528,7 +2595,7 @@ static int cmd_new(const options *o)
                 rc = CLI_IO_ERROR;
                 break;
             }
-            grc = new_text(out, spec, canopy, ld, all, omit, &ov, err, sizeof err);
+            grc = new_text(out, spec, canopy, ld, inc, omit, &ov, err, sizeof err);
             fclose(out);
             char why[4400];
             if (grc == 0 && new_check(text, len, u, ld, &inputs, why, sizeof why) == 0)
@@ -2537,6 +2604,14 @@ static int cmd_new(const options *o)
                 snprintf(err, sizeof err, "%s", why); /* the typical values' failure */
             if (grc != 0 || pass)
                 break;
+            int law = strstr(why, "fill constant") || strstr(why, "growth exponent") ||
+                      strstr(why, "fill_constant") || strstr(why, "growth_exponent");
+            if (law && inc != stage_own) {
+                /* the canopy's own n and j with their typical values, else the
+                 * stage's */
+                inc = inc == all ? more : stage_own;
+                continue;
+            }
             /* the next choice to try: stage si, its parameter pi, choice ci */
             const chute_plugin *p = NULL;
             int found = 0;
@@ -2568,7 +2643,9 @@ static int cmd_new(const options *o)
         if (rc != CLI_OK)
             break;
         if (grc != 0 || (pass && new_check(text, len, u, ld, &inputs, err, sizeof err) != 0)) {
-            fputs("chuteperf: new: ", stderr);
+            fprintf(stderr, "chuteperf: new: no file for --chain %s --canopy %s passes check "
+                            "(with the typical values, and each choice tried): ",
+                    o->chain, canopy);
             print_error(err);
             rc = CLI_BAD_INPUT;
             break;
@@ -2921,6 +2998,11 @@ int cli_main(int argc, char **argv)
                 rc = usage_error("%s", msg);
                 goto out;
             }
+    }
+    if (o.output && strcmp(cmd, "plot") != 0 && chart_name(o.output)) {
+        rc = usage_error("-o '%s': a chart's or script's name, and this command writes text "
+                         "(plot writes charts)", o.output);
+        goto out;
     }
     if (given[OPT_TOLERANCE] && strcmp(cmd, "simulate") != 0 && !o.simulate && !o.ground_check) {
         rc = usage_error("%s", "--tolerance is the simulation's: for simulate, timeline "

@@ -181,6 +181,11 @@ static const chute_param_note canopy_notes[] = {
     {"pack_drag_area", NULL, "1.925 ft^2", "Haak 1966, Section II-A (T-10)"},
     {"k_factor", "a stage uses Eqn 4's K (inflation with mass = finite, reefed)", "1.3",
      "Haak 1966, Section II-A (T-10)"},
+    {"fill_constant", "the canopy type gives no fill constant n (describe canopy:TYPE)", "7",
+     "Knacke 1992, Table 5-6 (ringsail)"},
+    {"growth_exponent", "the canopy type gives no growth exponent j and a method uses it "
+                        "(staged_reefing, the opening-force methods beside Eqn 4)", "2",
+     "Knacke 1992, Fig. 5-51 (solid cloth)"},
     CHUTE_NOTE_END};
 static const chute_param_note lines_notes[] = {
     {"count", NULL, "30", "Haak 1966, Section II-A (T-10)"},
@@ -1847,6 +1852,12 @@ static int condition_holds(const char *cond, const chute_param *params,
                            const chute_param_note *notes, const char *const *values)
 {
     char key[64], want[96];
+    if (cond && sscanf(cond, " %63[a-z0-9_] is give%1[n]", key, want) == 2) {
+        /* "key is given": where new writes it (given, or typical with no
+         * condition of its own) */
+        const chute_param_note *kn = note_of(notes, key);
+        return given_value(values, key) || (kn && kn->typical && !kn->required_when);
+    }
     if (!cond || sscanf(cond, " %63[a-z0-9_] = %95[^\n]", key, want) != 2)
         return 0;
     size_t n = strlen(want);
@@ -1961,9 +1972,14 @@ void config_describe(FILE *out, const char *section, const char *summary,
         /* new: the value given, or a required key's (or one whose condition
          * holds) typical value; the rest commented out */
         const char *v = given_value(t->values, p->key);
+        /* given; required; required by a condition that holds; or an
+         * optional key with a typical value and no condition (a staged
+         * canopy's stages: what makes the method itself) */
         int wanted = v || listed(t->include, p->key) ||
                      ((p->need == CHUTE_PARAM_REQUIRED ||
-                       condition_holds(nt ? nt->required_when : NULL, params, notes, t->values)) &&
+                       condition_holds(nt ? nt->required_when : NULL, params, notes, t->values) ||
+                       (p->need == CHUTE_PARAM_OPTIONAL && nt && nt->typical &&
+                        !nt->required_when)) &&
                       !listed(t->omit, p->key));
         if (!v)
             v = nt && nt->typical ? nt->typical : def;

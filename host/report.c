@@ -1257,14 +1257,16 @@ static void gp_terminal_sized(FILE *out, int png, int w, int h, int key_below)
         fprintf(out, "set terminal pngcairo size %d,%d font 'DejaVu Sans,11' noenhanced\n", w, h);
     else
         fprintf(out, "set terminal svg size %d,%d font 'DejaVu Sans,11' noenhanced\n", w, h);
-    fputs(key_below ? "set grid\nset key outside below center vertical box noopaque\n"
+    fputs(key_below ? "set grid\nset key outside top center horizontal box noopaque\n"
                     : "set grid\nset key outside right top vertical box noopaque\n",
           out);
 }
 
+/* The other charts (timeline, opening, sweep): the legend below, so that
+ * the plot and its title keep the whole width. */
 static void gp_terminal(FILE *out, int png)
 {
-    gp_terminal_sized(out, png, 1000, 650, 0);
+    gp_terminal_sized(out, png, 1000, 700, 1);
 }
 
 static void gp_set(FILE *out, const char *what, const char *text)
@@ -1352,8 +1354,9 @@ static void gp_range_and_refs(FILE *out, double ymax, const gp_ref *refs, size_t
     }
 }
 
-/* The strength references of a system: Z P' and Z P' / design factor,
- * into refs (at most 2), named with the system where several are drawn. */
+/* The strength references of a system: Z P' and Z P' / design factor, the
+ * risers' and the extraction line's strengths where given, into refs (at
+ * most 4), named with the system where several are drawn. */
 static size_t gp_strength_refs(const config_system *cs, units_system us, int named, gp_ref *refs)
 {
     double ff = units_out_factor(us, CHUTE_DIM_FORCE);
@@ -1371,6 +1374,15 @@ static size_t gp_strength_refs(const config_system *cs, units_system us, int nam
         snprintf(refs[n++].text, sizeof refs[0].text, "%sZ P' / design factor %g = %.0f %s", who,
                  cs->design_factor, strength / cs->design_factor, uf);
     }
+    /* the other members the margins are taken on, where the file gives them */
+    const double members[2] = {cs->riser_strength_n, cs->extraction_line_strength_n};
+    static const char *const names[2] = {"riser strength", "extraction line strength"};
+    for (int m = 0; m < 2; m++)
+        if (members[m] > 0.0 && isfinite(members[m])) {
+            refs[n] = (gp_ref){.value = members[m] * ff};
+            snprintf(refs[n++].text, sizeof refs[0].text, "%s%s = %.0f %s", who, names[m],
+                     members[m] * ff, uf);
+        }
     return n;
 }
 
@@ -1411,13 +1423,23 @@ void report_gnuplot_forces(FILE *out, int png, units_system us, const report_ser
     double f0 = us == UNITS_SI ? 1.0 : units_knots_per_ms();
     const char *u0 = us == UNITS_SI ? "m/s" : "kt";
     /* the legend's entries: beside a chart of one system, below one of several */
+    /* each system's F_s where any of its points has one */
+    int fs_of[64] = {0};
+    int curves = 0;
+    for (size_t si = 0; si < n_series; si++) {
+        const report_series *sr = &series[si];
+        curves |= sr->curve != NULL;
+        for (size_t k = 0; sr->curve && k < sr->n_alt * sr->n_speed; k++)
+            fs_of[si % 64] |= !isnan(sr->curve[k].f_s_n);
+        for (size_t k = 0; k < sr->n_cases; k++)
+            fs_of[si % 64] |= !isnan(sr->cases[k].f_s_n);
+    }
     size_t entries = 0;
     for (size_t si = 0; si < n_series; si++)
-        entries += 2 * (series[si].curve ? series[si].n_alt : 1);
-    if (n_series == 1)
-        gp_terminal(out, png);
-    else
-        gp_terminal_sized(out, png, 1100, 560 + 19 * (int)entries, 1);
+        entries += (size_t)(1 + fs_of[si % 64]) * (series[si].curve ? series[si].n_alt : 1);
+    /* the legend beside the chart, the canvas wide and tall enough for it */
+    int h = 200 + 19 * (int)entries;
+    gp_terminal_sized(out, png, n_series == 1 ? 1150 : 1500, h > 650 ? h : 650, 0);
     char text[400];
     if (n_series == 1)
         gp_title(out, series[0].cs->name, ": opening and snatch forces");
@@ -1425,15 +1447,16 @@ void report_gnuplot_forces(FILE *out, int png, units_system us, const report_ser
         snprintf(text, sizeof text, "opening and snatch forces of %zu systems", n_series);
         gp_set(out, "title", text);
     }
-    snprintf(text, sizeof text, "launch speed V_o (%s, true airspeed); lines: the method "
-                                "between the cases, points: the file's cases", u0);
+    snprintf(text, sizeof text, "launch speed V_o (%s, true airspeed)%s", u0,
+             curves ? "; lines: the method between the cases, points: the file's cases"
+                    : "; points: the file's cases");
     gp_set(out, "xlabel", text);
     snprintf(text, sizeof text, "force (%s)", uf);
     gp_set(out, "ylabel", text);
     /* The data: per system, one block per release altitude of the curves
      * (speed, F_o, F_s; NaN a gap) and one of the file's cases (speed,
      * F_o, F_s, altitude). */
-    double ymax = 0.0;
+    double ymax = 0.0, xmin = INFINITY, xmax = -INFINITY;
     int any_fs = 0;
     for (size_t si = 0; si < n_series; si++) {
         const report_series *sr = &series[si];
@@ -1459,15 +1482,19 @@ void report_gnuplot_forces(FILE *out, int png, units_system us, const report_ser
                                        isnan(p->f_s_n) ? 0.0 : p->f_s_n * ff));
                 fprintf(out, "%.8g %.8g %.8g %.0f\n", p->v0_ms * f0, p->f_o_n * ff,
                         p->f_s_n * ff, p->release_altitude_m * fl);
+                if (isfinite(p->v0_ms)) {
+                    xmin = fmin(xmin, p->v0_ms * f0);
+                    xmax = fmax(xmax, p->v0_ms * f0);
+                }
             }
             fputs("EOD\n", out);
         }
     }
     /* The references: each system's, the same values once. */
-    gp_ref refs[2 * 8];
+    gp_ref refs[4 * 8];
     size_t n_refs = 0;
-    for (size_t si = 0; si < n_series && n_refs + 2 <= GP_N(refs); si++) {
-        gp_ref mine[2];
+    for (size_t si = 0; si < n_series && n_refs + 4 <= GP_N(refs); si++) {
+        gp_ref mine[4];
         size_t m = gp_strength_refs(series[si].cs, us, n_series > 1, mine);
         for (size_t k = 0; k < m; k++) {
             int dup = 0;
@@ -1478,6 +1505,8 @@ void report_gnuplot_forces(FILE *out, int png, units_system us, const report_ser
         }
     }
     gp_range_and_refs(out, ymax, refs, n_refs);
+    if (xmin == xmax) /* one speed: a range around it (gnuplot's own would be empty) */
+        fprintf(out, "set xrange [%.8g:%.8g]\n", 0.9 * xmin, 1.1 * xmax);
     fputs("plot ", out);
     int first = 1;
     size_t k = 0; /* the curve's index: its style */
@@ -1488,15 +1517,14 @@ void report_gnuplot_forces(FILE *out, int png, units_system us, const report_ser
             snprintf(who, sizeof who, "%.120s, ", sr->cs->name);
         if (!sr->curve) {
             /* a paired file: its pairs only, each labelled with its altitude */
-            for (int fs = 0; fs <= any_fs; fs++) {
+            for (int fs = 0; fs <= fs_of[si % 64]; fs++) {
                 fprintf(out, "%s$s%zuc0 using 1:%d with points ", first ? "" : ", ", si, 2 + fs);
                 first = 0;
                 gp_style(out, k, fs, 1);
                 fputs(" notitle", out);
                 fprintf(out, ", $s%zuc0 using 1:%d:(sprintf('%%.0f %s', $4)) with labels offset "
                              "char 0,1 font ',9' notitle", si, 2 + fs, ul);
-                snprintf(text, sizeof text, "%s, %sthe file's pairs (release altitude by each)",
-                         fs ? "F_s" : "F_o", who);
+                snprintf(text, sizeof text, "%s, %sthe file's pairs", fs ? "F_s" : "F_o", who);
                 gp_key_entry(out, k, fs, 1, text);
             }
             k++;
@@ -1504,7 +1532,7 @@ void report_gnuplot_forces(FILE *out, int png, units_system us, const report_ser
         }
         for (size_t a = 0; a < sr->n_alt; a++, k++) {
             double alt = sr->curve[a * sr->n_speed].release_altitude_m * fl;
-            for (int fs = 0; fs <= any_fs; fs++) {
+            for (int fs = 0; fs <= fs_of[si % 64]; fs++) {
                 fprintf(out, "%s$s%zua%zu using 1:%d with lines ", first ? "" : ", ", si, a,
                         2 + fs);
                 first = 0;
@@ -1548,7 +1576,7 @@ void report_gnuplot_sweep(FILE *out, int png, units_system us, const config_syst
     }
     /* the strengths as references, as the forces chart has them (the
      * nominal system's: a varied key may change them) */
-    gp_ref refs[2];
+    gp_ref refs[4];
     size_t n_refs = gp_strength_refs(cs, us, 0, refs);
     for (size_t i = 0; i < n_refs; i++) {
         size_t len = strlen(refs[i].text);

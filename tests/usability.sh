@@ -34,7 +34,7 @@ else
     bad "--require-margin"
 fi
 if expect 1 run "$t10" --set "$weak" --speeds "1 kt, 150 kt" --fail-on-negative-margin &&
-    ! has err "exit 4"; then
+    ! has err "exit 4" && has err "cases have a margin of safety below 0 (the lowest .*): exit 1, for the failed case, wins"; then
     ok "a failed case and a negative margin: exit 1 wins"
 else
     bad "1 over 4"
@@ -73,6 +73,9 @@ slip "--set a method not in the chain: the chain named" "not in the chain (stati
 slip "a file given twice" "t10.ini is given twice: give each system file once" run "$t10" "$t10"
 ln -s "$t10" "$work/again.ini"
 slip "a file given twice under two names" "are the same file, given twice" run "$t10" "$work/again.ini"
+slip "run of a chart's name" "'t10.png' is the name of a chart or a script, not of a system file" run t10.png
+slip "run -o a chart's name" "-o 'out.png': a chart's or script's name, and this command writes text" run "$t10" -o out.png
+slip "plot --script not .gp" "the script's file name ends in .gp" plot "$t10" -o "$work/s.svg" --script "$work/victim.ini"
 
 # ---- describe: the sections with no argument; "required when" and typical
 # values with their sources ----
@@ -139,6 +142,14 @@ if has err "vt.ini:[0-9]*: \[conditions\] 'speeds' is ignored: no stage of the c
     ok "the file's ignored speeds: a warning naming the file, line and key"
 else
     bad "ignored speeds warning"
+fi
+sed '/^combine/d; s/^speeds = .*/speeds = 100 kt, 120 kt, 140 kt/' "$work/vt.ini" >"$work/vt3.ini"
+if expect 0 run "$work/vt3.ini" --format csv && [ "$(wc -l <"$work/out")" -eq 4 ] &&
+    expect 0 run "$work/vt3.ini" --speeds "100 kt, 200 kt" --format csv && [ "$(wc -l <"$work/out")" -eq 4 ] &&
+    has err "warning: --speeds is ignored"; then
+    ok "ignored speeds (the file's, or --speeds) do not multiply the cases: one per altitude"
+else
+    bad "ignored speeds multiply the cases"
 fi
 grep -v '^speeds\|^combine' "$work/vt.ini" >"$work/vt2.ini"
 if expect 0 run "$work/vt2.ini" --format csv && ! has err "warning" && [ "$(wc -l <"$work/out")" -eq 4 ] &&

@@ -764,8 +764,13 @@ static int sr_update(void *self, char *err, size_t errlen)
 static const chute_param_note sr_notes[] = {
     {"drag_area_ratios", NULL, "0.06, 0.20",
      "illustrative, of the order published for CPAS (conf/examples/ringsail-3-stage.ini)"},
-    {"cutter_times", "drag_area_ratios or reefed_drag_areas is given: one per reefed stage", "10 s, 16 s",
+    {"cutter_times", "drag_area_ratios is given (or reefed_drag_areas): one per reefed stage",
+     "10 s, 16 s",
      "illustrative (conf/examples/ringsail-3-stage.ini)"},
+    {"fill_constants", "the canopy type gives no fill constant n (one per stage and full open)",
+     "7, 7, 7", "Knacke 1992, Table 5-6 (ringsail)"},
+    {"growth_exponents", "the canopy type gives no growth exponent j (one per stage and full "
+                         "open)", "1, 1, 1", "illustrative (conf/examples/ringsail-3-stage.ini)"},
     CHUTE_NOTE_END};
 
 CHUTE_PLUGIN_DEFINE(.id = "staged_reefing",
