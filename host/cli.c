@@ -2423,7 +2423,12 @@ static int cmd_describe(const options *o, const char *name)
             return CLI_BAD_INPUT;
         char err[2048];
         if (loader_find(ld, name, &p, err, sizeof err) != 0) {
-            fprintf(stderr, "chuteperf: describe: %s\n", err);
+            /* the likely slip: a host section's name, or a method's, misspelt */
+            const char *meant = loader_valid_id(name) ? loader_suggest(ld, name) : NULL;
+            for (size_t i = 0; i < config_host_section_count(); i++)
+                meant = suggest_better(name, config_host_section(i, NULL), meant);
+            fprintf(stderr, "chuteperf: describe: %s%s%s%s\n", err,
+                    meant ? " (did you mean '" : "", meant ? meant : "", meant ? "'?)" : "");
             loader_free(ld);
             return CLI_BAD_INPUT;
         }
@@ -2556,6 +2561,18 @@ static int cmd_new(const options *o)
     if (!ld) {
         units_close(u);
         return CLI_BAD_INPUT;
+    }
+    {
+        const canopy_module *m = canopy_find(canopy);
+        if (!m && loader_find_canopy(ld, canopy, &m, err, sizeof err) != 0) {
+            const char *meant = strstr(err, "did you mean") ? NULL
+                                                            : config_canopy_suggest(ld, canopy);
+            fprintf(stderr, "chuteperf: new: --canopy: %s%s%s%s\n", err,
+                    meant ? " (did you mean '" : "", meant ? meant : "", meant ? "'?)" : "");
+            loader_free(ld);
+            units_close(u);
+            return CLI_BAD_INPUT;
+        }
     }
     /* "a,b, c" as the file writes it: "a, b, c" */
     char spec[600] = "";
@@ -2762,7 +2779,13 @@ int cli_main(int argc, char **argv)
             else if (!strcmp(val, "json"))
                 o.format = REPORT_JSON;
             else {
-                rc = usage_error("--format: '%s' is not one of: table, csv, json", val);
+                const char *meant = suggest_better(
+                    val, "table", suggest_better(val, "csv", suggest_better(val, "json", NULL)));
+                char msg[200];
+                snprintf(msg, sizeof msg, "--format: '%.60s' is not one of: table, csv, json%s%s%s",
+                         val, meant ? " (did you mean " : "", meant ? meant : "",
+                         meant ? "?)" : "");
+                rc = usage_error("%s", msg);
                 goto out;
             }
             break;

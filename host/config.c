@@ -238,6 +238,18 @@ const char *config_host_section(size_t i, const char **summary)
     return host_summaries[i].name;
 }
 
+const char *config_canopy_suggest(loader *ld, const char *id)
+{
+    const char *best = ld && loader_valid_id(id) ? loader_suggest_canopy(ld, id) : NULL;
+    for (size_t i = 0; i < canopy_count(); i++)
+        best = suggest_better(id, canopy_at(i)->id, best);
+    /* a prefix of one type's name ("flat" for flat_circular) */
+    for (size_t i = 0; !best && i < canopy_count(); i++)
+        if (strncmp(canopy_at(i)->id, id, strlen(id)) == 0 && strlen(id) >= 3)
+            best = canopy_at(i)->id;
+    return best;
+}
+
 const chute_param *config_host_table(const char *section)
 {
     for (size_t i = 0; i < N_HOST_SECTIONS; i++)
@@ -1396,7 +1408,10 @@ static int resolve_canopy(ini_doc *d, config_system *cs, loader *ld)
     }
     if (!(m = canopy_find(te->value)) &&
         (!ld || loader_find_canopy(ld, te->value, &m, msg, sizeof msg) != 0)) {
-        doc_fail(d, te->line, "[canopy] 'type': %s", ld ? msg : "unknown canopy type");
+        const char *meant = ld && strstr(msg, "did you mean") ? NULL
+                                                              : config_canopy_suggest(ld, te->value);
+        doc_fail(d, te->line, "[canopy] 'type': %s%s%s%s", ld ? msg : "unknown canopy type",
+                 meant ? " (did you mean '" : "", meant ? meant : "", meant ? "'?)" : "");
         return -1;
     }
     cs->canopy_module = m;

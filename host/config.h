@@ -190,6 +190,9 @@ void config_describe(FILE *out, const char *section, const char *summary,
                      const chute_param *params, const chute_param_note *notes,
                      const config_template *t);
 
+/* The canopy type closest to id (built in, or a module's), or NULL. */
+const char *config_canopy_suggest(loader *ld, const char *id);
+
 /* The host sections: notes, and the list of them with a line each. */
 const chute_param_note *config_host_notes(const char *section);
 size_t config_host_section_count(void);

@@ -73,6 +73,9 @@ slip "--set a method not in the chain: the chain named" "not in the chain (stati
 slip "a file given twice" "t10.ini is given twice: give each system file once" run "$t10" "$t10"
 ln -s "$t10" "$work/again.ini"
 slip "a file given twice under two names" "are the same file, given twice" run "$t10" "$work/again.ini"
+slip "--format cvs: did you mean csv" "(did you mean csv?)" run "$t10" --format cvs
+slip "describe canpy: did you mean canopy" "(did you mean 'canopy'?)" describe canpy
+slip "new --canopy flat: did you mean flat_circular" "new: --canopy: unknown canopy type 'flat'.*(did you mean 'flat_circular'?)" new --chain static_line,inflation,descent --canopy flat
 slip "run of a chart's name" "'t10.png' is the name of a chart or a script, not of a system file" run t10.png
 slip "run -o a chart's name" "-o 'out.png': a chart's or script's name, and this command writes text" run "$t10" -o out.png
 slip "plot --script not .gp" "the script's file name ends in .gp" plot "$t10" -o "$work/s.svg" --script "$work/victim.ini"
