@@ -1457,14 +1457,12 @@ void report_gnuplot_forces(FILE *out, int png, units_system us, const report_ser
      * (speed, F_o, F_s; NaN a gap) and one of the file's cases (speed,
      * F_o, F_s, altitude). */
     double ymax = 0.0, xmin = INFINITY, xmax = -INFINITY;
-    int any_fs = 0;
     for (size_t si = 0; si < n_series; si++) {
         const report_series *sr = &series[si];
         for (size_t a = 0; sr->curve && a < sr->n_alt; a++) {
             fprintf(out, "$s%zua%zu << EOD\n", si, a);
             for (size_t k = 0; k < sr->n_speed; k++) {
                 const report_point *p = &sr->curve[a * sr->n_speed + k];
-                any_fs |= !isnan(p->f_s_n);
                 ymax = fmax(ymax, fmax(isnan(p->f_o_n) ? 0.0 : p->f_o_n * ff,
                                        isnan(p->f_s_n) ? 0.0 : p->f_s_n * ff));
                 fprintf(out, "%.8g %.8g %.8g\n", p->v0_ms * f0, p->f_o_n * ff, p->f_s_n * ff);
@@ -1477,7 +1475,6 @@ void report_gnuplot_forces(FILE *out, int png, units_system us, const report_ser
                 const report_point *p = &sr->cases[k];
                 if (sr->curve && p->release_altitude_m != sr->curve[a * sr->n_speed].release_altitude_m)
                     continue;
-                any_fs |= !isnan(p->f_s_n);
                 ymax = fmax(ymax, fmax(isnan(p->f_o_n) ? 0.0 : p->f_o_n * ff,
                                        isnan(p->f_s_n) ? 0.0 : p->f_s_n * ff));
                 fprintf(out, "%.8g %.8g %.8g %.0f\n", p->v0_ms * f0, p->f_o_n * ff,
