@@ -453,11 +453,11 @@ static int ground_check_case(const options *o, const config_system *cs, chain *c
 /* Where no stage of the chain reads the launch speed (a free fall's own
  * terminal velocity), each altitude is one case, whatever speeds the file
  * or --speeds gives (warned about): not one row per ignored speed. */
-static void settle_speeds(const options *o, config_system *cs, const chain *ch)
+static void settle_speeds(config_system *cs, const chain *ch, int warn_option)
 {
     if (chain_inputs(ch) & CHUTE_INPUT_SPEED)
         return;
-    if (o->speeds)
+    if (warn_option)
         fprintf(stderr, "chuteperf: warning: --speeds is ignored: no stage of the chain reads "
                         "the launch speed\n");
     /* paired: one per altitude already (each its file's speed, v0_input);
@@ -561,7 +561,7 @@ static int cmd_run(const options *o, int nfiles, char **files, int check_only)
             goto done;
         }
         chain_warn_unread(chains[i], stderr);
-        settle_speeds(o, systems[i], chains[i]);
+        settle_speeds(systems[i], chains[i], o->speeds != NULL);
         /* [dispersion] is montecarlo's; a malformed one is an error here too */
         dispersion d;
         if (dispersion_parse(systems[i], u, &d, err, sizeof err) != 0) {
@@ -790,7 +790,7 @@ static int sweep_variant(const options *o, const char *file, const char *text, s
     }
     if (v == 0)
         chain_warn_unread(*ch, stderr); /* once, for the first variant */
-    settle_speeds(v == 0 ? o : &(options){.speeds = NULL}, *cs, *ch);
+    settle_speeds(*cs, *ch, v == 0 && o->speeds); /* warned once, for the first variant */
     for (size_t k = 0; k < n_ax; k++) {
         config_target t = {0};
         char msg[512];
@@ -1088,6 +1088,7 @@ static int cmd_montecarlo(const options *o, const char *file)
             goto done;
         }
         chain_warn_unread(ch, stderr);
+        settle_speeds(base, ch, o->speeds != NULL); /* the cases' grid is the base's */
         chain_free(ch);
     }
     if (dispersion_parse(base, u, &d, err, sizeof err) != 0) {
@@ -1269,7 +1270,7 @@ static int one_open(const options *o, const char *file, one_system *x)
         return CLI_BAD_INPUT;
     }
     chain_warn_unread(x->ch, stderr);
-    settle_speeds(o, x->cs, x->ch);
+    settle_speeds(x->cs, x->ch, o->speeds != NULL);
     if (o->speed && !(chain_inputs(x->ch) & CHUTE_INPUT_SPEED))
         fprintf(stderr, "chuteperf: warning: --speed is ignored: no stage of the chain reads the "
                         "launch speed\n");

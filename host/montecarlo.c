@@ -1008,8 +1008,13 @@ static void case_name(char *buf, size_t len, const mc_state *s, size_t c, units_
     else
         snprintf(alt, sizeof alt, "release %.0f %s, landing zone %.0f %s", k->release_m * fl, ul,
                  k->landing_m * fl, ul);
+    int speed_dispersed = 0; /* NaN: dispersed, or the chain's own (a computed free fall) */
+    for (size_t i = 0; i < s->nd && !speed_dispersed; i++)
+        speed_dispersed = strncmp(s->disp[i], "conditions.speed ", 17) == 0 ||
+                          strncmp(s->disp[i], "conditions.speed=", 17) == 0;
     if (isnan(k->v0_ms))
-        snprintf(v0, sizeof v0, "V_o dispersed");
+        snprintf(v0, sizeof v0, speed_dispersed ? "V_o dispersed"
+                                                : "V_o the chain's own (no stage reads the file's)");
     else if (us == UNITS_SI)
         snprintf(v0, sizeof v0, "V_o %.4g m/s", k->v0_ms);
     else

@@ -175,7 +175,6 @@ run describe own_speed
 [ $? -eq 0 ] && grep -q "optional; required when speed = 200 ft/s or more" "$work/out" &&
     grep -q "typical: 2 ft; source: the ABI 1.5 test stage" "$work/out" &&
     ok "1.5 stage: describe gives its notes" || bad "1.5 describe"
-printf '[conditions]\nspeeds = 90 kt\n' >/dev/null
 sed 's/^; speeds = .*/speeds = 90 kt/' "$work/own.ini" >"$work/own2.ini"
 run run "$work/own2.ini"
 [ $? -eq 0 ] && grep -q "own2.ini:[0-9]*: \[conditions\] 'speeds' is ignored: no stage of the chain reads the launch speed (own_speed deploys" "$work/err" &&

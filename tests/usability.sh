@@ -149,8 +149,13 @@ fi
 sed '/^combine/d; s/^speeds = .*/speeds = 100 kt, 120 kt, 140 kt/' "$work/vt.ini" >"$work/vt3.ini"
 if expect 0 run "$work/vt3.ini" --format csv && [ "$(wc -l <"$work/out")" -eq 4 ] &&
     expect 0 run "$work/vt3.ini" --speeds "100 kt, 200 kt" --format csv && [ "$(wc -l <"$work/out")" -eq 4 ] &&
-    has err "warning: --speeds is ignored"; then
-    ok "ignored speeds (the file's, or --speeds) do not multiply the cases: one per altitude"
+    has err "warning: --speeds is ignored" &&
+    printf '\n[dispersion]\nload.weight = normal(250 lb, 10 lb)\n' >>"$work/vt3.ini" &&
+    expect 0 montecarlo "$work/vt3.ini" --samples 20 --quiet &&
+    [ "$(grep -c '^Case [0-9]*: .*V_o the chain.s own' "$work/out")" -eq 3 ] &&
+    expect 0 sweep "$work/vt3.ini" --vary 'load.weight=240 lb:260 lb:20 lb' --format csv &&
+    [ "$(wc -l <"$work/out")" -eq 7 ]; then
+    ok "ignored speeds (the file's, or --speeds) do not multiply the cases: one per altitude (run, montecarlo, sweep)"
 else
     bad "ignored speeds multiply the cases"
 fi
