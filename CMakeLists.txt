@@ -37,7 +37,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(GSL REQUIRED IMPORTED_TARGET gsl)
 pkg_check_modules(INIH REQUIRED IMPORTED_TARGET inih)
 pkg_check_modules(UDUNITS REQUIRED IMPORTED_TARGET udunits)
-# The JSON output (host/report.c), streamed case by case.
+# The JSON output (host/output/report.c), streamed case by case.
 pkg_check_modules(JANSSON REQUIRED IMPORTED_TARGET jansson)
 
 # Monte Carlo: Random123's counter-based generators (header-only; Debian

@@ -3,12 +3,12 @@
  * row of `run --format csv` into /dev/null.
  *
  * usage: chuteperf_bench FILE...   (prints one line per file) */
-#include "chain.h"
+#include "engine/chain.h"
 #include "chuteperf/physics.h"
-#include "cli.h"
-#include "config.h"
-#include "loader.h"
-#include "units.h"
+#include "cli/cli.h"
+#include "system/config.h"
+#include "plugins/loader.h"
+#include "system/units.h"
 
 #include <stdio.h>
 #include <stdlib.h>

@@ -1,9 +1,13 @@
 # The host as a static core library (the tests link it) plus a thin main.c.
 add_library(chuteperf_core STATIC
-  builtin_descent.c builtin_inflation.c builtin_line_deployment.c canopy.c chain.c cli.c config.c loader.c
-  materials.c validity.c
-  dispersion.c margin.c montecarlo.c numfmt.c output.c report.c simulate.c sweep.c
-  suggest.c text.c units.c warn.c)
+  cli/cli.c
+  output/numfmt.c output/output.c output/report.c output/warn.c
+  engine/chain.c engine/margin.c engine/montecarlo.c engine/simulate.c engine/sweep.c
+  engine/validity.c
+  system/config.c system/dispersion.c system/materials.c system/units.c
+  plugins/canopy.c plugins/loader.c
+  stages/builtin_descent.c stages/builtin_inflation.c stages/builtin_line_deployment.c
+  base/suggest.c base/text.c)
 target_include_directories(chuteperf_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(chuteperf_core PUBLIC chuteperf PkgConfig::INIH PkgConfig::UDUNITS
                       PkgConfig::JANSSON PkgConfig::GSL Threads::Threads
@@ -20,7 +24,7 @@ target_compile_definitions(chuteperf_core PRIVATE
   CHUTEPERF_PLUGIN_DIR="${CHUTEPERF_PLUGIN_DIR}"
   CHUTEPERF_RELATIVE_PLUGIN_DIR="${CHUTEPERF_PLUGIN_RELDIR}")
 
-add_executable(chuteperf_exe main.c)
+add_executable(chuteperf_exe cli/main.c)
 set_target_properties(chuteperf_exe PROPERTIES OUTPUT_NAME chuteperf)
 target_link_libraries(chuteperf_exe PRIVATE chuteperf_core)
 install(TARGETS chuteperf_exe RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -7,14 +7,14 @@ of a one-case run's start-up).  Run by hand when the list below changes:
 
     python3 scripts/units_db.py /usr/share/xml/udunits share/chuteperf-units.xml
 
-The units: every unit host/units.c names (its spellings and the units of
+The units: every unit host/system/units.c names (its spellings and the units of
 its messages) and the ones a system file's values use; each with what its
 definition needs, and the SI prefixes."""
 import re
 import sys
 import xml.etree.ElementTree as ET
 
-# every spelling host/units.c takes or names (its dim_words, the udunits
+# every spelling host/system/units.c takes or names (its dim_words, the udunits
 # units of its field_spellings, its SI and output units), and the base units
 WANTED = """
 meter metre m kilogram kg gram g second s sec minute min hour h hr
@@ -26,7 +26,7 @@ degC degF degR degree_Celsius fahrenheit celsius degree arc_degree
 pi ppm count hertz Hz
 radian rad arc_minute arc_second steradian sr turn revolution cycle rpm
 """.split()
-# (the last two lines: the slips host/units.c names with their own message:
+# (the last two lines: the slips host/system/units.c names with their own message:
 # a temperature for a weight, an angle for a coefficient, a pure number as a
 # unit, a frequency for a time)
 PREFIXES = "M k h da d c m u".split()

@@ -374,6 +374,8 @@ add_test(NAME man_page COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/man.sh
 # the examples', the README's and docs' (tests/versions.sh).
 add_test(NAME versions COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/versions.sh
          $<TARGET_FILE:chuteperf_exe> ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+# host/ by layer: every include runs down (tests/layers.sh, host/README.md).
+add_test(NAME layers COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/layers.sh ${PROJECT_SOURCE_DIR})
 # Each source cited with one year (tests/citations.sh).
 add_test(NAME citations COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/citations.sh ${PROJECT_SOURCE_DIR})
 # docs/cli.md against --help and the man page, both ways; docs/ini-format.md

@@ -22,11 +22,11 @@
  *   t_o = t_Dt + t_f;  V_e = (2/D_o) sqrt(2 W_total / (pi C_Do rho_ave)) */
 #include "check.h"
 
-#include "chain.h"
+#include "engine/chain.h"
 #include "chuteperf/physics.h"
-#include "config.h"
-#include "loader.h"
-#include "units.h"
+#include "system/config.h"
+#include "plugins/loader.h"
+#include "system/units.h"
 
 #include <stdlib.h>
 

@@ -9,13 +9,13 @@
  * usage: test_boundaries (CHUTEPERF_PLUGIN_PATH names the built plugins) */
 #include "check.h"
 
-#include "canopy.h"
+#include "plugins/canopy.h"
 
 #include "chuteperf/physics.h"
 
-#include "config.h"
-#include "loader.h"
-#include "units.h"
+#include "system/config.h"
+#include "plugins/loader.h"
+#include "system/units.h"
 
 #include <float.h>
 #include <stdlib.h>

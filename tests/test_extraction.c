@@ -16,10 +16,10 @@
 
 #include "chuteperf/physics.h"
 
-#include "chain.h"
-#include "config.h"
-#include "loader.h"
-#include "units.h"
+#include "engine/chain.h"
+#include "system/config.h"
+#include "plugins/loader.h"
+#include "system/units.h"
 
 /* Standard gravity in ft/s^2: exactly the g of 1 lbf = 1 lb x g (the report
  * rounds it to 32.174) */

@@ -6,11 +6,11 @@
  * usage: test_future_host PLUGIN_DIR ABI_PLUGIN_DIR */
 #include "check.h"
 
-#include "chain.h"
+#include "engine/chain.h"
 #include "chuteperf/physics.h"
-#include "config.h"
-#include "loader.h"
-#include "units.h"
+#include "system/config.h"
+#include "plugins/loader.h"
+#include "system/units.h"
 
 #include <stdlib.h>
 

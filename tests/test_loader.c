@@ -8,9 +8,9 @@
 
 #include "chuteperf/physics.h"
 
-#include "chain.h"
-#include "config.h"
-#include "loader.h"
+#include "engine/chain.h"
+#include "system/config.h"
+#include "plugins/loader.h"
 
 #include <errno.h>
 #include <fcntl.h>
@@ -206,6 +206,12 @@ static void test_ids(void)
     CHECK(!loader_valid_id("/usr/lib/x"), "an absolute path is not an id");
     CHECK(!loader_valid_id("Static"), "upper case is not an id");
     CHECK(!loader_valid_id(""), "empty is not an id");
+    /* every host section's name is one the loader keeps from plugins */
+    for (size_t i = 0; i < config_host_section_count(); i++) {
+        const char *name = config_host_section(i, NULL);
+        CHECK(loader_reserved_id(name), "host section [%s] is a name the loader keeps", name);
+    }
+    CHECK(!loader_reserved_id("inflation"), "a stage's id is not kept");
     char err[2048];
     loader *ld = loader_new(NULL, err, sizeof err);
     const chute_plugin *p;

@@ -2,7 +2,7 @@
  * random doubles over every range, the numbers on and near a rounding
  * boundary, the integers, and the special values. */
 #include "check.h"
-#include "numfmt.h"
+#include "output/numfmt.h"
 
 #include <math.h>
 #include <stdint.h>

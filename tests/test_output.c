@@ -8,7 +8,7 @@
  * it). */
 #include "check.h"
 
-#include "output.h"
+#include "output/output.h"
 
 #include <dirent.h>
 #include <errno.h>

@@ -5,7 +5,7 @@
  * usage: test_plot (gnuplot on the PATH; run in a scratch directory) */
 #include "check.h"
 
-#include "report.h"
+#include "output/report.h"
 
 #include <stdlib.h>
 #include <unistd.h>

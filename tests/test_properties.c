@@ -12,10 +12,10 @@
 
 #include "chuteperf/physics.h"
 
-#include "chain.h"
-#include "config.h"
-#include "loader.h"
-#include "units.h"
+#include "engine/chain.h"
+#include "system/config.h"
+#include "plugins/loader.h"
+#include "system/units.h"
 
 #include <stdint.h>
 #include <stdlib.h>

@@ -13,12 +13,12 @@
  * usage: test_sim_budget PLUGIN_DIR REPO_ROOT [SYSTEMS [SEED]] */
 #include "check.h"
 
-#include "chain.h"
+#include "engine/chain.h"
 #include "chuteperf/physics.h"
-#include "config.h"
-#include "loader.h"
-#include "simulate.h"
-#include "units.h"
+#include "system/config.h"
+#include "plugins/loader.h"
+#include "engine/simulate.h"
+#include "system/units.h"
 
 #include <glob.h>
 #include <stdlib.h>

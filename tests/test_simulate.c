@@ -20,11 +20,11 @@
 
 #include "chuteperf/physics.h"
 
-#include "chain.h"
-#include "config.h"
-#include "loader.h"
-#include "simulate.h"
-#include "units.h"
+#include "engine/chain.h"
+#include "system/config.h"
+#include "plugins/loader.h"
+#include "engine/simulate.h"
+#include "system/units.h"
 
 #include <math.h>
 #include <stdlib.h>

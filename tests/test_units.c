@@ -3,8 +3,8 @@
  * the part of the message that names the reason. */
 #include "check.h"
 
-#include "config.h"
-#include "units.h"
+#include "system/config.h"
+#include "system/units.h"
 
 #include <stdlib.h>
 

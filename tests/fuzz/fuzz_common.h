@@ -4,12 +4,12 @@
 #ifndef CHUTEPERF_FUZZ_COMMON_H
 #define CHUTEPERF_FUZZ_COMMON_H
 
-#include "chain.h"
+#include "engine/chain.h"
 #include "chuteperf/physics.h"
-#include "config.h"
-#include "loader.h"
-#include "simulate.h"
-#include "units.h"
+#include "system/config.h"
+#include "plugins/loader.h"
+#include "engine/simulate.h"
+#include "system/units.h"
 
 #include <math.h>
 #include <stdio.h>

@@ -7,7 +7,7 @@
  * message naming a file; a merge that is accepted writes a report. */
 #include "fuzz_common.h"
 
-#include "montecarlo.h"
+#include "engine/montecarlo.h"
 
 #include <inttypes.h>
 #include <stdint.h>

@@ -7,9 +7,9 @@
 #ifndef CHUTEPERF_RANDOM_SYSTEM_H
 #define CHUTEPERF_RANDOM_SYSTEM_H
 
-#include "config.h"
-#include "loader.h"
-#include "units.h"
+#include "system/config.h"
+#include "plugins/loader.h"
+#include "system/units.h"
 
 #include <math.h>
 #include <stdint.h>

@@ -1,0 +1,1228 @@
+#include "engine/chain.h"
+
+#include "chuteperf/physics.h"
+#include "base/text.h"
+
+#include <float.h>
+#include <math.h>
+#include <stddef.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+struct chain;
+
+/* What the host gives one stage: its context is the stage itself. */
+typedef struct stage {
+    const chute_plugin *p;
+    void *self;
+    struct chain *c;
+    const config_stage *cfg;
+    chute_host host;
+    size_t index;                      /* its place in the chain */
+    char refused_key[72];              /* refuse_key from create, or "" */
+    int has_contract;
+    chute_contract contract;
+    unsigned reads; /* the host inputs it reads (CHUTE_INPUT_*) */
+} stage;
+
+#define CHAIN_ATM_MEMO 4
+
+/* The name an event slot shows, with the string it was made from: the next
+ * case's event in that slot, from the same stage, the same pointer and the
+ * same bytes, is the same name, and is neither checked nor copied again (a
+ * case records the same few literals every time). */
+typedef struct event_name {
+    char shown[CHAIN_EVENT_NAME];
+    char raw[CHAIN_EVENT_NAME]; /* the bytes it was made from ("" when cut: no memo) */
+    const char *src;
+    const void *by; /* the stage that recorded it */
+} event_name;
+
+struct chain {
+    size_t n;
+    loader *ld; /* counts the instances, so it never unloads a plugin under one */
+    const config_system *cs;
+    stage st[CONFIG_MAX_CHAIN];
+    chain_declared declared[CHAIN_MAX_DECLARED];
+    size_t n_declared;
+    char declare_error[256]; /* a declaration refused, for chain_new */
+    const stage *creating;   /* the stage whose create (or contract) runs */
+    size_t owner[CHAIN_MAX_DECLARED]; /* the stage that declared each result */
+    unsigned provides;
+    /* For the checks that a case is one the method describes */
+    double d_o_m;      /* D_o, of the fill distance */
+    double weight_n;   /* W_b + W_p, of Eqn 6; NaN without a [load] */
+    double cd0;
+    /* The case being run: its stage, events and declared values. */
+    const stage *current;
+    chute_event *events;
+    event_name *names; /* each event's name, as shown, and where it came from */
+    size_t n_events, cap_events;
+    const char *event_error; /* why the events are bad: the case fails */
+    char event_why[200];
+    char misuse[200]; /* a host service called where it may not be: the case fails */
+    double values[CHAIN_MAX_DECLARED];
+    uint64_t values_have;
+    int events_off;      /* chain_keep_events(c, 0): the events are counted, not kept */
+    double last_event_t; /* the time of the last event, while they are off */
+    unsigned inputs, replaces; /* the stages' host inputs (CHUTE_INPUT_*) */
+    /* chain_run_capture: where each stage's state before it goes, or NULL */
+    chute_state *capture;
+    size_t captured, capture_stop;
+    /* system_density's memo: the standard atmosphere at recent altitudes */
+    double atm_alt[CHAIN_ATM_MEMO], atm_t[CHAIN_ATM_MEMO], atm_p[CHAIN_ATM_MEMO];
+    size_t atm_n, atm_next;
+    /* The case's warnings (chute_host.case_warning), "<stage>: <message>". */
+    char warnings[CHUTE_CASE_WARNINGS][CHAIN_WARNING];
+    size_t n_warnings, warnings_dropped;
+};
+
+
+/* The largest fill distance n = V_s t_f / D_o a case may have.  Published
+ * values lie between about 4 and 15 (Knacke, Parachute Recovery Systems
+ * Design Manual, Sec. 5.6) for an unreefed canopy; a reefed one's t_f holds
+ * its reefed stages too (Section X-D-5; a three-stage main's 20 s of holds
+ * at 200 ft/s under a 116 ft canopy are 35 diameters), so 200 is far outside
+ * any opening's, and a case beyond it is a filling no method describes. */
+#define CHAIN_MAX_FILL_DISTANCE 200.0
+
+/* A message a plugin wrote into a buffer of errlen bytes: ended by the host
+ * (a plugin may leave it unterminated) and cleaned of control characters and
+ * bytes that are not UTF-8 before it reaches a terminal or a JSON file. */
+static void clean_message(char *msg, size_t len)
+{
+    msg[len - 1] = '\0';
+    text_sanitize(msg, 0);
+}
+
+double chain_density(double altitude_m)
+{
+    return chute_density_ussa1976(altitude_m);
+}
+
+/* ---- Host services ------------------------------------------------------- */
+
+static void host_log(void *ctx, int level, const char *message)
+{
+    static const char *const names[] = {"error", "warning", "info", "debug"};
+    const stage *s = ctx;
+    const char *lv = level >= 0 && level <= CHUTE_LOG_DEBUG ? names[level] : "note";
+    if (level > CHUTE_LOG_WARNING || !message)
+        return;
+    /* At most a line's worth of the plugin's text, ended and cleaned here. */
+    char line[1024];
+    size_t n = strnlen(message, sizeof line - 1);
+    memcpy(line, message, n);
+    line[n] = '\0';
+    text_sanitize(line, 0);
+    fputs("chuteperf: ", stderr);
+    text_fputs_clean(s->c->cs->path, stderr);
+    fprintf(stderr, ": %s: %s: %s\n", s->p->id, lv, line);
+}
+
+static void host_case_warning(void *ctx, const char *message)
+{
+    stage *s = ctx;
+    struct chain *c = s->c;
+    if (c->current != s) {
+        snprintf(c->misuse, sizeof c->misuse, "case_warning called outside run");
+        return;
+    }
+    if (!message)
+        return;
+    if (c->n_warnings == CHUTE_CASE_WARNINGS) {
+        c->warnings_dropped++;
+        return;
+    }
+    char *w = c->warnings[c->n_warnings++];
+    int n = snprintf(w, CHAIN_WARNING, "%s: ", s->p->id);
+    size_t k = n > 0 && (size_t)n < CHAIN_WARNING ? (size_t)n : 0;
+    size_t len = strnlen(message, CHAIN_WARNING - 1 - k);
+    memcpy(w + k, message, len);
+    w[k + len] = '\0';
+    text_sanitize(w, 0);
+}
+
+const char *chain_warning(const chain *c, size_t i, size_t *n, size_t *dropped)
+{
+    *n = c->n_warnings;
+    *dropped = c->warnings_dropped;
+    return i < c->n_warnings ? c->warnings[i] : NULL;
+}
+
+/* The density of the system's atmosphere: the standard one, or a day
+ * warmer by [atmosphere] temperature_offset at the same pressure.  The
+ * standard temperature and pressure of the last few altitudes are kept
+ * (a case asks for the same ones, and so does each Monte Carlo sample). */
+static double system_density(chain *c, double altitude_m)
+{
+    size_t i = 0;
+    while (i < c->atm_n && c->atm_alt[i] != altitude_m)
+        i++;
+    if (i == c->atm_n) {
+        double t, p;
+        if (isnan(chute_atmosphere_ussa1976(altitude_m, &t, &p)))
+            return NAN; /* outside the model */
+        if (c->atm_n < CHAIN_ATM_MEMO) {
+            i = c->atm_n++;
+        } else {
+            i = c->atm_next;
+            c->atm_next = (c->atm_next + 1) % CHAIN_ATM_MEMO;
+        }
+        c->atm_alt[i] = altitude_m;
+        c->atm_t[i] = t;
+        c->atm_p[i] = p;
+    }
+    double dt = c->cs->temperature_offset_k;
+    /* chute_density_ussa1976's quotient where there is no offset */
+    return c->atm_p[i] / (CHUTE_GAS_CONSTANT_AIR * (dt == 0.0 ? c->atm_t[i] : c->atm_t[i] + dt));
+}
+
+double chain_system_density(chain *c, double altitude_m)
+{
+    return system_density(c, altitude_m);
+}
+
+static double host_density(void *ctx, double altitude_m)
+{
+    const stage *s = ctx;
+    return system_density(s->c, altitude_m);
+}
+
+/* A string a plugin passes to a host service during the call (a declared
+ * result's name, symbol, help): anywhere in its memory, copied; NULL, or
+ * longer than len - 1 bytes, is refused. */
+static const char *copy_arg(const char *text, char *out, size_t len)
+{
+    if (!text)
+        return "is missing (NULL)";
+    if (strnlen(text, len) >= len)
+        return "is too long";
+    memcpy(out, text, strlen(text) + 1);
+    if (!text_is_clean(out))
+        return "is not UTF-8 text without control characters";
+    return NULL;
+}
+
+/* Names a declared result may not take: the CSV's columns and the JSON's
+ * keys beside the results (the margins' members, ...), and the unit
+ * suffixes of the CSV's columns, which would make two columns one. */
+static const char *reserved_name(const char *name, chute_dimension dim)
+{
+    static const char *const words[] = {"system", "release_altitude", "landing_altitude",
+                                        "v0", "line_strength", "design_factor", "x", "file",
+                                        "error", "status", "results", "margins", "events",
+                                        "lines", "risers", "extraction_line", "negative"};
+    for (size_t i = 0; i < sizeof words / sizeof words[0]; i++)
+        if (strcmp(name, words[i]) == 0)
+            return "is one of the output's own columns or keys";
+    static const char *const prefixes[] = {"margin_", "riser_margin_",
+                                           "extraction_line_margin_"};
+    for (size_t i = 0; i < sizeof prefixes / sizeof prefixes[0]; i++)
+        if (strncmp(name, prefixes[i], strlen(prefixes[i])) == 0)
+            return "begins like a margin's column";
+    static const char *const suffixes[] = {"_lbf", "_n", "_ft", "_m", "_fts", "_ms", "_s",
+                                           "_lb", "_kg", "_ft2", "_m2"};
+    /* A dimensionless result's column is its bare name (fill_distance_n:
+     * n is the fill constant); the columns of two results never meet, which
+     * declare_result checks. */
+    size_t n = strlen(name);
+    for (size_t i = 0; dim != CHUTE_DIM_NONE && i < sizeof suffixes / sizeof suffixes[0]; i++) {
+        size_t k = strlen(suffixes[i]);
+        if (n > k && strcmp(name + n - k, suffixes[i]) == 0)
+            return "ends in a unit suffix of the CSV's columns";
+    }
+    return NULL;
+}
+
+/* Whether the CSV columns of two results, in either unit system, are one:
+ * a dimensionless result's is its name, another's <name>_<suffix>. */
+static int same_column(const char *a, chute_dimension da, const char *b, chute_dimension db)
+{
+    static const char *const imperial[CHUTE_DIM_COUNT_] = {"", "_ft", "_ft2", "_lb", "_lbf",
+                                                           "_fts", "_s", "_deg"};
+    static const char *const si[CHUTE_DIM_COUNT_] = {"", "_m", "_m2", "_kg", "_n", "_ms", "_s",
+                                                     "_deg"};
+    if ((unsigned)da >= CHUTE_DIM_COUNT_ || (unsigned)db >= CHUTE_DIM_COUNT_)
+        return 0; /* refused for its dimension */
+    for (int u = 0; u < 2; u++) {
+        const char *const *sfx = u ? si : imperial;
+        char ca[80], cb[80];
+        snprintf(ca, sizeof ca, "%s%s", a, sfx[da]);
+        snprintf(cb, sizeof cb, "%s%s", b, sfx[db]);
+        if (strcmp(ca, cb) == 0)
+            return 1;
+    }
+    return 0;
+}
+
+/* Members whose strength the host's own [strength] keys give. */
+static int reserved_member(const char *name)
+{
+    static const char *const words[] = {"line", "lines", "suspension_line", "suspension_lines",
+                                        "riser", "risers", "extraction_line", "design"};
+    for (size_t i = 0; i < sizeof words / sizeof words[0]; i++)
+        if (strcmp(name, words[i]) == 0)
+            return 1;
+    return 0;
+}
+
+static int declare_fail(stage *s, char *err, size_t errlen, const char *fmt, ...)
+    __attribute__((format(printf, 4, 5)));
+
+static int declare_fail(stage *s, char *err, size_t errlen, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(s->c->declare_error, sizeof s->c->declare_error, fmt, ap);
+    va_end(ap);
+    if (err && errlen)
+        snprintf(err, errlen, "%s", s->c->declare_error);
+    return -1;
+}
+
+static int host_declare_result(void *ctx, const chute_result_decl *d, char *err, size_t errlen)
+{
+    stage *s = ctx;
+    struct chain *c = s->c;
+    if (c->creating != s) {
+        snprintf(c->misuse, sizeof c->misuse, "declare_result called outside create");
+        if (err && errlen)
+            snprintf(err, errlen, "%s", c->misuse);
+        return -1;
+    }
+    if (!d || d->hdr.major != CHUTE_ABI_MAJOR || d->hdr.size < CHUTE_RESULT_DECL_SIZE_1_1)
+        return declare_fail(s, err, errlen, "a result declared without a chute_result_decl "
+                                             "header of ABI %d.1", CHUTE_ABI_MAJOR);
+    chain_declared r;
+    memset(&r, 0, sizeof r);
+    const char *why = copy_arg(d->name, r.name, sizeof r.name);
+    if (why || !loader_valid_id(r.name))
+        return declare_fail(s, err, errlen, "a declared result's name %s",
+                            why ? why : "is not [a-z0-9_]+");
+    for (int k = 0; k < CHUTE_RESULT_COUNT; k++) {
+        static const char *const builtin[] = {
+#define X(id, name, symbol, dim, field, column, help) #name,
+            CHUTE_RESULTS(X)
+#undef X
+        };
+        if (strcmp(builtin[k], r.name) == 0)
+            return declare_fail(s, err, errlen, "result '%s' is a built-in result's name",
+                                r.name);
+    }
+    if ((why = reserved_name(r.name, d->dim)) != NULL)
+        return declare_fail(s, err, errlen, "result '%s': the name %s", r.name, why);
+    for (size_t k = 0; k < c->n_declared; k++) {
+        if (strcmp(c->declared[k].name, r.name) == 0)
+            return declare_fail(s, err, errlen, "result '%s' is declared by stage '%s' "
+                                                 "already", r.name, c->declared[k].stage);
+        if (same_column(c->declared[k].name, c->declared[k].dim, r.name, d->dim))
+            return declare_fail(s, err, errlen, "result '%s' would have the CSV column of "
+                                                 "result '%s' of stage '%s'", r.name,
+                                c->declared[k].name, c->declared[k].stage);
+    }
+    if ((unsigned)d->dim >= CHUTE_DIM_COUNT_)
+        return declare_fail(s, err, errlen, "result '%s': unknown dimension %d", r.name,
+                            (int)d->dim);
+    if (d->dim == CHUTE_DIM_ANGLE && s->p->hdr.minor < 4)
+        return declare_fail(s, err, errlen, "result '%s': dimension %d, an angle, came with "
+                                             "ABI 1.4, and the stage declares %d.%d", r.name,
+                            (int)d->dim, s->p->hdr.major, s->p->hdr.minor);
+    if (d->member < CHUTE_MEMBER_NONE || d->member > CHUTE_MEMBER_OTHER)
+        return declare_fail(s, err, errlen, "result '%s': member %d is not a chute_member",
+                            r.name, d->member);
+    if (d->member != CHUTE_MEMBER_NONE && d->dim != CHUTE_DIM_FORCE)
+        return declare_fail(s, err, errlen, "result '%s': a load on a member is a force",
+                            r.name);
+    if (d->symbol && d->symbol[0]) {
+        if ((why = copy_arg(d->symbol, r.symbol, sizeof r.symbol)) != NULL)
+            return declare_fail(s, err, errlen, "result '%s': its symbol %s (at most %zu "
+                                                 "bytes)", r.name, why, sizeof r.symbol - 1);
+    } else {
+        snprintf(r.symbol, sizeof r.symbol, "%.*s", (int)sizeof r.symbol - 1, r.name);
+    }
+    if ((why = copy_arg(d->help, r.help, sizeof r.help)) != NULL || !r.help[0])
+        return declare_fail(s, err, errlen, "result '%s': its help %s", r.name,
+                            why ? why : "is empty");
+    if (d->member == CHUTE_MEMBER_OTHER) {
+        if ((why = copy_arg(d->member_name, r.member_name, sizeof r.member_name)) != NULL ||
+            !loader_valid_id(r.member_name))
+            return declare_fail(s, err, errlen, "result '%s': its member's name %s", r.name,
+                                why ? why : "is not [a-z0-9_]+");
+        if (reserved_member(r.member_name))
+            return declare_fail(s, err, errlen, "result '%s': the member '%s' is one the "
+                                                 "host's own [strength] keys name: declare "
+                                                 "CHUTE_MEMBER_LINES or _RISERS, or another "
+                                                 "name", r.name, r.member_name);
+    }
+    if (c->n_declared == CHAIN_MAX_DECLARED)
+        return declare_fail(s, err, errlen, "more than %d results declared in one chain",
+                            CHAIN_MAX_DECLARED);
+    r.dim = d->dim;
+    r.member = d->member;
+    r.stage = s->p->id;
+    c->owner[c->n_declared] = s->index;
+    c->declared[c->n_declared] = r;
+    return (int)c->n_declared++;
+}
+
+static void host_set_result(void *ctx, int handle, double value)
+{
+    stage *s = ctx;
+    struct chain *c = s->c;
+    /* Only a stage's own results, only while it runs. */
+    if (c->current != s) {
+        snprintf(c->misuse, sizeof c->misuse, "set_result called outside run");
+        return;
+    }
+    if (handle < 0 || (size_t)handle >= c->n_declared || c->owner[handle] != s->index) {
+        snprintf(c->misuse, sizeof c->misuse, "set_result with handle %d, which is not one of "
+                                              "its declared results", handle);
+        return;
+    }
+    c->values[handle] = value;
+    c->values_have |= (uint64_t)1 << handle;
+}
+
+/* The key of the stage's section a refusal is about: one of its parameters
+ * (another name is no key of the section, and the message points at the
+ * section). */
+static void host_refuse_key(void *ctx, const char *key)
+{
+    stage *s = ctx;
+    if (s->c->creating != s) {
+        snprintf(s->c->misuse, sizeof s->c->misuse, "refuse_key called outside create");
+        return;
+    }
+    s->refused_key[0] = '\0';
+    char name[72];
+    if (copy_arg(key, name, sizeof name) != NULL)
+        return;
+    for (const chute_param *p = s->p->params; p && p->key; p++)
+        if (strcmp(p->key, name) == 0) {
+            snprintf(s->refused_key, sizeof s->refused_key, "%s", name);
+            return;
+        }
+}
+
+/* The sink of chute_record_event: every event, copied (its name must be a
+ * string in the recording stage's object or libchuteperf's), checked as it
+ * arrives; a bad one fails the case after the stage. */
+static void host_event(void *ctx, const chute_event *e)
+{
+    struct chain *c = ctx;
+    if (c->event_error)
+        return;
+    if (c->events_off) {
+        /* Monte Carlo: the events are not reported; their times, speeds and
+         * forces are still checked (a stage's bad event fails its case), not
+         * their names, which nothing reads */
+        if (!isfinite(e->t_s) || e->t_s < 0 || e->t_s < c->last_event_t ||
+            isinf(e->v_load_ms) || isinf(e->v_canopy_ms) || isinf(e->force_n) ||
+            e->v_load_ms < 0 || e->v_canopy_ms < 0 || e->force_n < 0) {
+            snprintf(c->event_why, sizeof c->event_why, "event %zu: its time is negative, not "
+                     "finite or before the one before it, or a speed or force is negative or "
+                     "infinite", c->n_events + 1);
+            c->event_error = c->event_why;
+        }
+        c->last_event_t = e->t_s;
+        c->n_events++;
+        return;
+    }
+    if (c->n_events == CHAIN_MAX_EVENTS) {
+        snprintf(c->event_why, sizeof c->event_why, "more than %d events in one case",
+                 CHAIN_MAX_EVENTS);
+        c->event_error = c->event_why;
+        return;
+    }
+    if (c->n_events == c->cap_events) {
+        size_t cap = c->cap_events ? 2 * c->cap_events : 32;
+        chute_event *ne = realloc(c->events, cap * sizeof *ne);
+        if (ne)
+            c->events = ne;
+        event_name *nn = ne ? realloc(c->names, cap * sizeof *nn) : NULL;
+        if (!ne || !nn) {
+            c->event_error = "out of memory for its events";
+            return;
+        }
+        for (size_t i = c->cap_events; i < cap; i++)
+            nn[i].src = NULL;
+        c->names = nn;
+        c->cap_events = cap;
+        for (size_t i = 0; i < c->n_events; i++)
+            c->events[i].what = c->names[i].shown;
+    }
+    size_t i = c->n_events;
+    event_name *memo = &c->names[i];
+    /* The memo's pointer was checked (readable, its NUL within its segment)
+     * when the memo was made, so strcmp reads no further than that NUL. */
+    if (e->what && e->what == memo->src && memo->by == (const void *)c->current &&
+        strcmp(e->what, memo->raw) == 0 && isfinite(e->t_s) && e->t_s >= 0 &&
+        (i == 0 || e->t_s >= c->events[i - 1].t_s) && !isinf(e->v_load_ms) &&
+        !isinf(e->v_canopy_ms) && !isinf(e->force_n) && !(e->v_load_ms < 0) &&
+        !(e->v_canopy_ms < 0) && !(e->force_n < 0)) {
+        c->events[i] = *e;
+        c->events[i].what = memo->shown;
+        c->n_events++;
+        return;
+    }
+    const char *problem = c->current ? loader_text_problem(c->ld, c->current->p, e->what) : NULL;
+    if (problem) {
+        snprintf(c->event_why, sizeof c->event_why, "event %zu: its name %s", i + 1, problem);
+    } else if (!isfinite(e->t_s) || e->t_s < 0 || (i > 0 && e->t_s < c->events[i - 1].t_s)) {
+        snprintf(c->event_why, sizeof c->event_why, "event %zu: its time %g s is negative, not "
+                 "finite or before the one before it", i + 1, e->t_s);
+    } else if (isinf(e->v_load_ms) || isinf(e->v_canopy_ms) || isinf(e->force_n) ||
+               e->v_load_ms < 0 || e->v_canopy_ms < 0 || e->force_n < 0) {
+        snprintf(c->event_why, sizeof c->event_why,
+                 "event %zu: a speed or force is negative or infinite", i + 1);
+    } else {
+        /* the name copied, cut at CHAIN_EVENT_NAME - 1 bytes; printable
+         * ASCII is kept as it is, anything else goes through text_sanitize */
+        char *name = memo->shown;
+        size_t len = strnlen(e->what, CHAIN_EVENT_NAME - 1);
+        memcpy(name, e->what, len);
+        name[len] = '\0';
+        int cut = e->what[len] != '\0';
+        memcpy(memo->raw, name, len + 1);
+        memo->src = cut ? NULL : e->what;
+        memo->by = c->current;
+        for (size_t k = 0; k < len; k++)
+            if ((unsigned char)name[k] < 0x20 || (unsigned char)name[k] >= 0x7F) {
+                text_sanitize(name, 0);
+                break;
+            }
+        c->events[i] = *e;
+        c->events[i].what = memo->shown;
+        c->n_events++;
+        return;
+    }
+    c->event_error = c->event_why;
+}
+
+/* ---- Contracts ---------------------------------------------------------- */
+
+static const char *phase_name(int phase)
+{
+    static const char *const names[] = {"release", "line deployment (the pack off the load)",
+                                        "line stretch", "full open",
+                                        "the landing (the load on the ground)"};
+    return phase >= 0 && phase <= CHUTE_PHASE_DOWN ? names[phase] : "an unknown phase";
+}
+
+static void phases_text(char *buf, size_t len, unsigned bits)
+{
+    size_t n = 0;
+    buf[0] = '\0';
+    for (int p = 0; p <= CHUTE_PHASE_DOWN && n < len; p++)
+        if (bits & CHUTE_PHASE_BIT(p))
+            n += (size_t)snprintf(buf + n, len - n, "%s%s", n ? " or " : "", phase_name(p));
+}
+
+static void results_text(char *buf, size_t len, unsigned bits)
+{
+    static const char *const symbols[] = {
+#define X(id, name, symbol, dim, field, column, help) symbol,
+        CHUTE_RESULTS(X)
+#undef X
+    };
+    size_t n = 0;
+    buf[0] = '\0';
+    for (int k = 0; k < CHUTE_RESULT_COUNT && n < len; k++)
+        if (bits & (1u << k))
+            n += (size_t)snprintf(buf + n, len - n, "%s%s", n ? ", " : "", symbols[k]);
+}
+
+/* "file:line", or "file: --set '...'" where the line is a --set's: a
+ * compound literal lives to the end of the block that names it. */
+#define WHERE(line) config_where(cs, (line), (char[4200]){0}, 4200)
+
+/* The stages' contracts must join: each starts from a phase the one before
+ * leaves and finds the results it needs.  A stage without a contract (ABI
+ * 1.0) leaves the phase unknown: the next ones are checked as they run. */
+static int check_contracts(chain *c, const config_system *cs, char *err, size_t errlen)
+{
+    int phase = CHUTE_PHASE_RELEASED, known = 1;
+    unsigned have = 0;
+    const char *before = NULL;
+    c->provides = 0;
+    for (size_t i = 0; i < c->n; i++) {
+        const stage *s = &c->st[i];
+        if (!s->has_contract) {
+            known = 0;
+            c->provides = ~0u;
+            before = s->p->id;
+            continue;
+        }
+        const chute_contract *k = &s->contract;
+        char a[200], b[200];
+        const unsigned all_phases = CHUTE_PHASE_BIT(CHUTE_PHASE_DOWN + 1) - 1u;
+        const unsigned all_results = (1u << CHUTE_RESULT_COUNT) - 1u;
+        const char *bad = NULL;
+        if (k->accepts == 0 || (k->accepts & ~all_phases))
+            bad = k->accepts ? "accepts phases that do not exist" : "accepts no phase";
+        else if (k->leaves < CHUTE_PHASE_RELEASED || k->leaves > CHUTE_PHASE_DOWN)
+            bad = "leaves a phase that does not exist";
+        else if ((k->needs | k->provides) & ~all_results)
+            bad = "needs or provides results that do not exist";
+        else if (k->accepts >= CHUTE_PHASE_BIT(k->leaves + 1))
+            bad = "leaves a phase before one it starts from (phases only advance)";
+        if (bad) {
+            snprintf(err, errlen, "%s: [system] 'chain': stage '%s' states a contract that "
+                                  "%s (accepts 0x%x, leaves %d, needs 0x%x, provides 0x%x)",
+                     WHERE(cs->stages[i].line), s->p->id, bad, k->accepts, k->leaves,
+                     k->needs, k->provides);
+            return -1;
+        }
+        if (known && !(k->accepts & CHUTE_PHASE_BIT(phase))) {
+            phases_text(a, sizeof a, k->accepts);
+            if (before)
+                snprintf(err, errlen, "%s: [system] 'chain': '%s' cannot follow '%s': it "
+                                      "starts from %s, and '%s' leaves %s",
+                         WHERE(cs->stages[i].line), s->p->id, before, a, before, phase_name(phase));
+            else
+                snprintf(err, errlen, "%s: [system] 'chain': '%s' cannot come first: it "
+                                      "starts from %s, and a case starts at release",
+                         WHERE(cs->stages[i].line), s->p->id, a);
+            return -1;
+        }
+        unsigned missing = k->needs & ~have;
+        if (known && missing) {
+            results_text(b, sizeof b, missing);
+            snprintf(err, errlen, "%s: [system] 'chain': '%s' needs %s, which no stage "
+                                  "before it computes", WHERE(cs->stages[i].line),
+                     s->p->id, b);
+            return -1;
+        }
+        phase = k->leaves;
+        have |= k->provides;
+        c->provides |= k->provides;
+        before = s->p->id;
+        known = 1;
+    }
+    return 0;
+}
+
+/* ---- The chain ----------------------------------------------------------- */
+
+
+/* What the chain's checks take from the system. */
+static void chain_derive(chain *c)
+{
+    const config_system *cs = c->cs;
+    c->d_o_m = cs->system.nominal_diameter_m;
+    c->weight_n = (cs->system.load_mass_kg + cs->system.parachute_mass_kg) * CHUTE_G0;
+    c->cd0 = cs->system.cd0;
+}
+
+chain *chain_new(const config_system *cs, char *err, size_t errlen)
+{
+    chain *c = calloc(1, sizeof *c);
+    if (!c) {
+        snprintf(err, errlen, "out of memory");
+        return NULL;
+    }
+    c->cs = cs;
+    c->ld = cs->loader;
+    for (size_t i = 0; i < cs->n_stages; i++) {
+        stage *s = &c->st[i];
+        s->p = cs->stages[i].plugin;
+        s->c = c;
+        s->cfg = &cs->stages[i];
+        s->index = i;
+        s->host = (chute_host){.hdr = CHUTE_ABI_HEADER(chute_host),
+                               .ctx = s,
+                               .log = host_log,
+                               .density = host_density,
+                               .declare_result = host_declare_result,
+                               .set_result = host_set_result,
+                               .refuse_key = host_refuse_key,
+                               .case_warning = host_case_warning};
+        char msg[512] = "";
+        c->declare_error[0] = '\0';
+        c->misuse[0] = '\0'; /* mutate: '0' -> '1' is the same program: misuse is clear here: a stage that set it refused the system */
+        c->creating = s;
+        int rc = s->p->create(&s->host, &cs->system, cs->stages[i].config, &s->self, msg,
+                              sizeof msg);
+        c->creating = NULL;
+        clean_message(msg, sizeof msg);
+        if (rc == CHUTE_OK && (c->declare_error[0] || c->misuse[0])) {
+            /* A refused declaration, or a service called where it may not
+             * be, refuses the system, whatever create made of it. */
+            s->p->destroy(s->self);
+            rc = CHUTE_ERR_INPUT;
+            snprintf(msg, sizeof msg, "%s", c->declare_error[0] ? c->declare_error : c->misuse);
+        } else if (rc != CHUTE_OK && !msg[0] && (c->declare_error[0] || c->misuse[0])) {
+            /* create gave up without a word (its declaration had no buffer
+             * for the reason): the host's reason */
+            snprintf(msg, sizeof msg, "%s", c->declare_error[0] ? c->declare_error : c->misuse);
+        }
+        if (rc != CHUTE_OK) {
+            /* The key's line where the file gives it, else its section's. */
+            int line = cs->stages[i].section_line;
+            const char *key = s->refused_key;
+            for (size_t k = 0; *key && k < s->cfg->n_keys; k++)
+                if (strcmp(s->cfg->keys[k].key, key) == 0)
+                    line = s->cfg->keys[k].line;
+            /* A refusal about a host section's key ("[canopy] 'type': ...")
+             * points at that key's line. */
+            char host_section[16], host_key[72];
+            if (!*key && sscanf(msg, "[%15[a-z]] '%71[a-z0-9_]'", host_section, host_key) == 2) {
+                int at = config_host_line(cs, host_section, host_key);
+                if (at != 0)
+                    line = at;
+            }
+            if (*key)
+                snprintf(err, errlen, "%s: [%s] '%s': stage '%s' refused the system: %s",
+                         WHERE(line), s->p->id, key, s->p->id,
+                         msg[0] ? msg : "no reason given");
+            else
+                snprintf(err, errlen, "%s: stage '%s' refused the system: %s",
+                         WHERE(line), s->p->id, msg[0] ? msg : "no reason given");
+            chain_free(c);
+            return NULL;
+        }
+        c->n = i + 1;
+        loader_instance_created(c->ld);
+        /* The contract: from a plugin whose struct reaches the callback. */
+        if (s->p->hdr.minor >= 1 && s->p->hdr.size >= CHUTE_PLUGIN_SIZE_1_1 && s->p->contract) {
+            s->contract = (chute_contract){.hdr = CHUTE_ABI_HEADER(chute_contract)};
+            c->misuse[0] = '\0';
+            int crc = s->p->contract(s->self, &s->contract);
+            if (crc != CHUTE_OK || c->misuse[0]) {
+                if (crc != CHUTE_OK)
+                    snprintf(err, errlen, "%s: stage '%s': its contract callback failed "
+                                          "(status %d)", WHERE(cs->stages[i].line), s->p->id,
+                             crc);
+                else
+                    snprintf(err, errlen, "%s: stage '%s': %s", WHERE(cs->stages[i].line),
+                             s->p->id, c->misuse);
+                chain_free(c);
+                return NULL;
+            }
+            s->has_contract = 1;
+        }
+        /* The host inputs it reads and replaces (ABI 1.5): a stage of an
+         * earlier minor, or without a contract, reads them all. */
+        if (!s->has_contract || s->p->hdr.minor < 5) {
+            s->contract.ignores = 0;
+            s->contract.replaces = 0;
+        }
+        s->reads = CHUTE_INPUTS_ALL & ~s->contract.ignores;
+        s->contract.replaces &= CHUTE_INPUTS_ALL;
+        /* an input a stage before replaced is that stage's, not the file's
+         * (a pilot chute after a free fall's own terminal velocity) */
+        s->reads &= ~c->replaces;
+        c->inputs |= s->reads;
+        c->replaces |= s->contract.replaces;
+    }
+    /* The launch speed, where a stage reads it. */
+    if ((c->inputs & CHUTE_INPUT_SPEED) && !cs->speeds_given) {
+        snprintf(err, errlen, "%s: [conditions] 'speeds' is required: stage '%s' reads the launch "
+                              "speed (give speeds = 90 kt, or --speeds)",
+                 WHERE(cs->conditions_line), chain_input_reader(c, CHUTE_INPUT_SPEED));
+        chain_free(c);
+        return NULL;
+    }
+    /* A member's strength given for a load no stage declares. */
+    for (size_t m = 0; m < cs->n_members; m++) {
+        int found = 0;
+        for (size_t k = 0; k < c->n_declared; k++)
+            found |= c->declared[k].member == CHUTE_MEMBER_OTHER &&
+                     strcmp(c->declared[k].member_name, cs->members[m].name) == 0;
+        if (!found) {
+            snprintf(err, errlen, "%s: [strength] unknown key '%s_strength': no stage of the "
+                                  "chain declares a load on a member '%s'", 
+                     WHERE(cs->members[m].line), cs->members[m].name, cs->members[m].name);
+            chain_free(c);
+            return NULL;
+        }
+    }
+    if (check_contracts(c, cs, err, errlen) != 0) {
+        chain_free(c);
+        return NULL;
+    }
+    chain_derive(c);
+    return c;
+}
+
+void chain_keep_events(chain *c, int keep)
+{
+    c->events_off = !keep;
+}
+
+int chain_updatable(const chain *c)
+{
+    for (size_t i = 0; i < c->n; i++) {
+        const chute_plugin *p = c->st[i].p;
+        if (!(p->hdr.minor >= 3 && p->hdr.size >= CHUTE_PLUGIN_SIZE_1_3 && p->update))
+            return 0;
+    }
+    return 1;
+}
+
+int chain_update(chain *c, char *err, size_t errlen)
+{
+    chain_derive(c);
+    for (size_t i = 0; i < c->n; i++) {
+        stage *s = &c->st[i];
+        char msg[512];
+        msg[0] = '\0'; /* not the whole buffer: this runs for every stage of every sample */
+        c->misuse[0] = '\0';
+        int rc = s->p->update(s->self, msg, sizeof msg);
+        if (msg[0])
+            clean_message(msg, sizeof msg);
+        if (c->misuse[0]) {
+            snprintf(err, errlen, "%s: %s", s->p->id, c->misuse);
+            return CHUTE_ERR_INPUT;
+        }
+        if (rc != CHUTE_OK) {
+            snprintf(err, errlen, "%s: %s", s->p->id, msg[0] ? msg : "update failed, giving no "
+                                                                     "reason");
+            return rc;
+        }
+    }
+    return CHUTE_OK;
+}
+
+void chain_free(chain *c)
+{
+    if (!c)
+        return;
+    for (size_t i = c->n; i-- > 0;) {
+        c->st[i].p->destroy(c->st[i].self);
+        loader_instance_destroyed(c->ld);
+    }
+    free(c->events);
+    free(c->names);
+    free(c);
+}
+
+const chute_event *chain_events(const chain *c, size_t *n)
+{
+    *n = c->events_off ? 0 : c->n_events;
+    return c->events;
+}
+
+size_t chain_declared_count(const chain *c)
+{
+    return c->n_declared;
+}
+
+const chain_declared *chain_declared_at(const chain *c, size_t i)
+{
+    return i < c->n_declared ? &c->declared[i] : NULL;
+}
+
+const double *chain_declared_values(const chain *c, uint64_t *have)
+{
+    *have = c->values_have;
+    return c->values;
+}
+
+void chain_declared_keep(const chain *c, chain_declared_saved *s)
+{
+    memcpy(s->values, c->values, sizeof s->values);
+    s->have = c->values_have;
+}
+
+void chain_declared_restore(chain *c, const chain_declared_saved *s)
+{
+    memcpy(c->values, s->values, sizeof c->values);
+    c->values_have = s->have;
+}
+
+unsigned chain_provides(const chain *c)
+{
+    return c->provides;
+}
+
+unsigned chain_inputs(const chain *c)
+{
+    return c->inputs;
+}
+
+unsigned chain_replaces(const chain *c)
+{
+    return c->replaces;
+}
+
+const char *chain_input_reader(const chain *c, unsigned bit)
+{
+    for (size_t i = 0; i < c->n; i++)
+        if (c->st[i].reads & bit)
+            return c->st[i].p->id;
+    return NULL;
+}
+
+const char *chain_input_replacer(const chain *c, unsigned bit)
+{
+    for (size_t i = 0; i < c->n; i++)
+        if (c->st[i].contract.replaces & bit)
+            return c->st[i].p->id;
+    return NULL;
+}
+
+void chain_warn_unread(const chain *c, FILE *out)
+{
+    const config_system *cs = c->cs;
+    char where[4200];
+    if (!(c->inputs & CHUTE_INPUT_SPEED) && cs->speeds_line) {
+        const char *by = chain_input_replacer(c, CHUTE_INPUT_SPEED);
+        fprintf(out, "chuteperf: warning: %s: [conditions] 'speeds' is ignored: no stage of the "
+                     "chain reads the launch speed",
+                config_where(cs, cs->speeds_line, where, sizeof where));
+        if (by)
+            fprintf(out, " (%s deploys at a speed of its own, which V_o shows)", by);
+        fputc('\n', out);
+    }
+    /* [canopy] k_factor is the canopy table's key of that name */
+    const chute_param *t = config_host_table("canopy");
+    for (int k = 0; t[k].key && k < 16; k++)
+        if (strcmp(t[k].key, "k_factor") == 0 && cs->canopy_key_line[k] &&
+            !(c->inputs & CHUTE_INPUT_K_FACTOR))
+            fprintf(out, "chuteperf: warning: %s: [canopy] 'k_factor' is ignored: no stage of the "
+                         "chain uses Eqn 4's K\n",
+                    config_where(cs, cs->canopy_key_line[k], where, sizeof where));
+}
+
+/* ---- A case ---------------------------------------------------------------- */
+
+/* Every number a stage may have written must be finite, and physical: no
+ * time, speed, drag area or mass below zero, no computed result (a time, a
+ * speed, a force, a rate of descent, x; a declared time, speed or force) at
+ * or below zero, and the times in their order.  Returns the offending field,
+ * or NULL. */
+/* The state's numbers first_unphysical checks: where each lies, and the
+ * result bit that says it is set (0: always set, and only not negative). */
+static const struct state_field {
+    const char *name;
+    size_t offset;
+    unsigned bit;
+} state_fields[] = {
+    {"t_s", offsetof(chute_state, t_s), 0},
+    {"v_load_ms", offsetof(chute_state, v_load_ms), 0},
+    {"v_pack_ms", offsetof(chute_state, v_pack_ms), 0},
+    {"v_deploy_ms", offsetof(chute_state, v_deploy_ms), 0},
+    {"pack_drag_area_m2", offsetof(chute_state, pack_drag_area_m2), 0},
+    {"pack_mass_kg", offsetof(chute_state, pack_mass_kg), 0},
+    {"primary_drag_area_m2", offsetof(chute_state, primary_drag_area_m2), 0},
+    {"primary_mass_kg", offsetof(chute_state, primary_mass_kg), 0},
+#define X(id, name, symbol, dim, field, column, help)                                          \
+    {#field, offsetof(chute_state, field), CHUTE_HAVE_##id},
+    CHUTE_RESULTS(X)
+#undef X
+    {"x_factor", offsetof(chute_state, x_factor), CHUTE_HAVE_F_O}};
+
+/* the runs first_unphysical reads at once */
+_Static_assert(offsetof(chute_state, primary_mass_kg) - offsetof(chute_state, t_s) ==
+                   7 * sizeof(double),
+               "the kinematics are a run of 8 doubles");
+_Static_assert(offsetof(chute_state, x_factor) - offsetof(chute_state, t_dt_s) ==
+                   CHUTE_RESULT_COUNT * sizeof(double),
+               "the results and x are a run of doubles");
+
+static double state_field_value(const chute_state *st, size_t i)
+{
+    double v;
+    memcpy(&v, (const char *)st + state_fields[i].offset, sizeof v);
+    return v;
+}
+
+static const char *first_unphysical(const chain *c, const chute_state *st, const char **why)
+{
+    /* every field at once, without a branch per field (this runs after each
+     * stage of each case): the kinematics and the results are each a run of
+     * doubles; the first bad field is looked for only when there is one */
+    /* On the bits: a double is finite and not negative when its bits, as an
+     * unsigned integer, lie below those of infinity (-0 is passed to the
+     * exact look, which lets it through); finite and positive when its bits
+     * less one do. */
+    const uint64_t inf_bits = 0x7FF0000000000000u;
+    uint64_t kin[8], res[CHUTE_RESULT_COUNT + 1], top = 0;
+    memcpy(kin, &st->t_s, sizeof kin);
+    memcpy(res, (const char *)st + offsetof(chute_state, t_dt_s), sizeof res);
+    for (size_t i = 0; i < 8; i++)
+        top = kin[i] > top ? kin[i] : top;
+    unsigned need = (st->have & ((1u << CHUTE_RESULT_COUNT) - 1)) |
+                    ((st->have & CHUTE_HAVE_F_O) ? 1u << CHUTE_RESULT_COUNT : 0u);
+    for (size_t i = 0; i <= CHUTE_RESULT_COUNT; i++) {
+        uint64_t b = ((need >> i) & 1) ? res[i] - 1 : 0; /* +0 wraps round: bad */
+        top = b > top ? b : top;
+    }
+    int bad = top >= inf_bits - 1; /* the kinematics' bound, or the results' less one */
+    for (size_t i = 0; bad && i < sizeof state_fields / sizeof state_fields[0]; i++) {
+        double v = state_field_value(st, i);
+        unsigned bit = state_fields[i].bit;
+        if (bit != 0 && !(st->have & bit))
+            continue;
+        if (!isfinite(v)) {
+            *why = "a non-finite";
+            return state_fields[i].name;
+        }
+        if (bit == 0 ? v < 0.0 : !(v > 0.0)) {
+            *why = bit == 0 ? "a negative" : "a zero or negative";
+            return state_fields[i].name;
+        }
+    }
+    const unsigned dt_o = CHUTE_HAVE_T_DT | CHUTE_HAVE_T_O, o_t = CHUTE_HAVE_T_O | CHUTE_HAVE_T_T;
+    *why = "an out-of-order";
+    if ((st->have & dt_o) == dt_o && !(st->t_o_s > st->t_dt_s))
+        return "t_o_s (not after t_dt_s)";
+    if ((st->have & o_t) == o_t && !(st->t_t_s > st->t_o_s))
+        return "t_t_s (not after t_o_s)";
+    for (size_t k = 0; k < c->n_declared; k++) {
+        if (!(c->values_have & ((uint64_t)1 << k)))
+            continue;
+        double v = c->values[k];
+        /* an angle may be zero or negative (a path above the horizontal) */
+        int positive = c->declared[k].dim != CHUTE_DIM_NONE && c->declared[k].dim != CHUTE_DIM_ANGLE;
+        if (!isfinite(v) || (positive && !(v > 0.0))) {
+            *why = isfinite(v) ? "a zero or negative" : "a non-finite";
+            return c->declared[k].name;
+        }
+    }
+    return NULL;
+}
+
+static int run_stages(chain *c, double release_altitude_m, double landing_altitude_m,
+                      double v0_ms, chute_state *st, char *err, size_t errlen);
+
+int chain_run(chain *c, double release_altitude_m, double landing_altitude_m, double v0_ms,
+              chute_state *st, char *err, size_t errlen)
+{
+    int rc = run_stages(c, release_altitude_m, landing_altitude_m, v0_ms, st, err, errlen);
+    c->current = NULL;
+    /* A failed case has no results: what the stages computed before the
+     * failure is no number to print (its events stay, for the timeline). */
+    if (rc != CHUTE_OK) {
+        st->have = 0;
+        c->values_have = 0;
+    }
+    return rc;
+}
+
+static int run_stages(chain *c, double release_altitude_m, double landing_altitude_m,
+                      double v0_ms, chute_state *st, char *err, size_t errlen)
+{
+    /* The conditions are const for stages: the state is made whole, all
+     * but ABI 1.0's event array, which nothing reads (its count is zeroed). */
+    double rho = system_density(c, release_altitude_m);
+    memset(st, 0, offsetof(chute_state, events));
+    st->hdr = (chute_abi_header)CHUTE_ABI_HEADER(chute_state);
+    memcpy((char *)st + offsetof(chute_state, release_altitude_m), &release_altitude_m,
+           sizeof(double));
+    memcpy((char *)st + offsetof(chute_state, landing_altitude_m), &landing_altitude_m,
+           sizeof(double));
+    memcpy((char *)st + offsetof(chute_state, v0_ms), &v0_ms, sizeof(double));
+    memcpy((char *)st + offsetof(chute_state, rho_kgm3), &rho, sizeof(double));
+    st->phase = CHUTE_PHASE_RELEASED;
+    st->v_load_ms = st->v_pack_ms = st->v_deploy_ms = v0_ms;
+    st->n_events = 0;
+    st->event_sink = host_event;
+    st->event_ctx = c;
+    st->v0_used_ms = NAN; /* the case's V_o, unless a stage replaces it */
+    c->n_events = 0;
+    c->last_event_t = 0.0;
+    c->event_error = NULL;
+    c->values_have = 0;
+    c->current = NULL;
+    c->misuse[0] = '\0';
+    c->n_warnings = c->warnings_dropped = 0;
+    if (!(st->rho_kgm3 > 0.0)) {
+        snprintf(err, errlen, "no air density at %g m", release_altitude_m);
+        return CHUTE_ERR_INPUT;
+    }
+    chute_record_event(st, "release", 0.0, v0_ms, v0_ms, NAN);
+    for (size_t i = 0; i < c->n; i++) {
+        const stage *s = &c->st[i];
+        char msg[512];
+        msg[0] = '\0'; /* not the whole buffer: this runs for every stage of every case */
+        unsigned had = st->have;
+        int phase = st->phase;
+        double v0_used = st->v0_used_ms;
+        char a[200], b[200];
+        /* Checked before any case where the stages before it state theirs;
+         * after one that states none (ABI 1.0), here. */
+        if (s->has_contract && !(s->contract.accepts & CHUTE_PHASE_BIT(phase))) {
+            phases_text(a, sizeof a, s->contract.accepts);
+            snprintf(err, errlen, "%s: the stage starts from %s, and the case is at %s", s->p->id,
+                     a, phase_name(phase));
+            return CHUTE_ERR_INPUT;
+        }
+        if (s->has_contract && (s->contract.needs & ~st->have)) {
+            results_text(b, sizeof b, s->contract.needs & ~st->have);
+            snprintf(err, errlen, "%s: the stage needs %s, which no stage before it computed",
+                     s->p->id, b);
+            return CHUTE_ERR_INPUT;
+        }
+        if (c->capture) {
+            memcpy(&c->capture[i], st, sizeof *st);
+            c->captured = i + 1;
+            if (i == c->capture_stop)
+                return CHUTE_OK; /* the hand-over wanted ends here */
+        }
+        c->current = s;
+        int rc = s->p->run(s->self, st, msg, sizeof msg);
+        c->current = NULL;
+        if (msg[0])
+            clean_message(msg, sizeof msg);
+        if (c->misuse[0]) {
+            snprintf(err, errlen, "%s: %s", s->p->id, c->misuse);
+            return CHUTE_ERR_INPUT;
+        }
+        if (c->event_error) {
+            snprintf(err, errlen, "%s: the stage recorded a bad event: %s", s->p->id,
+                     c->event_error);
+            return CHUTE_ERR_PHYSICS;
+        }
+        /* A stage built against ABI 1.0, whose conditions were not const,
+         * may have written them. */
+        /* (by their bits: a launch speed no stage reads is NaN) */
+        if (memcmp(&st->release_altitude_m, &release_altitude_m, sizeof(double)) != 0 ||
+            memcmp(&st->landing_altitude_m, &landing_altitude_m, sizeof(double)) != 0 ||
+            memcmp(&st->v0_ms, &v0_ms, sizeof(double)) != 0 ||
+            memcmp(&st->rho_kgm3, &rho, sizeof(double)) != 0 || st->hdr.size != sizeof(chute_state) ||
+            st->event_sink != host_event || st->event_ctx != c) {
+            snprintf(err, errlen, "%s: the stage wrote the case's conditions, which are the "
+                                  "host's", s->p->id);
+            return CHUTE_ERR_INPUT;
+        }
+        if (rc != CHUTE_OK) {
+            snprintf(err, errlen, "%s: %s", s->p->id, msg[0] ? msg : "failed, giving no reason");
+            return rc;
+        }
+        /* The launch speed used in place of V_o is the stage's to set only
+         * where its contract replaces the speed, and then a speed a
+         * deployment can have (the conditions' own range). */
+        if (memcmp(&st->v0_used_ms, &v0_used, sizeof(double)) != 0) {
+            int replaces = s->has_contract && (s->contract.replaces & CHUTE_INPUT_SPEED);
+            if (!replaces) {
+                snprintf(err, errlen, "%s: the stage set the launch speed it deployed at "
+                                      "(v0_used_ms), and its contract does not replace the "
+                                      "speed", s->p->id);
+                return CHUTE_ERR_INPUT;
+            }
+            if (!(st->v0_used_ms > 0.0 && st->v0_used_ms <= CHAIN_MAX_SPEED_MS)) {
+                snprintf(err, errlen, "%s: the stage left the launch speed it deployed at "
+                                      "(v0_used_ms) %g m/s, not a speed from 0 to %g m/s",
+                         s->p->id, st->v0_used_ms, CHAIN_MAX_SPEED_MS);
+                return CHUTE_ERR_PHYSICS;
+            }
+        }
+        /* Phases only advance; a stage does what its contract says. */
+        if (st->phase < phase || st->phase > CHUTE_PHASE_DOWN) {
+            snprintf(err, errlen, "%s: the stage left the case at phase %d, %s, after %s",
+                     s->p->id, st->phase,
+                     st->phase < phase ? "back before where it started" : "which does not exist",
+                     phase_name(phase));
+            return CHUTE_ERR_INPUT;
+        }
+        if (s->has_contract && st->phase != s->contract.leaves) {
+            snprintf(err, errlen, "%s: the stage's contract says it leaves %s, but it left %s",
+                     s->p->id, phase_name(s->contract.leaves), phase_name(st->phase));
+            return CHUTE_ERR_INPUT;
+        }
+        if (s->has_contract && (s->contract.provides & ~st->have)) {
+            results_text(b, sizeof b, s->contract.provides & ~st->have);
+            snprintf(err, errlen, "%s: the stage's contract says it computes %s, but it did not",
+                     s->p->id, b);
+            return CHUTE_ERR_INPUT;
+        }
+        const char *why = NULL;
+        const char *bad = first_unphysical(c, st, &why);
+        if (bad) {
+            snprintf(err, errlen, "%s: the stage left %s %s in the state", s->p->id, why, bad);
+            return strcmp(why, "a non-finite") == 0 ? CHUTE_ERR_NUMERIC : CHUTE_ERR_PHYSICS;
+        }
+        /* A filling far longer than any canopy's: V_s t_f / D_o beyond the
+         * bound (the T-10 just inside Eqn 3's limit fills in 1e16 s). */
+        if ((st->have & CHUTE_HAVE_T_F) && !(had & CHUTE_HAVE_T_F) &&
+            (st->have & CHUTE_HAVE_V_S)) {
+            double n = st->v_s_ms * st->t_f_s / c->d_o_m;
+            if (!(n <= CHAIN_MAX_FILL_DISTANCE)) {
+                snprintf(err, errlen,
+                         "%s: the canopy would fill over n = V_s t_f / D_o = %.4g diameters "
+                         "(t_f = %.4g s at V_s = %.4g m/s), beyond %g: published fill "
+                         "distances lie between about 4 and 15, so this is no opening the "
+                         "method describes", s->p->id, n, st->t_f_s, st->v_s_ms,
+                         CHAIN_MAX_FILL_DISTANCE);
+                return CHUTE_ERR_PHYSICS;
+            }
+        }
+    }
+    /* Eqn 2 and the filling equations carry no gravity: they describe a
+     * system that drag slows, not one slower than its own rate of descent,
+     * whose speed gravity sets (the T-10 at 0.2 kt). */
+    if ((st->have & CHUTE_HAVE_V_S) && !isnan(c->weight_n)) {
+        double v_e = (st->have & CHUTE_HAVE_V_E)
+                         ? st->v_e_ms
+                         : chute_descent_velocity(c->weight_n, c->d_o_m, c->cd0, st->rho_kgm3);
+        if (st->v_s_ms < v_e) {
+            snprintf(err, errlen,
+                     "the snatch velocity V_s = %.4g m/s is below the rate of descent V_e = "
+                     "%.4g m/s: gravity, not drag, sets the speed of such a deployment, and "
+                     "the method's deceleration model (Eqn 2 and the filling equations carry "
+                     "no gravity) does not apply", st->v_s_ms, v_e);
+            return CHUTE_ERR_PHYSICS;
+        }
+    }
+    return CHUTE_OK;
+}
+
+/* ---- For simulate ----------------------------------------------------------- */
+
+int chain_run_capture(chain *c, size_t stop, double release_altitude_m, double landing_altitude_m,
+                      double v0_ms, chute_state *before, size_t *reached, chute_state *st,
+                      char *err, size_t errlen)
+{
+    c->capture = before;
+    c->capture_stop = stop;
+    c->captured = 0;
+    int rc = chain_run(c, release_altitude_m, landing_altitude_m, v0_ms, st, err, errlen);
+    *reached = c->captured;
+    c->capture = NULL;
+    return rc;
+}
+
+size_t chain_stage_count(const chain *c)
+{
+    return c->n;
+}
+
+const char *chain_stage_id(const chain *c, size_t i)
+{
+    return i < c->n ? c->st[i].p->id : NULL;
+}
+
+const chute_simulation *chain_stage_simulation(const chain *c, size_t i)
+{
+    if (i >= c->n)
+        return NULL;
+    const chute_plugin *p = c->st[i].p;
+    return p->hdr.minor >= 4 && p->hdr.size >= CHUTE_PLUGIN_SIZE_1_4 ? p->simulation : NULL;
+}
+
+const char *chain_stage_file(const chain *c, size_t i)
+{
+    return i < c->n ? loader_plugin_path(c->ld, c->st[i].p) : NULL;
+}
+
+const char *chain_stage_text_problem(const chain *c, size_t i, const char *s)
+{
+    if (i >= c->n)
+        return "is of no stage";
+    return loader_text_problem(c->ld, c->st[i].p, s);
+}
+
+void *chain_stage_self(const chain *c, size_t i)
+{
+    return i < c->n ? c->st[i].self : NULL;
+}
+
+int chain_stage_leaves(const chain *c, size_t i)
+{
+    return i < c->n && c->st[i].has_contract ? c->st[i].contract.leaves : -1;
+}
