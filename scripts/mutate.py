@@ -11,18 +11,29 @@ its line's comment names, with the reason ("mutate: '<' -> '<=' is the same
 program: <why>"; grep the tree for "mutate: '" to review them).  Each mutant is built incrementally and the tests run (all but
 valgrind, the fuzzers and the install test); a mutant is killed when a test
 fails, survives when all pass, and is left out when it does not compile.
+
+With --coverage (the quick way), a coverage build (gcc --coverage, -O0)
+first runs each test alone and records which tests execute each line; a
+mutant is then tested by the tests that execute its line only (the others
+cannot see it: they never reach it), one on a line no test executes
+survives without a build ("not executed"), and one on a line gcov counts
+no code on (a table, a declaration) gets every test.  Coverage can only
+miss a test (a process killed by a signal writes no counts), never add
+one, so the quick way can only lose kills; --recheck LOG then re-tests a
+run's survivors with every test.
 The copy is built with gcc and the sanitizers (ASan, UBSan, LSan), as the
 suite's sanitizer build runs, so a mutant that overruns a buffer or leaks
 is caught as it would be there.
 Prints every mutant, the kill rate and the survivors with file:line.
 
-    sh scripts/mutate.sh [--seed S] [--count N] [--keep] [--plain]
+    sh scripts/mutate.sh [--seed S] [--count N] [--keep] [--plain] [--coverage]
     sh scripts/mutate.sh --seed S --count N [--plain] --recheck LOG
 
---recheck re-tests, with today's tests, only the mutants an earlier run of
-the same seed and count over the same sources (sdk/src, plugins, host
-unchanged: the script refuses otherwise) left alive, and prints the run's
-score with them: for tests written after a run.
+--recheck re-tests, with today's tests (every one of them), only the
+mutants an earlier run of the same seed and count over the same sources
+(sdk/src, plugins, host unchanged: the script refuses otherwise) left
+alive, and prints the run's score with them: for tests written after a
+run, and for the survivors of a --coverage run.
 
 Run by hand (an hour for 150 mutants on 2 cores), not in CI.
 """
@@ -152,6 +163,48 @@ def run(cmd, cwd, timeout):
         return -1
 
 
+def coverage_map(work, tests):
+    """Which tests execute each line: {(rel, line): set(test)}, the lines
+    gcov counts code on (executable), and the tests that failed in the
+    coverage build (they are run for every mutant)."""
+    import glob
+    import json
+    cov = os.path.join(work, "build-cov")
+    if run(["cmake", "-S", work, "-B", cov, "-DCHUTEPERF_WERROR=OFF",
+            "-DCHUTEPERF_SANITIZE=OFF", "-DCMAKE_BUILD_TYPE=Debug",
+            "-DCMAKE_C_FLAGS=--coverage -fprofile-update=atomic"], work, 600) != 0 or \
+            run(["cmake", "--build", cov, "-j2"], work, 3600) != 0:
+        sys.exit("mutate: the coverage build failed")
+    # the tests run the program as another user too: its counts must be
+    # writable by it
+    run(["chmod", "-R", "a+rwX", cov], work, 600)
+    covered, executable, always = {}, set(), set()
+    for t in tests:
+        for g in glob.glob(os.path.join(cov, "**", "*.gcda"), recursive=True):
+            os.unlink(g)
+        if run(["ctest", "-R", "^" + re.escape(t) + "$", "--timeout", "900"], cov, 1800) != 0:
+            always.add(t)
+        for g in glob.glob(os.path.join(cov, "**", "*.gcda"), recursive=True):
+            out = subprocess.run(["gcov", "-j", "-t", g], cwd=os.path.dirname(g),
+                                 capture_output=True, text=True).stdout
+            try:
+                doc = json.loads(out)
+            except ValueError:
+                continue
+            for f in doc.get("files", []):
+                rel = os.path.relpath(os.path.realpath(f["file"]), os.path.realpath(work))
+                if rel.startswith(".."):
+                    continue
+                for ln in f["lines"]:
+                    key = (rel, ln["line_number"])
+                    executable.add(key)
+                    if ln["count"] > 0:
+                        covered.setdefault(key, set()).add(t)
+        print(f"mutate: coverage of {t}{' (failed: run for every mutant)' if t in always else ''}",
+              flush=True)
+    return covered, executable, always
+
+
 def sources_digest(root):
     """A digest of the files mutants are planted in: a rechecked run must
     have the same."""
@@ -196,6 +249,9 @@ def main():
     ap.add_argument("--plain", action="store_true",
                     help="build without the sanitizers (about 3 times faster; a mutant "
                          "only a sanitizer would catch then survives)")
+    ap.add_argument("--coverage", action="store_true",
+                    help="test each mutant by the tests that execute its line only (a "
+                         "coverage build first); survivors are worth a --recheck")
     ap.add_argument("--recheck", metavar="LOG",
                     help="re-test only the survivors of an earlier run's output LOG "
                          "(same seed, count and sources)")
@@ -241,6 +297,15 @@ def main():
     tests = quick
     if run(quick, build, 1800) != 0 or run(slow_tests, build, 1800) != 0:
         sys.exit("mutate: the unmutated tree fails its tests")
+    covered = executable = always = None
+    if args.coverage and not args.recheck:
+        listing = subprocess.run(["ctest", "-N"], cwd=build, capture_output=True,
+                                 text=True).stdout
+        names = [m for m in re.findall(r"Test\s+#\d+: (\S+)", listing)
+                 if not re.search(r"memcheck|fuzz_|install", m)]
+        covered, executable, always = coverage_map(work, names)
+        print(f"mutate: coverage: {len(executable)} lines with code, "
+              f"{len(covered)} executed by some test", flush=True)
     candidates = sites(work)
     rng = random.Random(args.seed)
     rng.shuffle(candidates)
@@ -263,10 +328,22 @@ def main():
         with open(path, "w", encoding="utf-8") as f:
             f.write("\n".join(lines))
         where = f"{rel}:{n}: '{tok}' -> '{rep}': {line.strip()[:70]}"
+        chosen = None  # None: every test
+        if covered is not None and (rel, n) in executable:
+            chosen = sorted(covered.get((rel, n), set()) | always)
         if run(["cmake", "--build", build, "-j2"], work, 900) != 0:
             broken += 1
             verdict = "no-compile"
-        elif run(tests, build, 1800) != 0 or run(slow_tests, build, 1800) != 0:
+        elif chosen == []:
+            survived.append(where + " (not executed by any test)")
+            verdict = "SURVIVED"
+        elif chosen is not None and run(["ctest", "-R", "^(" + "|".join(map(re.escape, chosen)) +
+                                         ")$", "-j2", "--timeout", "300", "--stop-on-failure"],
+                                        build, 3600) != 0:
+            killed.append(where)
+            verdict = "killed"
+        elif chosen is None and (run(tests, build, 1800) != 0 or
+                                 run(slow_tests, build, 1800) != 0):
             killed.append(where)
             verdict = "killed"
         else:
@@ -274,7 +351,10 @@ def main():
             verdict = "SURVIVED"
         with open(path, "w", encoding="utf-8") as f:
             f.write(original)
-        print(f"[{k:3d}] {verdict:10s} {where}", flush=True)
+        shown = where if chosen is None or verdict == "no-compile" else \
+            f"{where} [no test executes it]" if not chosen else \
+            f"{where} [{len(chosen)} test{'s' if len(chosen) != 1 else ''}]"
+        print(f"[{k:3d}] {verdict:10s} {shown}", flush=True)
     run(["cmake", "--build", build, "-j2"], work, 900)
     if earlier:
         print(f"mutate: --recheck of {args.recheck}: {len(killed)} of its "

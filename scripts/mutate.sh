@@ -2,7 +2,8 @@
 # Mutation testing (scripts/mutate.py): seeded single-token bugs planted one
 # at a time in a copy of sdk/src, plugins and host, each built and tested;
 # prints the kill rate and the survivors.  Run by hand after setup.sh, not in
-# CI: about 20 s a mutant on 2 cores.
+# CI: about 20 s a mutant on 2 cores (--coverage: a coverage pass first,
+# then each mutant by the tests that execute its line).
 #
 #   sh scripts/mutate.sh --seed 1 --count 150
 set -eu
