@@ -175,9 +175,12 @@ def coverage_map(work, tests):
             "-DCMAKE_C_FLAGS=--coverage -fprofile-update=atomic"], work, 600) != 0 or \
             run(["cmake", "--build", cov, "-j2"], work, 3600) != 0:
         sys.exit("mutate: the coverage build failed")
-    # the tests run the program as another user too: its counts must be
-    # writable by it
-    run(["chmod", "-R", "a+rwX", cov], work, 600)
+    # the tests run the program as another user too: the folders of its
+    # counts must be writable by it (those alone: the program refuses a unit
+    # database or a plugin others can write)
+    for d in sorted({os.path.dirname(g) for g in
+                     glob.glob(os.path.join(cov, "**", "*.gcno"), recursive=True)}):
+        os.chmod(d, 0o777)
     covered, executable, always = {}, set(), set()
     for t in tests:
         for g in glob.glob(os.path.join(cov, "**", "*.gcda"), recursive=True):
