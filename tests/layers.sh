@@ -22,9 +22,7 @@ rank() {
     echo -1
 }
 # FILE -> HEADER: the up-arrows left to remove (issue 25)
-known="engine/montecarlo.h -> output/report.h
-engine/montecarlo.c -> output/warn.h
-engine/simulate.c -> output/numfmt.h"
+known=""
 seen=""
 for f in */*.c */*.h; do
     layer=${f%%/*}

@@ -21,6 +21,7 @@
 #include "system/config.h"
 #include "plugins/loader.h"
 #include "engine/simulate.h"
+#include "output/sim_history.h"
 #include "system/units.h"
 
 #include <math.h>
@@ -95,8 +96,9 @@ static double rigid_case(const char *path, const char *set, double alt, double v
     char *rows = NULL;
     size_t len = 0;
     FILE *h = open_memstream(&rows, &len);
-    sim_options o = {.rel_tol = 1e-10, .abs_tol = 1e-9, .us = UNITS_SI, .gravity_ms2 = NAN,
-                     .history = h};
+    sim_history_csv hc = {h, UNITS_SI};
+    sim_options o = {.rel_tol = 1e-10, .abs_tol = 1e-9, .gravity_ms2 = NAN,
+                     .history = sim_history_row, .history_ctx = &hc};
     sim_result *r = calloc(1, sizeof *r);
     double land = alt - cs->height_above_ground_m;
     int rc = r ? sim_case(ch, cs, alt, land, v0, &o, r, err, sizeof err) : CHUTE_ERR_MEMORY;

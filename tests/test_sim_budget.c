@@ -164,8 +164,7 @@ int main(int argc, char **argv)
             config_case_at(cs, c, &alt, &landing, &v0);
             if (chain_run(ch, alt, landing, v0, &st, err, sizeof err) == CHUTE_OK &&
                 sim_check(ch, err, sizeof err) == 0) {
-                sim_options o = {.rel_tol = 1e-10, .abs_tol = 1e-9, .us = UNITS_SI,
-                                 .gravity_ms2 = NAN, .ws = ws};
+                sim_options o = {.rel_tol = 1e-10, .abs_tol = 1e-9, .gravity_ms2 = NAN, .ws = ws};
                 err[0] = '\0';
                 double t0 = now_s();
                 int rc = sim_case(ch, cs, alt, landing, v0, &o, &res, err, sizeof err);

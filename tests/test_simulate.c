@@ -59,7 +59,7 @@ static int simulate(const char *chain_text, const char *load_area, const char *e
     }
     double alt, land, v0;
     config_case_at(cs, 0, &alt, &land, &v0);
-    sim_options o = {.rel_tol = 1e-11, .abs_tol = 1e-10, .us = UNITS_SI, .gravity_ms2 = gravity};
+    sim_options o = {.rel_tol = 1e-11, .abs_tol = 1e-10, .gravity_ms2 = gravity};
     int rc = sim_case(ch, cs, alt, land, v0, &o, r, err, sizeof err);
     CHECK(rc == CHUTE_OK, "%s: %s", chain_text, err);
     *cs_out = cs;
@@ -89,8 +89,7 @@ static int simulate_text(const char *ini, double gravity, double rel_tol, sim_re
     }
     double alt, land, v0;
     config_case_at(cs, 0, &alt, &land, &v0);
-    sim_options o = {.rel_tol = rel_tol, .abs_tol = rel_tol * 10.0, .us = UNITS_SI,
-                     .gravity_ms2 = gravity};
+    sim_options o = {.rel_tol = rel_tol, .abs_tol = rel_tol * 10.0, .gravity_ms2 = gravity};
     int rc = sim_case(ch, cs, alt, land, v0, &o, r, err, sizeof err);
     CHECK(rc == CHUTE_OK, "%s", err);
     *cs_out = cs;

@@ -109,3 +109,32 @@ void text_fputs_clean(const char *s, FILE *f)
         avail -= n;
     }
 }
+
+void text_csv_field(FILE *out, const char *s)
+{
+    int quote = strpbrk(s, ",\"") != NULL;
+    if (quote)
+        fputc('"', out);
+    /* A text a spreadsheet would take for a formula (=, +, -, @, a tab or a
+     * carriage return first: OWASP's CSV injection) gets a ' before it, so
+     * that it stays text; numbers are never written through here. */
+    if (*s && strchr("=+-@\t\r", *s))
+        fputc('\'', out);
+    const unsigned char *p = (const unsigned char *)s;
+    size_t avail = strlen(s);
+    while (*p) {
+        size_t n = text_utf8_length(p, avail);
+        if (n == 0 || text_is_control(text_utf8_code(p, n))) {
+            fputc('?', out);
+            n = 1;
+        } else {
+            if (*p == '"')
+                fputc('"', out);
+            fwrite(p, 1, n, out);
+        }
+        p += n;
+        avail -= n;
+    }
+    if (quote)
+        fputc('"', out);
+}

@@ -36,4 +36,10 @@ void text_sanitize(char *s, int keep_tab);
 /* fputs of s with the same replacement, s unchanged. */
 void text_fputs_clean(const char *s, FILE *f);
 
+/* s as a CSV field, quoted where it holds a comma or a quote; control
+ * characters and bytes that are not UTF-8 become '?' (a line break too, so
+ * a row is always one line); a text that begins with =, +, -, @, a tab or
+ * a carriage return begins with ' (a spreadsheet's formula otherwise). */
+void text_csv_field(FILE *out, const char *s);
+
 #endif

@@ -8,8 +8,10 @@
 #include "output/output.h"
 #include "system/dispersion.h"
 #include "engine/montecarlo.h"
+#include "output/mc_report.h"
 #include "output/report.h"
 #include "engine/simulate.h"
+#include "output/sim_history.h"
 #include "engine/sweep.h"
 #include "output/warn.h"
 #include "base/suggest.h"
@@ -685,7 +687,7 @@ static int ground_check_case(const options *o, const config_system *cs, chain *c
                              char *err, size_t errlen)
 {
     static sim_result res; /* large; one case at a time */
-    sim_options so = {.rel_tol = o->tolerance, .abs_tol = o->tolerance * 10.0, .us = o->units,
+    sim_options so = {.rel_tol = o->tolerance, .abs_tol = o->tolerance * 10.0,
                       .gravity_ms2 = NAN, .ws = ws, .max_steps = o->max_steps};
     int rc = sim_case(ch, cs, c->release_altitude_m, c->landing_altitude_m, c->v0_ms, &so, &res,
                       err, errlen);
@@ -1508,8 +1510,8 @@ static int cmd_montecarlo(const options *o, const char *file)
     mc_run_options mo = {samples,  seed,     (int)threads, (int)k,
                          (int)n,   !o->quiet && isatty(2), raw ? output_stream(raw) : NULL,
                          o->units, hash,     "chuteperf " CHUTEPERF_VERSION};
-    mc_output mout = {.f = output_stream(out), .state = k != 0, .fmt = o->format,
-                      .us = o->units};
+    mc_output mout = mc_report_output(output_stream(out), o->format, o->units);
+    mout.state = k != 0;
     int rc = mc_run(&mo, base, &d, mc_load, &ctx, &mout);
     if (rc == -1)
         fputs("chuteperf: montecarlo: out of memory\n", stderr);
@@ -1559,7 +1561,7 @@ static int cmd_merge(const options *o, int nfiles, char **files)
         units_close(u);
         goto done;
     }
-    mc_output mout = {.f = output_stream(out), .fmt = o->format, .us = o->units};
+    mc_output mout = mc_report_output(output_stream(out), o->format, o->units);
     int rc = mc_merge(f, (const char *const *)files, (size_t)nfiles, &mout, err, sizeof err);
     units_close(u);
     if (rc == 2 || rc == -1 || rc == 3) {
@@ -1796,12 +1798,13 @@ static int cmd_simulate(const options *o, const char *file)
     int failed = 0;
     if (rc == CLI_OK) {
         sim_model_warnings(x.cs, stderr);
+        sim_history_csv rows = {hist ? output_stream(hist) : NULL, o->units};
         sim_options so = {.rel_tol = tol, .abs_tol = tol * 10.0,
-                          .history = hist ? output_stream(hist) : NULL, .us = o->units,
+                          .history = hist ? sim_history_row : NULL, .history_ctx = &rows,
                           .gravity_ms2 = NAN, .ws = sim_workspace_new(),
                           .max_steps = o->max_steps};
-        if (so.history)
-            sim_history_header(so.history, o->units);
+        if (hist)
+            sim_history_header(rows.f, o->units);
         size_t n_reef = 0; /* the reefed stages' columns: the first case's */
         for (size_t k = 0; k < n_cases; k++) {
             report_case c;
@@ -1932,8 +1935,10 @@ static int one_simulated(const options *o, one_system *x, report_case *c, chute_
         fputs("chuteperf: out of memory\n", stderr);
         return CLI_IO_ERROR;
     }
-    sim_options so = {.rel_tol = o->tolerance, .abs_tol = o->tolerance * 10.0, .history = h,
-                      .us = o->units, .gravity_ms2 = NAN, .max_steps = o->max_steps};
+    sim_history_csv hrows = {h, o->units};
+    sim_options so = {.rel_tol = o->tolerance, .abs_tol = o->tolerance * 10.0,
+                      .history = h ? sim_history_row : NULL, .history_ctx = &hrows,
+                      .gravity_ms2 = NAN, .max_steps = o->max_steps};
     c->status = sim_case(x->ch, x->cs, c->release_altitude_m, c->landing_altitude_m, c->v0_ms,
                          &so, &res, c->error, sizeof c->error);
     if (h)

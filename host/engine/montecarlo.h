@@ -27,7 +27,6 @@
 
 #include "system/config.h"
 #include "system/dispersion.h"
-#include "output/report.h"
 #include "system/units.h"
 
 #include <stdint.h>
@@ -60,13 +59,18 @@ typedef struct mc_run_options {
 } mc_run_options;
 
 /* Where the results of a run (or a merge) go, a group of cases at a time:
- * the report (fmt, us) or, for a shard, its state file. */
+ * for a shard, its state file (written here); else the report, through a
+ * writer of output/ (output/mc_report.h's mc_report_output sets it up). */
 typedef struct mc_output {
     FILE *f;
     int state; /* 1: a shard's state file; 0: the report */
-    report_format fmt;
-    units_system us;
-    /* kept by the writer */
+    /* the report's writer: a group of finished cases (the first begins the
+     * report), then the end; 0, or -1 (not written) */
+    int (*report_group)(struct mc_output *o, const mc_state *s);
+    int (*report_end)(struct mc_output *o, const mc_state *s);
+    int fmt;         /* the writer's: output/report.h's report_format */
+    units_system us; /* of the report */
+    /* kept by the writers */
     int begun;
     size_t cases;  /* written so far */
     uint64_t sum;  /* the state's checksum so far */

@@ -1,7 +1,6 @@
 #include "engine/simulate.h"
 
 #include "system/materials.h"
-#include "output/numfmt.h"
 #include "base/text.h"
 
 #include "chuteperf/physics.h"
@@ -415,17 +414,6 @@ int sim_model_warnings(const config_system *cs, FILE *out)
     return n;
 }
 
-void sim_history_header(FILE *out, units_system us)
-{
-    if (us == UNITS_SI)
-        fputs("t_from_release_s,x_load_m,z_load_m,v_load_ms,x_canopy_m,z_canopy_m,v_canopy_ms,tension_n,"
-              "drag_area_m2,q_pa,vx_load_ms,vz_load_ms,vx_canopy_ms,vz_canopy_ms\n", out);
-    else
-        fputs("t_from_release_s,x_load_ft,z_load_ft,v_load_fts,x_canopy_ft,z_canopy_ft,v_canopy_fts,"
-              "tension_lbf,drag_area_ft2,q_psf,vx_load_fts,vz_load_fts,vx_canopy_fts,"
-              "vz_canopy_fts\n", out);
-}
-
 /* The link's tension at (t, y): the lines' where they are apart, the load's
  * share where the two fly as one; 0 where the lines are not out. */
 /* The tension the lines would carry at y were they rigid: the two bodies
@@ -473,10 +461,6 @@ static void history_row(sim_run *r, const sim_options *o, double t, const double
     if (!o->history || (r->hist_t >= 0.0 && !(t - r->hist_t >= 1e-9 * (1.0 + t))))
         return;
     r->hist_t = t;
-    double fl = units_out_factor(o->us, CHUTE_DIM_LENGTH);
-    double fv = units_out_factor(o->us, CHUTE_DIM_SPEED);
-    double ff = units_out_factor(o->us, CHUTE_DIM_FORCE);
-    double fa = units_out_factor(o->us, CHUTE_DIM_AREA);
     double vl = sqrt(y[2] * y[2] + y[3] * y[3]), vp = sqrt(y[6] * y[6] + y[7] * y[7]);
     double area = b->link == CHUTE_SIM_TOGETHER ? b->load_drag_area_m2 + b->pack_drag_area_m2
                                                 : b->pack_drag_area_m2;
@@ -492,15 +476,9 @@ static void history_row(sim_run *r, const sim_options *o, double t, const double
     }
     /* a held load's velocity is the aircraft's */
     double vxl = r->held ? r->air_vx : y[2], vzl = r->held ? r->air_vz : y[3];
-    double v[14] = {t,      xl * fl, zl * fl, vl * fv, xc * fl, zc * fl, vp * fv,
-                    tension * ff, area * fa, q * ff / fa, vxl * fv, vzl * fv, y[6] * fv,
-                    y[7] * fv};
-    char buf[NUMFMT_G10_SIZE];
-    for (int k = 0; k < 14; k++) {
-        numfmt_g10(buf, v[k]);
-        fputs(buf, o->history);
-        fputc(k == 13 ? '\n' : ',', o->history);
-    }
+    double v[SIM_HISTORY_COLUMNS] = {t,  xl, zl,      vl,  xc,  zc,  vp,
+                                     tension, area, q, vxl, vzl, y[6], y[7]};
+    o->history(o->history_ctx, v);
 }
 
 static void add_event(sim_result *res, const char *what, double t, const double *y,

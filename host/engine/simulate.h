@@ -20,10 +20,17 @@ typedef struct sim_workspace sim_workspace;
 sim_workspace *sim_workspace_new(void);
 void sim_workspace_free(sim_workspace *w);
 
+/* A row of the time history, in SI: t from release (s); the load's x, z
+ * (m), speed (m/s); the canopy's x, z, speed; the lines' tension (N); the
+ * drag area (m^2); the dynamic pressure at the canopy (Pa); the load's vx,
+ * vz and the canopy's vx, vz (m/s).  output/sim_history.h writes them. */
+#define SIM_HISTORY_COLUMNS 14
+typedef void (*sim_history_fn)(void *ctx, const double row[SIM_HISTORY_COLUMNS]);
+
 typedef struct sim_options {
     double rel_tol, abs_tol; /* of the integrator's step control (1e-10, 1e-9 by default) */
-    FILE *history;           /* the time history as CSV rows (no header), or NULL */
-    units_system us;         /* of the history */
+    sim_history_fn history;  /* called with each row of the time history, or NULL */
+    void *history_ctx;
     /* gravity, m/s^2: standard gravity unless a verification takes it away
      * (0 for the closed forms that carry none); NaN means standard */
     double gravity_ms2;
@@ -119,7 +126,5 @@ int sim_case(chain *ch, const config_system *cs, double release_altitude_m,
  * no enclosed air.  Returns how many. */
 int sim_model_warnings(const config_system *cs, FILE *out);
 
-/* The history's header line (its units'). */
-void sim_history_header(FILE *out, units_system us);
 
 #endif

@@ -56,15 +56,6 @@ static double builtin_value(const chute_state *st, const builtin_result *b)
     return *(const double *)((const char *)st + b->offset);
 }
 
-/* The suffix of a column of that dimension: _fts, _ms, _lbf, _n, _s, ... */
-const char *report_suffix(units_system us, chute_dimension dim)
-{
-    static const char *const imperial[CHUTE_DIM_COUNT_] = {"", "ft", "ft2", "lb", "lbf", "fts",
-                                                           "s", "deg"};
-    static const char *const si[CHUTE_DIM_COUNT_] = {"", "m", "m2", "kg", "n", "ms", "s", "deg"};
-    return (unsigned)dim >= CHUTE_DIM_COUNT_ ? "" : us == UNITS_SI ? si[dim] : imperial[dim];
-}
-
 /* The table's width and decimals of a result's cell. */
 static void cell_format(const builtin_result *b, chute_dimension dim, int *width, int *prec)
 {
@@ -154,12 +145,9 @@ static int declared_index(const report *r, const report_column *col)
 
 /* ---- Text ------------------------------------------------------------ */
 
-#define suffix report_suffix
-#define csv_string report_csv_string
+#define suffix units_column_suffix
+#define csv_string text_csv_field
 
-/* A CSV field, quoted where it holds a comma or a quote; control characters
- * and bytes that are not UTF-8 become '?' (a line break included, so a row
- * is always one line). */
 /* A varied key's value in the output's units: a temperature difference in
  * K, an angle in degrees (either system), else its dimension's unit. */
 static double input_factor(units_system us, const report_input *in)
@@ -179,35 +167,6 @@ static const char *input_symbol(units_system us, const report_input *in)
 static int input_has_unit(const report_input *in)
 {
     return in->temperature || in->angle || in->dim != CHUTE_DIM_NONE;
-}
-
-void report_csv_string(FILE *out, const char *s)
-{
-    int quote = strpbrk(s, ",\"") != NULL;
-    if (quote)
-        fputc('"', out);
-    /* A text a spreadsheet would take for a formula (=, +, -, @, a tab or a
-     * carriage return first: OWASP's CSV injection) gets a ' before it, so
-     * that it stays text; numbers are never written through here. */
-    if (*s && strchr("=+-@\t\r", *s))
-        fputc('\'', out);
-    const unsigned char *p = (const unsigned char *)s;
-    size_t avail = strlen(s);
-    while (*p) {
-        size_t n = text_utf8_length(p, avail);
-        if (n == 0 || text_is_control(text_utf8_code(p, n))) {
-            fputc('?', out);
-            n = 1;
-        } else {
-            if (*p == '"')
-                fputc('"', out);
-            fwrite(p, 1, n, out);
-        }
-        p += n;
-        avail -= n;
-    }
-    if (quote)
-        fputc('"', out);
 }
 
 double report_case_v0(const report_case *c)

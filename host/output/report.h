@@ -184,15 +184,6 @@ void report_gnuplot_sweep(FILE *out, int png, units_system us, const config_syst
 /* s as a gnuplot string expression that gnuplot takes literally. */
 void report_gnuplot_string(FILE *out, const char *s);
 
-/* The suffix of a CSV column of that dimension: ft, fts, lbf, ms, n, ... */
-const char *report_suffix(units_system us, chute_dimension dim);
-
-/* A CSV field, quoted where it holds a comma or a quote; control characters
- * and bytes that are not UTF-8 become '?'; a text that begins with =, +, -,
- * @, a tab or a carriage return begins with ' (a spreadsheet's formula
- * otherwise). */
-void report_csv_string(FILE *out, const char *s);
-
 /* "6500 ft, 60 kt" (imperial) or "1981.2 m, 30.9 m/s" (SI): names a case. */
 void report_case_name(char *buf, size_t len, units_system us, const report_case *c);
 

@@ -1132,3 +1132,12 @@ const char *units_out_temp_suffix(units_system sys)
 {
     return sys == UNITS_SI ? "k" : "degf";
 }
+
+/* The suffix of a column of that dimension: _fts, _ms, _lbf, _n, _s, ... */
+const char *units_column_suffix(units_system us, chute_dimension dim)
+{
+    static const char *const imperial[CHUTE_DIM_COUNT_] = {"", "ft", "ft2", "lb", "lbf", "fts",
+                                                           "s", "deg"};
+    static const char *const si[CHUTE_DIM_COUNT_] = {"", "m", "m2", "kg", "n", "ms", "s", "deg"};
+    return (unsigned)dim >= CHUTE_DIM_COUNT_ ? "" : us == UNITS_SI ? si[dim] : imperial[dim];
+}

@@ -63,4 +63,7 @@ double units_out_temp_factor(units_system sys);
 const char *units_out_temp_symbol(units_system sys);
 const char *units_out_temp_suffix(units_system sys);
 
+/* The suffix of a CSV column of that dimension: ft, fts, lbf, ms, n, ... */
+const char *units_column_suffix(units_system us, chute_dimension dim);
+
 #endif

@@ -8,6 +8,7 @@
 #include "fuzz_common.h"
 
 #include "engine/montecarlo.h"
+#include "output/mc_report.h"
 
 #include <inttypes.h>
 #include <stdint.h>
@@ -63,7 +64,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     FILE *out = fopen("/dev/null", "w");
     if (!out)
         abort();
-    mc_output mo = {.f = out, .fmt = (report_format)(size % 3), .us = UNITS_IMPERIAL};
+    mc_output mo = mc_report_output(out, (report_format)(size % 3), UNITS_IMPERIAL);
     char err[2048] = "";
     int rc = mc_merge(files, names, n, &mo, err, sizeof err);
     FUZZ_ASSERT(rc == 0 || rc == 1 || rc == 2, "merge status %d (%s)", rc, err);
