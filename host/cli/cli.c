@@ -8,6 +8,7 @@
 #include "output/output.h"
 #include "system/dispersion.h"
 #include "engine/montecarlo.h"
+#include "engine/opening.h"
 #include "output/mc_report.h"
 #include "output/report.h"
 #include "engine/simulate.h"
@@ -2267,7 +2268,7 @@ static int plot_opening(const options *o, one_system *x, FILE *sf, int png, int 
             *case_failed = 1;
         }
     }
-    report_gnuplot_opening(sf, png, cs, p, n);
+    report_gnuplot_opening(sf, png, cs, p, n, opening_ck_closed_forms);
     free(p);
     return CLI_OK;
 }

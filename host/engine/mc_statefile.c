@@ -147,7 +147,7 @@ int mc_out_group(mc_output *out, mc_state *s)
         }
         rc = state_group(out, s);
     } else {
-        rc = out->report_group(out, s);
+        rc = out->on_group(out, s);
     }
     out->cases += s->c1 - s->c0;
     return rc == 0 && !ferror(out->f) ? 0 : -1;
@@ -163,7 +163,7 @@ int mc_out_end(mc_output *out, mc_state *s)
     }
     if (out->state)
         fprintf(out->f, "end %016" PRIx64 "\n", out->sum);
-    else if (out->report_end(out, s) != 0)
+    else if (out->on_end(out, s) != 0)
         return -1;
     return fflush(out->f) == 0 && !ferror(out->f) ? 0 : -1;
 }

@@ -66,8 +66,8 @@ typedef struct mc_output {
     int state; /* 1: a shard's state file; 0: the report */
     /* the report's writer: a group of finished cases (the first begins the
      * report), then the end; 0, or -1 (not written) */
-    int (*report_group)(struct mc_output *o, const mc_state *s);
-    int (*report_end)(struct mc_output *o, const mc_state *s);
+    int (*on_group)(struct mc_output *o, const mc_state *s);
+    int (*on_end)(struct mc_output *o, const mc_state *s);
     int fmt;         /* the writer's: output/report.h's report_format */
     units_system us; /* of the report */
     /* kept by the writers */

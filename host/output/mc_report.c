@@ -437,7 +437,7 @@ static int write_end(mc_output *o, const mc_state *s)
 
 mc_output mc_report_output(FILE *f, report_format fmt, units_system us)
 {
-    mc_output o = {.f = f, .report_group = write_group, .report_end = write_end,
+    mc_output o = {.f = f, .on_group = write_group, .on_end = write_end,
                    .fmt = (int)fmt, .us = us};
     return o;
 }

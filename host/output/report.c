@@ -1,7 +1,6 @@
 #include "output/report.h"
 
 #include "plugins/canopy.h"
-#include "chuteperf/physics.h"
 
 #include "output/numfmt.h"
 #include "base/text.h"
@@ -1842,7 +1841,7 @@ void report_gnuplot_sweep(FILE *out, int png, units_system us, const config_syst
 }
 
 void report_gnuplot_opening(FILE *out, int png, const config_system *cs,
-                            const report_opening_point *p, size_t n)
+                            const report_opening_point *p, size_t n, report_ck_curves curves)
 {
     static const char *const titles[CHUTE_OPENING_METHOD_COUNT_] = {
         "haak (Eqn 4: x K)", "infinite_mass (M1: C_x)", "pflanz (M2: C_x X_1)",
@@ -1883,9 +1882,9 @@ void report_gnuplot_opening(FILE *out, int png, const config_system *cs,
     enum { CURVE = 200 };
     fputs("$curves << EOD\n", out);
     for (int k = 0; k <= CURVE; k++) {
-        double a = lo * pow(hi / lo, (double)k / CURVE);
-        fprintf(out, "%.8g %.8g %.8g %.8g\n", a, cx, cx * chute_pflanz_x(j, a),
-                chute_ludtke_ck(j, a, cx));
+        double a = lo * pow(hi / lo, (double)k / CURVE), ck[3];
+        curves(j, cx, a, ck);
+        fprintf(out, "%.8g %.8g %.8g %.8g\n", a, ck[0], ck[1], ck[2]);
     }
     fputs("EOD\n$cases << EOD\n", out);
     for (size_t i = 0; i < n; i++) {

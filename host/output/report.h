@@ -160,10 +160,15 @@ typedef struct report_opening_point {
     double ck[CHUTE_OPENING_METHOD_COUNT_];
 } report_opening_point;
 
+/* The closed forms' C_k at Pflanz's A for a canopy's j and C_x: [0]
+ * infinite mass (C_x), [1] Pflanz (C_x X_1), [2] Ludtke (the engine's
+ * opening_ck_closed_forms, engine/opening.h). */
+typedef void (*report_ck_curves)(double j, double cx, double a, double ck[3]);
+
 /* C_k against A (log scale): the cases' points by method, and the curves of
- * infinite_mass, pflanz and ludtke for the canopy's j and C_x. */
+ * infinite_mass, pflanz and ludtke for the canopy's j and C_x (from curves). */
 void report_gnuplot_opening(FILE *out, int png, const config_system *cs,
-                            const report_opening_point *p, size_t n);
+                            const report_opening_point *p, size_t n, report_ck_curves curves);
 
 /* The simulated history of the case (rows "t,x_load,z_load,v_load,x_canopy,
  * z_canopy,v_canopy,..." in us, simulate --history's) as the speeds' lines,
