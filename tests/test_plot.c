@@ -5,6 +5,7 @@
  * usage: test_plot (gnuplot on the PATH; run in a scratch directory) */
 #include "check.h"
 
+#include "output/charts.h"
 #include "output/report.h"
 
 #include <stdlib.h>

@@ -122,332 +122,369 @@ static const char usage_text[] =
     "4 run --fail-on-negative-margin or --require-margin: all computed, a margin\n"
     "below the bound (1 wins over 4).\n";
 
-int cli_main(int argc, char **argv)
+
+/* ---- The options -------------------------------------------------------------
+ * One row an option: its name, whether it takes a value, the commands it
+ * applies to, and what it does with its value.  The table drives getopt,
+ * "given twice" (an option with a value may be given once, but for the
+ * lists --set and --vary) and "does not apply to". */
+
+typedef enum { TAKE_STRING, TAKE_FLAG, TAKE_FN } take_kind;
+typedef int (*take_fn)(options *o, const char *val, const char *arg);
+
+typedef struct option_def {
+    const char *name; /* --name */
+    int has_arg;      /* getopt's no_argument, required_argument */
+    int many;         /* a list: may be given more than once */
+    /* the commands it applies to (" run check "), NULL: every command; and
+     * where it comes in the order "does not apply" is checked (1, 2, ...) */
+    const char *commands;
+    int check;
+    take_kind kind;
+    size_t field; /* TAKE_STRING: a const char *, TAKE_FLAG: an int of options */
+    take_fn take;
+} option_def;
+
+/* A value that names a file may not be empty. */
+static int take_file(const char *option, const char *val, const char **to)
 {
-    /* Once, for the process: GSL's statuses are checked, never aborted on. */
-    chute_numerics_init();
-    options o = {.format = REPORT_TABLE, .units = UNITS_IMPERIAL, .margin_bound = NAN,
-                 .tolerance = 1e-10};
-    char **args = calloc((size_t)argc + 1, sizeof *args);
-    o.sets = calloc((size_t)argc + 1, sizeof *o.sets);
-    o.vary = calloc((size_t)argc + 1, sizeof *o.vary);
-    int nargs = 0;
-    if (!args || !o.sets || !o.vary) {
-        free(args);
-        free(o.sets);
-        free(o.vary);
-        return CLI_IO_ERROR;
+    if (!*val) {
+        char msg[64];
+        snprintf(msg, sizeof msg, "%s needs a file name", option);
+        return usage_error("%s", msg);
     }
-    int rc = CLI_BAD_INPUT;
-    enum { OPT_FORMAT = 256, OPT_UNITS, OPT_ALTITUDES, OPT_SPEEDS, OPT_ALTITUDE, OPT_SPEED,
-           OPT_TIMELINE, OPT_OPENING, OPT_SET, OPT_VARY, OPT_SAMPLES, OPT_SEED, OPT_THREADS,
-           OPT_RAW, OPT_SHARD, OPT_QUIET, OPT_X, OPT_HISTORY, OPT_TOLERANCE, OPT_GROUND_CHECK,
-           OPT_SIMULATE, OPT_FAIL_NEGATIVE, OPT_REQUIRE_MARGIN, OPT_SCRIPT, OPT_CHAIN,
-           OPT_CANOPY, OPT_FORCE, OPT_MAX_STEPS, OPT_FAIL_SAMPLE, OPT_LAST_ };
-    static const struct option longopts[] = {
-        {"format", required_argument, NULL, OPT_FORMAT},
-        {"units", required_argument, NULL, OPT_UNITS},
-        {"output", required_argument, NULL, 'o'},
-        {"altitudes", required_argument, NULL, OPT_ALTITUDES},
-        {"speeds", required_argument, NULL, OPT_SPEEDS},
-        {"altitude", required_argument, NULL, OPT_ALTITUDE},
-        {"speed", required_argument, NULL, OPT_SPEED},
-        {"timeline", no_argument, NULL, OPT_TIMELINE},
-        {"opening", no_argument, NULL, OPT_OPENING},
-        {"set", required_argument, NULL, OPT_SET},
-        {"vary", required_argument, NULL, OPT_VARY},
-        {"samples", required_argument, NULL, OPT_SAMPLES},
-        {"seed", required_argument, NULL, OPT_SEED},
-        {"threads", required_argument, NULL, OPT_THREADS},
-        {"raw", required_argument, NULL, OPT_RAW},
-        {"shard", required_argument, NULL, OPT_SHARD},
-        {"quiet", no_argument, NULL, OPT_QUIET},
-        {"history", required_argument, NULL, OPT_HISTORY},
-        {"tolerance", required_argument, NULL, OPT_TOLERANCE},
-        {"ground-check", no_argument, NULL, OPT_GROUND_CHECK},
-        {"simulate", no_argument, NULL, OPT_SIMULATE},
-        {"fail-on-negative-margin", no_argument, NULL, OPT_FAIL_NEGATIVE},
-        {"require-margin", required_argument, NULL, OPT_REQUIRE_MARGIN},
-        {"script", required_argument, NULL, OPT_SCRIPT},
-        {"chain", required_argument, NULL, OPT_CHAIN},
-        {"canopy", required_argument, NULL, OPT_CANOPY},
-        {"x", required_argument, NULL, OPT_X},
-        {"force", no_argument, NULL, OPT_FORCE},
-        {"max-steps", required_argument, NULL, OPT_MAX_STEPS},
-        {"fail-on-sample-error", no_argument, NULL, OPT_FAIL_SAMPLE},
-        {"help", no_argument, NULL, 'h'},
-        {"version", no_argument, NULL, 'V'},
-        {NULL, 0, NULL, 0}};
+    *to = val;
+    return CLI_OK;
+}
+
+static int take_format(options *o, const char *val, const char *arg)
+{
+    (void)arg;
+    if (!strcmp(val, "table"))
+        o->format = REPORT_TABLE;
+    else if (!strcmp(val, "csv"))
+        o->format = REPORT_CSV;
+    else if (!strcmp(val, "json"))
+        o->format = REPORT_JSON;
+    else {
+        const char *meant = suggest_better(
+            val, "table", suggest_better(val, "csv", suggest_better(val, "json", NULL)));
+        char msg[200];
+        snprintf(msg, sizeof msg, "--format: '%.60s' is not one of: table, csv, json%s%s%s", val,
+                 meant ? " (did you mean " : "", meant ? meant : "", meant ? "?)" : "");
+        return usage_error("%s", msg);
+    }
+    return CLI_OK;
+}
+
+static int take_units(options *o, const char *val, const char *arg)
+{
+    (void)arg;
+    if (!strcmp(val, "imperial")) {
+        o->units = UNITS_IMPERIAL;
+        return CLI_OK;
+    }
+    if (!strcmp(val, "si")) {
+        o->units = UNITS_SI;
+        return CLI_OK;
+    }
+    /* the likely slip: a name of either system, or a misspelling */
+    static const struct {
+        const char *word, *means;
+    } names[] = {{"metric", "si"},     {"mks", "si"},          {"SI", "si"},
+                 {"Si", "si"},         {"international", "si"}, {"us", "imperial"},
+                 {"US", "imperial"},   {"english", "imperial"}, {"fps", "imperial"},
+                 {"customary", "imperial"}, {"Imperial", "imperial"},
+                 {"british", "imperial"}, {"ft", "imperial"}, {"m", "si"}};
+    const char *meant = NULL;
+    for (size_t i = 0; i < sizeof names / sizeof names[0] && !meant; i++)
+        if (strcasecmp(val, names[i].word) == 0)
+            meant = names[i].means;
+    if (!meant)
+        meant = suggest_better(val, "imperial", suggest_better(val, "si", NULL));
+    char msg[200];
+    if (meant)
+        snprintf(msg, sizeof msg, "--units: '%.60s' is not one of: imperial, si (did "
+                                  "you mean %s?)", val, meant);
+    else
+        snprintf(msg, sizeof msg, "--units: '%.60s' is not one of: imperial (ft, "
+                                  "ft/s, lbf), si (m, m/s, N)", val);
+    return usage_error("%s", msg);
+}
+
+static int take_output(options *o, const char *val, const char *arg)
+{
+    if (!*val)
+        return usage_error("%s needs a file name", arg);
+    if (val[0] == '=') {
+        /* -o=x.csv: the '=' of a long option, on the short one */
+        char msg[800];
+        snprintf(msg, sizeof msg, "-o '%.200s': a file name that begins with '=': give "
+                                  "-o %.200s or --output=%.200s", val, val + 1, val + 1);
+        return usage_error("%s", msg);
+    }
+    o->output = val;
+    return CLI_OK;
+}
+
+static int take_set(options *o, const char *val, const char *arg)
+{
+    (void)arg;
+    o->sets[o->n_sets++] = (config_set){val, "--set"};
+    return CLI_OK;
+}
+
+static int take_vary(options *o, const char *val, const char *arg)
+{
+    (void)arg;
+    o->vary[o->n_vary++] = val;
+    return CLI_OK;
+}
+
+static int take_raw(options *o, const char *val, const char *arg)
+{
+    (void)arg;
+    return take_file("--raw", val, &o->raw);
+}
+
+static int take_history(options *o, const char *val, const char *arg)
+{
+    (void)arg;
+    return take_file("--history", val, &o->history);
+}
+
+static int take_script(options *o, const char *val, const char *arg)
+{
+    (void)arg;
+    return take_file("--script", val, &o->script);
+}
+
+static int take_tolerance(options *o, const char *val, const char *arg)
+{
+    (void)arg;
+    char *end = NULL;
+    double tol = strtod(val, &end);
+    if (!plain_decimal(val) || end == val || *end || !(tol >= 1e-12 && tol <= 1e-3))
+        return usage_error("--tolerance '%s': expected the integrator's relative tolerance, "
+                           "a number from 1e-12 to 1e-3 (default 1e-10)", val);
+    o->tolerance = tol;
+    return CLI_OK;
+}
+
+static int take_max_steps(options *o, const char *val, const char *arg)
+{
+    (void)arg;
+    char *end = NULL;
+    errno = 0;
+    unsigned long long n = strtoull(val, &end, 10);
+    if (!(*val >= '0' && *val <= '9') || *end || errno || n < 1000 || n > 1000000000ull)
+        return usage_error("--max-steps '%s': expected the simulation's step budget of a "
+                           "case, a whole number from 1000 to 1000000000 (default "
+                           "1000000)", val);
+    o->max_steps = (size_t)n;
+    return CLI_OK;
+}
+
+static int take_require_margin(options *o, const char *val, const char *arg)
+{
+    (void)arg;
+    char *end = NULL;
+    errno = 0;
+    double m = strtod(val, &end);
+    while (end && (*end == ' ' || *end == '\t'))
+        end++;
+    if (!plain_decimal(val) || !end || *end || errno || !(m >= -1.0 && m <= 100.0))
+        return usage_error("--require-margin: '%s' is not a margin of safety from -1 to "
+                           "100 (a plain number: 0.25 for MS >= 0.25)", val);
+    o->margin_bound = m;
+    o->margin_option = "--require-margin";
+    return CLI_OK;
+}
+
+/* after the options, with --require-margin */
+static int take_nothing(options *o, const char *val, const char *arg)
+{
+    (void)o, (void)val, (void)arg;
+    return CLI_OK;
+}
+
+#define CASES " run check timeline plot sweep montecarlo simulate "
+#define STRING(f) TAKE_STRING, offsetof(options, f), NULL
+#define FLAG(f) TAKE_FLAG, offsetof(options, f), NULL
+#define FN(fn) TAKE_FN, 0, fn
+
+/* In getopt's order (an ambiguous prefix names its options in it). */
+static const option_def option_table[] = {
+    {"format", required_argument, 0, NULL, 0, FN(take_format)},
+    {"units", required_argument, 0, NULL, 0, FN(take_units)},
+    {"output", required_argument, 0, NULL, 0, FN(take_output)},
+    /* (timeline's and run's say which of the two they take) */
+    {"altitudes", required_argument, 0, CASES, 23, STRING(altitudes)},
+    {"speeds", required_argument, 0, CASES, 24, STRING(speeds)},
+    {"altitude", required_argument, 0, CASES, 25, STRING(altitude)},
+    {"speed", required_argument, 0, CASES, 26, STRING(speed)},
+    {"timeline", no_argument, 0, " plot ", 21, FLAG(timeline)},
+    {"opening", no_argument, 0, " plot ", 22, FLAG(opening)},
+    {"set", required_argument, 1, CASES, 1, FN(take_set)},
+    {"vary", required_argument, 1, " sweep plot ", 12, FN(take_vary)},
+    {"samples", required_argument, 0, " montecarlo ", 14, STRING(samples)},
+    {"seed", required_argument, 0, " montecarlo ", 15, STRING(seed)},
+    {"threads", required_argument, 0, " montecarlo ", 16, STRING(threads)},
+    {"raw", required_argument, 0, " montecarlo ", 17, FN(take_raw)},
+    {"shard", required_argument, 0, " montecarlo ", 18, STRING(shard)},
+    {"quiet", no_argument, 0, " montecarlo ", 19, FLAG(quiet)},
+    {"history", required_argument, 0, " simulate ", 2, FN(take_history)},
+    {"tolerance", required_argument, 0, " simulate timeline plot run ", 3, FN(take_tolerance)},
+    {"ground-check", no_argument, 0, " run ", 5, FLAG(ground_check)},
+    {"simulate", no_argument, 0, " timeline plot ", 11, FLAG(simulate)},
+    {"fail-on-negative-margin", no_argument, 0, " run ", 6, FN(take_nothing)},
+    {"require-margin", required_argument, 0, " run ", 7, FN(take_require_margin)},
+    {"script", required_argument, 0, " plot ", 8, FN(take_script)},
+    {"chain", required_argument, 0, " new ", 9, STRING(chain)},
+    {"canopy", required_argument, 0, " new ", 10, STRING(canopy)},
+    {"x", required_argument, 0, " plot ", 13, STRING(x_key)},
+    {"force", no_argument, 0, NULL, 0, FLAG(force)},
+    {"max-steps", required_argument, 0, " simulate timeline plot run ", 4, FN(take_max_steps)},
+    {"fail-on-sample-error", no_argument, 0, " montecarlo merge ", 20,
+     FLAG(fail_on_sample_error)},
+    {"help", no_argument, 0, NULL, 0, FN(take_nothing)},
+    {"version", no_argument, 0, NULL, 0, FN(take_nothing)},
+};
+#define N_OPTIONS (sizeof option_table / sizeof option_table[0])
+/* the options "does not apply" checks, numbered 1 to this */
+#define N_CHECKED 26
+
+/* getopt's value of option i: its short letter (-o, -h, -V), else 256 + i */
+static int option_value(size_t i)
+{
+    const char *n = option_table[i].name;
+    return !strcmp(n, "output") ? 'o' : !strcmp(n, "help") ? 'h' : !strcmp(n, "version") ? 'V'
+                                                                                       : 256 + (int)i;
+}
+
+static size_t option_index(const char *name)
+{
+    for (size_t i = 0; i < N_OPTIONS; i++)
+        if (!strcmp(option_table[i].name, name))
+            return i;
+    return N_OPTIONS;
+}
+
+/* The value (val) of option i into o; CLI_OK or a usage error (said). */
+static int take_option(options *o, size_t i, const char *val, const char *arg)
+{
+    const option_def *d = &option_table[i];
+    if (d->kind == TAKE_STRING)
+        *(const char **)((char *)o + d->field) = val;
+    else if (d->kind == TAKE_FLAG)
+        *(int *)((char *)o + d->field) = 1;
+    else
+        return d->take(o, val, arg);
+    return CLI_OK;
+}
+
+/* --help and --version: printed, and the process is done. */
+static int print_and_exit(const char *option)
+{
+    if (!strcmp(option, "help"))
+        fputs(usage_text, stdout);
+    else
+        printf("chuteperf %s (plugin ABI %d.%d)\n", CHUTEPERF_VERSION, CHUTE_ABI_MAJOR,
+               CHUTE_ABI_MINOR);
+    int rc = fflush(stdout) == 0 && !ferror(stdout) ? CLI_OK : CLI_IO_ERROR;
+    if (rc != CLI_OK)
+        fprintf(stderr, "chuteperf: --%s: the %s could not be written\n", option,
+                !strcmp(option, "help") ? "usage" : "version");
+    return rc;
+}
+
+/* getopt's '?': an unknown option, a value given to one that takes none, or
+ * an ambiguous prefix (named with its options). */
+static int unknown_option(const struct option *longopts, const char *arg)
+{
+    if (optopt && strncmp(arg, "--", 2) == 0 && strchr(arg, '=')) {
+        /* --help=x: a long option that takes no value, given one */
+        char name[64];
+        snprintf(name, sizeof name, "%s", arg);
+        *strchr(name, '=') = '\0';
+        return usage_error("option '%s' takes no value", name);
+    }
+    if (optopt && optopt < 256) {
+        char shown[3] = {'-', (char)optopt, '\0'};
+        return usage_error("unknown option '%s'", shown);
+    }
+    size_t len = strncmp(arg, "--", 2) == 0 ? strcspn(arg + 2, "=") : 0;
+    char which[256] = "";
+    int n = 0;
+    for (int i = 0; len && longopts[i].name; i++)
+        if (strncmp(longopts[i].name, arg + 2, len) == 0) {
+            size_t w = strlen(which);
+            snprintf(which + w, sizeof which - w, "%s--%s", n++ ? ", " : "", longopts[i].name);
+        }
+    if (n > 1) {
+        char msg[384];
+        snprintf(msg, sizeof msg, "ambiguous option '%.*s': %s?", (int)len + 2, arg, which);
+        return usage_error("%s", msg);
+    }
+    return usage_error("unknown option '%s'", arg);
+}
+
+/* Every option into o, counted in given (by table index); CLI_OK, or an
+ * exit status with what was said (a usage error).  --help and --version
+ * print and set *done: the status is then the command's. */
+static int parse_options(int argc, char **argv, options *o, int *given, int *done)
+{
+    static struct option longopts[N_OPTIONS + 1];
+    for (size_t i = 0; i < N_OPTIONS; i++)
+        longopts[i] = (struct option){option_table[i].name, option_table[i].has_arg, NULL,
+                                      option_value(i)};
     /* Options anywhere among the arguments, as --opt=value or --opt value;
      * getopt_long's own messages are replaced by ours (opterr = 0, ':'). */
     opterr = 0;
     optind = 0; /* a fresh scan: cli_main may run more than once in a process */
     int opt;
-    /* how often each option was given: one that takes one value may not be
-     * given twice, and each is refused by a command it does not apply to */
-    int given[OPT_LAST_] = {0};
     while ((opt = getopt_long(argc, argv, ":ho:V", longopts, NULL)) != -1) {
-        const char *val = optarg;
-        if (opt >= 0 && opt < OPT_LAST_)
-            given[opt]++;
-        if (opt != OPT_SET && opt != OPT_VARY && opt >= 0 && opt < OPT_LAST_ && given[opt] == 2 &&
-            opt != 'h' && opt != 'V' && opt != OPT_TIMELINE && opt != OPT_OPENING &&
-            opt != OPT_QUIET && opt != OPT_GROUND_CHECK && opt != OPT_SIMULATE &&
-            opt != OPT_FAIL_NEGATIVE && opt != OPT_FORCE && opt != OPT_FAIL_SAMPLE) {
-            char name[64] = "-o";
-            for (int i = 0; longopts[i].name; i++)
-                if (longopts[i].val == opt)
-                    snprintf(name, sizeof name, "--%s", longopts[i].name);
-            rc = usage_error("option '%s' is given twice: give it once", name);
-            goto out;
-        }
-        switch (opt) {
-        case 'h':
-            fputs(usage_text, stdout);
-            rc = fflush(stdout) == 0 && !ferror(stdout) ? CLI_OK : CLI_IO_ERROR;
-            if (rc != CLI_OK)
-                fputs("chuteperf: --help: the usage could not be written\n", stderr);
-            goto out;
-        case 'V':
-            printf("chuteperf %s (plugin ABI %d.%d)\n", CHUTEPERF_VERSION, CHUTE_ABI_MAJOR,
-                   CHUTE_ABI_MINOR);
-            rc = fflush(stdout) == 0 && !ferror(stdout) ? CLI_OK : CLI_IO_ERROR;
-            if (rc != CLI_OK)
-                fputs("chuteperf: --version: the version could not be written\n", stderr);
-            goto out;
-        case OPT_FORMAT:
-            if (!strcmp(val, "table"))
-                o.format = REPORT_TABLE;
-            else if (!strcmp(val, "csv"))
-                o.format = REPORT_CSV;
-            else if (!strcmp(val, "json"))
-                o.format = REPORT_JSON;
-            else {
-                const char *meant = suggest_better(
-                    val, "table", suggest_better(val, "csv", suggest_better(val, "json", NULL)));
-                char msg[200];
-                snprintf(msg, sizeof msg, "--format: '%.60s' is not one of: table, csv, json%s%s%s",
-                         val, meant ? " (did you mean " : "", meant ? meant : "",
-                         meant ? "?)" : "");
-                rc = usage_error("%s", msg);
-                goto out;
-            }
-            break;
-        case OPT_UNITS:
-            if (!strcmp(val, "imperial"))
-                o.units = UNITS_IMPERIAL;
-            else if (!strcmp(val, "si"))
-                o.units = UNITS_SI;
-            else {
-                /* the likely slip: a name of either system, or a misspelling */
-                static const struct {
-                    const char *word, *means;
-                } names[] = {{"metric", "si"},     {"mks", "si"},          {"SI", "si"},
-                             {"Si", "si"},         {"international", "si"}, {"us", "imperial"},
-                             {"US", "imperial"},   {"english", "imperial"}, {"fps", "imperial"},
-                             {"customary", "imperial"}, {"Imperial", "imperial"},
-                             {"british", "imperial"}, {"ft", "imperial"}, {"m", "si"}};
-                const char *meant = NULL;
-                for (size_t i = 0; i < sizeof names / sizeof names[0] && !meant; i++)
-                    if (strcasecmp(val, names[i].word) == 0)
-                        meant = names[i].means;
-                if (!meant)
-                    meant = suggest_better(val, "imperial", suggest_better(val, "si", NULL));
-                char msg[200];
-                if (meant)
-                    snprintf(msg, sizeof msg, "--units: '%.60s' is not one of: imperial, si (did "
-                                              "you mean %s?)", val, meant);
-                else
-                    snprintf(msg, sizeof msg, "--units: '%.60s' is not one of: imperial (ft, "
-                                              "ft/s, lbf), si (m, m/s, N)", val);
-                rc = usage_error("%s", msg);
-                goto out;
-            }
-            break;
-        case 'o':
-            if (!*val) {
-                rc = usage_error("%s needs a file name", argv[optind - 1]);
-                goto out;
-            }
-            if (val[0] == '=') {
-                /* -o=x.csv: the '=' of a long option, on the short one */
-                char msg[800];
-                snprintf(msg, sizeof msg, "-o '%.200s': a file name that begins with '=': give "
-                                          "-o %.200s or --output=%.200s", val, val + 1, val + 1);
-                rc = usage_error("%s", msg);
-                goto out;
-            }
-            o.output = val;
-            break;
-        case OPT_ALTITUDES:
-            o.altitudes = val;
-            break;
-        case OPT_SPEEDS:
-            o.speeds = val;
-            break;
-        case OPT_ALTITUDE:
-            o.altitude = val;
-            break;
-        case OPT_SPEED:
-            o.speed = val;
-            break;
-        case OPT_TIMELINE:
-            o.timeline = 1;
-            break;
-        case OPT_OPENING:
-            o.opening = 1;
-            break;
-        case OPT_SET:
-            o.sets[o.n_sets++] = (config_set){val, "--set"};
-            break;
-        case OPT_VARY:
-            o.vary[o.n_vary++] = val;
-            break;
-        case OPT_SAMPLES:
-            o.samples = val;
-            break;
-        case OPT_SEED:
-            o.seed = val;
-            break;
-        case OPT_THREADS:
-            o.threads = val;
-            break;
-        case OPT_RAW:
-            if (!*val) {
-                rc = usage_error("%s", "--raw needs a file name");
-                goto out;
-            }
-            o.raw = val;
-            break;
-        case OPT_SHARD:
-            o.shard = val;
-            break;
-        case OPT_QUIET:
-            o.quiet = 1;
-            break;
-        case OPT_X:
-            o.x_key = val;
-            break;
-        case OPT_HISTORY:
-            if (!*val) {
-                rc = usage_error("%s", "--history needs a file name");
-                goto out;
-            }
-            o.history = val;
-            break;
-        case OPT_TOLERANCE: {
-            char *end = NULL;
-            double tol = strtod(val, &end);
-            if (!plain_decimal(val) || end == val || *end || !(tol >= 1e-12 && tol <= 1e-3)) {
-                rc = usage_error("--tolerance '%s': expected the integrator's relative tolerance, "
-                                 "a number from 1e-12 to 1e-3 (default 1e-10)", val);
-                goto out;
-            }
-            o.tolerance = tol;
-            break;
-        }
-        case OPT_GROUND_CHECK:
-            o.ground_check = 1;
-            break;
-        case OPT_FORCE:
-            o.force = 1;
-            break;
-        case OPT_MAX_STEPS: {
-            char *end = NULL;
-            errno = 0;
-            unsigned long long n = strtoull(val, &end, 10);
-            if (!(*val >= '0' && *val <= '9') || *end || errno || n < 1000 || n > 1000000000ull) {
-                rc = usage_error("--max-steps '%s': expected the simulation's step budget of a "
-                                 "case, a whole number from 1000 to 1000000000 (default "
-                                 "1000000)", val);
-                goto out;
-            }
-            o.max_steps = (size_t)n;
-            break;
-        }
-        case OPT_SIMULATE:
-            o.simulate = 1;
-            break;
-        case OPT_FAIL_NEGATIVE:
-            break; /* after the loop, with --require-margin */
-        case OPT_FAIL_SAMPLE:
-            o.fail_on_sample_error = 1;
-            break;
-        case OPT_CHAIN:
-            o.chain = val;
-            break;
-        case OPT_CANOPY:
-            o.canopy = val;
-            break;
-        case OPT_SCRIPT:
-            if (!*val) {
-                rc = usage_error("%s", "--script needs a file name");
-                goto out;
-            }
-            o.script = val;
-            break;
-        case OPT_REQUIRE_MARGIN: {
-            char *end = NULL;
-            errno = 0;
-            double m = strtod(val, &end);
-            while (end && (*end == ' ' || *end == '\t'))
-                end++;
-            if (!plain_decimal(val) || !end || *end || errno || !(m >= -1.0 && m <= 100.0)) {
-                rc = usage_error("--require-margin: '%s' is not a margin of safety from -1 to "
-                                 "100 (a plain number: 0.25 for MS >= 0.25)", val);
-                goto out;
-            }
-            o.margin_bound = m;
-            o.margin_option = "--require-margin";
-            break;
-        }
-        case ':': {
+        if (opt == ':') {
             char name[64];
             snprintf(name, sizeof name, "%s", argv[optind - 1]);
             char *eq = strchr(name, '=');
             if (eq)
                 *eq = '\0';
-            rc = usage_error("option '%s' needs a value", name);
-            goto out;
+            return usage_error("option '%s' needs a value", name);
         }
-        default: /* '?' */
-            if (optopt && strncmp(argv[optind - 1], "--", 2) == 0 &&
-                strchr(argv[optind - 1], '=')) {
-                /* --help=x: a long option that takes no value, given one */
-                char name[64];
-                snprintf(name, sizeof name, "%s", argv[optind - 1]);
-                *strchr(name, '=') = '\0';
-                rc = usage_error("option '%s' takes no value", name);
-            } else if (optopt && optopt < 256) {
-                char shown[3] = {'-', (char)optopt, '\0'};
-                rc = usage_error("unknown option '%s'", shown);
-            } else {
-                /* A prefix of several long options: name them. */
-                const char *arg = argv[optind - 1];
-                size_t len = strncmp(arg, "--", 2) == 0 ? strcspn(arg + 2, "=") : 0;
-                char which[256] = "";
-                int n = 0;
-                for (int i = 0; len && longopts[i].name; i++)
-                    if (strncmp(longopts[i].name, arg + 2, len) == 0) {
-                        size_t w = strlen(which);
-                        snprintf(which + w, sizeof which - w, "%s--%s", n++ ? ", " : "",
-                                 longopts[i].name);
-                    }
-                if (n > 1) {
-                    char msg[384];
-                    snprintf(msg, sizeof msg, "ambiguous option '%.*s': %s?", (int)len + 2, arg,
-                             which);
-                    rc = usage_error("%s", msg);
-                } else
-                    rc = usage_error("unknown option '%s'", arg);
-            }
-            goto out;
+        size_t i = opt == 'o'   ? option_index("output")
+                   : opt == 'h' ? option_index("help")
+                   : opt == 'V' ? option_index("version")
+                   : opt >= 256 && opt < 256 + (int)N_OPTIONS ? (size_t)(opt - 256)
+                                                             : N_OPTIONS;
+        if (i == N_OPTIONS) /* '?' */
+            return unknown_option(longopts, argv[optind - 1]);
+        const option_def *d = &option_table[i];
+        /* one that takes one value may not be given twice */
+        if (++given[i] == 2 && d->has_arg != no_argument && !d->many) {
+            char name[64];
+            snprintf(name, sizeof name, "--%s", d->name);
+            return usage_error("option '%s' is given twice: give it once", name);
         }
+        if (opt == 'h' || opt == 'V') {
+            *done = 1;
+            return print_and_exit(d->name);
+        }
+        int rc = take_option(o, i, optarg, argv[optind - 1]);
+        if (rc != CLI_OK)
+            return rc;
     }
-    /* a condition given twice, by its option and by --set: neither would
-     * win silently */
-    for (size_t i = 0; i < o.n_sets; i++) {
-        const char *t = o.sets[i].text;
+    return CLI_OK;
+}
+
+/* ---- What the options say together --------------------------------------- */
+
+/* A condition given twice, by its option and by --set: neither would win
+ * silently.  --fail-on-negative-margin is --require-margin 0. */
+static int options_agree(options *o, const int *given)
+{
+    for (size_t i = 0; i < o->n_sets; i++) {
+        const char *t = o->sets[i].text;
         while (*t == ' ' || *t == '\t')
             t++;
         size_t n = strcspn(t, "= \t");
@@ -456,176 +493,201 @@ int cli_main(int argc, char **argv)
         } conds[] = {{"conditions.speeds", "--speeds or --speed"},
                      {"conditions.release_altitudes", "--altitudes or --altitude"}};
         for (size_t k = 0; k < 2; k++) {
-            int by_option = k == 0 ? (o.speeds || o.speed) : (o.altitudes || o.altitude);
+            int by_option = k == 0 ? (o->speeds || o->speed) : (o->altitudes || o->altitude);
             if (by_option && n == strlen(conds[k].key) && !strncmp(t, conds[k].key, n)) {
                 char msg[300];
                 snprintf(msg, sizeof msg, "--set %s and %s both give the case's %s: give one "
                                           "of them", conds[k].key, conds[k].options,
                          k == 0 ? "launch speeds" : "release altitudes");
-                rc = usage_error("%s", msg);
-                goto out;
+                return usage_error("%s", msg);
             }
         }
     }
-    if (given[OPT_FAIL_NEGATIVE] && given[OPT_REQUIRE_MARGIN]) {
-        rc = usage_error("%s", "--fail-on-negative-margin is --require-margin 0: give one of "
-                               "the two");
-        goto out;
+    int negative = given[option_index("fail-on-negative-margin")];
+    if (negative && given[option_index("require-margin")])
+        return usage_error("%s", "--fail-on-negative-margin is --require-margin 0: give one of "
+                                 "the two");
+    if (negative) {
+        o->margin_bound = 0.0;
+        o->margin_option = "--fail-on-negative-margin";
     }
-    if (given[OPT_FAIL_NEGATIVE]) {
-        o.margin_bound = 0.0;
-        o.margin_option = "--fail-on-negative-margin";
-    }
-    for (int i = optind; i < argc; i++)
-        args[nargs++] = argv[i];
-    if (nargs == 0) {
-        rc = usage_error("%s", "no command given");
-        goto out;
-    }
+    return CLI_OK;
+}
+
+/* ---- The commands ------------------------------------------------------------ */
+
+typedef struct command_def {
+    const char *name;
+    int min_args, max_args; /* after the command's name (-1: any number) */
+    /* the usage error when their number is wrong: a printf format of one
+     * %s, the command's name where too few, the first extra argument where
+     * too many (a text without %s is said as it is) */
+    const char *too_few, *too_many;
+    int (*run)(const options *o, const char *cmd, int n, char **args);
+} command_def;
+
+static int run_run(const options *o, const char *cmd, int n, char **args)
+{
+    if (refuse_case_options(o, cmd, 0) != 0)
+        return CLI_BAD_INPUT;
+    return cmd_run(o, n, args, !strcmp(cmd, "check"));
+}
+
+static int run_sweep(const options *o, const char *cmd, int n, char **args)
+{
+    (void)n;
+    return refuse_case_options(o, cmd, 0) != 0 ? CLI_BAD_INPUT : cmd_sweep(o, args[0]);
+}
+
+static int run_montecarlo(const options *o, const char *cmd, int n, char **args)
+{
+    (void)n;
+    return refuse_case_options(o, cmd, 0) != 0 ? CLI_BAD_INPUT : cmd_montecarlo(o, args[0]);
+}
+
+static int run_merge(const options *o, const char *cmd, int n, char **args)
+{
+    (void)cmd;
+    return cmd_merge(o, n, args);
+}
+
+static int run_list(const options *o, const char *cmd, int n, char **args)
+{
+    (void)cmd, (void)n, (void)args;
+    return cmd_list(o);
+}
+
+static int run_simulate(const options *o, const char *cmd, int n, char **args)
+{
+    (void)cmd, (void)n;
+    return cmd_simulate(o, args[0]);
+}
+
+static int run_timeline(const options *o, const char *cmd, int n, char **args)
+{
+    (void)n;
+    return refuse_case_options(o, cmd, 1) != 0 ? CLI_BAD_INPUT : cmd_timeline(o, args[0]);
+}
+
+static int run_plot(const options *o, const char *cmd, int n, char **args)
+{
+    (void)cmd;
+    if (refuse_case_options(o, o->timeline ? "plot --timeline" : "plot", o->timeline) != 0)
+        return CLI_BAD_INPUT;
+    return cmd_plot(o, n, args);
+}
+
+static int run_new(const options *o, const char *cmd, int n, char **args)
+{
+    (void)cmd, (void)n, (void)args;
+    return cmd_new(o);
+}
+
+static int run_describe(const options *o, const char *cmd, int n, char **args)
+{
+    (void)cmd;
+    return cmd_describe(o, n == 1 ? args[0] : NULL);
+}
+
+static const command_def command_table[] = {
+    {"run", 1, -1, "%s: no system file given", NULL, run_run},
+    {"check", 1, -1, "%s: no system file given", NULL, run_run},
+    {"timeline", 1, 1, "timeline takes one system file", "timeline takes one system file",
+     run_timeline},
+    {"plot", 1, -1, "plot: no system file given", NULL, run_plot},
+    {"sweep", 1, 1, "sweep takes one system file", "sweep takes one system file", run_sweep},
+    {"montecarlo", 1, 1, "montecarlo takes one system file", "montecarlo takes one system file",
+     run_montecarlo},
+    {"merge", 1, -1, "merge: no state file given", NULL, run_merge},
+    {"list", 0, 0, NULL, "list takes no arguments, got '%s'", run_list},
+    {"describe", 0, 1, NULL,
+     "describe takes one method or section name, or canopy:TYPE (none: the list of sections)",
+     run_describe},
+    {"simulate", 1, 1, "simulate takes one system file", "simulate takes one system file",
+     run_simulate},
+    {"new", 0, 0, NULL,
+     "new takes no file: it writes one (to standard output, or -o FILE), got '%s'", run_new},
+};
+#define N_COMMANDS (sizeof command_table / sizeof command_table[0])
+
+static const command_def *find_command(const char *name)
+{
+    for (size_t i = 0; i < N_COMMANDS; i++)
+        if (!strcmp(command_table[i].name, name))
+            return &command_table[i];
+    return NULL;
+}
+
+/* Each option given is one the command takes (known: cmd is a command). */
+static int options_apply(const options *o, const int *given, const char *cmd, int known)
+{
+    char padded[80];
+    snprintf(padded, sizeof padded, " %.60s ", cmd);
+    for (int k = 1; known && k <= N_CHECKED; k++)
+        for (size_t i = 0; i < N_OPTIONS; i++) {
+            const option_def *d = &option_table[i];
+            if (d->check != k || !given[i] || strstr(d->commands, padded))
+                continue;
+            char msg[256];
+            snprintf(msg, sizeof msg, "--%s does not apply to %s (it is for:%s)", d->name, cmd,
+                     d->commands);
+            msg[strlen(msg) - 2] = ')';
+            msg[strlen(msg) - 1] = '\0';
+            return usage_error("%s", msg);
+        }
+    if (o->output && strcmp(cmd, "plot") != 0 && chart_name(o->output))
+        return usage_error("-o '%s': a chart's or script's name, and this command writes text "
+                           "(plot writes charts)", o->output);
+    const char *sim_only[] = {"max-steps", "tolerance"};
+    for (int k = 0; k < 2; k++)
+        if (given[option_index(sim_only[k])] && strcmp(cmd, "simulate") != 0 && !o->simulate &&
+            !o->ground_check) {
+            char msg[200];
+            snprintf(msg, sizeof msg, "--%s is the simulation's: for simulate, timeline "
+                                      "--simulate, plot --timeline --simulate and run "
+                                      "--ground-check", sim_only[k]);
+            return usage_error("%s", msg);
+        }
+    return CLI_OK;
+}
+
+/* The command args[0] with its arguments, after its checks. */
+static int dispatch(const options *o, const int *given, int nargs, char **args)
+{
+    if (nargs == 0)
+        return usage_error("%s", "no command given");
     const char *cmd = args[0];
-    {
-        /* the options that apply to some commands only */
-        static const struct {
-            int opt;
-            const char *name, *commands;
-        } only[] = {
-            {OPT_SET, "--set", " run check timeline plot sweep montecarlo simulate "},
-            {OPT_HISTORY, "--history", " simulate "},
-            {OPT_TOLERANCE, "--tolerance", " simulate timeline plot run "},
-            {OPT_MAX_STEPS, "--max-steps", " simulate timeline plot run "},
-            {OPT_GROUND_CHECK, "--ground-check", " run "},
-            {OPT_FAIL_NEGATIVE, "--fail-on-negative-margin", " run "},
-            {OPT_REQUIRE_MARGIN, "--require-margin", " run "},
-            {OPT_SCRIPT, "--script", " plot "},
-            {OPT_CHAIN, "--chain", " new "},
-            {OPT_CANOPY, "--canopy", " new "},
-            {OPT_SIMULATE, "--simulate", " timeline plot "},
-            {OPT_VARY, "--vary", " sweep plot "},
-            {OPT_X, "--x", " plot "},
-            {OPT_SAMPLES, "--samples", " montecarlo "},
-            {OPT_SEED, "--seed", " montecarlo "},
-            {OPT_THREADS, "--threads", " montecarlo "},
-            {OPT_RAW, "--raw", " montecarlo "},
-            {OPT_SHARD, "--shard", " montecarlo "},
-            {OPT_QUIET, "--quiet", " montecarlo "},
-            {OPT_FAIL_SAMPLE, "--fail-on-sample-error", " montecarlo merge "},
-            {OPT_TIMELINE, "--timeline", " plot "},
-            {OPT_OPENING, "--opening", " plot "},
-            /* (timeline's and run's say which of the two they take) */
-            {OPT_ALTITUDES, "--altitudes", " run check timeline plot sweep montecarlo simulate "},
-            {OPT_SPEEDS, "--speeds", " run check timeline plot sweep montecarlo simulate "},
-            {OPT_ALTITUDE, "--altitude", " run check timeline plot sweep montecarlo simulate "},
-            {OPT_SPEED, "--speed", " run check timeline plot sweep montecarlo simulate "},
-        };
-        char padded[80];
-        snprintf(padded, sizeof padded, " %.60s ", cmd);
-        int known = strstr(" run check timeline plot sweep montecarlo merge list describe "
-                           "simulate new ",
-                           padded) != NULL;
-        for (size_t i = 0; known && i < sizeof only / sizeof only[0]; i++)
-            if (given[only[i].opt] && !strstr(only[i].commands, padded)) {
-                char msg[256];
-                snprintf(msg, sizeof msg, "%s does not apply to %s (it is for:%s)", only[i].name,
-                         cmd, only[i].commands);
-                msg[strlen(msg) - 2] = ')';
-                msg[strlen(msg) - 1] = '\0';
-                rc = usage_error("%s", msg);
-                goto out;
-            }
+    const command_def *c = find_command(cmd);
+    int rc = options_apply(o, given, cmd, c != NULL);
+    if (rc != CLI_OK)
+        return rc;
+    if (!c)
+        return usage_error("unknown command '%s'", cmd);
+    int n = nargs - 1;
+    if (n < c->min_args)
+        return strstr(c->too_few, "%s") ? usage_error(c->too_few, cmd)
+                                        : usage_error("%s", c->too_few);
+    if (c->max_args >= 0 && n > c->max_args)
+        return strstr(c->too_many, "%s") ? usage_error(c->too_many, args[1])
+                                         : usage_error("%s", c->too_many);
+    return c->run(o, cmd, n, args + 1);
+}
+
+int cli_main(int argc, char **argv)
+{
+    /* Once, for the process: GSL's statuses are checked, never aborted on. */
+    chute_numerics_init();
+    options o = {.format = REPORT_TABLE, .units = UNITS_IMPERIAL, .margin_bound = NAN,
+                 .tolerance = 1e-10};
+    o.sets = calloc((size_t)argc + 1, sizeof *o.sets);
+    o.vary = calloc((size_t)argc + 1, sizeof *o.vary);
+    int given[N_OPTIONS] = {0}, done = 0, rc = CLI_IO_ERROR;
+    if (o.sets && o.vary) {
+        rc = parse_options(argc, argv, &o, given, &done);
+        if (rc == CLI_OK && !done && (rc = options_agree(&o, given)) == CLI_OK)
+            rc = dispatch(&o, given, argc - optind, argv + optind);
+        warn_summary(stderr); /* the warnings of a kind counted past the first few */
     }
-    if (o.output && strcmp(cmd, "plot") != 0 && chart_name(o.output)) {
-        rc = usage_error("-o '%s': a chart's or script's name, and this command writes text "
-                         "(plot writes charts)", o.output);
-        goto out;
-    }
-    if (given[OPT_MAX_STEPS] && strcmp(cmd, "simulate") != 0 && !o.simulate && !o.ground_check) {
-        rc = usage_error("%s", "--max-steps is the simulation's: for simulate, timeline "
-                               "--simulate, plot --timeline --simulate and run --ground-check");
-        goto out;
-    }
-    if (given[OPT_TOLERANCE] && strcmp(cmd, "simulate") != 0 && !o.simulate && !o.ground_check) {
-        rc = usage_error("%s", "--tolerance is the simulation's: for simulate, timeline "
-                               "--simulate, plot --timeline --simulate and run --ground-check");
-        goto out;
-    }
-    if (!strcmp(cmd, "run") || !strcmp(cmd, "check")) {
-        if (nargs < 2) {
-            rc = usage_error("%s: no system file given", cmd);
-            goto out;
-        }
-        if (refuse_case_options(&o, cmd, 0) != 0)
-            goto out;
-        rc = cmd_run(&o, nargs - 1, args + 1, !strcmp(cmd, "check"));
-    } else if (!strcmp(cmd, "sweep")) {
-        if (nargs != 2) {
-            rc = usage_error("%s", "sweep takes one system file");
-            goto out;
-        }
-        if (refuse_case_options(&o, cmd, 0) != 0)
-            goto out;
-        rc = cmd_sweep(&o, args[1]);
-    } else if (!strcmp(cmd, "montecarlo")) {
-        if (nargs != 2) {
-            rc = usage_error("%s", "montecarlo takes one system file");
-            goto out;
-        }
-        if (refuse_case_options(&o, cmd, 0) != 0)
-            goto out;
-        rc = cmd_montecarlo(&o, args[1]);
-    } else if (!strcmp(cmd, "merge")) {
-        if (nargs < 2) {
-            rc = usage_error("%s", "merge: no state file given");
-            goto out;
-        }
-        rc = cmd_merge(&o, nargs - 1, args + 1);
-    } else if (!strcmp(cmd, "list")) {
-        if (nargs != 1) {
-            rc = usage_error("list takes no arguments, got '%s'", args[1]);
-            goto out;
-        }
-        rc = cmd_list(&o);
-    } else if (!strcmp(cmd, "simulate")) {
-        if (nargs != 2) {
-            rc = usage_error("%s", "simulate takes one system file");
-            goto out;
-        }
-        rc = cmd_simulate(&o, args[1]);
-    } else if (!strcmp(cmd, "timeline")) {
-        if (nargs != 2) {
-            rc = usage_error("%s", "timeline takes one system file");
-            goto out;
-        }
-        if (refuse_case_options(&o, cmd, 1) != 0)
-            goto out;
-        rc = cmd_timeline(&o, args[1]);
-    } else if (!strcmp(cmd, "plot")) {
-        if (nargs < 2) {
-            rc = usage_error("%s", "plot: no system file given");
-            goto out;
-        }
-        if (refuse_case_options(&o, o.timeline ? "plot --timeline" : "plot", o.timeline) != 0)
-            goto out;
-        rc = cmd_plot(&o, nargs - 1, args + 1);
-    } else if (!strcmp(cmd, "new")) {
-        if (nargs != 1) {
-            rc = usage_error("new takes no file: it writes one (to standard output, or -o "
-                             "FILE), got '%s'", args[1]);
-            goto out;
-        }
-        rc = cmd_new(&o);
-    } else if (!strcmp(cmd, "describe")) {
-        if (nargs > 2) {
-            rc = usage_error("%s", "describe takes one method or section name, or "
-                                   "canopy:TYPE (none: the list of sections)");
-            goto out;
-        }
-        rc = cmd_describe(&o, nargs == 2 ? args[1] : NULL);
-    } else {
-        rc = usage_error("unknown command '%s'", cmd);
-    }
-out:
-    warn_summary(stderr); /* the warnings of a kind counted past the first few */
-    free(args);
     free(o.sets);
     free(o.vary);
     return rc;

@@ -17,6 +17,7 @@
 #include "engine/montecarlo.h"
 #include "engine/opening.h"
 #include "output/mc_report.h"
+#include "output/charts.h"
 #include "output/report.h"
 #include "engine/simulate.h"
 #include "output/sim_history.h"
