@@ -5,7 +5,7 @@ add_library(chuteperf_core STATIC
   engine/chain.c engine/margin.c engine/montecarlo.c engine/simulate.c engine/sweep.c
   engine/validity.c
   system/config.c system/dispersion.c system/materials.c system/units.c
-  plugins/canopy.c plugins/loader.c
+  plugins/abi.c plugins/canopy.c plugins/loader.c
   stages/builtin_descent.c stages/builtin_inflation.c stages/builtin_line_deployment.c
   base/suggest.c base/text.c)
 target_include_directories(chuteperf_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -471,8 +471,26 @@ if(ABI_FUTURE STREQUAL ABI_HEADER)
   message(FATAL_ERROR "tests/CMakeLists.txt: the future header could not be made from plugin.h")
 endif()
 file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/future/chuteperf/plugin.h" "${ABI_FUTURE}")
+# Its minor's row of frozen sizes (host/plugins/abi.c: 1.6's, with the
+# future chute_plugin's size).
+file(READ "${PROJECT_SOURCE_DIR}/host/plugins/abi.c" ABI_TABLE)
+string(REPLACE "    /* (the next minor's row here) */"
+       "    {{CHUTE_SYSTEM_SIZE_1_6, CHUTE_HOST_SIZE_1_2, CHUTE_STATE_SIZE_1_5, sizeof(chute_plugin),
+      CHUTE_RESULT_DECL_SIZE_1_1, CHUTE_CONTRACT_SIZE_1_5, CHUTE_CANOPY_CONSTANTS_SIZE_1_2,
+      CHUTE_CANOPY_MODULE_SIZE_1_2, CHUTE_SIMULATION_SIZE_1_4, CHUTE_SIM_POINT_SIZE_1_6,
+      CHUTE_SIM_BODIES_SIZE_1_6},
+     CHUTE_PARAM_CHOICES + 1, LIST_1_1},"
+       ABI_TABLE_FUTURE "${ABI_TABLE}")
+if(ABI_TABLE_FUTURE STREQUAL ABI_TABLE)
+  message(FATAL_ERROR "tests/CMakeLists.txt: the future row could not be added to abi.c")
+endif()
+file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/future/abi.c" "${ABI_TABLE_FUTURE}")
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+             "${PROJECT_SOURCE_DIR}/host/plugins/abi.c")
 get_target_property(CORE_SOURCES chuteperf_core SOURCES)
 list(TRANSFORM CORE_SOURCES PREPEND "${PROJECT_SOURCE_DIR}/host/")
+list(TRANSFORM CORE_SOURCES REPLACE "^${PROJECT_SOURCE_DIR}/host/plugins/abi.c$"
+     "${CMAKE_CURRENT_BINARY_DIR}/future/abi.c")
 add_library(chuteperf_core_future STATIC ${CORE_SOURCES})
 target_include_directories(chuteperf_core_future BEFORE PUBLIC
                            "${CMAKE_CURRENT_BINARY_DIR}/future" "${PROJECT_SOURCE_DIR}/host")

@@ -6,6 +6,8 @@
 
 #include "plugins/loader.h"
 
+#include "plugins/abi.h"
+
 #include "base/text.h"
 
 #include "chuteperf/physics.h"
@@ -503,14 +505,15 @@ static const char *code_problem(const objmap *m, uintptr_t fn)
 static const char *simulation_problem(const objmap *m, const chute_plugin *p, char *why,
                                       size_t len)
 {
-    if (!(p->hdr.minor >= 4 && p->hdr.size >= CHUTE_PLUGIN_SIZE_1_4) || !p->simulation)
+    const chute_simulation *sim = abi_plugin_simulation(p);
+    if (!sim)
         return NULL;
-    const chute_simulation *sim = p->simulation;
     const char *bad = region_problem(m, sim, sizeof(chute_abi_header), alignof(chute_simulation));
     if (bad)
         return bad;
-    if (sim->hdr.major != CHUTE_ABI_MAJOR || sim->hdr.minor > CHUTE_ABI_MINOR ||
-        sim->hdr.minor < 4 || sim->hdr.size < CHUTE_SIMULATION_SIZE_1_4) {
+    size_t frozen =
+        sim->hdr.major == CHUTE_ABI_MAJOR ? abi_size(sim->hdr.minor, ABI_SIMULATION) : 0;
+    if (frozen == 0 || sim->hdr.size < frozen) {
         snprintf(why, len, "has the header %u.%u, %u bytes: it needs %d.4 to %d.%d and at "
                            "least %zu bytes", sim->hdr.major, sim->hdr.minor, sim->hdr.size,
                  CHUTE_ABI_MAJOR, CHUTE_ABI_MAJOR, CHUTE_ABI_MINOR,
@@ -549,13 +552,14 @@ static const char *simulation_problem(const objmap *m, const chute_plugin *p, ch
 static int check_notes(const chute_plugin *p, const objmap *m, const char *what, char *err,
                        size_t errlen)
 {
-    if (!(p->hdr.minor >= 5 && p->hdr.size >= CHUTE_PLUGIN_SIZE_1_5) || !p->notes)
+    const chute_param_note *notes = abi_plugin_notes(p);
+    if (!notes)
         return 0;
     char why[96], shown[200];
     const char *bad;
     for (size_t n = 0;; n++) {
         const chute_param_note *q =
-            (const chute_param_note *)((uintptr_t)p->notes + (uintptr_t)n * sizeof *q);
+            (const chute_param_note *)((uintptr_t)notes + (uintptr_t)n * sizeof *q);
         if ((bad = region_problem(m, q, sizeof *q, alignof(chute_param_note)))) {
             snprintf(err, errlen, "%s: its notes table %s%s", what,
                      n ? "runs outside the plugin's mapped segments (is its end missing?): " : "",
@@ -581,7 +585,7 @@ static int check_notes(const chute_plugin *p, const objmap *m, const char *what,
                      what, n + 1, show(shown, sizeof shown, q->key));
             return -1;
         }
-        for (const chute_param_note *r = p->notes; r != q; r++)
+        for (const chute_param_note *r = notes; r != q; r++)
             if (strcmp(r->key, q->key) == 0) {
                 snprintf(err, errlen, "%s: two notes on '%s'", what, q->key);
                 return -1;
@@ -600,30 +604,18 @@ static int check_notes(const chute_plugin *p, const objmap *m, const char *what,
     }
 }
 
-/* The frozen size of chute_plugin in each minor of this major: a plugin of
- * minor m is at least this large (CHUTE_PLUGIN_SIZE_1_0, ...). */
-static size_t plugin_size_of_minor(unsigned minor)
-{
-    return minor == 0 ? CHUTE_PLUGIN_SIZE_1_0
-           : minor < 3 ? CHUTE_PLUGIN_SIZE_1_1
-           : minor < 4 ? CHUTE_PLUGIN_SIZE_1_3
-           : minor < 5 ? CHUTE_PLUGIN_SIZE_1_4
-                       : CHUTE_PLUGIN_SIZE_1_5;
-}
-
 /* The major must be this host's and the minor not newer; the size at least
  * the frozen size of the minor the struct declares (what it was built
  * against), never the host's own: a 1.0 plugin is 1.0's size. */
 static int check_header_sized(const chute_abi_header *h, const char *what,
-                              const char *structure, size_t (*size_of_minor)(unsigned),
-                              char *err, size_t errlen)
+                              const char *structure, abi_struct which, char *err, size_t errlen)
 {
     if (h->major != CHUTE_ABI_MAJOR || h->minor > CHUTE_ABI_MINOR) {
         snprintf(err, errlen, "%s needs plugin ABI %u.%u; this host provides %d.%d", what,
                  h->major, h->minor, CHUTE_ABI_MAJOR, CHUTE_ABI_MINOR);
         return -1;
     }
-    size_t min_size = size_of_minor(h->minor);
+    size_t min_size = abi_size(h->minor, which);
     if (min_size == 0) {
         snprintf(err, errlen, "%s: its %s declares ABI %d.%u, which has none (they came with "
                               "1.2)", what, structure, CHUTE_ABI_MAJOR, h->minor);
@@ -640,22 +632,22 @@ static int check_header_sized(const chute_abi_header *h, const char *what,
 static int check_header(const chute_abi_header *h, const char *what, const char *structure,
                         char *err, size_t errlen)
 {
-    return check_header_sized(h, what, structure, plugin_size_of_minor, err, errlen);
+    return check_header_sized(h, what, structure, ABI_PLUGIN, err, errlen);
 }
 
-/* A field of kind in a config of a plugin of that minor: the LIST field is
- * ABI 1.0's in-place chute_list_1_0 for minor 0, a chute_list after. */
+/* A field of kind in a config of a plugin of that minor (the LIST field's
+ * is the minor's: abi.h). */
 static size_t field_size(chute_param_kind kind, unsigned minor)
 {
     return kind == CHUTE_PARAM_REAL   ? sizeof(double)
-           : kind == CHUTE_PARAM_LIST ? (minor == 0 ? sizeof(chute_list_1_0) : sizeof(chute_list))
+           : kind == CHUTE_PARAM_LIST ? abi_list_size(minor)
                                       : sizeof(int);
 }
 
 static size_t field_align(chute_param_kind kind, unsigned minor)
 {
     return kind == CHUTE_PARAM_REAL   ? alignof(double)
-           : kind == CHUTE_PARAM_LIST ? (minor == 0 ? alignof(chute_list_1_0) : alignof(chute_list))
+           : kind == CHUTE_PARAM_LIST ? abi_list_align(minor)
                                       : alignof(int);
 }
 
@@ -688,8 +680,7 @@ static int check_param(const chute_plugin *p, const chute_param *q, const objmap
         BAD("no help text");
     if ((bad = text_problem(q->help, why, sizeof why)))
         BAD("its help text %s", bad);
-    if ((unsigned)q->kind >= CHUTE_PARAM_KIND_COUNT_ ||
-        (q->kind == CHUTE_PARAM_CHOICES && p->hdr.minor < 2))
+    if (!abi_param_kind_known(p->hdr.minor, (int)q->kind))
         BAD("unknown kind %d%s", (int)q->kind,
             q->kind == CHUTE_PARAM_CHOICES ? " (CHUTE_PARAM_CHOICES came with ABI 1.2)" : "");
     if ((unsigned)q->dim >= CHUTE_DIM_COUNT_)
@@ -847,14 +838,12 @@ static int check_plugin(const chute_plugin *p, const objmap *m, const char *what
         }
     /* The callbacks of later minors, where the struct reaches them (a 1.0
      * plugin's struct ends before: nothing of it is read there). */
-    if (p->hdr.minor >= 1 && p->hdr.size >= CHUTE_PLUGIN_SIZE_1_1 && p->contract &&
-        (bad = code_problem(m, (uintptr_t)p->contract))) {
+    if (abi_plugin_contract(p) && (bad = code_problem(m, (uintptr_t)p->contract))) {
         snprintf(err, errlen, "%s: its callback 'contract' (%#jx) %s", what,
                  (uintmax_t)(uintptr_t)p->contract, bad);
         return -1;
     }
-    if (p->hdr.minor >= 3 && p->hdr.size >= CHUTE_PLUGIN_SIZE_1_3 && p->update &&
-        (bad = code_problem(m, (uintptr_t)p->update))) {
+    if (abi_plugin_update(p) && (bad = code_problem(m, (uintptr_t)p->update))) {
         snprintf(err, errlen, "%s: its callback 'update' (%#jx) %s", what,
                  (uintmax_t)(uintptr_t)p->update, bad);
         return -1;
@@ -1134,7 +1123,7 @@ typedef struct entry_kind {
     const char *noun;      /* "chuteperf plugin" */
     const char *structure; /* "plugin struct" */
     size_t align;
-    size_t (*size_of_minor)(unsigned minor); /* 0: the minor has no such struct */
+    abi_struct which;      /* its frozen sizes (abi.h) */
     int (*check)(const void *entry, const objmap *m, const char *what, char *err,
                  size_t errlen);
 } entry_kind;
@@ -1147,7 +1136,7 @@ static int check_plugin_entry(const void *entry, const objmap *m, const char *wh
 
 static const entry_kind method_kind = {ENTRY_SYMBOL, "chute_plugin_entry_v", "chuteperf plugin",
                                        "plugin struct", alignof(chute_plugin),
-                                       plugin_size_of_minor, check_plugin_entry};
+                                       ABI_PLUGIN, check_plugin_entry};
 
 static void other_major(void *h, const struct link_map *lm, const objmap *m,
                         const entry_kind *k, const char *what, char *err, size_t errlen)
@@ -1205,7 +1194,7 @@ static int load_checked(const char *path, const char *what, const entry_kind *k,
     if (check_entry_symbol(p, k->symbol, lm, &m, sizeof(chute_abi_header), k->align, &size,
                            what, err, errlen) != 0)
         goto fail;
-    if (check_header_sized(p, what, k->structure, k->size_of_minor, err, errlen) != 0)
+    if (check_header_sized(p, what, k->structure, k->which, err, errlen) != 0)
         goto fail;
     /* Only now is the rest of the struct read: as far as its header says,
      * and no further than its symbol reaches. */
@@ -1395,12 +1384,6 @@ int loader_open_file(loader *ld, const char *path, const chute_plugin **out, cha
 
 /* ---- Canopy modules ------------------------------------------------------ */
 
-/* chute_canopy_module came with 1.2: there is none of an earlier minor. */
-static size_t canopy_size_of_minor(unsigned minor)
-{
-    return minor < 2 ? 0 : CHUTE_CANOPY_MODULE_SIZE_1_2;
-}
-
 /* A string of the module's: present, readable in its segments, one clean
  * line, not empty.  NULL when it is, else why (in buf). */
 static const char *module_string_problem(const objmap *m, const char *s, char *buf, size_t len)
@@ -1468,8 +1451,9 @@ static int check_canopy_entry(const void *entry, const objmap *m, const char *wh
         snprintf(err, errlen, "%s: its constants (%p) %s", what, (const void *)c, bad);
         return -1;
     }
-    if (c->hdr.major != CHUTE_ABI_MAJOR || c->hdr.minor > CHUTE_ABI_MINOR || c->hdr.minor < 2 ||
-        c->hdr.size < CHUTE_CANOPY_CONSTANTS_SIZE_1_2) {
+    size_t frozen =
+        c->hdr.major == CHUTE_ABI_MAJOR ? abi_size(c->hdr.minor, ABI_CANOPY_CONSTANTS) : 0;
+    if (frozen == 0 || c->hdr.size < frozen) {
         snprintf(err, errlen, "%s: its constants' header says ABI %u.%u, %u bytes; this host "
                               "reads %d.2 to %d.%d, at least %zu bytes", what, c->hdr.major,
                  c->hdr.minor, c->hdr.size, CHUTE_ABI_MAJOR, CHUTE_ABI_MAJOR, CHUTE_ABI_MINOR,
@@ -1528,7 +1512,7 @@ static int check_canopy_entry(const void *entry, const objmap *m, const char *wh
 
 static const entry_kind canopy_kind = {CANOPY_SYMBOL, "chute_canopy_entry_v",
                                        "chuteperf canopy module", "canopy module struct",
-                                       alignof(chute_canopy_module), canopy_size_of_minor,
+                                       alignof(chute_canopy_module), ABI_CANOPY_MODULE,
                                        check_canopy_entry};
 
 /* The id a canopy module's file name gives (<id>.canopy.so), or "" */
