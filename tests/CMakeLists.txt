@@ -439,11 +439,12 @@ foreach(minor 0 1 2 3 4 5 6)
   target_include_directories(abi_layout_1_${minor} BEFORE PRIVATE
                              ${CMAKE_CURRENT_SOURCE_DIR}/abi/1.${minor} ${CMAKE_CURRENT_SOURCE_DIR}/abi)
 endforeach()
-add_executable(test_abi test_abi.c $<TARGET_OBJECTS:abi_layout_1_0> $<TARGET_OBJECTS:abi_layout_1_1>
+add_executable(test_abi test_abi.c ${PROJECT_SOURCE_DIR}/host/plugins/abi.c
+               $<TARGET_OBJECTS:abi_layout_1_0> $<TARGET_OBJECTS:abi_layout_1_1>
                $<TARGET_OBJECTS:abi_layout_1_2> $<TARGET_OBJECTS:abi_layout_1_3>
                $<TARGET_OBJECTS:abi_layout_1_4> $<TARGET_OBJECTS:abi_layout_1_5>
                $<TARGET_OBJECTS:abi_layout_1_6>)
-target_include_directories(test_abi PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(test_abi PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/host)
 target_link_libraries(test_abi PRIVATE chuteperf ${CMAKE_DL_LIBS})
 add_test(NAME abi_layout COMMAND test_abi ${CMAKE_CURRENT_SOURCE_DIR}/abi/1.0/libchuteperf.symbols
          ${CMAKE_CURRENT_SOURCE_DIR}/abi/1.1/libchuteperf.symbols

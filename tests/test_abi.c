@@ -1,9 +1,11 @@
 /* ABI growth: the layout of every released struct, field and constant is
- * today's.  tests/abi/layout.inc (ABI 1.0) and layout_1_1.inc (what 1.1
- * added) are built once against each release's verbatim headers
- * (tests/abi/<minor>/) and once against today's, the frozen sizes standing
- * for that release's sizeof; and libchuteperf still exports every symbol
- * each release's did (tests/abi/<minor>/libchuteperf.symbols).
+ * today's.  tests/abi/layout.inc (ABI 1.0) and layout_1_1.inc to
+ * layout_1_6.inc (what each minor added) are built once against each
+ * release's verbatim headers (tests/abi/<minor>/) and once against today's,
+ * the host's table of frozen sizes (host/plugins/abi.c, the release's row)
+ * standing for that release's sizeof; today's structs are the newest row's
+ * size; and libchuteperf still exports every symbol each release's did
+ * (tests/abi/<minor>/libchuteperf.symbols).
  *
  * usage: test_abi SYMBOLS_FILE... */
 #include "check.h"
@@ -12,119 +14,16 @@
 #include <chuteperf/plugin.h>
 #include <chuteperf/stage.h>
 
+#include "plugins/abi.h"
+
 #include <dlfcn.h>
 #include <stddef.h>
 #include <string.h>
 
 #define SIZE_LIST sizeof(chute_list_1_0)
 #define LIST_1_0 chute_list_1_0
-#define L(x) (size_t)(x),
 
-/* ABI 1.0's sizes, frozen. */
-#define SIZE(type) SIZE_##type
-#define SIZE_chute_system CHUTE_SYSTEM_SIZE_1_0
-#define SIZE_chute_host CHUTE_HOST_SIZE_1_0
-#define SIZE_chute_state CHUTE_STATE_SIZE_1_0
-#define SIZE_chute_plugin CHUTE_PLUGIN_SIZE_1_0
-static const size_t today_1_0[] = {
-#include "abi/layout.inc"
-};
-#undef SIZE_chute_system
-#undef SIZE_chute_host
-#undef SIZE_chute_state
-#undef SIZE_chute_plugin
-
-/* ABI 1.1's (chute_system did not grow in 1.1). */
-#define SIZE_chute_system CHUTE_SYSTEM_SIZE_1_0
-#define SIZE_chute_host CHUTE_HOST_SIZE_1_1
-#define SIZE_chute_state CHUTE_STATE_SIZE_1_1
-#define SIZE_chute_plugin CHUTE_PLUGIN_SIZE_1_1
-#define SIZE_chute_result_decl CHUTE_RESULT_DECL_SIZE_1_1
-#define SIZE_chute_contract CHUTE_CONTRACT_SIZE_1_1
-static const size_t today_1_1[] = {
-#include "abi/layout.inc"
-#include "abi/layout_1_1.inc"
-};
-#undef SIZE_chute_system
-#undef SIZE_chute_host
-
-/* ABI 1.2's (chute_state, chute_plugin, chute_result_decl and
- * chute_contract did not grow in 1.2). */
-#define SIZE_chute_system CHUTE_SYSTEM_SIZE_1_2
-#define SIZE_chute_host CHUTE_HOST_SIZE_1_2
-#define SIZE_chute_canopy_constants CHUTE_CANOPY_CONSTANTS_SIZE_1_2
-#define SIZE_chute_canopy_module CHUTE_CANOPY_MODULE_SIZE_1_2
-static const size_t today_1_2[] = {
-#include "abi/layout.inc"
-#include "abi/layout_1_1.inc"
-#include "abi/layout_1_2.inc"
-};
-
-#undef SIZE_chute_plugin
-
-/* ABI 1.3's: chute_plugin grew (update). */
-#define SIZE_chute_plugin CHUTE_PLUGIN_SIZE_1_3
-static const size_t today_1_3[] = {
-#include "abi/layout.inc"
-#include "abi/layout_1_1.inc"
-#include "abi/layout_1_2.inc"
-#include "abi/layout_1_3.inc"
-};
-
-#undef SIZE_chute_plugin
-
-/* ABI 1.4's: chute_plugin grew (simulation); the simulation's structs. */
-#define SIZE_chute_plugin CHUTE_PLUGIN_SIZE_1_4
-#define SIZE_chute_sim_point CHUTE_SIM_POINT_SIZE_1_4
-#define SIZE_chute_sim_bodies CHUTE_SIM_BODIES_SIZE_1_4
-#define SIZE_chute_simulation CHUTE_SIMULATION_SIZE_1_4
-static const size_t today_1_4[] = {
-#include "abi/layout.inc"
-#include "abi/layout_1_1.inc"
-#include "abi/layout_1_2.inc"
-#include "abi/layout_1_3.inc"
-#include "abi/layout_1_4.inc"
-};
-
-#undef SIZE_chute_plugin
-#undef SIZE_chute_state
-#undef SIZE_chute_contract
-
-/* ABI 1.5's: chute_contract (ignores, replaces), chute_state (v0_used_ms)
- * and chute_plugin (notes) grew. */
-#define SIZE_chute_plugin CHUTE_PLUGIN_SIZE_1_5
-#define SIZE_chute_state CHUTE_STATE_SIZE_1_5
-#define SIZE_chute_contract CHUTE_CONTRACT_SIZE_1_5
-static const size_t today_1_5[] = {
-#include "abi/layout.inc"
-#include "abi/layout_1_1.inc"
-#include "abi/layout_1_2.inc"
-#include "abi/layout_1_3.inc"
-#include "abi/layout_1_4.inc"
-#include "abi/layout_1_5.inc"
-};
-
-#undef SIZE_chute_system
-#undef SIZE_chute_sim_point
-#undef SIZE_chute_sim_bodies
-
-/* ABI 1.6's: chute_system (the lines' damping, the growth), chute_sim_point
- * (the air distance) and chute_sim_bodies (the event's kind) grew; the
- * stage kit's clock and drag-area law, whole. */
-#define SIZE_chute_system CHUTE_SYSTEM_SIZE_1_6
-#define SIZE_chute_sim_point CHUTE_SIM_POINT_SIZE_1_6
-#define SIZE_chute_sim_bodies CHUTE_SIM_BODIES_SIZE_1_6
-static const size_t today_1_6[] = {
-#include "abi/layout.inc"
-#include "abi/layout_1_1.inc"
-#include "abi/layout_1_2.inc"
-#include "abi/layout_1_3.inc"
-#include "abi/layout_1_4.inc"
-#include "abi/layout_1_5.inc"
-#include "abi/layout_1_6.inc"
-};
-
-#undef L
+/* The name of each entry of the lists, for messages. */
 #define L(x) #x,
 static const char *const names[] = {
 #include "abi/layout.inc"
@@ -135,6 +34,8 @@ static const char *const names[] = {
 #include "abi/layout_1_5.inc"
 #include "abi/layout_1_6.inc"
 };
+#undef L
+#define L(x) (size_t)(x),
 
 extern const size_t abi_layout_1_0[];
 extern const size_t abi_layout_1_0_count;
@@ -167,26 +68,127 @@ static void compare(const char *release, const size_t *then, size_t n_then, cons
     printf("%zu sizes, offsets and constants of ABI %s compared\n", n_now, release);
 }
 
+/* Each release's frozen sizes as the host's table has them
+ * (host/plugins/abi.c, the row of minor ROW): the lists compare them with
+ * that release's sizeof. */
+#define SIZE(type) SIZE_##type
+#define SIZE_chute_system abi_size(ROW, ABI_SYSTEM)
+#define SIZE_chute_host abi_size(ROW, ABI_HOST)
+#define SIZE_chute_state abi_size(ROW, ABI_STATE)
+#define SIZE_chute_plugin abi_size(ROW, ABI_PLUGIN)
+#define SIZE_chute_result_decl abi_size(ROW, ABI_RESULT_DECL)
+#define SIZE_chute_contract abi_size(ROW, ABI_CONTRACT)
+#define SIZE_chute_canopy_constants abi_size(ROW, ABI_CANOPY_CONSTANTS)
+#define SIZE_chute_canopy_module abi_size(ROW, ABI_CANOPY_MODULE)
+#define SIZE_chute_simulation abi_size(ROW, ABI_SIMULATION)
+#define SIZE_chute_sim_point abi_size(ROW, ABI_SIM_POINT)
+#define SIZE_chute_sim_bodies abi_size(ROW, ABI_SIM_BODIES)
+
+static void compare_1_0(void)
+{
+#define ROW 0
+    const size_t v[] = {
+#include "abi/layout.inc"
+    };
+#undef ROW
+    compare("1.0", abi_layout_1_0, abi_layout_1_0_count, v, sizeof v / sizeof v[0]);
+}
+
+static void compare_1_1(void)
+{
+#define ROW 1
+    const size_t v[] = {
+#include "abi/layout.inc"
+#include "abi/layout_1_1.inc"
+    };
+#undef ROW
+    compare("1.1", abi_layout_1_1, abi_layout_1_1_count, v, sizeof v / sizeof v[0]);
+}
+
+static void compare_1_2(void)
+{
+#define ROW 2
+    const size_t v[] = {
+#include "abi/layout.inc"
+#include "abi/layout_1_1.inc"
+#include "abi/layout_1_2.inc"
+    };
+#undef ROW
+    compare("1.2", abi_layout_1_2, abi_layout_1_2_count, v, sizeof v / sizeof v[0]);
+}
+
+static void compare_1_3(void)
+{
+#define ROW 3
+    const size_t v[] = {
+#include "abi/layout.inc"
+#include "abi/layout_1_1.inc"
+#include "abi/layout_1_2.inc"
+#include "abi/layout_1_3.inc"
+    };
+#undef ROW
+    compare("1.3", abi_layout_1_3, abi_layout_1_3_count, v, sizeof v / sizeof v[0]);
+}
+
+static void compare_1_4(void)
+{
+#define ROW 4
+    const size_t v[] = {
+#include "abi/layout.inc"
+#include "abi/layout_1_1.inc"
+#include "abi/layout_1_2.inc"
+#include "abi/layout_1_3.inc"
+#include "abi/layout_1_4.inc"
+    };
+#undef ROW
+    compare("1.4", abi_layout_1_4, abi_layout_1_4_count, v, sizeof v / sizeof v[0]);
+}
+
+static void compare_1_5(void)
+{
+#define ROW 5
+    const size_t v[] = {
+#include "abi/layout.inc"
+#include "abi/layout_1_1.inc"
+#include "abi/layout_1_2.inc"
+#include "abi/layout_1_3.inc"
+#include "abi/layout_1_4.inc"
+#include "abi/layout_1_5.inc"
+    };
+#undef ROW
+    compare("1.5", abi_layout_1_5, abi_layout_1_5_count, v, sizeof v / sizeof v[0]);
+}
+
+static void compare_1_6(void)
+{
+#define ROW 6
+    const size_t v[] = {
+#include "abi/layout.inc"
+#include "abi/layout_1_1.inc"
+#include "abi/layout_1_2.inc"
+#include "abi/layout_1_3.inc"
+#include "abi/layout_1_4.inc"
+#include "abi/layout_1_5.inc"
+#include "abi/layout_1_6.inc"
+    };
+#undef ROW
+    compare("1.6", abi_layout_1_6, abi_layout_1_6_count, v, sizeof v / sizeof v[0]);
+}
+
+
 int main(int argc, char **argv)
 {
     if (argc < 2) {
         fprintf(stderr, "usage: test_abi SYMBOLS_FILE...\n");
         return 2;
     }
-    compare("1.0", abi_layout_1_0, abi_layout_1_0_count, today_1_0,
-            sizeof today_1_0 / sizeof today_1_0[0]);
-    compare("1.1", abi_layout_1_1, abi_layout_1_1_count, today_1_1,
-            sizeof today_1_1 / sizeof today_1_1[0]);
-    compare("1.2", abi_layout_1_2, abi_layout_1_2_count, today_1_2,
-            sizeof today_1_2 / sizeof today_1_2[0]);
-    compare("1.3", abi_layout_1_3, abi_layout_1_3_count, today_1_3,
-            sizeof today_1_3 / sizeof today_1_3[0]);
-    compare("1.4", abi_layout_1_4, abi_layout_1_4_count, today_1_4,
-            sizeof today_1_4 / sizeof today_1_4[0]);
-    compare("1.5", abi_layout_1_5, abi_layout_1_5_count, today_1_5,
-            sizeof today_1_5 / sizeof today_1_5[0]);
-    compare("1.6", abi_layout_1_6, abi_layout_1_6_count, today_1_6,
-            sizeof today_1_6 / sizeof today_1_6[0]);
+    compare_1_0();
+    compare_1_1();
+    compare_1_2();
+    compare_1_3();
+    compare_1_4();
+    compare_1_5();
+    compare_1_6();
     CHECK(sizeof(chute_system) >= CHUTE_SYSTEM_SIZE_1_6 &&
               CHUTE_SYSTEM_SIZE_1_6 > CHUTE_SYSTEM_SIZE_1_2 &&
               sizeof(chute_sim_point) >= CHUTE_SIM_POINT_SIZE_1_6 &&
@@ -220,6 +222,28 @@ int main(int argc, char **argv)
     CHECK(sizeof(chute_system) >= CHUTE_SYSTEM_SIZE_1_2 &&
               CHUTE_SYSTEM_SIZE_1_2 > CHUTE_SYSTEM_SIZE_1_0,
           "chute_system grew by appending");
+    /* A struct of today is its newest frozen size: a field appended to one
+     * needs a new minor, its row in host/plugins/abi.c and its list here.
+     * (The structs without a header are whole in the lists: their sizeof
+     * is each release's.) */
+    static const size_t today[ABI_STRUCT_COUNT] = {
+        [ABI_SYSTEM] = sizeof(chute_system),
+        [ABI_HOST] = sizeof(chute_host),
+        [ABI_STATE] = sizeof(chute_state),
+        [ABI_PLUGIN] = sizeof(chute_plugin),
+        [ABI_RESULT_DECL] = sizeof(chute_result_decl),
+        [ABI_CONTRACT] = sizeof(chute_contract),
+        [ABI_CANOPY_CONSTANTS] = sizeof(chute_canopy_constants),
+        [ABI_CANOPY_MODULE] = sizeof(chute_canopy_module),
+        [ABI_SIMULATION] = sizeof(chute_simulation),
+        [ABI_SIM_POINT] = sizeof(chute_sim_point),
+        [ABI_SIM_BODIES] = sizeof(chute_sim_bodies)};
+    for (int w = 0; w < ABI_STRUCT_COUNT; w++)
+        CHECK(abi_today_frozen((abi_struct)w, today[w]),
+              "%s is %zu bytes today, ABI %d.%d froze %zu: a field appended needs a new minor "
+              "(its row in host/plugins/abi.c, its layout list)",
+              abi_struct_name((abi_struct)w), today[w], CHUTE_ABI_MAJOR, CHUTE_ABI_MINOR,
+              abi_size(CHUTE_ABI_MINOR, (abi_struct)w));
     /* libchuteperf keeps every symbol of every release. */
     for (int a = 1; a < argc; a++) {
         FILE *f = fopen(argv[a], "r");

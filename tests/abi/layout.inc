@@ -49,3 +49,18 @@ L(CHUTE_PHASE_RELEASED) L(CHUTE_PHASE_DEPLOYING) L(CHUTE_PHASE_LINE_STRETCH) L(C
 L(CHUTE_PHASE_DOWN)
 L(CHUTE_LOG_ERROR) L(CHUTE_LOG_WARNING) L(CHUTE_LOG_INFO) L(CHUTE_LOG_DEBUG)
 L(CHUTE_GL_POINTS)
+/* The library's structs a plugin allocates and libchuteperf writes or reads
+ * (chute_canopy_fill_init, chute_filling_prepare, the filling models), whole:
+ * unchanged since 1.0, as every release's headers have them. */
+L(sizeof(chute_canopy_fill)) L(offsetof(chute_canopy_fill, model))
+L(offsetof(chute_canopy_fill, total_mass_kg)) L(offsetof(chute_canopy_fill, d_o_m))
+L(offsetof(chute_canopy_fill, cds_max_m2)) L(offsetof(chute_canopy_fill, cds_load_m2))
+L(offsetof(chute_canopy_fill, k))
+L(sizeof(chute_filling_model)) L(offsetof(chute_filling_model, equation))
+L(offsetof(chute_filling_model, a2)) L(offsetof(chute_filling_model, a1))
+L(offsetof(chute_filling_model, a0)) L(offsetof(chute_filling_model, t_end))
+L(offsetof(chute_filling_model, k_n)) L(offsetof(chute_filling_model, k_0))
+L(offsetof(chute_filling_model, p_coeff)) L(offsetof(chute_filling_model, s_coeff))
+L(sizeof(chute_filling_case)) L(offsetof(chute_filling_case, d_o_m))
+L(offsetof(chute_filling_case, num)) L(offsetof(chute_filling_case, den0))
+L(offsetof(chute_filling_case, den1))
