@@ -559,6 +559,8 @@ add_test(NAME contracts COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/contracts.sh
 
 add_test(NAME abi_plugins COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/abi.sh
          $<TARGET_FILE:chuteperf_exe> ${PROJECT_SOURCE_DIR} ${ABI_PLUGIN_DIR})
+# The released header copies frozen: tests/abi/SHA256SUMS (tests/abi/frozen.sh).
+add_test(NAME abi_frozen COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/abi/frozen.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME abi_conditions_read_only COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/abi/conditions.sh
          ${CMAKE_C_COMPILER} ${PROJECT_SOURCE_DIR}/sdk/include
          ${CMAKE_CURRENT_SOURCE_DIR}/abi/conditions.c)
