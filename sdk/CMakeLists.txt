@@ -11,6 +11,11 @@ set_target_properties(chuteperf PROPERTIES
 if(NOT CHUTEPERF_SANITIZE)
   target_link_options(chuteperf PRIVATE -Wl,-z,defs)
 endif()
+# Symbol versions by the minor that brought each symbol (libchuteperf.map).
+target_link_options(chuteperf PRIVATE
+  "-Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/libchuteperf.map")
+set_property(TARGET chuteperf APPEND PROPERTY LINK_DEPENDS
+             "${CMAKE_CURRENT_SOURCE_DIR}/libchuteperf.map")
 
 # chute_add_plugin(<id> sources...): one MODULE per deployment method, named
 # <id>.so in build/plugins, exporting only chute_plugin_entry_v1.

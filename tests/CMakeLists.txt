@@ -388,6 +388,18 @@ add_test(NAME cli_reference COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_reference
 # and against today's, in build/tests/abi-plugins/: every one must load and
 # run in this host (tests/abi.sh, tests/test_future_host.c).
 set(ABI_PLUGIN_DIR "${CMAKE_CURRENT_BINARY_DIR}/abi-plugins")
+# They link against libchuteperf as the releases before its symbol versions
+# built it (the same sources and soname, no version script), so that their
+# references carry no version, as a plugin built then does; at run time the
+# host's libchuteperf, of that soname and versioned, serves them.
+get_target_property(LIB_SOURCES chuteperf SOURCES)
+list(TRANSFORM LIB_SOURCES PREPEND "${PROJECT_SOURCE_DIR}/sdk/")
+add_library(chuteperf_unversioned SHARED ${LIB_SOURCES})
+target_include_directories(chuteperf_unversioned PUBLIC "${PROJECT_SOURCE_DIR}/sdk/include")
+target_link_libraries(chuteperf_unversioned PRIVATE PkgConfig::GSL m)
+set_target_properties(chuteperf_unversioned PROPERTIES OUTPUT_NAME chuteperf
+                      VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
+                      LIBRARY_OUTPUT_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/unversioned")
 add_library(abi_1_0 MODULE abi/plugin_1_0.c)
 target_include_directories(abi_1_0 BEFORE PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/abi/1.0)
 foreach(name load_cell load_cell_twin)
@@ -426,7 +438,7 @@ set_target_properties(abi_reef_probe PROPERTIES OUTPUT_NAME reef_probe)
 target_include_directories(abi_reef_probe BEFORE PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/abi/1.6)
 foreach(t abi_1_0 abi_load_cell abi_load_cell_twin abi_canopy_report abi_canopy_module_1_2
           abi_load_share abi_sim_probe abi_own_speed abi_reef_probe)
-  target_link_libraries(${t} PRIVATE chuteperf)
+  target_link_libraries(${t} PRIVATE chuteperf_unversioned)
   set_target_properties(${t} PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY "${ABI_PLUGIN_DIR}"
                         C_VISIBILITY_PRESET hidden)
 endforeach()
@@ -559,6 +571,11 @@ add_test(NAME contracts COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/contracts.sh
 
 add_test(NAME abi_plugins COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/abi.sh
          $<TARGET_FILE:chuteperf_exe> ${PROJECT_SOURCE_DIR} ${ABI_PLUGIN_DIR})
+# libchuteperf's symbol versions, and the plugins of the released headers
+# without them (tests/abi/symbols.sh).
+add_test(NAME abi_symbol_versions COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/abi/symbols.sh
+         $<TARGET_FILE:chuteperf> $<TARGET_FILE:chuteperf_unversioned> ${PROJECT_SOURCE_DIR}
+         ${ABI_PLUGIN_DIR} ${CHUTEPERF_PLUGIN_BUILD_DIR})
 # The released header copies frozen: tests/abi/SHA256SUMS (tests/abi/frozen.sh).
 add_test(NAME abi_frozen COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/abi/frozen.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME abi_conditions_read_only COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/abi/conditions.sh
