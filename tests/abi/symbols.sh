@@ -43,12 +43,12 @@ readelf --dyn-syms -W "$lib" | awk '$7 != "UND" && $5 != "LOCAL" && $8 ~ /^chute
 sed 's/ CHUTEPERF_1\./ /' "$work/exported" | LC_ALL=C sort >"$work/exported_minor"
 
 : >"$work/err"
-awk 'NF != 2 || $2 !~ /^CHUTEPERF_1\.[0-9]+$/ { print $1 ": exported without a version of the script" }' \
+awk 'NF != 2 || $2 !~ /^CHUTEPERF_1\.[0-9]+$/ { print $1 ": exported without a version" }' \
     "$work/exported" >>"$work/err"
-LC_ALL=C comm -23 "$work/exported_minor" "$work/script" | sed 's/ / at 1./; s/$/: exported, not so in the script/' \
-    >>"$work/err"
-LC_ALL=C comm -13 "$work/exported_minor" "$work/script" | sed 's/ / (node 1./; s/$/): in the script, not exported/' \
-    >>"$work/err"
+LC_ALL=C comm -23 "$work/exported_minor" "$work/script" |
+    sed 's/ / at 1./; s/$/: exported, not so in the script/' >>"$work/err"
+LC_ALL=C comm -13 "$work/exported_minor" "$work/script" |
+    sed 's/ / (node 1./; s/$/): in the script, not exported/' >>"$work/err"
 n=$(wc -l <"$work/exported" | tr -d ' ')
 if [ ! -s "$work/err" ] && [ "$n" -ge 60 ]; then
     ok "the $n symbols libchuteperf exports are the script's, each at its node's version"
@@ -95,7 +95,8 @@ while read -r sym node; do
     if [ -n "$first" ] && [ "$first" != "$node" ]; then
         echo "$sym: in CHUTEPERF_1.$node, but 1.$first first exported it"
     elif [ -z "$first" ] && { [ "$node" != "$minor" ] || [ "$minor" -le "$released" ]; }; then
-        echo "$sym: no release exported it: its node is the minor to come (1.$minor after 1.$released)"
+        echo "$sym: no release exported it: its node is the next minor's (1.$minor after" \
+            "1.$released)"
     fi
 done <"$work/script" >"$work/err"
 if [ ! -s "$work/err" ]; then
