@@ -151,20 +151,72 @@ const chute_param_note *abi_plugin_notes(const chute_plugin *p)
     return plugin_has(p, 5) ? p->notes : NULL;
 }
 
-/* ---- What a shared object needs of libchuteperf ---------------------------- */
+/* ---- What a shared object says of itself, before it is loaded ------------ */
 
-/* The version-needed tables of a file are read with pread, every offset
- * and count bounded by the file and by these (a real plugin needs a few
- * libraries and a few versions of each). */
+/* A file's tables are read with pread, every offset and count bounded by
+ * the file and by these (a real plugin has some thirty sections, a few
+ * libraries and versions needed, and a few dozen dynamic symbols). */
 #define MAX_SECTIONS 4096
 #define MAX_NEEDED 256
+#define MAX_SYMBOLS (1u << 16)
+#define MAX_SEGMENTS 64
 #define VERSION_PREFIX "CHUTEPERF_"
 
-static int read_at(int fd, void *buf, size_t n, uint64_t off, uint64_t file_size)
+typedef struct elf_file {
+    int fd;
+    uint64_t size;
+    ElfW(Ehdr) eh;
+} elf_file;
+
+static int read_at(const elf_file *e, void *buf, size_t n, uint64_t off)
 {
-    if (off > file_size || n > file_size - off)
+    if (off > e->size || n > e->size - off)
         return -1;
-    return pread(fd, buf, n, (off_t)off) == (ssize_t)n ? 0 : -1;
+    return pread(e->fd, buf, n, (off_t)off) == (ssize_t)n ? 0 : -1;
+}
+
+/* An ELF object of this machine's class with section headers as they
+ * should be: 0, else -1. */
+static int elf_open(int fd, elf_file *e)
+{
+    off_t end = lseek(fd, 0, SEEK_END);
+    if (end <= 0)
+        return -1;
+    e->fd = fd;
+    e->size = (uint64_t)end;
+    if (read_at(e, &e->eh, sizeof e->eh, 0) != 0 ||
+        memcmp(e->eh.e_ident, ELFMAG, SELFMAG) != 0 ||
+        e->eh.e_ident[EI_CLASS] != (sizeof(void *) == 8 ? ELFCLASS64 : ELFCLASS32) ||
+        e->eh.e_shentsize != sizeof(ElfW(Shdr)) || e->eh.e_shnum == 0 ||
+        e->eh.e_shnum > MAX_SECTIONS)
+        return -1;
+    return 0;
+}
+
+/* Section i, whose contents lie inside the file: 0, else -1. */
+static int elf_section(const elf_file *e, unsigned i, ElfW(Shdr) *sh)
+{
+    if (i >= e->eh.e_shnum ||
+        read_at(e, sh, sizeof *sh, e->eh.e_shoff + (uint64_t)i * sizeof *sh) != 0)
+        return -1;
+    if (sh->sh_type != SHT_NOBITS &&
+        (sh->sh_offset > e->size || sh->sh_size > e->size - sh->sh_offset))
+        return -1;
+    return 0;
+}
+
+/* The string at off of string table strs, at most len - 1 bytes, into buf:
+ * 0, else -1. */
+static int elf_string(const elf_file *e, const ElfW(Shdr) *strs, uint64_t off, char *buf,
+                      size_t len)
+{
+    if (off >= strs->sh_size)
+        return -1;
+    size_t n = strs->sh_size - off < len - 1 ? (size_t)(strs->sh_size - off) : len - 1;
+    if (read_at(e, buf, n, strs->sh_offset + off) != 0)
+        return -1;
+    buf[n] = '\0';
+    return 0;
 }
 
 /* "CHUTEPERF_1.6" into 1 and 6; 0 for another name. */
@@ -179,48 +231,33 @@ static int parse_version(const char *name, unsigned *major, unsigned *minor)
 
 int abi_needed_version(int fd, unsigned *major, unsigned *minor)
 {
-    off_t end = lseek(fd, 0, SEEK_END);
-    if (end <= 0)
-        return 0;
-    uint64_t size = (uint64_t)end;
-    ElfW(Ehdr) eh;
-    if (read_at(fd, &eh, sizeof eh, 0, size) != 0 || memcmp(eh.e_ident, ELFMAG, SELFMAG) != 0 ||
-        eh.e_ident[EI_CLASS] != (sizeof(void *) == 8 ? ELFCLASS64 : ELFCLASS32) ||
-        eh.e_shentsize != sizeof(ElfW(Shdr)) || eh.e_shnum == 0 || eh.e_shnum > MAX_SECTIONS)
+    elf_file e;
+    if (elf_open(fd, &e) != 0)
         return 0;
     int found = 0;
-    for (unsigned i = 0; i < eh.e_shnum; i++) {
+    for (unsigned i = 0; i < e.eh.e_shnum; i++) {
         ElfW(Shdr) vs, strs;
-        if (read_at(fd, &vs, sizeof vs, eh.e_shoff + (uint64_t)i * sizeof vs, size) != 0)
+        if (elf_section(&e, i, &vs) != 0)
             return 0;
         if (vs.sh_type != SHT_GNU_verneed)
             continue;
-        if (vs.sh_link >= eh.e_shnum ||
-            read_at(fd, &strs, sizeof strs, eh.e_shoff + (uint64_t)vs.sh_link * sizeof strs,
-                    size) != 0 ||
-            strs.sh_offset > size || strs.sh_size > size - strs.sh_offset ||
-            vs.sh_offset > size || vs.sh_size > size - vs.sh_offset)
+        if (elf_section(&e, vs.sh_link, &strs) != 0 || strs.sh_type != SHT_STRTAB)
             return 0;
         /* Each file needed (Verneed) has its versions (Vernaux) in a chain;
          * the names are in the linked string table. */
         uint64_t at = vs.sh_offset, stop = vs.sh_offset + vs.sh_size;
         for (int n = 0; n < MAX_NEEDED; n++) {
             ElfW(Verneed) vn;
-            if (at > stop || stop - at < sizeof vn || read_at(fd, &vn, sizeof vn, at, size) != 0)
+            if (at > stop || stop - at < sizeof vn || read_at(&e, &vn, sizeof vn, at) != 0)
                 return 0;
             uint64_t aux_at = at + vn.vn_aux;
             for (unsigned k = 0; k < vn.vn_cnt && k < MAX_NEEDED; k++) {
                 ElfW(Vernaux) va;
-                char name[32] = "";
+                char name[32];
                 if (aux_at > stop || stop - aux_at < sizeof va ||
-                    read_at(fd, &va, sizeof va, aux_at, size) != 0 || va.vna_name >= strs.sh_size)
+                    read_at(&e, &va, sizeof va, aux_at) != 0 ||
+                    elf_string(&e, &strs, va.vna_name, name, sizeof name) != 0)
                     return 0;
-                size_t len = strs.sh_size - va.vna_name;
-                if (len > sizeof name - 1)
-                    len = sizeof name - 1;
-                if (read_at(fd, name, len, strs.sh_offset + va.vna_name, size) != 0)
-                    return 0;
-                name[len] = '\0';
                 unsigned ma, mi;
                 if (parse_version(name, &ma, &mi) &&
                     (!found || ma > *major || (ma == *major && mi > *minor))) {
@@ -238,4 +275,79 @@ int abi_needed_version(int fd, unsigned *major, unsigned *minor)
         }
     }
     return found;
+}
+
+/* The file offset of the n bytes at address vaddr of the object, inside a
+ * loadable segment's file image: 0, else -1. */
+static int elf_file_offset(const elf_file *e, uint64_t vaddr, size_t n, uint64_t *off)
+{
+    if (e->eh.e_phentsize != sizeof(ElfW(Phdr)) || e->eh.e_phnum > MAX_SEGMENTS)
+        return -1;
+    for (unsigned i = 0; i < e->eh.e_phnum; i++) {
+        ElfW(Phdr) ph;
+        if (read_at(e, &ph, sizeof ph, e->eh.e_phoff + (uint64_t)i * sizeof ph) != 0)
+            return -1;
+        if (ph.p_type != PT_LOAD || vaddr < ph.p_vaddr || ph.p_filesz > e->size ||
+            vaddr - ph.p_vaddr > ph.p_filesz || n > ph.p_filesz - (vaddr - ph.p_vaddr))
+            continue;
+        *off = ph.p_offset + (vaddr - ph.p_vaddr);
+        return 0;
+    }
+    return -1;
+}
+
+int abi_entry_header(int fd, const char *symbol, chute_abi_header *h)
+{
+    elf_file e;
+    if (elf_open(fd, &e) != 0)
+        return 0;
+    for (unsigned i = 0; i < e.eh.e_shnum; i++) {
+        ElfW(Shdr) syms, strs;
+        if (elf_section(&e, i, &syms) != 0)
+            return 0;
+        if (syms.sh_type != SHT_DYNSYM)
+            continue;
+        if (elf_section(&e, syms.sh_link, &strs) != 0 || strs.sh_type != SHT_STRTAB ||
+            syms.sh_entsize != sizeof(ElfW(Sym)))
+            return 0;
+        uint64_t count = syms.sh_size / sizeof(ElfW(Sym));
+        for (uint64_t k = 0; k < count && k < MAX_SYMBOLS; k++) {
+            ElfW(Sym) sym;
+            char name[64];
+            if (read_at(&e, &sym, sizeof sym, syms.sh_offset + k * sizeof sym) != 0)
+                return 0;
+            /* (a symbol's type is its info's low four bits in either class) */
+            if (sym.st_shndx == SHN_UNDEF || (sym.st_info & 0xf) != STT_OBJECT ||
+                sym.st_size < sizeof *h ||
+                elf_string(&e, &strs, sym.st_name, name, sizeof name) != 0 ||
+                strcmp(name, symbol) != 0)
+                continue;
+            uint64_t off;
+            if (elf_file_offset(&e, sym.st_value, sizeof *h, &off) != 0 ||
+                read_at(&e, h, sizeof *h, off) != 0)
+                return 0;
+            return 1;
+        }
+    }
+    return 0;
+}
+
+int abi_newer_than_host(int fd, const char *entry_symbol, char *why, size_t len)
+{
+    chute_abi_header h;
+    unsigned major, minor;
+    if (abi_entry_header(fd, entry_symbol, &h) && h.major == CHUTE_ABI_MAJOR &&
+        h.minor > CHUTE_ABI_MINOR) {
+        snprintf(why, len, "needs plugin ABI %u.%u; this host provides %d.%d", h.major, h.minor,
+                 CHUTE_ABI_MAJOR, CHUTE_ABI_MINOR);
+        return 1;
+    }
+    if (abi_needed_version(fd, &major, &minor) && major == CHUTE_ABI_MAJOR &&
+        minor > CHUTE_ABI_MINOR) {
+        snprintf(why, len, "needs plugin ABI %u.%u (it uses libchuteperf's %s%u.%u); this host "
+                           "provides %d.%d", major, minor, VERSION_PREFIX, major, minor,
+                 CHUTE_ABI_MAJOR, CHUTE_ABI_MINOR);
+        return 1;
+    }
+    return 0;
 }

@@ -71,4 +71,21 @@ const chute_param_note *abi_plugin_notes(const chute_plugin *p);
  * says what is wrong with it, as before. */
 int abi_needed_version(int fd, unsigned *major, unsigned *minor);
 
+/* The header at the start of the data object `symbol` that the ELF shared
+ * object open on fd defines (its entry: "chute_plugin_entry_v1"), read from
+ * the file before it is loaded (a header's integers are in the file as
+ * built; only pointers are relocated): 1 with it in *h, 0 where the file
+ * defines no such object in a loadable segment, or its tables cannot be
+ * read.  Nothing of it is trusted beyond a refusal: loading checks it all
+ * again. */
+int abi_entry_header(int fd, const char *symbol, chute_abi_header *h);
+
+/* Whether the shared object open on fd, whose entry is entry_symbol, is of
+ * a minor newer than this host's: by its entry's header, or by the newest
+ * libchuteperf version it needs (a plugin that declares an older minor but
+ * calls a newer function).  1 with why ("needs plugin ABI 1.7; this host
+ * provides 1.6"), else 0: everything else is left to loading and its
+ * checks, which say what they always said. */
+int abi_newer_than_host(int fd, const char *entry_symbol, char *why, size_t len);
+
 #endif /* CHUTEPERF_HOST_ABI_H */

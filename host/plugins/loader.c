@@ -1237,6 +1237,15 @@ static int open_checked(const char *path, const char *what, const entry_kind *k,
         snprintf(err, errlen, "%s changed while it was checked; not loading it", what);
         return -1;
     }
+    /* A plugin of a newer minor is refused by what its file says, before
+     * dlopen runs any of its code or the dynamic linker refuses it in its
+     * own words ("version `CHUTEPERF_1.7' not found", "undefined symbol"). */
+    char why[256];
+    if (abi_newer_than_host(fd, k->symbol, why, sizeof why)) {
+        close(fd);
+        snprintf(err, errlen, "%s %s", what, why);
+        return -1;
+    }
     int rc = load_checked(path, what, k, h, entry, map, err, errlen);
     close(fd);
     return rc;
