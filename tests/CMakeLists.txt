@@ -518,6 +518,70 @@ target_link_libraries(test_future_host PRIVATE chuteperf_core_future)
 add_test(NAME abi_future_host COMMAND test_future_host ${CHUTEPERF_PLUGIN_BUILD_DIR}
          ${ABI_PLUGIN_DIR})
 
+# A host of the minor before today's, as a host released before today's
+# plugins: plugin.h with CHUTE_ABI_MINOR lowered by one, and a libchuteperf
+# copy whose version script has no node of today's minor (its functions are
+# under a version of the test's own, which only this host's code binds to:
+# today's host sources call some of them, and no plugin records that
+# version).  It refuses today's plugins by name, before the dynamic linker
+# would (tests/test_past_host.c).  Made anew when plugin.h or the script
+# changes.
+file(READ "${PROJECT_SOURCE_DIR}/sdk/include/chuteperf/plugin.h" ABI_PAST)
+math(EXPR ABI_PAST_MINOR "${CHUTEPERF_ABI_MINOR} - 1")
+string(REPLACE "#define CHUTE_ABI_MINOR ${CHUTEPERF_ABI_MINOR}\n"
+       "#define CHUTE_ABI_MINOR ${ABI_PAST_MINOR}\n" ABI_PAST_HEADER "${ABI_PAST}")
+if(ABI_PAST_HEADER STREQUAL ABI_PAST)
+  message(FATAL_ERROR "tests/CMakeLists.txt: the past header could not be made from plugin.h")
+endif()
+file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/past/chuteperf/plugin.h" "${ABI_PAST_HEADER}")
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+             "${PROJECT_SOURCE_DIR}/sdk/libchuteperf.map")
+file(READ "${PROJECT_SOURCE_DIR}/sdk/libchuteperf.map" ABI_MAP)
+string(REPLACE "CHUTEPERF_1.${CHUTEPERF_ABI_MINOR} {" "CHUTEPERF_PAST_HOST_ONLY {"
+       ABI_PAST_MAP "${ABI_MAP}")
+if(ABI_PAST_MAP STREQUAL ABI_MAP)
+  message(FATAL_ERROR "tests/CMakeLists.txt: no node CHUTEPERF_1.${CHUTEPERF_ABI_MINOR} in "
+                      "sdk/libchuteperf.map")
+endif()
+file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/past/libchuteperf.map" "${ABI_PAST_MAP}")
+add_library(chuteperf_past SHARED ${LIB_SOURCES})
+target_include_directories(chuteperf_past BEFORE PUBLIC "${CMAKE_CURRENT_BINARY_DIR}/past")
+target_include_directories(chuteperf_past PUBLIC "${PROJECT_SOURCE_DIR}/sdk/include")
+target_link_libraries(chuteperf_past PRIVATE PkgConfig::GSL m)
+target_link_options(chuteperf_past PRIVATE
+  "-Wl,--version-script=${CMAKE_CURRENT_BINARY_DIR}/past/libchuteperf.map")
+set_target_properties(chuteperf_past PROPERTIES OUTPUT_NAME chuteperf
+                      VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
+                      LIBRARY_OUTPUT_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/past/lib"
+                      LINK_DEPENDS "${CMAKE_CURRENT_BINARY_DIR}/past/libchuteperf.map")
+get_target_property(PAST_SOURCES chuteperf_core SOURCES)
+list(TRANSFORM PAST_SOURCES PREPEND "${PROJECT_SOURCE_DIR}/host/")
+add_library(chuteperf_core_past STATIC ${PAST_SOURCES})
+target_include_directories(chuteperf_core_past BEFORE PUBLIC
+                           "${CMAKE_CURRENT_BINARY_DIR}/past" "${PROJECT_SOURCE_DIR}/host")
+target_link_libraries(chuteperf_core_past PUBLIC chuteperf_past PkgConfig::INIH
+                      PkgConfig::UDUNITS PkgConfig::JANSSON PkgConfig::GSL Threads::Threads
+                      ${CMAKE_DL_LIBS} m)
+target_compile_definitions(chuteperf_core_past PRIVATE ${CORE_DEFS})
+# A plugin of today's SDK that declares the minor before and calls a
+# function of today's (tests/plugins/target_minor.c).
+add_library(target_minor MODULE plugins/target_minor.c)
+target_link_libraries(target_minor PRIVATE chuteperf)
+set_target_properties(target_minor PROPERTIES PREFIX "" C_VISIBILITY_PRESET hidden
+                      LIBRARY_OUTPUT_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/target-minor")
+# ... which today's host loads.
+add_test(NAME abi_target_minor COMMAND sh -c
+  "CHUTEPERF_PLUGIN_PATH=\"$2\" \"$1\" describe target_minor >/dev/null && echo 'abi_target_minor: 1 passed, 0 failed'"
+  sh $<TARGET_FILE:chuteperf_exe> ${CMAKE_CURRENT_BINARY_DIR}/target-minor)
+add_executable(test_past_host test_past_host.c)
+target_compile_definitions(test_past_host PRIVATE PAST_MINOR=${ABI_PAST_MINOR})
+target_link_libraries(test_past_host PRIVATE chuteperf_core_past)
+add_dependencies(test_past_host target_minor static_line pilot_chute free_fall extraction reefed
+                 staged_reefing abi_reef_probe abi_1_0
+                 abi_load_cell abi_canopy_report abi_load_share abi_sim_probe abi_own_speed)
+add_test(NAME abi_past_host COMMAND test_past_host ${CHUTEPERF_PLUGIN_BUILD_DIR}
+         ${ABI_PLUGIN_DIR} $<TARGET_FILE:target_minor>)
+
 # A stage that lies in its contract or misuses the host's services, one way
 # per mode: each must fail the system or the case, saying what it did.
 set(LIAR_DIR "${CMAKE_CURRENT_BINARY_DIR}/liars")
