@@ -569,6 +569,15 @@ add_library(target_minor MODULE plugins/target_minor.c)
 target_link_libraries(target_minor PRIVATE chuteperf)
 set_target_properties(target_minor PROPERTIES PREFIX "" C_VISIBILITY_PRESET hidden
                       LIBRARY_OUTPUT_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/target-minor")
+# The reading of a plugin's file before it is loaded, from intact, truncated
+# and corrupt files (tests/test_abi_elf.c).
+add_executable(test_abi_elf test_abi_elf.c ${PROJECT_SOURCE_DIR}/host/plugins/abi.c)
+target_include_directories(test_abi_elf PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+                           ${PROJECT_SOURCE_DIR}/host)
+target_link_libraries(test_abi_elf PRIVATE chuteperf)
+add_dependencies(test_abi_elf staged_reefing abi_1_0)
+add_test(NAME abi_elf COMMAND test_abi_elf ${CHUTEPERF_PLUGIN_BUILD_DIR}/staged_reefing.so
+         ${ABI_PLUGIN_DIR}/abi_1_0.so)
 # ... which today's host loads.
 add_test(NAME abi_target_minor COMMAND sh -c
   "CHUTEPERF_PLUGIN_PATH=\"$2\" \"$1\" describe target_minor >/dev/null && echo 'abi_target_minor: 1 passed, 0 failed'"
