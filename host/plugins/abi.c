@@ -17,6 +17,8 @@ typedef struct abi_minor {
     size_t size[ABI_STRUCT_COUNT]; /* 0: none in this minor */
     int param_kinds;               /* the kinds before this: CHUTE_PARAM_REAL, ... */
     size_t list_size, list_align;  /* a LIST parameter's field */
+    int params_mean_it;            /* a parameter's unused default and a choice's range
+                                      are checked (1.0's fields were unused) */
 } abi_minor;
 
 /* Sizes that did not change from the minor before are repeated, so that a
@@ -27,26 +29,26 @@ static const abi_minor rows[] = {
     /* 1.0: the system, the host's services, the state, the plugin. */
     {{CHUTE_SYSTEM_SIZE_1_0, CHUTE_HOST_SIZE_1_0, CHUTE_STATE_SIZE_1_0, CHUTE_PLUGIN_SIZE_1_0,
       0, 0, 0, 0, 0, 0, 0},
-     CHUTE_PARAM_LIST + 1, LIST_1_0},
+     CHUTE_PARAM_LIST + 1, LIST_1_0, 0},
 #if CHUTE_ABI_MINOR >= 1
     /* 1.1: declared results, the contract; lists of any length. */
     {{CHUTE_SYSTEM_SIZE_1_0, CHUTE_HOST_SIZE_1_1, CHUTE_STATE_SIZE_1_1, CHUTE_PLUGIN_SIZE_1_1,
       CHUTE_RESULT_DECL_SIZE_1_1, CHUTE_CONTRACT_SIZE_1_1, 0, 0, 0, 0, 0},
-     CHUTE_PARAM_LIST + 1, LIST_1_1},
+     CHUTE_PARAM_LIST + 1, LIST_1_1, 1},
 #endif
 #if CHUTE_ABI_MINOR >= 2
     /* 1.2: canopy types and modules, case warnings, CHUTE_PARAM_CHOICES. */
     {{CHUTE_SYSTEM_SIZE_1_2, CHUTE_HOST_SIZE_1_2, CHUTE_STATE_SIZE_1_1, CHUTE_PLUGIN_SIZE_1_1,
       CHUTE_RESULT_DECL_SIZE_1_1, CHUTE_CONTRACT_SIZE_1_1, CHUTE_CANOPY_CONSTANTS_SIZE_1_2,
       CHUTE_CANOPY_MODULE_SIZE_1_2, 0, 0, 0},
-     CHUTE_PARAM_CHOICES + 1, LIST_1_1},
+     CHUTE_PARAM_CHOICES + 1, LIST_1_1, 1},
 #endif
 #if CHUTE_ABI_MINOR >= 3
     /* 1.3: the per-sample update. */
     {{CHUTE_SYSTEM_SIZE_1_2, CHUTE_HOST_SIZE_1_2, CHUTE_STATE_SIZE_1_1, CHUTE_PLUGIN_SIZE_1_3,
       CHUTE_RESULT_DECL_SIZE_1_1, CHUTE_CONTRACT_SIZE_1_1, CHUTE_CANOPY_CONSTANTS_SIZE_1_2,
       CHUTE_CANOPY_MODULE_SIZE_1_2, 0, 0, 0},
-     CHUTE_PARAM_CHOICES + 1, LIST_1_1},
+     CHUTE_PARAM_CHOICES + 1, LIST_1_1, 1},
 #endif
 #if CHUTE_ABI_MINOR >= 4
     /* 1.4: the simulation. */
@@ -54,7 +56,7 @@ static const abi_minor rows[] = {
       CHUTE_RESULT_DECL_SIZE_1_1, CHUTE_CONTRACT_SIZE_1_1, CHUTE_CANOPY_CONSTANTS_SIZE_1_2,
       CHUTE_CANOPY_MODULE_SIZE_1_2, CHUTE_SIMULATION_SIZE_1_4, CHUTE_SIM_POINT_SIZE_1_4,
       CHUTE_SIM_BODIES_SIZE_1_4},
-     CHUTE_PARAM_CHOICES + 1, LIST_1_1},
+     CHUTE_PARAM_CHOICES + 1, LIST_1_1, 1},
 #endif
 #if CHUTE_ABI_MINOR >= 5
     /* 1.5: the inputs a stage ignores or replaces, v0_used_ms, notes. */
@@ -62,7 +64,7 @@ static const abi_minor rows[] = {
       CHUTE_RESULT_DECL_SIZE_1_1, CHUTE_CONTRACT_SIZE_1_5, CHUTE_CANOPY_CONSTANTS_SIZE_1_2,
       CHUTE_CANOPY_MODULE_SIZE_1_2, CHUTE_SIMULATION_SIZE_1_4, CHUTE_SIM_POINT_SIZE_1_4,
       CHUTE_SIM_BODIES_SIZE_1_4},
-     CHUTE_PARAM_CHOICES + 1, LIST_1_1},
+     CHUTE_PARAM_CHOICES + 1, LIST_1_1, 1},
 #endif
 #if CHUTE_ABI_MINOR >= 6
     /* 1.6: the lines' damping and the growth, the air distance, events of a kind. */
@@ -70,7 +72,7 @@ static const abi_minor rows[] = {
       CHUTE_RESULT_DECL_SIZE_1_1, CHUTE_CONTRACT_SIZE_1_5, CHUTE_CANOPY_CONSTANTS_SIZE_1_2,
       CHUTE_CANOPY_MODULE_SIZE_1_2, CHUTE_SIMULATION_SIZE_1_4, CHUTE_SIM_POINT_SIZE_1_6,
       CHUTE_SIM_BODIES_SIZE_1_6},
-     CHUTE_PARAM_CHOICES + 1, LIST_1_1},
+     CHUTE_PARAM_CHOICES + 1, LIST_1_1, 1},
 #endif
     /* (the next minor's row here) */
 };
@@ -109,6 +111,12 @@ int abi_param_kind_known(unsigned minor, int kind)
 {
     const abi_minor *r = row(minor);
     return r && kind >= 0 && kind < r->param_kinds;
+}
+
+int abi_params_mean_it(unsigned minor)
+{
+    const abi_minor *r = row(minor);
+    return r && r->params_mean_it;
 }
 
 size_t abi_list_size(unsigned minor)

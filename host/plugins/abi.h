@@ -46,6 +46,11 @@ int abi_today_frozen(abi_struct which, size_t today_size);
  * came with 1.2). */
 int abi_param_kind_known(unsigned minor, int kind);
 
+/* Whether a parameter table of that minor says what it means: no default
+ * that is never used, a choice's or boolean's range its indices (from 1.1;
+ * 1.0's tables are taken as they are, the fields were unused). */
+int abi_params_mean_it(unsigned minor);
+
 /* The size and alignment of a config field of a LIST parameter in a plugin
  * of that minor: 1.0's list held its values in place (chute_list_1_0). */
 size_t abi_list_size(unsigned minor);

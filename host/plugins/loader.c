@@ -756,7 +756,7 @@ static int check_param(const chute_plugin *p, const chute_param *q, const objmap
     /* From ABI 1.1 the table says what it means: no default that is never
      * used, and the range of a choice is its indices.  (1.0 tables are
      * taken as they are: the fields were unused.) */
-    if (p->hdr.minor >= 1) {
+    if (abi_params_mean_it(p->hdr.minor)) {
         if (q->need != CHUTE_PARAM_DEFAULT && q->default_value != 0)
             BAD("a default of %g, but the parameter is %s: give 0", q->default_value,
                 q->need == CHUTE_PARAM_REQUIRED ? "required" : "optional");
