@@ -134,6 +134,7 @@ done
 if [ ! -s "$work/err" ] && [ "$count" -ge 8 ]; then
     ok "the $count plugins of the released headers reference libchuteperf unversioned"
 else
+    echo "($count plugins in $abi_plugins, of 8 at least)" >>"$work/err"
     bad "the plugins of the released headers"
 fi
 
