@@ -388,6 +388,18 @@ add_test(NAME cli_reference COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_reference
 # and against today's, in build/tests/abi-plugins/: every one must load and
 # run in this host (tests/abi.sh, tests/test_future_host.c).
 set(ABI_PLUGIN_DIR "${CMAKE_CURRENT_BINARY_DIR}/abi-plugins")
+# They link against libchuteperf as the releases before its symbol versions
+# built it (the same sources and soname, no version script), so that their
+# references carry no version, as a plugin built then does; at run time the
+# host's libchuteperf, of that soname and versioned, serves them.
+get_target_property(LIB_SOURCES chuteperf SOURCES)
+list(TRANSFORM LIB_SOURCES PREPEND "${PROJECT_SOURCE_DIR}/sdk/")
+add_library(chuteperf_unversioned SHARED ${LIB_SOURCES})
+target_include_directories(chuteperf_unversioned PUBLIC "${PROJECT_SOURCE_DIR}/sdk/include")
+target_link_libraries(chuteperf_unversioned PRIVATE PkgConfig::GSL m)
+set_target_properties(chuteperf_unversioned PROPERTIES OUTPUT_NAME chuteperf
+                      VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
+                      LIBRARY_OUTPUT_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/unversioned")
 add_library(abi_1_0 MODULE abi/plugin_1_0.c)
 target_include_directories(abi_1_0 BEFORE PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/abi/1.0)
 foreach(name load_cell load_cell_twin)
@@ -426,7 +438,7 @@ set_target_properties(abi_reef_probe PROPERTIES OUTPUT_NAME reef_probe)
 target_include_directories(abi_reef_probe BEFORE PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/abi/1.6)
 foreach(t abi_1_0 abi_load_cell abi_load_cell_twin abi_canopy_report abi_canopy_module_1_2
           abi_load_share abi_sim_probe abi_own_speed abi_reef_probe)
-  target_link_libraries(${t} PRIVATE chuteperf)
+  target_link_libraries(${t} PRIVATE chuteperf_unversioned)
   set_target_properties(${t} PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY "${ABI_PLUGIN_DIR}"
                         C_VISIBILITY_PRESET hidden)
 endforeach()
@@ -439,11 +451,12 @@ foreach(minor 0 1 2 3 4 5 6)
   target_include_directories(abi_layout_1_${minor} BEFORE PRIVATE
                              ${CMAKE_CURRENT_SOURCE_DIR}/abi/1.${minor} ${CMAKE_CURRENT_SOURCE_DIR}/abi)
 endforeach()
-add_executable(test_abi test_abi.c $<TARGET_OBJECTS:abi_layout_1_0> $<TARGET_OBJECTS:abi_layout_1_1>
+add_executable(test_abi test_abi.c ${PROJECT_SOURCE_DIR}/host/plugins/abi.c
+               $<TARGET_OBJECTS:abi_layout_1_0> $<TARGET_OBJECTS:abi_layout_1_1>
                $<TARGET_OBJECTS:abi_layout_1_2> $<TARGET_OBJECTS:abi_layout_1_3>
                $<TARGET_OBJECTS:abi_layout_1_4> $<TARGET_OBJECTS:abi_layout_1_5>
                $<TARGET_OBJECTS:abi_layout_1_6>)
-target_include_directories(test_abi PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(test_abi PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/host)
 target_link_libraries(test_abi PRIVATE chuteperf ${CMAKE_DL_LIBS})
 add_test(NAME abi_layout COMMAND test_abi ${CMAKE_CURRENT_SOURCE_DIR}/abi/1.0/libchuteperf.symbols
          ${CMAKE_CURRENT_SOURCE_DIR}/abi/1.1/libchuteperf.symbols
@@ -471,8 +484,26 @@ if(ABI_FUTURE STREQUAL ABI_HEADER)
   message(FATAL_ERROR "tests/CMakeLists.txt: the future header could not be made from plugin.h")
 endif()
 file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/future/chuteperf/plugin.h" "${ABI_FUTURE}")
+# Its minor's row of frozen sizes (host/plugins/abi.c: 1.6's, with the
+# future chute_plugin's size).
+file(READ "${PROJECT_SOURCE_DIR}/host/plugins/abi.c" ABI_TABLE)
+string(REPLACE "    /* (the next minor's row here) */"
+       "    {{CHUTE_SYSTEM_SIZE_1_6, CHUTE_HOST_SIZE_1_2, CHUTE_STATE_SIZE_1_5, sizeof(chute_plugin),
+      CHUTE_RESULT_DECL_SIZE_1_1, CHUTE_CONTRACT_SIZE_1_5, CHUTE_CANOPY_CONSTANTS_SIZE_1_2,
+      CHUTE_CANOPY_MODULE_SIZE_1_2, CHUTE_SIMULATION_SIZE_1_4, CHUTE_SIM_POINT_SIZE_1_6,
+      CHUTE_SIM_BODIES_SIZE_1_6},
+     CHUTE_PARAM_CHOICES + 1, LIST_1_1, 1},"
+       ABI_TABLE_FUTURE "${ABI_TABLE}")
+if(ABI_TABLE_FUTURE STREQUAL ABI_TABLE)
+  message(FATAL_ERROR "tests/CMakeLists.txt: the future row could not be added to abi.c")
+endif()
+file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/future/abi.c" "${ABI_TABLE_FUTURE}")
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+             "${PROJECT_SOURCE_DIR}/host/plugins/abi.c")
 get_target_property(CORE_SOURCES chuteperf_core SOURCES)
 list(TRANSFORM CORE_SOURCES PREPEND "${PROJECT_SOURCE_DIR}/host/")
+list(TRANSFORM CORE_SOURCES REPLACE "^${PROJECT_SOURCE_DIR}/host/plugins/abi.c$"
+     "${CMAKE_CURRENT_BINARY_DIR}/future/abi.c")
 add_library(chuteperf_core_future STATIC ${CORE_SOURCES})
 target_include_directories(chuteperf_core_future BEFORE PUBLIC
                            "${CMAKE_CURRENT_BINARY_DIR}/future" "${PROJECT_SOURCE_DIR}/host")
@@ -486,6 +517,79 @@ target_compile_definitions(test_future_host PRIVATE FUTURE_MINOR=${ABI_NEXT_MINO
 target_link_libraries(test_future_host PRIVATE chuteperf_core_future)
 add_test(NAME abi_future_host COMMAND test_future_host ${CHUTEPERF_PLUGIN_BUILD_DIR}
          ${ABI_PLUGIN_DIR})
+
+# A host of the minor before today's, as a host released before today's
+# plugins: plugin.h with CHUTE_ABI_MINOR lowered by one, and a libchuteperf
+# copy whose version script has no node of today's minor (its functions are
+# under a version of the test's own, which only this host's code binds to:
+# today's host sources call some of them, and no plugin records that
+# version).  It refuses today's plugins by name, before the dynamic linker
+# would (tests/test_past_host.c).  Made anew when plugin.h or the script
+# changes.
+file(READ "${PROJECT_SOURCE_DIR}/sdk/include/chuteperf/plugin.h" ABI_PAST)
+math(EXPR ABI_PAST_MINOR "${CHUTEPERF_ABI_MINOR} - 1")
+string(REPLACE "#define CHUTE_ABI_MINOR ${CHUTEPERF_ABI_MINOR}\n"
+       "#define CHUTE_ABI_MINOR ${ABI_PAST_MINOR}\n" ABI_PAST_HEADER "${ABI_PAST}")
+if(ABI_PAST_HEADER STREQUAL ABI_PAST)
+  message(FATAL_ERROR "tests/CMakeLists.txt: the past header could not be made from plugin.h")
+endif()
+file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/past/chuteperf/plugin.h" "${ABI_PAST_HEADER}")
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+             "${PROJECT_SOURCE_DIR}/sdk/libchuteperf.map")
+file(READ "${PROJECT_SOURCE_DIR}/sdk/libchuteperf.map" ABI_MAP)
+string(REPLACE "CHUTEPERF_1.${CHUTEPERF_ABI_MINOR} {" "CHUTEPERF_PAST_HOST_ONLY {"
+       ABI_PAST_MAP "${ABI_MAP}")
+if(ABI_PAST_MAP STREQUAL ABI_MAP)
+  message(FATAL_ERROR "tests/CMakeLists.txt: no node CHUTEPERF_1.${CHUTEPERF_ABI_MINOR} in "
+                      "sdk/libchuteperf.map")
+endif()
+file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/past/libchuteperf.map" "${ABI_PAST_MAP}")
+add_library(chuteperf_past SHARED ${LIB_SOURCES})
+target_include_directories(chuteperf_past BEFORE PUBLIC "${CMAKE_CURRENT_BINARY_DIR}/past")
+target_include_directories(chuteperf_past PUBLIC "${PROJECT_SOURCE_DIR}/sdk/include")
+target_link_libraries(chuteperf_past PRIVATE PkgConfig::GSL m)
+target_link_options(chuteperf_past PRIVATE
+  "-Wl,--version-script=${CMAKE_CURRENT_BINARY_DIR}/past/libchuteperf.map")
+set_target_properties(chuteperf_past PROPERTIES OUTPUT_NAME chuteperf
+                      VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
+                      LIBRARY_OUTPUT_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/past/lib"
+                      LINK_DEPENDS "${CMAKE_CURRENT_BINARY_DIR}/past/libchuteperf.map")
+get_target_property(PAST_SOURCES chuteperf_core SOURCES)
+list(TRANSFORM PAST_SOURCES PREPEND "${PROJECT_SOURCE_DIR}/host/")
+add_library(chuteperf_core_past STATIC ${PAST_SOURCES})
+target_include_directories(chuteperf_core_past BEFORE PUBLIC
+                           "${CMAKE_CURRENT_BINARY_DIR}/past" "${PROJECT_SOURCE_DIR}/host")
+target_link_libraries(chuteperf_core_past PUBLIC chuteperf_past PkgConfig::INIH
+                      PkgConfig::UDUNITS PkgConfig::JANSSON PkgConfig::GSL Threads::Threads
+                      ${CMAKE_DL_LIBS} m)
+target_compile_definitions(chuteperf_core_past PRIVATE ${CORE_DEFS})
+# A plugin of today's SDK that declares the minor before and calls a
+# function of today's (tests/plugins/target_minor.c).
+add_library(target_minor MODULE plugins/target_minor.c)
+target_link_libraries(target_minor PRIVATE chuteperf)
+set_target_properties(target_minor PROPERTIES PREFIX "" C_VISIBILITY_PRESET hidden
+                      LIBRARY_OUTPUT_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/target-minor")
+# The reading of a plugin's file before it is loaded, from intact, truncated
+# and corrupt files (tests/test_abi_elf.c).
+add_executable(test_abi_elf test_abi_elf.c ${PROJECT_SOURCE_DIR}/host/plugins/abi.c)
+target_include_directories(test_abi_elf PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+                           ${PROJECT_SOURCE_DIR}/host)
+target_link_libraries(test_abi_elf PRIVATE chuteperf)
+add_dependencies(test_abi_elf staged_reefing abi_1_0)
+add_test(NAME abi_elf COMMAND test_abi_elf ${CHUTEPERF_PLUGIN_BUILD_DIR}/staged_reefing.so
+         ${ABI_PLUGIN_DIR}/abi_1_0.so)
+# ... which today's host loads.
+add_test(NAME abi_target_minor COMMAND sh -c
+  "CHUTEPERF_PLUGIN_PATH=\"$2\" \"$1\" describe target_minor >/dev/null && echo 'abi_target_minor: 1 passed, 0 failed'"
+  sh $<TARGET_FILE:chuteperf_exe> ${CMAKE_CURRENT_BINARY_DIR}/target-minor)
+add_executable(test_past_host test_past_host.c)
+target_compile_definitions(test_past_host PRIVATE PAST_MINOR=${ABI_PAST_MINOR})
+target_link_libraries(test_past_host PRIVATE chuteperf_core_past)
+add_dependencies(test_past_host target_minor static_line pilot_chute free_fall extraction reefed
+                 staged_reefing abi_reef_probe abi_1_0
+                 abi_load_cell abi_canopy_report abi_load_share abi_sim_probe abi_own_speed)
+add_test(NAME abi_past_host COMMAND test_past_host ${CHUTEPERF_PLUGIN_BUILD_DIR}
+         ${ABI_PLUGIN_DIR} $<TARGET_FILE:target_minor>)
 
 # A stage that lies in its contract or misuses the host's services, one way
 # per mode: each must fail the system or the case, saying what it did.
@@ -540,6 +644,13 @@ add_test(NAME contracts COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/contracts.sh
 
 add_test(NAME abi_plugins COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/abi.sh
          $<TARGET_FILE:chuteperf_exe> ${PROJECT_SOURCE_DIR} ${ABI_PLUGIN_DIR})
+# libchuteperf's symbol versions, and the plugins of the released headers
+# without them (tests/abi/symbols.sh).
+add_test(NAME abi_symbol_versions COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/abi/symbols.sh
+         $<TARGET_FILE:chuteperf> $<TARGET_FILE:chuteperf_unversioned> ${PROJECT_SOURCE_DIR}
+         ${ABI_PLUGIN_DIR} ${CHUTEPERF_PLUGIN_BUILD_DIR})
+# The released header copies frozen: tests/abi/SHA256SUMS (tests/abi/frozen.sh).
+add_test(NAME abi_frozen COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/abi/frozen.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME abi_conditions_read_only COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/abi/conditions.sh
          ${CMAKE_C_COMPILER} ${PROJECT_SOURCE_DIR}/sdk/include
          ${CMAKE_CURRENT_SOURCE_DIR}/abi/conditions.c)
