@@ -6,7 +6,12 @@
  * Every quantity is SI (m, kg, s, N, kg/m^3) unless a function says otherwise.
  * Equation numbers are the report's.  Where the printed equation carries a
  * print error, the function implements the corrected form and says so.
+ *
+ * A declaration an ABI minor added says so ("ABI 1.3") and is hidden from a
+ * plugin built for an older minor (CHUTE_TARGET_MINOR, <chuteperf/abi.h>).
  */
+#include "chuteperf/plugin.h" /* CHUTE_TARGET_MINOR */
+
 #ifndef CHUTEPERF_PHYSICS_H
 #define CHUTEPERF_PHYSICS_H
 
@@ -33,6 +38,7 @@ extern "C" {
  * NaN outside [CHUTE_ATMOSPHERE_MIN_M, CHUTE_ATMOSPHERE_MAX_M]. */
 double chute_density_ussa1976(double altitude_m);
 
+#if CHUTE_TARGET_MINOR >= 3
 /* ABI 1.3: the same atmosphere's temperature (K) and pressure (Pa) at a
  * geometric altitude, into *t_k and *p_pa (either may be NULL); returns the
  * density, NaN (and NaN in both) outside the altitudes it covers.  A day
@@ -41,6 +47,7 @@ double chute_atmosphere_ussa1976(double altitude_m, double *t_k, double *p_pa);
 
 /* ABI 1.3: the specific gas constant of air the atmosphere uses, J/(kg K). */
 #define CHUTE_GAS_CONSTANT_AIR 287.052874
+#endif
 
 /* ---- Numerics ----------------------------------------------------------- */
 
@@ -62,6 +69,7 @@ void chute_workspace_free(chute_workspace *ws);
 void chute_gauss_legendre_point(const chute_workspace *ws, double a, double b,
                                 size_t i, double *x, double *w);
 
+#if CHUTE_TARGET_MINOR >= 3
 /* ABI 1.3: the root of a smooth f in [lo, hi] by Newton's method kept
  * inside a bracket that shrinks: f(x, params, &df) gives f and f' at x;
  * a step that leaves the bracket, or a bracket that does not shrink by a
@@ -76,6 +84,7 @@ void chute_gauss_legendre_point(const chute_workspace *ws, double a, double b,
 int chute_solve_newton(double (*f)(double, void *, double *), void *params, double lo,
                        double hi, double x0, double abs_tol, double rel_tol, int max_iter,
                        double *root, char *err, size_t errlen);
+#endif
 
 /* Find the root of f in [lo, hi] with Brent's method.  f(lo) and f(hi) must
  * have opposite signs (or one be zero).  Converged when the bracket is below
@@ -201,9 +210,11 @@ int chute_filling_time(chute_workspace *ws, const chute_filling_model *m,
                        double cds_max_m2, double cds_load_m2, double v_s_ms,
                        double *t_f_s, char *err, size_t errlen);
 
+#if CHUTE_TARGET_MINOR >= 2
 /* ABI 1.2.  t_f = n D_o / V_s with the fill constant n (Knacke 1991, 5.5,
  * who gives it for 150-500 ft/s); NaN for arguments that are not positive. */
 double chute_filling_time_constant_n(double n, double d_o_m, double v_s_ms);
+#endif
 
 /* ---- Filling under infinite-mass conditions (Section XI) --------------- */
 
@@ -235,6 +246,7 @@ double chute_opening_force(double cds_max_m2, double rho_kgm3, double v_s_ms,
 
 /* ---- Opening-force methods beside Eqn 4 --------------------------------- */
 
+#if CHUTE_TARGET_MINOR >= 2
 /* ABI 1.2.
  *
  * Notation (docs/opening-methods.md): the drag area grows as (C_D S)_0 tau^j,
@@ -276,6 +288,7 @@ double chute_impulse_shape_factor(double r_m);
  * angle below horizontal, radians. */
 double chute_momentum_impulse_ck(double j, double a, double r_m, double theta_rad,
                                  double t_f_s, double v_s_ms, double cx);
+#endif
 
 /* ---- Descent (Eqns 5-7) ------------------------------------------------- */
 

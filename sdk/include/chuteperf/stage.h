@@ -43,11 +43,16 @@ void chute_canopy_fill_init(chute_canopy_fill *f, const struct chute_system *sys
 /* t_f of Eqn 3 or 18 for the canopy at density rho and snatch velocity v_s.
  * From ABI 1.2 a canopy type may fill by another law (chute_system.canopy):
  * then f->model is NULL, this fails with a message, and a stage of 1.2
- * calls chute_system_filling_time. */
+ * calls chute_system_filling_time (deprecated, ABI 1.0's, from there on). */
 int chute_canopy_filling_time(chute_workspace *ws, const chute_canopy_fill *f,
                               double rho_kgm3, double v_s_ms, double *t_f_s, char *err,
-                              size_t errlen);
+                              size_t errlen)
+#if CHUTE_TARGET_MINOR >= 2
+    CHUTE_DEPRECATED("ABI 1.0's Eqn 3 or 18 only: call chute_system_filling_time (1.2)")
+#endif
+    ;
 
+#if CHUTE_TARGET_MINOR >= 2
 /* ABI 1.2.  t_f by the canopy type's own law (chute_system.canopy):
  * Haak's equation with its constants, or t_f = n D_o / V_s; f from
  * chute_canopy_fill_init of the same system. */
@@ -62,6 +67,7 @@ int chute_system_filling_time(chute_workspace *ws, const chute_canopy_fill *f,
 struct chute_host;
 void chute_filling_range_warning(const struct chute_host *host, const struct chute_system *sys,
                                  double v_s_ms);
+#endif
 
 /* x of Eqn 4 for a filling time t_f: x_given where it is not NaN, else the
  * Pflanz x with exponent n. */
@@ -75,6 +81,8 @@ struct chute_state;
 void chute_canopy_opened(struct chute_state *st, double t_f_s, double x, double f_o_n);
 
 /* ---- Opening-force methods side by side (ABI 1.2) ------------------------ */
+
+#if CHUTE_TARGET_MINOR >= 2
 
 /* The methods of docs/opening-methods.md, each a force model for the same
  * case (v_s and rho from the chain, the chain's t_f, j and C_x from the
@@ -105,13 +113,16 @@ typedef enum chute_opening_method {
  * win max).  The arrays below are libchuteperf's, for messages and the
  * host. */
 #define CHUTE_OPENING_METHOD_NAMES "haak", "infinite_mass", "pflanz", "ludtke", "momentum_impulse"
+#if CHUTE_TARGET_MINOR >= 6
 #define CHUTE_DESIGN_MAX_FINITE (CHUTE_OPENING_METHOD_COUNT_ + 1)
+#endif
 extern const char *const chute_opening_method_ids[CHUTE_OPENING_METHOD_COUNT_ + 1];
 
 /* The two parameters of a stage that computes the opening, for its table:
  *     CHUTE_OPENING_PARAMS(my_config, methods, design, methods, design),
  * with an `unsigned` field for opening_force and an `int` for design_load,
  * and the plugin's own choices arrays above. */
+#if CHUTE_TARGET_MINOR >= 6
 #define CHUTE_OPENING_PARAMS(type, methods_field, design_field, methods_choices,          \
                              design_choices)                                            \
     {"opening_force", "the opening-force methods computed side by side (haak, Eqn 4; "    \
@@ -125,6 +136,21 @@ extern const char *const chute_opening_method_ids[CHUTE_OPENING_METHOD_COUNT_ + 
      CHUTE_PARAM_ENUM, CHUTE_DIM_NONE, CHUTE_PARAM_DEFAULT, 0, CHUTE_DESIGN_MAX_FINITE,  \
      CHUTE_OPENING_HAAK, design_choices, offsetof(type, design_field)}
 extern const char *const chute_design_load_ids[CHUTE_OPENING_METHOD_COUNT_ + 3];
+#else
+/* (Before ABI 1.6 design_load had no max_finite: its last choice is max.) */
+#define CHUTE_OPENING_PARAMS(type, methods_field, design_field, methods_choices,          \
+                             design_choices)                                            \
+    {"opening_force", "the opening-force methods computed side by side (haak, Eqn 4; "    \
+                      "infinite_mass, M1; pflanz, M2; ludtke, M3; momentum_impulse, M4), " \
+                      "each a result f_o_<method>",                                     \
+     CHUTE_PARAM_CHOICES, CHUTE_DIM_NONE, CHUTE_PARAM_DEFAULT, 0, 0,                     \
+     1u << CHUTE_OPENING_HAAK, methods_choices, offsetof(type, methods_field)},          \
+    {"design_load", "the method whose F_o is the table's F_o and the margins' load (one "   \
+                    "of opening_force's), or max: the largest of them",                  \
+     CHUTE_PARAM_ENUM, CHUTE_DIM_NONE, CHUTE_PARAM_DEFAULT, 0, CHUTE_OPENING_METHOD_COUNT_, \
+     CHUTE_OPENING_HAAK, design_choices, offsetof(type, design_field)}
+extern const char *const chute_design_load_ids[CHUTE_OPENING_METHOD_COUNT_ + 2];
+#endif
 
 /* One case's opening forces by method and its regime indicators. */
 typedef struct chute_opening_case {
@@ -190,6 +216,7 @@ int chute_opening_publish(const struct chute_host *host, const chute_opening_res
  * CHUTE_DESIGN_MAX_FINITE, the largest computed but infinite_mass's), and
  * which method it is in *which. */
 double chute_opening_design_load(const chute_opening_case *c, int design, int *which);
+#endif /* CHUTE_TARGET_MINOR >= 2 */
 
 /* ---- Events ------------------------------------------------------------ */
 
@@ -213,6 +240,8 @@ int chute_refuse(char *err, size_t errlen, int status, const char *fmt, ...)
     ;
 
 /* ---- The simulation (ABI 1.4) ------------------------------------------ */
+
+#if CHUTE_TARGET_MINOR >= 4
 
 struct chute_sim_bodies;
 struct chute_sim_point;
@@ -239,7 +268,9 @@ double chute_sim_distance(const struct chute_sim_point *p);
  * *per_fraction, its derivative by the fraction. */
 double chute_sim_air_mass(const struct chute_system *sys, double rho_kgm3, double fraction,
                           double *per_fraction);
+#endif /* CHUTE_TARGET_MINOR >= 4 */
 
+#if CHUTE_TARGET_MINOR >= 6
 /* ABI 1.6.  The filling's clock: what drives a canopy's drag-area growth
  * in the simulation.  The closed forms give the growth in time, (t/t_f)^j
  * from line stretch (Haak's Eqn 4 with its x, Pflanz 1942), for a canopy
@@ -322,6 +353,7 @@ double chute_line_restitution(double zeta);
  * material (the share of the energy a load cycle absorbs that the unloading
  * does not give back), h in [0, 0.99]: NaN outside. */
 double chute_line_damping_of_hysteresis(double hysteresis);
+#endif /* CHUTE_TARGET_MINOR >= 6 */
 
 #ifdef __cplusplus
 }
