@@ -16,12 +16,7 @@
  *
  * Build it against the installed SDK with the Makefile beside this file.
  */
-#include <chuteperf/stage.h>
 #include <chuteperf/plugin.h>
-
-#include <stddef.h>
-#include <stdio.h>
-#include <stdlib.h>
 
 /* The config struct the host fills from [sail]: one field per parameter. */
 typedef struct sail_config {
@@ -36,38 +31,38 @@ static const chute_param sail_params[] = {
      CHUTE_DIM_TIME, CHUTE_PARAM_DEFAULT, 0, 10, 0.2, NULL, offsetof(sail_config, duration_s)},
     CHUTE_PARAM_END};
 
-/* The instance: everything that depends only on the system is computed once
- * here, in create. */
+/* The instance: the lifecycle helper's head first (the host, the system,
+ * the config), then everything that depends only on the system, computed
+ * once in setup. */
 typedef struct sail {
+    chute_stage stage;
     double duration_s;
     double mass_kg;     /* load plus complete parachute */
     double drag_m2;     /* drag area of the load */
 } sail;
 
-static int sail_create(const chute_host *host, const chute_system *sys, const void *config,
-                       void **self, char *err, size_t errlen)
+/* From create, with the host, and from update between two Monte Carlo
+ * samples, with host NULL: no service may be called then. */
+static int sail_setup(sail *s, const chute_host *host, char *err CHUTE_UNUSED,
+                      size_t errlen CHUTE_UNUSED)
 {
-    const sail_config *c = config;
-    sail *s = malloc(sizeof *s);
-    if (!s) {
-        snprintf(err, errlen, "out of memory");
-        return CHUTE_ERR_MEMORY;
-    }
+    const sail_config *c = s->stage.config;
     s->duration_s = c->duration_s;
-    s->mass_kg = sys->load_mass_kg + sys->parachute_mass_kg;
-    s->drag_m2 = sys->load_drag_area_m2;
-    if (c->duration_s > 2.0)
+    s->mass_kg = s->stage.sys->load_mass_kg + s->stage.sys->parachute_mass_kg;
+    s->drag_m2 = s->stage.sys->load_drag_area_m2;
+    if (host && c->duration_s > 2.0)
         host->log(host->ctx, CHUTE_LOG_WARNING, "a sail period over 2 s is unusual");
-    *self = s;
     return CHUTE_OK;
 }
 
+/* sail_create, sail_update and sail_destroy, written around sail_setup. */
+CHUTE_STAGE_LIFECYCLE(sail, sail, sail_setup)
+
 /* Once per case: no allocation, no printing.  The phase it starts from is
  * the host's to check (the contract below). */
-static int sail_run(void *self, chute_state *st, char *err, size_t errlen)
+static int sail_run(void *self, chute_state *st, char *err CHUTE_UNUSED,
+                    size_t errlen CHUTE_UNUSED)
 {
-    (void)err;
-    (void)errlen;
     const sail *s = self;
     double j = chute_ballistic_j(st->rho_kgm3, s->drag_m2, s->mass_kg);
     st->v_load_ms = chute_decelerated_speed(st->v_load_ms, j, s->duration_s); /* Eqn 2 */
@@ -78,16 +73,8 @@ static int sail_run(void *self, chute_state *st, char *err, size_t errlen)
 
 /* Once, after create: from line stretch to line stretch (the canopy fills
  * later), so the chain is checked before any case runs. */
-CHUTE_FIXED_CONTRACT(sail_contract,
-                     /* accepts */ CHUTE_PHASE_BIT(CHUTE_PHASE_LINE_STRETCH),
-                     /* leaves */ CHUTE_PHASE_LINE_STRETCH,
-                     /* needs */ CHUTE_HAVE_V_S,
-                     /* provides */ 0)
-
-static void sail_destroy(void *self)
-{
-    free(self);
-}
+CHUTE_CONTRACT(sail_contract, .accepts = CHUTE_PHASE_BIT(CHUTE_PHASE_LINE_STRETCH),
+               .leaves = CHUTE_PHASE_LINE_STRETCH, .needs = CHUTE_HAVE_V_S)
 
 /* The one exported symbol, declared the one documented way (fields appended
  * in later ABI minors start out NULL). */
@@ -95,5 +82,4 @@ CHUTE_PLUGIN_DEFINE(.id = "sail",
                     .summary = "example: a sail period between line stretch and filling "
                                "(Section II-E)",
                     .params = sail_params, .config_size = sizeof(sail_config),
-                    .create = sail_create, .run = sail_run, .destroy = sail_destroy,
-                    .contract = sail_contract);
+                    CHUTE_STAGE_CALLBACKS(sail), .run = sail_run, .contract = sail_contract);

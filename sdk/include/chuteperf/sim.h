@@ -146,6 +146,16 @@ typedef struct chute_simulation {
     static const chute_simulation name = {.hdr = CHUTE_ABI_HEADER(chute_simulation),  \
                                           __VA_ARGS__}
 
+/* A begin for a stage that keeps nothing of where it begins: the bodies
+ * start where the host put them (the release point at V_o along the path,
+ * or where the stage before left them), its aux states at zero. */
+static inline int chute_sim_begin_in_place(void *self, const chute_state *st, chute_sim_point *p,
+                                           char *err, size_t errlen)
+{
+    (void)self, (void)st, (void)p, (void)err, (void)errlen;
+    return CHUTE_OK;
+}
+
 /* The bodies as one (CHUTE_SIM_TOGETHER: the pack on the load), the load's
  * mass and drag area and the pack's mass; the pack's drag is in the load's. */
 static inline void chute_sim_together(chute_sim_bodies *b, double load_mass_kg,

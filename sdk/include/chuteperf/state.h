@@ -78,4 +78,22 @@ typedef struct chute_state {
 #define CHUTE_STATE_SIZE_1_5 CHUTE_SIZE_THROUGH(chute_state, v0_used_ms)
 #endif
 
+/* The hand-off to `line_deployment` (Eqns 9-17), from a stage that leaves
+ * the pack separated from the primary body and the lines paying out: the
+ * block of the state above, and the phase CHUTE_PHASE_DEPLOYING. */
+static inline void chute_hand_off_deploying(chute_state *st, double v_load_ms, double v_pack_ms,
+                                            double v_deploy_ms, double pack_drag_area_m2,
+                                            double pack_mass_kg, double primary_drag_area_m2,
+                                            double primary_mass_kg)
+{
+    st->v_load_ms = v_load_ms;
+    st->v_pack_ms = v_pack_ms;
+    st->v_deploy_ms = v_deploy_ms;
+    st->pack_drag_area_m2 = pack_drag_area_m2;
+    st->pack_mass_kg = pack_mass_kg;
+    st->primary_drag_area_m2 = primary_drag_area_m2;
+    st->primary_mass_kg = primary_mass_kg;
+    st->phase = CHUTE_PHASE_DEPLOYING;
+}
+
 #endif /* CHUTEPERF_SDK_STATE_H */
