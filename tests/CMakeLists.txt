@@ -453,6 +453,20 @@ add_test(NAME abi_layout COMMAND test_abi ${CMAKE_CURRENT_SOURCE_DIR}/abi/1.0/li
          ${CMAKE_CURRENT_SOURCE_DIR}/abi/1.5/libchuteperf.symbols
          ${CMAKE_CURRENT_SOURCE_DIR}/abi/1.6/libchuteperf.symbols)
 
+# Today's SDK building for an older host (CHUTE_TARGET_MINOR): each older
+# minor's layout and declarations as released, and plugins built for 1.4 and
+# 1.1 loaded and run (tests/target_minor.sh).  Not in sanitizer builds: the
+# plugins are built without the sanitizer runtime.
+if(NOT CHUTEPERF_SANITIZE)
+  add_test(NAME abi_target_minor COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/target_minor.sh
+           ${CMAKE_C_COMPILER} $<TARGET_FILE:chuteperf_exe> $<TARGET_FILE:chuteperf>
+           ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/examples)
+endif()
+# ABI 1.0's leftovers warn with -DCHUTE_WARN_DEPRECATED only, and no shipped
+# plugin or example uses one (tests/deprecated.sh).
+add_test(NAME abi_deprecated COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/deprecated.sh
+         ${CMAKE_C_COMPILER} ${PROJECT_SOURCE_DIR})
+
 # A host of a later minor: today's header with one more callback appended to
 # chute_plugin and the minor raised, the host's sources built against it.
 # It must load today's plugins (smaller than its chute_plugin) and 1.0's.

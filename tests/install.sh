@@ -17,6 +17,39 @@ test -n "$pc"
 export PKG_CONFIG_PATH="$pc"
 pkg-config --exists chuteperf-sdk
 
+# Every SDK header is installed, and each compiles alone (it includes what
+# it needs) with the installed pkg-config flags.
+for h in "$root"/sdk/include/chuteperf/*.h; do
+    name=$(basename "$h")
+    installed=$(find "$work/prefix" -path "*/include/chuteperf/$name")
+    test -n "$installed"
+    cmp -s "$h" "$installed"
+    printf '#include <chuteperf/%s>\n' "$name" >"$work/alone.c"
+    cc -std=c11 -Wall -Wextra -Werror $(pkg-config --cflags chuteperf-sdk) -c "$work/alone.c" \
+       -o "$work/alone.o"
+done
+
+# The smallest plugin, as plugin.h gives it between BEGIN EXAMPLE and END
+# EXAMPLE, built from the installed header by the command the header says
+# and run in a chain: its hold of 0.3 s adds 0.3 s to t_o and nothing else.
+header=$(find "$work/prefix" -path '*/include/chuteperf/plugin.h')
+mkdir "$work/hold"
+sed -n '/^ \* BEGIN EXAMPLE hold.c$/,/^ \* END EXAMPLE$/p' "$header" | sed '1d;$d' >"$work/hold/hold.c"
+test "$(wc -l <"$work/hold/hold.c")" -gt 20
+cc -shared -fPIC -Wall -Wextra -Werror "$work/hold/hold.c" -o "$work/hold/hold.so" \
+   $(pkg-config --cflags --libs chuteperf-sdk)
+sed -e 's/^chain = static_line, sail,/chain = static_line, hold,/' -e 's/^\[sail\]$/[hold]/' \
+    "$root/sdk/examples/sail/system.ini" >"$work/hold/system.ini"
+sed 's/^duration = 0.3 s$/duration = 0 s/' "$work/hold/system.ini" >"$work/hold/zero.ini"
+t_o() {
+    CHUTEPERF_PLUGIN_PATH="$work/hold" "$work/prefix/bin/chuteperf" run "$1" --format csv |
+        awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "t_o_s") c = i } NR == 2 { print $c }'
+}
+held=$(t_o "$work/hold/system.ini")
+none=$(t_o "$work/hold/zero.ini")
+echo "hold: t_o $held s with the hold, $none s without"
+awk -v a="$held" -v b="$none" 'BEGIN { d = a - b - 0.3; exit !(b > 0 && d < 1e-6 && d > -1e-6) }'
+
 # Out of tree: a copy of sdk/examples/sail, built with its own Makefile.
 cp -r "$root/sdk/examples/sail" "$work/sail"
 make -s -C "$work/sail" CFLAGS="-O2 -Werror"

@@ -79,11 +79,20 @@ typedef enum chute_status {
  * warning where it is expanded). */
 #if defined(CHUTE_WARN_DEPRECATED) && defined(__GNUC__)
 #define CHUTE_DEPRECATED(why) __attribute__((deprecated(why)))
+#else
+#define CHUTE_DEPRECATED(why)
+#endif
+/* (A macro: GCC warns where the macro expands, by the pragma in it; clang,
+ * whose -Werror leaves that pragma a warning, by its own pragma, which the
+ * header of the macro gives: CHUTE_CLANG_DEPRECATED_MACROS.) */
+#if defined(CHUTE_WARN_DEPRECATED) && defined(__GNUC__) && !defined(__clang__)
 #define CHUTE_DEPRECATED_MACRO_(text) _Pragma(#text)
 #define CHUTE_DEPRECATED_MACRO(why) CHUTE_DEPRECATED_MACRO_(GCC warning why)
 #else
-#define CHUTE_DEPRECATED(why)
 #define CHUTE_DEPRECATED_MACRO(why)
+#endif
+#if defined(CHUTE_WARN_DEPRECATED) && defined(__clang__) && __clang_major__ >= 14
+#define CHUTE_CLANG_DEPRECATED_MACROS 1
 #endif
 
 #endif /* CHUTEPERF_SDK_ABI_H */

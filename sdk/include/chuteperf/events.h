@@ -24,5 +24,8 @@ typedef struct chute_event {
 #define CHUTE_MAX_EVENTS \
     CHUTE_DEPRECATED_MACRO("CHUTE_MAX_EVENTS is ABI 1.0's; events have no limit") \
     CHUTE_EVENTS_1_0
+#ifdef CHUTE_CLANG_DEPRECATED_MACROS
+#pragma clang deprecated(CHUTE_MAX_EVENTS, "ABI 1.0's; events have no limit")
+#endif
 
 #endif /* CHUTEPERF_SDK_EVENTS_H */

@@ -55,12 +55,15 @@ typedef struct chute_list {
 typedef struct chute_list_1_0 {
     int n;
     double v[CHUTE_LIST_MAX_1_0];
-} CHUTE_DEPRECATED("ABI 1.0's list; a list is a chute_list from 1.1") chute_list_1_0;
+} chute_list_1_0 CHUTE_DEPRECATED("ABI 1.0's list; a list is a chute_list from 1.1");
 
 /* Deprecated (ABI 1.0's limit; a list is no longer limited). */
 #define CHUTE_LIST_MAX \
     CHUTE_DEPRECATED_MACRO("CHUTE_LIST_MAX is ABI 1.0's limit; a list has none") \
     CHUTE_LIST_MAX_1_0
+#ifdef CHUTE_CLANG_DEPRECATED_MACROS
+#pragma clang deprecated(CHUTE_LIST_MAX, "ABI 1.0's limit; a list has none")
+#endif
 
 typedef enum chute_param_need {
     CHUTE_PARAM_REQUIRED = 0, /* the INI must give it */
