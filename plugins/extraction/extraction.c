@@ -53,21 +53,19 @@ static const chute_param params[] = {
     CHUTE_PARAM_END};
 
 typedef struct extraction {
-    chute_workspace *ws;
+    chute_stage stage; /* the lifecycle helper's: the host, the system, the config */
     int role;
     double line_length_m;
     double pack_cds_m2, pack_mass_kg;       /* J_c */
     double primary_cds_m2, primary_mass_kg; /* J_b (platform) */
-    const chute_system *sys; /* create's, until destroy */
-    const extraction_config *cfg;
 } extraction;
 
 /* The checks and what is derived from the system and the config: from
  * create (host given) and update (host NULL: no service is called). */
 static int ex_setup(extraction *s, const chute_host *host, char *err, size_t errlen)
 {
-    const extraction_config *c = s->cfg;
-    const chute_system *sys = s->sys;
+    const extraction_config *c = s->stage.config;
+    const chute_system *sys = s->stage.sys;
     const char *need = NULL, *wrong = NULL;
     if (c->role == ROLE_EXTRACTION_CHUTE) {
         if (isnan(c->line_length_m))
@@ -108,31 +106,8 @@ static int ex_setup(extraction *s, const chute_host *host, char *err, size_t err
     return CHUTE_OK;
 }
 
-static int ex_create(const chute_host *host, const chute_system *sys, const void *config,
-                     void **self, char *err, size_t errlen)
-{
-    extraction *s = calloc(1, sizeof *s);
-    if (!s || !(s->ws = chute_workspace_new())) {
-        free(s);
-        snprintf(err, errlen, "out of memory");
-        return CHUTE_ERR_MEMORY;
-    }
-    s->sys = sys;
-    s->cfg = config;
-    int rc = ex_setup(s, host, err, errlen);
-    if (rc != CHUTE_OK) {
-        chute_workspace_free(s->ws);
-        free(s);
-        return rc;
-    }
-    *self = s;
-    return CHUTE_OK;
-}
-
-static int ex_update(void *self, char *err, size_t errlen)
-{
-    return ex_setup(self, NULL, err, errlen);
-}
+/* create, update and destroy around the setup (<chuteperf/lifecycle.h>). */
+CHUTE_STAGE_LIFECYCLE_EX(ex, extraction, ex_setup, CHUTE_STAGE_WORKSPACE, NULL)
 
 static int ex_run(void *self, chute_state *st, char *err, size_t errlen)
 {
@@ -144,7 +119,7 @@ static int ex_run(void *self, chute_state *st, char *err, size_t errlen)
          * bag's speed; the aircraft keeps V_o. */
         double j_c = chute_ballistic_j(st->rho_kgm3, s->pack_cds_m2, s->pack_mass_kg);
         double t1;
-        int rc = chute_eqn1_time(s->ws, s->line_length_m, st->v0_ms, j_c, CHUTE_G0, &t1, err,
+        int rc = chute_eqn1_time(s->stage.ws, s->line_length_m, st->v0_ms, j_c, CHUTE_G0, &t1, err,
                                  errlen);
         if (rc != CHUTE_OK)
             return rc;
@@ -231,15 +206,6 @@ static const chute_simulation ex_simulation = {.hdr = CHUTE_ABI_HEADER(chute_sim
                                                .bodies = ex_sim_bodies,
                                                .event = ex_sim_event};
 
-static void ex_destroy(void *self)
-{
-    extraction *s = self;
-    if (!s)
-        return;
-    chute_workspace_free(s->ws);
-    free(s);
-}
-
 /* At release; it leaves the lines paying out. */
 CHUTE_FIXED_CONTRACT_INPUTS(ex_contract,
                      /* accepts */ CHUTE_PHASE_BIT(CHUTE_PHASE_RELEASED),
@@ -267,5 +233,5 @@ CHUTE_PLUGIN_DEFINE(.id = "extraction",
                                "(Section XI) or the pull on a platform load's main canopy "
                                "(Sections VIII, X)",
                     .params = params, .config_size = sizeof(extraction_config),
-                    .create = ex_create, .run = ex_run, .destroy = ex_destroy, .update = ex_update,
+                    CHUTE_STAGE_CALLBACKS(ex), .run = ex_run,
                     .contract = ex_contract, .simulation = &ex_simulation, .notes = ex_notes);

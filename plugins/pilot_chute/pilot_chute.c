@@ -81,6 +81,7 @@ static const chute_param params[] = {
     CHUTE_PARAM_END};
 
 typedef struct pilot {
+    chute_stage stage; /* the lifecycle helper's: the host, the system, the config */
     int filling_time;
     double diameter_m, porosity;
     double pilot_cds_m2;  /* C_Do pi D_o^2 / 4 if it joins J_c, else 0 */
@@ -89,8 +90,6 @@ typedef struct pilot {
     double pack_cds_m2, pack_mass_kg;
     int canopy_masses;    /* deploying_mass = canopy: set the two masses below */
     double canopy_pack_mass_kg, canopy_primary_mass_kg; /* W_c + pilot, W_b + W_p */
-    const chute_system *sys; /* create's, until destroy */
-    const pilot_config *cfg;
     double sim_t_fp; /* simulate: the pilot chute's filling time, 0 where neglected */
 } pilot;
 
@@ -98,8 +97,8 @@ typedef struct pilot {
  * create (host given) and update (host NULL: no service is called). */
 static int pc_setup(pilot *s, const chute_host *host, char *err, size_t errlen)
 {
-    const pilot_config *c = s->cfg;
-    const chute_system *sys = s->sys;
+    const pilot_config *c = s->stage.config;
+    const chute_system *sys = s->stage.sys;
     if (c->filling_time == FILL_EQN8 && isnan(c->porosity)) {
         CHUTE_REFUSE_KEY(host, "porosity");
         return chute_refuse(err, errlen, CHUTE_ERR_INPUT, "required for filling_time = eqn8 "
@@ -141,29 +140,8 @@ static int pc_setup(pilot *s, const chute_host *host, char *err, size_t errlen)
     return CHUTE_OK;
 }
 
-static int pc_create(const chute_host *host, const chute_system *sys, const void *config,
-                     void **self, char *err, size_t errlen)
-{
-    pilot *s = calloc(1, sizeof *s);
-    if (!s) {
-        snprintf(err, errlen, "out of memory");
-        return CHUTE_ERR_MEMORY;
-    }
-    s->sys = sys;
-    s->cfg = config;
-    int rc = pc_setup(s, host, err, errlen);
-    if (rc != CHUTE_OK) {
-        free(s);
-        return rc;
-    }
-    *self = s;
-    return CHUTE_OK;
-}
-
-static int pc_update(void *self, char *err, size_t errlen)
-{
-    return pc_setup(self, NULL, err, errlen);
-}
+/* create, update and destroy around the setup (<chuteperf/lifecycle.h>). */
+CHUTE_STAGE_LIFECYCLE(pc, pilot, pc_setup)
 
 static int pc_run(void *self, chute_state *st, char *err, size_t errlen)
 {
@@ -244,11 +222,6 @@ static const chute_simulation pc_simulation = {.hdr = CHUTE_ABI_HEADER(chute_sim
                                                .begin = pc_sim_begin,
                                                .bodies = pc_sim_bodies};
 
-static void pc_destroy(void *self)
-{
-    free(self);
-}
-
 /* At release (it opens the pack) or after a static line pulled it out; it
  * leaves the pack off the load, line deployment next. */
 CHUTE_FIXED_CONTRACT_INPUTS(pc_contract,
@@ -276,5 +249,5 @@ CHUTE_PLUGIN_DEFINE(.id = "pilot_chute",
                     .summary = "pilot parachute: fills in t_fp (Eqn 8) and pulls the pack off; "
                                "V_d from Eqn 2",
                     .params = params, .config_size = sizeof(pilot_config),
-                    .create = pc_create, .run = pc_run, .destroy = pc_destroy, .update = pc_update,
+                    CHUTE_STAGE_CALLBACKS(pc), .run = pc_run,
                     .contract = pc_contract, .simulation = &pc_simulation, .notes = pc_notes);

@@ -62,14 +62,11 @@ static const chute_param params[] = {
     CHUTE_PARAM_END};
 
 typedef struct reefed {
-    chute_workspace *ws;
+    chute_stage stage; /* the lifecycle helper's: the host, the system, the config */
     chute_canopy_fill fill;
-    const chute_system *sys; /* lives until destroy */
-    const reefed_config *cfg; /* the same */
     double t_reefed; /* T_r: share of the unreefed filling before the reefed inlet */
     double delay_s;
     double x_given, n;
-    const chute_host *host;
     chute_opening_results results;
     /* simulate: this case's filling (from begin) */
     double sim_t_fu, sim_reefed_at, sim_disreef, sim_resume, sim_cds1;
@@ -94,8 +91,8 @@ static double rf_ratio(double t, void *ctx)
  * create (host given) and update (host NULL: no service is called). */
 static int rf_setup(reefed *s, const chute_host *host, char *err, size_t errlen)
 {
-    const reefed_config *c = s->cfg;
-    const chute_system *sys = s->sys;
+    const reefed_config *c = s->stage.config;
+    const chute_system *sys = s->stage.sys;
     const chute_list *t = &c->curve_t, *a = &c->curve_area;
     if (t->n != a->n || t->n < 2) {
         CHUTE_REFUSE_KEY(host, "inlet_curve_area");
@@ -137,38 +134,15 @@ static int rf_setup(reefed *s, const chute_host *host, char *err, size_t errlen)
     s->delay_s = c->delay_s;
     s->x_given = c->x;
     s->n = c->pflanz_n;
+    /* the methods' results, declared from create only (update calls no host
+     * service and keeps the handles) */
+    if (host)
+        return chute_opening_declare(host, c->methods, c->design, 1, &s->results, err, errlen);
     return CHUTE_OK;
 }
 
-static int rf_create(const chute_host *host, const chute_system *sys, const void *config,
-                     void **self, char *err, size_t errlen)
-{
-    const reefed_config *c = config;
-    reefed *s = calloc(1, sizeof *s);
-    if (!s || !(s->ws = chute_workspace_new())) {
-        free(s);
-        snprintf(err, errlen, "out of memory");
-        return CHUTE_ERR_MEMORY;
-    }
-    s->sys = sys;
-    s->cfg = c;
-    s->host = host;
-    int rc = rf_setup(s, host, err, errlen);
-    if (rc == CHUTE_OK)
-        rc = chute_opening_declare(host, c->methods, c->design, 1, &s->results, err, errlen);
-    if (rc != CHUTE_OK) {
-        chute_workspace_free(s->ws);
-        free(s);
-        return rc;
-    }
-    *self = s;
-    return CHUTE_OK;
-}
-
-static int rf_update(void *self, char *err, size_t errlen)
-{
-    return rf_setup(self, NULL, err, errlen);
-}
+/* create, update and destroy around the setup (<chuteperf/lifecycle.h>). */
+CHUTE_STAGE_LIFECYCLE_EX(rf, reefed, rf_setup, CHUTE_STAGE_WORKSPACE, NULL)
 
 static int rf_run(void *self, chute_state *st, char *err, size_t errlen)
 {
@@ -176,11 +150,11 @@ static int rf_run(void *self, chute_state *st, char *err, size_t errlen)
     double v = st->v_load_ms;
     const chute_canopy_fill *f = &s->fill;
     double t_fu;
-    int rc = chute_system_filling_time(s->ws, f, s->sys, st->rho_kgm3, v, &t_fu, err,
+    int rc = chute_system_filling_time(s->stage.ws, f, s->stage.sys, st->rho_kgm3, v, &t_fu, err,
                                        errlen);
     if (rc != CHUTE_OK)
         return rc;
-    chute_filling_range_warning(s->host, s->sys, v);
+    chute_filling_range_warning(s->stage.host, s->stage.sys, v);
     /* Section X-D-5: the cutters fire `delay` after line stretch; the canopy
      * is held at the reefed inlet only if it got there first (at T_r t_f,u).
      * A shorter delay never lets it fill faster than an unreefed canopy. */
@@ -194,8 +168,8 @@ static int rf_run(void *self, chute_state *st, char *err, size_t errlen)
     /* the cutters fire at `delay`, before the reefed inlet or after it */
     chute_record_event(st, "disreef (reefing cutters fire)", st->t_s + s->delay_s, NAN, NAN, NAN);
     double f_o = chute_opening_force(f->cds_max_m2, st->rho_kgm3, v, x, f->k);
-    rc = chute_opening_publish(s->host, &s->results, f, s->sys, st->rho_kgm3, v, t_f, f_o, &f_o,
-                               err, errlen);
+    rc = chute_opening_publish(s->stage.host, &s->results, f, s->stage.sys, st->rho_kgm3, v, t_f,
+                               f_o, &f_o, err, errlen);
     if (rc != CHUTE_OK)
         return rc;
     chute_canopy_opened(st, t_f, x, f_o);
@@ -219,10 +193,10 @@ static int rf_sim_begin(void *self, const chute_state *st, chute_sim_point *p, c
 {
     (void)st;
     reefed *s = self;
-    const chute_system *sys = s->sys;
+    const chute_system *sys = s->stage.sys;
     const chute_canopy_fill *f = &s->fill;
     double v = sqrt(p->load.vx_ms * p->load.vx_ms + p->load.vz_ms * p->load.vz_ms);
-    int rc = chute_system_filling_time(s->ws, f, sys, p->rho_load_kgm3, v, &s->sim_t_fu, err,
+    int rc = chute_system_filling_time(s->stage.ws, f, sys, p->rho_load_kgm3, v, &s->sim_t_fu, err,
                                        errlen);
     if (rc != CHUTE_OK)
         return rc;
@@ -291,14 +265,14 @@ static int rf_sim_bodies(void *self, const chute_sim_point *p, chute_sim_bodies 
     const reefed *s = self;
     const chute_growth_law *g = &s->sim_law;
     double t = p->t_stage_s, rate, hold;
-    double clock = chute_sim_fill_clock(s->sys, p, 0.0, 0.0, &s->sim_clock, &rate);
+    double clock = chute_sim_fill_clock(s->stage.sys, p, 0.0, 0.0, &s->sim_clock, &rate);
     double u = rf_progress(s, clock, &hold), dratio;
     double ratio = chute_growth_ratio(g, u, &dratio), per_fraction;
-    double air = chute_sim_air_mass(s->sys, p->rho_pack_kgm3, ratio, &per_fraction);
-    chute_sim_lines(s->sys, s->sim_load_mass, s->sys->canopy_mass_kg + air, b);
+    double air = chute_sim_air_mass(s->stage.sys, p->rho_pack_kgm3, ratio, &per_fraction);
+    chute_sim_lines(s->stage.sys, s->sim_load_mass, s->stage.sys->canopy_mass_kg + air, b);
     b->load_mass_kg = s->sim_load_mass;
-    b->load_drag_area_m2 = s->sys->load_drag_area_m2;
-    b->pack_mass_kg = s->sys->canopy_mass_kg;
+    b->load_drag_area_m2 = s->stage.sys->load_drag_area_m2;
+    b->pack_mass_kg = s->stage.sys->canopy_mass_kg;
     b->pack_drag_area_m2 = ratio * s->sim_cds1;
     b->air_mass_kg = air;
     b->air_mass_rate_kgs = per_fraction * dratio * hold * rate;
@@ -335,7 +309,7 @@ static int rf_sim_event(void *self, chute_sim_point *p, int *ends, char *err, si
     {
         /* on to full open, from the inlet (or from where the canopy has
          * reached, if short of it) */
-        double clock = chute_sim_fill_clock(s->sys, p, 0.0, 0.0, &s->sim_clock, NULL);
+        double clock = chute_sim_fill_clock(s->stage.sys, p, 0.0, 0.0, &s->sim_clock, NULL);
         s->sim_resume = clock > s->sim_reefed_at ? clock : s->sim_reefed_at;
         s->sim_disreefed = 1;
         *ends = 0;
@@ -347,15 +321,6 @@ static const chute_simulation rf_simulation = {.hdr = CHUTE_ABI_HEADER(chute_sim
                                                .begin = rf_sim_begin,
                                                .bodies = rf_sim_bodies,
                                                .event = rf_sim_event};
-
-static void rf_destroy(void *self)
-{
-    reefed *s = self;
-    if (!s)
-        return;
-    chute_workspace_free(s->ws);
-    free(s);
-}
 
 /* In place of inflation: from line stretch to full open. */
 CHUTE_FIXED_CONTRACT_INPUTS(rf_contract,
@@ -383,5 +348,5 @@ CHUTE_PLUGIN_DEFINE(.id = "reefed",
                     .summary = "reefed canopy inflation: to the reefed inlet, cutter delay, "
                                "disreef, full open (Section X)",
                     .params = params, .config_size = sizeof(reefed_config),
-                    .create = rf_create, .run = rf_run, .destroy = rf_destroy, .update = rf_update,
+                    CHUTE_STAGE_CALLBACKS(rf), .run = rf_run,
                     .contract = rf_contract, .simulation = &rf_simulation, .notes = rf_notes);

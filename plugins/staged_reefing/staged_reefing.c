@@ -147,7 +147,7 @@ typedef struct piece_law {
 } piece_law;
 
 typedef struct sr {
-    const chute_host *host;
+    chute_stage stage; /* the lifecycle helper's: the host, the system, the config */
     chute_canopy_fill fill;
     int n_stages; /* reefed stages + 1 */
     int gravity;
@@ -158,8 +158,6 @@ typedef struct sr {
     struct ode_ctx *ctx;
     gsl_odeiv2_system ode;
     gsl_odeiv2_driver *drv;
-    const chute_system *sys; /* create's, until destroy */
-    const struct sr_config *cfg;
     /* simulate: this case's stage, where it began (s from line stretch) and
      * its law; settling: past full open, in the over-inflation */
     int sim_i, sim_settling;
@@ -169,7 +167,6 @@ typedef struct sr {
 } sr;
 
 static int ode_rate(double u, const double y[], double dydt[], void *ctx);
-static void sr_destroy(void *self);
 
 /* A per-stage list: n items (or none: the default for each). */
 static int per_stage(const chute_host *host, const chute_list *l, const char *key, int n,
@@ -194,8 +191,8 @@ static int per_stage(const chute_host *host, const chute_list *l, const char *ke
  * create (host given) and update (host NULL: no service is called). */
 static int sr_setup(sr *s, const chute_host *host, char *err, size_t errlen)
 {
-    const sr_config *c = s->cfg;
-    const chute_system *sys = s->sys;
+    const sr_config *c = s->stage.config;
+    const chute_system *sys = s->stage.sys;
     if (isnan(sys->load_mass_kg))
         return chute_refuse(err, errlen, CHUTE_ERR_INPUT,
                             "the load's mass slows the opening: give [load]");
@@ -316,41 +313,28 @@ static int sr_setup(sr *s, const chute_host *host, char *err, size_t errlen)
     return CHUTE_OK;
 }
 
-static int sr_create(const chute_host *host, const chute_system *sys, const void *config,
-                     void **self, char *err, size_t errlen)
+/* What create makes once beyond the setup (update, with no host, finds it
+ * made): the integrator (run allocates nothing) and the stage's results.  A
+ * failure here is cleaned by the lifecycle helper (sr_release). */
+static int sr_made_once(sr *s, const chute_host *host, char *err, size_t errlen)
 {
-    sr *s = calloc(1, sizeof *s);
-    if (!s)
-        return chute_refuse(err, errlen, CHUTE_ERR_MEMORY, "out of memory");
-    s->host = host;
     s->ctx = calloc(1, sizeof *s->ctx);
     s->ode = (gsl_odeiv2_system){ode_rate, NULL, 3, s->ctx};
     /* rk8pd, error per step below 1e-10 m/s, rad, m and 1e-12 relative */
     s->drv = s->ctx ? gsl_odeiv2_driver_alloc_y_new(&s->ode, gsl_odeiv2_step_rk8pd, 1e-3, 1e-10,
                                                     1e-12)
                     : NULL;
-    if (!s->drv) {
-        free(s->ctx);
-        free(s);
+    if (!s->drv)
         return chute_refuse(err, errlen, CHUTE_ERR_MEMORY, "out of memory");
-    }
-    s->sys = sys;
-    s->cfg = config;
-    int rc = sr_setup(s, host, err, errlen);
-    if (rc != CHUTE_OK) {
-        sr_destroy(s);
-        return rc;
-    }
     int reefed = s->n_stages - 1;
     for (int i = 0; i < s->n_stages; i++)
         s->h_f[i] = s->h_t[i] = s->h_fill[i] = s->h_cut[i] = -1;
     s->results.methods = 0;
-    const sr_config *cfg = config;
+    const sr_config *cfg = s->stage.config;
     unsigned methods = cfg->methods & ~(1u << CHUTE_OPENING_HAAK); /* bit 0: none */
     if (cfg->design > DESIGN_STAGED && cfg->design < DESIGN_MAX &&
         !(methods & (1u << cfg->design))) {
         host->refuse_key(host->ctx, "design_load");
-        sr_destroy(s);
         return chute_refuse(err, errlen, CHUTE_ERR_INPUT,
                             "'%s' is not one of the methods opening_force computes: add it "
                             "there, or give design_load staged, max or max_finite",
@@ -362,12 +346,9 @@ static int sr_create(const chute_host *host, const chute_system *sys, const void
         int design = cfg->design == DESIGN_STAGED ? CHUTE_OPENING_METHOD_COUNT_
                      : cfg->design == DESIGN_MAX_FINITE ? CHUTE_DESIGN_MAX_FINITE
                                                         : cfg->design;
-        int rc2 = chute_opening_declare(host, methods, design, 1,
-                                        &s->results, err, errlen);
-        if (rc2 != CHUTE_OK) {
-            sr_destroy(s);
-            return rc2;
-        }
+        int rc = chute_opening_declare(host, methods, design, 1, &s->results, err, errlen);
+        if (rc != CHUTE_OK)
+            return rc;
     }
     /* Results: each reefed stage's, then full open's (the disreef peak). */
     for (int i = 0; i < s->n_stages && reefed > 0; i++) {
@@ -404,15 +385,32 @@ static int sr_create(const chute_host *host, const chute_system *sys, const void
         for (int r = 0; r < (last ? 3 : 4); r++) {
             chute_result_decl d = {.hdr = CHUTE_ABI_HEADER(chute_result_decl), .name = name[r],
                                    .symbol = symbol[r], .dim = dims[r], .help = help[r]};
-            if ((*handles[r] = host->declare_result(host->ctx, &d, err, errlen)) < 0) {
-                sr_destroy(s);
+            if ((*handles[r] = host->declare_result(host->ctx, &d, err, errlen)) < 0)
                 return CHUTE_ERR_INPUT;
-            }
         }
     }
-    *self = s;
     return CHUTE_OK;
 }
+
+/* The lifecycle's setup: the checks and what is derived, and from create
+ * what is made once. */
+static int sr_lifecycle_setup(sr *s, const chute_host *host, char *err, size_t errlen)
+{
+    int rc = sr_setup(s, host, err, errlen);
+    return rc != CHUTE_OK || !host ? rc : sr_made_once(s, host, err, errlen);
+}
+
+/* What destroy frees beside the instance. */
+static void sr_release(void *self)
+{
+    sr *s = self;
+    if (s->drv)
+        gsl_odeiv2_driver_free(s->drv);
+    free(s->ctx);
+}
+
+/* create, update and destroy (<chuteperf/lifecycle.h>). */
+CHUTE_STAGE_LIFECYCLE_EX(sr, sr, sr_lifecycle_setup, 0, sr_release)
 
 static double ratio_at(const piece_law *p, double u)
 {
@@ -603,7 +601,7 @@ static int sr_run(void *self, chute_state *st, char *err, size_t errlen)
     const sr *s = self;
     const chute_canopy_fill *f = &s->fill;
     double rho = st->rho_kgm3, v = st->v_load_ms;
-    const dynamics d = {s->host, s->gravity, rho, f->cds_max_m2, f->total_mass_kg};
+    const dynamics d = {s->stage.host, s->gravity, rho, f->cds_max_m2, f->total_mass_kg};
     /* line stretch: at the release altitude less nothing the closed-form
      * stages before it lost (they fly horizontally) */
     flight x = {v, 0.0, st->release_altitude_m};
@@ -624,7 +622,7 @@ static int sr_run(void *self, chute_state *st, char *err, size_t errlen)
             snprintf(msg, sizeof msg, "stage %d starts at %.4g of (C_D S)_0, above its own %.4g "
                                       "(the over-inflation of the stage before): no fill of its "
                                       "own", i + 1, lambda, p->lambda);
-            s->host->case_warning(s->host->ctx, msg);
+            s->stage.host->case_warning(s->stage.host->ctx, msg);
         }
         if (rose) {
             piece_law law = {lambda, p->lambda, 0, p->e, p->o, 0, p->t_k};
@@ -705,14 +703,14 @@ static int sr_run(void *self, chute_state *st, char *err, size_t errlen)
             f_max = stage_peak.f;
         if (s->h_f[i] >= 0 && rose) { /* a stage without a rise has none */
             if (stage_peak.f > 0.0) { /* none where the force only fell after the cut */
-                s->host->set_result(s->host->ctx, s->h_f[i], stage_peak.f);
-                s->host->set_result(s->host->ctx, s->h_t[i], stage_peak.t);
+                s->stage.host->set_result(s->stage.host->ctx, s->h_f[i], stage_peak.f);
+                s->stage.host->set_result(s->stage.host->ctx, s->h_t[i], stage_peak.t);
             }
             if (s->h_cut[i] >= 0 && isfinite(win.f_prev))
-                s->host->set_result(s->host->ctx, s->h_cut[i], win.f_prev);
+                s->stage.host->set_result(s->stage.host->ctx, s->h_cut[i], win.f_prev);
             /* the fill time, where the stage filled before its cutters fired */
             if (!isnan(t_filled))
-                s->host->set_result(s->host->ctx, s->h_fill[i], t_filled - t_begin);
+                s->stage.host->set_result(s->stage.host->ctx, s->h_fill[i], t_filled - t_begin);
         }
     }
     if (!(f_max > 0.0) || !(t_open > 0.0))
@@ -728,9 +726,9 @@ static int sr_run(void *self, chute_state *st, char *err, size_t errlen)
          * stage kit publishes them (a method with no value at the case left
          * empty and warned about); design: the kit's choice among them */
         double design_n;
-        int dl = s->cfg->design;
-        int rc = chute_opening_publish(s->host, &s->results, f, s->sys, rho, st->v_load_ms,
-                                       t_open, NAN, &design_n, err, errlen);
+        int dl = ((const sr_config *)s->stage.config)->design;
+        int rc = chute_opening_publish(s->stage.host, &s->results, f, s->stage.sys, rho,
+                                       st->v_load_ms, t_open, NAN, &design_n, err, errlen);
         if (rc == CHUTE_ERR_PHYSICS && dl == DESIGN_STAGED)
             rc = CHUTE_OK; /* no method has a value: the staged law's force stands */
         if (rc != CHUTE_OK)
@@ -763,7 +761,7 @@ static int sr_run(void *self, chute_state *st, char *err, size_t errlen)
         snprintf(msg, sizeof msg, "the opening lost %.0f m (%.0f ft) of the %.0f m (%.0f ft) to "
                                   "the ground, which the descent's t_T (Eqn 7) still counts",
                  lost, lost / FT, height, height / FT);
-        s->host->case_warning(s->host->ctx, msg);
+        s->stage.host->case_warning(s->stage.host->ctx, msg);
     }
     return CHUTE_OK;
 }
@@ -811,7 +809,7 @@ static int sr_sim_enter(sr *s, int i, double t, double d, double v, double rho, 
         s->sim_settling = 0;
         /* the closed form's slowing over the stage: the load and the
          * parachute, the full-open drag area times the law's ratio */
-        const chute_system *sys = s->sys;
+        const chute_system *sys = s->stage.sys;
         double k = rho * f->cds_max_m2 / (2.0 * (sys->load_mass_kg + sys->parachute_mass_kg));
         if (chute_fill_clock_init(&s->sim_clock, sr_law_ratio, &s->sim_law,
                                   law.t_grow + law.t_k, v, k) != CHUTE_OK)
@@ -832,7 +830,7 @@ static int sr_sim_begin(void *self, const chute_state *st, chute_sim_point *p, c
 {
     (void)st;
     sr *s = self;
-    const chute_system *sys = s->sys;
+    const chute_system *sys = s->stage.sys;
     double full = s->fill.cds_max_m2;
     if (!(sys->pack_drag_area_m2 < s->st[0].lambda * full))
         return chute_refuse(err, errlen, CHUTE_ERR_INPUT,
@@ -865,7 +863,7 @@ static int sr_sim_bodies(void *self, const chute_sim_point *p, chute_sim_bodies 
     (void)err;
     (void)errlen;
     const sr *s = self;
-    const chute_system *sys = s->sys;
+    const chute_system *sys = s->stage.sys;
     const piece_law *law = &s->sim_law;
     /* the law's time: the filling's clock since the stage began
      * (chute_sim_fill_clock: the time at which a canopy slowing as the
@@ -904,7 +902,7 @@ static int sr_sim_event(void *self, chute_sim_point *p, int *ends, char *err, si
 {
     sr *s = self;
     const piece_law *law = &s->sim_law;
-    double u = chute_sim_fill_clock(s->sys, p, s->sim_t0, s->sim_d0, &s->sim_clock, NULL);
+    double u = chute_sim_fill_clock(s->stage.sys, p, s->sim_t0, s->sim_d0, &s->sim_clock, NULL);
     if (s->sim_i < s->n_stages - 1) {
         *ends = 0;
         return sr_sim_enter(s, s->sim_i + 1, p->t_stage_s, p->pack_air_distance_m,
@@ -924,16 +922,6 @@ static const chute_simulation sr_simulation = {.hdr = CHUTE_ABI_HEADER(chute_sim
                                                .bodies = sr_sim_bodies,
                                                .event = sr_sim_event};
 
-static void sr_destroy(void *self)
-{
-    sr *s = self;
-    if (!s)
-        return;
-    gsl_odeiv2_driver_free(s->drv);
-    free(s->ctx);
-    free(s);
-}
-
 /* In place of inflation: from line stretch to full open. */
 CHUTE_FIXED_CONTRACT_INPUTS(sr_contract,
                             /* accepts */ CHUTE_PHASE_BIT(CHUTE_PHASE_LINE_STRETCH),
@@ -942,11 +930,6 @@ CHUTE_FIXED_CONTRACT_INPUTS(sr_contract,
                             /* provides */ CHUTE_HAVE_T_F | CHUTE_HAVE_F_O | CHUTE_HAVE_T_O,
                             /* ignores */ CHUTE_INPUT_SPEED | CHUTE_INPUT_K_FACTOR,
                             /* replaces */ 0)
-
-static int sr_update(void *self, char *err, size_t errlen)
-{
-    return sr_setup(self, NULL, err, errlen);
-}
 
 /* What describe and new say beyond the table: when a key becomes required,
  * a typical value and its source (ABI 1.5). */
@@ -965,6 +948,6 @@ static const chute_param_note sr_notes[] = {
 CHUTE_PLUGIN_DEFINE(.id = "staged_reefing",
                     .summary = "a canopy opened through reefed stages (CPAS, DCLDYN: M6): each "
                                "stage's fill, peak and disreef peak",
-                    .params = params, .config_size = sizeof(sr_config), .create = sr_create,
-                    .run = sr_run, .destroy = sr_destroy, .contract = sr_contract,
-                    .update = sr_update, .simulation = &sr_simulation, .notes = sr_notes);
+                    .params = params, .config_size = sizeof(sr_config),
+                    CHUTE_STAGE_CALLBACKS(sr), .run = sr_run, .contract = sr_contract,
+                    .simulation = &sr_simulation, .notes = sr_notes);

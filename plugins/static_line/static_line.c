@@ -41,7 +41,7 @@ static const chute_param params[] = {
     CHUTE_PARAM_END};
 
 typedef struct static_line {
-    chute_workspace *ws;
+    chute_stage stage; /* the lifecycle helper's: the host, the system, the config */
     int mode;
     double path_m;        /* distance to cover: L_1, or L_1 + L_s + D_o/2 */
     double mass_kg;       /* m_{b+c} */
@@ -49,8 +49,6 @@ typedef struct static_line {
     double pack_cds_m2;   /* (C_D S)_c */
     double pack_mass_kg;  /* W_p / g: what the lines deploy */
     double load_mass_kg;  /* W_b / g: the primary body of line deployment */
-    const chute_system *sys; /* create's, until destroy */
-    const static_line_config *cfg;
     /* simulate: the aircraft's path, from the release point at V_o */
     double sim_vx, sim_vz, sim_z0;
 } static_line;
@@ -59,8 +57,8 @@ typedef struct static_line {
  * create (host given) and update (host NULL: no service is called). */
 static int sl_setup(static_line *s, const chute_host *host, char *err, size_t errlen)
 {
-    const static_line_config *c = s->cfg;
-    const chute_system *sys = s->sys;
+    const static_line_config *c = s->stage.config;
+    const chute_system *sys = s->stage.sys;
     (void)host;
     if (isnan(sys->load_mass_kg)) { /* no [load] */
         snprintf(err, errlen, "the static line pulls from a load: the file has no [load]");
@@ -79,38 +77,15 @@ static int sl_setup(static_line *s, const chute_host *host, char *err, size_t er
     return CHUTE_OK;
 }
 
-static int sl_create(const chute_host *host, const chute_system *sys, const void *config,
-                     void **self, char *err, size_t errlen)
-{
-    static_line *s = calloc(1, sizeof *s);
-    if (!s || !(s->ws = chute_workspace_new())) {
-        free(s);
-        snprintf(err, errlen, "out of memory");
-        return CHUTE_ERR_MEMORY;
-    }
-    s->sys = sys;
-    s->cfg = config;
-    int rc = sl_setup(s, host, err, errlen);
-    if (rc != CHUTE_OK) {
-        chute_workspace_free(s->ws);
-        free(s);
-        return rc;
-    }
-    *self = s;
-    return CHUTE_OK;
-}
-
-static int sl_update(void *self, char *err, size_t errlen)
-{
-    return sl_setup(self, NULL, err, errlen);
-}
+/* create, update and destroy around the setup (<chuteperf/lifecycle.h>). */
+CHUTE_STAGE_LIFECYCLE_EX(sl, static_line, sl_setup, CHUTE_STAGE_WORKSPACE, NULL)
 
 static int sl_run(void *self, chute_state *st, char *err, size_t errlen)
 {
     const static_line *s = self;
     double j1 = chute_ballistic_j(st->rho_kgm3, s->load_cds_m2, s->mass_kg);
     double t;
-    int rc = chute_eqn1_time(s->ws, s->path_m, st->v0_ms, j1, CHUTE_G0, &t, err, errlen);
+    int rc = chute_eqn1_time(s->stage.ws, s->path_m, st->v0_ms, j1, CHUTE_G0, &t, err, errlen);
     if (rc != CHUTE_OK)
         return rc;
     double v = chute_decelerated_speed(st->v0_ms, j1, t); /* Eqn 2 / 2a */
@@ -194,7 +169,9 @@ static int sl_sim_event(void *self, chute_sim_point *p, int *ends, char *err, si
         /* the canopy, let go at the lines' length from the load, toward the
          * aircraft, at the aircraft's speed */
         double d = chute_sim_distance(p);
-        double reach = s->sys->line_length_m + (s->sys->riser_length_m > 0.0 ? s->sys->riser_length_m : 0.0);
+        const chute_system *sys = s->stage.sys;
+        double reach =
+            sys->line_length_m + (sys->riser_length_m > 0.0 ? sys->riser_length_m : 0.0);
         if (d > 0.0 && reach < d) {
             p->pack.x_m = p->load.x_m + (p->pack.x_m - p->load.x_m) * reach / d;
             p->pack.z_m = p->load.z_m + (p->pack.z_m - p->load.z_m) * reach / d;
@@ -208,15 +185,6 @@ static const chute_simulation sl_simulation = {.hdr = CHUTE_ABI_HEADER(chute_sim
                                                .begin = sl_sim_begin,
                                                .bodies = sl_sim_bodies,
                                                .event = sl_sim_event};
-
-static void sl_destroy(void *self)
-{
-    static_line *s = self;
-    if (!s)
-        return;
-    chute_workspace_free(s->ws);
-    free(s);
-}
 
 /* At release; to line stretch with the bag on the load, or to the pack
  * leaving it (line deployment next). */
@@ -249,5 +217,5 @@ CHUTE_PLUGIN_DEFINE(.id = "static_line",
                     .summary = "static line from the aircraft: Eqn 1a to line stretch (bag on "
                                "load) or Eqn 1 over L_1",
                     .params = params, .config_size = sizeof(static_line_config),
-                    .create = sl_create, .run = sl_run, .destroy = sl_destroy, .update = sl_update,
+                    CHUTE_STAGE_CALLBACKS(sl), .run = sl_run,
                     .contract = sl_contract, .simulation = &sl_simulation, .notes = sl_notes);
