@@ -34,7 +34,8 @@ done
 # and run in a chain: its hold of 0.3 s adds 0.3 s to t_o and nothing else.
 header=$(find "$work/prefix" -path '*/include/chuteperf/plugin.h')
 mkdir "$work/hold"
-sed -n '/^ \* BEGIN EXAMPLE hold.c$/,/^ \* END EXAMPLE$/p' "$header" | sed '1d;$d' >"$work/hold/hold.c"
+sed -n '/^ \* BEGIN EXAMPLE hold.c$/,/^ \* END EXAMPLE$/p' "$header" | sed '1d;$d' \
+    >"$work/hold/hold.c"
 test "$(wc -l <"$work/hold/hold.c")" -gt 20
 cc -shared -fPIC -Wall -Wextra -Werror "$work/hold/hold.c" -o "$work/hold/hold.so" \
    $(pkg-config --cflags --libs chuteperf-sdk)
@@ -43,7 +44,8 @@ sed -e 's/^chain = static_line, sail,/chain = static_line, hold,/' -e 's/^\[sail
 sed 's/^duration = 0.3 s$/duration = 0 s/' "$work/hold/system.ini" >"$work/hold/zero.ini"
 t_o() {
     CHUTEPERF_PLUGIN_PATH="$work/hold" "$work/prefix/bin/chuteperf" run "$1" --format csv |
-        awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "t_o_s") c = i } NR == 2 { print $c }'
+        awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "t_o_s") c = i }
+                 NR == 2 { print $c }'
 }
 held=$(t_o "$work/hold/system.ini")
 none=$(t_o "$work/hold/zero.ini")

@@ -64,7 +64,8 @@ while [ "$n" -le "$today" ]; do
         i=1
         while [ "$i" -le "$n" ]; do echo "#include \"layout_1_$i.inc\""; i=$((i + 1)); done
         echo '};'
-        echo "const size_t abi_layout_1_${n}_count = sizeof abi_layout_1_$n / sizeof abi_layout_1_$n[0];"
+        echo "const size_t abi_layout_1_${n}_count ="
+        echo "    sizeof abi_layout_1_$n / sizeof abi_layout_1_$n[0];"
     } >"$work/target_$n.c"
     if $cc -std=c11 -I"$abi/1.$n" -I"$abi" $names "$abi/layout_1_$n.c" "$work/print.c" \
            -o "$work/released" 2>"$work/err" &&
@@ -73,7 +74,8 @@ while [ "$n" -le "$today" ]; do
        "$work/released" >"$work/released.txt" && "$work/target" >"$work/target.txt" &&
        test -s "$work/released.txt" &&
        diff "$work/released.txt" "$work/target.txt" >"$work/err"; then
-        ok "1.$n: the layout through CHUTE_TARGET_MINOR=$n is the released header's ($(wc -l <"$work/target.txt") values)"
+        ok "1.$n: the layout through CHUTE_TARGET_MINOR=$n is the released header's" \
+           "($(wc -l <"$work/target.txt") values)"
     else
         bad "1.$n: the layout through CHUTE_TARGET_MINOR=$n differs from tests/abi/1.$n's"
     fi
@@ -101,7 +103,8 @@ while [ "$n" -lt "$today" ]; do
     for sym in $(sort "$abi/1.$n/libchuteperf.symbols" | comm -13 - "$all"); do
         printf '#include <chuteperf/plugin.h>\nvoid use(void);\nvoid use(void) { (void)&%s; }\n' \
             "$sym" >"$work/newer.c"
-        if compile "$n" "$work/newer.c" || ! grep -q "undeclared.*$sym\|$sym.*undeclared" "$work/err"; then
+        if compile "$n" "$work/newer.c" ||
+           ! grep -q "undeclared.*$sym\|$sym.*undeclared" "$work/err"; then
             echo "do not compile, saying it is undeclared" >>"$work/err"
             bad "1.$n: $sym, newer than 1.$n, is declared for CHUTE_TARGET_MINOR=$n"
         else
@@ -145,14 +148,17 @@ while IFS='|' read -r minor name stmt; do
     [ "$minor" -le "$today" ] || continue
     case $stmt in
     CHUTE_FIXED_CONTRACT_INPUTS*) # a definition at file scope, then a use of it
-        body="$stmt int (*keep)(void *, chute_contract *); int (*keep)(void *, chute_contract *) = fn;" ;;
+        keep="int (*keep)(void *, chute_contract *)"
+        body="$stmt $keep; $keep = fn;" ;;
     *) body="void use(void); void use(void) { $stmt; }" ;;
     esac
     printf '#include <chuteperf/plugin.h>\n%s\n' "$body" >"$work/decl.c"
     if ! compile "$minor" "$work/decl.c"; then
         bad "$name is not declared for CHUTE_TARGET_MINOR=$minor"
-    elif [ "$minor" -gt 1 ] && { compile $((minor - 1)) "$work/decl.c" || ! grep -q "$name" "$work/err"; }; then
-        echo "compiled for CHUTE_TARGET_MINOR=$((minor - 1)) (or failed for another reason)" >"$work/err"
+    elif [ "$minor" -gt 1 ] &&
+         { compile $((minor - 1)) "$work/decl.c" || ! grep -q "$name" "$work/err"; }; then
+        echo "compiled for CHUTE_TARGET_MINOR=$((minor - 1)), or failed for another reason" \
+            >"$work/err"
         bad "$name (ABI 1.$minor) is declared for 1.$((minor - 1))"
     else
         ok "$name: declared from 1.$minor on, hidden before"
@@ -251,7 +257,8 @@ fi
 # Out of range: refused with the reason.
 printf '#include <chuteperf/plugin.h>\n' >"$work/range.c"
 for n in 0 $((today + 1)); do
-    if compile "$n" "$work/range.c" || ! grep -q 'CHUTE_TARGET_MINOR must be between' "$work/err"; then
+    if compile "$n" "$work/range.c" ||
+       ! grep -q 'CHUTE_TARGET_MINOR must be between' "$work/err"; then
         bad "CHUTE_TARGET_MINOR=$n is not refused with the reason"
     else
         ok "CHUTE_TARGET_MINOR=$n refused"
