@@ -466,6 +466,10 @@ endif()
 # plugin or example uses one (tests/deprecated.sh).
 add_test(NAME abi_deprecated COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/deprecated.sh
          ${CMAKE_C_COMPILER} ${PROJECT_SOURCE_DIR})
+# plugin.h under 150 lines, free_fall and each SDK example under 80 lines of
+# code (tests/author_path.sh, scripts/code_lines.awk).
+add_test(NAME sdk_author_path COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/author_path.sh
+         ${PROJECT_SOURCE_DIR})
 
 # A host of a later minor: today's header with one more callback appended to
 # chute_plugin and the minor raised, the host's sources built against it.
