@@ -466,6 +466,24 @@ add_test(NAME abi_layout COMMAND test_abi ${CMAKE_CURRENT_SOURCE_DIR}/abi/1.0/li
          ${CMAKE_CURRENT_SOURCE_DIR}/abi/1.5/libchuteperf.symbols
          ${CMAKE_CURRENT_SOURCE_DIR}/abi/1.6/libchuteperf.symbols)
 
+# Today's SDK building for an older host (CHUTE_TARGET_MINOR): each older
+# minor's layout and declarations as released, and plugins built for 1.4 and
+# 1.1 loaded and run (tests/target_minor.sh).  Not in sanitizer builds: the
+# plugins are built without the sanitizer runtime.
+if(NOT CHUTEPERF_SANITIZE)
+  add_test(NAME abi_target_minor COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/target_minor.sh
+           ${CMAKE_C_COMPILER} $<TARGET_FILE:chuteperf_exe> $<TARGET_FILE:chuteperf>
+           ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/examples)
+endif()
+# ABI 1.0's leftovers warn with -DCHUTE_WARN_DEPRECATED only, and no shipped
+# plugin or example uses one (tests/deprecated.sh).
+add_test(NAME abi_deprecated COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/deprecated.sh
+         ${CMAKE_C_COMPILER} ${PROJECT_SOURCE_DIR})
+# plugin.h under 150 lines, free_fall and each SDK example under 80 lines of
+# code (tests/author_path.sh, scripts/code_lines.awk).
+add_test(NAME sdk_author_path COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/author_path.sh
+         ${PROJECT_SOURCE_DIR})
+
 # A host of a later minor: today's header with one more callback appended to
 # chute_plugin and the minor raised, the host's sources built against it.
 # It must load today's plugins (smaller than its chute_plugin) and 1.0's.
@@ -579,8 +597,8 @@ add_dependencies(test_abi_elf staged_reefing abi_1_0)
 add_test(NAME abi_elf COMMAND test_abi_elf ${CHUTEPERF_PLUGIN_BUILD_DIR}/staged_reefing.so
          ${ABI_PLUGIN_DIR}/abi_1_0.so)
 # ... which today's host loads.
-add_test(NAME abi_target_minor COMMAND sh -c
-  "CHUTEPERF_PLUGIN_PATH=\"$2\" \"$1\" describe target_minor >/dev/null && echo 'abi_target_minor: 1 passed, 0 failed'"
+add_test(NAME abi_minor_behind_loads COMMAND sh -c
+  "CHUTEPERF_PLUGIN_PATH=\"$2\" \"$1\" describe target_minor >/dev/null && echo 'abi_minor_behind_loads: 1 passed, 0 failed'"
   sh $<TARGET_FILE:chuteperf_exe> ${CMAKE_CURRENT_BINARY_DIR}/target-minor)
 add_executable(test_past_host test_past_host.c)
 target_compile_definitions(test_past_host PRIVATE PAST_MINOR=${ABI_PAST_MINOR})
