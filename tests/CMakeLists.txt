@@ -551,7 +551,22 @@ string(REPLACE "#define CHUTE_ABI_MINOR ${CHUTEPERF_ABI_MINOR}\n"
 if(ABI_PAST_HEADER STREQUAL ABI_PAST)
   message(FATAL_ERROR "tests/CMakeLists.txt: the past header could not be made from plugin.h")
 endif()
+# Today's host sources use today's declarations: in this host's copies of
+# the headers what CHUTE_TARGET_MINOR would hide as newer than its minor
+# stays declared.
+string(REPLACE "CHUTE_TARGET_MINOR >= ${CHUTEPERF_ABI_MINOR}" "1"
+       ABI_PAST_HEADER "${ABI_PAST_HEADER}")
 file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/past/chuteperf/plugin.h" "${ABI_PAST_HEADER}")
+file(GLOB SDK_HEADERS "${PROJECT_SOURCE_DIR}/sdk/include/chuteperf/*.h")
+foreach(h ${SDK_HEADERS})
+  get_filename_component(hn "${h}" NAME)
+  if(NOT hn STREQUAL "plugin.h")
+    file(READ "${h}" HTEXT)
+    string(REPLACE "CHUTE_TARGET_MINOR >= ${CHUTEPERF_ABI_MINOR}" "1" HTEXT "${HTEXT}")
+    file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/past/chuteperf/${hn}" "${HTEXT}")
+  endif()
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${h}")
+endforeach()
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
              "${PROJECT_SOURCE_DIR}/sdk/libchuteperf.map")
 file(READ "${PROJECT_SOURCE_DIR}/sdk/libchuteperf.map" ABI_MAP)
