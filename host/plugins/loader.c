@@ -285,48 +285,30 @@ const char *loader_dir(const loader *ld, size_t i)
 static const char *text_problem(const char *text, char *buf, size_t len)
 {
     const unsigned char *s = (const unsigned char *)text;
-    for (size_t i = 0; s[i];) {
+    size_t avail = strlen(text);
+    for (size_t i = 0; i < avail;) {
         unsigned c = s[i];
-        if (c < 0x20 || c == 0x7f) {
+        /* the one definition of printable text (base/text.h), as system
+         * files' */
+        size_t n = text_utf8_length(s + i, avail - i);
+        if (n == 0) {
+            snprintf(buf, len, "is not valid UTF-8 at byte %zu (0x%02x)", i, c);
+            return buf;
+        }
+        unsigned long cp = text_utf8_code(s + i, n);
+        if (cp < 0x20 || cp == 0x7f) {
             snprintf(buf, len, "has a control character (0x%02x) at byte %zu", c, i);
             return buf;
         }
-        if (c < 0x80) {
-            i++;
-            continue;
-        }
-        size_t n;
-        unsigned cp, min;
-        if (c >= 0xc2 && c <= 0xdf)
-            n = 1, cp = c & 0x1f, min = 0x80;
-        else if (c >= 0xe0 && c <= 0xef)
-            n = 2, cp = c & 0x0f, min = 0x800;
-        else if (c >= 0xf0 && c <= 0xf4)
-            n = 3, cp = c & 0x07, min = 0x10000;
-        else
-            goto invalid;
-        /* A NUL ends the loop here too: it is not a continuation byte. */
-        for (size_t k = 1; k <= n; k++) {
-            if ((s[i + k] & 0xc0) != 0x80)
-                goto invalid;
-            cp = cp << 6 | (s[i + k] & 0x3f);
-        }
-        if (cp < min || cp > 0x10ffff || (cp >= 0xd800 && cp <= 0xdfff))
-            goto invalid;
-        if (cp <= 0x9f) {
-            snprintf(buf, len, "has a control character (U+%04X) at byte %zu", cp, i);
+        if (cp >= 0x80 && cp <= 0x9f) {
+            snprintf(buf, len, "has a control character (U+%04lX) at byte %zu", cp, i);
             return buf;
         }
-        /* the one definition of printable text (text.h), as system files' */
         if (text_is_control(cp)) {
-            snprintf(buf, len, "has a format character (U+%04X) at byte %zu", cp, i);
+            snprintf(buf, len, "has a format character (U+%04lX) at byte %zu", cp, i);
             return buf;
         }
-        i += n + 1;
-        continue;
-    invalid:
-        snprintf(buf, len, "is not valid UTF-8 at byte %zu (0x%02x)", i, c);
-        return buf;
+        i += n;
     }
     return NULL;
 }

@@ -922,32 +922,12 @@ static void format_si(char *buf, size_t len, double v, chute_dimension dim)
  * (without position) on failure. */
 static int next_item(const char **s, const char **item, size_t *len);
 
-/* An angle: a number and deg or rad, from -90 deg to 90 deg; radians out. */
+/* An angle (units_parse_angle), from -90 deg to 90 deg; radians out. */
 static int parse_angle(const char *value, double *rad, char *msg, size_t msglen)
 {
-    char *end;
-    errno = 0;
-    double v = strtod(value, &end);
-    if (end == value || errno || !isfinite(v)) {
-        snprintf(msg, msglen, "'%s' is not an angle: a number and its unit, as in '30 deg'",
-                 value);
+    double r;
+    if (units_parse_angle(value, &r, msg, msglen) != 0)
         return -1;
-    }
-    while (*end == ' ' || *end == '\t')
-        end++;
-    double factor;
-    if (!strcmp(end, "deg") || !strcmp(end, "degree") || !strcmp(end, "degrees") ||
-        !strcmp(end, "\xC2\xB0"))
-        factor = CHUTE_PI / 180.0;
-    else if (!strcmp(end, "rad") || !strcmp(end, "radian") || !strcmp(end, "radians"))
-        factor = 1.0;
-    else {
-        snprintf(msg, msglen, "'%s': %s", value,
-                 *end ? "an angle's unit is deg or rad"
-                      : "an angle needs its unit: deg or rad (30 deg, 0.5 rad)");
-        return -1;
-    }
-    double r = v * factor;
     if (!(fabs(r) <= CHUTE_PI / 2.0 * (1.0 + 1e-15))) {
         snprintf(msg, msglen, "'%s' is outside -90 deg to 90 deg below the horizontal", value);
         return -1;

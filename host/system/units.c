@@ -935,7 +935,7 @@ static int wrong_dimension(units *u, value *v, const ut_unit *given, const char 
 
 /* An angle (ABI 1.4's CHUTE_DIM_ANGLE): a number and deg or rad (udunits2
  * takes a radian for a pure number, so the two are read here); radians. */
-static int parse_angle_quantity(const char *text, double *rad, char *err, size_t errlen)
+int units_parse_angle(const char *text, double *rad, char *err, size_t errlen)
 {
     static const struct {
         const char *name;
@@ -961,7 +961,8 @@ static int parse_angle_quantity(const char *text, double *rad, char *err, size_t
             return 0;
         }
     snprintf(err, errlen, "'%s': %s", q,
-             *end ? "an angle's unit is deg or rad" : "an angle needs its unit: deg or rad");
+             *end ? "an angle's unit is deg or rad"
+                  : "an angle needs its unit: deg or rad (30 deg, 0.5 rad)");
     return -1;
 }
 
@@ -976,7 +977,7 @@ int units_parse_quantity(units *u, const char *text, chute_dimension dim,
         return -1;
     }
     if (dim == CHUTE_DIM_ANGLE)
-        return parse_angle_quantity(text, si, err, errlen);
+        return units_parse_angle(text, si, err, errlen);
     value_init(&v, text, err, errlen);
     if (check_comment(&v) != 0 || parse_leading_number(&v, &x, &unit_text) != 0)
         return -1;

@@ -63,6 +63,11 @@ double units_out_temp_factor(units_system sys);
 const char *units_out_temp_symbol(units_system sys);
 const char *units_out_temp_suffix(units_system sys);
 
+/* An angle: a number and deg, degree(s), the degree sign, rad or
+ * radian(s); radians into *rad, or -1 with why in err.  The one reading of
+ * an angle: [conditions] path_angle's and a plugin's CHUTE_DIM_ANGLE. */
+int units_parse_angle(const char *text, double *rad, char *err, size_t errlen);
+
 /* The suffix of a CSV column of that dimension: ft, fts, lbf, ms, n, ... */
 const char *units_column_suffix(units_system us, chute_dimension dim);
 
