@@ -103,6 +103,13 @@ typedef struct outside_count {
     char first[96], why[600];
 } outside_count;
 
+/* What a command opens first and closes last: the unit system and the
+ * plugin loader (session_open says on stderr what failed). */
+typedef struct session {
+    units *u;
+    loader *ld;
+} session;
+
 /* One system and its chain, for timeline and plot. */
 typedef struct one_system {
     units *u;
@@ -133,6 +140,17 @@ int refuse_case_options(const options *o, const char *cmd, int one_case);
 int usage_error(const char *fmt, const char *arg);
 
 loader *open_loader(void);
+
+/* Open the session: CLI_OK, or CLI_BAD_INPUT (said on stderr). */
+int session_open(session *s);
+void session_close(session *s);
+
+/* A system file of the session with the --set values and the command
+ * line's conditions, and its chain (its unread keys warned, its speeds
+ * settled): CLI_OK, or CLI_BAD_INPUT (said; *cs and *ch as far as they got,
+ * for the caller to free). */
+int session_system(const options *o, const session *s, const char *file, config_system **cs,
+                   chain **ch);
 
 /* A message on stderr, cleaned of control characters and bytes that are not
  * UTF-8 (file names from the command line may hold anything). */

@@ -186,8 +186,10 @@ int cmd_montecarlo(const options *o, const char *file)
     char *text = read_whole(file, &len);
     if (!text)
         return CLI_BAD_INPUT;
-    units *u = units_open(err, sizeof err);
-    loader *ld = u ? open_loader() : NULL;
+    session ses;
+    int opened = session_open(&ses);
+    units *u = ses.u;
+    loader *ld = ses.ld;
     int status = CLI_OK;
     config_system *base = NULL;
     dispersion d = {0};
@@ -195,9 +197,7 @@ int cmd_montecarlo(const options *o, const char *file)
     outputs os = {0};
     const char *name = strcmp(file, "-") ? file : stdin_name;
     mc_load_ctx ctx = {o, name, text, len, u, ld};
-    if (!u)
-        fprintf(stderr, "chuteperf: %s\n", err);
-    if (!u || !ld) {
+    if (opened != CLI_OK) {
         status = CLI_BAD_INPUT;
         goto done;
     }
@@ -270,8 +270,7 @@ done:
     outputs_abort(&os);
     dispersion_free(&d);
     config_free(base);
-    loader_free(ld);
-    units_close(u);
+    session_close(&ses);
     free(text);
     return status;
 }

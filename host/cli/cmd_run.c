@@ -5,16 +5,11 @@
 int cmd_run(const options *o, int nfiles, char **files, int check_only)
 {
     char err[2048];
-    units *u = units_open(err, sizeof err);
-    if (!u) {
-        fprintf(stderr, "chuteperf: %s\n", err);
+    session ses;
+    if (session_open(&ses) != CLI_OK)
         return CLI_BAD_INPUT;
-    }
-    loader *ld = open_loader();
-    if (!ld) {
-        units_close(u);
-        return CLI_BAD_INPUT;
-    }
+    units *u = ses.u;
+    loader *ld = ses.ld;
     int status = CLI_OK;
     config_system **systems = calloc((size_t)nfiles, sizeof *systems);
     chain **chains = calloc((size_t)nfiles, sizeof *chains);
@@ -53,24 +48,8 @@ int cmd_run(const options *o, int nfiles, char **files, int check_only)
                 goto done;
             }
         }
-        systems[i] = load_system(o, files[i], u, ld, err, sizeof err);
-        if (!systems[i]) {
-            print_error(err);
-            status = CLI_BAD_INPUT;
+        if ((status = session_system(o, &ses, files[i], &systems[i], &chains[i])) != CLI_OK)
             goto done;
-        }
-        if (override_conditions(o, u, systems[i]) != 0) {
-            status = CLI_BAD_INPUT;
-            goto done;
-        }
-        chains[i] = chain_new(systems[i], err, sizeof err);
-        if (!chains[i]) {
-            print_error(err);
-            status = CLI_BAD_INPUT;
-            goto done;
-        }
-        chain_warn_unread(chains[i], stderr);
-        settle_speeds(systems[i], chains[i], o->speeds != NULL);
         /* [dispersion] is montecarlo's; a malformed one is an error here too */
         dispersion d;
         if (dispersion_parse(systems[i], u, &d, err, sizeof err) != 0) {
@@ -252,7 +231,6 @@ done:
     }
     free(chains);
     free(systems);
-    loader_free(ld); /* after every instance is destroyed */
-    units_close(u);
+    session_close(&ses); /* after every instance is destroyed */
     return status;
 }

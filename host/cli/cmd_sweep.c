@@ -122,12 +122,11 @@ int cmd_sweep(const options *o, const char *file)
               "='V1, V2, ...')\nTry 'chuteperf --help'.\n", stderr);
         return CLI_BAD_INPUT;
     }
-    units *u = units_open(err, sizeof err);
-    if (!u) {
-        fprintf(stderr, "chuteperf: %s\n", err);
+    session ses;
+    if (session_open(&ses) != CLI_OK)
         return CLI_BAD_INPUT;
-    }
-    loader *ld = open_loader();
+    units *u = ses.u;
+    loader *ld = ses.ld;
     int status = CLI_OK;
     char *text = NULL;
     size_t text_len = 0;
@@ -252,7 +251,6 @@ done:
     free(sets);
     free(ax);
     free(text);
-    loader_free(ld);
-    units_close(u);
+    session_close(&ses);
     return status;
 }

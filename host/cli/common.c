@@ -108,6 +108,51 @@ loader *open_loader(void)
     return ld;
 }
 
+int session_open(session *s)
+{
+    char err[2048];
+    s->ld = NULL;
+    s->u = units_open(err, sizeof err);
+    if (!s->u) {
+        fprintf(stderr, "chuteperf: %s\n", err);
+        return CLI_BAD_INPUT;
+    }
+    if (!(s->ld = open_loader())) {
+        units_close(s->u);
+        s->u = NULL;
+        return CLI_BAD_INPUT;
+    }
+    return CLI_OK;
+}
+
+void session_close(session *s)
+{
+    loader_free(s->ld);
+    units_close(s->u);
+    s->u = NULL;
+    s->ld = NULL;
+}
+
+int session_system(const options *o, const session *s, const char *file, config_system **cs,
+                   chain **ch)
+{
+    char err[2048];
+    *ch = NULL;
+    if (!(*cs = load_system(o, file, s->u, s->ld, err, sizeof err))) {
+        print_error(err);
+        return CLI_BAD_INPUT;
+    }
+    if (override_conditions(o, s->u, *cs) != 0)
+        return CLI_BAD_INPUT;
+    if (!(*ch = chain_new(*cs, err, sizeof err))) {
+        print_error(err);
+        return CLI_BAD_INPUT;
+    }
+    chain_warn_unread(*ch, stderr);
+    settle_speeds(*cs, *ch, o->speeds != NULL);
+    return CLI_OK;
+}
+
 /* A message on stderr, cleaned of control characters and bytes that are not
  * UTF-8 (file names from the command line may hold anything). */
 void print_error(const char *msg)
@@ -547,28 +592,16 @@ void one_close(one_system *x)
 
 int one_open(const options *o, const char *file, one_system *x)
 {
-    char err[2048];
     memset(x, 0, sizeof *x);
-    x->u = units_open(err, sizeof err);
-    if (!x->u) {
-        fprintf(stderr, "chuteperf: %s\n", err);
+    session s;
+    if (session_open(&s) != CLI_OK)
         return CLI_BAD_INPUT;
-    }
-    x->ld = open_loader();
-    if (!x->ld) {
+    x->u = s.u;
+    x->ld = s.ld;
+    if (session_system(o, &s, file, &x->cs, &x->ch) != CLI_OK) {
         one_close(x);
         return CLI_BAD_INPUT;
     }
-    x->cs = load_system(o, file, x->u, x->ld, err, sizeof err);
-    if (!x->cs || override_conditions(o, x->u, x->cs) != 0 ||
-        !(x->ch = chain_new(x->cs, err, sizeof err))) {
-        if (!x->cs || !x->ch)
-            print_error(err);
-        one_close(x);
-        return CLI_BAD_INPUT;
-    }
-    chain_warn_unread(x->ch, stderr);
-    settle_speeds(x->cs, x->ch, o->speeds != NULL);
     if (o->speed && !(chain_inputs(x->ch) & CHUTE_INPUT_SPEED))
         fprintf(stderr, "chuteperf: warning: --speed is ignored: no stage of the chain reads the "
                         "launch speed\n");
