@@ -136,6 +136,23 @@ cmdgold check-all check conf/systems/t10.ini conf/systems/g11a.ini conf/examples
 gold_path=$build_plugins cmdgold list list
 cmdgold new-static-line new --chain static_line,inflation,descent
 cmdgold new-reefed new --chain extraction,line_deployment,reefed,descent --canopy ringslot
+# The charts' gnuplot scripts (plot --script): every number, curve, label
+# and placement of a chart pinned (the picture is gnuplot's).
+plotgold() { # plotgold NAME OUTPUT ARGS...: plot ARGS -o OUTPUT, its script as cmd-plot-NAME.gp
+    pname=$1
+    pout=$2
+    shift 2
+    CHUTEPERF_PLUGIN_PATH=$plugins "$exe" plot "$@" --script "$work/$pname.gp" -o "$work/$pout" \
+        >/dev/null 2>&1
+    cmdgold "plot-$pname.gp" --file "$work/$pname.gp"
+}
+plotgold forces-t10-g11a forces.svg conf/systems/t10.ini conf/systems/g11a.ini
+plotgold forces-g12d-si forces-si.png conf/systems/g12d-platform.ini --units si
+plotgold sweep-t10 sweep.svg conf/systems/t10.ini --vary 'load.weight=200 lb:300 lb:50 lb' \
+    --x load.weight
+plotgold opening-cargo opening.svg conf/examples/cargo-28ft-methods.ini --opening
+plotgold timeline-t10 timeline.svg conf/systems/t10.ini --timeline
+plotgold timeline-sim-t10-si timeline-sim.svg conf/systems/t10.ini --timeline --simulate --units si
 if [ "$update" = --update ]; then
     echo "golden: regenerated $(ls "$golden" | wc -l) files in $golden"
     exit 0

@@ -227,7 +227,9 @@ for e in 's/^samples 20000$/samples 0/' 's/^samples 20000$/samples /' 's/^sample
          '0,/^H /s/^H [0-9]* \([0-9]*\) /H 99999 \1 /' '0,/^H /s/^H \([0-9]*\) [0-9]* /H \1 99999999 /' \
          's/^B 0$/B 1/' '0,/^4096 /s/^4096 \([^ ]*\) /4096 nan /' '0,/^4096 /s/^4096 \([^ ]*\) [^ ]* /4096 \1 -0x1p+0 /' \
          '0,/^4096 /s/^4096 /4097 /' '0,/^4096 /s/^4096 /4096  /' 's/^blocks .*/blocks 0 2/' 's/^shard 1 4$/shard 1 3/' \
-         's/^group 0 1$/group 0 2/' 's/^block 4096$/block 4095/' '/^path /d' '$!{/^fail /d}'; do
+         's/^group 0 1$/group 0 2/' 's/^block 4096$/block 4095/' '/^path /d' '$!{/^fail /d}' \
+         '0,/^fail /s/^fail \([0-9]*\) \([0-9]*\) msg /fail \1 \2 msgs /' \
+         '0,/^fail /s/^fail \([0-9]*\) \([0-9]*\) msg /fail \1 \2 msg/'; do
     n=$((n + 1))
     edit "v$n" "$e"
     cmp -s "$work/v$n.state" "$work/s1.state" && { bad "value edit $n changed nothing: $e"; continue; }
@@ -238,6 +240,17 @@ for e in 's/^samples 20000$/samples 0/' 's/^samples 20000$/samples /' 's/^sample
     else
         bad "state edit $n ($e): $(head -c 300 "$work/err")"
     fi
+done
+# an event line whose member is not given as "member NAME": refused at that
+# line, as damaged (not only because the shards' headers then differ)
+for e in 's/^\(event .*\) member \(.*\)$/\1 \2/' 's/^\(event .*\) member .*$/\1 member/' \
+         's/^\(event .*\) member /\1 members /' 's/^\(event .*\) member /\1 member/'; do
+    n=$((n + 1))
+    edit "v$n" "$e"
+    run 2 merge "$work/v$n.state" "$work/s2.state" "$work/s3.state" "$work/s4.state" &&
+        has err "v$n.state:[0-9]*: a damaged state file (at 'event " &&
+        ok "state edit $n, an event's member: refused as damaged at its line" ||
+        bad "state edit $n (event member): $(head -c 300 "$work/err")"
 done
 # ---- montecarlo knows the ground: a sample whose opening ends below its
 # landing zone fails; a drawn landing zone is no nominal one ----

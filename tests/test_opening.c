@@ -146,6 +146,13 @@ static void test_limits(void)
           "I_F = 0.2 to R_m = 0.01");
     CHECK_REL(chute_impulse_shape_factor(0.1 * (1 - 1e-12)), 0.5, 1e-11, "I_F continuous at 0.1");
     CHECK_REL(chute_impulse_shape_factor(0.01 * (1 + 1e-12)), 0.2, 1e-11, "I_F continuous at 0.01");
+    /* each bound exactly where it is: just past 0.1 it stays 0.5, just
+     * inside 0.01 it is already the log law (docs/opening-methods.md, M4) */
+    CHECK(chute_impulse_shape_factor(0.12) == 0.5 && chute_impulse_shape_factor(0.149) == 0.5,
+          "I_F is 0.5 from 0.1 on");
+    CHECK_REL(chute_impulse_shape_factor(0.012), 0.2 + 0.3 * (log10(0.012) + 2.0), 1e-14,
+              "I_F between the bounds follows log10 R_m");
+    CHECK(chute_impulse_shape_factor(0.0149) > 0.2, "I_F above 0.2 past 0.01");
     /* Regime indicators: R_m t* = 2 / A */
     double rho = 1.0, cds = 4.0, m = 100.0, v = 50.0, tf = 2.0;
     double rm = chute_mass_ratio(rho, cds, m), a = chute_ballistic_parameter(m, rho, cds, v, tf);

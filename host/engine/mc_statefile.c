@@ -513,7 +513,7 @@ static int read_head(shard_file *sf, char *err, size_t errlen)
                  s->nq > 0 && field_int(&p, 0, EV_DECLARED, &kind) == 0 &&
                  field_double(&p, &s->e[ie].strength_n) == 0 &&
                  isfinite(s->e[ie].strength_n) && s->e[ie].strength_n > 0.0 &&
-                 sscanf(p, " member %n", &n) == 0 && n > 0 &&
+                 strncmp(p, " member ", 8) == 0 && (n = 8) > 0 &&
                  s->q[q].dim == CHUTE_DIM_FORCE;
             if (ok) {
                 s->e[ie].q = q;
@@ -569,7 +569,7 @@ static int read_group(shard_file *sf, mc_state *r, uint64_t *block, char *err, s
         line = state_line(sf);
         p = line ? line + 4 : NULL;
         if (!line || strncmp(line, "fail ", 5) != 0 || field_u64(&p, &f.n) != 0 ||
-            field_u64(&p, &f.first) != 0 || sscanf(p, " msg %n", &n) != 0 || n == 0 ||
+            field_u64(&p, &f.first) != 0 || strncmp(p, " msg ", 5) != 0 || (n = 5) == 0 ||
             f.n > s->samples || (f.n && f.first >= s->samples))
             return bad_state(err, errlen, sf, "case %zu's failures", r->c0 + c + 1);
         char *m = get_text(p + n);

@@ -1,0 +1,253 @@
+set title 'opening and snatch forces of 2 systems'
+set xlabel 'launch speed V_o (kt, true airspeed)'."\n".'lines: the method between the cases, points: the file'."'".'s cases'
+set ylabel 'force (lbf)'
+$s0a0 << EOD
+60 584.24527 nan
+63 636.82797 nan
+66 691.12882 nan
+69 747.11259 nan
+72 804.75031 nan
+75 864.01921 nan
+78 924.90259 nan
+81 987.38964 nan
+84 1051.4753 nan
+87 1117.1598 nan
+90 1184.4484 nan
+93 1253.3513 nan
+96 1323.8827 nan
+99 1396.0606 nan
+102 1469.9063 nan
+105 1545.4441 nan
+108 1622.7004 nan
+111 1701.7034 nan
+114 1782.4826 nan
+117 1865.0686 nan
+120 1949.4921 nan
+123 2035.7839 nan
+126 2123.9746 nan
+129 2214.094 nan
+132 2306.171 nan
+135 2400.2334 nan
+138 2496.3075 nan
+141 2594.4184 nan
+144 2694.5894 nan
+147 2796.8424 nan
+150 2901.1974 nan
+EOD
+$s0a1 << EOD
+60 578.83038 nan
+63 631.76874 nan
+66 686.5173 nan
+69 743.03684 nan
+72 801.29308 nan
+75 861.25669 nan
+78 922.90333 nan
+81 986.21357 nan
+84 1051.1728 nan
+87 1117.7713 nan
+90 1186.0038 nan
+93 1255.8694 nan
+96 1327.3715 nan
+99 1400.5173 nan
+102 1475.3174 nan
+105 1551.786 nan
+108 1629.9398 nan
+111 1709.7984 nan
+114 1791.3832 nan
+117 1874.7176 nan
+120 1959.8261 nan
+123 2046.7345 nan
+126 2135.4691 nan
+129 2226.0565 nan
+132 2318.5234 nan
+135 2412.8963 nan
+138 2509.2011 nan
+141 2607.4631 nan
+144 2707.7066 nan
+147 2809.9549 nan
+150 2914.2303 nan
+EOD
+$s0a2 << EOD
+60 561.7704 nan
+63 614.44454 nan
+66 669.06158 nan
+69 725.58182 nan
+72 783.96854 nan
+75 844.18804 nan
+78 906.20973 nan
+81 970.00622 nan
+84 1035.5533 nan
+87 1102.8301 nan
+90 1171.8189 nan
+93 1242.5054 nan
+96 1314.8782 nan
+99 1388.9294 nan
+102 1464.654 nan
+105 1542.0501 nan
+108 1621.1186 nan
+111 1701.8631 nan
+114 1784.2896 nan
+117 1868.4069 nan
+120 1954.2255 nan
+123 2041.7582 nan
+126 2131.0192 nan
+129 2222.0246 nan
+132 2314.7915 nan
+135 2409.3381 nan
+138 2505.6836 nan
+141 2603.8475 nan
+144 2703.8502 nan
+147 2805.7117 nan
+150 2909.4526 nan
+EOD
+$s0c0 << EOD
+60 584.24527 nan 6500
+90 1184.4484 nan 6500
+120 1949.4921 nan 6500
+150 2901.1974 nan 6500
+EOD
+$s0c1 << EOD
+60 578.83038 nan 11500
+90 1186.0038 nan 11500
+120 1959.8261 nan 11500
+150 2914.2303 nan 11500
+EOD
+$s0c2 << EOD
+60 561.7704 nan 20000
+90 1171.8189 nan 20000
+120 1954.2255 nan 20000
+150 2909.4526 nan 20000
+EOD
+$s1a0 << EOD
+60 3200.4553 6981.6223
+63 3502.7966 7333.4307
+66 3816.6356 7685.4989
+69 4141.7485 8037.8269
+72 4477.9191 8390.4146
+75 4824.9386 8743.262
+78 5182.605 9096.3692
+81 5550.7231 9449.7361
+84 5929.1039 9803.3628
+87 6317.5646 10157.249
+90 6715.9283 10511.395
+93 7124.0233 10865.801
+96 7541.6837 11220.467
+99 7968.7484 11575.392
+102 8405.0612 11930.577
+105 8850.4708 12286.022
+108 9304.8301 12641.727
+111 9767.9966 12997.691
+114 10239.832 13353.916
+117 10720.201 13710.399
+120 11208.974 14067.143
+123 11706.024 14424.146
+126 12211.226 14781.41
+129 12724.462 15138.932
+132 13245.614 15496.715
+135 13774.568 15854.757
+138 14311.215 16213.059
+141 14855.446 16571.621
+144 15407.157 16930.443
+147 15966.246 17289.524
+150 16532.613 17648.865
+EOD
+$s1a1 << EOD
+60 3164.1429 6861.6769
+63 3462.1316 7207.1791
+66 3771.3446 7552.9117
+69 4091.5567 7898.8746
+72 4422.5505 8245.0678
+75 4764.1163 8591.4913
+78 5116.0516 8938.1452
+81 5478.1607 9285.0294
+84 5850.2545 9632.1439
+87 6232.1503 9979.4887
+90 6623.6712 10327.064
+93 7024.6461 10674.869
+96 7434.9095 11022.905
+99 7854.301 11371.171
+102 8282.6652 11719.668
+105 8719.8515 12068.394
+108 9165.7141 12417.352
+111 9620.1113 12766.539
+114 10082.906 13115.957
+117 10553.965 13465.605
+120 11033.158 13815.483
+123 11520.361 14165.592
+126 12015.451 14515.931
+129 12518.309 14866.5
+132 13028.821 15217.3
+135 13546.874 15568.33
+138 14072.359 15919.59
+141 14605.17 16271.081
+144 15145.205 16622.802
+147 15692.362 16974.753
+150 16246.544 17326.935
+EOD
+$s1a2 << EOD
+60 3060.021 6598.5329
+63 3346.8635 6930.4018
+66 3644.3556 7262.4557
+69 3952.2741 7594.6946
+72 4270.404 7927.1184
+75 4598.5382 8259.7273
+78 4936.4769 8592.5211
+81 5284.0277 8925.4999
+84 5641.0047 9258.6637
+87 6007.2285 9592.0124
+90 6382.526 9925.5461
+93 6766.7297 10259.265
+96 7159.678 10593.169
+99 7561.2142 10927.257
+102 7971.1872 11261.531
+105 8389.4503 11595.989
+108 8815.8619 11930.633
+111 9250.2844 12265.462
+114 9692.5849 12600.475
+117 10142.634 12935.674
+120 10600.308 13271.057
+123 11065.484 13606.626
+126 11538.044 13942.379
+129 12017.875 14278.318
+132 12504.866 14614.441
+135 12998.908 14950.75
+138 13499.898 15287.243
+141 14007.733 15623.921
+144 14522.314 15960.785
+147 15043.545 16297.833
+150 15571.332 16635.066
+EOD
+$s1c0 << EOD
+60 3200.4553 6981.6223 6500
+90 6715.9283 10511.395 6500
+120 11208.974 14067.143 6500
+150 16532.613 17648.865 6500
+EOD
+$s1c1 << EOD
+60 3164.1429 6861.6769 11500
+90 6623.6712 10327.064 11500
+120 11033.158 13815.483 11500
+150 16246.544 17326.935 11500
+EOD
+$s1c2 << EOD
+60 3060.021 6598.5329 20000
+90 6382.526 9925.5461 20000
+120 10600.308 13271.057 20000
+150 15571.332 16635.066 20000
+EOD
+set yrange [0:20296.2]
+set tmargin 6.6
+set title offset 0,2.6
+set arrow from graph 0, first 11250 to graph 1, first 11250 nohead front lw 2 lc rgb '#000000' dt 1
+set label 'T-10 personnel parachute: line strength Z P'."'".' = 11250 lbf' at graph 0.01, first 11250 offset 0,0.7 left front
+set arrow from graph 0, first 7500 to graph 1, first 7500 nohead front lw 1.5 lc rgb '#000000' dt (8,4)
+set label 'T-10 personnel parachute: Z P'."'".' / design factor 1.5 = 7500 lbf' at graph 0.01, first 7500 offset 0,0.7 left front
+set label '↑ G-11A cargo parachute: line strength Z P'."'".' = 66000 lbf (above the chart)' at graph 0, graph 1 offset 0,2.3 left front
+set label '↑ G-11A cargo parachute: Z P'."'".' / design factor 1.5 = 44000 lbf (above the chart)' at graph 0, graph 1 offset 0,1.0 left front
+set terminal svg size 1200,1108 font 'DejaVu Sans,19' noenhanced
+set grid
+set key at screen 0.5, screen 0.0108 center bottom horizontal box noopaque maxcols 1
+set bmargin 15
+plot $s0a0 using 1:2 with lines lw 2.5 lc rgb '#0072B2' dt 1 notitle, $s0c0 using 1:2 with points pt 7 ps 1.3 lc rgb '#0072B2' notitle, keyentry with linespoints lw 2.5 lc rgb '#0072B2' dt 1 pt 7 ps 1.3 title 'F_o, T-10 personnel parachute, 6500 ft', $s0a1 using 1:2 with lines lw 2.5 lc rgb '#D55E00' dt (16,5) notitle, $s0c1 using 1:2 with points pt 5 ps 1.3 lc rgb '#D55E00' notitle, keyentry with linespoints lw 2.5 lc rgb '#D55E00' dt (16,5) pt 5 ps 1.3 title 'F_o, T-10 personnel parachute, 11500 ft', $s0a2 using 1:2 with lines lw 2.5 lc rgb '#009E73' dt (16,4,4,4) notitle, $s0c2 using 1:2 with points pt 9 ps 1.3 lc rgb '#009E73' notitle, keyentry with linespoints lw 2.5 lc rgb '#009E73' dt (16,4,4,4) pt 9 ps 1.3 title 'F_o, T-10 personnel parachute, 20000 ft', $s1a0 using 1:2 with lines lw 2.5 lc rgb '#CC79A7' dt (8,4,2,4,2,4) notitle, $s1c0 using 1:2 with points pt 11 ps 1.3 lc rgb '#CC79A7' notitle, keyentry with linespoints lw 2.5 lc rgb '#CC79A7' dt (8,4,2,4,2,4) pt 11 ps 1.3 title 'F_o, G-11A cargo parachute, 6500 ft', $s1a0 using 1:3 with lines lw 1.5 lc rgb '#CC79A7' dt (1,2) notitle, $s1c0 using 1:3 with points pt 10 ps 1.3 lc rgb '#CC79A7' notitle, keyentry with linespoints lw 1.5 lc rgb '#CC79A7' dt (1,2) pt 10 ps 1.3 title 'F_s, G-11A cargo parachute, 6500 ft', $s1a1 using 1:2 with lines lw 2.5 lc rgb '#E69F00' dt (24,6) notitle, $s1c1 using 1:2 with points pt 13 ps 1.3 lc rgb '#E69F00' notitle, keyentry with linespoints lw 2.5 lc rgb '#E69F00' dt (24,6) pt 13 ps 1.3 title 'F_o, G-11A cargo parachute, 11500 ft', $s1a1 using 1:3 with lines lw 1.5 lc rgb '#E69F00' dt (10,3,1,3,1,3) notitle, $s1c1 using 1:3 with points pt 12 ps 1.3 lc rgb '#E69F00' notitle, keyentry with linespoints lw 1.5 lc rgb '#E69F00' dt (10,3,1,3,1,3) pt 12 ps 1.3 title 'F_s, G-11A cargo parachute, 11500 ft', $s1a2 using 1:2 with lines lw 2.5 lc rgb '#56B4E9' dt 1 notitle, $s1c2 using 1:2 with points pt 7 ps 1.3 lc rgb '#56B4E9' notitle, keyentry with linespoints lw 2.5 lc rgb '#56B4E9' dt 1 pt 7 ps 1.3 title 'F_o, G-11A cargo parachute, 20000 ft', $s1a2 using 1:3 with lines lw 1.5 lc rgb '#56B4E9' dt (4,4) notitle, $s1c2 using 1:3 with points pt 6 ps 1.3 lc rgb '#56B4E9' notitle, keyentry with linespoints lw 1.5 lc rgb '#56B4E9' dt (4,4) pt 6 ps 1.3 title 'F_s, G-11A cargo parachute, 20000 ft'
+exit 0
+--- stderr
