@@ -262,8 +262,9 @@ target_link_libraries(test_units PRIVATE chuteperf_core)
 add_test(NAME units COMMAND test_units)
 
 # libFuzzer targets (CHUTEPERF_FUZZ=ON, clang).  Each CTest runs a target for
-# a bounded number of inputs from the seeds in conf/ (new inputs go to
-# build/tests/fuzz-corpus/<target>); scripts/fuzz.sh runs long campaigns.
+# a bounded number of inputs from the seeds in conf/, from an empty corpus
+# of its own (build/tests/fuzz-ctest-corpus/<target>); scripts/fuzz.sh runs
+# long campaigns, whose corpus (build/tests/fuzz-corpus/) it leaves alone.
 if(CHUTEPERF_FUZZ)
   set(FUZZ_RUNS 20000 CACHE STRING "inputs per fuzz target in the CTest runs")
   # fuzz_case's later inputs (lim 11 bytes and more: whole random systems,
@@ -277,8 +278,8 @@ if(CHUTEPERF_FUZZ)
     add_executable(fuzz_${target} fuzz/fuzz_${target}.c)
     target_link_libraries(fuzz_${target} PRIVATE chuteperf_core)
     target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
-    set(corpus "${CMAKE_CURRENT_BINARY_DIR}/fuzz-corpus/${target}")
-    file(MAKE_DIRECTORY "${corpus}")
+    # (its own corpus: scripts/fuzz.sh's campaigns keep theirs in fuzz-corpus/)
+    set(corpus "${CMAKE_CURRENT_BINARY_DIR}/fuzz-ctest-corpus/${target}")
     set(seeds "")
     if(target STREQUAL "config")
       set(seeds "${PROJECT_SOURCE_DIR}/conf/systems" "${CMAKE_CURRENT_SOURCE_DIR}/conf")
@@ -289,8 +290,14 @@ if(CHUTEPERF_FUZZ)
     if(target STREQUAL "case")
       set(runs ${FUZZ_CASE_RUNS})
     endif()
+    # The corpus starts empty each run (with the seeds): with the fixed seed
+    # the run explores the same inputs every time, and its length does not
+    # grow with the runs before it (a corpus kept from run to run had grown
+    # to 413 inputs and the run past its 300 s).
     add_test(NAME fuzz_${target}
-             COMMAND fuzz_${target} -runs=${runs} -seed=${FUZZ_SEED} -max_len=8192
+             COMMAND sh -c "rm -rf \"$1\" && mkdir -p \"$1\" && shift && exec \"$@\""
+                     sh "${corpus}"
+                     $<TARGET_FILE:fuzz_${target}> -runs=${runs} -seed=${FUZZ_SEED} -max_len=8192
                      -print_final_stats=1
                      -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/fuzz-crash-${target}-
                      "${corpus}" ${seeds})

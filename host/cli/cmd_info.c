@@ -328,16 +328,11 @@ int cmd_new(const options *o)
     }
     const char *canopy = o->canopy ? o->canopy : "extended_skirt";
     char err[4400];
-    units *u = units_open(err, sizeof err);
-    if (!u) {
-        fprintf(stderr, "chuteperf: %s\n", err);
+    session ses;
+    if (session_open(&ses) != CLI_OK)
         return CLI_BAD_INPUT;
-    }
-    loader *ld = open_loader();
-    if (!ld) {
-        units_close(u);
-        return CLI_BAD_INPUT;
-    }
+    units *u = ses.u;
+    loader *ld = ses.ld;
     const canopy_module *new_canopy = canopy_find(canopy);
     {
         const canopy_module *m = new_canopy;
@@ -346,8 +341,7 @@ int cmd_new(const options *o)
                                                             : config_canopy_suggest(ld, canopy);
             fprintf(stderr, "chuteperf: new: --canopy: %s%s%s%s\n", err,
                     meant ? " (did you mean '" : "", meant ? meant : "", meant ? "'?)" : "");
-            loader_free(ld);
-            units_close(u);
+            session_close(&ses);
             return CLI_BAD_INPUT;
         }
         new_canopy = m;
@@ -460,7 +454,6 @@ int cmd_new(const options *o)
     if (rc == CLI_OK)
         rc = emit(o, ld, text, len);
     free(text);
-    loader_free(ld);
-    units_close(u);
+    session_close(&ses);
     return rc;
 }

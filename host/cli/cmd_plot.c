@@ -320,17 +320,12 @@ static int write_chart(const options *o, char *const *files, size_t n_files, FIL
 /* plot --x section.key with --vary: F_o and F_s against the varied key,
  * one curve per case and combination of the other varied keys, into the
  * gnuplot script sf.  Every variant is read before anything is drawn. */
-static int plot_sweep(const options *o, const char *file, FILE *sf, int png, int *case_failed,
-                      loader **ld_out)
+static int plot_sweep(const options *o, const session *ses, const char *file, FILE *sf,
+                      int png, int *case_failed)
 {
     char err[4400];
-    units *u = units_open(err, sizeof err);
-    if (!u) {
-        fprintf(stderr, "chuteperf: %s\n", err);
-        return CLI_BAD_INPUT;
-    }
-    loader *ld = open_loader();
-    *ld_out = ld;
+    units *u = ses->u;
+    loader *ld = ses->ld;
     int rc = CLI_OK;
     sweep_axis *ax = calloc(o->n_vary ? o->n_vary : 1, sizeof *ax);
     config_set *sets = calloc(o->n_sets + o->n_vary + 1, sizeof *sets);
@@ -470,7 +465,6 @@ done:
     free(sets);
     free(ax);
     config_free(base);
-    units_close(u);
     return rc;
 }
 
@@ -543,15 +537,17 @@ int cmd_plot(const options *o, int nfiles, char **files)
             fputs("chuteperf: plot: --x draws a sweep, not --timeline or --opening\n", stderr);
             return CLI_BAD_INPUT;
         }
+        session ses;
+        if (session_open(&ses) != CLI_OK)
+            return CLI_BAD_INPUT;
         char *script = NULL;
         size_t len = 0;
         int failed = 0;
-        loader *ld = NULL;
         FILE *sf = open_memstream(&script, &len);
-        int rc = sf ? plot_sweep(o, file, sf, png, &failed, &ld) : CLI_IO_ERROR;
+        int rc = sf ? plot_sweep(o, &ses, file, sf, png, &failed) : CLI_IO_ERROR;
         char *inputs[] = {(char *)file};
-        rc = write_chart(o, inputs, 1, sf, &script, &len, png, ld, rc);
-        loader_free(ld);
+        rc = write_chart(o, inputs, 1, sf, &script, &len, png, ses.ld, rc);
+        session_close(&ses);
         return rc == CLI_OK && failed ? CLI_CASE_FAILED : rc;
     }
     if (!o->timeline && !o->opening) {

@@ -70,7 +70,7 @@ static inline void fuzz_simulate(chain *c, const config_system *cs, double alt, 
     if (sim_check(c, err, sizeof err) != 0)
         return;
     static sim_result r;
-    sim_options o = {.rel_tol = 1e-7, .abs_tol = 1e-6, .us = UNITS_SI, .gravity_ms2 = NAN,
+    sim_options o = {.rel_tol = 1e-7, .abs_tol = 1e-6, .gravity_ms2 = NAN,
                      .max_steps = 20000};
     int rc = sim_case(c, cs, alt, landing, v0, &o, &r, err, sizeof err);
     if (rc != CHUTE_OK) {
