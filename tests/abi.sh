@@ -13,10 +13,8 @@ root=$2
 plugins=$3
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-pass=0
-fail=0
-ok() { echo "ok   $1"; pass=$((pass + 1)); }
-bad() { echo "FAIL $1"; sed 's/^/     err: /' "$work/err" | head -5; fail=$((fail + 1)); }
+# the counters, ok and bad, and the helpers of tests/lib.sh
+. "$root/tests/lib.sh"
 export CHUTEPERF_PLUGIN_PATH="$plugins"
 base=$root/tests/conf/base.ini
 # (run's trailing closed-form columns, tested in tests/validity.sh, are set

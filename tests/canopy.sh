@@ -17,10 +17,8 @@ examples=$4
 unset CHUTEPERF_PLUGIN_PATH || true
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-pass=0
-fail=0
-ok() { echo "ok   $1"; pass=$((pass + 1)); }
-bad() { echo "FAIL $1"; sed 's/^/     err: /' "$work/err" | head -5; fail=$((fail + 1)); }
+# the counters, ok and bad, and the helpers of tests/lib.sh
+. "$root/tests/lib.sh"
 base=$root/tests/conf/base.ini
 types="extended_skirt flat_circular hemispherical ringslot extended_skirt_14 conical ringsail ribbon cross annular"
 

@@ -1,7 +1,6 @@
-# Shared by the shell tests of the opening loads (tests/opening.sh,
-# tests/staged.sh), --set and sweep (tests/overrides.sh) and Monte Carlo
-# (tests/montecarlo.sh), which source it after setting exe, root and work: the
-# counters, ok and bad, and the helpers that read a CSV and check a refusal.
+# The shell tests' preamble (tests/*.sh source it after setting exe, root
+# and work): the counters, ok and bad, and the helpers that run the program,
+# read a CSV and check a refusal.
 pass=0
 fail=0
 ok() { echo "ok   $1"; pass=$((pass + 1)); }
