@@ -351,15 +351,16 @@ static const option_def option_table[] = {
     {"version", no_argument, 0, NULL, 0, FN(take_nothing)},
 };
 #define N_OPTIONS (sizeof option_table / sizeof option_table[0])
-/* the options "does not apply" checks, numbered 1 to this */
-#define N_CHECKED 26
 
 /* getopt's value of option i: its short letter (-o, -h, -V), else 256 + i */
 static int option_value(size_t i)
 {
     const char *n = option_table[i].name;
-    return !strcmp(n, "output") ? 'o' : !strcmp(n, "help") ? 'h' : !strcmp(n, "version") ? 'V'
-                                                                                       : 256 + (int)i;
+    if (!strcmp(n, "output"))
+        return 'o';
+    if (!strcmp(n, "help"))
+        return 'h';
+    return !strcmp(n, "version") ? 'V' : 256 + (int)i;
 }
 
 static size_t option_index(const char *name)
@@ -623,7 +624,7 @@ static int options_apply(const options *o, const int *given, const char *cmd, in
 {
     char padded[80];
     snprintf(padded, sizeof padded, " %.60s ", cmd);
-    for (int k = 1; known && k <= N_CHECKED; k++)
+    for (int k = 1; known && k <= (int)N_OPTIONS; k++)
         for (size_t i = 0; i < N_OPTIONS; i++) {
             const option_def *d = &option_table[i];
             if (d->check != k || !given[i] || strstr(d->commands, padded))

@@ -171,7 +171,7 @@ int open_output(const options *o, char *const *inputs, size_t n_inputs, const lo
                 outputs *os, output **out);
 
 /* Write a finished buffer (list, describe) to the output. */
-int emit(const options *o, const loader *ld, const char *data, size_t len);
+int write_buffer(const options *o, const loader *ld, const char *data, size_t len);
 
 /* Apply --altitudes / --speeds. */
 int override_conditions(const options *o, units *u, config_system *cs);

@@ -81,7 +81,7 @@ int cmd_list(const options *o)
                 skipped[i] ? " (skipped)" : "");
     fputc('\n', out);
     fclose(out);
-    int rc = emit(o, ld, buf, len);
+    int rc = write_buffer(o, ld, buf, len);
     free(buf);
     free(skipped);
     loader_free(ld);
@@ -121,7 +121,7 @@ static int describe_canopy(const options *o, const char *type)
     if (out) {
         canopy_describe(out, m);
         fclose(out);
-        rc = emit(o, ld, buf, len);
+        rc = write_buffer(o, ld, buf, len);
         free(buf);
     }
     loader_free(ld);
@@ -171,7 +171,7 @@ static int describe_sections(const options *o)
     fputs("\ncanopy:TYPE gives a canopy type's constants (chuteperf list names the types);\n"
           "chuteperf new --chain A,B,... writes a whole file to start from.\n", out);
     fclose(out);
-    int rc = emit(o, ld, buf, len);
+    int rc = write_buffer(o, ld, buf, len);
     free(buf);
     loader_free(ld);
     return rc;
@@ -229,7 +229,7 @@ int cmd_describe(const options *o, const char *name)
     else
         config_describe(out, p->id, p->summary, p->params, plugin_notes(p), NULL);
     fclose(out);
-    int rc = emit(o, ld, buf, len);
+    int rc = write_buffer(o, ld, buf, len);
     free(buf);
     loader_free(ld);
     return rc;
@@ -452,7 +452,7 @@ int cmd_new(const options *o)
             omit[n++] = "speeds";
     }
     if (rc == CLI_OK)
-        rc = emit(o, ld, text, len);
+        rc = write_buffer(o, ld, text, len);
     free(text);
     session_close(&ses);
     return rc;

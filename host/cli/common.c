@@ -239,7 +239,7 @@ int open_output(const options *o, char *const *inputs, size_t n_inputs, const lo
 }
 
 /* Write a finished buffer (list, describe) to the output. */
-int emit(const options *o, const loader *ld, const char *data, size_t len)
+int write_buffer(const options *o, const loader *ld, const char *data, size_t len)
 {
     outputs os;
     output *out;
