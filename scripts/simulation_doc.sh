@@ -344,7 +344,7 @@ strain rate, the reefing line's load.
 
 A second model of the same opening, the load and the canopy one body from line stretch
 (the snatch plastic, the lines rigid) on the same laws, integrated apart by RK4 at a
-fixed step (the test `simulate_rigid_lines`, `tests/test_rigid_lines.c`), gives these
+fixed step (the test `simulate_rigid_lines`, `tests/unit/simulate_rigid_lines.c`), gives these
 differences of simulate's F_o from its own (the test holds each within 15 %):
 
 @RIGID@

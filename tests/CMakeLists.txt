@@ -1,15 +1,15 @@
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
-add_executable(test_equations test_equations.c)
+add_executable(test_equations unit/equations.c)
 target_link_libraries(test_equations PRIVATE chuteperf PkgConfig::GSL m)
 add_test(NAME equations COMMAND test_equations)
-add_executable(test_opening test_opening.c)
+add_executable(test_opening unit/opening.c)
 target_link_libraries(test_opening PRIVATE chuteperf m)
 add_test(NAME opening COMMAND test_opening)
 
 # Tests that need the plugins find them in the build tree.
 set(CHUTE_TEST_ENV "CHUTEPERF_PLUGIN_PATH=${CHUTEPERF_PLUGIN_BUILD_DIR}")
 
-add_executable(validate_tables validate_tables.c)
+add_executable(validate_tables unit/validate_tables.c)
 target_link_libraries(validate_tables PRIVATE chuteperf_core)
 foreach(table I II III V VII IX X XI XIII)
   add_test(NAME validate_table_${table}
@@ -147,58 +147,58 @@ set_target_properties(broken_entry_dep_lib PROPERTIES OUTPUT_NAME entry_dep
   LIBRARY_OUTPUT_DIRECTORY "${BROKEN_DIR}/deps" C_VISIBILITY_PRESET hidden)
 target_link_libraries(broken_entry_in_dep PRIVATE broken_entry_dep_lib)
 
-add_executable(test_loader test_loader.c)
+add_executable(test_loader unit/loader.c)
 target_link_libraries(test_loader PRIVATE chuteperf_core)
 target_compile_definitions(test_loader PRIVATE HOST_NEXT_MINOR=${HOST_NEXT_MINOR})
 add_test(NAME loader COMMAND test_loader ${BROKEN_DIR} ${PROJECT_SOURCE_DIR})
 # A timeout: a FIFO named like a plugin would hang a careless loader.
 set_tests_properties(loader PROPERTIES ENVIRONMENT "${CHUTE_TEST_ENV}" TIMEOUT 180)
 # The same through the program: list and chains over hostile directories.
-add_test(NAME plugin_trust COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/plugin_trust.sh
+add_test(NAME plugin_trust COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/e2e/plugin_trust.sh
          $<TARGET_FILE:chuteperf_exe> ${PROJECT_SOURCE_DIR} ${BROKEN_DIR})
 set_tests_properties(plugin_trust PROPERTIES TIMEOUT 300
                      ENVIRONMENT "CHUTEPERF_PLUGIN_RELDIR=${CHUTEPERF_PLUGIN_RELDIR}")
 
 # Command-line catalogues (POSIX shell).
-add_test(NAME bad_input COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/bad_input.sh
+add_test(NAME bad_input COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/e2e/bad_input.sh
          $<TARGET_FILE:chuteperf_exe> ${PROJECT_SOURCE_DIR} ${BROKEN_DIR})
-add_test(NAME cli COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli.sh
+add_test(NAME cli COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/e2e/cli.sh
          $<TARGET_FILE:chuteperf_exe> ${PROJECT_SOURCE_DIR})
-add_test(NAME usability COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/usability.sh
+add_test(NAME usability COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/e2e/usability.sh
          $<TARGET_FILE:chuteperf_exe> ${PROJECT_SOURCE_DIR})
 # new for every canopy type, both unit systems and every shipped chain shape:
 # check and run accept the file; the type's own typical values; SI in SI.
-add_test(NAME new_types COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/new_types.sh
+add_test(NAME new_types COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/e2e/new_types.sh
          $<TARGET_FILE:chuteperf_exe> ${PROJECT_SOURCE_DIR})
 # Install, build the SDK example out of tree, run it.  Skipped in sanitizer
 # builds: the example is built without the sanitizer runtime.
 if(NOT CHUTEPERF_SANITIZE)
-  add_test(NAME install_sdk_example COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/install.sh
+  add_test(NAME install_sdk_example COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/e2e/install_sdk_example.sh
            ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 endif()
 
 # What -o may replace (devices, FIFOs, links, modes, owners, inputs), and the
 # temporary file removed on a signal.
-add_test(NAME output COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/output.sh
+add_test(NAME output COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/e2e/output.sh
          $<TARGET_FILE:chuteperf_exe> ${PROJECT_SOURCE_DIR})
-add_executable(test_numfmt test_numfmt.c)
+add_executable(test_numfmt unit/numfmt.c)
 target_link_libraries(test_numfmt PRIVATE chuteperf_core)
 add_test(NAME numfmt COMMAND test_numfmt)
-add_executable(test_output test_output.c)
+add_executable(test_output unit/output_signals.c)
 target_link_libraries(test_output PRIVATE chuteperf_core)
 add_test(NAME output_signals COMMAND test_output)
 
 # Data never executes: hostile names through `chuteperf plot`, and the
 # gnuplot string writer against gnuplot (line breaks included).
-add_test(NAME plot_hostile_names COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/plot.sh
+add_test(NAME plot_hostile_names COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/e2e/plot_hostile_names.sh
          $<TARGET_FILE:chuteperf_exe> ${PROJECT_SOURCE_DIR})
-add_executable(test_plot test_plot.c)
+add_executable(test_plot unit/plot_strings.c)
 target_link_libraries(test_plot PRIVATE chuteperf_core)
 add_test(NAME plot_strings COMMAND test_plot)
 
 # Results are physical: impossible openings are case errors, Eqn 1 always
 # brackets its root, a reefing delay of 0 s fills no faster than no reefing.
-add_test(NAME physical COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/physical.sh
+add_test(NAME physical COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/e2e/physical.sh
          $<TARGET_FILE:chuteperf_exe> ${PROJECT_SOURCE_DIR})
 
 # Stages that leave an unphysical state or an unterminated or unclean
@@ -228,36 +228,36 @@ foreach(defect BAD_EVENT_NAME HEAP_EVENT_NAME NEVER_CLEARS STALLS MANY_EVENTS)
     LIBRARY_OUTPUT_DIRECTORY "${SIM_DEFECTS_DIR}" C_VISIBILITY_PRESET hidden)
   target_compile_definitions(sim_defect_${name} PRIVATE PLUGIN_ID="sim_${name}" SIM_${defect})
 endforeach()
-add_executable(test_unphysical test_unphysical.c)
+add_executable(test_unphysical unit/unphysical_stages.c)
 target_link_libraries(test_unphysical PRIVATE chuteperf_core)
 add_test(NAME unphysical_stages COMMAND test_unphysical ${UNPHYSICAL_DIR})
 
-add_executable(test_extraction test_extraction.c)
+add_executable(test_extraction unit/extraction_hand_calculation.c)
 target_link_libraries(test_extraction PRIVATE chuteperf_core)
 add_test(NAME extraction_hand_calculation COMMAND test_extraction ${PROJECT_SOURCE_DIR})
 set_tests_properties(extraction_hand_calculation PROPERTIES ENVIRONMENT "${CHUTE_TEST_ENV}")
 
 # The G-12D with the A-22 (Table VIII withheld): the chain against a hand
 # calculation of the reading in conf/systems/g12d-a22.ini.
-add_executable(test_a22 test_a22.c)
+add_executable(test_a22 unit/a22_hand_calculation.c)
 target_link_libraries(test_a22 PRIVATE chuteperf_core)
 add_test(NAME a22_hand_calculation COMMAND test_a22 ${PROJECT_SOURCE_DIR})
 set_tests_properties(a22_hand_calculation PROPERTIES ENVIRONMENT "${CHUTE_TEST_ENV}")
 
 # Every parameter of every table at its declared bounds and just beyond.
-add_executable(test_boundaries test_boundaries.c)
+add_executable(test_boundaries unit/boundaries.c)
 target_link_libraries(test_boundaries PRIVATE chuteperf_core)
 add_test(NAME boundaries COMMAND test_boundaries)
 set_tests_properties(boundaries PROPERTIES ENVIRONMENT "${CHUTE_TEST_ENV}")
 
-add_executable(test_properties test_properties.c)
+add_executable(test_properties unit/properties.c)
 target_link_libraries(test_properties PRIVATE chuteperf_core)
 add_test(NAME properties COMMAND test_properties)
 set_tests_properties(properties PROPERTIES ENVIRONMENT "${CHUTE_TEST_ENV}")
 
 # The grammar of a value: every accepted spelling to its SI value, every
 # refused class with its message.
-add_executable(test_units test_units.c)
+add_executable(test_units unit/units.c)
 target_link_libraries(test_units PRIVATE chuteperf_core)
 add_test(NAME units COMMAND test_units)
 
@@ -310,19 +310,19 @@ endif()
 # two do not mix).
 find_program(VALGRIND valgrind)
 if(VALGRIND AND NOT CHUTEPERF_SANITIZE)
-  add_test(NAME memcheck COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/memcheck.sh
+  add_test(NAME memcheck COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/e2e/memcheck.sh
            $<TARGET_FILE:chuteperf_exe> ${PROJECT_SOURCE_DIR})
   set_tests_properties(memcheck PROPERTIES TIMEOUT 900)
 endif()
 
 # The JSON output against the CSV of the same runs (jansson parses it).
-add_executable(test_json test_json.c)
+add_executable(test_json unit/json_matches_csv.c)
 target_link_libraries(test_json PRIVATE PkgConfig::JANSSON m)
 file(GLOB SHIPPED_SYSTEMS "${PROJECT_SOURCE_DIR}/conf/systems/*.ini")
 add_test(NAME json_matches_csv COMMAND test_json $<TARGET_FILE:chuteperf_exe> ${SHIPPED_SYSTEMS})
 # Every number of the imperial outputs converted into the SI ones (CSV, JSON,
 # and the table against the CSV).
-add_executable(test_conversion test_conversion.c)
+add_executable(test_conversion unit/units_of_every_output.c)
 target_link_libraries(test_conversion PRIVATE PkgConfig::JANSSON m)
 add_test(NAME units_of_every_output COMMAND test_conversion $<TARGET_FILE:chuteperf_exe>
          ${SHIPPED_SYSTEMS} ${PROJECT_SOURCE_DIR}/tests/conf/base.ini)
@@ -336,7 +336,7 @@ foreach(ex sail mortar)
                         LIBRARY_OUTPUT_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/examples"
                         C_VISIBILITY_PRESET hidden)
 endforeach()
-# Canopy modules for the loader's checks (tests/canopy.sh): name|defines.
+# Canopy modules for the loader's checks (tests/e2e/canopy_types.sh): name|defines.
 set(CANOPY_MODULE_DIR "${CMAKE_CURRENT_BINARY_DIR}/canopies")
 foreach(spec "good_module|" "haak_module|HAAK_EQN18" "copy_model|COPY_MODEL"
              "haak_null|HAAK_NULL" "law_unknown|LAW_UNKNOWN" "bad_cx|BAD_CX"
@@ -370,30 +370,30 @@ set_target_properties(example_triconical PROPERTIES PREFIX "" OUTPUT_NAME tricon
                       LIBRARY_OUTPUT_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/examples"
                       C_VISIBILITY_PRESET hidden)
 
-# Golden outputs of every shipped and test system (tests/golden.sh says how
+# Golden outputs of every shipped and test system (tests/e2e/golden.sh says how
 # to regenerate them).
-add_test(NAME golden COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/golden.sh $<TARGET_FILE:chuteperf_exe>
+add_test(NAME golden COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/e2e/golden.sh $<TARGET_FILE:chuteperf_exe>
          ${PROJECT_SOURCE_DIR} ${BROKEN_DIR})
 
-add_test(NAME man_page COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/man.sh
+add_test(NAME man_page COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/e2e/man_page.sh
          $<TARGET_FILE:chuteperf_exe> ${CMAKE_BINARY_DIR}/chuteperf.1)
 # One version: plugin.h's ABI, the program's, the CMake package's, the .pc's,
-# the examples', the README's and docs' (tests/versions.sh).
-add_test(NAME versions COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/versions.sh
+# the examples', the README's and docs' (tests/e2e/versions.sh).
+add_test(NAME versions COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/e2e/versions.sh
          $<TARGET_FILE:chuteperf_exe> ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
-# host/ by layer: every include runs down (tests/layers.sh, host/README.md).
-add_test(NAME layers COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/layers.sh ${PROJECT_SOURCE_DIR})
-# Each source cited with one year (tests/citations.sh).
-add_test(NAME citations COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/citations.sh ${PROJECT_SOURCE_DIR})
+# host/ by layer: every include runs down (tests/e2e/layers.sh, host/README.md).
+add_test(NAME layers COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/e2e/layers.sh ${PROJECT_SOURCE_DIR})
+# Each source cited with one year (tests/e2e/citations.sh).
+add_test(NAME citations COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/e2e/citations.sh ${PROJECT_SOURCE_DIR})
 # docs/cli.md against --help and the man page, both ways; docs/ini-format.md
-# against describe (tests/cli_reference.sh).
-add_test(NAME cli_reference COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_reference.sh
+# against describe (tests/e2e/cli_reference.sh).
+add_test(NAME cli_reference COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/e2e/cli_reference.sh
          $<TARGET_FILE:chuteperf_exe> ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/chuteperf.1)
 
 # ---- ABI growth ------------------------------------------------------------
 # Plugins built against each released header (tests/abi/<minor>/, verbatim)
 # and against today's, in build/tests/abi-plugins/: every one must load and
-# run in this host (tests/abi.sh, tests/test_future_host.c).
+# run in this host (tests/e2e/abi_plugins.sh, tests/unit/abi_future_host.c).
 set(ABI_PLUGIN_DIR "${CMAKE_CURRENT_BINARY_DIR}/abi-plugins")
 # They link against libchuteperf as the releases before its symbol versions
 # built it (the same sources and soname, no version script), so that their
@@ -458,7 +458,7 @@ foreach(minor 0 1 2 3 4 5 6)
   target_include_directories(abi_layout_1_${minor} BEFORE PRIVATE
                              ${CMAKE_CURRENT_SOURCE_DIR}/abi/1.${minor} ${CMAKE_CURRENT_SOURCE_DIR}/abi)
 endforeach()
-add_executable(test_abi test_abi.c ${PROJECT_SOURCE_DIR}/host/plugins/abi.c
+add_executable(test_abi unit/abi_layout.c ${PROJECT_SOURCE_DIR}/host/plugins/abi.c
                $<TARGET_OBJECTS:abi_layout_1_0> $<TARGET_OBJECTS:abi_layout_1_1>
                $<TARGET_OBJECTS:abi_layout_1_2> $<TARGET_OBJECTS:abi_layout_1_3>
                $<TARGET_OBJECTS:abi_layout_1_4> $<TARGET_OBJECTS:abi_layout_1_5>
@@ -475,20 +475,20 @@ add_test(NAME abi_layout COMMAND test_abi ${CMAKE_CURRENT_SOURCE_DIR}/abi/1.0/li
 
 # Today's SDK building for an older host (CHUTE_TARGET_MINOR): each older
 # minor's layout and declarations as released, and plugins built for 1.4 and
-# 1.1 loaded and run (tests/target_minor.sh).  Not in sanitizer builds: the
+# 1.1 loaded and run (tests/e2e/abi_target_minor.sh).  Not in sanitizer builds: the
 # plugins are built without the sanitizer runtime.
 if(NOT CHUTEPERF_SANITIZE)
-  add_test(NAME abi_target_minor COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/target_minor.sh
+  add_test(NAME abi_target_minor COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/e2e/abi_target_minor.sh
            ${CMAKE_C_COMPILER} $<TARGET_FILE:chuteperf_exe> $<TARGET_FILE:chuteperf>
            ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/examples)
 endif()
 # ABI 1.0's leftovers warn with -DCHUTE_WARN_DEPRECATED only, and no shipped
-# plugin or example uses one (tests/deprecated.sh).
-add_test(NAME abi_deprecated COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/deprecated.sh
+# plugin or example uses one (tests/e2e/abi_deprecated.sh).
+add_test(NAME abi_deprecated COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/e2e/abi_deprecated.sh
          ${CMAKE_C_COMPILER} ${PROJECT_SOURCE_DIR})
 # plugin.h under 150 lines, free_fall and each SDK example under 80 lines of
-# code (tests/author_path.sh, scripts/code_lines.awk).
-add_test(NAME sdk_author_path COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/author_path.sh
+# code (tests/e2e/sdk_author_path.sh, scripts/code_lines.awk).
+add_test(NAME sdk_author_path COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/e2e/sdk_author_path.sh
          ${PROJECT_SOURCE_DIR})
 
 # A host of a later minor: today's header with one more callback appended to
@@ -537,7 +537,7 @@ target_link_libraries(chuteperf_core_future PUBLIC chuteperf PkgConfig::INIH Pkg
                       ${CMAKE_DL_LIBS} m)
 get_target_property(CORE_DEFS chuteperf_core COMPILE_DEFINITIONS)
 target_compile_definitions(chuteperf_core_future PRIVATE ${CORE_DEFS})
-add_executable(test_future_host test_future_host.c)
+add_executable(test_future_host unit/abi_future_host.c)
 target_compile_definitions(test_future_host PRIVATE FUTURE_MINOR=${ABI_NEXT_MINOR})
 target_link_libraries(test_future_host PRIVATE chuteperf_core_future)
 add_test(NAME abi_future_host COMMAND test_future_host ${CHUTEPERF_PLUGIN_BUILD_DIR}
@@ -549,7 +549,7 @@ add_test(NAME abi_future_host COMMAND test_future_host ${CHUTEPERF_PLUGIN_BUILD_
 # under a version of the test's own, which only this host's code binds to:
 # today's host sources call some of them, and no plugin records that
 # version).  It refuses today's plugins by name, before the dynamic linker
-# would (tests/test_past_host.c).  Made anew when plugin.h or the script
+# would (tests/unit/abi_past_host.c).  Made anew when plugin.h or the script
 # changes.
 file(READ "${PROJECT_SOURCE_DIR}/sdk/include/chuteperf/plugin.h" ABI_PAST)
 math(EXPR ABI_PAST_MINOR "${CHUTEPERF_ABI_MINOR} - 1")
@@ -610,8 +610,8 @@ target_link_libraries(target_minor PRIVATE chuteperf)
 set_target_properties(target_minor PROPERTIES PREFIX "" C_VISIBILITY_PRESET hidden
                       LIBRARY_OUTPUT_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/target-minor")
 # The reading of a plugin's file before it is loaded, from intact, truncated
-# and corrupt files (tests/test_abi_elf.c).
-add_executable(test_abi_elf test_abi_elf.c ${PROJECT_SOURCE_DIR}/host/plugins/abi.c)
+# and corrupt files (tests/unit/abi_elf.c).
+add_executable(test_abi_elf unit/abi_elf.c ${PROJECT_SOURCE_DIR}/host/plugins/abi.c)
 target_include_directories(test_abi_elf PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
                            ${PROJECT_SOURCE_DIR}/host)
 target_link_libraries(test_abi_elf PRIVATE chuteperf)
@@ -622,7 +622,7 @@ add_test(NAME abi_elf COMMAND test_abi_elf ${CHUTEPERF_PLUGIN_BUILD_DIR}/staged_
 add_test(NAME abi_minor_behind_loads COMMAND sh -c
   "CHUTEPERF_PLUGIN_PATH=\"$2\" \"$1\" describe target_minor >/dev/null && echo 'abi_minor_behind_loads: 1 passed, 0 failed'"
   sh $<TARGET_FILE:chuteperf_exe> ${CMAKE_CURRENT_BINARY_DIR}/target-minor)
-add_executable(test_past_host test_past_host.c)
+add_executable(test_past_host unit/abi_past_host.c)
 target_compile_definitions(test_past_host PRIVATE PAST_MINOR=${ABI_PAST_MINOR})
 target_link_libraries(test_past_host PRIVATE chuteperf_core_past)
 add_dependencies(test_past_host target_minor static_line pilot_chute free_fall extraction reefed
@@ -651,38 +651,38 @@ add_test(NAME simulation_doc COMMAND sh -c
 add_test(NAME opening_loads_doc COMMAND sh -c
   "sh \"$2/scripts/opening_loads.sh\" \"$1\" \"$2\" opening-loads.md && diff -u \"$2/docs/opening-loads.md\" opening-loads.md && echo 'opening_loads_doc: 1 passed, 0 failed'"
   sh $<TARGET_FILE:chuteperf_exe> ${PROJECT_SOURCE_DIR})
-add_test(NAME staged_reefing COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/staged.sh
+add_test(NAME staged_reefing COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/e2e/staged_reefing.sh
          $<TARGET_FILE:chuteperf_exe> ${PROJECT_SOURCE_DIR})
-add_test(NAME overrides COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/overrides.sh
+add_test(NAME overrides COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/e2e/overrides.sh
          $<TARGET_FILE:chuteperf_exe> ${PROJECT_SOURCE_DIR})
 # A new user's frictions of issue 24: each a message, a warning or an option
 # that says what a user would otherwise guess.
-add_test(NAME frictions COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/frictions.sh
+add_test(NAME frictions COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/e2e/frictions.sh
          $<TARGET_FILE:chuteperf_exe> ${PROJECT_SOURCE_DIR})
 # The quirks of issue 23 (item 14): each a refusal or a clear message.
-add_test(NAME quirks COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/quirks.sh
+add_test(NAME quirks COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/e2e/quirks.sh
          $<TARGET_FILE:chuteperf_exe> ${PROJECT_SOURCE_DIR})
-add_executable(restate restate.c)
-add_test(NAME montecarlo COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/montecarlo.sh
+add_executable(restate e2e/restate.c)
+add_test(NAME montecarlo COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/e2e/montecarlo.sh
          $<TARGET_FILE:chuteperf_exe> ${PROJECT_SOURCE_DIR} $<TARGET_FILE:restate>)
-add_test(NAME simulate COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/simulate.sh
+add_test(NAME simulate COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/e2e/simulate.sh
          $<TARGET_FILE:chuteperf_exe> ${PROJECT_SOURCE_DIR} ${ABI_PLUGIN_DIR} ${SIM_DEFECTS_DIR})
 # The simulation's forces converged and insensitive to the lines' damping,
-# the closed form's range, the models' keys (tests/fidelity.sh).
-add_test(NAME simulate_fidelity COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/fidelity.sh
+# the closed form's range, the models' keys (tests/e2e/simulate_fidelity.sh).
+add_test(NAME simulate_fidelity COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/e2e/simulate_fidelity.sh
          $<TARGET_FILE:chuteperf_exe> ${PROJECT_SOURCE_DIR})
-add_test(NAME cluster_doc COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cluster.sh
+add_test(NAME cluster_doc COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/e2e/cluster_doc.sh
          $<TARGET_FILE:chuteperf_exe> ${PROJECT_SOURCE_DIR})
-add_test(NAME opening_methods COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/opening.sh
+add_test(NAME opening_methods COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/e2e/opening_methods.sh
          $<TARGET_FILE:chuteperf_exe> ${PROJECT_SOURCE_DIR})
-add_test(NAME canopy_types COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/canopy.sh
+add_test(NAME canopy_types COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/e2e/canopy_types.sh
          $<TARGET_FILE:chuteperf_exe> ${PROJECT_SOURCE_DIR} ${CANOPY_MODULE_DIR}
          ${CMAKE_CURRENT_BINARY_DIR}/examples)
 
-add_test(NAME contracts COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/contracts.sh
+add_test(NAME contracts COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/e2e/contracts.sh
          $<TARGET_FILE:chuteperf_exe> ${PROJECT_SOURCE_DIR} ${LIAR_DIR})
 
-add_test(NAME abi_plugins COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/abi.sh
+add_test(NAME abi_plugins COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/e2e/abi_plugins.sh
          $<TARGET_FILE:chuteperf_exe> ${PROJECT_SOURCE_DIR} ${ABI_PLUGIN_DIR})
 # libchuteperf's symbol versions, and the plugins of the released headers
 # without them (tests/abi/symbols.sh).
@@ -700,22 +700,22 @@ add_executable(chuteperf_bench ${PROJECT_SOURCE_DIR}/bench/bench.c)
 target_link_libraries(chuteperf_bench PRIVATE chuteperf_core)
 
 # The simulation against the closed forms where they are exact, the energy
-# of free flight and Eqn 6's rate of descent (tests/test_simulate.c), with
+# of free flight and Eqn 6's rate of descent (tests/unit/simulate_verification.c), with
 # the shipped plugins and the ABI 1.4 test stage sim_probe.
-add_executable(test_simulate test_simulate.c)
+add_executable(test_simulate unit/simulate_verification.c)
 target_link_libraries(test_simulate PRIVATE chuteperf_core)
 add_dependencies(test_simulate abi_sim_probe)
 # The simulation's F_o against rigid lines' (one body from line stretch, the
 # same laws), every case of five shipped files within 15 %, the T-10's
-# rising with the weight (tests/test_rigid_lines.c).
+# rising with the weight (tests/unit/simulate_rigid_lines.c).
 # Random legal systems all end within the simulation's budget (the figures
 # printed: steps, the slowest case).
-add_executable(test_sim_budget test_sim_budget.c)
+add_executable(test_sim_budget unit/simulate_budget.c)
 target_link_libraries(test_sim_budget PRIVATE chuteperf_core)
 add_test(NAME simulate_budget COMMAND test_sim_budget "${PROJECT_BINARY_DIR}/plugins"
          ${PROJECT_SOURCE_DIR} 400)
 set_tests_properties(simulate_budget PROPERTIES TIMEOUT 900)
-add_executable(test_rigid_lines test_rigid_lines.c)
+add_executable(test_rigid_lines unit/simulate_rigid_lines.c)
 target_link_libraries(test_rigid_lines PRIVATE chuteperf_core)
 add_test(NAME simulate_rigid_lines COMMAND test_rigid_lines "${PROJECT_BINARY_DIR}/plugins"
          ${PROJECT_SOURCE_DIR})

@@ -7,7 +7,7 @@
  * declares the path angle at release, an angle.  In `simulate`, with
  * mode = free, the two bodies fly apart for `duration`, without drag and
  * the pack thrown up at `throw_speed`: the verification of the equations of
- * motion by the energy they keep (tests/test_simulate.c); with mode =
+ * motion by the energy they keep (tests/unit/simulate_verification.c); with mode =
  * deploy, it ends at once, and line deployment follows. */
 #include <chuteperf/physics.h>
 #include <chuteperf/plugin.h>

@@ -6,7 +6,7 @@
 # CHUTEPERF_1.N, one no release exported in the node of plugin.h's minor);
 # the library defines the nodes 1.0 to plugin.h's minor.  And the plugins
 # built against the released headers reference libchuteperf without
-# versions, as plugins built before the versions did (tests/abi.sh runs
+# versions, as plugins built before the versions did (tests/e2e/abi_plugins.sh runs
 # them in this host), while today's plugins record the versions they use.
 #
 # What the library means to export is what the same sources export without

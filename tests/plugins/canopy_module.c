@@ -1,4 +1,4 @@
-/* Canopy modules for the loader's checks (tests/canopy.sh): one good module
+/* Canopy modules for the loader's checks (tests/e2e/canopy_types.sh): one good module
  * and one per defect, chosen by a -D at build time; each is built as
  * build/tests/canopies/<name>.canopy.so. */
 #include <chuteperf/physics.h>

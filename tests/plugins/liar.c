@@ -1,5 +1,5 @@
 /* A stage of ABI 1.1 that misuses the host's services and lies in its
- * contract, one way per `mode` (tests/contracts.sh): every misuse must fail
+ * contract, one way per `mode` (tests/e2e/contracts.sh): every misuse must fail
  * the system at check or the case at run, naming the stage and what it did,
  * never pass as a number.  Built three times: `liar`; `liar_twin`
  * (-DTWIN), a second instance for the results of another stage; and

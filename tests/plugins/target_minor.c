@@ -2,7 +2,7 @@
  * header declares 1.(N-1), as the CHUTE_TARGET_MINOR of issue 25 would
  * make it) that calls a function of the newest minor all the same: its
  * file records libchuteperf's newest version, which a host of the older
- * minor does not have.  tests/test_past_host.c: such a host refuses it by
+ * minor does not have.  tests/unit/abi_past_host.c: such a host refuses it by
  * name ("needs plugin ABI 1.N"), where the dynamic linker would say
  * "version `CHUTEPERF_1.N' not found"; today's host loads it. */
 #include <chuteperf/plugin.h>
