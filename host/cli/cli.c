@@ -1,117 +1,16 @@
 #include "cli/cli_internal.h"
 
-static const char usage_text[] =
+/* The usage (--help): this head, each command's text from the command
+ * table, each option's from the option table in the order its `shown`
+ * says, then this tail. */
+static const char usage_head[] =
     "usage: chuteperf [OPTIONS] COMMAND [ARGS]\n"
     "\n"
     "Transient and steady-state performance of parachute systems by the method of\n"
     "E. L. Haak, AFFDL-TR-66-103 (1966).\n"
     "\n"
-    "Commands:\n"
-    "  run FILE...        compute every case (release altitude x launch speed) of\n"
-    "                     each system file\n"
-    "  sweep FILE --vary 'SECTION.KEY=FROM:TO:STEP' [--vary ...]\n"
-    "                     run every variant (the full factorial of the --vary's; a\n"
-    "                     key's values also as ='V1, V2, ...', each with its unit),\n"
-    "                     one row per variant and case, a column per varied key\n"
-    "  montecarlo FILE [--samples N] [--seed S] [--threads T] [--raw F.csv]\n"
-    "                     N samples (default 10000, seed 1) of the file's\n"
-    "                     [dispersion] for each case: mean, sd, min, max,\n"
-    "                     percentiles, and the probabilities that a load exceeds\n"
-    "                     its member's strength or its margin is negative;\n"
-    "                     --shard K/N -o STATE runs shard K of N\n"
-    "  merge STATE...     the report of the shards' states, as one run gives it\n"
-    "  check FILE...      validate system files and the plugins they name; compute\n"
-    "                     nothing\n"
-    "  list               list the deployment methods found, with their summaries,\n"
-    "                     and the canopy types\n"
-    "  new --chain A,B,... [--canopy TYPE (default extended_skirt)] [--units si]\n"
-    "                     write a complete system file to start from: every section\n"
-    "                     the chain needs, every required key with a typical value\n"
-    "                     (the canopy type's own first) and its source, optional\n"
-    "                     keys commented out; --units si: in SI units\n"
-    "  describe SECTION   print an INI template for a method (static_line, ...) or a\n"
-    "                     host section (system, conditions, atmosphere, load,\n"
-    "                     canopy, lines, strength, dispersion); describe canopy:TYPE,\n"
-    "                     a canopy type's constants with their sources; describe\n"
-    "                     alone, the list of sections\n"
-    "  simulate FILE      integrate the two bodies (load, canopy) in time through\n"
-    "                     every stage, with gravity and the path angle: the run\n"
-    "                     columns plus altitude lost to full open, path angles,\n"
-    "                     each stage's peak line tension and whether the canopy\n"
-    "                     opens above the ground (every case, or --altitude and\n"
-    "                     --speed for one)\n"
-    "  timeline FILE      the events of one case in order, with times, speeds and\n"
-    "                     forces (--altitude, --speed; default the file's first case)\n"
-    "  plot FILE... -o F.svg|F.png\n"
-    "                     chart of F_o and F_s against launch speed, one curve per\n"
-    "                     system and release altitude, the file's cases as points,\n"
-    "                     the strengths as references; --script F.gp also writes\n"
-    "                     the gnuplot script; with --timeline (one file),\n"
-    "                     the speeds of load and canopy against time for one case;\n"
-    "                     with --opening, the opening-shock factor C_k of each\n"
-    "                     opening-force method against Pflanz's A\n"
-    "                     (needs gnuplot: Debian package gnuplot-nox)\n"
-    "\n"
-    "Options:\n"
-    "  --format table|csv|json  output format of run, sweep, montecarlo, simulate and\n"
-    "                         timeline\n"
-    "                         (default: table)\n"
-    "  --units imperial|si    output units (default: imperial: ft, ft/s, s, lbf;\n"
-    "                         si: m, m/s, s, N)\n"
-    "  -o, --output FILE      write the results to FILE instead of standard output;\n"
-    "                         a regular FILE is replaced once all is written (also\n"
-    "                         when a case failed: its row has the error); a device\n"
-    "                         or FIFO is written through; an input file, another\n"
-    "                         output of the command, a read-only FILE and a link\n"
-    "                         others planted in a sticky directory are refused\n"
-    "  --force                replace a read-only output file\n"
-    "  --set SECTION.KEY=VALUE\n"
-    "                         use VALUE for that key in place of the file's\n"
-    "                         (repeatable; read as the file's line would be:\n"
-    "                         --set load.weight='300 lb'; a [dispersion] key whole:\n"
-    "                         --set dispersion.load.weight='normal(300 lb, 9 lb)')\n"
-    "  --vary SECTION.KEY=FROM:TO:STEP | SECTION.KEY='V1, V2, ...'\n"
-    "                         a key sweep varies ('200 lb:300 lb:50 lb': TO is\n"
-    "                         included when it lies on the grid)\n"
-    "  --samples N, --seed S, --threads T (default: the online CPUs)\n"
-    "                         montecarlo's sample count, seed and threads; the\n"
-    "                         report is the same bytes whatever T\n"
-    "  --raw FILE             montecarlo: every sample, as CSV\n"
-    "  --shard K/N            montecarlo: shard K of N, its state to -o STATE\n"
-    "  --quiet                no progress bar (drawn on a terminal only)\n"
-    "  --fail-on-sample-error montecarlo, merge: exit 1 when a sample failed (by\n"
-    "                         default the report counts the failed samples and\n"
-    "                         bounds each probability with them, and exits 0)\n"
-    "  --history FILE         simulate: the time history of the one case as CSV\n"
-    "  --tolerance REL        simulate (and timeline --simulate, run --ground-check):\n"
-    "                         the integrator's relative tolerance (default 1e-10)\n"
-    "  --max-steps N          the same: the steps a case may take (default 1000000);\n"
-    "                         a case that needs more fails, naming its stage\n"
-    "  --simulate             timeline, plot --timeline: the simulated case (its\n"
-    "                         events; the chart draws its history)\n"
-    "  --ground-check         run: each case also simulated, for its altitude lost\n"
-    "                         to full open and whether it opens above the ground\n"
-    "  --script F.gp          plot: also write the gnuplot script it ran\n"
-    "  --chain A,B,...        new: the chain of the file to write\n"
-    "  --canopy TYPE          new: its canopy type\n"
-    "  --fail-on-negative-margin\n"
-    "                         run: exit 4 when every case was computed and some\n"
-    "                         margin of safety is negative (after printing all)\n"
-    "  --require-margin M     run: the same for margins below M (0.25: MS >= 0.25)\n"
-    "  --altitudes LIST       release altitudes for run, overriding [conditions]\n"
-    "                         (e.g. \"6500 ft, 11500 ft\", or FROM:TO:STEP as\n"
-    "                         --vary takes it, \"5000 ft:9000 ft:2000 ft\")\n"
-    "  --speeds LIST          launch speeds for run, overriding [conditions]\n"
-    "                         (e.g. \"60 kt, 90 kt\" or \"100 kt:140 kt:20 kt\")\n"
-    "  --altitude H           release altitude of the timeline's (or simulate's) case\n"
-    "                         (\"6500 ft\")\n"
-    "  --speed V              launch speed of the timeline's (or simulate's) case\n"
-    "                         (\"90 kt\")\n"
-    "  --timeline             plot the timeline of one case instead of the forces\n"
-    "  --opening              plot C_k of each opening-force method against A\n"
-    "  --x SECTION.KEY        plot F_o and F_s against a key --vary varies\n"
-    "  -h, --help             show this help\n"
-    "  -V, --version          show the version\n"
+    "Commands:\n";
+static const char usage_tail[] =
     "\n"
     "Plugins are looked up in CHUTEPERF_PLUGIN_PATH (absolute directories separated\n"
     "by ':'), then next to the executable, then in the installed plugin directory.\n"
@@ -143,6 +42,10 @@ typedef struct option_def {
     take_kind kind;
     size_t field; /* TAKE_STRING: a const char *, TAKE_FLAG: an int of options */
     take_fn take;
+    /* its text in the usage, and where it comes there (1, 2, ...; 0: none
+     * of its own, another's text names it) */
+    int shown;
+    const char *help;
 } option_def;
 
 /* A value that names a file may not be empty. */
@@ -315,40 +218,129 @@ static int take_nothing(options *o, const char *val, const char *arg)
 
 /* In getopt's order (an ambiguous prefix names its options in it). */
 static const option_def option_table[] = {
-    {"format", required_argument, 0, NULL, 0, FN(take_format)},
-    {"units", required_argument, 0, NULL, 0, FN(take_units)},
-    {"output", required_argument, 0, NULL, 0, FN(take_output)},
+    {"format", required_argument, 0, NULL, 0, FN(take_format),
+     1,
+     "  --format table|csv|json  output format of run, sweep, montecarlo, simulate and\n"
+     "                         timeline\n"
+     "                         (default: table)\n"},
+    {"units", required_argument, 0, NULL, 0, FN(take_units),
+     2,
+     "  --units imperial|si    output units (default: imperial: ft, ft/s, s, lbf;\n"
+     "                         si: m, m/s, s, N)\n"},
+    {"output", required_argument, 0, NULL, 0, FN(take_output),
+     3,
+     "  -o, --output FILE      write the results to FILE instead of standard output;\n"
+     "                         a regular FILE is replaced once all is written (also\n"
+     "                         when a case failed: its row has the error); a device\n"
+     "                         or FIFO is written through; an input file, another\n"
+     "                         output of the command, a read-only FILE and a link\n"
+     "                         others planted in a sticky directory are refused\n"},
     /* (timeline's and run's say which of the two they take) */
-    {"altitudes", required_argument, 0, CASES, 23, STRING(altitudes)},
-    {"speeds", required_argument, 0, CASES, 24, STRING(speeds)},
-    {"altitude", required_argument, 0, CASES, 25, STRING(altitude)},
-    {"speed", required_argument, 0, CASES, 26, STRING(speed)},
-    {"timeline", no_argument, 0, " plot ", 21, FLAG(timeline)},
-    {"opening", no_argument, 0, " plot ", 22, FLAG(opening)},
-    {"set", required_argument, 1, CASES, 1, FN(take_set)},
-    {"vary", required_argument, 1, " sweep plot ", 12, FN(take_vary)},
-    {"samples", required_argument, 0, " montecarlo ", 14, STRING(samples)},
-    {"seed", required_argument, 0, " montecarlo ", 15, STRING(seed)},
-    {"threads", required_argument, 0, " montecarlo ", 16, STRING(threads)},
-    {"raw", required_argument, 0, " montecarlo ", 17, FN(take_raw)},
-    {"shard", required_argument, 0, " montecarlo ", 18, STRING(shard)},
-    {"quiet", no_argument, 0, " montecarlo ", 19, FLAG(quiet)},
-    {"history", required_argument, 0, " simulate ", 2, FN(take_history)},
-    {"tolerance", required_argument, 0, " simulate timeline plot run ", 3, FN(take_tolerance)},
-    {"ground-check", no_argument, 0, " run ", 5, FLAG(ground_check)},
-    {"simulate", no_argument, 0, " timeline plot ", 11, FLAG(simulate)},
-    {"fail-on-negative-margin", no_argument, 0, " run ", 6, FN(take_nothing)},
-    {"require-margin", required_argument, 0, " run ", 7, FN(take_require_margin)},
-    {"script", required_argument, 0, " plot ", 8, FN(take_script)},
-    {"chain", required_argument, 0, " new ", 9, STRING(chain)},
-    {"canopy", required_argument, 0, " new ", 10, STRING(canopy)},
-    {"x", required_argument, 0, " plot ", 13, STRING(x_key)},
-    {"force", no_argument, 0, NULL, 0, FLAG(force)},
-    {"max-steps", required_argument, 0, " simulate timeline plot run ", 4, FN(take_max_steps)},
+    {"altitudes", required_argument, 0, CASES, 23, STRING(altitudes),
+     22,
+     "  --altitudes LIST       release altitudes for run, overriding [conditions]\n"
+     "                         (e.g. \"6500 ft, 11500 ft\", or FROM:TO:STEP as\n"
+     "                         --vary takes it, \"5000 ft:9000 ft:2000 ft\")\n"},
+    {"speeds", required_argument, 0, CASES, 24, STRING(speeds),
+     23,
+     "  --speeds LIST          launch speeds for run, overriding [conditions]\n"
+     "                         (e.g. \"60 kt, 90 kt\" or \"100 kt:140 kt:20 kt\")\n"},
+    {"altitude", required_argument, 0, CASES, 25, STRING(altitude),
+     24,
+     "  --altitude H           release altitude of the timeline's (or simulate's) case\n"
+     "                         (\"6500 ft\")\n"},
+    {"speed", required_argument, 0, CASES, 26, STRING(speed),
+     25,
+     "  --speed V              launch speed of the timeline's (or simulate's) case\n"
+     "                         (\"90 kt\")\n"},
+    {"timeline", no_argument, 0, " plot ", 21, FLAG(timeline),
+     26,
+     "  --timeline             plot the timeline of one case instead of the forces\n"},
+    {"opening", no_argument, 0, " plot ", 22, FLAG(opening),
+     27,
+     "  --opening              plot C_k of each opening-force method against A\n"},
+    {"set", required_argument, 1, CASES, 1, FN(take_set),
+     5,
+     "  --set SECTION.KEY=VALUE\n"
+     "                         use VALUE for that key in place of the file's\n"
+     "                         (repeatable; read as the file's line would be:\n"
+     "                         --set load.weight='300 lb'; a [dispersion] key whole:\n"
+     "                         --set dispersion.load.weight='normal(300 lb, 9 lb)')\n"},
+    {"vary", required_argument, 1, " sweep plot ", 12, FN(take_vary),
+     6,
+     "  --vary SECTION.KEY=FROM:TO:STEP | SECTION.KEY='V1, V2, ...'\n"
+     "                         a key sweep varies ('200 lb:300 lb:50 lb': TO is\n"
+     "                         included when it lies on the grid)\n"},
+    {"samples", required_argument, 0, " montecarlo ", 14, STRING(samples),
+     7,
+     "  --samples N, --seed S, --threads T (default: the online CPUs)\n"
+     "                         montecarlo's sample count, seed and threads; the\n"
+     "                         report is the same bytes whatever T\n"},
+    {"seed", required_argument, 0, " montecarlo ", 15, STRING(seed), 0, NULL},
+    {"threads", required_argument, 0, " montecarlo ", 16, STRING(threads), 0, NULL},
+    {"raw", required_argument, 0, " montecarlo ", 17, FN(take_raw),
+     8,
+     "  --raw FILE             montecarlo: every sample, as CSV\n"},
+    {"shard", required_argument, 0, " montecarlo ", 18, STRING(shard),
+     9,
+     "  --shard K/N            montecarlo: shard K of N, its state to -o STATE\n"},
+    {"quiet", no_argument, 0, " montecarlo ", 19, FLAG(quiet),
+     10,
+     "  --quiet                no progress bar (drawn on a terminal only)\n"},
+    {"history", required_argument, 0, " simulate ", 2, FN(take_history),
+     12,
+     "  --history FILE         simulate: the time history of the one case as CSV\n"},
+    {"tolerance", required_argument, 0, " simulate timeline plot run ", 3, FN(take_tolerance),
+     13,
+     "  --tolerance REL        simulate (and timeline --simulate, run --ground-check):\n"
+     "                         the integrator's relative tolerance (default 1e-10)\n"},
+    {"ground-check", no_argument, 0, " run ", 5, FLAG(ground_check),
+     16,
+     "  --ground-check         run: each case also simulated, for its altitude lost\n"
+     "                         to full open and whether it opens above the ground\n"},
+    {"simulate", no_argument, 0, " timeline plot ", 11, FLAG(simulate),
+     15,
+     "  --simulate             timeline, plot --timeline: the simulated case (its\n"
+     "                         events; the chart draws its history)\n"},
+    {"fail-on-negative-margin", no_argument, 0, " run ", 6, FN(take_nothing),
+     20,
+     "  --fail-on-negative-margin\n"
+     "                         run: exit 4 when every case was computed and some\n"
+     "                         margin of safety is negative (after printing all)\n"},
+    {"require-margin", required_argument, 0, " run ", 7, FN(take_require_margin),
+     21,
+     "  --require-margin M     run: the same for margins below M (0.25: MS >= 0.25)\n"},
+    {"script", required_argument, 0, " plot ", 8, FN(take_script),
+     17,
+     "  --script F.gp          plot: also write the gnuplot script it ran\n"},
+    {"chain", required_argument, 0, " new ", 9, STRING(chain),
+     18,
+     "  --chain A,B,...        new: the chain of the file to write\n"},
+    {"canopy", required_argument, 0, " new ", 10, STRING(canopy),
+     19,
+     "  --canopy TYPE          new: its canopy type\n"},
+    {"x", required_argument, 0, " plot ", 13, STRING(x_key),
+     28,
+     "  --x SECTION.KEY        plot F_o and F_s against a key --vary varies\n"},
+    {"force", no_argument, 0, NULL, 0, FLAG(force),
+     4,
+     "  --force                replace a read-only output file\n"},
+    {"max-steps", required_argument, 0, " simulate timeline plot run ", 4, FN(take_max_steps),
+     14,
+     "  --max-steps N          the same: the steps a case may take (default 1000000);\n"
+     "                         a case that needs more fails, naming its stage\n"},
     {"fail-on-sample-error", no_argument, 0, " montecarlo merge ", 20,
-     FLAG(fail_on_sample_error)},
-    {"help", no_argument, 0, NULL, 0, FN(take_nothing)},
-    {"version", no_argument, 0, NULL, 0, FN(take_nothing)},
+     FLAG(fail_on_sample_error),
+     11,
+     "  --fail-on-sample-error montecarlo, merge: exit 1 when a sample failed (by\n"
+     "                         default the report counts the failed samples and\n"
+     "                         bounds each probability with them, and exits 0)\n"},
+    {"help", no_argument, 0, NULL, 0, FN(take_nothing),
+     29,
+     "  -h, --help             show this help\n"},
+    {"version", no_argument, 0, NULL, 0, FN(take_nothing),
+     30,
+     "  -V, --version          show the version\n"},
 };
 #define N_OPTIONS (sizeof option_table / sizeof option_table[0])
 
@@ -384,11 +376,13 @@ static int take_option(options *o, size_t i, const char *val, const char *arg)
     return CLI_OK;
 }
 
+static void usage_print(FILE *to);
+
 /* --help and --version: printed, and the process is done. */
 static int print_and_exit(const char *option)
 {
     if (!strcmp(option, "help"))
-        fputs(usage_text, stdout);
+        usage_print(stdout);
     else
         printf("chuteperf %s (plugin ABI %d.%d)\n", CHUTEPERF_VERSION, CHUTE_ABI_MAJOR,
                CHUTE_ABI_MINOR);
@@ -525,6 +519,7 @@ typedef struct command_def {
      * too many (a text without %s is said as it is) */
     const char *too_few, *too_many;
     int (*run)(const options *o, const char *cmd, int n, char **args);
+    const char *usage; /* its text in the usage (--help), in the table's order */
 } command_def;
 
 static int run_run(const options *o, const char *cmd, int n, char **args)
@@ -590,26 +585,86 @@ static int run_describe(const options *o, const char *cmd, int n, char **args)
     return cmd_describe(o, n == 1 ? args[0] : NULL);
 }
 
+/* In the usage's order. */
 static const command_def command_table[] = {
-    {"run", 1, -1, "%s: no system file given", NULL, run_run},
-    {"check", 1, -1, "%s: no system file given", NULL, run_run},
-    {"timeline", 1, 1, "timeline takes one system file", "timeline takes one system file",
-     run_timeline},
-    {"plot", 1, -1, "plot: no system file given", NULL, run_plot},
-    {"sweep", 1, 1, "sweep takes one system file", "sweep takes one system file", run_sweep},
+    {"run", 1, -1, "%s: no system file given", NULL, run_run,
+     "  run FILE...        compute every case (release altitude x launch speed) of\n"
+     "                     each system file\n"},
+    {"sweep", 1, 1, "sweep takes one system file", "sweep takes one system file", run_sweep,
+     "  sweep FILE --vary 'SECTION.KEY=FROM:TO:STEP' [--vary ...]\n"
+     "                     run every variant (the full factorial of the --vary's; a\n"
+     "                     key's values also as ='V1, V2, ...', each with its unit),\n"
+     "                     one row per variant and case, a column per varied key\n"},
     {"montecarlo", 1, 1, "montecarlo takes one system file", "montecarlo takes one system file",
-     run_montecarlo},
-    {"merge", 1, -1, "merge: no state file given", NULL, run_merge},
-    {"list", 0, 0, NULL, "list takes no arguments, got '%s'", run_list},
+     run_montecarlo,
+     "  montecarlo FILE [--samples N] [--seed S] [--threads T] [--raw F.csv]\n"
+     "                     N samples (default 10000, seed 1) of the file's\n"
+     "                     [dispersion] for each case: mean, sd, min, max,\n"
+     "                     percentiles, and the probabilities that a load exceeds\n"
+     "                     its member's strength or its margin is negative;\n"
+     "                     --shard K/N -o STATE runs shard K of N\n"},
+    {"merge", 1, -1, "merge: no state file given", NULL, run_merge,
+     "  merge STATE...     the report of the shards' states, as one run gives it\n"},
+    {"check", 1, -1, "%s: no system file given", NULL, run_run,
+     "  check FILE...      validate system files and the plugins they name; compute\n"
+     "                     nothing\n"},
+    {"list", 0, 0, NULL, "list takes no arguments, got '%s'", run_list,
+     "  list               list the deployment methods found, with their summaries,\n"
+     "                     and the canopy types\n"},
+    {"new", 0, 0, NULL,
+     "new takes no file: it writes one (to standard output, or -o FILE), got '%s'", run_new,
+     "  new --chain A,B,... [--canopy TYPE (default extended_skirt)] [--units si]\n"
+     "                     write a complete system file to start from: every section\n"
+     "                     the chain needs, every required key with a typical value\n"
+     "                     (the canopy type's own first) and its source, optional\n"
+     "                     keys commented out; --units si: in SI units\n"},
     {"describe", 0, 1, NULL,
      "describe takes one method or section name, or canopy:TYPE (none: the list of sections)",
-     run_describe},
+     run_describe,
+     "  describe SECTION   print an INI template for a method (static_line, ...) or a\n"
+     "                     host section (system, conditions, atmosphere, load,\n"
+     "                     canopy, lines, strength, dispersion); describe canopy:TYPE,\n"
+     "                     a canopy type's constants with their sources; describe\n"
+     "                     alone, the list of sections\n"},
     {"simulate", 1, 1, "simulate takes one system file", "simulate takes one system file",
-     run_simulate},
-    {"new", 0, 0, NULL,
-     "new takes no file: it writes one (to standard output, or -o FILE), got '%s'", run_new},
+     run_simulate,
+     "  simulate FILE      integrate the two bodies (load, canopy) in time through\n"
+     "                     every stage, with gravity and the path angle: the run\n"
+     "                     columns plus altitude lost to full open, path angles,\n"
+     "                     each stage's peak line tension and whether the canopy\n"
+     "                     opens above the ground (every case, or --altitude and\n"
+     "                     --speed for one)\n"},
+    {"timeline", 1, 1, "timeline takes one system file", "timeline takes one system file",
+     run_timeline,
+     "  timeline FILE      the events of one case in order, with times, speeds and\n"
+     "                     forces (--altitude, --speed; default the file's first case)\n"},
+    {"plot", 1, -1, "plot: no system file given", NULL, run_plot,
+     "  plot FILE... -o F.svg|F.png\n"
+     "                     chart of F_o and F_s against launch speed, one curve per\n"
+     "                     system and release altitude, the file's cases as points,\n"
+     "                     the strengths as references; --script F.gp also writes\n"
+     "                     the gnuplot script; with --timeline (one file),\n"
+     "                     the speeds of load and canopy against time for one case;\n"
+     "                     with --opening, the opening-shock factor C_k of each\n"
+     "                     opening-force method against Pflanz's A\n"
+     "                     (needs gnuplot: Debian package gnuplot-nox)\n"},
 };
 #define N_COMMANDS (sizeof command_table / sizeof command_table[0])
+
+/* The usage: its head, the commands in the table's order, the options in
+ * their `shown` order, its tail. */
+static void usage_print(FILE *to)
+{
+    fputs(usage_head, to);
+    for (size_t i = 0; i < N_COMMANDS; i++)
+        fputs(command_table[i].usage, to);
+    fputs("\nOptions:\n", to);
+    for (int k = 1; k <= (int)N_OPTIONS; k++)
+        for (size_t i = 0; i < N_OPTIONS; i++)
+            if (option_table[i].shown == k)
+                fputs(option_table[i].help, to);
+    fputs(usage_tail, to);
+}
 
 static const command_def *find_command(const char *name)
 {
