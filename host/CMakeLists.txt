@@ -6,6 +6,7 @@ add_library(chuteperf_core STATIC
   engine/chain.c engine/margin.c engine/mc_statefile.c engine/opening.c engine/mc_stats.c engine/montecarlo.c engine/simulate.c engine/sweep.c
   engine/validity.c engine/warn_tally.c
   system/config.c system/dispersion.c system/materials.c system/units.c
+  system/sounding.c
   plugins/abi.c plugins/canopy.c plugins/loader.c
   stages/builtin_descent.c stages/builtin_inflation.c stages/builtin_line_deployment.c
   base/suggest.c base/text.c)

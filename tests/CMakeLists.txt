@@ -260,6 +260,11 @@ set_tests_properties(properties PROPERTIES ENVIRONMENT "${CHUTE_TEST_ENV}")
 add_executable(test_units unit/units.c)
 target_link_libraries(test_units PRIVATE chuteperf_core)
 add_test(NAME units COMMAND test_units)
+# Soundings and wind profiles: both formats read, interpolated and refused
+# as docs/wind.md says; the shipped examples against the standard atmosphere.
+add_executable(test_sounding unit/sounding.c)
+target_link_libraries(test_sounding PRIVATE chuteperf_core)
+add_test(NAME sounding COMMAND test_sounding ${PROJECT_SOURCE_DIR})
 
 # libFuzzer targets (CHUTEPERF_FUZZ=ON, clang).  Each CTest runs a target for
 # a bounded number of inputs from the seeds in conf/, from an empty corpus
