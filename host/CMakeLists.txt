@@ -5,6 +5,7 @@ add_library(chuteperf_core STATIC
   output/charts.c output/mc_report.c output/numfmt.c output/output.c output/report.c output/sim_history.c output/warn.c
   engine/chain.c engine/margin.c engine/mc_statefile.c engine/opening.c engine/mc_stats.c engine/montecarlo.c engine/simulate.c engine/sweep.c
   engine/validity.c engine/warn_tally.c
+  engine/drift.c
   system/config.c system/dispersion.c system/materials.c system/units.c
   system/sounding.c
   plugins/abi.c plugins/canopy.c plugins/loader.c

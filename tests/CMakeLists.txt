@@ -265,6 +265,11 @@ add_test(NAME units COMMAND test_units)
 add_executable(test_sounding unit/sounding.c)
 target_link_libraries(test_sounding PRIVATE chuteperf_core)
 add_test(NAME sounding COMMAND test_sounding ${PROJECT_SOURCE_DIR})
+# The closed form's drift against hand calculations (constant and layered
+# winds, the track's axes, the landing energy).
+add_executable(test_drift unit/drift.c)
+target_link_libraries(test_drift PRIVATE chuteperf_core)
+add_test(NAME drift COMMAND test_drift)
 
 # libFuzzer targets (CHUTEPERF_FUZZ=ON, clang).  Each CTest runs a target for
 # a bounded number of inputs from the seeds in conf/, from an empty corpus
