@@ -240,6 +240,8 @@ static int text_read(const char *path, text *t, char *err, size_t errlen)
     if (!t->line)
         return say(err, errlen, "%s: out of memory", path);
     char *p = t->buf, *end = t->buf + t->len;
+    if (t->len >= 3 && !memcmp(p, "\xEF\xBB\xBF", 3))
+        p += 3; /* a byte-order mark may open it, as it may a system file */
     while (p < end) {
         char *nl = memchr(p, '\n', (size_t)(end - p));
         char *e = nl ? nl : end;

@@ -126,6 +126,18 @@ static void csv_values(void)
     sounding_wind(s, 609.6, &e, &n);
     CHECK_REL(n, 0.5 * (10.0 - 20.0) * KT, 1e-12, "wind halfway between its own levels");
     sounding_free(s);
+    /* a byte-order mark may open it (a spreadsheet's CSV); one inside a line may not */
+    p = write_file("bom.csv", "\xEF\xBB\xBF" "altitude (m),pressure (hPa),temperature (K)\n"
+                              "1000,900,280\n");
+    s = sounding_read(p, u, 1, err, sizeof err);
+    CHECK(s && s->thermo.n == 1, "a CSV opened by a byte-order mark: %s", err);
+    sounding_free(s);
+    p = write_file("bom2.csv", "altitude (m),pressure (hPa),temperature (K)\n"
+                               "1000,900,\xEF\xBB\xBF" "280\n");
+    s = sounding_read(p, u, 1, err, sizeof err);
+    CHECK(s == NULL, "a byte-order mark inside a line is refused");
+    CHECK_CONTAINS(err, "bom2.csv:2: a byte that is not printable text", "inner BOM");
+    sounding_free(s);
     /* a listing from the top down reads the same */
     p = write_file("d.csv", "altitude (m),pressure (hPa),temperature (K)\n"
                             "2000,800,275\n1000,900,280\n");
