@@ -188,6 +188,40 @@ static int doc_add_section(ini_doc *d, const char *name, int line)
     return 0;
 }
 
+/* A section's line, "[name]": nothing after the ']' but a comment, no '['
+ * in the name, the name at most 48 characters and new.  Returns 0, or -1
+ * with the failure recorded. */
+static int read_section_line(ini_doc *d, const char *s)
+{
+    const char *end = strchr(s, ']');
+    if (end) {
+        /* nothing after the ']' but blanks or a comment */
+        const char *after = trim_left(end + 1);
+        if (*after && *after != ';' && *after != '#' && *after != '\n' && *after != '\r') {
+            doc_fail(d, d->line, "text after the section's name: '%.*s' (a section line is "
+                                 "[name] alone, or with a comment)",
+                     (int)strcspn(s, "\r\n") > 60 ? 60 : (int)strcspn(s, "\r\n"), s);
+            return -1;
+        }
+        if (memchr(s + 1, '[', (size_t)(end - s - 1))) {
+            doc_fail(d, d->line, "a section's name holds '[': '%.*s'",
+                     (int)strcspn(s, "\r\n") > 60 ? 60 : (int)strcspn(s, "\r\n"), s);
+            return -1;
+        }
+        size_t len = (size_t)(end - s - 1);
+        if (len > 48) {
+            doc_fail(d, d->line, "section name is longer than 48 characters");
+            return -1;
+        }
+        char name[64];
+        memcpy(name, s + 1, len);
+        name[len] = '\0';
+        if (doc_add_section(d, name, d->line) != 0)
+            return -1;
+    }
+    return 0;
+}
+
 /* The line-counting reader that gives inih's handler its line numbers (the
  * packaged inih passes none).  It also catches what inih would let through
  * silently: NUL bytes, text that is not UTF-8 or holds control characters,
@@ -255,34 +289,8 @@ static char *doc_reader(char *str, int num, void *stream)
             return NULL;
         }
     }
-    if (*s == '[') {
-        const char *end = strchr(s, ']');
-        if (end) {
-            /* nothing after the ']' but blanks or a comment */
-            const char *after = trim_left(end + 1);
-            if (*after && *after != ';' && *after != '#' && *after != '\n' && *after != '\r') {
-                doc_fail(d, d->line, "text after the section's name: '%.*s' (a section line is "
-                                     "[name] alone, or with a comment)",
-                         (int)strcspn(s, "\r\n") > 60 ? 60 : (int)strcspn(s, "\r\n"), s);
-                return NULL;
-            }
-            if (memchr(s + 1, '[', (size_t)(end - s - 1))) {
-                doc_fail(d, d->line, "a section's name holds '[': '%.*s'",
-                         (int)strcspn(s, "\r\n") > 60 ? 60 : (int)strcspn(s, "\r\n"), s);
-                return NULL;
-            }
-            size_t len = (size_t)(end - s - 1);
-            if (len > 48) {
-                doc_fail(d, d->line, "section name is longer than 48 characters");
-                return NULL;
-            }
-            char name[64];
-            memcpy(name, s + 1, len);
-            name[len] = '\0';
-            if (doc_add_section(d, name, d->line) != 0)
-                return NULL;
-        }
-    }
+    if (*s == '[' && read_section_line(d, s) != 0)
+        return NULL;
     return str;
 }
 

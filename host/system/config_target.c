@@ -22,14 +22,11 @@ static void trim(const char **s, size_t *len)
         (*len)--;
 }
 
-int config_find_target(config_system *cs, const char *text, size_t len, config_target *t,
-                       char *msg, size_t msglen)
+/* "section.key" or "section.key[i]" (blanks trimmed) into t's section, key
+ * and item. */
+static int parse_target_text(const char *text, size_t len, config_target *t, char *msg,
+                             size_t msglen)
 {
-    int whole = t->whole_list;
-    memset(t, 0, sizeof *t);
-    t->whole_list = whole;
-    t->stage = -1;
-    t->item = -1;
     trim(&text, &len);
     const char *dot = memchr(text, '.', len);
     if (!dot || dot == text || dot == text + len - 1) {
@@ -59,18 +56,26 @@ int config_find_target(config_system *cs, const char *text, size_t len, config_t
     }
     memcpy(t->section, sec, slen);
     memcpy(t->key, key, klen);
+    return 0;
+}
+
+/* The table of t's section (a host section's, or a stage's: t->stage and
+ * t->minor set) and in *base the struct its fields are in; NULL with the
+ * reason. */
+static const chute_param *target_table(config_system *cs, config_target *t, void **base,
+                                       char *msg, size_t msglen)
+{
     const chute_param *table = config_host_table(t->section);
-    void *base = NULL;
     t->minor = 1;
     if (table) {
         int sys = !strcmp(t->section, "load");
-        base = sys ? (void *)&cs->system : (void *)cs;
+        *base = sys ? (void *)&cs->system : (void *)cs;
     } else {
         for (size_t i = 0; i < cs->n_stages; i++)
             if (strcmp(cs->stages[i].id, t->section) == 0) {
                 t->stage = (int)i;
                 table = cs->stages[i].plugin->params;
-                base = cs->stages[i].config;
+                *base = cs->stages[i].config;
                 t->minor = cs->stages[i].plugin->hdr.minor;
             }
     }
@@ -85,8 +90,15 @@ int config_find_target(config_system *cs, const char *text, size_t len, config_t
         else
             snprintf(msg, msglen, "unknown section [%s]: a host section or a stage of the "
                                   "chain", t->section);
-        return -1;
+        return NULL;
     }
+    return table;
+}
+
+/* t's key in its section's table; NULL with the reason (a did-you-mean). */
+static const chute_param *target_param(const chute_param *table, const config_target *t,
+                                       char *msg, size_t msglen)
+{
     const chute_param *p = NULL, *best = NULL;
     const char *best_key = NULL;
     for (const chute_param *q = table; q->key; q++) {
@@ -106,36 +118,47 @@ int config_find_target(config_system *cs, const char *text, size_t len, config_t
         else
             snprintf(msg, msglen, "[%s] unknown key '%s' (see 'chuteperf describe %s')",
                      t->section, t->key, t->section);
+        return NULL;
+    }
+    return p;
+}
+
+/* A key of [conditions]: the path angle, or the one of height_above_ground
+ * and landing_zone_elevation the file gives. */
+static int conditions_target(config_system *cs, config_target *t, int list, char *msg,
+                             size_t msglen)
+{
+    /* the host's lists: their items are the grid */
+    if (list) {
+        snprintf(msg, msglen, "[conditions] '%s' is the grid of cases, not a value to "
+                              "vary (a dispersion takes conditions.%s)", t->key,
+                 !strcmp(t->key, "speeds") ? "speed" : "release_altitude");
         return -1;
     }
-    t->param = p;
-    int list = p->kind == CHUTE_PARAM_LIST;
-    if (!strcmp(t->section, "conditions")) {
-        /* the host's lists: their items are the grid */
-        if (list) {
-            snprintf(msg, msglen, "[conditions] '%s' is the grid of cases, not a value to "
-                                  "vary (a dispersion takes conditions.%s)", t->key,
-                     !strcmp(t->key, "speeds") ? "speed" : "release_altitude");
-            return -1;
-        }
-        if (!strcmp(t->key, "path_angle")) {
-            t->field = &cs->system.path_angle_rad; /* an angle: deg or rad */
-            return 0;
-        }
-        int elevation = !strcmp(t->key, "landing_zone_elevation");
-        if (strcmp(t->key, "height_above_ground") != 0 && !elevation) {
-            snprintf(msg, msglen, "[conditions] '%s' is a choice, not a value to vary", t->key);
-            return -1;
-        }
-        /* the one of the two the file gives is the landing zone's */
-        if (elevation != !isnan(cs->landing_elevation_m)) {
-            snprintf(msg, msglen, "[conditions] '%s': the file gives the landing zone by '%s'",
-                     t->key, elevation ? "height_above_ground" : "landing_zone_elevation");
-            return -1;
-        }
-        t->field = elevation ? &cs->landing_elevation_m : &cs->height_above_ground_m;
+    if (!strcmp(t->key, "path_angle")) {
+        t->field = &cs->system.path_angle_rad; /* an angle: deg or rad */
         return 0;
     }
+    int elevation = !strcmp(t->key, "landing_zone_elevation");
+    if (strcmp(t->key, "height_above_ground") != 0 && !elevation) {
+        snprintf(msg, msglen, "[conditions] '%s' is a choice, not a value to vary", t->key);
+        return -1;
+    }
+    /* the one of the two the file gives is the landing zone's */
+    if (elevation != !isnan(cs->landing_elevation_m)) {
+        snprintf(msg, msglen, "[conditions] '%s': the file gives the landing zone by '%s'",
+                 t->key, elevation ? "height_above_ground" : "landing_zone_elevation");
+        return -1;
+    }
+    t->field = elevation ? &cs->landing_elevation_m : &cs->height_above_ground_m;
+    return 0;
+}
+
+/* The number t's parameter is in base (a list's item, the list itself with
+ * whole_list), into t->field. */
+static int target_field(config_target *t, void *base, int list, char *msg, size_t msglen)
+{
+    const chute_param *p = t->param;
     if (t->item >= 0 && !list) {
         snprintf(msg, msglen, "[%s] '%s' is not a list: give it without [i]", t->section, t->key);
         return -1;
@@ -173,6 +196,30 @@ int config_find_target(config_system *cs, const char *text, size_t len, config_t
         t->field = field;
     }
     return 0;
+}
+
+int config_find_target(config_system *cs, const char *text, size_t len, config_target *t,
+                       char *msg, size_t msglen)
+{
+    int whole = t->whole_list;
+    memset(t, 0, sizeof *t);
+    t->whole_list = whole;
+    t->stage = -1;
+    t->item = -1;
+    if (parse_target_text(text, len, t, msg, msglen) != 0)
+        return -1;
+    void *base = NULL;
+    const chute_param *table = target_table(cs, t, &base, msg, msglen);
+    if (!table)
+        return -1;
+    const chute_param *p = target_param(table, t, msg, msglen);
+    if (!p)
+        return -1;
+    t->param = p;
+    int list = p->kind == CHUTE_PARAM_LIST;
+    if (!strcmp(t->section, "conditions"))
+        return conditions_target(cs, t, list, msg, msglen);
+    return target_field(t, base, list, msg, msglen);
 }
 
 int config_simulate_only(const char *section, const char *key)
