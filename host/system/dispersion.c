@@ -40,11 +40,11 @@ static void fmt_si(char *buf, size_t len, const dispersion_item *it, double v)
     snprintf(buf, len, "%g%s%s", v, *unit ? " " : "", unit);
 }
 
-/* The distribution's text into the item.  Returns 0, or -1 with msg. */
-static int parse_distribution(units *u, dispersion_item *it, const char *value, char *msg,
-                              size_t msglen)
+/* The kind a distribution's text names (an index of kinds[]), and its
+ * arguments' parentheses.  Returns the kind, or -1 with msg. */
+static int distribution_kind(const char *value, const char **open_out, const char **close_out,
+                             char *msg, size_t msglen)
 {
-    snprintf(it->text, sizeof it->text, "%s", value);
     const char *open = strchr(value, '(');
     size_t nlen = open ? (size_t)(open - value) : strlen(value);
     while (nlen && (value[nlen - 1] == ' ' || value[nlen - 1] == '\t'))
@@ -67,8 +67,39 @@ static int parse_distribution(units *u, dispersion_item *it, const char *value, 
         snprintf(msg, msglen, "'%s': the arguments end with ')'", value);
         return -1;
     }
-    it->kind = kinds[k].kind;
-    double v[4];
+    *open_out = open;
+    *close_out = close;
+    return k;
+}
+
+/* the file's unit, for the messages about a draw (the value's
+ * text after its number: "250 lb" gives lb) */
+static void first_arg_unit(units *u, dispersion_item *it, const char *arg)
+{
+    char *num_end;
+    (void)strtod(arg, &num_end);
+    while (*num_end == ' ' || *num_end == '\t')
+        num_end++;
+    double one;
+    char one_text[64], ignored[200];
+    it->unit[0] = '\0';
+    it->unit_si = NAN;
+    if (!it->temperature && !it->is_int && it->dim != CHUTE_DIM_NONE && *num_end &&
+        strlen(num_end) < sizeof it->unit) {
+        snprintf(one_text, sizeof one_text, "1 %s", num_end);
+        if (units_parse_quantity(u, one_text, it->dim, &one, ignored, sizeof ignored) == 0 &&
+            one > 0.0) {
+            snprintf(it->unit, sizeof it->unit, "%s", num_end);
+            it->unit_si = one;
+        }
+    }
+}
+
+/* The arguments between open and close into v[]: their count (99: more
+ * than kinds[k] takes, or one too long), or -1 with msg. */
+static int parse_args(units *u, dispersion_item *it, int k, const char *open,
+                      const char *close, double v[4], char *msg, size_t msglen)
+{
     int n = 0;
     const char *s = open + 1;
     for (;;) {
@@ -88,27 +119,8 @@ static int parse_distribution(units *u, dispersion_item *it, const char *value, 
         arg[len] = '\0';
         char why[400];
         int plain = it->kind == DIST_LOGNORMAL && n == 1;
-        if (n == 0) {
-            /* the file's unit, for the messages about a draw (the value's
-             * text after its number: "250 lb" gives lb) */
-            char *num_end;
-            (void)strtod(arg, &num_end);
-            while (*num_end == ' ' || *num_end == '\t')
-                num_end++;
-            double one;
-            char one_text[64], ignored[200];
-            it->unit[0] = '\0';
-            it->unit_si = NAN;
-            if (!it->temperature && !it->is_int && it->dim != CHUTE_DIM_NONE && *num_end &&
-                strlen(num_end) < sizeof it->unit) {
-                snprintf(one_text, sizeof one_text, "1 %s", num_end);
-                if (units_parse_quantity(u, one_text, it->dim, &one, ignored, sizeof ignored) == 0 &&
-                    one > 0.0) {
-                    snprintf(it->unit, sizeof it->unit, "%s", num_end);
-                    it->unit_si = one;
-                }
-            }
-        }
+        if (n == 0)
+            first_arg_unit(u, it, arg);
         if (len == 0 || parse_arg(u, it, arg, plain, &v[n], why, sizeof why) != 0) {
             if (len == 0)
                 snprintf(why, sizeof why, "empty");
@@ -121,17 +133,13 @@ static int parse_distribution(units *u, dispersion_item *it, const char *value, 
             break;
         s = comma + 1;
     }
-    if (n != kinds[k].n_args) {
-        snprintf(msg, msglen, "%s takes %d arguments (%s)", kinds[k].name, kinds[k].n_args,
-                 kinds[k].args);
-        return -1;
-    }
-    it->a = v[0];
-    it->b = v[1];
-    it->c = n > 2 ? v[2] : 0.0;
-    it->d = n > 3 ? v[3] : 0.0;
-    /* Each distribution's own conditions, and the support of a bounded one
-     * within the parameter's range (a draw outside it would be an error). */
+    return n;
+}
+
+/* Each distribution's own conditions, and the support of a bounded one
+ * within the parameter's range (a draw outside it would be an error). */
+static int check_distribution(dispersion_item *it, char *msg, size_t msglen)
+{
     double lo = NAN, hi = NAN;
     switch (it->kind) {
     case DIST_NORMAL:
@@ -187,6 +195,32 @@ static int parse_distribution(units *u, dispersion_item *it, const char *value, 
         return -1;
     }
     return 0;
+}
+
+/* The distribution's text into the item.  Returns 0, or -1 with msg. */
+static int parse_distribution(units *u, dispersion_item *it, const char *value, char *msg,
+                              size_t msglen)
+{
+    snprintf(it->text, sizeof it->text, "%s", value);
+    const char *open, *close;
+    int k = distribution_kind(value, &open, &close, msg, msglen);
+    if (k < 0)
+        return -1;
+    it->kind = kinds[k].kind;
+    double v[4];
+    int n = parse_args(u, it, k, open, close, v, msg, msglen);
+    if (n < 0)
+        return -1;
+    if (n != kinds[k].n_args) {
+        snprintf(msg, msglen, "%s takes %d arguments (%s)", kinds[k].name, kinds[k].n_args,
+                 kinds[k].args);
+        return -1;
+    }
+    it->a = v[0];
+    it->b = v[1];
+    it->c = n > 2 ? v[2] : 0.0;
+    it->d = n > 3 ? v[3] : 0.0;
+    return check_distribution(it, msg, msglen);
 }
 
 int dispersion_field(const dispersion_item *it, config_system *cs, void **field, char *msg,
