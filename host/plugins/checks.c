@@ -407,10 +407,8 @@ static const char *field_type(chute_param_kind kind)
                                          : "int";
 }
 
-/* q->key has been checked; everything else of q is checked here. */
-static int check_param(const chute_plugin *p, const chute_param *q, const objmap *m,
-                       const char *what, char *err, size_t errlen)
-{
+/* The message of a refused parameter q (of the plugin `what`): returns -1
+ * from the check that refuses it. */
 #define BAD(...)                                                              \
     do {                                                                      \
         int n_ = snprintf(err, errlen, "%s: parameter '%s': ", what, q->key); \
@@ -418,7 +416,12 @@ static int check_param(const chute_plugin *p, const chute_param *q, const objmap
             snprintf(err + n_, errlen - (size_t)n_, __VA_ARGS__);             \
         return -1;                                                            \
     } while (0)
-    char why[96], shown[200];
+
+/* q's help, kind, dimension, need and range. */
+static int check_param_kind(const chute_plugin *p, const chute_param *q, const objmap *m,
+                            const char *what, char *err, size_t errlen)
+{
+    char why[96];
     const char *bad;
     if (!q->help)
         BAD("no help text");
@@ -451,6 +454,16 @@ static int check_param(const chute_plugin *p, const chute_param *q, const objmap
         if (q->kind == CHUTE_PARAM_INT && (q->min < -1e9 || q->max > 1e9))
             BAD("range [%g, %g] does not fit an int", q->min, q->max);
     }
+    return 0;
+}
+
+/* q's choices: each a readable [a-z0-9_]+ string, NULL-ended; a set's at
+ * most 32 and without 'all'; the default one of them. */
+static int check_param_choices(const chute_param *q, const objmap *m, const char *what,
+                               char *err, size_t errlen)
+{
+    char shown[200];
+    const char *bad;
     /* Choices are read only for an enumeration, but a pointer the table
      * holds is checked whatever its kind. */
     if ((q->kind == CHUTE_PARAM_ENUM || q->kind == CHUTE_PARAM_CHOICES) && !q->choices)
@@ -498,6 +511,16 @@ static int check_param(const chute_plugin *p, const chute_param *q, const objmap
               q->default_value == floor(q->default_value)))
             BAD("default %g is not one of its %d choices", q->default_value, n);
     }
+    return 0;
+}
+
+/* q->key has been checked; everything else of q is checked here. */
+static int check_param(const chute_plugin *p, const chute_param *q, const objmap *m,
+                       const char *what, char *err, size_t errlen)
+{
+    if (check_param_kind(p, q, m, what, err, errlen) != 0 ||
+        check_param_choices(q, m, what, err, errlen) != 0)
+        return -1;
     if (q->kind == CHUTE_PARAM_BOOL && q->need == CHUTE_PARAM_DEFAULT &&
         q->default_value != 0 && q->default_value != 1)
         BAD("boolean default %g is neither 0 nor 1", q->default_value);
@@ -522,14 +545,12 @@ static int check_param(const chute_plugin *p, const chute_param *q, const objmap
         BAD("offset %zu does not fit a %s in the %zu-byte config", q->offset,
             field_type(q->kind), p->config_size);
     return 0;
-#undef BAD
 }
+#undef BAD
 
-/* The struct's fields (header checked, hdr.size bytes readable).  m: the
- * plugin's segments, every pointer checked against them before it is
- * followed; NULL for a struct of the host's own. */
-int check_plugin(const chute_plugin *p, const objmap *m, const char *what, char *err,
-                 size_t errlen)
+/* The plugin's id (valid, not a host section's) and its summary. */
+static int check_plugin_strings(const chute_plugin *p, const objmap *m, const char *what,
+                                char *err, size_t errlen)
 {
     char why[96], shown[200];
     const char *bad;
@@ -567,6 +588,15 @@ int check_plugin(const chute_plugin *p, const objmap *m, const char *what, char 
         snprintf(err, errlen, "%s: its summary %s", what, bad);
         return -1;
     }
+    return 0;
+}
+
+/* Its callbacks: the mandatory ones, each in an executable segment, and the
+ * simulation's. */
+static int check_plugin_callbacks(const chute_plugin *p, const objmap *m, const char *what,
+                                  char *err, size_t errlen)
+{
+    const char *bad;
     const char *missing = !p->create ? "create" : !p->run ? "run" : !p->destroy ? "destroy" : NULL;
     if (missing) {
         snprintf(err, errlen, "%s: missing mandatory callback '%s'", what, missing);
@@ -601,16 +631,16 @@ int check_plugin(const chute_plugin *p, const objmap *m, const char *what, char 
         snprintf(err, errlen, "%s: its simulation %s", what, bad);
         return -1;
     }
-    if (p->config_size > MAX_CONFIG_SIZE) {
-        snprintf(err, errlen, "%s: its config_size %zu is more than the %u bytes a config may have",
-                 what, p->config_size, MAX_CONFIG_SIZE);
-        return -1;
-    }
-    if (!p->params) {
-        snprintf(err, errlen, "%s: no parameter table (an empty one is just CHUTE_PARAM_END)",
-                 what);
-        return -1;
-    }
+    return 0;
+}
+
+/* Its parameter table, up to its end: each entry readable, its key valid
+ * and not given twice, the rest of it (check_param). */
+static int check_param_table(const chute_plugin *p, const objmap *m, const char *what,
+                             char *err, size_t errlen)
+{
+    char shown[200];
+    const char *bad;
     for (size_t n = 0;; n++) {
         /* Integer arithmetic: the table's address is not trusted yet. */
         const chute_param *q =
@@ -650,6 +680,30 @@ int check_plugin(const chute_plugin *p, const objmap *m, const char *what, char 
         if (check_param(p, q, m, what, err, errlen) != 0)
             return -1;
     }
+    return 0;
+}
+
+/* The struct's fields (header checked, hdr.size bytes readable).  m: the
+ * plugin's segments, every pointer checked against them before it is
+ * followed; NULL for a struct of the host's own. */
+int check_plugin(const chute_plugin *p, const objmap *m, const char *what, char *err,
+                 size_t errlen)
+{
+    if (check_plugin_strings(p, m, what, err, errlen) != 0 ||
+        check_plugin_callbacks(p, m, what, err, errlen) != 0)
+        return -1;
+    if (p->config_size > MAX_CONFIG_SIZE) {
+        snprintf(err, errlen, "%s: its config_size %zu is more than the %u bytes a config may have",
+                 what, p->config_size, MAX_CONFIG_SIZE);
+        return -1;
+    }
+    if (!p->params) {
+        snprintf(err, errlen, "%s: no parameter table (an empty one is just CHUTE_PARAM_END)",
+                 what);
+        return -1;
+    }
+    if (check_param_table(p, m, what, err, errlen) != 0)
+        return -1;
     return check_notes(p, m, what, err, errlen);
 }
 
