@@ -6,9 +6,10 @@ add_library(chuteperf_core STATIC
   engine/chain.c engine/margin.c engine/mc_statefile.c engine/opening.c engine/mc_stats.c engine/montecarlo.c engine/simulate.c engine/sweep.c
   engine/validity.c engine/warn_tally.c
   engine/drift.c
-  system/config.c system/dispersion.c system/materials.c system/units.c
-  system/sounding.c
-  plugins/abi.c plugins/canopy.c plugins/loader.c
+  system/config.c system/config_conditions.c system/config_describe.c system/config_doc.c
+  system/config_target.c system/config_values.c system/dispersion.c system/materials.c system/units.c
+  system/units_text.c system/sounding.c
+  plugins/abi.c plugins/canopy.c plugins/checks.c plugins/loader.c plugins/search.c
   stages/builtin_descent.c stages/builtin_inflation.c stages/builtin_line_deployment.c
   base/suggest.c base/text.c)
 target_include_directories(chuteperf_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
