@@ -81,7 +81,7 @@ static const char *text_problem(const char *text, char *buf, size_t len)
 
 /* s quoted into a message: at most 40 bytes, anything but printable ASCII
  * as \xNN, so that a refused string cannot reach the terminal raw. */
-const char *show(char *buf, size_t len, const char *s)
+const char *loader_show(char *buf, size_t len, const char *s)
 {
     size_t o = 0, i = 0;
     for (; s[i] && i < 40 && o + 5 < len; i++) {
@@ -330,7 +330,7 @@ static int check_notes(const chute_plugin *p, const objmap *m, const char *what,
             known = strcmp(r->key, q->key) == 0;
         if (!known) {
             snprintf(err, errlen, "%s: note %zu is on '%s', which is not one of its parameters",
-                     what, n + 1, show(shown, sizeof shown, q->key));
+                     what, n + 1, loader_show(shown, sizeof shown, q->key));
             return -1;
         }
         for (const chute_param_note *r = notes; r != q; r++)
@@ -487,7 +487,7 @@ static int check_param_choices(const chute_param *q, const objmap *m, const char
             if ((bad = string_problem(m, c)))
                 BAD("choice %d (%p) %s", n + 1, (const void *)c, bad);
             if (!loader_valid_id(c))
-                BAD("choice '%s' is not [a-z0-9_]+", show(shown, sizeof shown, c));
+                BAD("choice '%s' is not [a-z0-9_]+", loader_show(shown, sizeof shown, c));
         }
         if ((q->kind == CHUTE_PARAM_ENUM || q->kind == CHUTE_PARAM_CHOICES) && n == 0)
             BAD("an enumeration without choices");
@@ -564,7 +564,7 @@ static int check_plugin_strings(const chute_plugin *p, const objmap *m, const ch
     }
     if (!loader_valid_id(p->id)) {
         snprintf(err, errlen, "%s: its id '%s' is not [a-z0-9_]+", what,
-                 show(shown, sizeof shown, p->id));
+                 loader_show(shown, sizeof shown, p->id));
         return -1;
     }
     if (loader_reserved_id(p->id)) {
@@ -669,7 +669,7 @@ static int check_param_table(const chute_plugin *p, const objmap *m, const char 
         }
         if (!loader_valid_id(q->key)) {
             snprintf(err, errlen, "%s: parameter key '%s' is not [a-z0-9_]+", what,
-                     show(shown, sizeof shown, q->key));
+                     loader_show(shown, sizeof shown, q->key));
             return -1;
         }
         for (const chute_param *r = p->params; r != q; r++)
@@ -686,7 +686,7 @@ static int check_param_table(const chute_plugin *p, const objmap *m, const char 
 /* The struct's fields (header checked, hdr.size bytes readable).  m: the
  * plugin's segments, every pointer checked against them before it is
  * followed; NULL for a struct of the host's own. */
-int check_plugin(const chute_plugin *p, const objmap *m, const char *what, char *err,
+int loader_check_one(const chute_plugin *p, const objmap *m, const char *what, char *err,
                  size_t errlen)
 {
     if (check_plugin_strings(p, m, what, err, errlen) != 0 ||
@@ -711,7 +711,7 @@ int loader_check_plugin(const chute_plugin *p, const char *what, char *err, size
 {
     if (check_header(&p->hdr, what, "plugin struct", err, errlen) != 0)
         return -1;
-    return check_plugin(p, NULL, what, err, errlen);
+    return loader_check_one(p, NULL, what, err, errlen);
 }
 
 /* The entry symbol at addr (from dlsym on the object lm): defined by that
@@ -834,7 +834,7 @@ int check_canopy_entry(const void *entry, const objmap *m, const char *what, cha
     }
     if (!loader_valid_id(cm->id)) {
         snprintf(err, errlen, "%s: its id '%s' is not [a-z0-9_]+", what,
-                 show(shown, sizeof shown, cm->id));
+                 loader_show(shown, sizeof shown, cm->id));
         return -1;
     }
     if ((bad = module_string_problem(m, cm->summary, buf, sizeof buf))) {
@@ -869,7 +869,7 @@ int check_canopy_entry(const void *entry, const objmap *m, const char *what, cha
     }
     if (strcmp(c->id, cm->id) != 0) {
         snprintf(err, errlen, "%s: its constants are for '%s', not '%s'", what,
-                 show(shown, sizeof shown, c->id), cm->id);
+                 loader_show(shown, sizeof shown, c->id), cm->id);
         return -1;
     }
     if (c->fill_law < 0 || c->fill_law >= CHUTE_FILL_LAW_COUNT_) {

@@ -231,7 +231,7 @@ typedef struct entry_kind {
 static int check_plugin_entry(const void *entry, const objmap *m, const char *what, char *err,
                               size_t errlen)
 {
-    return check_plugin(entry, m, what, err, errlen);
+    return loader_check_one(entry, m, what, err, errlen);
 }
 
 static const entry_kind method_kind = {ENTRY_SYMBOL, "chute_plugin_entry_v", "chuteperf plugin",

@@ -65,7 +65,7 @@ struct loader {
 
 /* s quoted into a message: at most 40 bytes, anything but printable ASCII
  * as \xNN. */
-const char *show(char *buf, size_t len, const char *s);
+const char *loader_show(char *buf, size_t len, const char *s);
 /* Replaces, in place, what is not fit to print by '?'. */
 void clean_text(char *s);
 /* The segments of the object `lm`. */
@@ -78,7 +78,7 @@ int check_header_sized(const chute_abi_header *h, const char *what,
                        const char *structure, abi_struct which, char *err, size_t errlen);
 /* A plugin struct's fields, every pointer checked against m (NULL: the
  * host's own). */
-int check_plugin(const chute_plugin *p, const objmap *m, const char *what, char *err,
+int loader_check_one(const chute_plugin *p, const objmap *m, const char *what, char *err,
                  size_t errlen);
 /* The entry symbol at addr: the object's own, a data object of at least
  * min_size bytes, aligned, inside a readable segment of m. */

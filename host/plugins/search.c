@@ -229,7 +229,7 @@ static void walk_dirs(loader *ld, int canopies,
                                                 "type can name it"
                                               : "'%s/%s': its name is not <id>.so with an id of "
                                                 "[a-z0-9_]+, so no chain can name it",
-                         ld->dirs[i], show(shown, sizeof shown, de->d_name));
+                         ld->dirs[i], loader_show(shown, sizeof shown, de->d_name));
                 fn(ctx, i, "", ld->dirs[i], why);
                 continue;
             }

@@ -339,7 +339,7 @@ static int fill_table(ini_doc *d, units *u, const char *section, const chute_par
 
 static int parse_chain(ini_doc *d, loader *ld, config_system *cs)
 {
-    entry *e = require(d, "system", "chain");
+    entry *e = config_require(d, "system", "chain");
     if (!e)
         return -1;
     const char *s = e->value;
@@ -353,7 +353,7 @@ static int parse_chain(ini_doc *d, loader *ld, config_system *cs)
     }
     const char *it;
     size_t len;
-    while (next_item(&s, &it, &len)) {
+    while (config_next_item(&s, &it, &len)) {
         if (len == 0) {
             doc_fail(d, e->line, "[system] 'chain': empty item %zu in '%s'", cs->n_stages + 1,
                      e->value);
@@ -658,14 +658,14 @@ static int keep_sets(config_system *cs, const config_set *sets, size_t n_sets)
  * stage of the chain. */
 static int parse_system(ini_doc *d, loader *ld, config_system *cs)
 {
-    entry *name = require(d, "system", "name");
+    entry *name = config_require(d, "system", "name");
     if (!name)
         return -1;
     if (!*name->value) {
         doc_fail(d, name->line, "[system] 'name': no value given");
         return -1;
     }
-    cs->name = xstrdup(name->value);
+    cs->name = config_strdup(name->value);
     if (parse_chain(d, ld, cs) != 0)
         return -1;
     if (check_sections(d, ld, cs) != 0)
@@ -687,8 +687,8 @@ static int keep_dispersion(ini_doc *d, config_system *cs)
             return -1;
         cs->dispersion = more;
         config_entry *x = &cs->dispersion[cs->n_dispersion];
-        x->key = xstrdup(e->key);
-        x->value = xstrdup(e->value);
+        x->key = config_strdup(e->key);
+        x->value = config_strdup(e->value);
         x->line = e->line;
         cs->n_dispersion++;
         if (!x->key || !x->value)
@@ -799,7 +799,7 @@ static config_system *load_stream(const char *path, FILE *f, const config_set *s
     if (doc_read(&d) != 0 || doc_apply_sets(&d) != 0)
         goto fail;
     cs->loader = ld;
-    cs->path = xstrdup(path);
+    cs->path = config_strdup(path);
     if (keep_sets(cs, sets, n_sets) != 0 || parse_system(&d, ld, cs) != 0 ||
         parse_conditions(&d, u, cs) != 0 || parse_host_sections(&d, u, ld, cs) != 0 ||
         parse_stages(&d, u, cs) != 0)

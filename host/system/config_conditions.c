@@ -15,7 +15,7 @@ static int parse_list_entry(ini_doc *d, units *u, const char *section, const cha
     for (const chute_param *t = config_host_table(section); t->key; t++)
         if (strcmp(t->key, key) == 0)
             p = t;
-    entry *e = require(d, section, key);
+    entry *e = config_require(d, section, key);
     if (!e)
         return -1;
     char msg[512];
@@ -78,7 +78,7 @@ static int parse_landing(ini_doc *d, units *u, config_system *cs)
             return -1;
         }
     } else {
-        if (!(h = require(d, "conditions", "height_above_ground")))
+        if (!(h = config_require(d, "conditions", "height_above_ground")))
             return -1;
         const chute_param *p = &conditions_table[1];
         if (parse_param_value(u, p, 1, h->value, &cs->height_above_ground_m, msg,

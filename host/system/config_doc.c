@@ -27,7 +27,7 @@ static uint64_t hash_pair(const char *a, const char *b)
     return h;
 }
 
-char *xstrdup(const char *s)
+char *config_strdup(const char *s)
 {
     size_t n = strlen(s) + 1;
     char *d = malloc(n);
@@ -178,7 +178,7 @@ static int doc_add_section(ini_doc *d, const char *name, int line)
         d->sections = ns;
         d->cap_sections = cap;
     }
-    d->sections[d->n_sections].name = xstrdup(name);
+    d->sections[d->n_sections].name = config_strdup(name);
     d->sections[d->n_sections].line = line;
     if (!d->sections[d->n_sections].name) {
         doc_fail(d, line, "out of memory");
@@ -344,7 +344,7 @@ static int doc_add_entry(ini_doc *d, const char *section, const char *key, const
     if (*slot && line < 0 && d->entries[*slot - 1].line > 0) {
         /* --set: the file's value is replaced, and the option answers for it */
         entry *e = &d->entries[*slot - 1];
-        char *v = xstrdup(value);
+        char *v = config_strdup(value);
         if (!v) {
             doc_fail(d, line, "out of memory");
             return -1;
@@ -375,9 +375,9 @@ static int doc_add_entry(ini_doc *d, const char *section, const char *key, const
         d->cap_entries = cap;
     }
     entry *e = &d->entries[d->n_entries];
-    e->section = xstrdup(section);
-    e->key = xstrdup(key);
-    e->value = xstrdup(value);
+    e->section = config_strdup(section);
+    e->key = config_strdup(key);
+    e->value = config_strdup(value);
     e->line = line;
     e->consumed = 0;
     d->n_entries++;
@@ -599,7 +599,7 @@ int reject_unknown_keys(ini_doc *d, const char *section, const chute_param *tabl
     return 0;
 }
 
-entry *require(ini_doc *d, const char *section, const char *key)
+entry *config_require(ini_doc *d, const char *section, const char *key)
 {
     entry *e = doc_get(d, section, key);
     if (!e) {

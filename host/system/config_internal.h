@@ -65,7 +65,7 @@ typedef struct ini_doc {
     size_t n_sets;
 } ini_doc;
 
-char *xstrdup(const char *s);
+char *config_strdup(const char *s);
 /* The first failure, "path:line: ..." (a --set's line is negative: the
  * option names it; 0: the file). */
 void doc_fail(ini_doc *d, int line, const char *fmt, ...)
@@ -78,7 +78,7 @@ void doc_free(ini_doc *d);
 const section_rec *doc_section(const ini_doc *d, const char *name);
 entry *doc_get(ini_doc *d, const char *section, const char *key);
 /* The entry of a required host key, or NULL with the failure recorded. */
-entry *require(ini_doc *d, const char *section, const char *key);
+entry *config_require(ini_doc *d, const char *section, const char *key);
 int known_key(const chute_param *table, const char *key);
 /* Any key of [section] that the table does not declare is an error. */
 int reject_unknown_keys(ini_doc *d, const char *section, const chute_param *table);
@@ -102,7 +102,7 @@ int parse_conditions(ini_doc *d, units *u, config_system *cs);
 void format_si(char *buf, size_t len, double v, chute_dimension dim);
 /* The next item of a comma-separated value (blanks trimmed); 0 after the
  * last. */
-int next_item(const char **s, const char **item, size_t *len);
+int config_next_item(const char **s, const char **item, size_t *len);
 int parse_angle(const char *value, double *rad, char *msg, size_t msglen);
 int parse_param_value(units *u, const chute_param *p, int minor, const char *value,
                       void *field, char *msg, size_t msglen);

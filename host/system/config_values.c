@@ -101,7 +101,7 @@ static int parse_choices(const chute_param *p, const char *value, unsigned *bits
     unsigned set = 0;
     const char *s = value, *it;
     size_t len;
-    while (next_item(&s, &it, &len)) {
+    while (config_next_item(&s, &it, &len)) {
         int k = -1;
         const char *best = NULL;
         char word[72];
@@ -299,7 +299,7 @@ void set_default(const chute_param *p, void *field)
 /* The next item of a comma-separated value, blanks trimmed: *item and *len
  * (0 for an empty item); *s moves past its comma.  Returns 0 after the last
  * item. */
-int next_item(const char **s, const char **item, size_t *len)
+int config_next_item(const char **s, const char **item, size_t *len)
 {
     if (!*s)
         return 0;
@@ -333,7 +333,7 @@ static long list_items(units *u, const char *text, chute_dimension dim, double m
     size_t len;
     if (grow)
         *grow = NULL;
-    while (next_item(&s, &it, &len)) {
+    while (config_next_item(&s, &it, &len)) {
         char item[256];
         if (len == 0) {
             snprintf(err, errlen, "empty item %zu in the list '%.60s%s'", n + 1, text,

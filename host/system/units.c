@@ -284,13 +284,13 @@ static int unknown_name(value *v, const factor *x, chute_dimension dim)
 {
     const char *s = suggest_unit(x->name, dim);
     if (dim == CHUTE_DIM_NONE)
-        return s ? bad(v, "unknown unit '%s' (did you mean '%s'?); a dimensionless value is %s",
+        return s ? units_bad(v, "unknown unit '%s' (did you mean '%s'?); a dimensionless value is %s",
                        x->name, s, dim_common[dim])
-                 : bad(v, "unknown unit '%s'; a dimensionless value is %s", x->name,
+                 : units_bad(v, "unknown unit '%s'; a dimensionless value is %s", x->name,
                        dim_common[dim]);
     if (s)
-        return bad(v, "unknown unit '%s' (did you mean '%s'?)", x->name, s);
-    return bad(v, "unknown unit '%s' (units of %s: %s)", x->name, dim_names[dim],
+        return units_bad(v, "unknown unit '%s' (did you mean '%s'?)", x->name, s);
+    return units_bad(v, "unknown unit '%s' (units of %s: %s)", x->name, dim_names[dim],
                dim_common[dim]);
 }
 
@@ -366,7 +366,7 @@ static int check_name(units *u, value *v, const factor *x, chute_dimension dim)
     char pre[16], base[64];
     if (prefix_on_non_si(u, x->name, pre, sizeof pre, base, sizeof base)) {
         ut_free(unit);
-        return bad(v, "'%s' is the SI prefix '%s' on '%s', which is not an SI unit: an SI "
+        return units_bad(v, "'%s' is the SI prefix '%s' on '%s', which is not an SI unit: an SI "
                       "prefix goes on SI units only (write the value in %s)",
                    x->name, pre, base, base);
     }
@@ -375,29 +375,29 @@ static int check_name(units *u, value *v, const factor *x, chute_dimension dim)
     int pure = ut_is_dimensionless(unit);
     ut_free(unit);
     if (st != UT_SUCCESS)
-        return bad(v, "cannot analyse the unit '%s'", x->name);
+        return units_bad(v, "cannot analyse the unit '%s'", x->name);
     if (p.offset)
         return dim == CHUTE_DIM_NONE
-                   ? bad(v, "'%s' is a unit with an offset (a scale whose 0 is not zero): a "
+                   ? units_bad(v, "'%s' is a unit with an offset (a scale whose 0 is not zero): a "
                             "dimensionless value is %s",
                          x->name, dim_common[dim])
-                   : bad(v, "'%s' is not a unit of %s: it is a unit with an offset (a scale "
+                   : units_bad(v, "'%s' is not a unit of %s: it is a unit with an offset (a scale "
                             "whose 0 is not zero)",
                          x->name, dim_names[dim]);
     if (p.log || p.timestamp)
-        return bad(v, "'%s' is a %s unit, never %s", x->name,
+        return units_bad(v, "'%s' is a %s unit, never %s", x->name,
                    p.log ? "logarithmic" : "time-stamp", dim_articles[dim]);
     if (p.angle)
         return dim == CHUTE_DIM_NONE
-                   ? bad(v, "'%s' is an angular unit: a dimensionless value is %s, never an angle",
+                   ? units_bad(v, "'%s' is an angular unit: a dimensionless value is %s, never an angle",
                          x->name, dim_common[dim])
-                   : bad(v, "'%s' is an angular unit, never part of %s", x->name,
+                   : units_bad(v, "'%s' is an angular unit, never part of %s", x->name,
                          dim_articles[dim]);
     if (dim == CHUTE_DIM_NONE)
-        return bad(v, "a dimensionless value takes no unit ('%s'): it is %s",
+        return units_bad(v, "a dimensionless value takes no unit ('%s'): it is %s",
                    excerpt(q, sizeof q, x->at, x->len), dim_common[dim]);
     if (pure)
-        return bad(v, "'%s' is a pure number, not a unit: %s is one number followed by its "
+        return units_bad(v, "'%s' is a pure number, not a unit: %s is one number followed by its "
                       "unit",
                    x->name, dim_articles[dim]);
     return 0;
@@ -444,9 +444,9 @@ static int wrong_dimension(units *u, value *v, const ut_unit *given, const char 
     if (is > 0)
         snprintf(but, sizeof but, " but of %s", dim_names[is]);
     if (mean)
-        return bad(v, "'%s' is not a unit of %s%s (did you mean '%s'?)", q, dim_names[dim], but,
+        return units_bad(v, "'%s' is not a unit of %s%s (did you mean '%s'?)", q, dim_names[dim], but,
                    mean);
-    return bad(v, "'%s' is not a unit of %s%s (units of %s: %s)", q, dim_names[dim], but,
+    return units_bad(v, "'%s' is not a unit of %s%s (units of %s: %s)", q, dim_names[dim], but,
                dim_names[dim], dim_common[dim]);
 }
 
@@ -509,7 +509,7 @@ int units_parse_quantity(units *u, const char *text, chute_dimension dim,
     }
     factor f[MAX_FACTORS];
     size_t nf = 0;
-    if (tokenize(&v, unit_text, f, &nf) != 0)
+    if (units_tokenize(&v, unit_text, f, &nf) != 0)
         return -1;
     if (dim == CHUTE_DIM_NONE) {
         if (nf == 1 && f[0].power == 1 && f[0].len == strlen(f[0].name) &&
@@ -521,7 +521,7 @@ int units_parse_quantity(units *u, const char *text, chute_dimension dim,
             if (strcmp(f[i].name, "%") != 0 && strcmp(f[i].name, "percent") != 0 &&
                 check_name(u, &v, &f[i], dim) != 0)
                 return -1;
-        return bad(&v, "a percentage is written '32 %%' or '32 percent', without a power or "
+        return units_bad(&v, "a percentage is written '32 %%' or '32 percent', without a power or "
                        "other units");
     }
     /* Each name alone first, then the product of their powers. */
@@ -545,7 +545,7 @@ int units_parse_quantity(units *u, const char *text, chute_dimension dim,
             given = NULL;
         }
         if (!given)
-            return bad(&v, "udunits2 cannot form the unit (status %d)", (int)ut_get_status());
+            return units_bad(&v, "udunits2 cannot form the unit (status %d)", (int)ut_get_status());
     }
     /* The unit's text for messages: the unit part, trailing blanks off. */
     char ut_text[128];
@@ -569,7 +569,7 @@ int units_parse_quantity(units *u, const char *text, chute_dimension dim,
     cv_converter *cv = ut_get_converter(given, target);
     ut_free(given);
     if (!cv)
-        return bad(&v, "cannot convert '%s' to %s", ut_text, si_symbols[dim]);
+        return units_bad(&v, "cannot convert '%s' to %s", ut_text, si_symbols[dim]);
     double out = cv_convert_double(cv, x) * scale;
     cv_free(cv);
     if (!isfinite(out)) {

@@ -16,7 +16,7 @@ typedef struct value {
 
 void value_init(value *v, const char *text, char *err, size_t errlen);
 /* "'TEXT': " and the message; returns -1. */
-int bad(value *v, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+int units_bad(value *v, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 /* A printable excerpt of s[0..len) for a message (control bytes as '?', a
  * long text cut and ending in "..."). */
 const char *excerpt(char *buf, size_t cap, const char *s, size_t len);
@@ -35,6 +35,6 @@ int check_comment(value *v);
 /* The number at the start of the text; *rest after it and its blanks. */
 int parse_leading_number(value *val, double *value_out, const char **rest);
 /* Splits the unit part of a value into factors. */
-int tokenize(value *v, const char *s, factor *f, size_t *nf);
+int units_tokenize(value *v, const char *s, factor *f, size_t *nf);
 
 #endif

@@ -47,7 +47,7 @@ void value_init(value *v, const char *text, char *err, size_t errlen)
 }
 
 /* "'TEXT': " and the message; returns -1. */
-int bad(value *v, const char *fmt, ...)
+int units_bad(value *v, const char *fmt, ...)
 {
     int n = snprintf(v->err, v->errlen, "'%s': ", v->q);
     if (n < 0 || (size_t)n >= v->errlen)
@@ -122,7 +122,7 @@ int check_comment(value *v)
     char before[64], after[64];
     excerpt(before, sizeof before, v->text, (size_t)(c - v->text));
     excerpt(after, sizeof after, c, strlen(c));
-    return bad(v, "'%s' looks like a comment without a blank before its '%c': write '%s %s' "
+    return units_bad(v, "'%s' looks like a comment without a blank before its '%c': write '%s %s' "
                   "(a comment after a value starts with a blank)",
                after, *c, before, after);
 }
@@ -177,10 +177,10 @@ int units_parse_count(const char *text, double *out, char *err, size_t errlen)
         char r[64];
         excerpt(r, sizeof r, rest, strlen(rest));
         if (*rest == '%' || strncmp(rest, "percent", 7) == 0)
-            return bad(&v, "a count is a plain whole number, never a percentage ('%s')", r);
+            return units_bad(&v, "a count is a plain whole number, never a percentage ('%s')", r);
         if (scan_number(rest) > 0)
-            return bad(&v, "a count is one plain whole number, found a second number '%s'", r);
-        return bad(&v, "a count is a plain whole number, without a unit ('%s')", r);
+            return units_bad(&v, "a count is one plain whole number, found a second number '%s'", r);
+        return units_bad(&v, "a count is a plain whole number, without a unit ('%s')", r);
     }
     if (x != floor(x)) {
         snprintf(err, errlen, "'%s' is not a whole number", v.q);
@@ -248,14 +248,14 @@ static int parse_power(value *v, const char *name_at, const char **s, int *power
         for (; is_digit(*p); p++, digits++)
             n = n > 1000 ? n : n * 10 + (*p - '0');
         if (digits == 0)
-            return bad(v, "'%s' needs a whole number after its '%.*s' (as in 'ft^2')",
+            return units_bad(v, "'%s' needs a whole number after its '%.*s' (as in 'ft^2')",
                        excerpt(q, sizeof q, name_at, (size_t)(p - name_at)),
                        *op == '^' ? 1 : 2, op);
         if (*p == '.' && is_digit(p[1])) {
             const char *e = p + 1;
             while (is_digit(*e))
                 e++;
-            return bad(v, "the power in '%s' is not a whole number",
+            return units_bad(v, "the power in '%s' is not a whole number",
                        excerpt(q, sizeof q, name_at, (size_t)(e - name_at)));
         }
     } else {
@@ -274,11 +274,11 @@ static int parse_power(value *v, const char *name_at, const char **s, int *power
             p += len;
         }
         if (digits == 0)
-            return bad(v, "'%s' has a superscript sign without a digit",
+            return units_bad(v, "'%s' has a superscript sign without a digit",
                        excerpt(q, sizeof q, name_at, (size_t)(p - name_at)));
     }
     if (n == 0 || n > MAX_POWER)
-        return bad(v, "the power in '%s' is out of range: a power is a whole number from "
+        return units_bad(v, "the power in '%s' is out of range: a power is a whole number from "
                       "-%d to %d, not 0",
                    excerpt(q, sizeof q, name_at, (size_t)(p - name_at)), MAX_POWER, MAX_POWER);
     *power = sign * (int)n;
@@ -295,7 +295,7 @@ static int not_a_name(value *v, const char *s, size_t n_factors, int after_op)
     if (num > 0) {
         const char *after = skip_space(s + num);
         if (n_factors == 0)
-            return bad(v, "expected one number followed by a unit, found a second number '%s'",
+            return units_bad(v, "expected one number followed by a unit, found a second number '%s'",
                        excerpt(q, sizeof q, s, rest));
         if (!after_op && (is_letter(*after) || *after == '%')) {
             /* "1000 ft 2000 ft": a list without its comma; "5 ft 6 in": a
@@ -313,53 +313,53 @@ static int not_a_name(value *v, const char *s, size_t n_factors, int after_op)
             while (l2 && (after[l2 - 1] == ' ' || after[l2 - 1] == '\t'))
                 l2--;
             if (l1 == l2 && memcmp(u1, after, l1) == 0)
-                return bad(v, "two values, '%s' and '%s': is a comma missing? (a list "
+                return units_bad(v, "two values, '%s' and '%s': is a comma missing? (a list "
                               "separates its items with commas; a value is one number "
                               "followed by one unit)",
                            first, excerpt(q, sizeof q, s, rest));
-            return bad(v, "two quantities, '%s' and '%s': a value is one number followed by "
+            return units_bad(v, "two quantities, '%s' and '%s': a value is one number followed by "
                           "one unit (give it in one unit; a list separates its items with "
                           "commas)",
                        first, excerpt(q, sizeof q, s, rest));
         }
-        return bad(v, "a number after the unit ('%s'): a value is one number followed by one "
+        return units_bad(v, "a number after the unit ('%s'): a value is one number followed by one "
                       "unit, and a unit holds no numbers",
                    excerpt(q, sizeof q, s, rest));
     }
     switch (*s) {
     case '@':
-        return bad(v, "'%s' is an offset: a value is one number followed by one unit, "
+        return units_bad(v, "'%s' is an offset: a value is one number followed by one unit, "
                       "without '@'",
                    excerpt(q, sizeof q, s, rest));
     case '(':
     case ')':
-        return bad(v, "'%s': parentheses are not part of a unit (a unit is names with "
+        return units_bad(v, "'%s': parentheses are not part of a unit (a unit is names with "
                       "powers, products and one '/', as in 'ft/s' or 'ft^2')",
                    excerpt(q, sizeof q, s, rest));
     case ',':
-        return bad(v, "a comma in a single value ('%s'): a decimal point is '.', and only a "
+        return units_bad(v, "a comma in a single value ('%s'): a decimal point is '.', and only a "
                       "list separates items with commas",
                    excerpt(q, sizeof q, s, rest));
     case '^':
         if (n_factors > 0 && !after_op)
-            return bad(v, "a power follows its unit without a blank ('%s': write 'ft^2')",
+            return units_bad(v, "a power follows its unit without a blank ('%s': write 'ft^2')",
                        excerpt(q, sizeof q, s, rest));
         /* fall through */
     case '/':
     case '*':
     case '.':
-        return bad(v, "'%c' needs a unit before it ('%s')", *s, excerpt(q, sizeof q, s, rest));
+        return units_bad(v, "'%c' needs a unit before it ('%s')", *s, excerpt(q, sizeof q, s, rest));
     default:
         break;
     }
     if (product_op(s))
-        return bad(v, "'%.2s' needs a unit before it ('%s')", s, excerpt(q, sizeof q, s, rest));
+        return units_bad(v, "'%.2s' needs a unit before it ('%s')", s, excerpt(q, sizeof q, s, rest));
     size_t len;
     if (superscript(s, &len) >= 0)
-        return bad(v, "a superscript power follows its unit without a blank ('%s')",
+        return units_bad(v, "a superscript power follows its unit without a blank ('%s')",
                    excerpt(q, sizeof q, s, rest));
     if ((unsigned char)s[0] == 0xC2 && (unsigned char)s[1] == 0xB0)
-        return bad(v, "'%s': '\xC2\xB0' marks an angle or a temperature scale, neither of "
+        return units_bad(v, "'%s': '\xC2\xB0' marks an angle or a temperature scale, neither of "
                       "which a value takes",
                    excerpt(q, sizeof q, s, rest));
     /* One character, whole, however many bytes its UTF-8 takes. */
@@ -369,8 +369,8 @@ static int not_a_name(value *v, const char *s, size_t n_factors, int after_op)
         if (((unsigned char)s[i] & 0xC0) != 0x80)
             len = 0; /* not UTF-8 */
     if (len == 0 || c < 0x20 || c == 0x7F)
-        return bad(v, "unexpected byte 0x%02X in the unit", (unsigned)c);
-    return bad(v, "unexpected '%.*s' in the unit (a unit is names with powers, products "
+        return units_bad(v, "unexpected byte 0x%02X in the unit", (unsigned)c);
+    return units_bad(v, "unexpected '%.*s' in the unit (a unit is names with powers, products "
                   "and one '/', as in 'ft/s' or 'ft^2')",
                (int)len, s);
 }
@@ -388,7 +388,7 @@ static int read_name(value *v, const char **s, char *buf)
     }
     size_t n = (size_t)(p - at);
     if (n >= MAX_NAME)
-        return bad(v, "unknown unit '%s'", excerpt(q, sizeof q, at, n));
+        return units_bad(v, "unknown unit '%s'", excerpt(q, sizeof q, at, n));
     memcpy(buf, at, n);
     buf[n] = '\0';
     *s = p;
@@ -396,7 +396,7 @@ static int read_name(value *v, const char **s, char *buf)
 }
 
 /* Splits the unit part of a value into factors. */
-int tokenize(value *v, const char *s, factor *f, size_t *nf)
+int units_tokenize(value *v, const char *s, factor *f, size_t *nf)
 {
     size_t n = 0;
     int denominator = 0;
@@ -406,14 +406,14 @@ int tokenize(value *v, const char *s, factor *f, size_t *nf)
         /* A factor is expected at s. */
         if (*s == '\0') {
             if (after_op)
-                return bad(v, "the unit ends in '%.*s': it needs a unit after it",
+                return units_bad(v, "the unit ends in '%.*s': it needs a unit after it",
                            (int)(product_op(after_op) ? product_op(after_op) : 1), after_op);
             break;
         }
         if (!is_letter(*s) && *s != '%')
             return not_a_name(v, s, n, after_op != NULL);
         if (n == MAX_FACTORS)
-            return bad(v, "more than %d units in a product", MAX_FACTORS);
+            return units_bad(v, "more than %d units in a product", MAX_FACTORS);
         factor *x = &f[n];
         x->at = s;
         if (read_name(v, &s, x->name) != 0)
@@ -423,7 +423,7 @@ int tokenize(value *v, const char *s, factor *f, size_t *nf)
             /* "sq ft": the next name squared. */
             const char *t = skip_space(s);
             if (t == s || !is_letter(*t))
-                return bad(v, "'%s' needs a unit after it, as in 'sq ft'", x->name);
+                return units_bad(v, "'%s' needs a unit after it, as in 'sq ft'", x->name);
             s = t;
             if (read_name(v, &s, x->name) != 0)
                 return -1;
@@ -431,7 +431,7 @@ int tokenize(value *v, const char *s, factor *f, size_t *nf)
                 const char *e = s;
                 while (*e && *e != ' ' && *e != '\t' && *e != '/')
                     e++;
-                return bad(v, "'%s': 'sq' squares its unit, which then takes no power: write "
+                return units_bad(v, "'%s': 'sq' squares its unit, which then takes no power: write "
                               "'sq %s' or '%s^2'",
                            excerpt(q, sizeof q, x->at, (size_t)(e - x->at)), x->name, x->name);
             }
@@ -440,11 +440,11 @@ int tokenize(value *v, const char *s, factor *f, size_t *nf)
             const char *e = s;
             while (is_digit(*e))
                 e++;
-            return bad(v, "a number inside the unit ('%s'): a power is written '%s^%.*s'",
+            return units_bad(v, "a number inside the unit ('%s'): a power is written '%s^%.*s'",
                        excerpt(q, sizeof q, x->at, (size_t)(e - x->at)), x->name,
                        (int)(e - s), s);
         } else if (*s == '(' && is_log_name(x->name)) {
-            return bad(v, "'%s' is a logarithm: a value is one number followed by one unit",
+            return units_bad(v, "'%s' is a logarithm: a value is one number followed by one unit",
                        excerpt(q, sizeof q, x->at, strlen(x->at)));
         } else if (parse_power(v, x->at, &s, &power) != 0) {
             return -1;
@@ -464,14 +464,14 @@ int tokenize(value *v, const char *s, factor *f, size_t *nf)
             s = skip_space(s + op);
         } else if (*s == '/') {
             if (denominator)
-                return bad(v, "a second '/' ('%s'): a unit has at most one '/' (write "
+                return units_bad(v, "a second '/' ('%s'): a unit has at most one '/' (write "
                               "'ft/s^2', not 'ft/s/s')",
                            excerpt(q, sizeof q, s, strlen(s)));
             denominator = 1;
             after_op = s;
             s = skip_space(s + 1);
         } else if (s == b && (is_letter(*s) || *s == '%')) {
-            return bad(v, "'%s': separate the units of a product by a blank, '*' or '.'",
+            return units_bad(v, "'%s': separate the units of a product by a blank, '*' or '.'",
                        excerpt(q, sizeof q, x->at, (size_t)(s - x->at) + 1));
         }
     }
