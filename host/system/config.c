@@ -1,4 +1,5 @@
 #include "system/config_internal.h"
+#include "system/sounding.h"
 
 #include "system/materials.h"
 
@@ -144,6 +145,9 @@ static const chute_param conditions_table[] = {
                                "release altitude changes (a sweep or dispersion of it)",
      CHUTE_PARAM_REAL, CHUTE_DIM_LENGTH, CHUTE_PARAM_OPTIONAL, CONFIG_LOWEST_LAND_M, 9000, 0,
      NULL, 0},
+    {"heading", "the aircraft's ground track at release (deg true): the landing point is given "
+                "along it and across it (required with a wind: docs/wind.md)",
+     CONFIG_PARAM_ANGLE, CHUTE_DIM_NONE, CHUTE_PARAM_OPTIONAL, 0, 360, 0, NULL, 0},
     CHUTE_PARAM_END};
 /* (landing_zone_elevation, row CONDITIONS_ELEVATION: config_internal.h) */
 
@@ -166,6 +170,27 @@ static const chute_param atmosphere_table[] = {
                            "is p / (R (T + offset))",
      CONFIG_PARAM_TEMPERATURE, CHUTE_DIM_NONE, CHUTE_PARAM_DEFAULT, -100, 100, 0, NULL,
      offsetof(config_system, temperature_offset_k)},
+    {"sounding", "a sounding in place of the standard atmosphere: a University of Wyoming "
+                 "listing or a CSV with units (docs/wind.md); its temperature and pressure "
+                 "give the density, its winds the drift where there is no [wind]",
+     CONFIG_PARAM_FILE, CHUTE_DIM_NONE, CHUTE_PARAM_OPTIONAL, 0, 0, 0, NULL, 0},
+    CHUTE_PARAM_END};
+
+/* [wind]: parsed by config_wind.c, described by this table */
+static const chute_param wind_table[] = {
+    {"speed", "a constant wind's speed, at every altitude", CHUTE_PARAM_REAL, CHUTE_DIM_SPEED,
+     CHUTE_PARAM_OPTIONAL, 0, 300, 0, NULL, 0},
+    {"from", "the direction the wind blows from (deg true): one for a constant wind, one a "
+             "layer for layers", CONFIG_PARAM_DIRECTIONS, CHUTE_DIM_NONE, CHUTE_PARAM_OPTIONAL, 0, 0,
+     0, NULL, 0},
+    {"altitudes", "layers: the altitudes above mean sea level of the winds given (linear in "
+                  "between; the drop must lie within them)",
+     CHUTE_PARAM_LIST, CHUTE_DIM_LENGTH, CHUTE_PARAM_OPTIONAL, -1000, 80000, 0, NULL, 0},
+    {"speeds", "layers: the wind's speed at each altitude", CHUTE_PARAM_LIST, CHUTE_DIM_SPEED,
+     CHUTE_PARAM_OPTIONAL, 0, 300, 0, NULL, 0},
+    {"profile", "a file of winds by altitude in place of the keys above: a University of "
+                "Wyoming listing or a CSV with units (docs/wind.md)",
+     CONFIG_PARAM_FILE, CHUTE_DIM_NONE, CHUTE_PARAM_OPTIONAL, 0, 0, 0, NULL, 0},
     CHUTE_PARAM_END};
 
 /* [dispersion]: its keys are section.key (or section.key[i]) of the other
@@ -176,7 +201,7 @@ static const struct {
     const char *name;
     const chute_param *table;
 } host_sections[] = {
-    {"atmosphere", atmosphere_table}, {"dispersion", dispersion_table},
+    {"atmosphere", atmosphere_table}, {"wind", wind_table}, {"dispersion", dispersion_table},
     {"system", system_table}, {"conditions", conditions_table}, {"load", load_table},
     {"canopy", canopy_table}, {"lines", lines_table},  {"strength", strength_table}};
 #define N_HOST_SECTIONS (sizeof host_sections / sizeof host_sections[0])
@@ -232,7 +257,10 @@ static const struct {
     {"system", NULL, "the system's name and its chain of stages"},
     {"conditions", conditions_notes, "the cases: release altitudes, height above the landing "
                                      "zone, launch speeds"},
-    {"atmosphere", NULL, "the standard atmosphere, warmer or colder by an offset"},
+    {"atmosphere", NULL, "the standard atmosphere, warmer or colder by an offset, or a "
+                         "sounding"},
+    {"wind", NULL, "the wind: constant, by layers or from a file (the drift and landing "
+                   "point)"},
     {"load", load_notes, "the suspended load (the primary body)"},
     {"canopy", canopy_notes, "the main canopy: type, size, drag, weights, the pack"},
     {"lines", lines_notes, "the suspension lines and risers"},
@@ -304,8 +332,9 @@ static int fill_table(ini_doc *d, units *u, const char *section, const chute_par
     if (reject_unknown_keys(d, section, table) != 0)
         return -1;
     for (const chute_param *p = table; p->key; p++) {
-        if (p->kind == CONFIG_PARAM_CANOPY)
-            continue; /* resolve_canopy's */
+        if (p->kind == CONFIG_PARAM_CANOPY || p->kind == CONFIG_PARAM_TEXT ||
+            p->kind == CONFIG_PARAM_FILE || p->kind == CONFIG_PARAM_DIRECTIONS)
+            continue; /* resolve_canopy's, or parsed by hand */
         void *field = (char *)base + p->offset;
         entry *e = doc_get(d, section, p->key);
         if (!e) {
@@ -424,8 +453,8 @@ static int check_sections(ini_doc *d, loader *ld, const config_system *cs)
         else
             doc_fail(d, d->sections[i].line,
                      "unknown section [%s]: expected [system], [conditions], [atmosphere], "
-                     "[load], [canopy], [lines], [strength], [dispersion] or a stage of the "
-                     "chain", name);
+                     "[wind], [load], [canopy], [lines], [strength], [dispersion] or a stage "
+                     "of the chain", name);
         return -1;
     }
     return 0;
@@ -724,7 +753,8 @@ static int parse_host_sections(ini_doc *d, units *u, loader *ld, config_system *
     {
         const section_rec *sec = doc_section(d, "atmosphere");
         cs->atmosphere_line = sec ? sec->line : 0;
-        if (fill_table(d, u, "atmosphere", atmosphere_table, cs, "the atmosphere", 1, NULL))
+        if (fill_table(d, u, "atmosphere", atmosphere_table, cs, "the atmosphere", 1, NULL) ||
+            parse_sounding(d, u, cs) != 0 || parse_wind(d, u, cs) != 0)
             return -1;
     }
     if (keep_dispersion(d, cs) != 0)
@@ -833,6 +863,9 @@ void config_free(config_system *cs)
     for (size_t k = 0; k < cs->n_sets; k++)
         free(cs->sets[k]);
     free(cs->sets);
+    if (cs->wind_owned)
+        sounding_free(cs->wind);
+    sounding_free(cs->sounding);
     free(cs->release_altitudes_m);
     free(cs->speeds_ms);
     free(cs->members);

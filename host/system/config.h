@@ -106,6 +106,14 @@ typedef struct config_system {
      * of [atmosphere], 0 if the file has none */
     double temperature_offset_k;
     int atmosphere_line;
+    /* [atmosphere] sounding (NULL: the standard atmosphere); the wind
+     * ([wind], else the sounding's; NULL: still air), owned when it is
+     * [wind]'s, and the line of [wind] (0: none); [conditions] heading, the
+     * aircraft's ground track, radians true (NaN: not given) (docs/wind.md) */
+    struct sounding *sounding;
+    struct sounding *wind;
+    int wind_owned, wind_line;
+    double heading_rad;
     /* [dispersion], as given (montecarlo reads it; dispersion.c) */
     config_entry *dispersion;
     size_t n_dispersion;

@@ -166,6 +166,11 @@ static void range_text(char *range, size_t len, const chute_param *p)
         range[0] = '\0'; /* the choices are printed whole, below */
     } else if (p->kind == CONFIG_PARAM_TEXT) {
         snprintf(range, len, "text");
+    } else if (p->kind == CONFIG_PARAM_FILE) {
+        snprintf(range, len, "a file's name, relative to the system file's folder");
+    } else if (p->kind == CONFIG_PARAM_DIRECTIONS) {
+        snprintf(range, len, "angle, or comma-separated angles (deg or rad), each from 0 deg "
+                             "to 360 deg");
     } else if (p->kind == CONFIG_PARAM_ANGLE) {
         snprintf(range, len, "angle (deg or rad), from %g deg to %g deg", p->min,
                  p->max);

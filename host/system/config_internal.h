@@ -20,6 +20,11 @@
 /* [atmosphere] temperature_offset: a temperature difference (K, degC, degF),
  * which the chute_dimension enumeration does not have either. */
 #define CONFIG_PARAM_TEMPERATURE ((chute_param_kind)103)
+/* [atmosphere] sounding, [wind] profile: a file's name (beside the system
+ * file); [wind] from: one angle or a list of them (deg true); parsed by
+ * hand (config_wind.c) */
+#define CONFIG_PARAM_FILE ((chute_param_kind)104)
+#define CONFIG_PARAM_DIRECTIONS ((chute_param_kind)105)
 
 /* [conditions] landing_zone_elevation: its row in config.c's conditions
  * table */
@@ -96,6 +101,13 @@ int is_member_key(const char *key);
 /* The cases: release altitudes, speeds, the landing zone, combine, the
  * path angle.  Returns 0, or -1 with the failure recorded. */
 int parse_conditions(ini_doc *d, units *u, config_system *cs);
+
+/* ---- The day's air (config_wind.c) ------------------------------------- */
+
+/* [atmosphere] sounding, then [wind] and [conditions] heading; 0, or -1
+ * with the failure recorded. */
+int parse_sounding(ini_doc *d, units *u, config_system *cs);
+int parse_wind(ini_doc *d, units *u, config_system *cs);
 
 /* ---- Values (config_values.c) ------------------------------------------- */
 

@@ -217,6 +217,15 @@ int config_find_target(config_system *cs, const char *text, size_t len, config_t
         return -1;
     t->param = p;
     int list = p->kind == CHUTE_PARAM_LIST;
+    /* the day's air is read whole from its keys (config_wind.c): none of
+     * them is a field a variant or a sample may change */
+    if (!strcmp(t->section, "wind") || (!strcmp(t->section, "conditions") &&
+                                        !strcmp(t->key, "heading")) ||
+        (!strcmp(t->section, "atmosphere") && !strcmp(t->key, "sounding"))) {
+        snprintf(msg, msglen, "[%s] '%s' cannot be varied or dispersed (give each value "
+                              "its own file, or --set it)", t->section, t->key);
+        return -1;
+    }
     if (!strcmp(t->section, "conditions"))
         return conditions_target(cs, t, list, msg, msglen);
     return target_field(t, base, list, msg, msglen);

@@ -66,7 +66,7 @@ done
 # Every section's parameter table as `describe` prints it: keys, help,
 # dimensions, ranges and defaults are part of what a user relies on; and
 # every canopy type's constants with their sources.
-for section in system conditions load canopy lines strength line_deployment inflation descent \
+for section in system conditions atmosphere wind dispersion load canopy lines strength line_deployment inflation descent \
     static_line pilot_chute free_fall extraction reefed sail mortar \
     canopy:extended_skirt canopy:flat_circular canopy:hemispherical canopy:ringslot \
     canopy:extended_skirt_14 canopy:conical canopy:ringsail canopy:ribbon canopy:cross \
