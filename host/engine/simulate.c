@@ -1,5 +1,8 @@
 #include "engine/simulate.h"
 
+#include "engine/sim_model.h"
+#include "engine/sim_peaks.h"
+
 #include "system/materials.h"
 #include "base/text.h"
 
@@ -12,10 +15,6 @@
 #include <string.h>
 
 #define G0 9.80665         /* standard gravity, m/s^2 */
-#define DIM 13             /* load (4), pack (4), the stage's states (4), the pack's
-                              distance through the air since the stage began */
-#define AIR_DIST 12        /* y's index of that distance */
-#define LOCATE_S 1e-6      /* events located to this */
 #define MAX_TIME_S 1.0e5   /* a case that has not ended by then has failed */
 #define MAX_STEPS 1000000  /* nor in this many steps (--max-steps) */
 #define MAX_EVENTS 10000   /* nor after this many events of its stages */
@@ -25,39 +24,6 @@
  * extrapolation, gsl_odeiv2_step_bsimp) with a Jacobian by finite
  * differences.  Every shipped system ends each stage in far fewer. */
 #define STIFF_AFTER 20000
-
-/* The integration of one case: the stage being flown and where it began. */
-typedef struct sim_run {
-    chain *ch;
-    double g;      /* gravity */
-    double hist_t; /* the time of the last history row written (-1: none) */
-    const chute_simulation *sim;
-    void *self;
-    double t_stage0;
-    int held; /* the load is the aircraft: on at its velocity, no force moves it */
-    /* the aircraft's path (release point, velocity), for the history of a
-     * held load: the held point may be an extraction line's end */
-    double air_z0, air_vx, air_vz;
-    /* the lines are out (a stage that left line stretch has ended): where the
-     * two fly as one, the canopy trails the load by trail_m and the link
-     * carries the load's share of the forces */
-    int lines_out;
-    double trail_m;
-    int failed;
-    char why[400];
-    /* In a trial step of the integrator a state that is not finite, or a
-     * rate that is not, is the step's fault (too long for the system's
-     * stiffness): refused (GSL_EBADFUNC) and retried shorter, the reason
-     * kept for when no shorter step helps. */
-    int trial;
-    int trial_failed;
-    char trial_why[400];
-    /* the stage being flown, and its event name last checked (a pointer
-     * into its plugin's object: checked once, its text compared after) */
-    size_t stage;
-    const char *name_ok;
-    char name_seen[96];
-} sim_run;
 
 struct sim_workspace {
     gsl_odeiv2_step *step, *probe; /* the integration's, and the event location's */
@@ -123,264 +89,6 @@ int sim_check(const chain *ch, char *err, size_t errlen)
     return 0;
 }
 
-static void fail(sim_run *r, const char *why)
-{
-    if (r->trial) {
-        snprintf(r->trial_why, sizeof r->trial_why, "%s", why);
-        r->trial_failed = 1;
-        return;
-    }
-    if (!r->failed) {
-        snprintf(r->why, sizeof r->why, "%s", why);
-        r->failed = 1;
-    }
-}
-
-static double clamp_altitude(double z)
-{
-    return !(z >= CHUTE_ATMOSPHERE_MIN_M) ? CHUTE_ATMOSPHERE_MIN_M
-           : z > CHUTE_ATMOSPHERE_MAX_M   ? CHUTE_ATMOSPHERE_MAX_M
-                                          : z;
-}
-
-/* The point the stage sees at (t, y). */
-static int point_at(sim_run *r, double t, const double *y, chute_sim_point *p)
-{
-    memset(p, 0, sizeof *p);
-    p->hdr = (chute_abi_header)CHUTE_ABI_HEADER(chute_sim_point);
-    p->t_s = t;
-    p->t_stage_s = t - r->t_stage0;
-    p->load = (chute_sim_body){y[0], y[1], y[2], y[3]};
-    p->pack = (chute_sim_body){y[4], y[5], y[6], y[7]};
-    memcpy(p->aux, y + 8, sizeof p->aux);
-    p->pack_air_distance_m = y[AIR_DIST];
-    p->pack_airspeed_ms = sqrt(y[6] * y[6] + y[7] * y[7]); /* the air at rest */
-    /* A trial step of the integrator may reach outside the atmosphere model:
-     * the air at its edge there (the step is then rejected for its error);
-     * an accepted point outside it fails the case (accepted_in_air). */
-    double zl = clamp_altitude(y[1]), zp = clamp_altitude(y[5]);
-    p->rho_load_kgm3 = chain_system_density(r->ch, zl);
-    p->rho_pack_kgm3 = chain_system_density(r->ch, zp);
-    if (!(p->rho_load_kgm3 > 0.0) || !(p->rho_pack_kgm3 > 0.0)) {
-        char why[160];
-        snprintf(why, sizeof why, "a body left the atmosphere model (altitude %.6g m or %.6g m)",
-                 y[1], y[5]);
-        fail(r, why);
-        return -1;
-    }
-    return 0;
-}
-
-/* The lines' tension at y (0 unless joined and stretched), and its rate term. */
-static double tension_of(const chute_sim_bodies *b, const double *y)
-{
-    if (b->link != CHUTE_SIM_LINE)
-        return 0.0;
-    double dx = y[4] - y[0], dz = y[5] - y[1];
-    double d = sqrt(dx * dx + dz * dz);
-    if (!(d > b->line_length_m))
-        return 0.0;
-    double rate = (dx * (y[6] - y[2]) + dz * (y[7] - y[3])) / d;
-    double t = b->line_stiffness_npm * (d - b->line_length_m) + b->line_damping_nspm * rate;
-    return t > 0.0 ? t : 0.0;
-}
-
-/* The stage's bodies callback at p, its answer checked. */
-static int call_bodies(sim_run *r, const chute_sim_point *p, chute_sim_bodies *b)
-{
-    memset(b, 0, sizeof *b);
-    b->hdr = (chute_abi_header)CHUTE_ABI_HEADER(chute_sim_bodies);
-    char msg[300] = "";
-    int rc = r->sim->bodies(r->self, p, b, msg, sizeof msg);
-    msg[sizeof msg - 1] = '\0';
-    if (rc != CHUTE_OK) {
-        fail(r, msg[0] ? msg : "its bodies callback failed, giving no reason");
-        return -1;
-    }
-    /* a held load's mass and drag area are not read; each field checked by
-     * name, so that the message says which */
-    const char *bad = NULL;
-    double value = NAN;
-#define CHECK_FIELD(cond, name, v)                                                         \
-    if (!bad && !(cond)) {                                                                 \
-        bad = name;                                                                        \
-        value = (v);                                                                       \
-    }
-    CHECK_FIELD(b->link >= CHUTE_SIM_TOGETHER && b->link <= CHUTE_SIM_LINE, "its link",
-                (double)b->link);
-    CHECK_FIELD(r->held || (b->load_mass_kg > 0.0 && isfinite(b->load_mass_kg)),
-                "the load's mass (kg)", b->load_mass_kg);
-    CHECK_FIELD(r->held || (b->load_drag_area_m2 >= 0.0 && isfinite(b->load_drag_area_m2)),
-                "the load's drag area (m^2)", b->load_drag_area_m2);
-    CHECK_FIELD(b->pack_mass_kg > 0.0 && isfinite(b->pack_mass_kg), "the canopy's mass (kg)",
-                b->pack_mass_kg);
-    CHECK_FIELD(b->pack_drag_area_m2 >= 0.0 && isfinite(b->pack_drag_area_m2),
-                "the canopy's drag area (m^2)", b->pack_drag_area_m2);
-    CHECK_FIELD(b->air_mass_kg >= 0.0 && isfinite(b->air_mass_kg), "the enclosed air's mass (kg)",
-                b->air_mass_kg);
-    CHECK_FIELD(isfinite(b->air_mass_rate_kgs), "the air's mass rate (kg/s)", b->air_mass_rate_kgs);
-    if (b->link == CHUTE_SIM_LINE) {
-        CHECK_FIELD(b->line_length_m > 0.0 && isfinite(b->line_length_m),
-                    "the lines' length (m)", b->line_length_m);
-        CHECK_FIELD(b->line_stiffness_npm > 0.0 && isfinite(b->line_stiffness_npm),
-                    "the lines' stiffness (N/m, [lines] strength x count / (elongation x "
-                    "length))", b->line_stiffness_npm);
-        CHECK_FIELD(b->line_damping_nspm >= 0.0 && isfinite(b->line_damping_nspm),
-                    "the lines' damping (N s/m)", b->line_damping_nspm);
-    }
-    CHECK_FIELD(!b->event_name || isfinite(b->event), "its event function", b->event);
-    if (!bad && b->event_name &&
-        !(b->event_name == r->name_ok && strcmp(b->event_name, r->name_seen) == 0)) {
-        /* a name is read only once the loader has found it a string of
-         * the plugin's own (as run's event names are) */
-        const char *problem = chain_stage_text_problem(r->ch, r->stage, b->event_name);
-        if (problem) {
-            char why[300];
-            snprintf(why, sizeof why, "its bodies callback gave an event name that %s",
-                     problem);
-            r->name_ok = NULL;
-            r->trial = 0; /* not the step's fault */
-            fail(r, why);
-            return -1;
-        }
-        size_t len = strnlen(b->event_name, sizeof r->name_seen);
-        r->name_ok = len < sizeof r->name_seen ? b->event_name : NULL;
-        if (r->name_ok)
-            memcpy(r->name_seen, b->event_name, len + 1);
-    }
-    for (int k = 0; k < CHUTE_SIM_AUX; k++)
-        CHECK_FIELD(isfinite(b->aux_rate[k]), "a state's rate", b->aux_rate[k]);
-#undef CHECK_FIELD
-    if (bad) {
-        char why[300], shown[40];
-        if (isnan(value))
-            snprintf(shown, sizeof shown, "not a number");
-        else if (isinf(value))
-            snprintf(shown, sizeof shown, "%sinfinite", value < 0 ? "minus " : "");
-        else
-            snprintf(shown, sizeof shown, "%g", value);
-        snprintf(why, sizeof why, "its bodies callback gave %s %s, which is not finite or "
-                                  "not physical (a state that diverged, or an input out of its "
-                                  "range)", bad, shown);
-        fail(r, why);
-        return -1;
-    }
-    return 0;
-}
-
-/* The stage's bodies at (t, y), checked; the point too. */
-static int bodies_at(sim_run *r, double t, const double *y, chute_sim_point *p,
-                     chute_sim_bodies *b)
-{
-    if (point_at(r, t, y, p) != 0)
-        return -1;
-    return call_bodies(r, p, b);
-}
-
-/* Where the two fly as one (TOGETHER) once the lines are out: the force the
- * canopy's lines put on the load, |m_l a - (gravity and drag on the load)|,
- * a the one body's acceleration dydt (of derivs). */
-static double together_tension(const sim_run *r, const chute_sim_bodies *b,
-                               const chute_sim_point *p, const double *y, const double *dydt)
-{
-    if (b->link != CHUTE_SIM_TOGETHER || !r->lines_out || r->held)
-        return 0.0;
-    double vl = sqrt(y[2] * y[2] + y[3] * y[3]);
-    double kl = 0.5 * p->rho_load_kgm3 * vl * b->load_drag_area_m2;
-    double fx = b->load_mass_kg * dydt[2] + kl * y[2];
-    double fz = b->load_mass_kg * dydt[3] + b->load_mass_kg * r->g + kl * y[3];
-    return sqrt(fx * fx + fz * fz);
-}
-
-static int derivs(double t, const double y[], double dydt[], void *params)
-{
-    sim_run *r = params;
-    chute_sim_point p;
-    chute_sim_bodies b;
-    if (bodies_at(r, t, y, &p, &b) != 0)
-        return GSL_EBADFUNC;
-    double vl = sqrt(y[2] * y[2] + y[3] * y[3]), vp = sqrt(y[6] * y[6] + y[7] * y[7]);
-    dydt[0] = y[2];
-    dydt[1] = y[3];
-    dydt[4] = y[6];
-    dydt[5] = y[7];
-    if (b.link == CHUTE_SIM_TOGETHER && r->held) {
-        dydt[2] = dydt[3] = dydt[6] = dydt[7] = 0.0; /* the pack in the aircraft */
-        dydt[4] = y[2];
-        dydt[5] = y[3];
-    } else if (b.link == CHUTE_SIM_TOGETHER) {
-        double m = b.load_mass_kg + b.pack_mass_kg, inertia = m + b.air_mass_kg;
-        double k = 0.5 * p.rho_load_kgm3 * vl * (b.load_drag_area_m2 + b.pack_drag_area_m2);
-        dydt[2] = (-k * y[2] - b.air_mass_rate_kgs * y[2]) / inertia;
-        dydt[3] = (-m * r->g - k * y[3] - b.air_mass_rate_kgs * y[3]) / inertia;
-        dydt[6] = dydt[2];
-        dydt[7] = dydt[3];
-        dydt[4] = y[2]; /* the pack rides with the load */
-        dydt[5] = y[3];
-    } else {
-        double kl = 0.5 * p.rho_load_kgm3 * vl * b.load_drag_area_m2;
-        double kp = 0.5 * p.rho_pack_kgm3 * vp * b.pack_drag_area_m2;
-        double fxl = -kl * y[2], fzl = -b.load_mass_kg * r->g - kl * y[3];
-        double fxp = -kp * y[6] - b.air_mass_rate_kgs * y[6];
-        double fzp = -b.pack_mass_kg * r->g - kp * y[7] - b.air_mass_rate_kgs * y[7];
-        double tension = tension_of(&b, y);
-        if (tension > 0.0) {
-            double dx = y[4] - y[0], dz = y[5] - y[1];
-            double d = sqrt(dx * dx + dz * dz);
-            fxl += tension * dx / d;
-            fzl += tension * dz / d;
-            fxp -= tension * dx / d;
-            fzp -= tension * dz / d;
-        }
-        dydt[2] = r->held ? 0.0 : fxl / b.load_mass_kg;
-        dydt[3] = r->held ? 0.0 : fzl / b.load_mass_kg;
-        if (b.link == CHUTE_SIM_HELD) {
-            dydt[6] = dydt[7] = 0.0; /* on at the aircraft's speed */
-        } else {
-            double inertia = b.pack_mass_kg + b.air_mass_kg;
-            dydt[6] = fxp / inertia;
-            dydt[7] = fzp / inertia;
-        }
-    }
-    for (int k = 0; k < CHUTE_SIM_AUX; k++)
-        dydt[8 + k] = b.aux_rate[k];
-    dydt[AIR_DIST] = p.pack_airspeed_ms;
-    for (int k = 0; k < DIM; k++)
-        if (!isfinite(dydt[k])) {
-            fail(r, "the equations of motion gave a rate that is not finite (a body's mass far "
-                    "too small for the lines' stiffness, or a state that diverged)");
-            return GSL_EBADFUNC;
-        }
-    return GSL_SUCCESS;
-}
-
-/* The Jacobian of derivs by forward differences (each column one more
- * evaluation, its step sqrt(machine epsilon) of the state's size), and the
- * rates' change with time: for the implicit stepper of a stiff stage. */
-static int jacobian(double t, const double y[], double *dfdy, double dfdt[], void *params)
-{
-    double f0[DIM], f1[DIM], yp[DIM];
-    if (derivs(t, y, f0, params) != GSL_SUCCESS)
-        return GSL_EBADFUNC;
-    memcpy(yp, y, sizeof yp);
-    for (int j = 0; j < DIM; j++) {
-        double h = 1.4901161193847656e-08 * fmax(fabs(y[j]), 1.0);
-        yp[j] = y[j] + h;
-        h = yp[j] - y[j]; /* the step as represented */
-        if (derivs(t, yp, f1, params) != GSL_SUCCESS)
-            return GSL_EBADFUNC;
-        for (int i = 0; i < DIM; i++)
-            dfdy[i * DIM + j] = (f1[i] - f0[i]) / h;
-        yp[j] = y[j];
-    }
-    double ht = 1.4901161193847656e-08 * fmax(fabs(t), 1.0);
-    if (derivs(t + ht, y, f1, params) != GSL_SUCCESS)
-        return GSL_EBADFUNC;
-    for (int i = 0; i < DIM; i++)
-        dfdt[i] = (f1[i] - f0[i]) / ht;
-    return GSL_SUCCESS;
-}
-
 int sim_model_warnings(const config_system *cs, FILE *out)
 {
     int n = 0;
@@ -414,45 +122,6 @@ int sim_model_warnings(const config_system *cs, FILE *out)
     return n;
 }
 
-/* The link's tension at (t, y): the lines' where they are apart, the load's
- * share where the two fly as one; 0 where the lines are not out. */
-/* The tension the lines would carry at y were they rigid: the two bodies
- * one, at their centre of mass's velocity, (m_l F_c - m_c F_l) / (m_l +
- * m_c), F_l and F_c the forces on the load and on the canopy but the lines'
- * (gravity, drag, the air taken in), m_c with the enclosed air.  The
- * elastic lines' tension oscillates about it after a snatch; it is the
- * load the inflation puts on the lines (a held load, of infinite mass,
- * holds the canopy at its own velocity: the canopy's forces). */
-static double rigid_tension(const sim_run *r, const chute_sim_point *p, const chute_sim_bodies *b,
-                            const double *y)
-{
-    if (b->link != CHUTE_SIM_LINE)
-        return NAN;
-    double ml = b->load_mass_kg, mc = b->pack_mass_kg + b->air_mass_kg;
-    double vx = r->held ? y[2] : (ml * y[2] + mc * y[6]) / (ml + mc);
-    double vz = r->held ? y[3] : (ml * y[3] + mc * y[7]) / (ml + mc);
-    double v = sqrt(vx * vx + vz * vz);
-    double kl = 0.5 * p->rho_load_kgm3 * v * b->load_drag_area_m2;
-    double kp = 0.5 * p->rho_pack_kgm3 * v * b->pack_drag_area_m2;
-    double fxl = -kl * vx, fzl = -b->load_mass_kg * r->g - kl * vz;
-    double fxp = -kp * vx - b->air_mass_rate_kgs * vx;
-    double fzp = -b->pack_mass_kg * r->g - kp * vz - b->air_mass_rate_kgs * vz;
-    double tx = r->held ? fxp : (ml * fxp - mc * fxl) / (ml + mc);
-    double tz = r->held ? fzp : (ml * fzp - mc * fzl) / (ml + mc);
-    return sqrt(tx * tx + tz * tz);
-}
-
-static double link_tension(sim_run *r, double t, const double *y, const chute_sim_point *p,
-                           const chute_sim_bodies *b)
-{
-    if (b->link != CHUTE_SIM_TOGETHER)
-        return tension_of(b, y);
-    double dydt[DIM];
-    if (!r->lines_out || r->held || derivs(t, y, dydt, r) != GSL_SUCCESS)
-        return 0.0;
-    return together_tension(r, b, p, y, dydt);
-}
-
 static void history_row(sim_run *r, const sim_options *o, double t, const double *y,
                         const chute_sim_point *p, const chute_sim_bodies *b)
 {
@@ -465,7 +134,7 @@ static void history_row(sim_run *r, const sim_options *o, double t, const double
     double area = b->link == CHUTE_SIM_TOGETHER ? b->load_drag_area_m2 + b->pack_drag_area_m2
                                                 : b->pack_drag_area_m2;
     double q = 0.5 * p->rho_pack_kgm3 * vp * vp;
-    double tension = link_tension(r, t, y, p, b);
+    double tension = sim_link_tension(r, t, y, p, b);
     /* a held load is the aircraft: its own path, not the held point's */
     double xl = r->held ? r->air_vx * t : y[0], zl = r->held ? r->air_z0 + r->air_vz * t : y[1];
     double xc = y[4], zc = y[5];
@@ -497,257 +166,6 @@ static void add_event(sim_result *res, const char *what, double t, const double 
     snprintf(e->what, sizeof e->what, "%s", what);
 }
 
-/* A sample of the tension for the peaks: its time, state and value. */
-typedef struct tension_sample {
-    double t, y[DIM], tension, rigid; /* rigid: the rigid lines' load (lines_load) */
-} tension_sample;
-
-/* The load of the lines at (t, y): their tension, or (rigid) the tension
- * rigid lines would carry there (the two one body, for the opening force). */
-static double lines_load(sim_run *r, double t, const double *y, const chute_sim_point *p,
-                         const chute_sim_bodies *b, int rigid)
-{
-    if (!rigid)
-        return link_tension(r, t, y, p, b);
-    if (b->link == CHUTE_SIM_LINE)
-        return rigid_tension(r, p, b, y);
-    return link_tension(r, t, y, p, b); /* one body already */
-}
-
-/* The tension (or the rigid lines' load) at time tau between samples a and
- * b (b the later), by one re-integrated step from the one before tau; NaN
- * where that fails. */
-static double tension_between(sim_run *r, gsl_odeiv2_step *probe, gsl_odeiv2_system *sys,
-                              const tension_sample *a, const tension_sample *b, double tau,
-                              int rigid)
-{
-    const tension_sample *from = tau <= b->t ? a : b;
-    double yt[DIM], yerr[DIM];
-    memcpy(yt, from->y, sizeof yt);
-    if (tau > from->t &&
-        gsl_odeiv2_step_apply(probe, from->t, tau - from->t, yt, yerr, NULL, NULL, sys) !=
-            GSL_SUCCESS)
-        return NAN;
-    chute_sim_point p;
-    chute_sim_bodies bd;
-    if (bodies_at(r, tau, yt, &p, &bd) != 0)
-        return NAN;
-    return lines_load(r, tau, yt, &p, &bd, rigid);
-}
-
-/* The tension (or the rigid lines' load) at x, between the samples of
- * s[0..2] on its side. */
-static double tension_in(sim_run *r, gsl_odeiv2_step *probe, gsl_odeiv2_system *sys,
-                         const tension_sample s[3], double x, int rigid)
-{
-    int left = x <= s[1].t;
-    return tension_between(r, probe, sys, &s[left ? 0 : 1], &s[left ? 1 : 2], x, rigid);
-}
-
-/* The peak of the tension between samples s[0] and s[2], whose middle one
- * is the largest of the three: golden-section search to LOCATE_S, on
- * re-integrated steps (the peak within the step, not a sample).  Its time
- * into *t_peak. */
-static double tension_peak(sim_run *r, gsl_odeiv2_step *probe, gsl_odeiv2_system *sys,
-                           const tension_sample s[3], int rigid, double *t_peak)
-{
-    const double k = 0.3819660112501051; /* 2 - the golden ratio */
-    double lo = s[0].t, hi = s[2].t, best = rigid ? s[1].rigid : s[1].tension, t_best = s[1].t;
-    double x1 = lo + k * (hi - lo), x2 = hi - k * (hi - lo);
-    double f1 = tension_in(r, probe, sys, s, x1, rigid), f2 = tension_in(r, probe, sys, s, x2, rigid);
-    for (int it = 0;; it++) {
-        /* the best of the two probes so far (a probe that failed: NaN, not taken) */
-        if (f1 > best) {
-            best = f1;
-            t_best = x1;
-        }
-        if (f2 > best) {
-            best = f2;
-            t_best = x2;
-        }
-        if (!(it < 80 && hi - lo > LOCATE_S && isfinite(f1) && isfinite(f2)))
-            break;
-        if (f1 >= f2) {
-            hi = x2;
-            x2 = x1;
-            f2 = f1;
-            x1 = lo + k * (hi - lo);
-            f1 = tension_in(r, probe, sys, s, x1, rigid);
-        } else {
-            lo = x1;
-            x1 = x2;
-            f1 = f2;
-            x2 = hi - k * (hi - lo);
-            f2 = tension_in(r, probe, sys, s, x2, rigid);
-        }
-    }
-    *t_peak = t_best;
-    return best;
-}
-
-/* The bodies and states a stage left in p, into y (the air distance
- * kept); -1 where one is not finite. */
-static int take_point(double *y, const chute_sim_point *p)
-{
-    double v[DIM] = {p->load.x_m, p->load.z_m, p->load.vx_ms, p->load.vz_ms,
-                     p->pack.x_m, p->pack.z_m, p->pack.vx_ms, p->pack.vz_ms,
-                     p->aux[0],   p->aux[1],   p->aux[2],     p->aux[3], y[AIR_DIST]};
-    for (int k = 0; k < DIM; k++)
-        if (!isfinite(v[k]))
-            return -1;
-    memcpy(y, v, sizeof v);
-    return 0;
-}
-
-const char *sim_peak_cause_name(int cause)
-{
-    static const char *const names[SIM_PEAK_CAUSES] = {
-        "snatch", "re-snatch after slack lines", "inflation peak", "disreef peak",
-        "at full open, still rising", "after full open", "over-inflation peak",
-        "the lines ringing after a snatch"};
-    return cause >= 0 && cause < SIM_PEAK_CAUSES ? names[cause] : "?";
-}
-
-const char *const sim_peak_cause_ids[SIM_PEAK_CAUSES + 1] = {
-    "snatch", "re_snatch", "inflation", "disreef", "full_open", "after_open", "over_inflation",
-    "ringing", NULL};
-
-/* The tension's peaks: each local maximum of the signal after line stretch
- * (refined within its step), one that lies at an event (the tension rising
- * into it), and the tension at full open where it is still rising there.
- * Two maxima whose valley between them is within PROMINENCE of the lower
- * are one (the ringing of the lines on a rising load, or rounding in a
- * plateau), unless an event lies between them. */
-#define PROMINENCE 0.02
-/* A peak after a snatch more than this above the rigid lines' tension is
- * their oscillation (the shipped systems' inflation peaks lie within 5 %
- * of it, the ringing after a snatch 20 % and more above it). */
-#define RINGING 0.1
-
-typedef struct peak_log {
-    sim_peak *p;      /* the result's */
-    size_t *n, *dropped;
-    double valley;    /* the lowest sample since the last peak (INFINITY: none yet) */
-    int fence;        /* an event since the last peak: no merging across it */
-    int disreef;      /* reefing cutters fired, since the last peak */
-    int overinflating; /* the drag area passed (C_D S)_0, since the last peak */
-    double rigid;     /* the rigid lines' tension at the peak being added (NaN: unknown) */
-    int opened;       /* after full open */
-    /* a boundary at an event the tension rose into, decided by the next
-     * sample (a peak where it is lower): value and time, 0 where none */
-    double pending, t_pending;
-} peak_log;
-
-static void peak_add(peak_log *pk, double t, double v, int at_open)
-{
-    sim_peak *last = *pk->n ? &pk->p[*pk->n - 1] : NULL;
-    if (last && !pk->fence && pk->valley > (1.0 - PROMINENCE) * fmin(last->value_n, v)) {
-        if (v > last->value_n) { /* one peak: the higher, its cause the hump's */
-            last->value_n = v;
-            last->t_s = t;
-        }
-    } else {
-        /* the lines ringing: after a snatch (or its ringing), a peak more
-         * than RINGING above the tension rigid lines would carry there */
-        int ringing = last &&
-                      (last->cause == SIM_PEAK_SNATCH || last->cause == SIM_PEAK_RESNATCH ||
-                       last->cause == SIM_PEAK_RINGING) &&
-                      v > (1.0 + RINGING) * pk->rigid;
-        int cause = !last                   ? (at_open ? SIM_PEAK_FULL_OPEN : SIM_PEAK_SNATCH)
-                    : !(pk->valley > 0.0)   ? SIM_PEAK_RESNATCH
-                    : ringing               ? SIM_PEAK_RINGING
-                    : pk->disreef           ? SIM_PEAK_DISREEF
-                    : pk->opened            ? SIM_PEAK_AFTER_OPEN
-                    : at_open               ? SIM_PEAK_FULL_OPEN
-                    : pk->overinflating     ? SIM_PEAK_OVERINFLATION
-                                            : SIM_PEAK_INFLATION;
-        if (*pk->n == SIM_PEAKS) {
-            /* full: the smallest after the first gives way, if below this one */
-            size_t lo = 1;
-            for (size_t i = 2; i < SIM_PEAKS; i++)
-                if (pk->p[i].value_n < pk->p[lo].value_n)
-                    lo = i;
-            (*pk->dropped)++;
-            if (!(pk->p[lo].value_n < v))
-                goto reset;
-            memmove(&pk->p[lo], &pk->p[lo + 1], (SIM_PEAKS - lo - 1) * sizeof pk->p[0]);
-            (*pk->n)--;
-        }
-        pk->p[(*pk->n)++] = (sim_peak){.t_s = t, .value_n = v, .cause = cause,
-                                       .opened = pk->opened || at_open};
-    }
-reset:
-    pk->valley = INFINITY;
-    pk->fence = pk->disreef = pk->overinflating = 0;
-}
-
-/* A sample after line stretch: the valley, and a pending boundary. */
-static void peak_sample(peak_log *pk, double tension)
-{
-    if (pk->pending > 0.0) {
-        double v = pk->pending;
-        pk->pending = 0.0;
-        if (tension < v) {
-            int fence = pk->fence, disreef = pk->disreef, over = pk->overinflating;
-            pk->fence = 0; /* the boundary is the hump before the event's */
-            pk->disreef = pk->overinflating = 0;
-            peak_add(pk, pk->t_pending, v, 0);
-            pk->fence = fence;
-            pk->disreef = disreef;
-            pk->overinflating = over;
-        }
-    }
-    if (tension < pk->valley)
-        pk->valley = tension;
-}
-
-/* An event at (t, tension), the tension rising into it where rising: at
- * full open a peak; elsewhere decided by the next sample.  What follows is
- * fenced off; after a disreef (kind, chute_sim_event_kind) the next peak
- * is the disreef's, after the first full open the over-inflation's. */
-static void peak_event(peak_log *pk, double t, double tension, int rising, int open, int goes_on,
-                       int kind)
-{
-    /* (after full open an event that goes on is the descent's: no peak of
-     * the opening's) */
-    if (rising && tension > 0.0 && !(pk->opened && goes_on)) {
-        if (open) {
-            peak_add(pk, t, tension, 1);
-            pk->valley = tension;
-        } else {
-            pk->pending = tension;
-            pk->t_pending = t;
-        }
-    }
-    pk->fence = 1;
-    if (goes_on && !pk->opened && !open && kind == CHUTE_SIM_EVENT_DISREEF)
-        pk->disreef = 1;
-    if (goes_on && !pk->opened && !open && kind == CHUTE_SIM_EVENT_FULL_OPEN)
-        pk->overinflating = 1;
-    if (open)
-        pk->opened = 1;
-}
-
-/* A peak of the tension as an event, in its place by time (the speeds and
- * the altitude unknown there: a peak is a force). */
-static void add_peak_event(sim_result *res, const char *what, double t, double tension)
-{
-    if (res->n_events == SIM_EVENTS) {
-        res->events_dropped++;
-        return;
-    }
-    size_t i = res->n_events;
-    while (i > 0 && res->events[i - 1].t_s > t) {
-        res->events[i] = res->events[i - 1];
-        i--;
-    }
-    sim_event *e = &res->events[i];
-    *e = (sim_event){.t_s = t, .z_load_m = NAN, .v_load_ms = NAN, .v_pack_ms = NAN,
-                     .tension_n = tension};
-    snprintf(e->what, sizeof e->what, "%s", what);
-    res->n_events++;
-}
-
 /* The stage's event at point p (y): recorded, then the stage's event
  * callback (none: the event ends the stage), whose changes to the bodies
  * and states go back into y.  CHUTE_OK with *ends, or a failing status with
@@ -767,7 +185,7 @@ static int stage_event(sim_run *r, sim_result *res, chute_sim_point *p, const ch
         snprintf(err, errlen, "%s: %s", id, msg[0] ? msg : "its event callback failed, giving no reason");
         return rc;
     }
-    if (take_point(y, p) != 0) {
+    if (sim_take_point(y, p) != 0) {
         snprintf(err, errlen, "%s: its event callback left a body's position or velocity, or a "
                               "state, not finite", id);
         return CHUTE_ERR_PHYSICS;
@@ -778,108 +196,6 @@ static int stage_event(sim_run *r, sim_result *res, chute_sim_point *p, const ch
 static double path_angle(const double *y)
 {
     return atan2(-y[3], y[2]) + 0.0; /* below the horizontal, of the load (no -0) */
-}
-
-/* Where a stage joins the two into one body (TOGETHER after they were apart
- * or joined by the lines): momentum kept (a held load's speed), at the
- * load, the canopy drawn trailing it by the distance between them. */
-static void join_bodies(sim_run *r, const chute_sim_bodies *b, double *y)
-{
-    double ml = b->load_mass_kg, mp = b->pack_mass_kg + b->air_mass_kg;
-    for (int k = 2; k < 4; k++)
-        y[k] = y[k + 4] = r->held ? y[k] : (ml * y[k] + mp * y[k + 4]) / (ml + mp);
-    r->trail_m = sqrt((y[4] - y[0]) * (y[4] - y[0]) + (y[5] - y[1]) * (y[5] - y[1]));
-    y[4] = y[0];
-    y[5] = y[1];
-}
-
-/* The lines' largest tension so far (*f at *t), and each reefed stage's
- * window's before full open: v at t. */
-static void largest(double *f, double *t, double *win, const sim_result *res, int opened, double v,
-                    double t_v)
-{
-    if (v > *f) {
-        *f = v;
-        *t = t_v;
-    }
-    size_t w = res->n_reef_windows ? res->n_reef_windows - 1 : 0;
-    if (!opened && v > win[w])
-        win[w] = v;
-}
-
-/* The largest tension of all (f at t) as a peak where no peak holds it: a
- * boundary, not a local maximum (lines that go taut at once, their
- * damping's jump, are at their largest there); its cause the snatch before
- * the first peak, else the peak's before it. */
-static void largest_as_peak(sim_result *res, double f, double t)
-{
-    double top = 0.0;
-    for (size_t i = 0; i < res->n_peaks; i++)
-        top = fmax(top, res->peaks[i].value_n);
-    if (!(f > top * (1.0 + 1e-12)))
-        return;
-    size_t at = 0;
-    while (at < res->n_peaks && res->peaks[at].t_s <= t)
-        at++;
-    int cause = at == 0 ? SIM_PEAK_SNATCH : res->peaks[at - 1].cause;
-    int opened = at > 0 && res->peaks[at - 1].opened;
-    if (res->n_peaks == SIM_PEAKS) {
-        /* full: the smallest after the first gives way (as in peak_add) */
-        size_t lo = 1;
-        for (size_t i = 2; i < SIM_PEAKS; i++)
-            if (res->peaks[i].value_n < res->peaks[lo].value_n)
-                lo = i;
-        res->peaks_dropped++;
-        memmove(&res->peaks[lo], &res->peaks[lo + 1],
-                (SIM_PEAKS - lo - 1) * sizeof res->peaks[0]);
-        res->n_peaks--;
-        if (at > lo)
-            at--;
-    }
-    memmove(&res->peaks[at + 1], &res->peaks[at], (res->n_peaks - at) * sizeof res->peaks[0]);
-    res->peaks[at] = (sim_peak){.t_s = t, .value_n = f, .cause = cause, .opened = opened};
-    res->n_peaks++;
-}
-
-/* The peaks as results: F_s the first after line stretch, f_max the
- * largest of all; each above a tenth of F_o (f_o_n, the rigid lines' load:
- * sim_case) an event, and F_o's own. */
-static void peaks_results(sim_result *res, double f_o_n, double t_f_o_s)
-{
-    res->i_f_s = res->i_f_max = -1;
-    if (res->n_peaks == 0)
-        return;
-    res->i_f_s = 0;
-    res->i_f_max = 0;
-    for (size_t i = 1; i < res->n_peaks; i++)
-        if (res->peaks[i].value_n > res->peaks[res->i_f_max].value_n)
-            res->i_f_max = (int)i;
-    for (size_t i = 0; i < res->n_peaks; i++) {
-        const sim_peak *q = &res->peaks[i];
-        if (!((int)i == res->i_f_s || (int)i == res->i_f_max || q->value_n >= 0.1 * f_o_n))
-            continue;
-        char what[96];
-        snprintf(what, sizeof what, "line tension peak (%s%s%s)",
-                 (int)i == res->i_f_s ? "F_s, " : "", (int)i == res->i_f_max ? "f_max, " : "",
-                 sim_peak_cause_name(q->cause));
-        add_peak_event(res, what, q->t_s, q->value_n);
-    }
-    if (f_o_n > 0.0)
-        add_peak_event(res, "opening force F_o: the largest load of the inflation (the rigid "
-                            "lines' tension)",
-                       t_f_o_s, f_o_n);
-}
-
-/* Reefing cutters fired, the tension at the cut: the next reefed stage's
- * window begins (the windows beyond SIM_REEF_WINDOWS are the last's). */
-static void reef_cut(sim_result *res, double tension)
-{
-    if (res->n_reef_windows == 0)
-        res->n_reef_windows = 1;
-    if (res->n_reef_windows == SIM_REEF_WINDOWS)
-        return;
-    res->cut_tension_n[res->n_reef_windows - 1] = tension;
-    res->n_reef_windows++;
 }
 
 /* Where the canopy is first fully open: the stage's full-open event (it
@@ -937,7 +253,7 @@ int sim_case(chain *ch, const config_system *cs, double release_altitude_m,
                      0, 0, 0, 0, 0};
     sim_run run = {.ch = ch, .g = isnan(o->gravity_ms2) ? G0 : o->gravity_ms2, .hist_t = -1.0,
                    .air_z0 = release_altitude_m, .air_vx = y[2], .air_vz = y[3]};
-    gsl_odeiv2_system sys = {derivs, jacobian, DIM, &run};
+    gsl_odeiv2_system sys = {sim_derivs, sim_jacobian, DIM, &run};
     sim_workspace *own = o->ws ? NULL : sim_workspace_new();
     sim_workspace *w = o->ws ? o->ws : own;
     if (!w) {
@@ -995,7 +311,7 @@ int sim_case(chain *ch, const config_system *cs, double release_altitude_m,
         const char *id = chain_stage_id(ch, i);
         memset(y + 8, 0, CHUTE_SIM_AUX * sizeof(double));
         y[AIR_DIST] = 0.0;
-        if (point_at(&run, t, y, &p) != 0) {
+        if (sim_point_at(&run, t, y, &p) != 0) {
             rc = CHUTE_ERR_PHYSICS;
             break;
         }
@@ -1008,19 +324,19 @@ int sim_case(chain *ch, const config_system *cs, double release_altitude_m,
             rc = brc;
             break;
         }
-        if (take_point(y, &p) != 0) {
+        if (sim_take_point(y, &p) != 0) {
             snprintf(err, errlen, "%s: its begin left a body's position or velocity, or a "
                                   "state, not finite", id);
             rc = CHUTE_ERR_PHYSICS;
             break;
         }
-        if (bodies_at(&run, t, y, &p, &b) != 0) {
+        if (sim_bodies_at(&run, t, y, &p, &b) != 0) {
             snprintf(err, errlen, "%s: %s", id, run.why);
             rc = CHUTE_ERR_PHYSICS;
             break;
         }
         if (b.link == CHUTE_SIM_TOGETHER && prev_link != CHUTE_SIM_TOGETHER)
-            join_bodies(&run, &b, y);
+            sim_join_bodies(&run, &b, y);
         prev_link = b.link;
         if (i == 0) {
             history_row(&run, o, t, y, &p, &b); /* the release */
@@ -1038,15 +354,15 @@ int sim_case(chain *ch, const config_system *cs, double release_altitude_m,
                 /* the stage's event is due where it begins */
                 at_once = 0;
                 int ends, kind = b.event_kind;
-                double tension = link_tension(&run, t, y, &p, &b);
+                double tension = sim_link_tension(&run, t, y, &p, &b);
                 if ((rc = stage_event(&run, res, &p, &b, t, y, tension, id, &ends, err,
                                       errlen)) != CHUTE_OK)
                     break;
                 if (stretched)
-                    peak_event(&pk, t, tension, 0, ends && leaves == CHUTE_PHASE_OPEN, !ends,
+                    sim_peak_event(&pk, t, tension, 0, ends && leaves == CHUTE_PHASE_OPEN, !ends,
                                kind);
                 if (!ends && kind == CHUTE_SIM_EVENT_DISREEF && stretched && !opened)
-                    reef_cut(res, tension);
+                    sim_reef_cut(res, tension);
                 if (!ends && kind == CHUTE_SIM_EVENT_FULL_OPEN && !open_seen) {
                     open_at(&oa, &run, t, y, t_ls, stretched, release_altitude_m);
                     open_seen = 1;
@@ -1055,13 +371,13 @@ int sim_case(chain *ch, const config_system *cs, double release_altitude_m,
                     ended = 1;
                     break;
                 }
-                if (bodies_at(&run, t, y, &p, &b) != 0) {
+                if (sim_bodies_at(&run, t, y, &p, &b) != 0) {
                     snprintf(err, errlen, "%s: %s", id, run.why);
                     rc = CHUTE_ERR_PHYSICS;
                     break;
                 }
                 if (b.link == CHUTE_SIM_TOGETHER && prev_link != CHUTE_SIM_TOGETHER)
-                    join_bodies(&run, &b, y);
+                    sim_join_bodies(&run, &b, y);
                 prev_link = b.link;
                 g_prev = b.event_name && b.event < 0.0 ? b.event : -1.0;
                 continue;
@@ -1140,7 +456,7 @@ int sim_case(chain *ch, const config_system *cs, double release_altitude_m,
                 rc = CHUTE_ERR_PHYSICS;
                 break;
             }
-            if (bodies_at(&run, t, y, &p, &b) != 0) {
+            if (sim_bodies_at(&run, t, y, &p, &b) != 0) {
                 snprintf(err, errlen, "%s: %s", id, run.why);
                 rc = CHUTE_ERR_PHYSICS;
                 break;
@@ -1158,7 +474,7 @@ int sim_case(chain *ch, const config_system *cs, double release_altitude_m,
                     memcpy(yt, y0, sizeof yt);
                     if (gsl_odeiv2_step_apply(probe, t0, mid, yt, yerr, NULL, NULL, &sys) !=
                             GSL_SUCCESS ||
-                        bodies_at(&run, t0 + mid, yt, &p, &b) != 0)
+                        sim_bodies_at(&run, t0 + mid, yt, &p, &b) != 0)
                         break;
                     int gs = b.event_name && g_prev < 0.0 && b.event >= 0.0;
                     int gg = ground_prev < 0.0 && landing_altitude_m - yt[1] >= 0.0;
@@ -1173,7 +489,7 @@ int sim_case(chain *ch, const config_system *cs, double release_altitude_m,
                 if (run.failed ||
                     gsl_odeiv2_step_apply(probe, t0, hi, yt, yerr, NULL, NULL, &sys) !=
                         GSL_SUCCESS ||
-                    bodies_at(&run, t0 + hi, yt, &p, &b) != 0) {
+                    sim_bodies_at(&run, t0 + hi, yt, &p, &b) != 0) {
                     snprintf(err, errlen, "%s: locating its event: %s", id,
                              run.failed ? run.why : "the step failed");
                     rc = CHUTE_ERR_NUMERIC;
@@ -1188,7 +504,7 @@ int sim_case(chain *ch, const config_system *cs, double release_altitude_m,
             /* The tension's samples: each local maximum found between its
              * neighbours by golden-section search (a peak within the step);
              * a stage's peak the largest in its window. */
-            double tension = link_tension(&run, t, y, &p, &b);
+            double tension = sim_link_tension(&run, t, y, &p, &b);
             tension_sample *cur = &samples[n_samples < 3 ? n_samples : 2];
             if (n_samples == 3) {
                 samples[0] = samples[1];
@@ -1197,7 +513,7 @@ int sim_case(chain *ch, const config_system *cs, double release_altitude_m,
             cur->t = t;
             memcpy(cur->y, y, sizeof cur->y);
             cur->tension = tension;
-            cur->rigid = stretched && !opened ? lines_load(&run, t, y, &p, &b, 1) : NAN;
+            cur->rigid = stretched && !opened ? sim_lines_load(&run, t, y, &p, &b, 1) : NAN;
             if (n_samples < 3)
                 n_samples++;
             /* F_o: the largest load the inflation puts on the lines, the
@@ -1209,7 +525,7 @@ int sim_case(chain *ch, const config_system *cs, double release_altitude_m,
                 double q = cur->rigid, tq = t;
                 if (n_samples == 3 && samples[1].rigid >= samples[0].rigid &&
                     samples[1].rigid > samples[2].rigid) {
-                    q = tension_peak(&run, probe, &sys, samples, 1, &tq);
+                    q = sim_tension_peak(&run, probe, &sys, samples, 1, &tq);
                     if (run.failed) {
                         snprintf(err, errlen, "%s: %s", id, run.why);
                         rc = CHUTE_ERR_PHYSICS;
@@ -1243,10 +559,10 @@ int sim_case(chain *ch, const config_system *cs, double release_altitude_m,
                 t_window = t;
             }
             if (stretched)
-                largest(&f_all, &t_all, win_max, res, opened, tension, t);
+                sim_largest(&f_all, &t_all, win_max, res, opened, tension, t);
             if (n_samples == 3 && samples[1].tension > 0.0 &&
                 samples[1].tension >= samples[0].tension && samples[1].tension > samples[2].tension) {
-                double t_peak, peak = tension_peak(&run, probe, &sys, samples, 0, &t_peak);
+                double t_peak, peak = sim_tension_peak(&run, probe, &sys, samples, 0, &t_peak);
                 if (run.failed) {
                     snprintf(err, errlen, "%s: %s", id, run.why);
                     rc = CHUTE_ERR_PHYSICS;
@@ -1261,7 +577,7 @@ int sim_case(chain *ch, const config_system *cs, double release_altitude_m,
                     t_window = t_peak;
                 }
                 if (stretched)
-                    largest(&f_all, &t_all, win_max, res, opened, peak, t_peak);
+                    sim_largest(&f_all, &t_all, win_max, res, opened, peak, t_peak);
                 if (stretched) {
                     /* the valley up to the peak, not the sample after it */
                     double after = samples[2].tension;
@@ -1269,8 +585,8 @@ int sim_case(chain *ch, const config_system *cs, double release_altitude_m,
                      * above it is the lines' oscillation */
                     chute_sim_point pq;
                     chute_sim_bodies bq;
-                    double rigid = bodies_at(&run, samples[1].t, samples[1].y, &pq, &bq) == 0
-                                       ? rigid_tension(&run, &pq, &bq, samples[1].y)
+                    double rigid = sim_bodies_at(&run, samples[1].t, samples[1].y, &pq, &bq) == 0
+                                       ? sim_rigid_tension(&run, &pq, &bq, samples[1].y)
                                        : NAN;
                     if (run.failed) {
                         snprintf(err, errlen, "%s: %s", id, run.why);
@@ -1278,13 +594,13 @@ int sim_case(chain *ch, const config_system *cs, double release_altitude_m,
                         break;
                     }
                     pk.rigid = rigid;
-                    peak_add(&pk, t_peak, peak, 0);
+                    sim_peak_add(&pk, t_peak, peak, 0);
                     pk.rigid = NAN;
                     pk.valley = after;
                 }
             }
             if (stretched)
-                peak_sample(&pk, tension);
+                sim_peak_sample(&pk, tension);
             history_row(&run, o, t, y, &p, &b);
             g_prev = b.event_name ? b.event : -1.0;
             ground_prev = landing_altitude_m - y[1];
@@ -1295,7 +611,7 @@ int sim_case(chain *ch, const config_system *cs, double release_altitude_m,
                                                                     "before full open",
                           t, y, tension);
                 if (stretched)
-                    peak_event(&pk, t, tension, rising, 0, 0, CHUTE_SIM_EVENT_PLAIN);
+                    sim_peak_event(&pk, t, tension, rising, 0, 0, CHUTE_SIM_EVENT_PLAIN);
                 down = 1;
                 break;
             }
@@ -1312,26 +628,26 @@ int sim_case(chain *ch, const config_system *cs, double release_altitude_m,
                                       errlen)) != CHUTE_OK)
                     break;
                 if (stretched)
-                    peak_event(&pk, t, tension, rising, ends && leaves == CHUTE_PHASE_OPEN, !ends,
+                    sim_peak_event(&pk, t, tension, rising, ends && leaves == CHUTE_PHASE_OPEN, !ends,
                                kind);
                 if (!ends && kind == CHUTE_SIM_EVENT_FULL_OPEN && !open_seen) {
                     open_at(&oa, &run, t, y, t_ls, stretched, release_altitude_m);
                     open_seen = 1;
                 }
                 if (!ends && kind == CHUTE_SIM_EVENT_DISREEF && stretched && !opened)
-                    reef_cut(res, tension);
+                    sim_reef_cut(res, tension);
                 n_samples = 0; /* the samples restart at an event */
                 if (ends) {
                     ended = 1;
                 } else {
                     gsl_odeiv2_evolve_reset(ev);
-                    if (bodies_at(&run, t, y, &p, &b) != 0) {
+                    if (sim_bodies_at(&run, t, y, &p, &b) != 0) {
                         snprintf(err, errlen, "%s: %s", id, run.why);
                         rc = CHUTE_ERR_PHYSICS;
                         break;
                     }
                     if (b.link == CHUTE_SIM_TOGETHER && prev_link != CHUTE_SIM_TOGETHER)
-                        join_bodies(&run, &b, y);
+                        sim_join_bodies(&run, &b, y);
                     prev_link = b.link;
                     g_prev = b.event_name ? b.event : -1.0;
                     if (!(g_prev < 0.0))
@@ -1371,7 +687,7 @@ int sim_case(chain *ch, const config_system *cs, double release_altitude_m,
     }
     if (rc == CHUTE_OK) {
         if (pk.pending > 0.0)
-            peak_sample(&pk, 0.0); /* the case ended at the event it was pending at */
+            sim_peak_sample(&pk, 0.0); /* the case ended at the event it was pending at */
         if (!opened) {
             /* no full open: no altitude lost to it; the time down is the
              * ground's, the speed there no rate of descent */
@@ -1399,8 +715,8 @@ int sim_case(chain *ch, const config_system *cs, double release_altitude_m,
             if (res->reef_peak_n[k] > win_max[k])
                 res->reef_peak_n[k] = win_max[k];
         if (stretched)
-            largest_as_peak(res, f_all, t_all);
-        peaks_results(res, f_o, t_f_o);
+            sim_largest_as_peak(res, f_all, t_all);
+        sim_peaks_results(res, f_o, t_f_o);
         if (stretched && res->i_f_s >= 0) {
             st->f_s_n = res->peaks[res->i_f_s].value_n;
             st->have |= CHUTE_HAVE_F_S;
