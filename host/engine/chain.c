@@ -148,6 +148,128 @@ static void chain_derive(chain *c)
     c->cd0 = cs->system.cd0;
 }
 
+/* Stage i refused the system (msg its reason): err points at the line. */
+static void refusal(const config_system *cs, const stage *s, size_t i, const char *msg,
+                    char *err, size_t errlen)
+{
+    /* The key's line where the file gives it, else its section's. */
+    int line = cs->stages[i].section_line;
+    const char *key = s->refused_key;
+    for (size_t k = 0; *key && k < s->cfg->n_keys; k++)
+        if (strcmp(s->cfg->keys[k].key, key) == 0)
+            line = s->cfg->keys[k].line;
+    /* A refusal about a host section's key ("[canopy] 'type': ...")
+     * points at that key's line. */
+    char host_section[16], host_key[72];
+    if (!*key && sscanf(msg, "[%15[a-z]] '%71[a-z0-9_]'", host_section, host_key) == 2) {
+        int at = config_host_line(cs, host_section, host_key);
+        if (at != 0)
+            line = at;
+    }
+    if (*key)
+        snprintf(err, errlen, "%s: [%s] '%s': stage '%s' refused the system: %s",
+                 WHERE(line), s->p->id, key, s->p->id,
+                 msg[0] ? msg : "no reason given");
+    else
+        snprintf(err, errlen, "%s: stage '%s' refused the system: %s",
+                 WHERE(line), s->p->id, msg[0] ? msg : "no reason given");
+}
+
+/* Stage i created with the host's services: 0, or -1 with err (the stage
+ * refused the system, or declared a result it may not, or called a service
+ * where it may not). */
+static int create_stage(chain *c, size_t i, char *err, size_t errlen)
+{
+    const config_system *cs = c->cs;
+    stage *s = &c->st[i];
+    s->p = cs->stages[i].plugin;
+    s->c = c;
+    s->cfg = &cs->stages[i];
+    s->index = i;
+    s->host = chain_host_of(s);
+    char msg[512] = "";
+    c->declare_error[0] = '\0';
+    c->misuse[0] = '\0'; /* mutate: '0' -> '1' is the same program: misuse is clear here: a stage that set it refused the system */
+    c->creating = s;
+    int rc = s->p->create(&s->host, &cs->system, cs->stages[i].config, &s->self, msg,
+                          sizeof msg);
+    c->creating = NULL;
+    clean_message(msg, sizeof msg);
+    if (rc == CHUTE_OK && (c->declare_error[0] || c->misuse[0])) {
+        /* A refused declaration, or a service called where it may not
+         * be, refuses the system, whatever create made of it. */
+        s->p->destroy(s->self);
+        rc = CHUTE_ERR_INPUT;
+        snprintf(msg, sizeof msg, "%s", c->declare_error[0] ? c->declare_error : c->misuse);
+    } else if (rc != CHUTE_OK && !msg[0] && (c->declare_error[0] || c->misuse[0])) {
+        /* create gave up without a word (its declaration had no buffer
+         * for the reason): the host's reason */
+        snprintf(msg, sizeof msg, "%s", c->declare_error[0] ? c->declare_error : c->misuse);
+    }
+    if (rc != CHUTE_OK) {
+        refusal(cs, s, i, msg, err, errlen);
+        return -1;
+    }
+    return 0;
+}
+
+/* Stage i's contract and the host inputs it reads and replaces: 0, or -1
+ * with err. */
+static int take_contract(chain *c, size_t i, char *err, size_t errlen)
+{
+    const config_system *cs = c->cs;
+    stage *s = &c->st[i];
+    /* The contract: from a plugin whose struct reaches the callback. */
+    if (s->p->hdr.minor >= 1 && s->p->hdr.size >= CHUTE_PLUGIN_SIZE_1_1 && s->p->contract) {
+        s->contract = (chute_contract){.hdr = CHUTE_ABI_HEADER(chute_contract)};
+        c->misuse[0] = '\0';
+        int crc = s->p->contract(s->self, &s->contract);
+        if (crc != CHUTE_OK || c->misuse[0]) {
+            if (crc != CHUTE_OK)
+                snprintf(err, errlen, "%s: stage '%s': its contract callback failed "
+                                      "(status %d)", WHERE(cs->stages[i].line), s->p->id,
+                         crc);
+            else
+                snprintf(err, errlen, "%s: stage '%s': %s", WHERE(cs->stages[i].line),
+                         s->p->id, c->misuse);
+            return -1;
+        }
+        s->has_contract = 1;
+    }
+    /* The host inputs it reads and replaces (ABI 1.5): a stage of an
+     * earlier minor, or without a contract, reads them all. */
+    if (!s->has_contract || s->p->hdr.minor < 5) {
+        s->contract.ignores = 0;
+        s->contract.replaces = 0;
+    }
+    s->reads = CHUTE_INPUTS_ALL & ~s->contract.ignores;
+    s->contract.replaces &= CHUTE_INPUTS_ALL;
+    /* an input a stage before replaced is that stage's, not the file's
+     * (a pilot chute after a free fall's own terminal velocity) */
+    s->reads &= ~c->replaces;
+    c->inputs |= s->reads;
+    c->replaces |= s->contract.replaces;
+    return 0;
+}
+
+/* A member's strength given for a load no stage declares: -1 with err. */
+static int members_declared(const chain *c, const config_system *cs, char *err, size_t errlen)
+{
+    for (size_t m = 0; m < cs->n_members; m++) {
+        int found = 0;
+        for (size_t k = 0; k < c->n_declared; k++)
+            found |= c->declared[k].member == CHUTE_MEMBER_OTHER &&
+                     strcmp(c->declared[k].member_name, cs->members[m].name) == 0;
+        if (!found) {
+            snprintf(err, errlen, "%s: [strength] unknown key '%s_strength': no stage of the "
+                                  "chain declares a load on a member '%s'", 
+                     WHERE(cs->members[m].line), cs->members[m].name, cs->members[m].name);
+            return -1;
+        }
+    }
+    return 0;
+}
+
 chain *chain_new(const config_system *cs, char *err, size_t errlen)
 {
     chain *c = calloc(1, sizeof *c);
@@ -158,89 +280,16 @@ chain *chain_new(const config_system *cs, char *err, size_t errlen)
     c->cs = cs;
     c->ld = cs->loader;
     for (size_t i = 0; i < cs->n_stages; i++) {
-        stage *s = &c->st[i];
-        s->p = cs->stages[i].plugin;
-        s->c = c;
-        s->cfg = &cs->stages[i];
-        s->index = i;
-        s->host = chain_host_of(s);
-        char msg[512] = "";
-        c->declare_error[0] = '\0';
-        c->misuse[0] = '\0'; /* mutate: '0' -> '1' is the same program: misuse is clear here: a stage that set it refused the system */
-        c->creating = s;
-        int rc = s->p->create(&s->host, &cs->system, cs->stages[i].config, &s->self, msg,
-                              sizeof msg);
-        c->creating = NULL;
-        clean_message(msg, sizeof msg);
-        if (rc == CHUTE_OK && (c->declare_error[0] || c->misuse[0])) {
-            /* A refused declaration, or a service called where it may not
-             * be, refuses the system, whatever create made of it. */
-            s->p->destroy(s->self);
-            rc = CHUTE_ERR_INPUT;
-            snprintf(msg, sizeof msg, "%s", c->declare_error[0] ? c->declare_error : c->misuse);
-        } else if (rc != CHUTE_OK && !msg[0] && (c->declare_error[0] || c->misuse[0])) {
-            /* create gave up without a word (its declaration had no buffer
-             * for the reason): the host's reason */
-            snprintf(msg, sizeof msg, "%s", c->declare_error[0] ? c->declare_error : c->misuse);
-        }
-        if (rc != CHUTE_OK) {
-            /* The key's line where the file gives it, else its section's. */
-            int line = cs->stages[i].section_line;
-            const char *key = s->refused_key;
-            for (size_t k = 0; *key && k < s->cfg->n_keys; k++)
-                if (strcmp(s->cfg->keys[k].key, key) == 0)
-                    line = s->cfg->keys[k].line;
-            /* A refusal about a host section's key ("[canopy] 'type': ...")
-             * points at that key's line. */
-            char host_section[16], host_key[72];
-            if (!*key && sscanf(msg, "[%15[a-z]] '%71[a-z0-9_]'", host_section, host_key) == 2) {
-                int at = config_host_line(cs, host_section, host_key);
-                if (at != 0)
-                    line = at;
-            }
-            if (*key)
-                snprintf(err, errlen, "%s: [%s] '%s': stage '%s' refused the system: %s",
-                         WHERE(line), s->p->id, key, s->p->id,
-                         msg[0] ? msg : "no reason given");
-            else
-                snprintf(err, errlen, "%s: stage '%s' refused the system: %s",
-                         WHERE(line), s->p->id, msg[0] ? msg : "no reason given");
+        if (create_stage(c, i, err, errlen) != 0) {
             chain_free(c);
             return NULL;
         }
         c->n = i + 1;
         loader_instance_created(c->ld);
-        /* The contract: from a plugin whose struct reaches the callback. */
-        if (s->p->hdr.minor >= 1 && s->p->hdr.size >= CHUTE_PLUGIN_SIZE_1_1 && s->p->contract) {
-            s->contract = (chute_contract){.hdr = CHUTE_ABI_HEADER(chute_contract)};
-            c->misuse[0] = '\0';
-            int crc = s->p->contract(s->self, &s->contract);
-            if (crc != CHUTE_OK || c->misuse[0]) {
-                if (crc != CHUTE_OK)
-                    snprintf(err, errlen, "%s: stage '%s': its contract callback failed "
-                                          "(status %d)", WHERE(cs->stages[i].line), s->p->id,
-                             crc);
-                else
-                    snprintf(err, errlen, "%s: stage '%s': %s", WHERE(cs->stages[i].line),
-                             s->p->id, c->misuse);
-                chain_free(c);
-                return NULL;
-            }
-            s->has_contract = 1;
+        if (take_contract(c, i, err, errlen) != 0) {
+            chain_free(c);
+            return NULL;
         }
-        /* The host inputs it reads and replaces (ABI 1.5): a stage of an
-         * earlier minor, or without a contract, reads them all. */
-        if (!s->has_contract || s->p->hdr.minor < 5) {
-            s->contract.ignores = 0;
-            s->contract.replaces = 0;
-        }
-        s->reads = CHUTE_INPUTS_ALL & ~s->contract.ignores;
-        s->contract.replaces &= CHUTE_INPUTS_ALL;
-        /* an input a stage before replaced is that stage's, not the file's
-         * (a pilot chute after a free fall's own terminal velocity) */
-        s->reads &= ~c->replaces;
-        c->inputs |= s->reads;
-        c->replaces |= s->contract.replaces;
     }
     /* The launch speed, where a stage reads it. */
     if ((c->inputs & CHUTE_INPUT_SPEED) && !cs->speeds_given) {
@@ -250,19 +299,9 @@ chain *chain_new(const config_system *cs, char *err, size_t errlen)
         chain_free(c);
         return NULL;
     }
-    /* A member's strength given for a load no stage declares. */
-    for (size_t m = 0; m < cs->n_members; m++) {
-        int found = 0;
-        for (size_t k = 0; k < c->n_declared; k++)
-            found |= c->declared[k].member == CHUTE_MEMBER_OTHER &&
-                     strcmp(c->declared[k].member_name, cs->members[m].name) == 0;
-        if (!found) {
-            snprintf(err, errlen, "%s: [strength] unknown key '%s_strength': no stage of the "
-                                  "chain declares a load on a member '%s'", 
-                     WHERE(cs->members[m].line), cs->members[m].name, cs->members[m].name);
-            chain_free(c);
-            return NULL;
-        }
+    if (members_declared(c, cs, err, errlen) != 0) {
+        chain_free(c);
+        return NULL;
     }
     if (check_contracts(c, cs, err, errlen) != 0) {
         chain_free(c);
@@ -528,22 +567,26 @@ int chain_run(chain *c, double release_altitude_m, double landing_altitude_m, do
     return rc;
 }
 
-static int run_stages(chain *c, double release_altitude_m, double landing_altitude_m,
-                      double v0_ms, chute_state *st, char *err, size_t errlen)
+/* A case's conditions, which are the host's: the stages may not write them. */
+typedef struct case_conditions {
+    double release_altitude_m, landing_altitude_m, v0_ms, rho_kgm3;
+} case_conditions;
+
+/* The state a case begins from, and the chain's record of the case cleared. */
+static void case_state(chain *c, const case_conditions *k, chute_state *st)
 {
     /* The conditions are const for stages: the state is made whole, all
      * but ABI 1.0's event array, which nothing reads (its count is zeroed). */
-    double rho = chain_system_density(c, release_altitude_m);
     memset(st, 0, offsetof(chute_state, events));
     st->hdr = (chute_abi_header)CHUTE_ABI_HEADER(chute_state);
-    memcpy((char *)st + offsetof(chute_state, release_altitude_m), &release_altitude_m,
+    memcpy((char *)st + offsetof(chute_state, release_altitude_m), &k->release_altitude_m,
            sizeof(double));
-    memcpy((char *)st + offsetof(chute_state, landing_altitude_m), &landing_altitude_m,
+    memcpy((char *)st + offsetof(chute_state, landing_altitude_m), &k->landing_altitude_m,
            sizeof(double));
-    memcpy((char *)st + offsetof(chute_state, v0_ms), &v0_ms, sizeof(double));
-    memcpy((char *)st + offsetof(chute_state, rho_kgm3), &rho, sizeof(double));
+    memcpy((char *)st + offsetof(chute_state, v0_ms), &k->v0_ms, sizeof(double));
+    memcpy((char *)st + offsetof(chute_state, rho_kgm3), &k->rho_kgm3, sizeof(double));
     st->phase = CHUTE_PHASE_RELEASED;
-    st->v_load_ms = st->v_pack_ms = st->v_deploy_ms = v0_ms;
+    st->v_load_ms = st->v_pack_ms = st->v_deploy_ms = k->v0_ms;
     st->n_events = 0;
     st->event_sink = chain_host_event;
     st->event_ctx = c;
@@ -555,131 +598,142 @@ static int run_stages(chain *c, double release_altitude_m, double landing_altitu
     c->current = NULL;
     c->misuse[0] = '\0';
     c->n_warnings = c->warnings_dropped = 0;
-    if (!(st->rho_kgm3 > 0.0)) {
-        snprintf(err, errlen, "no air density at %g m", release_altitude_m);
+}
+
+/* Whether stage s may start from the case's phase with its results. */
+static int stage_may_start(const stage *s, const chute_state *st, int phase, char *err,
+                           size_t errlen)
+{
+    char a[200], b[200];
+    /* Checked before any case where the stages before it state theirs;
+     * after one that states none (ABI 1.0), here. */
+    if (s->has_contract && !(s->contract.accepts & CHUTE_PHASE_BIT(phase))) {
+        phases_text(a, sizeof a, s->contract.accepts);
+        snprintf(err, errlen, "%s: the stage starts from %s, and the case is at %s", s->p->id,
+                 a, phase_name(phase));
         return CHUTE_ERR_INPUT;
     }
-    chute_record_event(st, "release", 0.0, v0_ms, v0_ms, NAN);
-    for (size_t i = 0; i < c->n; i++) {
-        const stage *s = &c->st[i];
-        char msg[512];
-        msg[0] = '\0'; /* not the whole buffer: this runs for every stage of every case */
-        unsigned had = st->have;
-        int phase = st->phase;
-        double v0_used = st->v0_used_ms;
-        char a[200], b[200];
-        /* Checked before any case where the stages before it state theirs;
-         * after one that states none (ABI 1.0), here. */
-        if (s->has_contract && !(s->contract.accepts & CHUTE_PHASE_BIT(phase))) {
-            phases_text(a, sizeof a, s->contract.accepts);
-            snprintf(err, errlen, "%s: the stage starts from %s, and the case is at %s", s->p->id,
-                     a, phase_name(phase));
+    if (s->has_contract && (s->contract.needs & ~st->have)) {
+        results_text(b, sizeof b, s->contract.needs & ~st->have);
+        snprintf(err, errlen, "%s: the stage needs %s, which no stage before it computed",
+                 s->p->id, b);
+        return CHUTE_ERR_INPUT;
+    }
+    return CHUTE_OK;
+}
+
+/* Stage s's run returned rc (msg its reason): the services it misused, its
+ * bad events, the conditions it wrote, its failure. */
+static int stage_ran(const chain *c, const stage *s, const chute_state *st,
+                     const case_conditions *k, int rc, const char *msg, char *err, size_t errlen)
+{
+    if (c->misuse[0]) {
+        snprintf(err, errlen, "%s: %s", s->p->id, c->misuse);
+        return CHUTE_ERR_INPUT;
+    }
+    if (c->event_error) {
+        snprintf(err, errlen, "%s: the stage recorded a bad event: %s", s->p->id,
+                 c->event_error);
+        return CHUTE_ERR_PHYSICS;
+    }
+    /* A stage built against ABI 1.0, whose conditions were not const,
+     * may have written them. */
+    /* (by their bits: a launch speed no stage reads is NaN) */
+    if (memcmp(&st->release_altitude_m, &k->release_altitude_m, sizeof(double)) != 0 ||
+        memcmp(&st->landing_altitude_m, &k->landing_altitude_m, sizeof(double)) != 0 ||
+        memcmp(&st->v0_ms, &k->v0_ms, sizeof(double)) != 0 ||
+        memcmp(&st->rho_kgm3, &k->rho_kgm3, sizeof(double)) != 0 ||
+        st->hdr.size != sizeof(chute_state) || st->event_sink != chain_host_event ||
+        st->event_ctx != c) {
+        snprintf(err, errlen, "%s: the stage wrote the case's conditions, which are the "
+                              "host's", s->p->id);
+        return CHUTE_ERR_INPUT;
+    }
+    if (rc != CHUTE_OK) {
+        snprintf(err, errlen, "%s: %s", s->p->id, msg[0] ? msg : "failed, giving no reason");
+        return rc;
+    }
+    return CHUTE_OK;
+}
+
+/* The launch speed used in place of V_o is the stage's to set only
+ * where its contract replaces the speed, and then a speed a
+ * deployment can have (the conditions' own range). */
+static int launch_speed_ok(const stage *s, const chute_state *st, double v0_used, char *err,
+                           size_t errlen)
+{
+    if (memcmp(&st->v0_used_ms, &v0_used, sizeof(double)) != 0) {
+        int replaces = s->has_contract && (s->contract.replaces & CHUTE_INPUT_SPEED);
+        if (!replaces) {
+            snprintf(err, errlen, "%s: the stage set the launch speed it deployed at "
+                                  "(v0_used_ms), and its contract does not replace the "
+                                  "speed", s->p->id);
             return CHUTE_ERR_INPUT;
         }
-        if (s->has_contract && (s->contract.needs & ~st->have)) {
-            results_text(b, sizeof b, s->contract.needs & ~st->have);
-            snprintf(err, errlen, "%s: the stage needs %s, which no stage before it computed",
-                     s->p->id, b);
-            return CHUTE_ERR_INPUT;
-        }
-        if (c->capture) {
-            memcpy(&c->capture[i], st, sizeof *st);
-            c->captured = i + 1;
-            if (i == c->capture_stop)
-                return CHUTE_OK; /* the hand-over wanted ends here */
-        }
-        c->current = s;
-        int rc = s->p->run(s->self, st, msg, sizeof msg);
-        c->current = NULL;
-        if (msg[0])
-            clean_message(msg, sizeof msg);
-        if (c->misuse[0]) {
-            snprintf(err, errlen, "%s: %s", s->p->id, c->misuse);
-            return CHUTE_ERR_INPUT;
-        }
-        if (c->event_error) {
-            snprintf(err, errlen, "%s: the stage recorded a bad event: %s", s->p->id,
-                     c->event_error);
+        if (!(st->v0_used_ms > 0.0 && st->v0_used_ms <= CHAIN_MAX_SPEED_MS)) {
+            snprintf(err, errlen, "%s: the stage left the launch speed it deployed at "
+                                  "(v0_used_ms) %g m/s, not a speed from 0 to %g m/s",
+                     s->p->id, st->v0_used_ms, CHAIN_MAX_SPEED_MS);
             return CHUTE_ERR_PHYSICS;
         }
-        /* A stage built against ABI 1.0, whose conditions were not const,
-         * may have written them. */
-        /* (by their bits: a launch speed no stage reads is NaN) */
-        if (memcmp(&st->release_altitude_m, &release_altitude_m, sizeof(double)) != 0 ||
-            memcmp(&st->landing_altitude_m, &landing_altitude_m, sizeof(double)) != 0 ||
-            memcmp(&st->v0_ms, &v0_ms, sizeof(double)) != 0 ||
-            memcmp(&st->rho_kgm3, &rho, sizeof(double)) != 0 || st->hdr.size != sizeof(chute_state) ||
-            st->event_sink != chain_host_event || st->event_ctx != c) {
-            snprintf(err, errlen, "%s: the stage wrote the case's conditions, which are the "
-                                  "host's", s->p->id);
-            return CHUTE_ERR_INPUT;
-        }
-        if (rc != CHUTE_OK) {
-            snprintf(err, errlen, "%s: %s", s->p->id, msg[0] ? msg : "failed, giving no reason");
-            return rc;
-        }
-        /* The launch speed used in place of V_o is the stage's to set only
-         * where its contract replaces the speed, and then a speed a
-         * deployment can have (the conditions' own range). */
-        if (memcmp(&st->v0_used_ms, &v0_used, sizeof(double)) != 0) {
-            int replaces = s->has_contract && (s->contract.replaces & CHUTE_INPUT_SPEED);
-            if (!replaces) {
-                snprintf(err, errlen, "%s: the stage set the launch speed it deployed at "
-                                      "(v0_used_ms), and its contract does not replace the "
-                                      "speed", s->p->id);
-                return CHUTE_ERR_INPUT;
-            }
-            if (!(st->v0_used_ms > 0.0 && st->v0_used_ms <= CHAIN_MAX_SPEED_MS)) {
-                snprintf(err, errlen, "%s: the stage left the launch speed it deployed at "
-                                      "(v0_used_ms) %g m/s, not a speed from 0 to %g m/s",
-                         s->p->id, st->v0_used_ms, CHAIN_MAX_SPEED_MS);
-                return CHUTE_ERR_PHYSICS;
-            }
-        }
-        /* Phases only advance; a stage does what its contract says. */
-        if (st->phase < phase || st->phase > CHUTE_PHASE_DOWN) {
-            snprintf(err, errlen, "%s: the stage left the case at phase %d, %s, after %s",
-                     s->p->id, st->phase,
-                     st->phase < phase ? "back before where it started" : "which does not exist",
-                     phase_name(phase));
-            return CHUTE_ERR_INPUT;
-        }
-        if (s->has_contract && st->phase != s->contract.leaves) {
-            snprintf(err, errlen, "%s: the stage's contract says it leaves %s, but it left %s",
-                     s->p->id, phase_name(s->contract.leaves), phase_name(st->phase));
-            return CHUTE_ERR_INPUT;
-        }
-        if (s->has_contract && (s->contract.provides & ~st->have)) {
-            results_text(b, sizeof b, s->contract.provides & ~st->have);
-            snprintf(err, errlen, "%s: the stage's contract says it computes %s, but it did not",
-                     s->p->id, b);
-            return CHUTE_ERR_INPUT;
-        }
-        const char *why = NULL;
-        const char *bad = first_unphysical(c, st, &why);
-        if (bad) {
-            snprintf(err, errlen, "%s: the stage left %s %s in the state", s->p->id, why, bad);
-            return strcmp(why, "a non-finite") == 0 ? CHUTE_ERR_NUMERIC : CHUTE_ERR_PHYSICS;
-        }
-        /* A filling far longer than any canopy's: V_s t_f / D_o beyond the
-         * bound (the T-10 just inside Eqn 3's limit fills in 1e16 s). */
-        if ((st->have & CHUTE_HAVE_T_F) && !(had & CHUTE_HAVE_T_F) &&
-            (st->have & CHUTE_HAVE_V_S)) {
-            double n = st->v_s_ms * st->t_f_s / c->d_o_m;
-            if (!(n <= CHAIN_MAX_FILL_DISTANCE)) {
-                snprintf(err, errlen,
-                         "%s: the canopy would fill over n = V_s t_f / D_o = %.4g diameters "
-                         "(t_f = %.4g s at V_s = %.4g m/s), beyond %g: published fill "
-                         "distances lie between about 4 and 15, so this is no opening the "
-                         "method describes", s->p->id, n, st->t_f_s, st->v_s_ms,
-                         CHAIN_MAX_FILL_DISTANCE);
-                return CHUTE_ERR_PHYSICS;
-            }
+    }
+    return CHUTE_OK;
+}
+
+/* What stage s left, from phase: the phase and results its contract
+ * says, each number physical, a filling some opening has. */
+static int stage_left(const chain *c, const stage *s, const chute_state *st, int phase,
+                      unsigned had, char *err, size_t errlen)
+{
+    char b[200];
+    /* Phases only advance; a stage does what its contract says. */
+    if (st->phase < phase || st->phase > CHUTE_PHASE_DOWN) {
+        snprintf(err, errlen, "%s: the stage left the case at phase %d, %s, after %s",
+                 s->p->id, st->phase,
+                 st->phase < phase ? "back before where it started" : "which does not exist",
+                 phase_name(phase));
+        return CHUTE_ERR_INPUT;
+    }
+    if (s->has_contract && st->phase != s->contract.leaves) {
+        snprintf(err, errlen, "%s: the stage's contract says it leaves %s, but it left %s",
+                 s->p->id, phase_name(s->contract.leaves), phase_name(st->phase));
+        return CHUTE_ERR_INPUT;
+    }
+    if (s->has_contract && (s->contract.provides & ~st->have)) {
+        results_text(b, sizeof b, s->contract.provides & ~st->have);
+        snprintf(err, errlen, "%s: the stage's contract says it computes %s, but it did not",
+                 s->p->id, b);
+        return CHUTE_ERR_INPUT;
+    }
+    const char *why = NULL;
+    const char *bad = first_unphysical(c, st, &why);
+    if (bad) {
+        snprintf(err, errlen, "%s: the stage left %s %s in the state", s->p->id, why, bad);
+        return strcmp(why, "a non-finite") == 0 ? CHUTE_ERR_NUMERIC : CHUTE_ERR_PHYSICS;
+    }
+    /* A filling far longer than any canopy's: V_s t_f / D_o beyond the
+     * bound (the T-10 just inside Eqn 3's limit fills in 1e16 s). */
+    if ((st->have & CHUTE_HAVE_T_F) && !(had & CHUTE_HAVE_T_F) &&
+        (st->have & CHUTE_HAVE_V_S)) {
+        double n = st->v_s_ms * st->t_f_s / c->d_o_m;
+        if (!(n <= CHAIN_MAX_FILL_DISTANCE)) {
+            snprintf(err, errlen,
+                     "%s: the canopy would fill over n = V_s t_f / D_o = %.4g diameters "
+                     "(t_f = %.4g s at V_s = %.4g m/s), beyond %g: published fill "
+                     "distances lie between about 4 and 15, so this is no opening the "
+                     "method describes", s->p->id, n, st->t_f_s, st->v_s_ms,
+                     CHAIN_MAX_FILL_DISTANCE);
+            return CHUTE_ERR_PHYSICS;
         }
     }
-    /* Eqn 2 and the filling equations carry no gravity: they describe a
-     * system that drag slows, not one slower than its own rate of descent,
-     * whose speed gravity sets (the T-10 at 0.2 kt). */
+    return CHUTE_OK;
+}
+
+/* Eqn 2 and the filling equations carry no gravity: they describe a
+ * system that drag slows, not one slower than its own rate of descent,
+ * whose speed gravity sets (the T-10 at 0.2 kt). */
+static int drag_slows(const chain *c, const chute_state *st, char *err, size_t errlen)
+{
     if ((st->have & CHUTE_HAVE_V_S) && !isnan(c->weight_n)) {
         double v_e = (st->have & CHUTE_HAVE_V_E)
                          ? st->v_e_ms
@@ -694,6 +748,46 @@ static int run_stages(chain *c, double release_altitude_m, double landing_altitu
         }
     }
     return CHUTE_OK;
+}
+
+static int run_stages(chain *c, double release_altitude_m, double landing_altitude_m,
+                      double v0_ms, chute_state *st, char *err, size_t errlen)
+{
+    double rho = chain_system_density(c, release_altitude_m);
+    case_conditions k = {release_altitude_m, landing_altitude_m, v0_ms, rho};
+    case_state(c, &k, st);
+    if (!(st->rho_kgm3 > 0.0)) {
+        snprintf(err, errlen, "no air density at %g m", release_altitude_m);
+        return CHUTE_ERR_INPUT;
+    }
+    chute_record_event(st, "release", 0.0, v0_ms, v0_ms, NAN);
+    for (size_t i = 0; i < c->n; i++) {
+        const stage *s = &c->st[i];
+        char msg[512];
+        msg[0] = '\0'; /* not the whole buffer: this runs for every stage of every case */
+        unsigned had = st->have;
+        int phase = st->phase;
+        double v0_used = st->v0_used_ms;
+        int rc = stage_may_start(s, st, phase, err, errlen);
+        if (rc != CHUTE_OK)
+            return rc;
+        if (c->capture) {
+            memcpy(&c->capture[i], st, sizeof *st);
+            c->captured = i + 1;
+            if (i == c->capture_stop)
+                return CHUTE_OK; /* the hand-over wanted ends here */
+        }
+        c->current = s;
+        rc = s->p->run(s->self, st, msg, sizeof msg);
+        c->current = NULL;
+        if (msg[0])
+            clean_message(msg, sizeof msg);
+        if ((rc = stage_ran(c, s, st, &k, rc, msg, err, errlen)) != CHUTE_OK ||
+            (rc = launch_speed_ok(s, st, v0_used, err, errlen)) != CHUTE_OK ||
+            (rc = stage_left(c, s, st, phase, had, err, errlen)) != CHUTE_OK)
+            return rc;
+    }
+    return drag_slows(c, st, err, errlen);
 }
 
 /* ---- For simulate ----------------------------------------------------------- */
