@@ -234,15 +234,12 @@ static double item_factor(units_system us, const dispersion_item *it)
     return it->temperature ? units_out_temp_factor(us) : units_out_factor(us, it->dim);
 }
 
-/* One sample: its draws into the thread's system, each case of the group
- * through the chain.  Returns 0, or -1 for a draw outside its range
- * (recorded). */
-static int one_sample(worker *w, uint64_t i)
+/* The sample's draws into the thread's system.  Returns 0, or -1 for a
+ * draw outside its range (recorded). */
+static int draw_sample(worker *w, uint64_t i)
 {
     shared *sh = w->sh;
     const dispersion *d = sh->d;
-    const mc_state *s = sh->s;
-    char msg[1200];
     for (size_t k = 0; k < d->n; k++) {
         const dispersion_item *it = &d->items[k];
         double v = dispersion_draw(it, sh->o->seed, i);
@@ -264,21 +261,152 @@ static int one_sample(worker *w, uint64_t i)
                 *(double *)w->fields[k] = v;
         }
     }
+    return 0;
+}
+
+/* The thread's system and chain brought to the sample's draws: 1 where
+ * they refuse them (why in msg, of len bytes), else 0. */
+static int refresh_system(worker *w, char *msg, size_t len)
+{
     int bad = 0;
     msg[0] = '\0';
-    if (d->n) {
-        if (config_refresh(w->cs, msg, sizeof msg) != 0)
+    if (w->sh->d->n) {
+        if (config_refresh(w->cs, msg, len) != 0)
             bad = 1;
         else if (w->updatable) {
-            bad = chain_update(w->ch, msg, sizeof msg) != CHUTE_OK;
+            bad = chain_update(w->ch, msg, len) != CHUTE_OK;
         } else {
             chain_free(w->ch);
-            w->ch = chain_new(w->cs, msg, sizeof msg);
+            w->ch = chain_new(w->cs, msg, len);
             bad = !w->ch;
             if (w->ch)
                 chain_keep_events(w->ch, 0);
         }
     }
+    return bad;
+}
+
+/* Case c's warnings of sample i, counted by kind. */
+static void case_warnings(worker *w, uint64_t i, size_t c)
+{
+    shared *sh = w->sh;
+    const mc_state *s = sh->s;
+    size_t n_warn = 0, dropped = 0;
+    const char *wt;
+    for (size_t k = 0; (wt = chain_warning(w->ch, k, &n_warn, &dropped)) != NULL; k++) {
+        char text[700];
+        snprintf(text, sizeof text, "case %zu, sample %" PRIu64 ": %s", c + 1, i, wt);
+        warn_units_first(text, sizeof text, sh->o->us);
+        pthread_mutex_lock(&sh->mu);
+        (void)warn_tally_add(&sh->warnings, text, i * (uint64_t)s->nc + c);
+        pthread_mutex_unlock(&sh->mu);
+    }
+}
+
+/* The quantities of the group's case g (ok: it did not fail) into the
+ * thread's accumulators and histograms, and the raw row. */
+static void add_quantities(worker *w, size_t g, int ok)
+{
+    shared *sh = w->sh;
+    const mc_state *s = sh->s;
+    units_system us = sh->o->us;
+    for (size_t k = 0; k < s->nq; k++) {
+        const quantity *q = &s->q[k];
+        double v = ok ? quantity_value(w, q) : NAN;
+        if (w->raw)
+            raw_number(w->raw, v * units_out_factor(us, q->dim));
+        if (!isfinite(v))
+            continue;
+        size_t j = g * s->nq + k;
+        acc *a = &w->a[j];
+        if (a->n == 0) {
+            w->shift[j] = v;
+            w->s1[j] = w->s2[j] = 0.0;
+            a->min = a->max = v;
+        }
+        double dv = v - w->shift[j];
+        w->s1[j] += dv;
+        w->s2[j] += dv * dv;
+        a->min = v < a->min ? v : a->min;
+        a->max = v > a->max ? v : a->max;
+        a->n++;
+        if (mc_hist_add(&w->h[j], mc_bin_of(v), 1) != 0)
+            sh->oom = 1;
+    }
+}
+
+/* The loads of the group's case g against their members' strengths. */
+static void count_events(worker *w, size_t g)
+{
+    const mc_state *s = w->sh->s;
+    double df = w->cs->design_factor;
+    for (size_t k = 0; k < s->ne; k++) {
+        const event *e = &s->e[k];
+        double load = quantity_value(w, &s->q[e->q]);
+        double strength = event_strength(w, e);
+        if (!isfinite(load) || isnan(strength))
+            continue;
+        counts *n = &w->cnt[g * s->ne + k];
+        n->trials++;
+        n->exceed += load > strength;
+        n->negative += !isnan(df) && load * df > strength;
+    }
+}
+
+/* Case c of sample i through the chain (bad: the system refused the draws,
+ * why in msg; alt_d, v_d the drawn release altitude and speed, or NaN). */
+static void one_case(worker *w, uint64_t i, size_t c, int bad, const char *msg, double alt_d,
+                     double v_d)
+{
+    shared *sh = w->sh;
+    const dispersion *d = sh->d;
+    const mc_state *s = sh->s;
+    units_system us = sh->o->us;
+    size_t g = c - s->c0;
+    double alt = isnan(s->cases[c].release_m) ? alt_d : s->cases[c].release_m;
+    double v0 = isnan(s->cases[c].v0_ms) ? v_d : s->cases[c].v0_ms;
+    double landing = NAN;
+    int ok = !bad;
+    char why[1200];
+    if (bad)
+        snprintf(why, sizeof why, "%s", msg);
+    else if (config_landing(w->cs, alt, &landing, why, sizeof why) != 0)
+        ok = 0;
+    else if (chain_run(w->ch, alt, landing, v0, &w->st, why, sizeof why) != CHUTE_OK)
+        ok = 0;
+    else if (validity_check_ground(w->cs, w->ch, &w->st, why, sizeof why) != 0)
+        ok = 0; /* the canopy opens after the load reached the ground */
+    if (!bad && !isnan(landing))
+        case_warnings(w, i, c);
+    if (!ok)
+        record_failure(w, g, i, why);
+    if (w->raw) {
+        fprintf(w->raw, "%" PRIu64 ",%zu", i, c + 1);
+        for (size_t k = 0; k < d->n; k++)
+            raw_number(w->raw, w->vals[k] * item_factor(us, &d->items[k]));
+    }
+    add_quantities(w, g, ok);
+    if (w->raw) {
+        fputc(',', w->raw);
+        if (!ok)
+            text_csv_field(w->raw, why);
+        fputc('\n', w->raw);
+    }
+    if (ok)
+        count_events(w, g);
+}
+
+/* One sample: its draws into the thread's system, each case of the group
+ * through the chain.  Returns 0, or -1 for a draw outside its range
+ * (recorded). */
+static int one_sample(worker *w, uint64_t i)
+{
+    const dispersion *d = w->sh->d;
+    const mc_state *s = w->sh->s;
+    char msg[1200];
+    if (draw_sample(w, i) != 0)
+        return -1;
+    int bad = refresh_system(w, msg, sizeof msg);
     double alt_d = NAN, v_d = NAN;
     for (size_t k = 0; k < d->n; k++) {
         if (d->items[k].what == DISPERSE_RELEASE_ALTITUDE)
@@ -286,85 +414,8 @@ static int one_sample(worker *w, uint64_t i)
         if (d->items[k].what == DISPERSE_SPEED)
             v_d = w->vals[k];
     }
-    units_system us = sh->o->us;
-    for (size_t c = s->c0; c < s->c1; c++) {
-        size_t g = c - s->c0;
-        double alt = isnan(s->cases[c].release_m) ? alt_d : s->cases[c].release_m;
-        double v0 = isnan(s->cases[c].v0_ms) ? v_d : s->cases[c].v0_ms;
-        double landing = NAN;
-        int ok = !bad;
-        char why[1200];
-        if (bad)
-            snprintf(why, sizeof why, "%s", msg);
-        else if (config_landing(w->cs, alt, &landing, why, sizeof why) != 0)
-            ok = 0;
-        else if (chain_run(w->ch, alt, landing, v0, &w->st, why, sizeof why) != CHUTE_OK)
-            ok = 0;
-        else if (validity_check_ground(w->cs, w->ch, &w->st, why, sizeof why) != 0)
-            ok = 0; /* the canopy opens after the load reached the ground */
-        if (!bad && !isnan(landing)) {
-            size_t n_warn = 0, dropped = 0;
-            const char *wt;
-            for (size_t k = 0; (wt = chain_warning(w->ch, k, &n_warn, &dropped)) != NULL; k++) {
-                char text[700];
-                snprintf(text, sizeof text, "case %zu, sample %" PRIu64 ": %s", c + 1, i, wt);
-                warn_units_first(text, sizeof text, sh->o->us);
-                pthread_mutex_lock(&sh->mu);
-                (void)warn_tally_add(&sh->warnings, text, i * (uint64_t)s->nc + c);
-                pthread_mutex_unlock(&sh->mu);
-            }
-        }
-        if (!ok)
-            record_failure(w, g, i, why);
-        if (w->raw) {
-            fprintf(w->raw, "%" PRIu64 ",%zu", i, c + 1);
-            for (size_t k = 0; k < d->n; k++)
-                raw_number(w->raw, w->vals[k] * item_factor(us, &d->items[k]));
-        }
-        for (size_t k = 0; k < s->nq; k++) {
-            const quantity *q = &s->q[k];
-            double v = ok ? quantity_value(w, q) : NAN;
-            if (w->raw)
-                raw_number(w->raw, v * units_out_factor(us, q->dim));
-            if (!isfinite(v))
-                continue;
-            size_t j = g * s->nq + k;
-            acc *a = &w->a[j];
-            if (a->n == 0) {
-                w->shift[j] = v;
-                w->s1[j] = w->s2[j] = 0.0;
-                a->min = a->max = v;
-            }
-            double dv = v - w->shift[j];
-            w->s1[j] += dv;
-            w->s2[j] += dv * dv;
-            a->min = v < a->min ? v : a->min;
-            a->max = v > a->max ? v : a->max;
-            a->n++;
-            if (mc_hist_add(&w->h[j], mc_bin_of(v), 1) != 0)
-                sh->oom = 1;
-        }
-        if (w->raw) {
-            fputc(',', w->raw);
-            if (!ok)
-                text_csv_field(w->raw, why);
-            fputc('\n', w->raw);
-        }
-        if (!ok)
-            continue;
-        double df = w->cs->design_factor;
-        for (size_t k = 0; k < s->ne; k++) {
-            const event *e = &s->e[k];
-            double load = quantity_value(w, &s->q[e->q]);
-            double strength = event_strength(w, e);
-            if (!isfinite(load) || isnan(strength))
-                continue;
-            counts *n = &w->cnt[g * s->ne + k];
-            n->trials++;
-            n->exceed += load > strength;
-            n->negative += !isnan(df) && load * df > strength;
-        }
-    }
+    for (size_t c = s->c0; c < s->c1; c++)
+        one_case(w, i, c, bad, msg, alt_d, v_d);
     return 0;
 }
 
@@ -670,13 +721,13 @@ static void wait_group(shared *sh, int started, uint64_t total, double t0, int *
     pthread_mutex_unlock(&sh->mu);
 }
 
-int mc_run(const mc_run_options *o, config_system *cs, const dispersion *d, mc_loader load,
-           void *load_ctx, mc_output *out)
+/* The run's state: its system, seed and shard, its cases, its dispersion's
+ * lines.  NULL where out of memory. */
+static mc_state *new_state(const mc_run_options *o, config_system *cs, const dispersion *d)
 {
-    int status = 0;
     mc_state *s = calloc(1, sizeof *s);
     if (!s)
-        return -1;
+        return NULL;
     s->system_name = strdup(cs->name);
     s->path = strdup(cs->path);
     s->program = strdup(o->program ? o->program : "chuteperf");
@@ -694,7 +745,7 @@ int mc_run(const mc_run_options *o, config_system *cs, const dispersion *d, mc_l
     s->disp = calloc(d->n ? d->n : 1, sizeof *s->disp);
     if (!s->system_name || !s->path || !s->program || !s->cases || !s->disp) {
         mc_state_free(s);
-        return -1;
+        return NULL;
     }
     fill_cases(s, cs, d);
     for (size_t k = 0; k < d->n; k++) {
@@ -702,10 +753,187 @@ int mc_run(const mc_run_options *o, config_system *cs, const dispersion *d, mc_l
         snprintf(line, sizeof line, "%s = %s", d->items[k].name, d->items[k].text);
         if (!(s->disp[k] = strdup(line))) {
             mc_state_free(s);
-            return -1;
+            return NULL;
         }
         s->nd++;
     }
+    return s;
+}
+
+/* Each thread's system and chain, made by the thread, one after the
+ * other (their messages in order); the threads wait for a group.  1 where
+ * one failed; *started the threads running. */
+static int start_workers(shared *sh, worker *w, int threads, int *started)
+{
+    int failed_setup = 0;
+    for (int t = 0; t < threads && !failed_setup; t++) {
+        w[t].sh = sh;
+        if (pthread_create(&w[t].thread, NULL, work, &w[t]) != 0) {
+            failed_setup = 1;
+            break;
+        }
+        (*started)++;
+        pthread_mutex_lock(&sh->mu);
+        while (w[t].ready == 0)
+            pthread_cond_wait(&sh->cv, &sh->mu);
+        if (w[t].ready < 0)
+            failed_setup = 1;
+        pthread_mutex_unlock(&sh->mu);
+    }
+    return failed_setup;
+}
+
+/* The window of blocks' partials (none where the setup failed): 1 where
+ * the setup failed or they are out of memory. */
+static int make_slots(shared *sh, int threads, int failed_setup)
+{
+    const mc_state *s = sh->s;
+    sh->window = 4 * (uint64_t)threads + 4;
+    sh->slots = failed_setup ? NULL : calloc(sh->window, sizeof *sh->slots);
+    for (uint64_t k = 0; sh->slots && k < sh->window; k++) {
+        sh->slots[k].a = calloc(s->gcap * s->nq > 0 ? s->gcap * s->nq : 1,
+                                sizeof *sh->slots[k].a);
+        sh->slots[k].fail = calloc(s->gcap, sizeof *sh->slots[k].fail);
+        if (!sh->slots[k].a || !sh->slots[k].fail)
+            failed_setup = 1;
+    }
+    if (!failed_setup && !sh->slots)
+        failed_setup = 1;
+    return failed_setup;
+}
+
+/* The workers' counts of the group, into the run's. */
+static void merge_workers(shared *sh, worker *w, int started)
+{
+    mc_state *s = sh->s;
+    for (int t = 0; t < started; t++) {
+        for (size_t j = 0; j < (s->c1 - s->c0) * s->nq; j++)
+            if (mc_hist_merge(&s->h[j], &w[t].h[j]) != 0)
+                sh->oom = 1;
+        for (size_t j = 0; j < (s->c1 - s->c0) * s->ne; j++) {
+            s->cnt[j].trials += w[t].cnt[j].trials;
+            s->cnt[j].exceed += w[t].cnt[j].exceed;
+            s->cnt[j].negative += w[t].cnt[j].negative;
+        }
+    }
+}
+
+/* Each group of cases computed by the workers and handed to out (*status
+ * 3 where that fails, *oom where the shard's blocks cannot be kept). */
+static void run_groups(shared *sh, worker *w, int started, mc_output *out, int *status,
+                       int *oom)
+{
+    const mc_run_options *o = sh->o;
+    mc_state *s = sh->s;
+    double t0 = now_s();
+    uint64_t per_group = (s->b1 - s->b0) * MC_BLOCK;
+    if (per_group > o->samples - s->b0 * MC_BLOCK)
+        per_group = o->samples - s->b0 * MC_BLOCK;
+    uint64_t n_groups = s->nc ? (s->nc + s->gcap - 1) / s->gcap : 0;
+    uint64_t total = per_group * n_groups;
+    int shown = 0;
+    for (size_t c0 = 0; c0 < s->nc; c0 += s->gcap) {
+        /* the workers are idle: their counts of the last group go */
+        for (int t = 0; t < started; t++) {
+            for (size_t j = 0; j < s->gcap * s->nq; j++)
+                mc_hist_free(&w[t].h[j]);
+            memset(w[t].cnt, 0, s->gcap * s->ne * sizeof *w[t].cnt);
+        }
+        mc_group_begin(s, c0);
+        if (s->blocks && (fflush(s->blocks) != 0 || ftruncate(fileno(s->blocks), 0) != 0)) {
+            *oom = 1;
+            break;
+        }
+        if (s->blocks)
+            rewind(s->blocks);
+        pthread_mutex_lock(&sh->mu);
+        sh->next_block = sh->merged = s->b0;
+        sh->end_block = s->b1;
+        sh->idle = 0;
+        sh->phase++;
+        pthread_cond_broadcast(&sh->cv);
+        pthread_mutex_unlock(&sh->mu);
+        wait_group(sh, started, total, t0, &shown);
+        merge_workers(sh, w, started);
+        if (sh->bad_sample != UINT64_MAX || sh->oom || sh->io_error)
+            break;
+        for (size_t c = 0; c < s->c1 - s->c0; c++)
+            s->any_failed |= s->fail[c].n > 0;
+        if (mc_out_group(out, s) != 0) {
+            *status = 3;
+            break;
+        }
+    }
+    if (shown)
+        progress(sh, total, t0, 1);
+}
+
+/* The samples' warnings, as counts: one line a kind */
+static void say_warnings(const shared *sh, const config_system *cs)
+{
+    for (size_t k = 0; k < sh->warnings.n_kinds && sh->bad_sample == UINT64_MAX; k++) {
+        fputs("chuteperf: warning: ", stderr);
+        text_fputs_clean(cs->path, stderr);
+        fprintf(stderr, ": %" PRIu64 " warnings over the samples like the first, ",
+                sh->warnings.kinds[k].n);
+        text_fputs_clean(sh->warnings.kinds[k].text, stderr);
+        fputc('\n', stderr);
+    }
+    if (sh->warnings.others && sh->bad_sample == UINT64_MAX)
+        fprintf(stderr, "chuteperf: warning: %" PRIu64 " more warnings over the samples, of "
+                        "other kinds\n", sh->warnings.others);
+}
+
+/* The first draw outside its parameter's range, said. */
+static void say_bad_draw(const shared *sh, const config_system *cs)
+{
+    const mc_run_options *o = sh->o;
+    const dispersion_item *it = &sh->d->items[sh->bad_item];
+    const char *sym = it->temperature            ? "K"
+                      : it->dim == CHUTE_DIM_NONE ? ""
+                                                  : units_si_symbol(it->dim);
+    char unit[24];
+    snprintf(unit, sizeof unit, "%s%s", *sym ? " " : "", sym);
+    char where[4400];
+    config_where(cs, it->line, where, sizeof where);
+    if (it->unit_si > 0.0) /* in the unit the file gave it, then SI */
+        fprintf(stderr, "%s: [dispersion] '%s' = %s: sample %" PRIu64 " (seed %" PRIu64
+                        ") drew %.10g %s (%.10g%s), outside the parameter's range %.6g to "
+                        "%.6g %s (give a truncnormal, or a narrower distribution)\n",
+                where, it->name, it->text, sh->bad_sample, o->seed,
+                sh->bad_value / it->unit_si, it->unit, sh->bad_value, unit,
+                it->lo / it->unit_si, it->hi / it->unit_si, it->unit);
+    else
+        fprintf(stderr, "%s: [dispersion] '%s' = %s: sample %" PRIu64 " (seed %" PRIu64
+                        ") drew %.10g%s, outside the parameter's range %g to %g%s (give a "
+                        "truncnormal, or a narrower distribution)\n",
+                where, it->name, it->text, sh->bad_sample, o->seed, sh->bad_value, unit, it->lo,
+                it->hi, unit);
+}
+
+/* The workers and the window freed, the lock and its condition gone. */
+static void free_run(shared *sh, worker *w, int threads)
+{
+    for (int t = 0; t < threads; t++)
+        free_worker(&w[t]);
+    for (uint64_t k = 0; sh->slots && k < sh->window; k++) {
+        free(sh->slots[k].a);
+        free(sh->slots[k].fail);
+        free(sh->slots[k].raw);
+    }
+    free(sh->slots);
+    free(w);
+    pthread_mutex_destroy(&sh->mu);
+    pthread_cond_destroy(&sh->cv);
+}
+
+int mc_run(const mc_run_options *o, config_system *cs, const dispersion *d, mc_loader load,
+           void *load_ctx, mc_output *out)
+{
+    int status = 0;
+    mc_state *s = new_state(o, cs, d);
+    if (!s)
+        return -1;
     int threads = o->threads < 1 ? 1 : o->threads;
     worker *w = calloc((size_t)threads, sizeof *w);
     shared sh = {.o = o, .d = d, .s = s, .bad_sample = UINT64_MAX};
@@ -715,98 +943,24 @@ int mc_run(const mc_run_options *o, config_system *cs, const dispersion *d, mc_l
     }
     pthread_mutex_init(&sh.mu, NULL);
     pthread_cond_init(&sh.cv, NULL);
-    int failed_setup = 0, oom = 0;
+    int oom = 0;
     sh.load = load;
     sh.load_ctx = load_ctx;
     sh.cs = cs;
     sh.first = w;
-    /* Each thread's system and chain, made by the thread, one after the
-     * other (their messages in order); the threads wait for a group. */
     int started = 0;
-    for (int t = 0; t < threads && !failed_setup; t++) {
-        w[t].sh = &sh;
-        if (pthread_create(&w[t].thread, NULL, work, &w[t]) != 0) {
-            failed_setup = 1;
-            break;
-        }
-        started++;
-        pthread_mutex_lock(&sh.mu);
-        while (w[t].ready == 0)
-            pthread_cond_wait(&sh.cv, &sh.mu);
-        if (w[t].ready < 0)
-            failed_setup = 1;
-        pthread_mutex_unlock(&sh.mu);
-    }
+    int failed_setup = start_workers(&sh, w, threads, &started);
     if (sh.setup_status)
         status = sh.setup_status;
     if (!failed_setup && o->shard_n && !(s->blocks = tmpfile()))
         failed_setup = 1;
-    sh.window = 4 * (uint64_t)threads + 4;
-    sh.slots = failed_setup ? NULL : calloc(sh.window, sizeof *sh.slots);
-    for (uint64_t k = 0; sh.slots && k < sh.window; k++) {
-        sh.slots[k].a = calloc(s->gcap * s->nq > 0 ? s->gcap * s->nq : 1, sizeof *sh.slots[k].a);
-        sh.slots[k].fail = calloc(s->gcap, sizeof *sh.slots[k].fail);
-        if (!sh.slots[k].a || !sh.slots[k].fail)
-            failed_setup = 1;
-    }
-    if (!failed_setup && !sh.slots)
-        failed_setup = 1;
+    failed_setup = make_slots(&sh, threads, failed_setup);
     if (failed_setup && !status)
         oom = 1;
     if (!failed_setup && o->raw)
         raw_header(o->raw, s, d, o->us);
-    if (!failed_setup) {
-        double t0 = now_s();
-        uint64_t per_group = (s->b1 - s->b0) * MC_BLOCK;
-        if (per_group > o->samples - s->b0 * MC_BLOCK)
-            per_group = o->samples - s->b0 * MC_BLOCK;
-        uint64_t n_groups = s->nc ? (s->nc + s->gcap - 1) / s->gcap : 0;
-        uint64_t total = per_group * n_groups;
-        int shown = 0;
-        for (size_t c0 = 0; c0 < s->nc; c0 += s->gcap) {
-            /* the workers are idle: their counts of the last group go */
-            for (int t = 0; t < started; t++) {
-                for (size_t j = 0; j < s->gcap * s->nq; j++)
-                    mc_hist_free(&w[t].h[j]);
-                memset(w[t].cnt, 0, s->gcap * s->ne * sizeof *w[t].cnt);
-            }
-            mc_group_begin(s, c0);
-            if (s->blocks && (fflush(s->blocks) != 0 || ftruncate(fileno(s->blocks), 0) != 0)) {
-                oom = 1;
-                break;
-            }
-            if (s->blocks)
-                rewind(s->blocks);
-            pthread_mutex_lock(&sh.mu);
-            sh.next_block = sh.merged = s->b0;
-            sh.end_block = s->b1;
-            sh.idle = 0;
-            sh.phase++;
-            pthread_cond_broadcast(&sh.cv);
-            pthread_mutex_unlock(&sh.mu);
-            wait_group(&sh, started, total, t0, &shown);
-            for (int t = 0; t < started; t++) {
-                for (size_t j = 0; j < (s->c1 - s->c0) * s->nq; j++)
-                    if (mc_hist_merge(&s->h[j], &w[t].h[j]) != 0)
-                        sh.oom = 1;
-                for (size_t j = 0; j < (s->c1 - s->c0) * s->ne; j++) {
-                    s->cnt[j].trials += w[t].cnt[j].trials;
-                    s->cnt[j].exceed += w[t].cnt[j].exceed;
-                    s->cnt[j].negative += w[t].cnt[j].negative;
-                }
-            }
-            if (sh.bad_sample != UINT64_MAX || sh.oom || sh.io_error)
-                break;
-            for (size_t c = 0; c < s->c1 - s->c0; c++)
-                s->any_failed |= s->fail[c].n > 0;
-            if (mc_out_group(out, s) != 0) {
-                status = 3;
-                break;
-            }
-        }
-        if (shown)
-            progress(&sh, total, t0, 1);
-    }
+    if (!failed_setup)
+        run_groups(&sh, w, started, out, &status, &oom);
     /* the threads waiting for a group are let go */
     pthread_mutex_lock(&sh.mu);
     sh.finished = 1;
@@ -816,40 +970,9 @@ int mc_run(const mc_run_options *o, config_system *cs, const dispersion *d, mc_l
     pthread_mutex_unlock(&sh.mu);
     for (int t = 0; t < started; t++)
         pthread_join(w[t].thread, NULL);
-    /* the samples' warnings, as counts: one line a kind */
-    for (size_t k = 0; k < sh.warnings.n_kinds && sh.bad_sample == UINT64_MAX; k++) {
-        fputs("chuteperf: warning: ", stderr);
-        text_fputs_clean(cs->path, stderr);
-        fprintf(stderr, ": %" PRIu64 " warnings over the samples like the first, ",
-                sh.warnings.kinds[k].n);
-        text_fputs_clean(sh.warnings.kinds[k].text, stderr);
-        fputc('\n', stderr);
-    }
-    if (sh.warnings.others && sh.bad_sample == UINT64_MAX)
-        fprintf(stderr, "chuteperf: warning: %" PRIu64 " more warnings over the samples, of "
-                        "other kinds\n", sh.warnings.others);
+    say_warnings(&sh, cs);
     if (sh.bad_sample != UINT64_MAX) {
-        const dispersion_item *it = &d->items[sh.bad_item];
-        const char *sym = it->temperature            ? "K"
-                          : it->dim == CHUTE_DIM_NONE ? ""
-                                                      : units_si_symbol(it->dim);
-        char unit[24];
-        snprintf(unit, sizeof unit, "%s%s", *sym ? " " : "", sym);
-        char where[4400];
-        config_where(cs, it->line, where, sizeof where);
-        if (it->unit_si > 0.0) /* in the unit the file gave it, then SI */
-            fprintf(stderr, "%s: [dispersion] '%s' = %s: sample %" PRIu64 " (seed %" PRIu64
-                            ") drew %.10g %s (%.10g%s), outside the parameter's range %.6g to "
-                            "%.6g %s (give a truncnormal, or a narrower distribution)\n",
-                    where, it->name, it->text, sh.bad_sample, o->seed,
-                    sh.bad_value / it->unit_si, it->unit, sh.bad_value, unit,
-                    it->lo / it->unit_si, it->hi / it->unit_si, it->unit);
-        else
-            fprintf(stderr, "%s: [dispersion] '%s' = %s: sample %" PRIu64 " (seed %" PRIu64
-                            ") drew %.10g%s, outside the parameter's range %g to %g%s (give a "
-                            "truncnormal, or a narrower distribution)\n",
-                    where, it->name, it->text, sh.bad_sample, o->seed, sh.bad_value, unit, it->lo,
-                    it->hi, unit);
+        say_bad_draw(&sh, cs);
         status = 2;
     }
     if (sh.oom)
@@ -865,17 +988,7 @@ int mc_run(const mc_run_options *o, config_system *cs, const dispersion *d, mc_l
     if (status == 3 && !sh.io_error)
         fprintf(stderr, "chuteperf: montecarlo: the %s could not be written (%s)\n",
                 out->state ? "state" : "report", errno ? strerror(errno) : "write error");
-    for (int t = 0; t < threads; t++)
-        free_worker(&w[t]);
-    for (uint64_t k = 0; sh.slots && k < sh.window; k++) {
-        free(sh.slots[k].a);
-        free(sh.slots[k].fail);
-        free(sh.slots[k].raw);
-    }
-    free(sh.slots);
-    free(w);
-    pthread_mutex_destroy(&sh.mu);
-    pthread_cond_destroy(&sh.cv);
+    free_run(&sh, w, threads);
     if (!status && oom)
         status = -1;
     if (!status && s->any_failed)
