@@ -385,6 +385,178 @@ static int case_value_ok(double v, double lo, double hi)
     return isnan(v) || (v >= lo && v <= hi);
 }
 
+/* What read_head has seen of a header: the lines given once, and how many
+ * of the cases, quantities, events and dispersions. */
+typedef struct head_seen {
+    int block, pairs, have_counts, have_hash, have_seed, have_samples;
+    size_t ic, iq, ie, idp;
+} head_seen;
+
+/* A line of the header that says which run it is: 1 where well formed, 0
+ * where not, -1 where it is no such line (*shared_line 0: a line each
+ * shard has its own of). */
+static int run_line(mc_state *s, head_seen *h, const char *line, int *shared_line)
+{
+    int ok = 1;
+    const char *p;
+    if (!strncmp(line, "program ", 8)) {
+        ok = !s->program && (s->program = get_text(line + 8)) != NULL;
+    } else if (!strncmp(line, "system ", 7)) {
+        char *end;
+        s->hash = strtoull(line + 7, &end, 16);
+        ok = !h->have_hash && strlen(line + 7) == 16 && !*end && line[7] != '-' &&
+             line[7] != '+';
+        h->have_hash = 1;
+    } else if (!strncmp(line, "seed", 4)) {
+        p = line + 4;
+        ok = !h->have_seed && field_u64(&p, &s->seed) == 0 && field_end(p) == 0;
+        h->have_seed = 1;
+    } else if (!strncmp(line, "samples", 7)) {
+        p = line + 7;
+        ok = !h->have_samples && field_u64(&p, &s->samples) == 0 && field_end(p) == 0 &&
+             s->samples >= 1 && s->samples <= MC_MAX_SAMPLES;
+        h->have_samples = 1;
+    } else if (!strncmp(line, "block", 5) && line[5] == ' ') {
+        p = line + 5;
+        ok = field_int(&p, MC_BLOCK, MC_BLOCK, &h->block) == 0 && field_end(p) == 0;
+    } else if (!strncmp(line, "group_pairs", 11)) {
+        p = line + 11;
+        ok = field_int(&p, MC_GROUP_PAIRS, MC_GROUP_PAIRS, &h->pairs) == 0 && field_end(p) == 0;
+    } else if (!strncmp(line, "shard ", 6)) {
+        p = line + 5;
+        *shared_line = 0;
+        ok = field_int(&p, 1, 1000000, &s->shard_k) == 0 &&
+             field_int(&p, 1, 1000000, &s->shard_n) == 0 && field_end(p) == 0 &&
+             s->shard_k <= s->shard_n;
+    } else if (!strncmp(line, "blocks", 6)) {
+        p = line + 6;
+        *shared_line = 0;
+        ok = field_u64(&p, &s->b0) == 0 && field_u64(&p, &s->b1) == 0 && field_end(p) == 0;
+    } else if (!strncmp(line, "name ", 5)) {
+        ok = !s->system_name && (s->system_name = get_text(line + 5)) != NULL;
+    } else if (!strncmp(line, "path ", 5)) {
+        *shared_line = 0; /* the name a shard's node gave the file */
+        ok = !s->path && (s->path = get_text(line + 5)) != NULL;
+    } else if (!strncmp(line, "design_factor", 13)) {
+        p = line + 13;
+        ok = field_double(&p, &s->design_factor) == 0 && field_end(p) == 0 &&
+             (isnan(s->design_factor) ||
+              (s->design_factor >= 1.0 && s->design_factor <= 20.0)); /* [strength]'s range */
+    } else {
+        ok = -1;
+    }
+    return ok;
+}
+
+/* The counts line: *ok; returns 0, 2 (err) or -1 (out of memory). */
+static int counts_line(shard_file *sf, head_seen *h, const char *line, int *ok, char *err,
+                       size_t errlen)
+{
+    mc_state *s = sf->s;
+    const char *p = line + 6;
+    *ok = !h->have_counts && field_size(&p, &s->nc) == 0 && field_size(&p, &s->nq) == 0 &&
+          field_size(&p, &s->ne) == 0 && field_size(&p, &s->nd) == 0 && field_end(p) == 0;
+    /* each case, quantity, member load and dispersion has a line of
+     * at least 11, 12, 20 and 12 bytes: no more of them than the
+     * file can hold */
+    if (*ok && (s->nc > sf->size / 11 || s->nq > sf->size / 12 || s->ne > sf->size / 20 ||
+                s->nd > sf->size / 12 || s->nq > 1000 || s->ne > 1000 ||
+                (s->nc && (s->nq == 0))))
+        return bad_state(err, errlen, sf, "it declares %zu cases, %zu quantities, %zu "
+                                          "loads and %zu dispersions, more than a file "
+                                          "of %" PRIu64 " bytes holds",
+                         s->nc, s->nq, s->ne, s->nd, sf->size);
+    if (*ok) {
+        h->have_counts = 1;
+        s->cases = calloc(s->nc ? s->nc : 1, sizeof *s->cases);
+        s->q = calloc(s->nq ? s->nq : 1, sizeof *s->q);
+        s->e = calloc(s->ne ? s->ne : 1, sizeof *s->e);
+        s->disp = calloc(s->nd ? s->nd : 1, sizeof *s->disp);
+        if (!s->cases || !s->q || !s->e || !s->disp)
+            return -1;
+    }
+    return 0;
+}
+
+/* A line of the header after the counts (a dispersion, a case, a quantity,
+ * a member load): *ok; returns 0, or -1 (out of memory). */
+static int item_line(mc_state *s, head_seen *h, const char *line, int *ok)
+{
+    const char *p;
+    *ok = 1;
+    if (!strncmp(line, "dispersion ", 11)) {
+        *ok = h->idp < s->nd && (s->disp[h->idp] = get_text(line + 11)) != NULL;
+        h->idp++;
+    } else if (!strncmp(line, "case", 4)) {
+        double v[3];
+        p = line + 4;
+        *ok = h->ic < s->nc && field_double(&p, &v[0]) == 0 && field_double(&p, &v[1]) == 0 &&
+              field_double(&p, &v[2]) == 0 && field_end(p) == 0 &&
+              case_value_ok(v[0], CONFIG_LOWEST_LAND_M, 50000.0) &&
+              case_value_ok(v[1], CONFIG_LOWEST_LAND_M, 50000.0) &&
+              case_value_ok(v[2], 0.0, 2000.0) && (isnan(v[0]) ? isnan(v[1]) : 1) &&
+              (isnan(v[1]) || v[1] < v[0]);
+        if (*ok)
+            s->cases[h->ic] = (mc_case){v[0], v[1], v[2]};
+        h->ic++;
+    } else if (!strncmp(line, "quantity ", 9)) {
+        int dim = -1, n = 0;
+        size_t iq = h->iq;
+        *ok = iq < s->nq && sscanf(line + 9, "%71s %23s %n", s->q[iq].name, s->q[iq].symbol,
+                                   &n) == 2 && n > 0;
+        if (*ok) {
+            p = line + 9 + n - 1;
+            *ok = field_int(&p, 0, CHUTE_DIM_COUNT_ - 1, &dim) == 0 && field_end(p) == 0;
+            s->q[iq].dim = (chute_dimension)dim;
+        }
+        h->iq++;
+    } else if (!strncmp(line, "event", 5)) {
+        int q = -1, kind = -1, n = 0;
+        size_t ie = h->ie;
+        p = line + 5;
+        *ok = ie < s->ne && field_int(&p, 0, (int)(s->nq ? s->nq - 1 : 0), &q) == 0 &&
+              s->nq > 0 && field_int(&p, 0, EV_DECLARED, &kind) == 0 &&
+              field_double(&p, &s->e[ie].strength_n) == 0 &&
+              isfinite(s->e[ie].strength_n) && s->e[ie].strength_n > 0.0 &&
+              strncmp(p, " member ", 8) == 0 && (n = 8) > 0 &&
+              s->q[q].dim == CHUTE_DIM_FORCE;
+        if (*ok) {
+            s->e[ie].q = q;
+            s->e[ie].kind = kind;
+            char *m = get_text(p + n);
+            if (!m)
+                return -1;
+            *ok = *m != '\0';
+            snprintf(s->e[ie].member, sizeof s->e[ie].member, "%s", m);
+            free(m);
+        }
+        h->ie++;
+    } else {
+        *ok = 0;
+    }
+    return 0;
+}
+
+/* The header read to its first group (line NULL: cut short): every line
+ * it must have, the shard's blocks its own.  Returns 0 or 2 (err). */
+static int head_complete(shard_file *sf, const head_seen *h, const char *line, char *err,
+                         size_t errlen)
+{
+    const mc_state *s = sf->s;
+    if (!line)
+        return bad_state(err, errlen, sf, "cut short in its header");
+    if (!s->program || !h->have_hash || !h->have_seed || !h->have_samples || !h->block ||
+        !h->pairs || !s->shard_n || !s->system_name || !s->path || !h->have_counts ||
+        h->ic != s->nc || h->iq != s->nq || h->ie != s->ne || h->idp != s->nd)
+        return bad_state(err, errlen, sf, "its header is incomplete");
+    uint64_t n_blocks = (s->samples + MC_BLOCK - 1) / MC_BLOCK;
+    if (s->b0 != n_blocks * (uint64_t)(s->shard_k - 1) / (uint64_t)s->shard_n ||
+        s->b1 != n_blocks * (uint64_t)s->shard_k / (uint64_t)s->shard_n)
+        return bad_state(err, errlen, sf, "blocks %" PRIu64 " to %" PRIu64 " are not shard %d "
+                                          "of %d's", s->b0, s->b1, s->shard_k, s->shard_n);
+    return 0;
+}
+
 /* The state's header, to its first group (kept pending).  Returns 0, 2
  * (err), or -1 (out of memory). */
 static int read_head(shard_file *sf, char *err, size_t errlen)
@@ -404,148 +576,28 @@ static int read_head(shard_file *sf, char *err, size_t errlen)
                  sf->name, version, MC_STATE_VERSION);
         return 2;
     }
-    int block = 0, pairs = 0, have_counts = 0, have_hash = 0, have_seed = 0, have_samples = 0;
-    size_t ic = 0, iq = 0, ie = 0, idp = 0;
+    head_seen h = {0};
     while ((line = state_line(sf)) != NULL) {
         if (!strncmp(line, "group ", 6) || !strncmp(line, "end ", 4)) {
             sf->pending = 1;
             break;
         }
-        int ok = 1, shared_line = 1;
-        const char *p;
-        if (!strncmp(line, "program ", 8)) {
-            ok = !s->program && (s->program = get_text(line + 8)) != NULL;
-        } else if (!strncmp(line, "system ", 7)) {
-            char *end;
-            s->hash = strtoull(line + 7, &end, 16);
-            ok = !have_hash && strlen(line + 7) == 16 && !*end && line[7] != '-' && line[7] != '+';
-            have_hash = 1;
-        } else if (!strncmp(line, "seed", 4)) {
-            p = line + 4;
-            ok = !have_seed && field_u64(&p, &s->seed) == 0 && field_end(p) == 0;
-            have_seed = 1;
-        } else if (!strncmp(line, "samples", 7)) {
-            p = line + 7;
-            ok = !have_samples && field_u64(&p, &s->samples) == 0 && field_end(p) == 0 &&
-                 s->samples >= 1 && s->samples <= MC_MAX_SAMPLES;
-            have_samples = 1;
-        } else if (!strncmp(line, "block", 5) && line[5] == ' ') {
-            p = line + 5;
-            ok = field_int(&p, MC_BLOCK, MC_BLOCK, &block) == 0 && field_end(p) == 0;
-        } else if (!strncmp(line, "group_pairs", 11)) {
-            p = line + 11;
-            ok = field_int(&p, MC_GROUP_PAIRS, MC_GROUP_PAIRS, &pairs) == 0 && field_end(p) == 0;
-        } else if (!strncmp(line, "shard ", 6)) {
-            p = line + 5;
-            shared_line = 0;
-            ok = field_int(&p, 1, 1000000, &s->shard_k) == 0 &&
-                 field_int(&p, 1, 1000000, &s->shard_n) == 0 && field_end(p) == 0 &&
-                 s->shard_k <= s->shard_n;
-        } else if (!strncmp(line, "blocks", 6)) {
-            p = line + 6;
-            shared_line = 0;
-            ok = field_u64(&p, &s->b0) == 0 && field_u64(&p, &s->b1) == 0 && field_end(p) == 0;
-        } else if (!strncmp(line, "name ", 5)) {
-            ok = !s->system_name && (s->system_name = get_text(line + 5)) != NULL;
-        } else if (!strncmp(line, "path ", 5)) {
-            shared_line = 0; /* the name a shard's node gave the file */
-            ok = !s->path && (s->path = get_text(line + 5)) != NULL;
-        } else if (!strncmp(line, "design_factor", 13)) {
-            p = line + 13;
-            ok = field_double(&p, &s->design_factor) == 0 && field_end(p) == 0 &&
-                 (isnan(s->design_factor) ||
-                  (s->design_factor >= 1.0 && s->design_factor <= 20.0)); /* [strength]'s range */
-        } else if (!strncmp(line, "counts", 6)) {
-            p = line + 6;
-            ok = !have_counts && field_size(&p, &s->nc) == 0 && field_size(&p, &s->nq) == 0 &&
-                 field_size(&p, &s->ne) == 0 && field_size(&p, &s->nd) == 0 &&
-                 field_end(p) == 0;
-            /* each case, quantity, member load and dispersion has a line of
-             * at least 11, 12, 20 and 12 bytes: no more of them than the
-             * file can hold */
-            if (ok && (s->nc > sf->size / 11 || s->nq > sf->size / 12 || s->ne > sf->size / 20 ||
-                       s->nd > sf->size / 12 || s->nq > 1000 || s->ne > 1000 ||
-                       (s->nc && (s->nq == 0))))
-                return bad_state(err, errlen, sf, "it declares %zu cases, %zu quantities, %zu "
-                                                  "loads and %zu dispersions, more than a file "
-                                                  "of %" PRIu64 " bytes holds",
-                                 s->nc, s->nq, s->ne, s->nd, sf->size);
-            if (ok) {
-                have_counts = 1;
-                s->cases = calloc(s->nc ? s->nc : 1, sizeof *s->cases);
-                s->q = calloc(s->nq ? s->nq : 1, sizeof *s->q);
-                s->e = calloc(s->ne ? s->ne : 1, sizeof *s->e);
-                s->disp = calloc(s->nd ? s->nd : 1, sizeof *s->disp);
-                if (!s->cases || !s->q || !s->e || !s->disp)
-                    return -1;
-            }
-        } else if (!have_counts) {
+        int shared_line = 1, rc = 0;
+        int ok = run_line(s, &h, line, &shared_line);
+        if (ok < 0 && !strncmp(line, "counts", 6))
+            rc = counts_line(sf, &h, line, &ok, err, errlen);
+        else if (ok < 0 && !h.have_counts)
             ok = 0;
-        } else if (!strncmp(line, "dispersion ", 11)) {
-            ok = idp < s->nd && (s->disp[idp] = get_text(line + 11)) != NULL;
-            idp++;
-        } else if (!strncmp(line, "case", 4)) {
-            double v[3];
-            p = line + 4;
-            ok = ic < s->nc && field_double(&p, &v[0]) == 0 && field_double(&p, &v[1]) == 0 &&
-                 field_double(&p, &v[2]) == 0 && field_end(p) == 0 &&
-                 case_value_ok(v[0], CONFIG_LOWEST_LAND_M, 50000.0) &&
-                 case_value_ok(v[1], CONFIG_LOWEST_LAND_M, 50000.0) &&
-                 case_value_ok(v[2], 0.0, 2000.0) && (isnan(v[0]) ? isnan(v[1]) : 1) &&
-                 (isnan(v[1]) || v[1] < v[0]);
-            if (ok)
-                s->cases[ic] = (mc_case){v[0], v[1], v[2]};
-            ic++;
-        } else if (!strncmp(line, "quantity ", 9)) {
-            int dim = -1, n = 0;
-            ok = iq < s->nq && sscanf(line + 9, "%71s %23s %n", s->q[iq].name, s->q[iq].symbol,
-                                      &n) == 2 && n > 0;
-            if (ok) {
-                p = line + 9 + n - 1;
-                ok = field_int(&p, 0, CHUTE_DIM_COUNT_ - 1, &dim) == 0 && field_end(p) == 0;
-                s->q[iq].dim = (chute_dimension)dim;
-            }
-            iq++;
-        } else if (!strncmp(line, "event", 5)) {
-            int q = -1, kind = -1, n = 0;
-            p = line + 5;
-            ok = ie < s->ne && field_int(&p, 0, (int)(s->nq ? s->nq - 1 : 0), &q) == 0 &&
-                 s->nq > 0 && field_int(&p, 0, EV_DECLARED, &kind) == 0 &&
-                 field_double(&p, &s->e[ie].strength_n) == 0 &&
-                 isfinite(s->e[ie].strength_n) && s->e[ie].strength_n > 0.0 &&
-                 strncmp(p, " member ", 8) == 0 && (n = 8) > 0 &&
-                 s->q[q].dim == CHUTE_DIM_FORCE;
-            if (ok) {
-                s->e[ie].q = q;
-                s->e[ie].kind = kind;
-                char *m = get_text(p + n);
-                if (!m)
-                    return -1;
-                ok = *m != '\0';
-                snprintf(s->e[ie].member, sizeof s->e[ie].member, "%s", m);
-                free(m);
-            }
-            ie++;
-        } else {
-            ok = 0;
-        }
+        else if (ok < 0)
+            rc = item_line(s, &h, line, &ok);
+        if (rc)
+            return rc;
         if (!ok)
             return bad_state(err, errlen, sf, "at '%.60s'", line);
         if (shared_line && keep_head_line(sf, line) != 0)
             return -1;
     }
-    if (!line)
-        return bad_state(err, errlen, sf, "cut short in its header");
-    if (!s->program || !have_hash || !have_seed || !have_samples || !block || !pairs ||
-        !s->shard_n || !s->system_name || !s->path || !have_counts || ic != s->nc ||
-        iq != s->nq || ie != s->ne || idp != s->nd)
-        return bad_state(err, errlen, sf, "its header is incomplete");
-    uint64_t n_blocks = (s->samples + MC_BLOCK - 1) / MC_BLOCK;
-    if (s->b0 != n_blocks * (uint64_t)(s->shard_k - 1) / (uint64_t)s->shard_n ||
-        s->b1 != n_blocks * (uint64_t)s->shard_k / (uint64_t)s->shard_n)
-        return bad_state(err, errlen, sf, "blocks %" PRIu64 " to %" PRIu64 " are not shard %d "
-                                          "of %d's", s->b0, s->b1, s->shard_k, s->shard_n);
-    return 0;
+    return head_complete(sf, &h, line, err, errlen);
 }
 
 /* Shard sf's part of the group at hand, added into the run's state r (its
@@ -754,21 +806,12 @@ static int merge_pass(shard_file *sf, shard_file **order, size_t n, mc_state *r,
     return 0;
 }
 
-int mc_merge(FILE *const *files, const char *const *names, size_t n, mc_output *out, char *err,
-             size_t errlen)
+/* The shards' files opened, their headers read, each of the same run and
+ * a shard of its own.  Returns 0, 2 (err) or -1. */
+static int open_shards(shard_file *sf, FILE *const *files, const char *const *names, size_t n,
+                       char *err, size_t errlen)
 {
-    if (n == 0) {
-        snprintf(err, errlen, "no state files given");
-        return 2;
-    }
-    shard_file *sf = calloc(n, sizeof *sf);
-    shard_file **order = calloc(n, sizeof *order);
-    mc_state *r = NULL;
     int rc = 0;
-    if (!sf || !order) {
-        rc = -1;
-        goto done;
-    }
     for (size_t i = 0; i < n && rc == 0; i++) {
         sf[i].f = files[i];
         sf[i].name = names[i];
@@ -785,8 +828,12 @@ int mc_merge(FILE *const *files, const char *const *names, size_t n, mc_output *
                 rc = 2;
             }
     }
-    if (rc)
-        goto done;
+    return rc;
+}
+
+/* Every shard of the run given: 0, or 2 (err) for the first missing. */
+static int no_shard_missing(const shard_file *sf, size_t n, char *err, size_t errlen)
+{
     int shards = sf[0].s->shard_n;
     if ((size_t)shards != n) {
         for (int k = 1; k <= shards; k++) {
@@ -795,53 +842,73 @@ int mc_merge(FILE *const *files, const char *const *names, size_t n, mc_output *
                 found |= sf[i].s->shard_k == k;
             if (!found) {
                 snprintf(err, errlen, "shard %d of %d is missing", k, shards);
-                rc = 2;
-                goto done;
+                return 2;
             }
         }
     }
+    return 0;
+}
+
+/* The merged run's state r from shard 1's header h: 0, or -1. */
+static int merged_state(mc_state *r, const mc_state *h)
+{
+    *r = (mc_state){0};
+    r->hash = h->hash;
+    r->seed = h->seed;
+    r->samples = h->samples;
+    r->nq = h->nq;
+    r->ne = h->ne;
+    r->nc = h->nc;
+    r->nd = h->nd;
+    r->design_factor = h->design_factor;
+    r->system_name = strdup(h->system_name);
+    r->path = strdup(h->path);
+    r->program = strdup(h->program);
+    r->q = calloc(r->nq ? r->nq : 1, sizeof *r->q);
+    r->e = calloc(r->ne ? r->ne : 1, sizeof *r->e);
+    r->cases = calloc(r->nc ? r->nc : 1, sizeof *r->cases);
+    r->disp = calloc(r->nd ? r->nd : 1, sizeof *r->disp);
+    if (!r->system_name || !r->path || !r->program || !r->q || !r->e || !r->cases ||
+        !r->disp || mc_state_alloc(r) != 0)
+        return -1;
+    memcpy(r->q, h->q, r->nq * sizeof *r->q);
+    memcpy(r->e, h->e, r->ne * sizeof *r->e);
+    memcpy(r->cases, h->cases, r->nc * sizeof *r->cases);
+    for (size_t k = 0; k < r->nd; k++)
+        if (!(r->disp[k] = strdup(h->disp[k]))) {
+            r->nd = k;
+            return -1;
+        }
+    return 0;
+}
+
+int mc_merge(FILE *const *files, const char *const *names, size_t n, mc_output *out, char *err,
+             size_t errlen)
+{
+    if (n == 0) {
+        snprintf(err, errlen, "no state files given");
+        return 2;
+    }
+    shard_file *sf = calloc(n, sizeof *sf);
+    shard_file **order = calloc(n, sizeof *order);
+    mc_state *r = NULL;
+    int rc = 0;
+    if (!sf || !order) {
+        rc = -1;
+        goto done;
+    }
+    rc = open_shards(sf, files, names, n, err, errlen);
+    if (rc || (rc = no_shard_missing(sf, n, err, errlen)) != 0)
+        goto done;
     for (size_t i = 0; i < n; i++)
         order[sf[i].s->shard_k - 1] = &sf[i];
     /* The run: shard 1's header, its groups the shards' added, blocks in
      * order; read through once to check it all, then again to write it,
      * so that no output is begun for states that fail part way. */
     r = calloc(1, sizeof *r);
-    if (!r) {
+    if (!r || merged_state(r, order[0]->s) != 0) {
         rc = -1;
         goto done;
-    }
-    {
-        const mc_state *h = order[0]->s;
-        *r = (mc_state){0};
-        r->hash = h->hash;
-        r->seed = h->seed;
-        r->samples = h->samples;
-        r->nq = h->nq;
-        r->ne = h->ne;
-        r->nc = h->nc;
-        r->nd = h->nd;
-        r->design_factor = h->design_factor;
-        r->system_name = strdup(h->system_name);
-        r->path = strdup(h->path);
-        r->program = strdup(h->program);
-        r->q = calloc(r->nq ? r->nq : 1, sizeof *r->q);
-        r->e = calloc(r->ne ? r->ne : 1, sizeof *r->e);
-        r->cases = calloc(r->nc ? r->nc : 1, sizeof *r->cases);
-        r->disp = calloc(r->nd ? r->nd : 1, sizeof *r->disp);
-        if (!r->system_name || !r->path || !r->program || !r->q || !r->e || !r->cases ||
-            !r->disp || mc_state_alloc(r) != 0) {
-            rc = -1;
-            goto done;
-        }
-        memcpy(r->q, h->q, r->nq * sizeof *r->q);
-        memcpy(r->e, h->e, r->ne * sizeof *r->e);
-        memcpy(r->cases, h->cases, r->nc * sizeof *r->cases);
-        for (size_t k = 0; k < r->nd; k++)
-            if (!(r->disp[k] = strdup(h->disp[k]))) {
-                r->nd = k;
-                rc = -1;
-                goto done;
-            }
     }
     rc = merge_pass(sf, order, n, r, NULL, err, errlen);
     if (rc == 0)
