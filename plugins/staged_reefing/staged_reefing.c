@@ -38,6 +38,8 @@
 #include <chuteperf/plugin.h>
 #include <chuteperf/stage.h>
 
+#include "staged_reefing.h"
+
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_odeiv2.h>
 
@@ -46,9 +48,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 
-#define MAX_STAGES 8 /* reefed stages and full open */
 #define STEPS 1000   /* samples a piece, for its peak force */
-#define FT 0.3048
 
 typedef struct sr_config {
     chute_list ratios;   /* lambda_1 ... lambda_{N-1} */
@@ -135,37 +135,6 @@ struct ode_ctx {
     const struct piece_law *p;
 };
 
-typedef struct stage_params {
-    double lambda; /* the stage's ratio (1 for full open) */
-    double cutter; /* s from line stretch; INFINITY for full open */
-    double n, k, e, o, t_k;
-} stage_params;
-
-/* The drag-area ratio of a stage started at ratio l0, time u into it. */
-typedef struct piece_law {
-    double l0, l1, t_f, e, o, t_grow, t_k;
-} piece_law;
-
-typedef struct sr {
-    chute_stage stage; /* the lifecycle helper's: the host, the system, the config */
-    chute_canopy_fill fill;
-    int n_stages; /* reefed stages + 1 */
-    int gravity;
-    stage_params st[MAX_STAGES];
-    int h_f[MAX_STAGES], h_t[MAX_STAGES], h_fill[MAX_STAGES], h_cut[MAX_STAGES];
-    chute_opening_results results; /* opening_force's, declared (methods 0: none) */
-    /* the integrator, made once (run allocates nothing) */
-    struct ode_ctx *ctx;
-    gsl_odeiv2_system ode;
-    gsl_odeiv2_driver *drv;
-    /* simulate: this case's stage, where it began (s from line stretch) and
-     * its law; settling: past full open, in the over-inflation */
-    int sim_i, sim_settling;
-    double sim_t0, sim_d0, sim_load_mass; /* the stage's start: time, air distance */
-    piece_law sim_law;
-    chute_fill_clock sim_clock; /* the stage's filling clock (chute_fill_clock_init) */
-} sr;
-
 static int ode_rate(double u, const double y[], double dydt[], void *ctx);
 
 /* A per-stage list: n items (or none: the default for each). */
@@ -187,33 +156,34 @@ static int per_stage(const chute_host *host, const chute_list *l, const char *ke
     return CHUTE_OK;
 }
 
-/* The checks and what is derived from the system and the config: from
- * create (host given) and update (host NULL: no service is called). */
-static int sr_setup(sr *s, const chute_host *host, char *err, size_t errlen)
+/* The key of the reefed stages' ratios as the config gives them. */
+static const char *ratio_key(const sr_config *c)
+{
+    return c->areas.n ? "reefed_drag_areas" : "drag_area_ratios";
+}
+
+/* The ratios, given or from the reefed drag areas: lam[0 .. *reefed - 1],
+ * one cutter time each; fill the canopy's. */
+static int reefed_ratios(const sr *s, const chute_host *host, double *lam, int *reefed,
+                         chute_canopy_fill *fill, char *err, size_t errlen)
 {
     const sr_config *c = s->stage.config;
     const chute_system *sys = s->stage.sys;
-    if (isnan(sys->load_mass_kg))
-        return chute_refuse(err, errlen, CHUTE_ERR_INPUT,
-                            "the load's mass slows the opening: give [load]");
-    /* The ratios, given or from the reefed drag areas. */
-    const char *rkey = c->areas.n ? "reefed_drag_areas" : "drag_area_ratios";
+    const char *rkey = ratio_key(c);
     if (c->areas.n && c->ratios.n) {
         CHUTE_REFUSE_KEY(host, "reefed_drag_areas");
         return chute_refuse(err, errlen, CHUTE_ERR_INPUT,
                             "give drag_area_ratios or reefed_drag_areas, not both");
     }
-    int reefed = c->areas.n ? c->areas.n : c->ratios.n;
-    if (reefed + 1 > MAX_STAGES) {
+    int n = *reefed = c->areas.n ? c->areas.n : c->ratios.n;
+    if (n + 1 > MAX_STAGES) {
         CHUTE_REFUSE_KEY(host, rkey);
         return chute_refuse(err, errlen, CHUTE_ERR_INPUT, "%d reefed stages: at most %d",
-                            reefed, MAX_STAGES - 1);
+                            n, MAX_STAGES - 1);
     }
-    double lam[MAX_STAGES];
-    chute_canopy_fill fill;
-    chute_canopy_fill_init(&fill, sys);
-    const double full = fill.cds_max_m2; /* C_Do S_o */
-    for (int i = 0; i < reefed; i++) {
+    chute_canopy_fill_init(fill, sys);
+    const double full = fill->cds_max_m2; /* C_Do S_o */
+    for (int i = 0; i < n; i++) {
         lam[i] = c->areas.n ? c->areas.v[i] / full : c->ratios.v[i];
         if (c->areas.n && !(lam[i] < 1.0)) {
             CHUTE_REFUSE_KEY(host, rkey);
@@ -222,13 +192,22 @@ static int sr_setup(sr *s, const chute_host *host, char *err, size_t errlen)
                                 "= %g m^2", i + 1, c->areas.v[i], full);
         }
     }
-    if (c->cutters.n != reefed) {
-        CHUTE_REFUSE_KEY(host, reefed > c->cutters.n ? "cutter_times" : rkey);
+    if (c->cutters.n != n) {
+        CHUTE_REFUSE_KEY(host, n > c->cutters.n ? "cutter_times" : rkey);
         return chute_refuse(err, errlen, CHUTE_ERR_INPUT,
                             "%d drag-area ratio%s and %d cutter time%s: one of each per reefed "
-                            "stage", reefed, reefed == 1 ? "" : "s", c->cutters.n,
+                            "stage", n, n == 1 ? "" : "s", c->cutters.n,
                             c->cutters.n == 1 ? "" : "s");
     }
+    return CHUTE_OK;
+}
+
+/* The stages in order: each one's cutters after it begins (a skipped one
+ * aside), the ratios and the cutter times rising. */
+static int stages_in_order(const sr_config *c, const chute_host *host, const double *lam,
+                           int reefed, char *err, size_t errlen)
+{
+    const char *rkey = ratio_key(c);
     for (int i = 0; i < reefed; i++) {
         /* a stage whose cutters fire as it begins never opens */
         double begins = i ? c->cutters.v[i - 1] : 0.0;
@@ -263,14 +242,18 @@ static int sr_setup(sr *s, const chute_host *host, char *err, size_t errlen)
                                 c->cutters.v[i], i, c->cutters.v[i - 1]);
         }
     }
-    if (s->n_stages && s->n_stages != reefed + 1)
-        return chute_refuse(err, errlen, CHUTE_ERR_INPUT, "the number of stages changed");
-    s->n_stages = reefed + 1;
-    s->gravity = c->gravity;
-    s->fill = fill;
+    return CHUTE_OK;
+}
+
+/* Each stage's n, k, e, o and t_k (v[0..4]), given or the defaults (the
+ * canopy type's fill constant and growth exponent). */
+static int stage_constants(const sr *s, const chute_host *host, double v[5][MAX_STAGES],
+                           char *err, size_t errlen)
+{
+    const sr_config *c = s->stage.config;
+    const chute_system *sys = s->stage.sys;
     const chute_canopy_constants *k =
         sys->hdr.size >= CHUTE_SYSTEM_SIZE_1_2 ? sys->canopy : NULL;
-    double v[5][MAX_STAGES]; /* n, k, e, o, t_k by stage */
     char n_what[200], e_what[200];
     snprintf(n_what, sizeof n_what, "canopy type '%s' gives no fill constant (%s): give "
                                     "fill_constants%s",
@@ -292,6 +275,32 @@ static int sr_setup(sr *s, const chute_host *host, char *err, size_t errlen)
                         errlen))) {
         return rc;
     }
+    return CHUTE_OK;
+}
+
+/* The checks and what is derived from the system and the config: from
+ * create (host given) and update (host NULL: no service is called). */
+static int sr_setup(sr *s, const chute_host *host, char *err, size_t errlen)
+{
+    const sr_config *c = s->stage.config;
+    const chute_system *sys = s->stage.sys;
+    if (isnan(sys->load_mass_kg))
+        return chute_refuse(err, errlen, CHUTE_ERR_INPUT,
+                            "the load's mass slows the opening: give [load]");
+    double lam[MAX_STAGES];
+    chute_canopy_fill fill;
+    int reefed = 0, rc;
+    if ((rc = reefed_ratios(s, host, lam, &reefed, &fill, err, errlen)) != CHUTE_OK ||
+        (rc = stages_in_order(c, host, lam, reefed, err, errlen)) != CHUTE_OK)
+        return rc;
+    if (s->n_stages && s->n_stages != reefed + 1)
+        return chute_refuse(err, errlen, CHUTE_ERR_INPUT, "the number of stages changed");
+    s->n_stages = reefed + 1;
+    s->gravity = c->gravity;
+    s->fill = fill;
+    double v[5][MAX_STAGES]; /* n, k, e, o, t_k by stage */
+    if ((rc = stage_constants(s, host, v, err, errlen)) != CHUTE_OK)
+        return rc;
     for (int i = 0; i < reefed; i++)
         if (!(v[3][i] * lam[i] < 1.0)) {
             CHUTE_REFUSE_KEY(host, "overinflation");
@@ -412,7 +421,7 @@ static void sr_release(void *self)
 /* create, update and destroy (<chuteperf/lifecycle.h>). */
 CHUTE_STAGE_LIFECYCLE_EX(sr, sr, sr_lifecycle_setup, 0, sr_release)
 
-static double ratio_at(const piece_law *p, double u)
+double ratio_at(const piece_law *p, double u)
 {
     if (p->t_f <= 0.0)
         return p->l0;
@@ -447,7 +456,7 @@ typedef struct window {
  * over-inflated past lambda_{i-1}, as the formula's Delta lambda is then the
  * smaller; 0 for the first stage.  The drag area itself grows from lambda_s
  * in either case. */
-static double fill_from(const sr *s, int i, double lambda_s)
+double fill_from(const sr *s, int i, double lambda_s)
 {
     if (i == 0)
         return 0.0;
@@ -484,7 +493,6 @@ static flight rate(const dynamics *d, const piece_law *p, double u, flight x)
     }
     return r;
 }
-
 
 static double force(const dynamics *d, const piece_law *p, double u, flight x)
 {
@@ -590,11 +598,203 @@ static const char *const peak_names[MAX_STAGES - 1] = {
     "peak force of reefed stage 3", "peak force of reefed stage 4",
     "peak force of reefed stage 5", "peak force of reefed stage 6",
     "peak force of reefed stage 7"};
-static const char *const cutter_names[MAX_STAGES - 1] = {
+const char *const cutter_names[MAX_STAGES - 1] = {
     "disreef: reefed stage 1's cutters fire", "disreef: reefed stage 2's cutters fire",
     "disreef: reefed stage 3's cutters fire", "disreef: reefed stage 4's cutters fire",
     "disreef: reefed stage 5's cutters fire", "disreef: reefed stage 6's cutters fire",
     "disreef: reefed stage 7's cutters fire"};
+
+/* sr_run's flight through the stages: the load's flight, the time from
+ * line stretch and the ratio reached, full open's time, the largest force,
+ * the stage's events. */
+typedef struct sr_flight {
+    flight x;
+    double t, lambda, t_open, f_max;
+    stage_event ev[3];
+} sr_flight;
+
+/* Stage i's fill from the ratio reached (it rises above it): its law, the
+ * flight over its pieces to its cutters (or, the last, to the end of its
+ * over-inflation), its peaks, *t_filled where it filled first. */
+static int fill_stage(const sr *s, const dynamics *d, const chute_state *st, int i,
+                      sr_flight *r, peak *best, window *win, double *t_filled, char *err,
+                      size_t errlen)
+{
+    const chute_canopy_fill *f = &s->fill;
+    const stage_params *p = &s->st[i];
+    int last = i == s->n_stages - 1;
+    double lambda = r->lambda, t = r->t;
+    piece_law law = {lambda, p->lambda, 0, p->e, p->o, 0, p->t_k};
+    double v = r->x.v;
+    law.t_f = p->n * (f->d_o_m / FT) * sqrt(p->lambda - fill_from(s, i, lambda)) /
+              pow(v / FT, p->k);
+    /* to the over-inflation o lambda_i */
+    law.t_grow = law.t_f * pow((p->o * p->lambda - lambda) / (p->lambda - lambda),
+                               1.0 / p->e);
+    if (!(law.t_f > 0.0) || isinf(law.t_f) || !(law.t_grow >= law.t_f))
+        return chute_refuse(err, errlen, CHUTE_ERR_PHYSICS,
+                            "stage %d has no fill time at %g m/s", i + 1, v);
+    double u_end = last ? law.t_grow + law.t_k : p->cutter - t;
+    if (!last && u_end < 0.0)
+        u_end = 0.0;
+    /* the pieces: growth, decay, hold (each smooth) */
+    double cuts[3] = {law.t_grow, law.t_grow + law.t_k, u_end};
+    double u = 0.0;
+    for (int c = 0; c < 3 && u < u_end; c++) {
+        double u1 = cuts[c] < u_end ? cuts[c] : u_end;
+        int grc = integrate(s, d, &law, u, u1, t, &r->x, best, win);
+        if (grc != GSL_SUCCESS)
+            return chute_refuse(err, errlen, CHUTE_ERR_NUMERIC,
+                                "stage %d: the flight's integration failed (GSL: %s)",
+                                i + 1, gsl_strerror(grc));
+        if (!(r->x.v > 0.0) || !isfinite(r->x.v) || !(r->x.h > st->landing_altitude_m))
+            return chute_refuse(err, errlen, CHUTE_ERR_PHYSICS,
+                                !(r->x.h > st->landing_altitude_m)
+                                    ? "stage %d: the load reaches the ground before "
+                                      "the canopy is open"
+                                    : "stage %d: the integration failed",
+                                i + 1);
+        u = u1;
+    }
+    /* the window's end: its inflation still rising into the cut is
+     * the peak there */
+    if (win->samples >= 2 && win->f_prev > win->f_prev2 && win->f_prev > win->inflation.f) {
+        win->inflation.f = win->f_prev;
+        win->inflation.t = win->t_prev;
+    }
+    /* The stage filled when its drag area first reached lambda_i:
+     * t_f,i into it (full open: (C_D S)_0), unless its cutters fired
+     * first. */
+    if (law.t_f <= u_end)
+        *t_filled = t + law.t_f;
+    if (last)
+        r->t_open = t + law.t_f;
+    r->lambda = ratio_at(&law, u_end);
+    r->t += u_end;
+    return CHUTE_OK;
+}
+
+/* The stage's events in time order: filled, its peak, its cutters
+ * (a stage without a rise has none: no fill, its cutters fire with
+ * the ones before, and the next starts at once).  Full open is the
+ * host's "canopy fully open" event, below. */
+static void stage_events(const sr *s, chute_state *st, int i, int rose, sr_flight *r,
+                         const peak *stage_peak, const window *win, double t_filled)
+{
+    int last = i == s->n_stages - 1;
+    stage_event *ev = r->ev;
+    ev[0] = (stage_event){last ? NAN : t_filled, NAN, last ? "" : filled_names[i]};
+    ev[1] = (stage_event){rose && stage_peak->f > 0.0 ? stage_peak->t : NAN, stage_peak->f,
+                          last ? (s->n_stages > 1 ? "peak force after disreef"
+                                                  : "peak force of the opening")
+                               : peak_names[i]};
+    ev[2] = (stage_event){!last && rose ? r->t : NAN, rose ? win->f_prev : NAN,
+                          last ? "" : cutter_names[i]};
+    for (int a = 0; a < 3; a++)
+        for (int b = a + 1; b < 3; b++)
+            if (!isnan(ev[b].t) && (isnan(ev[a].t) || ev[b].t < ev[a].t)) {
+                stage_event tmp = ev[a];
+                ev[a] = ev[b];
+                ev[b] = tmp;
+            }
+    if (!last)
+        for (int a = 0; a < 3 && !isnan(ev[a].t); a++)
+            chute_record_event(st, ev[a].what, st->t_s + ev[a].t, NAN, NAN, ev[a].force);
+}
+
+/* Stage i's declared results: its peak and its time, the force at its
+ * cutters, its fill time. */
+static void stage_results(const sr *s, int i, int rose, const peak *stage_peak,
+                          const window *win, double t_filled, double t_begin)
+{
+    const chute_host *host = s->stage.host;
+    if (s->h_f[i] >= 0 && rose) { /* a stage without a rise has none */
+        if (stage_peak->f > 0.0) { /* none where the force only fell after the cut */
+            host->set_result(host->ctx, s->h_f[i], stage_peak->f);
+            host->set_result(host->ctx, s->h_t[i], stage_peak->t);
+        }
+        if (s->h_cut[i] >= 0 && isfinite(win->f_prev))
+            host->set_result(host->ctx, s->h_cut[i], win->f_prev);
+        /* the fill time, where the stage filled before its cutters fired */
+        if (!isnan(t_filled))
+            host->set_result(host->ctx, s->h_fill[i], t_filled - t_begin);
+    }
+}
+
+/* Stage i flown from where the one before left the flight. */
+static int fly_stage(const sr *s, const dynamics *d, chute_state *st, int i, sr_flight *r,
+                     char *err, size_t errlen)
+{
+    const stage_params *p = &s->st[i];
+    double t = r->t, lambda = r->lambda;
+    peak best = {0.0, t};
+    window win = {{0.0, t}, NAN, NAN, t, 0};
+    double t_filled = NAN, t_begin = t;
+    int rose = p->lambda > lambda;
+    if (!rose && (i == 0 || p->lambda > s->st[i - 1].lambda)) {
+        /* not a skipped stage: the one before over-inflated past it */
+        char msg[200];
+        snprintf(msg, sizeof msg, "stage %d starts at %.4g of (C_D S)_0, above its own %.4g "
+                                  "(the over-inflation of the stage before): no fill of its "
+                                  "own", i + 1, lambda, p->lambda);
+        s->stage.host->case_warning(s->stage.host->ctx, msg);
+    }
+    if (rose) {
+        int rc = fill_stage(s, d, st, i, r, &best, &win, &t_filled, err, errlen);
+        if (rc != CHUTE_OK)
+            return rc;
+    }
+    /* the stage's peak: its inflation's, after the cut that opens its
+     * window (one stage alone: the opening's, its largest force) */
+    peak stage_peak = s->n_stages == 1 ? best : win.inflation;
+    stage_events(s, st, i, rose, r, &stage_peak, &win, t_filled);
+    if (best.f > r->f_max)
+        r->f_max = best.f;
+    if (stage_peak.f > r->f_max) /* a refined inflation peak is a force of the opening too */
+        r->f_max = stage_peak.f;
+    stage_results(s, i, rose, &stage_peak, &win, t_filled, t_begin);
+    return CHUTE_OK;
+}
+
+/* F_o: the staged law's largest force, or where opening_force names
+ * methods, design_load's choice among them and it. */
+static int opening_force(const sr *s, const chute_state *st, double rho, const sr_flight *r,
+                         double *f_o, char *err, size_t errlen)
+{
+    *f_o = r->f_max;
+    if (s->results.methods) {
+        /* the methods beside the staged law, for the whole opening, as the
+         * stage kit publishes them (a method with no value at the case left
+         * empty and warned about); design: the kit's choice among them */
+        double design_n;
+        int dl = ((const sr_config *)s->stage.config)->design;
+        int rc = chute_opening_publish(s->stage.host, &s->results, &s->fill, s->stage.sys, rho,
+                                       st->v_load_ms, r->t_open, NAN, &design_n, err, errlen);
+        if (rc == CHUTE_ERR_PHYSICS && dl == DESIGN_STAGED)
+            rc = CHUTE_OK; /* no method has a value: the staged law's force stands */
+        if (rc != CHUTE_OK)
+            return rc;
+        if (dl > DESIGN_STAGED && dl < DESIGN_MAX)
+            *f_o = design_n;
+        else if (dl != DESIGN_STAGED && design_n > *f_o)
+            *f_o = design_n; /* max, max_finite: with the staged law's among them */
+    }
+    return CHUTE_OK;
+}
+
+/* The closed-form descent after it counts the whole height. */
+static void height_lost(const sr *s, const chute_state *st, const flight *x)
+{
+    double lost = st->release_altitude_m - x->h, height = st->release_altitude_m -
+                                                          st->landing_altitude_m;
+    if (s->gravity && lost > 0.01 * height) {
+        char msg[240];
+        snprintf(msg, sizeof msg, "the opening lost %.0f m (%.0f ft) of the %.0f m (%.0f ft) to "
+                                  "the ground, which the descent's t_T (Eqn 7) still counts",
+                 lost, lost / FT, height, height / FT);
+        s->stage.host->case_warning(s->stage.host->ctx, msg);
+    }
+}
 
 static int sr_run(void *self, chute_state *st, char *err, size_t errlen)
 {
@@ -604,140 +804,27 @@ static int sr_run(void *self, chute_state *st, char *err, size_t errlen)
     const dynamics d = {s->stage.host, s->gravity, rho, f->cds_max_m2, f->total_mass_kg};
     /* line stretch: at the release altitude less nothing the closed-form
      * stages before it lost (they fly horizontally) */
-    flight x = {v, 0.0, st->release_altitude_m};
-    double t = 0.0, lambda = 0.0, t_open = NAN, f_max = 0.0;
+    sr_flight r = {.x = {v, 0.0, st->release_altitude_m}, .t = 0.0, .lambda = 0.0,
+                   .t_open = NAN, .f_max = 0.0};
     chute_record_event(st, "lines stretched: the first stage begins to fill", st->t_s, v, v,
                        NAN);
-    stage_event ev[3];
     for (int i = 0; i < s->n_stages; i++) {
-        const stage_params *p = &s->st[i];
-        int last = i == s->n_stages - 1;
-        peak best = {0.0, t};
-        window win = {{0.0, t}, NAN, NAN, t, 0};
-        double t_filled = NAN, t_begin = t;
-        int rose = p->lambda > lambda;
-        if (!rose && (i == 0 || p->lambda > s->st[i - 1].lambda)) {
-            /* not a skipped stage: the one before over-inflated past it */
-            char msg[200];
-            snprintf(msg, sizeof msg, "stage %d starts at %.4g of (C_D S)_0, above its own %.4g "
-                                      "(the over-inflation of the stage before): no fill of its "
-                                      "own", i + 1, lambda, p->lambda);
-            s->stage.host->case_warning(s->stage.host->ctx, msg);
-        }
-        if (rose) {
-            piece_law law = {lambda, p->lambda, 0, p->e, p->o, 0, p->t_k};
-            v = x.v;
-            law.t_f = p->n * (f->d_o_m / FT) * sqrt(p->lambda - fill_from(s, i, lambda)) /
-                      pow(v / FT, p->k);
-            /* to the over-inflation o lambda_i */
-            law.t_grow = law.t_f * pow((p->o * p->lambda - lambda) / (p->lambda - lambda),
-                                       1.0 / p->e);
-            if (!(law.t_f > 0.0) || isinf(law.t_f) || !(law.t_grow >= law.t_f))
-                return chute_refuse(err, errlen, CHUTE_ERR_PHYSICS,
-                                    "stage %d has no fill time at %g m/s", i + 1, v);
-            double u_end = last ? law.t_grow + law.t_k : p->cutter - t;
-            if (!last && u_end < 0.0)
-                u_end = 0.0;
-            /* the pieces: growth, decay, hold (each smooth) */
-            double cuts[3] = {law.t_grow, law.t_grow + law.t_k, u_end};
-            double u = 0.0;
-            for (int c = 0; c < 3 && u < u_end; c++) {
-                double u1 = cuts[c] < u_end ? cuts[c] : u_end;
-                int grc = integrate(s, &d, &law, u, u1, t, &x, &best, &win);
-                if (grc != GSL_SUCCESS)
-                    return chute_refuse(err, errlen, CHUTE_ERR_NUMERIC,
-                                        "stage %d: the flight's integration failed (GSL: %s)",
-                                        i + 1, gsl_strerror(grc));
-                if (!(x.v > 0.0) || !isfinite(x.v) || !(x.h > st->landing_altitude_m))
-                    return chute_refuse(err, errlen, CHUTE_ERR_PHYSICS,
-                                        !(x.h > st->landing_altitude_m)
-                                            ? "stage %d: the load reaches the ground before "
-                                              "the canopy is open"
-                                            : "stage %d: the integration failed",
-                                        i + 1);
-                u = u1;
-            }
-            /* the window's end: its inflation still rising into the cut is
-             * the peak there */
-            if (win.samples >= 2 && win.f_prev > win.f_prev2 && win.f_prev > win.inflation.f) {
-                win.inflation.f = win.f_prev;
-                win.inflation.t = win.t_prev;
-            }
-            /* The stage filled when its drag area first reached lambda_i:
-             * t_f,i into it (full open: (C_D S)_0), unless its cutters fired
-             * first. */
-            if (law.t_f <= u_end)
-                t_filled = t + law.t_f;
-            if (last)
-                t_open = t + law.t_f;
-            lambda = ratio_at(&law, u_end);
-            t += u_end;
-        }
-        /* The stage's events in time order: filled, its peak, its cutters
-         * (a stage without a rise has none: no fill, its cutters fire with
-         * the ones before, and the next starts at once).  Full open is the
-         * host's "canopy fully open" event, below. */
-        ev[0] = (stage_event){last ? NAN : t_filled, NAN, last ? "" : filled_names[i]};
-        /* the stage's peak: its inflation's, after the cut that opens its
-         * window (one stage alone: the opening's, its largest force) */
-        peak stage_peak = s->n_stages == 1 ? best : win.inflation;
-        ev[1] = (stage_event){rose && stage_peak.f > 0.0 ? stage_peak.t : NAN, stage_peak.f,
-                              last ? (s->n_stages > 1 ? "peak force after disreef"
-                                                      : "peak force of the opening")
-                                   : peak_names[i]};
-        ev[2] = (stage_event){!last && rose ? t : NAN, rose ? win.f_prev : NAN,
-                              last ? "" : cutter_names[i]};
-        for (int a = 0; a < 3; a++)
-            for (int b = a + 1; b < 3; b++)
-                if (!isnan(ev[b].t) && (isnan(ev[a].t) || ev[b].t < ev[a].t)) {
-                    stage_event tmp = ev[a];
-                    ev[a] = ev[b];
-                    ev[b] = tmp;
-                }
-        if (!last)
-            for (int a = 0; a < 3 && !isnan(ev[a].t); a++)
-                chute_record_event(st, ev[a].what, st->t_s + ev[a].t, NAN, NAN, ev[a].force);
-        if (best.f > f_max)
-            f_max = best.f;
-        if (stage_peak.f > f_max) /* a refined inflation peak is a force of the opening too */
-            f_max = stage_peak.f;
-        if (s->h_f[i] >= 0 && rose) { /* a stage without a rise has none */
-            if (stage_peak.f > 0.0) { /* none where the force only fell after the cut */
-                s->stage.host->set_result(s->stage.host->ctx, s->h_f[i], stage_peak.f);
-                s->stage.host->set_result(s->stage.host->ctx, s->h_t[i], stage_peak.t);
-            }
-            if (s->h_cut[i] >= 0 && isfinite(win.f_prev))
-                s->stage.host->set_result(s->stage.host->ctx, s->h_cut[i], win.f_prev);
-            /* the fill time, where the stage filled before its cutters fired */
-            if (!isnan(t_filled))
-                s->stage.host->set_result(s->stage.host->ctx, s->h_fill[i], t_filled - t_begin);
-        }
+        int rc = fly_stage(s, &d, st, i, &r, err, errlen);
+        if (rc != CHUTE_OK)
+            return rc;
     }
-    if (!(f_max > 0.0) || !(t_open > 0.0))
+    if (!(r.f_max > 0.0) || !(r.t_open > 0.0))
         return chute_refuse(err, errlen, CHUTE_ERR_PHYSICS, "the canopy did not open");
     /* Open: the results, the phase and the full-open event, with the
      * disreef peak's event in its place in time (it may come after full
      * open, in the over-inflation). */
     double q = 0.5 * rho * st->v_load_ms * st->v_load_ms;
-    double t0 = st->t_s;
-    double f_o = f_max;
-    if (s->results.methods) {
-        /* the methods beside the staged law, for the whole opening, as the
-         * stage kit publishes them (a method with no value at the case left
-         * empty and warned about); design: the kit's choice among them */
-        double design_n;
-        int dl = ((const sr_config *)s->stage.config)->design;
-        int rc = chute_opening_publish(s->stage.host, &s->results, f, s->stage.sys, rho,
-                                       st->v_load_ms, t_open, NAN, &design_n, err, errlen);
-        if (rc == CHUTE_ERR_PHYSICS && dl == DESIGN_STAGED)
-            rc = CHUTE_OK; /* no method has a value: the staged law's force stands */
-        if (rc != CHUTE_OK)
-            return rc;
-        if (dl > DESIGN_STAGED && dl < DESIGN_MAX)
-            f_o = design_n;
-        else if (dl != DESIGN_STAGED && design_n > f_o)
-            f_o = design_n; /* max, max_finite: with the staged law's among them */
-    }
+    double t0 = st->t_s, t_open = r.t_open;
+    double f_o;
+    int rc = opening_force(s, st, rho, &r, &f_o, err, errlen);
+    if (rc != CHUTE_OK)
+        return rc;
+    const stage_event *ev = r.ev;
     st->t_f_s = t_open;
     st->x_factor = f_o / (q * f->cds_max_m2); /* C_k: F_o / (q_s (C_D S)_0) */
     st->f_o_n = f_o;
@@ -753,174 +840,9 @@ static int sr_run(void *self, chute_state *st, char *err, size_t errlen)
     st->t_s = st->t_o_s;
     st->phase = CHUTE_PHASE_OPEN;
     st->have |= CHUTE_HAVE_T_F | CHUTE_HAVE_F_O | CHUTE_HAVE_T_O;
-    /* The closed-form descent after it counts the whole height. */
-    double lost = st->release_altitude_m - x.h, height = st->release_altitude_m -
-                                                         st->landing_altitude_m;
-    if (s->gravity && lost > 0.01 * height) {
-        char msg[240];
-        snprintf(msg, sizeof msg, "the opening lost %.0f m (%.0f ft) of the %.0f m (%.0f ft) to "
-                                  "the ground, which the descent's t_T (Eqn 7) still counts",
-                 lost, lost / FT, height, height / FT);
-        s->stage.host->case_warning(s->stage.host->ctx, msg);
-    }
+    height_lost(s, st, &r.x);
     return CHUTE_OK;
 }
-
-/* simulate: the stages' laws as the closed form has them, on the simulated
- * flight (the host's, with gravity and the air along the path: the
- * `gravity` key is the closed form's); each stage's t_f,i at the load's
- * speed when it begins, the first from the pack's drag area, the enclosed
- * air with the drag area, each stage's law on its own filling clock (the
- * distance flown through the air since it began, chute_sim_fill_clock);
- * each cutter an event that goes on to the next stage (a disreef,
- * CHUTE_SIM_EVENT_DISREEF); full open where the drag area first reaches
- * (C_D S)_0 (CHUTE_SIM_EVENT_FULL_OPEN where the last stage over-inflates:
- * the stage goes on until the over-inflation settles, so that F_o counts
- * it). */
-/* The stage's law's ratio at time u from its start, for its clock. */
-static double sr_law_ratio(double u, void *ctx)
-{
-    return ratio_at(ctx, u);
-}
-
-static int sr_sim_enter(sr *s, int i, double t, double d, double v, double rho, double lambda,
-                        char *err, size_t errlen)
-{
-    const chute_canopy_fill *f = &s->fill;
-    for (; i < s->n_stages; i++) {
-        const stage_params *p = &s->st[i];
-        int last = i == s->n_stages - 1;
-        /* a stage with no rise, or whose cutters fired before it began, is
-         * passed over, as in the closed form */
-        if (!last && (!(p->lambda > lambda) || !(p->cutter > t)))
-            continue;
-        /* the first stage's fill time from nothing, the closed form's */
-        double from = fill_from(s, i, lambda);
-        piece_law law = {lambda, p->lambda, 0, p->e, p->o, 0, p->t_k};
-        law.t_f = p->n * (f->d_o_m / FT) * sqrt(p->lambda - from) / pow(v / FT, p->k);
-        law.t_grow = law.t_f * pow((p->o * p->lambda - lambda) / (p->lambda - lambda), 1.0 / p->e);
-        if (!(law.t_f > 0.0) || isinf(law.t_f) || !(law.t_grow >= law.t_f) || isinf(law.t_grow))
-            return chute_refuse(err, errlen, CHUTE_ERR_PHYSICS,
-                                "stage %d has no fill time at the simulated %g m/s", i + 1, v);
-        s->sim_i = i;
-        s->sim_t0 = t;
-        s->sim_d0 = d;
-        s->sim_law = law;
-        s->sim_settling = 0;
-        /* the closed form's slowing over the stage: the load and the
-         * parachute, the full-open drag area times the law's ratio */
-        const chute_system *sys = s->stage.sys;
-        double k = rho * f->cds_max_m2 / (2.0 * (sys->load_mass_kg + sys->parachute_mass_kg));
-        if (chute_fill_clock_init(&s->sim_clock, sr_law_ratio, &s->sim_law,
-                                  law.t_grow + law.t_k, v, k) != CHUTE_OK)
-            return chute_refuse(err, errlen, CHUTE_ERR_PHYSICS,
-                                "stage %d has no filling clock at the simulated %g m/s", i + 1, v);
-        return CHUTE_OK;
-    }
-    return chute_refuse(err, errlen, CHUTE_ERR_PHYSICS, "no stage left to open the canopy");
-}
-
-static double sim_speed(const chute_sim_body *b)
-{
-    return sqrt(b->vx_ms * b->vx_ms + b->vz_ms * b->vz_ms);
-}
-
-static int sr_sim_begin(void *self, const chute_state *st, chute_sim_point *p, char *err,
-                        size_t errlen)
-{
-    (void)st;
-    sr *s = self;
-    const chute_system *sys = s->stage.sys;
-    double full = s->fill.cds_max_m2;
-    if (!(sys->pack_drag_area_m2 < s->st[0].lambda * full))
-        return chute_refuse(err, errlen, CHUTE_ERR_INPUT,
-                            "the pack's drag area (%.4g m^2) is not below the first stage's "
-                            "(%.4g m^2): the canopy could not grow from it",
-                            sys->pack_drag_area_m2, s->st[0].lambda * full);
-    s->sim_load_mass = sys->load_mass_kg + sys->parachute_mass_kg - sys->canopy_mass_kg;
-    if (!(s->sim_load_mass > 0.0) || !(sys->canopy_mass_kg > 0.0))
-        return chute_refuse(err, errlen, CHUTE_ERR_INPUT,
-                            "the simulation needs the load's and the canopy's masses");
-    return sr_sim_enter(s, 0, 0.0, 0.0, sim_speed(&p->load), p->rho_load_kgm3,
-                        sys->pack_drag_area_m2 / full, err, errlen);
-}
-
-/* The law's ratio's rate at u (that of ratio_at). */
-static double ratio_rate(const piece_law *p, double u)
-{
-    if (p->t_f <= 0.0)
-        return 0.0;
-    if (u <= p->t_grow)
-        return u > 0.0 ? (p->l1 - p->l0) * p->e * pow(u / p->t_f, p->e) / u : 0.0;
-    if (p->t_k > 0.0 && u < p->t_grow + p->t_k)
-        return (p->l1 - p->o * p->l1) / p->t_k;
-    return 0.0;
-}
-
-static int sr_sim_bodies(void *self, const chute_sim_point *p, chute_sim_bodies *b, char *err,
-                         size_t errlen)
-{
-    (void)err;
-    (void)errlen;
-    const sr *s = self;
-    const chute_system *sys = s->stage.sys;
-    const piece_law *law = &s->sim_law;
-    /* the law's time: the filling's clock since the stage began
-     * (chute_sim_fill_clock: the time at which a canopy slowing as the
-     * closed form's would have flown the distance this one has flown
-     * through the air, or the time) */
-    double rate, full = s->fill.cds_max_m2;
-    double u = chute_sim_fill_clock(sys, p, s->sim_t0, s->sim_d0, &s->sim_clock, &rate);
-    if (u < 0.0)
-        u = 0.0;
-    double ratio = ratio_at(law, u), per_fraction;
-    double air = chute_sim_air_mass(sys, p->rho_pack_kgm3, ratio, &per_fraction);
-    chute_sim_lines(sys, s->sim_load_mass, sys->canopy_mass_kg + air, b);
-    b->load_mass_kg = s->sim_load_mass;
-    b->load_drag_area_m2 = sys->load_drag_area_m2;
-    b->pack_mass_kg = sys->canopy_mass_kg;
-    b->pack_drag_area_m2 = ratio * full;
-    b->air_mass_kg = air;
-    b->air_mass_rate_kgs = per_fraction * ratio_rate(law, u) * rate;
-    if (s->sim_i < s->n_stages - 1) {
-        b->event = p->t_stage_s - s->st[s->sim_i].cutter;
-        b->event_name = cutter_names[s->sim_i];
-        b->event_kind = CHUTE_SIM_EVENT_DISREEF;
-    } else if (!s->sim_settling) {
-        b->event = u - law->t_f;
-        b->event_name = "canopy fully open: the drag area reaches (C_D S)_0";
-        if (law->o > 1.0 && law->t_grow + law->t_k > law->t_f)
-            b->event_kind = CHUTE_SIM_EVENT_FULL_OPEN; /* on through the over-inflation */
-    } else {
-        b->event = u - (law->t_grow + law->t_k);
-        b->event_name = "the over-inflation settles at (C_D S)_0";
-    }
-    return CHUTE_OK;
-}
-
-static int sr_sim_event(void *self, chute_sim_point *p, int *ends, char *err, size_t errlen)
-{
-    sr *s = self;
-    const piece_law *law = &s->sim_law;
-    double u = chute_sim_fill_clock(s->stage.sys, p, s->sim_t0, s->sim_d0, &s->sim_clock, NULL);
-    if (s->sim_i < s->n_stages - 1) {
-        *ends = 0;
-        return sr_sim_enter(s, s->sim_i + 1, p->t_stage_s, p->pack_air_distance_m,
-                            sim_speed(&p->load), p->rho_load_kgm3,
-                            ratio_at(law, u > 0.0 ? u : 0.0), err, errlen);
-    }
-    /* (with o = 1 nothing over-inflates: the decay is of nothing) */
-    if (!s->sim_settling && law->o > 1.0 && law->t_grow + law->t_k > law->t_f) {
-        s->sim_settling = 1; /* on through the over-inflation */
-        *ends = 0;
-    }
-    return CHUTE_OK;
-}
-
-static const chute_simulation sr_simulation = {.hdr = CHUTE_ABI_HEADER(chute_simulation),
-                                               .begin = sr_sim_begin,
-                                               .bodies = sr_sim_bodies,
-                                               .event = sr_sim_event};
 
 /* In place of inflation: from line stretch to full open. */
 CHUTE_FIXED_CONTRACT_INPUTS(sr_contract,
