@@ -18,7 +18,7 @@
 /* The stage's law's ratio at time u from its start, for its clock. */
 static double sr_law_ratio(double u, void *ctx)
 {
-    return ratio_at(ctx, u);
+    return sr_ratio_at(ctx, u);
 }
 
 static int sr_sim_enter(sr *s, int i, double t, double d, double v, double rho, double lambda,
@@ -33,7 +33,7 @@ static int sr_sim_enter(sr *s, int i, double t, double d, double v, double rho, 
         if (!last && (!(p->lambda > lambda) || !(p->cutter > t)))
             continue;
         /* the first stage's fill time from nothing, the closed form's */
-        double from = fill_from(s, i, lambda);
+        double from = sr_fill_from(s, i, lambda);
         piece_law law = {lambda, p->lambda, 0, p->e, p->o, 0, p->t_k};
         law.t_f = p->n * (f->d_o_m / FT) * sqrt(p->lambda - from) / pow(v / FT, p->k);
         law.t_grow = law.t_f * pow((p->o * p->lambda - lambda) / (p->lambda - lambda), 1.0 / p->e);
@@ -83,7 +83,7 @@ static int sr_sim_begin(void *self, const chute_state *st, chute_sim_point *p, c
                         sys->pack_drag_area_m2 / full, err, errlen);
 }
 
-/* The law's ratio's rate at u (that of ratio_at). */
+/* The law's ratio's rate at u (that of sr_ratio_at). */
 static double ratio_rate(const piece_law *p, double u)
 {
     if (p->t_f <= 0.0)
@@ -111,7 +111,7 @@ static int sr_sim_bodies(void *self, const chute_sim_point *p, chute_sim_bodies 
     double u = chute_sim_fill_clock(sys, p, s->sim_t0, s->sim_d0, &s->sim_clock, &rate);
     if (u < 0.0)
         u = 0.0;
-    double ratio = ratio_at(law, u), per_fraction;
+    double ratio = sr_ratio_at(law, u), per_fraction;
     double air = chute_sim_air_mass(sys, p->rho_pack_kgm3, ratio, &per_fraction);
     chute_sim_lines(sys, s->sim_load_mass, sys->canopy_mass_kg + air, b);
     b->load_mass_kg = s->sim_load_mass;
@@ -122,7 +122,7 @@ static int sr_sim_bodies(void *self, const chute_sim_point *p, chute_sim_bodies 
     b->air_mass_rate_kgs = per_fraction * ratio_rate(law, u) * rate;
     if (s->sim_i < s->n_stages - 1) {
         b->event = p->t_stage_s - s->st[s->sim_i].cutter;
-        b->event_name = cutter_names[s->sim_i];
+        b->event_name = sr_cutter_names[s->sim_i];
         b->event_kind = CHUTE_SIM_EVENT_DISREEF;
     } else if (!s->sim_settling) {
         b->event = u - law->t_f;
@@ -145,7 +145,7 @@ static int sr_sim_event(void *self, chute_sim_point *p, int *ends, char *err, si
         *ends = 0;
         return sr_sim_enter(s, s->sim_i + 1, p->t_stage_s, p->pack_air_distance_m,
                             sim_speed(&p->load), p->rho_load_kgm3,
-                            ratio_at(law, u > 0.0 ? u : 0.0), err, errlen);
+                            sr_ratio_at(law, u > 0.0 ? u : 0.0), err, errlen);
     }
     /* (with o = 1 nothing over-inflates: the decay is of nothing) */
     if (!s->sim_settling && law->o > 1.0 && law->t_grow + law->t_k > law->t_f) {

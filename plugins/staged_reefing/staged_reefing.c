@@ -11,7 +11,7 @@
  *   - fill time t_f,i = n_i D_o sqrt(lambda_i - lambda_f) / V_i^k_i (D_o in
  *     ft and V_i in ft/s: with k_i = 1 the units cancel; with another k_i,
  *     n_i is in CPAS's units), lambda_f the larger of lambda_s and
- *     lambda_{i-1} (fill_from: the conservative reading after an early cut);
+ *     lambda_{i-1} (sr_fill_from: the conservative reading after an early cut);
  *   - C_D S(t) = [lambda_s + (lambda_i - lambda_s) (t / t_f,i)^e_i] (C_D S)_0,
  *     growing on past lambda_i to the over-inflation o_i lambda_i (CPAS's
  *     "C_k"), then back to lambda_i linearly over t_k,i, held until the
@@ -421,7 +421,7 @@ static void sr_release(void *self)
 /* create, update and destroy (<chuteperf/lifecycle.h>). */
 CHUTE_STAGE_LIFECYCLE_EX(sr, sr, sr_lifecycle_setup, 0, sr_release)
 
-double ratio_at(const piece_law *p, double u)
+double sr_ratio_at(const piece_law *p, double u)
 {
     if (p->t_f <= 0.0)
         return p->l0;
@@ -456,7 +456,7 @@ typedef struct window {
  * over-inflated past lambda_{i-1}, as the formula's Delta lambda is then the
  * smaller; 0 for the first stage.  The drag area itself grows from lambda_s
  * in either case. */
-double fill_from(const sr *s, int i, double lambda_s)
+double sr_fill_from(const sr *s, int i, double lambda_s)
 {
     if (i == 0)
         return 0.0;
@@ -485,7 +485,7 @@ static double density(const dynamics *d, double h)
 static flight rate(const dynamics *d, const piece_law *p, double u, flight x)
 {
     double rho = density(d, x.h);
-    flight r = {-rho * d->area * ratio_at(p, u) * x.v * x.v / (2.0 * d->mass), 0.0, 0.0};
+    flight r = {-rho * d->area * sr_ratio_at(p, u) * x.v * x.v / (2.0 * d->mass), 0.0, 0.0};
     if (d->gravity) {
         r.v += CHUTE_G0 * sin(x.gamma);
         r.gamma = CHUTE_G0 * cos(x.gamma) / x.v;
@@ -496,7 +496,7 @@ static flight rate(const dynamics *d, const piece_law *p, double u, flight x)
 
 static double force(const dynamics *d, const piece_law *p, double u, flight x)
 {
-    return 0.5 * density(d, x.h) * d->area * ratio_at(p, u) * x.v * x.v;
+    return 0.5 * density(d, x.h) * d->area * sr_ratio_at(p, u) * x.v * x.v;
 }
 
 static int ode_rate(double u, const double y[], double dydt[], void *ctx)
@@ -598,7 +598,7 @@ static const char *const peak_names[MAX_STAGES - 1] = {
     "peak force of reefed stage 3", "peak force of reefed stage 4",
     "peak force of reefed stage 5", "peak force of reefed stage 6",
     "peak force of reefed stage 7"};
-const char *const cutter_names[MAX_STAGES - 1] = {
+const char *const sr_cutter_names[MAX_STAGES - 1] = {
     "disreef: reefed stage 1's cutters fire", "disreef: reefed stage 2's cutters fire",
     "disreef: reefed stage 3's cutters fire", "disreef: reefed stage 4's cutters fire",
     "disreef: reefed stage 5's cutters fire", "disreef: reefed stage 6's cutters fire",
@@ -626,7 +626,7 @@ static int fill_stage(const sr *s, const dynamics *d, const chute_state *st, int
     double lambda = r->lambda, t = r->t;
     piece_law law = {lambda, p->lambda, 0, p->e, p->o, 0, p->t_k};
     double v = r->x.v;
-    law.t_f = p->n * (f->d_o_m / FT) * sqrt(p->lambda - fill_from(s, i, lambda)) /
+    law.t_f = p->n * (f->d_o_m / FT) * sqrt(p->lambda - sr_fill_from(s, i, lambda)) /
               pow(v / FT, p->k);
     /* to the over-inflation o lambda_i */
     law.t_grow = law.t_f * pow((p->o * p->lambda - lambda) / (p->lambda - lambda),
@@ -669,7 +669,7 @@ static int fill_stage(const sr *s, const dynamics *d, const chute_state *st, int
         *t_filled = t + law.t_f;
     if (last)
         r->t_open = t + law.t_f;
-    r->lambda = ratio_at(&law, u_end);
+    r->lambda = sr_ratio_at(&law, u_end);
     r->t += u_end;
     return CHUTE_OK;
 }
@@ -689,7 +689,7 @@ static void stage_events(const sr *s, chute_state *st, int i, int rose, sr_fligh
                                                   : "peak force of the opening")
                                : peak_names[i]};
     ev[2] = (stage_event){!last && rose ? r->t : NAN, rose ? win->f_prev : NAN,
-                          last ? "" : cutter_names[i]};
+                          last ? "" : sr_cutter_names[i]};
     for (int a = 0; a < 3; a++)
         for (int b = a + 1; b < 3; b++)
             if (!isnan(ev[b].t) && (isnan(ev[a].t) || ev[b].t < ev[a].t)) {

@@ -44,11 +44,11 @@ typedef struct sr {
 } sr;
 
 /* A stage's drag-area ratio, time u into it. */
-double ratio_at(const piece_law *p, double u);
+double sr_ratio_at(const piece_law *p, double u);
 /* The lambda under t_f,i's square root for stage i begun at lambda_s. */
-double fill_from(const sr *s, int i, double lambda_s);
+double sr_fill_from(const sr *s, int i, double lambda_s);
 /* The reefed stages' disreef events' names. */
-extern const char *const cutter_names[MAX_STAGES - 1];
+extern const char *const sr_cutter_names[MAX_STAGES - 1];
 /* simulate's callbacks (sr_simulate.c). */
 extern const chute_simulation sr_simulation;
 
