@@ -110,60 +110,48 @@ int sweep_variant(const options *o, const char *file, const char *text, size_t t
     return CLI_OK;
 }
 
-/* sweep FILE --vary ...: every variant (the full factorial of the axes, the
- * first the slowest), each with every case of the file's grid, as run
- * prints them, with a column per varied key.  Every variant is read and its
- * chain made before anything is printed. */
-int cmd_sweep(const options *o, const char *file)
+/* What one sweep reads once and goes through variant by variant. */
+typedef struct sweep_run {
+    const options *o;
+    const char *file;
+    char *text; /* standard input, read whole once (NULL: the file) */
+    size_t text_len;
+    units *u;
+    loader *ld;
+    sweep_axis *ax;
+    size_t n_ax, total; /* the axes parsed, the variants they make */
+    config_set *sets;   /* the --set values, then a --vary's per axis */
+    double *values;     /* the varied keys' values of the variant (SI) */
+} sweep_run;
+
+/* The base system, the file's with the --set values, read once (standard
+ * input kept in s->text for every variant): CLI_OK, or CLI_BAD_INPUT said. */
+static int sweep_base(sweep_run *s, config_system **base)
 {
     char err[4400];
-    if (o->n_vary == 0) {
-        fputs("chuteperf: sweep: give at least one --vary 'section.key=FROM:TO:STEP' (or "
-              "='V1, V2, ...')\nTry 'chuteperf --help'.\n", stderr);
+    const options *o = s->o;
+    if (!strcmp(s->file, "-") && !(s->text = slurp_stdin(&s->text_len)))
         return CLI_BAD_INPUT;
-    }
-    session ses;
-    if (session_open(&ses) != CLI_OK)
-        return CLI_BAD_INPUT;
-    units *u = ses.u;
-    loader *ld = ses.ld;
-    int status = CLI_OK;
-    char *text = NULL;
-    size_t text_len = 0;
-    sweep_axis *ax = calloc(o->n_vary, sizeof *ax);
-    config_set *sets = calloc(o->n_sets + o->n_vary, sizeof *sets);
-    report_input *in = calloc(o->n_vary, sizeof *in);
-    double *values = calloc(o->n_vary, sizeof *values);
-    report_column *cols = NULL;
-    size_t n_cols = 0, n_ax = 0, total = 1;
-    config_system *base = NULL;
-    output *out = NULL;
-    outputs os = {0};
-    if (!ld || !ax || !sets || !in || !values) {
-        status = ld ? CLI_IO_ERROR : CLI_BAD_INPUT;
-        goto done;
-    }
-    memcpy(sets, o->sets, o->n_sets * sizeof *sets);
-    if (!strcmp(file, "-") && !(text = slurp_stdin(&text_len))) {
-        status = CLI_BAD_INPUT;
-        goto done;
-    }
-    if (text) {
-        FILE *f = fmemopen(text, text_len ? text_len : 1, "r");
-        base = f ? config_load_with(stdin_name, f, o->sets, o->n_sets, u, ld, err, sizeof err)
-                 : NULL;
+    if (s->text) {
+        FILE *f = fmemopen(s->text, s->text_len ? s->text_len : 1, "r");
+        *base = f ? config_load_with(stdin_name, f, o->sets, o->n_sets, s->u, s->ld, err,
+                                     sizeof err)
+                  : NULL;
         if (f)
             fclose(f);
     } else {
-        base = load_system(o, file, u, ld, err, sizeof err);
+        *base = load_system(o, s->file, s->u, s->ld, err, sizeof err);
     }
-    if (!base) {
+    if (!*base) {
         print_error(err);
-        status = CLI_BAD_INPUT;
-        goto done;
+        return CLI_BAD_INPUT;
     }
-    if ((status = parse_axes(o, u, base, ax, &n_ax, &total)) != CLI_OK)
-        goto done;
+    return CLI_OK;
+}
+
+/* The report's columns of the varied keys, one per axis. */
+static void sweep_inputs(const sweep_axis *ax, size_t n_ax, report_input *in)
+{
     for (size_t k = 0; k < n_ax; k++) {
         snprintf(in[k].key, sizeof in[k].key, "%s.%s", ax[k].target.section, ax[k].target.key);
         snprintf(in[k].name, sizeof in[k].name, "%s_%s", ax[k].target.section,
@@ -172,85 +160,150 @@ int cmd_sweep(const options *o, const char *file)
         in[k].temperature = config_param_is_temperature(ax[k].target.param);
         in[k].angle = config_param_is_angle(ax[k].target.param);
     }
-    /* Every variant is valid before any is printed. */
-    for (size_t v = 0; v < total; v++) {
+}
+
+static int sweep_run_variant(const sweep_run *s, size_t v, config_system **cs, chain **ch)
+{
+    return sweep_variant(s->o, s->file, s->text, s->text_len, s->ax, s->n_ax, v, s->u, s->ld,
+                         s->sets, cs, ch, s->values);
+}
+
+/* Every variant is valid before any is printed: CLI_OK, and the declared
+ * results of them all in *cols (*n_cols), or the first variant's failure. */
+static int sweep_check_variants(const sweep_run *s, report_column **cols, size_t *n_cols)
+{
+    for (size_t v = 0; v < s->total; v++) {
         config_system *cs;
         chain *ch;
-        int rc = sweep_variant(o, file, text, text_len, ax, n_ax, v, u, ld, sets, &cs, &ch,
-                               values);
+        int rc = sweep_run_variant(s, v, &cs, &ch);
         if (rc == CLI_OK)
-            n_cols = report_columns_add(&cols, n_cols, ch);
+            *n_cols = report_columns_add(cols, *n_cols, ch);
         chain_free(ch);
         config_free(cs);
-        if (rc != CLI_OK) {
-            status = rc;
-            goto done;
-        }
+        if (rc != CLI_OK)
+            return rc;
     }
-    char *inputs[] = {(char *)file};
-    status = open_output(o, inputs, 1, ld, &os, &out);
-    if (status != CLI_OK)
-        goto done;
-    report *r = report_begin_inputs(output_stream(out), stderr, o->format, o->units, cols,
-                                    n_cols, in, n_ax);
-    if (!r || report_set_extras(r, closed_form_extras, CLOSED_FORM_EXTRAS) != 0) {
-        report_end(r);
-        status = CLI_IO_ERROR;
-        goto done;
+    return CLI_OK;
+}
+
+/* Every case of one variant's system, as run prints them, counted in
+ * *n_swept. */
+static void sweep_variant_cases(const options *o, report *r, const config_system *cs,
+                                chain *ch, outside_count *outside, size_t *n_swept,
+                                int *status)
+{
+    report_system_begin(r, cs, ch);
+    size_t n = config_case_count(cs);
+    for (size_t k = 0; k < n; k++) {
+        report_case c;
+        config_case_at(cs, k, &c.release_altitude_m, &c.landing_altitude_m, &c.v0_ms);
+        compute_case(o, cs, ch, &c);
+        if (c.status != CHUTE_OK)
+            *status = CLI_CASE_FAILED;
+        double indicators[CLOSED_FORM_EXTRAS];
+        char note[700];
+        case_validity(o, cs, ch, &c, indicators, note, sizeof note, outside);
+        c.extra = indicators;
+        report_case_row(r, &c);
+        (*n_swept)++;
     }
+    report_system_end(r);
+}
+
+/* Every variant's cases into the report (ended here), the warning of those
+ * outside the closed form's range after them (a failed case sets *status to
+ * CLI_CASE_FAILED): CLI_OK, or the status of a variant that no longer
+ * reads. */
+static int sweep_report(const sweep_run *s, report *r, const config_system *base, int *status)
+{
     outside_count outside = {0};
     size_t n_swept = 0;
-    for (size_t v = 0; v < total; v++) {
+    for (size_t v = 0; v < s->total; v++) {
         config_system *cs;
         chain *ch;
-        int rc = sweep_variant(o, file, text, text_len, ax, n_ax, v, u, ld, sets, &cs, &ch,
-                               values);
+        int rc = sweep_run_variant(s, v, &cs, &ch);
         if (rc == CLI_OK) {
-            report_variant(r, values);
-            report_system_begin(r, cs, ch);
-            size_t n = config_case_count(cs);
-            for (size_t k = 0; k < n; k++) {
-                report_case c;
-                config_case_at(cs, k, &c.release_altitude_m, &c.landing_altitude_m, &c.v0_ms);
-                compute_case(o, cs, ch, &c);
-                if (c.status != CHUTE_OK)
-                    status = CLI_CASE_FAILED;
-                double indicators[CLOSED_FORM_EXTRAS];
-                char note[700];
-                case_validity(o, cs, ch, &c, indicators, note, sizeof note, &outside);
-                c.extra = indicators;
-                report_case_row(r, &c);
-                n_swept++;
-            }
-            report_system_end(r);
+            report_variant(r, s->values);
+            sweep_variant_cases(s->o, r, cs, ch, &outside, &n_swept, status);
         }
         chain_free(ch);
         config_free(cs);
         if (rc != CLI_OK) { /* the files changed under the sweep */
-            status = rc;
             report_end(r);
-            goto done;
+            return rc;
         }
     }
     report_end(r);
     if (base)
         warn_outside(base, &outside, n_swept);
-    {
-        int rc = outputs_commit(&os);
-        if (rc != CLI_OK)
-            status = rc;
+    return CLI_OK;
+}
+
+/* sweep FILE --vary ...: every variant (the full factorial of the axes, the
+ * first the slowest), each with every case of the file's grid, as run
+ * prints them, with a column per varied key.  Every variant is read and its
+ * chain made before anything is printed. */
+int cmd_sweep(const options *o, const char *file)
+{
+    if (o->n_vary == 0) {
+        fputs("chuteperf: sweep: give at least one --vary 'section.key=FROM:TO:STEP' (or "
+              "='V1, V2, ...')\nTry 'chuteperf --help'.\n", stderr);
+        return CLI_BAD_INPUT;
     }
+    session ses;
+    if (session_open(&ses) != CLI_OK)
+        return CLI_BAD_INPUT;
+    int status = CLI_OK;
+    sweep_run s = {.o = o, .file = file, .u = ses.u, .ld = ses.ld, .total = 1,
+                   .ax = calloc(o->n_vary, sizeof *s.ax),
+                   .sets = calloc(o->n_sets + o->n_vary, sizeof *s.sets),
+                   .values = calloc(o->n_vary, sizeof *s.values)};
+    report_input *in = calloc(o->n_vary, sizeof *in);
+    report_column *cols = NULL;
+    size_t n_cols = 0;
+    config_system *base = NULL;
+    output *out = NULL;
+    outputs os = {0};
+    if (!s.ld || !s.ax || !s.sets || !in || !s.values) {
+        status = s.ld ? CLI_IO_ERROR : CLI_BAD_INPUT;
+        goto done;
+    }
+    memcpy(s.sets, o->sets, o->n_sets * sizeof *s.sets);
+    if ((status = sweep_base(&s, &base)) != CLI_OK ||
+        (status = parse_axes(o, s.u, base, s.ax, &s.n_ax, &s.total)) != CLI_OK)
+        goto done;
+    sweep_inputs(s.ax, s.n_ax, in);
+    if ((status = sweep_check_variants(&s, &cols, &n_cols)) != CLI_OK)
+        goto done;
+    char *inputs[] = {(char *)file};
+    status = open_output(o, inputs, 1, s.ld, &os, &out);
+    if (status != CLI_OK)
+        goto done;
+    report *r = report_begin_inputs(output_stream(out), stderr, o->format, o->units, cols,
+                                    n_cols, in, s.n_ax);
+    if (!r || report_set_extras(r, closed_form_extras, CLOSED_FORM_EXTRAS) != 0) {
+        report_end(r);
+        status = CLI_IO_ERROR;
+        goto done;
+    }
+    int rc = sweep_report(&s, r, base, &status);
+    if (rc != CLI_OK) {
+        status = rc;
+        goto done;
+    }
+    if ((rc = outputs_commit(&os)) != CLI_OK)
+        status = rc;
 done:
     outputs_abort(&os);
-    for (size_t k = 0; k < n_ax; k++)
-        sweep_axis_free(&ax[k]);
+    for (size_t k = 0; k < s.n_ax; k++)
+        sweep_axis_free(&s.ax[k]);
     config_free(base);
     free(cols);
-    free(values);
+    free(s.values);
     free(in);
-    free(sets);
-    free(ax);
-    free(text);
+    free(s.sets);
+    free(s.ax);
+    free(s.text);
     session_close(&ses);
     return status;
 }
