@@ -136,136 +136,174 @@ static void sample_failures_said(const char *name, const options *o)
                                     : "; --fail-on-sample-error makes this exit 1");
 }
 
+/* The counts of a run: --samples, --seed, --threads (0: one per processor)
+ * and --shard K/N (k 0: the whole run). */
+typedef struct mc_counts {
+    uint64_t samples, seed, threads, k, n;
+} mc_counts;
+
+/* --shard K/N into c->k and c->n, and what a shard refuses.  Returns 0, or
+ * -1 said. */
+static int parse_shard(const options *o, mc_counts *c)
+{
+    char kt[32], nt[32];
+    const char *slash = strchr(o->shard, '/');
+    if (!slash || (size_t)(slash - o->shard) >= sizeof kt || strlen(slash + 1) >= sizeof nt) {
+        fputs("chuteperf: --shard: give K/N, as 3/100 (shard K of N)\n", stderr);
+        return -1;
+    }
+    snprintf(kt, sizeof kt, "%.*s", (int)(slash - o->shard), o->shard);
+    snprintf(nt, sizeof nt, "%s", slash + 1);
+    if (whole_option("--shard N", nt, 1, 1000000, &c->n) ||
+        whole_option("--shard K", kt, 1, c->n, &c->k))
+        return -1;
+    if (!o->output) {
+        fputs("chuteperf: --shard writes its state to a file: give -o STATE\n", stderr);
+        return -1;
+    }
+    if (o->raw) {
+        fputs("chuteperf: --raw is for a whole run, not a shard\n", stderr);
+        return -1;
+    }
+    return 0;
+}
+
+/* A shard holds whole blocks: more shards than blocks leaves some empty
+ * (docs/cluster.md: how to size them), warned. */
+static void warn_empty_shards(const mc_counts *c)
+{
+    uint64_t k = c->k, n = c->n;
+    uint64_t blocks = (c->samples + MC_BLOCK - 1) / MC_BLOCK;
+    uint64_t b0 = (k - 1) * blocks / n, b1 = k * blocks / n;
+    if (n > blocks)
+        fprintf(stderr, "chuteperf: warning: --shard %" PRIu64 "/%" PRIu64 ": %" PRIu64
+                        " shards for %" PRIu64 " block%s of %d samples: %" PRIu64
+                        " %s no sample%s; give at most %" PRIu64
+                        " shard%s, or more samples (docs/cluster.md)\n",
+                k, n, n, blocks, blocks == 1 ? "" : "s", MC_BLOCK, n - blocks, n - blocks == 1 ? "shard holds" : "shards hold",
+                b0 == b1 ? ", this one among them" : "", blocks, blocks == 1 ? "" : "s");
+}
+
+/* The counts of the command line into c.  Returns 0, or -1 said. */
+static int parse_counts(const options *o, mc_counts *c)
+{
+    *c = (mc_counts){.samples = 10000, .seed = 1};
+    if ((o->samples && whole_option("--samples", o->samples, 1, MC_MAX_SAMPLES, &c->samples)) ||
+        (o->seed && whole_option("--seed", o->seed, 0, UINT64_MAX, &c->seed)) ||
+        (o->threads && whole_option("--threads", o->threads, 1, 1024, &c->threads)))
+        return -1;
+    if (o->shard && parse_shard(o, c) != 0)
+        return -1;
+    if (o->shard)
+        warn_empty_shards(c);
+    if (!c->threads) {
+        long cpus = sysconf(_SC_NPROCESSORS_ONLN);
+        c->threads = cpus > 0 ? (uint64_t)cpus : 1;
+    }
+    return 0;
+}
+
+/* The base system and its dispersion: its chain made once (its unread keys
+ * warned, the cases' grid settled), every --set checked against what the
+ * dispersion draws.  CLI_OK, or CLI_BAD_INPUT (said). */
+static int mc_base(const options *o, mc_load_ctx *ctx, config_system **base, dispersion *d)
+{
+    char err[4400];
+    if (!(*base = mc_load(ctx, err, sizeof err))) {
+        print_error(err);
+        return CLI_BAD_INPUT;
+    }
+    chain *ch = chain_new(*base, err, sizeof err);
+    if (!ch) {
+        print_error(err);
+        return CLI_BAD_INPUT;
+    }
+    chain_warn_unread(ch, stderr);
+    settle_speeds(*base, ch, o->speeds != NULL); /* the cases' grid is the base's */
+    chain_free(ch);
+    if (dispersion_parse(*base, ctx->u, d, err, sizeof err) != 0) {
+        print_error(err);
+        return CLI_BAD_INPUT;
+    }
+    /* a --set of a key the dispersion draws would be drawn over */
+    for (size_t i = 0; i < o->n_sets; i++)
+        for (size_t j = 0; j < d->n; j++) {
+            const char *t = o->sets[i].text, *eq = strchr(t, '=');
+            config_target a = {0};
+            char msg[512];
+            if (!eq || config_find_target(*base, t, (size_t)(eq - t), &a, msg, sizeof msg) != 0)
+                continue;
+            void *field;
+            if (d->items[j].what == DISPERSE_FIELD &&
+                dispersion_field(&d->items[j], *base, &field, msg, sizeof msg) == 0 &&
+                field == a.field) {
+                fputs("chuteperf: --set '", stderr);
+                text_fputs_clean(t, stderr);
+                fputs("': [dispersion] draws '", stderr);
+                text_fputs_clean(d->items[j].name, stderr);
+                fputs("' for every sample: give its distribution instead\n", stderr);
+                return CLI_BAD_INPUT;
+            }
+        }
+    return CLI_OK;
+}
+
+/* The samples drawn into the report (and --raw's), the outputs committed:
+ * the exit status. */
+static int mc_report_run(const options *o, const mc_counts *c, mc_load_ctx *ctx,
+                         config_system *base, dispersion *d, uint64_t hash, outputs *os,
+                         output *out, output *raw)
+{
+    mc_run_options mo = {c->samples, c->seed, (int)c->threads, (int)c->k,
+                         (int)c->n,  !o->quiet && isatty(2), raw ? output_stream(raw) : NULL,
+                         o->units,   hash,     "chuteperf " CHUTEPERF_VERSION};
+    mc_output mout = mc_report_output(output_stream(out), o->format, o->units);
+    mout.state = c->k != 0;
+    int rc = mc_run(&mo, base, d, mc_load, ctx, &mout);
+    if (rc == -1)
+        fputs("chuteperf: montecarlo: out of memory\n", stderr);
+    if (rc == 1)
+        sample_failures_said(ctx->name, o);
+    /* a bad draw, or an output not written: no output */
+    int status = rc == 2 ? CLI_BAD_INPUT : rc == 3 || rc == -1 ? CLI_IO_ERROR : CLI_OK;
+    if (status == CLI_OK)
+        status = outputs_commit(os);
+    if (status == CLI_OK && rc == 1 && o->fail_on_sample_error)
+        status = CLI_CASE_FAILED;
+    return status;
+}
+
 int cmd_montecarlo(const options *o, const char *file)
 {
-    uint64_t samples = 10000, seed = 1, threads = 0, k = 0, n = 0;
-    if ((o->samples && whole_option("--samples", o->samples, 1, MC_MAX_SAMPLES, &samples)) ||
-        (o->seed && whole_option("--seed", o->seed, 0, UINT64_MAX, &seed)) ||
-        (o->threads && whole_option("--threads", o->threads, 1, 1024, &threads)))
+    mc_counts counts;
+    if (parse_counts(o, &counts) != 0)
         return CLI_BAD_INPUT;
-    if (o->shard) {
-        char kt[32], nt[32];
-        const char *slash = strchr(o->shard, '/');
-        if (!slash || (size_t)(slash - o->shard) >= sizeof kt || strlen(slash + 1) >= sizeof nt) {
-            fputs("chuteperf: --shard: give K/N, as 3/100 (shard K of N)\n", stderr);
-            return CLI_BAD_INPUT;
-        }
-        snprintf(kt, sizeof kt, "%.*s", (int)(slash - o->shard), o->shard);
-        snprintf(nt, sizeof nt, "%s", slash + 1);
-        if (whole_option("--shard N", nt, 1, 1000000, &n) ||
-            whole_option("--shard K", kt, 1, n, &k))
-            return CLI_BAD_INPUT;
-        if (!o->output) {
-            fputs("chuteperf: --shard writes its state to a file: give -o STATE\n", stderr);
-            return CLI_BAD_INPUT;
-        }
-        if (o->raw) {
-            fputs("chuteperf: --raw is for a whole run, not a shard\n", stderr);
-            return CLI_BAD_INPUT;
-        }
-    }
-    if (o->shard) {
-        /* a shard holds whole blocks: more shards than blocks leaves some
-         * empty (docs/cluster.md: how to size them) */
-        uint64_t blocks = (samples + MC_BLOCK - 1) / MC_BLOCK;
-        uint64_t b0 = (k - 1) * blocks / n, b1 = k * blocks / n;
-        if (n > blocks)
-            fprintf(stderr, "chuteperf: warning: --shard %" PRIu64 "/%" PRIu64 ": %" PRIu64
-                            " shards for %" PRIu64 " block%s of %d samples: %" PRIu64
-                            " %s no sample%s; give at most %" PRIu64
-                            " shard%s, or more samples (docs/cluster.md)\n",
-                    k, n, n, blocks, blocks == 1 ? "" : "s", MC_BLOCK, n - blocks, n - blocks == 1 ? "shard holds" : "shards hold",
-                    b0 == b1 ? ", this one among them" : "", blocks, blocks == 1 ? "" : "s");
-    }
-    if (!threads) {
-        long cpus = sysconf(_SC_NPROCESSORS_ONLN);
-        threads = cpus > 0 ? (uint64_t)cpus : 1;
-    }
-    char err[4400];
     size_t len = 0;
     char *text = read_whole(file, &len);
     if (!text)
         return CLI_BAD_INPUT;
     session ses;
     int opened = session_open(&ses);
-    units *u = ses.u;
-    loader *ld = ses.ld;
     int status = CLI_OK;
     config_system *base = NULL;
     dispersion d = {0};
     output *out = NULL, *raw = NULL;
     outputs os = {0};
     const char *name = strcmp(file, "-") ? file : stdin_name;
-    mc_load_ctx ctx = {o, name, text, len, u, ld};
+    mc_load_ctx ctx = {o, name, text, len, ses.u, ses.ld};
     if (opened != CLI_OK) {
         status = CLI_BAD_INPUT;
         goto done;
     }
-    if (!(base = mc_load(&ctx, err, sizeof err))) {
-        print_error(err);
-        status = CLI_BAD_INPUT;
+    if ((status = mc_base(o, &ctx, &base, &d)) != CLI_OK)
         goto done;
-    }
-    {
-        chain *ch = chain_new(base, err, sizeof err);
-        if (!ch) {
-            print_error(err);
-            status = CLI_BAD_INPUT;
-            goto done;
-        }
-        chain_warn_unread(ch, stderr);
-        settle_speeds(base, ch, o->speeds != NULL); /* the cases' grid is the base's */
-        chain_free(ch);
-    }
-    if (dispersion_parse(base, u, &d, err, sizeof err) != 0) {
-        print_error(err);
-        status = CLI_BAD_INPUT;
-        goto done;
-    }
-    /* a --set of a key the dispersion draws would be drawn over */
-    for (size_t i = 0; i < o->n_sets; i++)
-        for (size_t j = 0; j < d.n; j++) {
-            const char *t = o->sets[i].text, *eq = strchr(t, '=');
-            config_target a = {0}, b;
-            char msg[512];
-            if (!eq || config_find_target(base, t, (size_t)(eq - t), &a, msg, sizeof msg) != 0)
-                continue;
-            void *field;
-            if (d.items[j].what == DISPERSE_FIELD &&
-                dispersion_field(&d.items[j], base, &field, msg, sizeof msg) == 0 &&
-                field == a.field) {
-                (void)b;
-                fputs("chuteperf: --set '", stderr);
-                text_fputs_clean(t, stderr);
-                fputs("': [dispersion] draws '", stderr);
-                text_fputs_clean(d.items[j].name, stderr);
-                fputs("' for every sample: give its distribution instead\n", stderr);
-                status = CLI_BAD_INPUT;
-                goto done;
-            }
-        }
-    uint64_t hash = run_hash(o, text, len, ld);
+    uint64_t hash = run_hash(o, text, len, ses.ld);
     char *inputs[] = {(char *)file};
     /* both outputs opened (and told apart) before a sample is drawn */
-    if ((status = open_output(o, inputs, 1, ld, &os, &out)) != CLI_OK ||
+    if ((status = open_output(o, inputs, 1, ses.ld, &os, &out)) != CLI_OK ||
         (o->raw && (status = outputs_add(&os, "--raw", o->raw, &raw)) != CLI_OK))
         goto done;
-    mc_run_options mo = {samples,  seed,     (int)threads, (int)k,
-                         (int)n,   !o->quiet && isatty(2), raw ? output_stream(raw) : NULL,
-                         o->units, hash,     "chuteperf " CHUTEPERF_VERSION};
-    mc_output mout = mc_report_output(output_stream(out), o->format, o->units);
-    mout.state = k != 0;
-    int rc = mc_run(&mo, base, &d, mc_load, &ctx, &mout);
-    if (rc == -1)
-        fputs("chuteperf: montecarlo: out of memory\n", stderr);
-    if (rc == 1)
-        sample_failures_said(name, o);
-    /* a bad draw, or an output not written: no output */
-    status = rc == 2 ? CLI_BAD_INPUT : rc == 3 || rc == -1 ? CLI_IO_ERROR : CLI_OK;
-    if (status == CLI_OK)
-        status = outputs_commit(&os);
-    if (status == CLI_OK && rc == 1 && o->fail_on_sample_error)
-        status = CLI_CASE_FAILED;
+    status = mc_report_run(o, &counts, &ctx, base, &d, hash, &os, out, raw);
 done:
     outputs_abort(&os);
     dispersion_free(&d);
