@@ -235,16 +235,16 @@ int cmd_describe(const options *o, const char *name)
     return rc;
 }
 
-/* new --chain A,B,... [--canopy TYPE]: the text of a complete system file
- * (every section the chain needs, every required key with a typical value
- * and its source, optional keys commented out) into out; include and omit
- * as config_describe's. */
 /* A key new sets in a stage's section (its search of a choice the chain
  * needs: static_line's mode before line deployment). */
 typedef struct new_override {
     const char *section, *key, *value;
 } new_override;
 
+/* new --chain A,B,... [--canopy TYPE]: the text of a complete system file
+ * (every section the chain needs, every required key with a typical value
+ * and its source, optional keys commented out) into out; include and omit
+ * as config_describe's. */
 static int new_text(FILE *out, const char *chain_ids, const char *canopy, loader *ld,
                     const char *const *include, const char *const *omit,
                     const new_override *ov, const char *const *typical, units *si, char *err,
@@ -319,6 +319,161 @@ static int new_check(const char *text, size_t len, units *u, loader *ld, unsigne
     return ok ? 0 : -1;
 }
 
+/* First with every key a stage may read, then without the ones the
+ * chain's stages say they do not (K, the launch speeds) */
+static const char *const new_all[] = {"k_factor", "speeds", NULL};
+/* with a canopy type that gives no fill constant or growth exponent */
+static const char *const new_more[] = {"k_factor", "speeds", "fill_constant", "growth_exponent",
+                                       NULL};
+/* or the stage's own, where the type takes none of its own (Haak's
+ * filling equation): staged reefing's per stage */
+static const char *const new_stage_own[] = {"k_factor", "speeds", "fill_constants",
+                                            "growth_exponents", NULL};
+
+/* new's search of a file that passes check: what it writes, the keys it
+ * includes and omits, the choice it has changed, and the file it made. */
+typedef struct new_search {
+    const char *spec, *canopy; /* the chain as the file writes it, the canopy type */
+    units *u, *in_si;          /* in_si: new --units si */
+    loader *ld;
+    const char *const *inc;
+    const char *omit[3];
+    const char **typical; /* the canopy type's typical values */
+    new_override ov;
+    size_t si, pi, ci; /* the next choice to try: stage si, its parameter pi, choice ci */
+    char *text;        /* the file made */
+    size_t len;
+    char err[4400];
+} new_search;
+
+/* The canopy module of --canopy TYPE, built in or a plugin's: 0, or -1
+ * said. */
+static int new_canopy_module(loader *ld, const char *canopy, const canopy_module **module)
+{
+    char err[4400];
+    const canopy_module *m = canopy_find(canopy);
+    if (!m && loader_find_canopy(ld, canopy, &m, err, sizeof err) != 0) {
+        const char *meant = strstr(err, "did you mean") ? NULL
+                                                        : config_canopy_suggest(ld, canopy);
+        fprintf(stderr, "chuteperf: new: --canopy: %s%s%s%s\n", err,
+                meant ? " (did you mean '" : "", meant ? meant : "", meant ? "'?)" : "");
+        return -1;
+    }
+    *module = m;
+    return 0;
+}
+
+/* "a,b, c" as the file writes it: "a, b, c" */
+static void chain_spec(const char *chain_ids, char *spec, size_t len)
+{
+    char ids[600];
+    spec[0] = '\0';
+    snprintf(ids, sizeof ids, "%s", chain_ids);
+    for (char *save = NULL, *id = strtok_r(ids, ", ", &save); id;
+         id = strtok_r(NULL, ", ", &save)) {
+        size_t w = strlen(spec);
+        snprintf(spec + w, len - w, "%s%s", w ? ", " : "", id);
+    }
+}
+
+/* The next choice to try into s->ov (from stage s->si, its parameter s->pi,
+ * choice s->ci on): 1, or 0 where none is left. */
+static int next_choice(new_search *s, char *why, size_t whylen)
+{
+    const chute_plugin *p = NULL;
+    char idb[600];
+    for (;;) {
+        snprintf(idb, sizeof idb, "%s", s->spec);
+        char *save = NULL, *id = strtok_r(idb, ", ", &save);
+        for (size_t k = 0; id && k < s->si; k++)
+            id = strtok_r(NULL, ", ", &save);
+        if (!id || loader_find(s->ld, id, &p, why, whylen) != 0)
+            return 0;
+        const chute_param *q = &p->params[s->pi];
+        if (!q->key) {
+            s->si++, s->pi = 0, s->ci = 0;
+            continue;
+        }
+        if (q->kind != CHUTE_PARAM_ENUM || !q->choices[s->ci]) {
+            s->pi++, s->ci = 0;
+            continue;
+        }
+        s->ov = (new_override){p->id, q->key, q->choices[s->ci++]};
+        return 1;
+    }
+}
+
+/* One pass of the search: the typical values, else one stage's choice
+ * changed (the first that makes the chain join: a static line's mode, say);
+ * the second pass (pass 1) writes once, without the keys the first found
+ * unread.  *grc 0 when a file was made (checked, but on the second pass),
+ * -1 with why in s->err; the chain's host inputs in *inputs.  CLI_OK, or
+ * CLI_IO_ERROR. */
+static int new_pass(new_search *s, int pass, unsigned *inputs, int *grc)
+{
+    *grc = -1;
+    s->si = s->pi = s->ci = 0;
+    for (;;) {
+        free(s->text);
+        s->text = NULL;
+        FILE *out = open_memstream(&s->text, &s->len);
+        if (!out)
+            return CLI_IO_ERROR;
+        *grc = new_text(out, s->spec, s->canopy, s->ld, s->inc, s->omit, &s->ov, s->typical,
+                        s->in_si, s->err, sizeof s->err);
+        fclose(out);
+        char why[4400];
+        if (*grc == 0 && new_check(s->text, s->len, s->u, s->ld, inputs, why, sizeof why) == 0)
+            break;
+        if (*grc == 0 && !s->ov.section)
+            snprintf(s->err, sizeof s->err, "%s", why); /* the typical values' failure */
+        if (*grc != 0 || pass)
+            break;
+        int law = strstr(why, "fill constant") || strstr(why, "growth exponent") ||
+                  strstr(why, "fill_constant") || strstr(why, "growth_exponent");
+        if (law && s->inc != new_stage_own) {
+            /* the canopy's own n and j with their typical values, else the
+             * stage's */
+            s->inc = s->inc == new_all ? new_more : new_stage_own;
+            continue;
+        }
+        if (!next_choice(s, why, sizeof why)) {
+            *grc = -1;
+            break;
+        }
+    }
+    return CLI_OK;
+}
+
+/* The search's two passes, the file made in s->text: CLI_OK, or the exit
+ * status (said). */
+static int new_search_file(const options *o, new_search *s)
+{
+    int rc = CLI_OK;
+    for (int pass = 0; pass < 2 && rc == CLI_OK; pass++) {
+        unsigned inputs = 0;
+        int grc = -1;
+        rc = new_pass(s, pass, &inputs, &grc);
+        if (rc != CLI_OK)
+            break;
+        if (grc != 0 || (pass && new_check(s->text, s->len, s->u, s->ld, &inputs, s->err,
+                                           sizeof s->err) != 0)) {
+            fprintf(stderr, "chuteperf: new: no file for --chain %s --canopy %s passes check "
+                            "(with the typical values, and each choice tried): ",
+                    o->chain, s->canopy);
+            print_error(s->err);
+            rc = CLI_BAD_INPUT;
+            break;
+        }
+        size_t n = 0;
+        if (!(inputs & CHUTE_INPUT_K_FACTOR))
+            s->omit[n++] = "k_factor";
+        if (!(inputs & CHUTE_INPUT_SPEED))
+            s->omit[n++] = "speeds";
+    }
+    return rc;
+}
+
 int cmd_new(const options *o)
 {
     if (!o->chain) {
@@ -327,133 +482,28 @@ int cmd_new(const options *o)
         return CLI_BAD_INPUT;
     }
     const char *canopy = o->canopy ? o->canopy : "extended_skirt";
-    char err[4400];
     session ses;
     if (session_open(&ses) != CLI_OK)
         return CLI_BAD_INPUT;
-    units *u = ses.u;
-    loader *ld = ses.ld;
-    const canopy_module *new_canopy = canopy_find(canopy);
-    {
-        const canopy_module *m = new_canopy;
-        if (!m && loader_find_canopy(ld, canopy, &m, err, sizeof err) != 0) {
-            const char *meant = strstr(err, "did you mean") ? NULL
-                                                            : config_canopy_suggest(ld, canopy);
-            fprintf(stderr, "chuteperf: new: --canopy: %s%s%s%s\n", err,
-                    meant ? " (did you mean '" : "", meant ? meant : "", meant ? "'?)" : "");
-            session_close(&ses);
-            return CLI_BAD_INPUT;
-        }
-        new_canopy = m;
+    const canopy_module *new_canopy;
+    if (new_canopy_module(ses.ld, canopy, &new_canopy) != 0) {
+        session_close(&ses);
+        return CLI_BAD_INPUT;
     }
-    /* "a,b, c" as the file writes it: "a, b, c" */
-    char spec[600] = "";
-    char ids[600];
-    snprintf(ids, sizeof ids, "%s", o->chain);
-    for (char *save = NULL, *id = strtok_r(ids, ", ", &save); id;
-         id = strtok_r(NULL, ", ", &save)) {
-        size_t w = strlen(spec);
-        snprintf(spec + w, sizeof spec - w, "%s%s", w ? ", " : "", id);
-    }
-    /* First with every key a stage may read, then without the ones the
-     * chain's stages say they do not (K, the launch speeds) */
-    static const char *const all[] = {"k_factor", "speeds", NULL};
-    /* with a canopy type that gives no fill constant or growth exponent */
-    static const char *const more[] = {"k_factor", "speeds", "fill_constant", "growth_exponent",
-                                       NULL};
-    /* or the stage's own, where the type takes none of its own (Haak's
-     * filling equation): staged reefing's per stage */
-    static const char *const stage_own[] = {"k_factor", "speeds", "fill_constants",
-                                            "growth_exponents", NULL};
-    const char *const *inc = all;
-    const char *omit[3] = {NULL, NULL, NULL};
+    char spec[600];
+    chain_spec(o->chain, spec, sizeof spec);
     /* each typical value the canopy type gives, its own */
     const char *typical[22];
     char typical_buf[2000];
     canopy_new_typicals(new_canopy, typical, typical_buf, sizeof typical_buf);
-    units *in_si = o->units == UNITS_SI ? u : NULL; /* new --units si */
-    char *text = NULL;
-    size_t len = 0;
-    int rc = CLI_OK;
-    new_override ov = {NULL, NULL, NULL};
-    for (int pass = 0; pass < 2 && rc == CLI_OK; pass++) {
-        unsigned inputs = 0;
-        int grc = -1;
-        /* the typical values, else one stage's choice changed (the first
-         * that makes the chain join: a static line's mode, say) */
-        for (size_t si = 0, pi = 0, ci = 0;;) {
-            free(text);
-            text = NULL;
-            FILE *out = open_memstream(&text, &len);
-            if (!out) {
-                rc = CLI_IO_ERROR;
-                break;
-            }
-            grc = new_text(out, spec, canopy, ld, inc, omit, &ov, typical, in_si, err,
-                           sizeof err);
-            fclose(out);
-            char why[4400];
-            if (grc == 0 && new_check(text, len, u, ld, &inputs, why, sizeof why) == 0)
-                break;
-            if (grc == 0 && !ov.section)
-                snprintf(err, sizeof err, "%s", why); /* the typical values' failure */
-            if (grc != 0 || pass)
-                break;
-            int law = strstr(why, "fill constant") || strstr(why, "growth exponent") ||
-                      strstr(why, "fill_constant") || strstr(why, "growth_exponent");
-            if (law && inc != stage_own) {
-                /* the canopy's own n and j with their typical values, else the
-                 * stage's */
-                inc = inc == all ? more : stage_own;
-                continue;
-            }
-            /* the next choice to try: stage si, its parameter pi, choice ci */
-            const chute_plugin *p = NULL;
-            int found = 0;
-            char idb[600];
-            while (!found) {
-                snprintf(idb, sizeof idb, "%s", spec);
-                char *save = NULL, *id = strtok_r(idb, ", ", &save);
-                for (size_t k = 0; id && k < si; k++)
-                    id = strtok_r(NULL, ", ", &save);
-                if (!id || loader_find(ld, id, &p, why, sizeof why) != 0)
-                    break;
-                const chute_param *q = &p->params[pi];
-                if (!q->key) {
-                    si++, pi = 0, ci = 0;
-                    continue;
-                }
-                if (q->kind != CHUTE_PARAM_ENUM || !q->choices[ci]) {
-                    pi++, ci = 0;
-                    continue;
-                }
-                ov = (new_override){p->id, q->key, q->choices[ci++]};
-                found = 1;
-            }
-            if (!found) {
-                grc = -1;
-                break;
-            }
-        }
-        if (rc != CLI_OK)
-            break;
-        if (grc != 0 || (pass && new_check(text, len, u, ld, &inputs, err, sizeof err) != 0)) {
-            fprintf(stderr, "chuteperf: new: no file for --chain %s --canopy %s passes check "
-                            "(with the typical values, and each choice tried): ",
-                    o->chain, canopy);
-            print_error(err);
-            rc = CLI_BAD_INPUT;
-            break;
-        }
-        size_t n = 0;
-        if (!(inputs & CHUTE_INPUT_K_FACTOR))
-            omit[n++] = "k_factor";
-        if (!(inputs & CHUTE_INPUT_SPEED))
-            omit[n++] = "speeds";
-    }
+    new_search s = {.spec = spec, .canopy = canopy, .u = ses.u, .ld = ses.ld,
+                    .in_si = o->units == UNITS_SI ? ses.u : NULL, /* new --units si */
+                    .inc = new_all, .omit = {NULL, NULL, NULL}, .typical = typical,
+                    .ov = {NULL, NULL, NULL}};
+    int rc = new_search_file(o, &s);
     if (rc == CLI_OK)
-        rc = write_buffer(o, ld, text, len);
-    free(text);
+        rc = write_buffer(o, ses.ld, s.text, s.len);
+    free(s.text);
     session_close(&ses);
     return rc;
 }
