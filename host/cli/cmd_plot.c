@@ -71,7 +71,20 @@ static int run_gnuplot(const char *script, size_t len, int png, FILE *chart)
     return rc;
 }
 
-static int gnuplot_to(const char *script, size_t len, FILE *out)
+/* A gnuplot process started: its pid, the write end of its standard input
+ * and the read end of its standard output, and the clock of its timeout. */
+typedef struct gnuplot_proc {
+    pid_t pid;
+    int to, from;
+    struct timespec t0;
+    double timeout;
+    int ok, timed_out;
+    size_t got; /* bytes of the chart read */
+} gnuplot_proc;
+
+/* gnuplot started with its standard input and output on two new pipes:
+ * 0, or -1 with the reason printed. */
+static int gnuplot_start(gnuplot_proc *g)
 {
     int in[2], from[2];
     if (pipe(in) != 0)
@@ -100,8 +113,7 @@ static int gnuplot_to(const char *script, size_t len, FILE *out)
     posix_spawnattr_setsigdefault(&attr, &dfl);
     posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGDEF);
     char *argv[] = {"gnuplot", "-d", NULL};
-    pid_t pid;
-    int rc = posix_spawnp(&pid, "gnuplot", &fa, &attr, argv, environ);
+    int rc = posix_spawnp(&g->pid, "gnuplot", &fa, &attr, argv, environ);
     posix_spawn_file_actions_destroy(&fa);
     posix_spawnattr_destroy(&attr);
     close(in[0]);
@@ -112,109 +124,134 @@ static int gnuplot_to(const char *script, size_t len, FILE *out)
         close(from[0]);
         return -1;
     }
-    /* Feed the script and read the chart at once, so that neither pipe can
-     * fill while the other waits.  A gnuplot that dies early gives EPIPE,
-     * not a SIGPIPE that would end this process. */
-    struct sigaction ign, old;
-    memset(&ign, 0, sizeof ign);
-    ign.sa_handler = SIG_IGN;
-    sigaction(SIGPIPE, &ign, &old);
-    size_t sent = 0, got = 0;
-    int writing = 1, ok = 1, timed_out = 0;
+    g->to = in[1];
+    g->from = from[0];
+    return 0;
+}
+
+/* The seconds since t0. */
+static double seconds_since(const struct timespec *t0)
+{
+    struct timespec now;
+    clock_gettime(CLOCK_MONOTONIC, &now);
+    return (double)(now.tv_sec - t0->tv_sec) + 1e-9 * (double)(now.tv_nsec - t0->tv_nsec);
+}
+
+/* Feed the script and read the chart into out at once, so that neither
+ * pipe can fill while the other waits, until gnuplot closes its output or
+ * the timeout (g->timed_out) or a failure (g->ok 0).  Both pipes closed. */
+static void gnuplot_exchange(gnuplot_proc *g, const char *script, size_t len, FILE *out)
+{
+    size_t sent = 0;
+    int writing = 1;
     if (len == 0) {
-        close(in[1]);
+        close(g->to);
         writing = 0;
     }
-    /* a gnuplot that hangs is stopped: the chart is due within the timeout
-     * (CHUTEPERF_GNUPLOT_TIMEOUT seconds, default 60) */
-    double timeout = 60.0;
-    const char *env = getenv("CHUTEPERF_GNUPLOT_TIMEOUT");
-    if (env && atof(env) > 0.0)
-        timeout = atof(env);
-    struct timespec t0;
-    clock_gettime(CLOCK_MONOTONIC, &t0);
     for (;;) {
-        struct timespec now;
-        clock_gettime(CLOCK_MONOTONIC, &now);
-        double left = timeout - ((double)(now.tv_sec - t0.tv_sec) +
-                                 1e-9 * (double)(now.tv_nsec - t0.tv_nsec));
+        double left = g->timeout - seconds_since(&g->t0);
         if (left <= 0.0) {
-            timed_out = 1;
-            ok = 0;
+            g->timed_out = 1;
+            g->ok = 0;
             break;
         }
-        struct pollfd pf[2] = {{from[0], POLLIN, 0}, {writing ? in[1] : -1, POLLOUT, 0}};
+        struct pollfd pf[2] = {{g->from, POLLIN, 0}, {writing ? g->to : -1, POLLOUT, 0}};
         int pr = poll(pf, 2, (int)(left * 1000.0) + 1);
         if (pr == 0)
             continue; /* the deadline, checked above */
         if (pr < 0) {
             if (errno == EINTR)
                 continue;
-            ok = 0;
+            g->ok = 0;
             break;
         }
         if (writing && (pf[1].revents & (POLLOUT | POLLERR | POLLHUP))) {
-            ssize_t n = write(in[1], script + sent, len - sent);
+            ssize_t n = write(g->to, script + sent, len - sent);
             if (n > 0)
                 sent += (size_t)n;
             if (n < 0 && errno != EINTR && errno != EAGAIN) {
-                ok = 0;
+                g->ok = 0;
                 sent = len;
             }
             if (sent == len) {
-                close(in[1]);
+                close(g->to);
                 writing = 0;
             }
         }
         if (pf[0].revents & (POLLIN | POLLHUP | POLLERR)) {
             char buf[65536];
-            ssize_t n = read(from[0], buf, sizeof buf);
+            ssize_t n = read(g->from, buf, sizeof buf);
             if (n > 0) {
                 fwrite(buf, 1, (size_t)n, out);
-                got += (size_t)n;
+                g->got += (size_t)n;
             } else if (n == 0 || errno != EINTR) {
                 break; /* gnuplot closed its output */
             }
         }
     }
     if (writing)
-        close(in[1]);
-    close(from[0]);
-    sigaction(SIGPIPE, &old, NULL);
-    /* its exit, within what is left of the timeout (it may keep running
-     * after closing its output) */
+        close(g->to);
+    close(g->from);
+}
+
+/* gnuplot's exit, within what is left of the timeout (it may keep running
+ * after closing its output; stopped past it): its wait status. */
+static int gnuplot_wait(gnuplot_proc *g)
+{
     int wst = 0;
     for (;;) {
-        pid_t w = waitpid(pid, &wst, WNOHANG);
-        if (w == pid)
+        pid_t w = waitpid(g->pid, &wst, WNOHANG);
+        if (w == g->pid)
             break;
         if (w < 0 && errno != EINTR)
             break;
-        struct timespec now;
-        clock_gettime(CLOCK_MONOTONIC, &now);
-        double spent = (double)(now.tv_sec - t0.tv_sec) + 1e-9 * (double)(now.tv_nsec - t0.tv_nsec);
-        if (timed_out || spent >= timeout) {
-            timed_out = 1;
-            kill(pid, SIGKILL);
-            while (waitpid(pid, &wst, 0) < 0 && errno == EINTR)
+        double spent = seconds_since(&g->t0);
+        if (g->timed_out || spent >= g->timeout) {
+            g->timed_out = 1;
+            kill(g->pid, SIGKILL);
+            while (waitpid(g->pid, &wst, 0) < 0 && errno == EINTR)
                 ;
             break;
         }
         struct timespec nap = {0, 10000000L};
         nanosleep(&nap, NULL);
     }
-    if (timed_out) {
+    return wst;
+}
+
+static int gnuplot_to(const char *script, size_t len, FILE *out)
+{
+    gnuplot_proc g = {.ok = 1};
+    if (gnuplot_start(&g) != 0)
+        return -1;
+    /* A gnuplot that dies early gives EPIPE, not a SIGPIPE that would end
+     * this process. */
+    struct sigaction ign, old;
+    memset(&ign, 0, sizeof ign);
+    ign.sa_handler = SIG_IGN;
+    sigaction(SIGPIPE, &ign, &old);
+    /* a gnuplot that hangs is stopped: the chart is due within the timeout
+     * (CHUTEPERF_GNUPLOT_TIMEOUT seconds, default 60) */
+    g.timeout = 60.0;
+    const char *env = getenv("CHUTEPERF_GNUPLOT_TIMEOUT");
+    if (env && atof(env) > 0.0)
+        g.timeout = atof(env);
+    clock_gettime(CLOCK_MONOTONIC, &g.t0);
+    gnuplot_exchange(&g, script, len, out);
+    sigaction(SIGPIPE, &old, NULL);
+    int wst = gnuplot_wait(&g);
+    if (g.timed_out) {
         fprintf(stderr, "chuteperf: plot: gnuplot gave no chart within %g s: stopped "
-                        "(CHUTEPERF_GNUPLOT_TIMEOUT gives it longer)\n", timeout);
+                        "(CHUTEPERF_GNUPLOT_TIMEOUT gives it longer)\n", g.timeout);
         return -1;
     }
-    if (!ok || !WIFEXITED(wst) || WEXITSTATUS(wst) != 0) {
+    if (!g.ok || !WIFEXITED(wst) || WEXITSTATUS(wst) != 0) {
         fprintf(stderr, "chuteperf: plot: gnuplot failed (%s %d)\n",
                 WIFEXITED(wst) ? "exit status" : "signal",
                 WIFEXITED(wst) ? WEXITSTATUS(wst) : WTERMSIG(wst));
         return -1;
     }
-    if (got == 0) {
+    if (g.got == 0) {
         fputs("chuteperf: plot: gnuplot exited 0 but wrote no chart (is its terminal "
               "svg or pngcairo there? Debian's gnuplot-nox has both)\n", stderr);
         return -1;
@@ -317,6 +354,130 @@ static int write_chart(const options *o, char *const *files, size_t n_files, FIL
     return rc;
 }
 
+/* A sweep's chart: its axes (kx the x axis's), and per curve (a case and
+ * a combination of the other varied keys) its forces at each x value. */
+typedef struct plot_sweep_data {
+    sweep_axis *ax;
+    size_t n_ax, kx, total; /* the axes parsed, the x axis, the variants */
+    config_set *sets;
+    double *values;         /* the variant's varied values (SI) */
+    size_t n_x, n_curves, n_cases;
+    double *xs, *fo, *fs;   /* xs[n_x]; fo, fs[curve * n_x + ix] */
+    char **titles;
+} plot_sweep_data;
+
+/* The axes of the sweep and the x axis among them (--x), counted into
+ * curves: CLI_OK, or CLI_BAD_INPUT (said). */
+static int plot_sweep_axes(const options *o, units *u, config_system *base,
+                           plot_sweep_data *d)
+{
+    int found = 0;
+    config_target xt = {0};
+    char msg[1024];
+    if (config_find_target(base, o->x_key, strlen(o->x_key), &xt, msg, sizeof msg) != 0) {
+        fputs("chuteperf: plot --x: ", stderr);
+        print_error(msg);
+        return CLI_BAD_INPUT;
+    }
+    int rc = parse_axes(o, u, base, d->ax, &d->n_ax, &d->total);
+    if (rc != CLI_OK)
+        return rc;
+    for (size_t k = 0; k < d->n_ax; k++)
+        if (d->ax[k].target.field == xt.field) {
+            found = 1;
+            d->kx = k;
+        }
+    if (!found) {
+        fputs("chuteperf: plot --x ", stderr);
+        text_fputs_clean(o->x_key, stderr);
+        fputs(": not a key of any --vary (give --vary '", stderr);
+        text_fputs_clean(o->x_key, stderr);
+        fputs("=FROM:TO:STEP')\n", stderr);
+        return CLI_BAD_INPUT;
+    }
+    d->n_x = d->ax[d->kx].n;
+    d->n_cases = config_case_count(base);
+    d->n_curves = d->total / d->n_x * d->n_cases;
+    if (d->n_curves > 64) {
+        fprintf(stderr, "chuteperf: plot --x: %zu curves (cases x the other varied values), more "
+                        "than a chart shows (64): give fewer --altitudes, --speeds or values\n",
+                d->n_curves);
+        return CLI_BAD_INPUT;
+    }
+    return CLI_OK;
+}
+
+/* A curve's title: its case, and the values of the varied keys other than
+ * the x axis's (malloc'd). */
+static char *curve_title(const options *o, const plot_sweep_data *d, const report_case *c)
+{
+    char t[600], name[96];
+    const sweep_axis *ax = d->ax;
+    report_case_name(name, sizeof name, o->units, c);
+    size_t len = (size_t)snprintf(t, sizeof t, "%s", name);
+    for (size_t a = 0; a < d->n_ax && len < sizeof t; a++)
+        if (a != d->kx)
+            len += (size_t)snprintf(t + len, sizeof t - len, ", %s.%s = %.6g",
+                                    ax[a].target.section, ax[a].target.key,
+                                    d->values[a] * units_out_factor(
+                                                       o->units, ax[a].target.param->dim));
+    return strdup(t);
+}
+
+/* Variant v's cases into the curves, at its x value. */
+static void plot_sweep_variant(const options *o, plot_sweep_data *d, size_t v,
+                               const config_system *cs, chain *ch, int *case_failed)
+{
+    const sweep_axis *ax = d->ax;
+    size_t kx = d->kx, n_x = d->n_x;
+    /* this variant's x index, and the index of its other values */
+    size_t idx = v, ix = 0, other = 0, mult = 1;
+    for (size_t k = d->n_ax; k-- > 0;) {
+        size_t i = idx % ax[k].n;
+        idx /= ax[k].n;
+        if (k == kx) {
+            ix = i;
+        } else {
+            other += i * mult;
+            mult *= ax[k].n;
+        }
+    }
+    d->xs[ix] = d->values[kx] * (config_param_is_temperature(ax[kx].target.param)
+                                     ? units_out_temp_factor(o->units)
+                                     : units_out_factor(o->units, ax[kx].target.param->dim));
+    for (size_t k = 0; k < d->n_cases; k++) {
+        report_case c = {0};
+        config_case_at(cs, k, &c.release_altitude_m, &c.landing_altitude_m, &c.v0_ms);
+        c.status = chain_run(ch, c.release_altitude_m, c.landing_altitude_m, c.v0_ms, &c.st,
+                             c.error, sizeof c.error);
+        if (c.status != CHUTE_OK && !*case_failed)
+            chart_case_failed(o, cs, &c);
+        *case_failed |= c.status != CHUTE_OK;
+        int ok = c.status == CHUTE_OK;
+        size_t curve = other * d->n_cases + k;
+        d->fo[curve * n_x + ix] = ok && (c.st.have & CHUTE_HAVE_F_O) ? c.st.f_o_n : NAN;
+        d->fs[curve * n_x + ix] = ok && (c.st.have & CHUTE_HAVE_F_S) ? c.st.f_s_n : NAN;
+        if (!d->titles[curve])
+            d->titles[curve] = curve_title(o, d, &c);
+    }
+}
+
+/* The chart of the curves into sf, the x axis labelled with its key and
+ * unit. */
+static void plot_sweep_draw(const options *o, const plot_sweep_data *d,
+                            const config_system *base, FILE *sf, int png)
+{
+    const sweep_axis *x = &d->ax[d->kx];
+    char label[256];
+    const char *unit = config_param_is_temperature(x->target.param)
+                           ? units_out_temp_symbol(o->units)
+                           : units_out_symbol(o->units, x->target.param->dim);
+    snprintf(label, sizeof label, "%s.%s%s%s%s", x->target.section, x->target.key,
+             *unit ? " (" : "", unit, *unit ? ")" : "");
+    report_gnuplot_sweep(sf, png, o->units, base, label, d->xs, d->n_x, d->fo, d->fs,
+                         (const char *const *)d->titles, d->n_curves);
+}
+
 /* plot --x section.key with --vary: F_o and F_s against the varied key,
  * one curve per case and combination of the other varied keys, into the
  * gnuplot script sf.  Every variant is read before anything is drawn. */
@@ -327,18 +488,16 @@ static int plot_sweep(const options *o, const session *ses, const char *file, FI
     units *u = ses->u;
     loader *ld = ses->ld;
     int rc = CLI_OK;
-    sweep_axis *ax = calloc(o->n_vary ? o->n_vary : 1, sizeof *ax);
-    config_set *sets = calloc(o->n_sets + o->n_vary + 1, sizeof *sets);
-    double *values = calloc(o->n_vary ? o->n_vary : 1, sizeof *values);
-    double *xs = NULL, *fo = NULL, *fs = NULL;
-    char **titles = NULL;
-    size_t n_ax = 0, kx = 0, total = 1, n_x = 0, n_curves = 0, n_cases = 0;
+    plot_sweep_data d = {.ax = calloc(o->n_vary ? o->n_vary : 1, sizeof *d.ax),
+                         .sets = calloc(o->n_sets + o->n_vary + 1, sizeof *d.sets),
+                         .values = calloc(o->n_vary ? o->n_vary : 1, sizeof *d.values),
+                         .total = 1};
     config_system *base = NULL;
-    if (!ld || !ax || !sets || !values) {
+    if (!ld || !d.ax || !d.sets || !d.values) {
         rc = ld ? CLI_IO_ERROR : CLI_BAD_INPUT;
         goto done;
     }
-    memcpy(sets, o->sets, o->n_sets * sizeof *sets);
+    memcpy(d.sets, o->sets, o->n_sets * sizeof *d.sets);
     if (!(base = load_system(o, file, u, ld, err, sizeof err))) {
         print_error(err);
         rc = CLI_BAD_INPUT;
@@ -348,122 +507,43 @@ static int plot_sweep(const options *o, const session *ses, const char *file, FI
         rc = CLI_BAD_INPUT;
         goto done;
     }
-    int found = 0;
-    config_target xt = {0};
-    char msg[1024];
-    if (config_find_target(base, o->x_key, strlen(o->x_key), &xt, msg, sizeof msg) != 0) {
-        fputs("chuteperf: plot --x: ", stderr);
-        print_error(msg);
-        rc = CLI_BAD_INPUT;
+    if ((rc = plot_sweep_axes(o, u, base, &d)) != CLI_OK)
         goto done;
-    }
-    if ((rc = parse_axes(o, u, base, ax, &n_ax, &total)) != CLI_OK)
-        goto done;
-    for (size_t k = 0; k < n_ax; k++)
-        if (ax[k].target.field == xt.field) {
-            found = 1;
-            kx = k;
-        }
-    if (!found) {
-        fputs("chuteperf: plot --x ", stderr);
-        text_fputs_clean(o->x_key, stderr);
-        fputs(": not a key of any --vary (give --vary '", stderr);
-        text_fputs_clean(o->x_key, stderr);
-        fputs("=FROM:TO:STEP')\n", stderr);
-        rc = CLI_BAD_INPUT;
-        goto done;
-    }
-    n_x = ax[kx].n;
-    n_cases = config_case_count(base);
-    n_curves = total / n_x * n_cases;
-    if (n_curves > 64) {
-        fprintf(stderr, "chuteperf: plot --x: %zu curves (cases x the other varied values), more "
-                        "than a chart shows (64): give fewer --altitudes, --speeds or values\n",
-                n_curves);
-        rc = CLI_BAD_INPUT;
-        goto done;
-    }
-    xs = calloc(n_x, sizeof *xs);
-    fo = calloc(n_x * n_curves, sizeof *fo);
-    fs = calloc(n_x * n_curves, sizeof *fs);
-    titles = calloc(n_curves, sizeof *titles);
-    if (!xs || !fo || !fs || !titles) {
+    d.xs = calloc(d.n_x, sizeof *d.xs);
+    d.fo = calloc(d.n_x * d.n_curves, sizeof *d.fo);
+    d.fs = calloc(d.n_x * d.n_curves, sizeof *d.fs);
+    d.titles = calloc(d.n_curves, sizeof *d.titles);
+    if (!d.xs || !d.fo || !d.fs || !d.titles) {
         rc = CLI_IO_ERROR;
         goto done;
     }
-    for (size_t v = 0; v < total; v++) {
+    for (size_t v = 0; v < d.total; v++) {
         config_system *cs;
         chain *ch;
-        int vr = sweep_variant(o, file, NULL, 0, ax, n_ax, v, u, ld, sets, &cs, &ch, values);
+        int vr = sweep_variant(o, file, NULL, 0, d.ax, d.n_ax, v, u, ld, d.sets, &cs, &ch,
+                               d.values);
+        if (vr == CLI_OK)
+            plot_sweep_variant(o, &d, v, cs, ch, case_failed);
+        chain_free(ch);
+        config_free(cs);
         if (vr != CLI_OK) {
-            chain_free(ch);
-            config_free(cs);
             rc = vr;
             goto done;
         }
-        /* this variant's x index, and the index of its other values */
-        size_t idx = v, ix = 0, other = 0, mult = 1;
-        for (size_t k = n_ax; k-- > 0;) {
-            size_t i = idx % ax[k].n;
-            idx /= ax[k].n;
-            if (k == kx) {
-                ix = i;
-            } else {
-                other += i * mult;
-                mult *= ax[k].n;
-            }
-        }
-        xs[ix] = values[kx] * (config_param_is_temperature(ax[kx].target.param)
-                                   ? units_out_temp_factor(o->units)
-                                   : units_out_factor(o->units, ax[kx].target.param->dim));
-        for (size_t k = 0; k < n_cases; k++) {
-            report_case c = {0};
-            config_case_at(cs, k, &c.release_altitude_m, &c.landing_altitude_m, &c.v0_ms);
-            c.status = chain_run(ch, c.release_altitude_m, c.landing_altitude_m, c.v0_ms, &c.st,
-                                 c.error, sizeof c.error);
-            if (c.status != CHUTE_OK && !*case_failed)
-                chart_case_failed(o, cs, &c);
-            *case_failed |= c.status != CHUTE_OK;
-            int ok = c.status == CHUTE_OK;
-            size_t curve = other * n_cases + k;
-            fo[curve * n_x + ix] = ok && (c.st.have & CHUTE_HAVE_F_O) ? c.st.f_o_n : NAN;
-            fs[curve * n_x + ix] = ok && (c.st.have & CHUTE_HAVE_F_S) ? c.st.f_s_n : NAN;
-            if (!titles[curve]) {
-                char t[600], name[96];
-                report_case_name(name, sizeof name, o->units, &c);
-                size_t len = (size_t)snprintf(t, sizeof t, "%s", name);
-                for (size_t a = 0; a < n_ax && len < sizeof t; a++)
-                    if (a != kx)
-                        len += (size_t)snprintf(t + len, sizeof t - len, ", %s.%s = %.6g",
-                                                ax[a].target.section, ax[a].target.key,
-                                                values[a] * units_out_factor(
-                                                                o->units, ax[a].target.param->dim));
-                titles[curve] = strdup(t);
-            }
-        }
-        chain_free(ch);
-        config_free(cs);
     }
-    char label[256];
-    const char *unit = config_param_is_temperature(ax[kx].target.param)
-                           ? units_out_temp_symbol(o->units)
-                           : units_out_symbol(o->units, ax[kx].target.param->dim);
-    snprintf(label, sizeof label, "%s.%s%s%s%s", ax[kx].target.section, ax[kx].target.key,
-             *unit ? " (" : "", unit, *unit ? ")" : "");
-    report_gnuplot_sweep(sf, png, o->units, base, label, xs, n_x, fo, fs,
-                         (const char *const *)titles, n_curves);
+    plot_sweep_draw(o, &d, base, sf, png);
 done:
-    for (size_t k = 0; k < n_ax; k++)
-        sweep_axis_free(&ax[k]);
-    for (size_t c = 0; titles && c < n_curves; c++)
-        free(titles[c]);
-    free(titles);
-    free(xs);
-    free(fo);
-    free(fs);
-    free(values);
-    free(sets);
-    free(ax);
+    for (size_t k = 0; k < d.n_ax; k++)
+        sweep_axis_free(&d.ax[k]);
+    for (size_t c = 0; d.titles && c < d.n_curves; c++)
+        free(d.titles[c]);
+    free(d.titles);
+    free(d.xs);
+    free(d.fo);
+    free(d.fs);
+    free(d.values);
+    free(d.sets);
+    free(d.ax);
     config_free(base);
     return rc;
 }
@@ -473,7 +553,9 @@ done:
 static int plot_forces(const options *o, int n, char **files, FILE *sf, int png,
                        int *case_failed, one_system *xs);
 
-int cmd_plot(const options *o, int nfiles, char **files)
+/* plot's system files: none a chart's name, one for --timeline, --opening
+ * and --x.  CLI_OK, or CLI_BAD_INPUT (said). */
+static int plot_files_check(const options *o, int nfiles, char **files)
 {
     for (int i = 0; i < nfiles; i++)
         if (chart_name(files[i])) {
@@ -483,13 +565,19 @@ int cmd_plot(const options *o, int nfiles, char **files)
                   "with -o (plot FILE... -o chart.svg)\nTry 'chuteperf --help'.\n", stderr);
             return CLI_BAD_INPUT;
         }
-    const char *file = files[0];
     if (nfiles > 1 && (o->timeline || o->opening || o->x_key)) {
         fprintf(stderr, "chuteperf: plot %s takes one system file; several share the forces "
                         "chart only\nTry 'chuteperf --help'.\n",
                 o->timeline ? "--timeline" : o->opening ? "--opening" : "--x");
         return CLI_BAD_INPUT;
     }
+    return CLI_OK;
+}
+
+/* The names of --script F.gp and of the chart -o (*png: a PNG, else an
+ * SVG).  CLI_OK, or CLI_BAD_INPUT (said). */
+static int plot_names_check(const options *o, int *png)
+{
     if (o->script) {
         const char *dot = strrchr(o->script, '.');
         if (!dot || strcmp(dot, ".gp") != 0) {
@@ -510,13 +598,23 @@ int cmd_plot(const options *o, int nfiles, char **files)
         return CLI_BAD_INPUT;
     }
     const char *dot = strrchr(o->output, '.');
-    int png = dot && !strcmp(dot, ".png");
-    if (!dot || (!png && strcmp(dot, ".svg") != 0)) {
+    *png = dot && !strcmp(dot, ".png");
+    if (!dot || (!*png && strcmp(dot, ".svg") != 0)) {
         fputs("chuteperf: plot: '", stderr);
         text_fputs_clean(o->output, stderr);
         fputs("': the chart's file name ends in .svg or .png\n", stderr);
         return CLI_BAD_INPUT;
     }
+    return CLI_OK;
+}
+
+/* Everything plot refuses before it reads a file, in this order: CLI_OK
+ * and *png, or the exit status (said). */
+static int plot_check(const options *o, int nfiles, char **files, int *png)
+{
+    int rc = plot_files_check(o, nfiles, files);
+    if (rc != CLI_OK || (rc = plot_names_check(o, png)) != CLI_OK)
+        return rc;
     if (!have_program("gnuplot")) {
         fprintf(stderr, "chuteperf: plot: gnuplot is not installed (Debian: apt-get install "
                         "gnuplot-nox)\n");
@@ -532,69 +630,115 @@ int cmd_plot(const options *o, int nfiles, char **files)
               "axis\n", stderr);
         return CLI_BAD_INPUT;
     }
-    if (o->x_key) {
-        if (o->timeline || o->opening) {
-            fputs("chuteperf: plot: --x draws a sweep, not --timeline or --opening\n", stderr);
-            return CLI_BAD_INPUT;
-        }
-        session ses;
-        if (session_open(&ses) != CLI_OK)
-            return CLI_BAD_INPUT;
-        char *script = NULL;
-        size_t len = 0;
-        int failed = 0;
-        FILE *sf = open_memstream(&script, &len);
-        int rc = sf ? plot_sweep(o, &ses, file, sf, png, &failed) : CLI_IO_ERROR;
-        char *inputs[] = {(char *)file};
-        rc = write_chart(o, inputs, 1, sf, &script, &len, png, ses.ld, rc);
-        session_close(&ses);
-        return rc == CLI_OK && failed ? CLI_CASE_FAILED : rc;
+    if (o->x_key && (o->timeline || o->opening)) {
+        fputs("chuteperf: plot: --x draws a sweep, not --timeline or --opening\n", stderr);
+        return CLI_BAD_INPUT;
     }
-    if (!o->timeline && !o->opening) {
-        one_system *xs = calloc((size_t)nfiles, sizeof *xs);
-        if (!xs)
-            return CLI_IO_ERROR;
-        int rc = CLI_OK, n_open = 0;
-        for (int i = 0; i < nfiles && rc == CLI_OK; i++) {
-            for (int k = 0; k < i && rc == CLI_OK; k++) {
-                if (same_file(files[i], files[k])) {
-                    fputs("chuteperf: plot: ", stderr);
-                    text_fputs_clean(files[i], stderr);
-                    fputs(" is given twice: give each system file once\n", stderr);
-                    rc = CLI_BAD_INPUT;
-                }
-            }
-            if (rc == CLI_OK && strcmp(files[i], "-") == 0 && nfiles > 1) {
-                fputs("chuteperf: plot: '-' (standard input) with other files: give files\n",
-                      stderr);
+    return CLI_OK;
+}
+
+/* plot --x: the chart of a sweep of one file. */
+static int plot_x(const options *o, const char *file, int png)
+{
+    session ses;
+    if (session_open(&ses) != CLI_OK)
+        return CLI_BAD_INPUT;
+    char *script = NULL;
+    size_t len = 0;
+    int failed = 0;
+    FILE *sf = open_memstream(&script, &len);
+    int rc = sf ? plot_sweep(o, &ses, file, sf, png, &failed) : CLI_IO_ERROR;
+    char *inputs[] = {(char *)file};
+    rc = write_chart(o, inputs, 1, sf, &script, &len, png, ses.ld, rc);
+    session_close(&ses);
+    return rc == CLI_OK && failed ? CLI_CASE_FAILED : rc;
+}
+
+/* Every file of the forces chart opened into xs (*n_open of them, for the
+ * caller to close), each given once: CLI_OK, or the exit status (said). */
+static int plot_files_open(const options *o, int nfiles, char **files, one_system *xs,
+                           int *n_open)
+{
+    int rc = CLI_OK;
+    for (int i = 0; i < nfiles && rc == CLI_OK; i++) {
+        for (int k = 0; k < i && rc == CLI_OK; k++) {
+            if (same_file(files[i], files[k])) {
+                fputs("chuteperf: plot: ", stderr);
+                text_fputs_clean(files[i], stderr);
+                fputs(" is given twice: give each system file once\n", stderr);
                 rc = CLI_BAD_INPUT;
             }
-            if (rc == CLI_OK && (rc = one_open(o, files[i], &xs[i])) == CLI_OK)
-                n_open = i + 1;
         }
-        char *script = NULL;
-        size_t len = 0;
-        int case_failed = 0;
-        FILE *sf = rc == CLI_OK ? open_memstream(&script, &len) : NULL;
-        if (rc == CLI_OK && !sf)
-            rc = CLI_IO_ERROR;
-        if (rc == CLI_OK)
-            rc = plot_forces(o, nfiles, files, sf, png, &case_failed, xs);
-        if (sf || rc == CLI_OK) {
-            /* every file's loader holds its plugins: any of them may not be
-             * the chart; the first's are checked, the files are all inputs */
-            rc = write_chart(o, files, (size_t)nfiles, sf, &script, &len, png, xs[0].ld, rc);
+        if (rc == CLI_OK && strcmp(files[i], "-") == 0 && nfiles > 1) {
+            fputs("chuteperf: plot: '-' (standard input) with other files: give files\n",
+                  stderr);
+            rc = CLI_BAD_INPUT;
         }
-        free(script);
-        for (int i = n_open; i-- > 0;)
-            one_close(&xs[i]);
-        free(xs);
-        if (rc == CLI_OK && case_failed)
-            rc = CLI_CASE_FAILED;
-        return rc;
+        if (rc == CLI_OK && (rc = one_open(o, files[i], &xs[i])) == CLI_OK)
+            *n_open = i + 1;
     }
+    return rc;
+}
+
+/* plot (no --timeline, --opening or --x): the forces chart of the files. */
+static int plot_files(const options *o, int nfiles, char **files, int png)
+{
+    one_system *xs = calloc((size_t)nfiles, sizeof *xs);
+    if (!xs)
+        return CLI_IO_ERROR;
+    int n_open = 0;
+    int rc = plot_files_open(o, nfiles, files, xs, &n_open);
+    char *script = NULL;
+    size_t len = 0;
+    int case_failed = 0;
+    FILE *sf = rc == CLI_OK ? open_memstream(&script, &len) : NULL;
+    if (rc == CLI_OK && !sf)
+        rc = CLI_IO_ERROR;
+    if (rc == CLI_OK)
+        rc = plot_forces(o, nfiles, files, sf, png, &case_failed, xs);
+    if (sf || rc == CLI_OK) {
+        /* every file's loader holds its plugins: any of them may not be
+         * the chart; the first's are checked, the files are all inputs */
+        rc = write_chart(o, files, (size_t)nfiles, sf, &script, &len, png, xs[0].ld, rc);
+    }
+    free(script);
+    for (int i = n_open; i-- > 0;)
+        one_close(&xs[i]);
+    free(xs);
+    if (rc == CLI_OK && case_failed)
+        rc = CLI_CASE_FAILED;
+    return rc;
+}
+
+/* plot --timeline: the case of --altitude and --speed, by its closed form
+ * or (--simulate) its simulated history, into the script sf. */
+static int plot_timeline(const options *o, one_system *x, FILE *sf, int png, int *case_failed)
+{
+    int rc;
+    if (o->simulate) {
+        report_case c = {0};
+        chute_event events[SIM_EVENTS];
+        char *rows = NULL;
+        rc = one_simulated(o, x, &c, events, &rows);
+        *case_failed = c.status != CHUTE_OK;
+        if (rc == CLI_OK)
+            report_gnuplot_history(sf, png, o->units, x->cs, &c, rows ? rows : "");
+        free(rows);
+    } else {
+        report_case c;
+        rc = one_case(o, x, &c);
+        *case_failed = c.status != CHUTE_OK;
+        if (rc == CLI_OK)
+            report_gnuplot_timeline(sf, png, o->units, x->cs, &c);
+    }
+    return rc;
+}
+
+/* plot --opening or --timeline: the chart of one file. */
+static int plot_one(const options *o, char **files, int png)
+{
     one_system x;
-    int rc = one_open(o, file, &x);
+    int rc = one_open(o, files[0], &x);
     if (rc != CLI_OK)
         return rc;
     char *script = NULL;
@@ -605,27 +749,27 @@ int cmd_plot(const options *o, int nfiles, char **files)
         rc = CLI_IO_ERROR;
     } else if (o->opening) {
         rc = plot_opening(o, &x, sf, png, &case_failed);
-    } else if (o->timeline && o->simulate) {
-        report_case c = {0};
-        chute_event events[SIM_EVENTS];
-        char *rows = NULL;
-        rc = one_simulated(o, &x, &c, events, &rows);
-        case_failed = c.status != CHUTE_OK;
-        if (rc == CLI_OK)
-            report_gnuplot_history(sf, png, o->units, x.cs, &c, rows ? rows : "");
-        free(rows);
     } else if (o->timeline) {
-        report_case c;
-        rc = one_case(o, &x, &c);
-        case_failed = c.status != CHUTE_OK;
-        if (rc == CLI_OK)
-            report_gnuplot_timeline(sf, png, o->units, x.cs, &c);
+        rc = plot_timeline(o, &x, sf, png, &case_failed);
     }
     rc = write_chart(o, files, 1, sf, &script, &len, png, x.ld, rc);
     one_close(&x);
     if (rc == CLI_OK && case_failed)
         rc = CLI_CASE_FAILED;
     return rc;
+}
+
+int cmd_plot(const options *o, int nfiles, char **files)
+{
+    int png = 0;
+    int rc = plot_check(o, nfiles, files, &png);
+    if (rc != CLI_OK)
+        return rc;
+    if (o->x_key)
+        return plot_x(o, files[0], png);
+    if (!o->timeline && !o->opening)
+        return plot_files(o, nfiles, files, png);
+    return plot_one(o, files, png);
 }
 
 /* The speeds of a system's curves: PLOT_SPEEDS across its speeds' range. */
