@@ -355,66 +355,83 @@ static void gp_key_entry(FILE *out, size_t k, int fs, int points_only, const cha
     report_gnuplot_string(out, title);
 }
 
-void report_gnuplot_forces(FILE *out, int png, units_system us, const report_series *series,
-                           size_t n_series)
+/* The forces chart's series in the output's units, and which of them
+ * draw F_s (fs_of) and curves. */
+typedef struct gp_forces {
+    const report_series *series;
+    size_t n_series;
+    double fl, ff, f0; /* length, force, speed: out of SI */
+    const char *ul, *uf, *u0;
+    int fs_of[64];     /* each system's F_s where any of its points has one */
+    int curves;        /* some system has curves (not only pairs) */
+    double ymax, xmin, xmax; /* the data's extent */
+} gp_forces;
+
+/* Which systems draw F_s, and whether any draws curves. */
+static void forces_fs_of(gp_forces *g)
 {
-    double fl = units_out_factor(us, CHUTE_DIM_LENGTH);
-    double ff = units_out_factor(us, CHUTE_DIM_FORCE);
-    const char *ul = units_out_symbol(us, CHUTE_DIM_LENGTH);
-    const char *uf = units_out_symbol(us, CHUTE_DIM_FORCE);
-    double f0 = us == UNITS_SI ? 1.0 : units_knots_per_ms();
-    const char *u0 = us == UNITS_SI ? "m/s" : "kt";
-    /* the legend's entries: beside a chart of one system, below one of several */
-    /* each system's F_s where any of its points has one */
-    int fs_of[64] = {0};
-    int curves = 0;
-    for (size_t si = 0; si < n_series; si++) {
-        const report_series *sr = &series[si];
-        curves |= sr->curve != NULL;
+    for (size_t si = 0; si < g->n_series; si++) {
+        const report_series *sr = &g->series[si];
+        g->curves |= sr->curve != NULL;
         for (size_t k = 0; sr->curve && k < sr->n_alt * sr->n_speed; k++)
-            fs_of[si % 64] |= !isnan(sr->curve[k].f_s_n);
+            g->fs_of[si % 64] |= !isnan(sr->curve[k].f_s_n);
         for (size_t k = 0; k < sr->n_cases; k++)
-            fs_of[si % 64] |= !isnan(sr->cases[k].f_s_n);
+            g->fs_of[si % 64] |= !isnan(sr->cases[k].f_s_n);
     }
-    size_t entries = 0, longest = 0;
+}
+
+/* The legend's entries and the longest of them, in characters. */
+static void forces_key_size(const gp_forces *g, size_t *entries, size_t *longest)
+{
+    const report_series *series = g->series;
+    size_t n_series = g->n_series;
+    *entries = 0;
+    *longest = 0;
     for (size_t si = 0; si < n_series; si++) {
-        entries += (size_t)(1 + fs_of[si % 64]) * (series[si].curve ? series[si].n_alt : 1);
+        *entries += (size_t)(1 + g->fs_of[si % 64]) * (series[si].curve ? series[si].n_alt : 1);
         /* "F_o, NAME, 20000 ft" (the name cut at 120 bytes), "F_o, the file's pairs" */
         size_t name = n_series > 1 ? gp_chars(series[si].cs->name) : 0;
         size_t len = 5 + (name > 120 ? 120 : name) + 2 + (series[si].curve ? 9 : 16) +
                      (n_series > 1 ? 0 : strlen("release at "));
-        longest = len > longest ? len : longest;
+        *longest = len > *longest ? len : *longest;
     }
-    /* the legend below the chart, in as many columns as the width holds:
-     * the chart keeps the canvas's width, its axis' label too */
-    int w = n_series == 1 ? 1100 : 1200;
-    gp_canvas cv = gp_canvas_of(png, w, 700, GP_KEY_BELOW);
-    gp_key_below(&cv, entries, longest);
+}
+
+/* The title and the axes' labels. */
+static void forces_labels(FILE *out, gp_canvas *cv, const gp_forces *g)
+{
     char text[400];
-    if (n_series == 1)
-        gp_title(out, &cv, series[0].cs->name, ": opening and snatch forces", NULL);
+    if (g->n_series == 1)
+        gp_title(out, cv, g->series[0].cs->name, ": opening and snatch forces", NULL);
     else {
-        snprintf(text, sizeof text, "opening and snatch forces of %zu systems", n_series);
+        snprintf(text, sizeof text, "opening and snatch forces of %zu systems", g->n_series);
         gp_set(out, "title", text);
     }
-    snprintf(text, sizeof text, "launch speed V_o (%s, true airspeed)", u0);
-    gp_xlabel(out, &cv, text,
-              curves ? "; lines: the method between the cases, points: the file's cases"
-                     : "; points: the file's cases");
-    snprintf(text, sizeof text, "force (%s)", uf);
+    snprintf(text, sizeof text, "launch speed V_o (%s, true airspeed)", g->u0);
+    gp_xlabel(out, cv, text,
+              g->curves ? "; lines: the method between the cases, points: the file's cases"
+                        : "; points: the file's cases");
+    snprintf(text, sizeof text, "force (%s)", g->uf);
     gp_set(out, "ylabel", text);
-    /* The data: per system, one block per release altitude of the curves
-     * (speed, F_o, F_s; NaN a gap) and one of the file's cases (speed,
-     * F_o, F_s, altitude). */
-    double ymax = 0.0, xmin = INFINITY, xmax = -INFINITY;
-    for (size_t si = 0; si < n_series; si++) {
-        const report_series *sr = &series[si];
+}
+
+/* The data: per system, one block per release altitude of the curves
+ * (speed, F_o, F_s; NaN a gap) and one of the file's cases (speed,
+ * F_o, F_s, altitude); their extent into g. */
+static void forces_data(FILE *out, gp_forces *g)
+{
+    double fl = g->fl, ff = g->ff, f0 = g->f0;
+    g->ymax = 0.0;
+    g->xmin = INFINITY;
+    g->xmax = -INFINITY;
+    for (size_t si = 0; si < g->n_series; si++) {
+        const report_series *sr = &g->series[si];
         for (size_t a = 0; sr->curve && a < sr->n_alt; a++) {
             fprintf(out, "$s%zua%zu << EOD\n", si, a);
             for (size_t k = 0; k < sr->n_speed; k++) {
                 const report_point *p = &sr->curve[a * sr->n_speed + k];
-                ymax = fmax(ymax, fmax(isnan(p->f_o_n) ? 0.0 : p->f_o_n * ff,
-                                       isnan(p->f_s_n) ? 0.0 : p->f_s_n * ff));
+                g->ymax = fmax(g->ymax, fmax(isnan(p->f_o_n) ? 0.0 : p->f_o_n * ff,
+                                             isnan(p->f_s_n) ? 0.0 : p->f_s_n * ff));
                 fprintf(out, "%.8g %.8g %.8g\n", p->v0_ms * f0, p->f_o_n * ff, p->f_s_n * ff);
             }
             fputs("EOD\n", out);
@@ -425,24 +442,30 @@ void report_gnuplot_forces(FILE *out, int png, units_system us, const report_ser
                 const report_point *p = &sr->cases[k];
                 if (sr->curve && p->release_altitude_m != sr->curve[a * sr->n_speed].release_altitude_m)
                     continue;
-                ymax = fmax(ymax, fmax(isnan(p->f_o_n) ? 0.0 : p->f_o_n * ff,
-                                       isnan(p->f_s_n) ? 0.0 : p->f_s_n * ff));
+                g->ymax = fmax(g->ymax, fmax(isnan(p->f_o_n) ? 0.0 : p->f_o_n * ff,
+                                             isnan(p->f_s_n) ? 0.0 : p->f_s_n * ff));
                 fprintf(out, "%.8g %.8g %.8g %.0f\n", p->v0_ms * f0, p->f_o_n * ff,
                         p->f_s_n * ff, p->release_altitude_m * fl);
                 if (isfinite(p->v0_ms)) {
-                    xmin = fmin(xmin, p->v0_ms * f0);
-                    xmax = fmax(xmax, p->v0_ms * f0);
+                    g->xmin = fmin(g->xmin, p->v0_ms * f0);
+                    g->xmax = fmax(g->xmax, p->v0_ms * f0);
                 }
             }
             fputs("EOD\n", out);
         }
     }
+}
+
+/* The y range, the references (each system's, the same values once) and
+ * the x range. */
+static void forces_ranges(FILE *out, gp_canvas *cv, const gp_forces *g, units_system us)
+{
     /* The references: each system's, the same values once. */
     gp_ref refs[4 * 8];
     size_t n_refs = 0;
-    for (size_t si = 0; si < n_series && n_refs + 4 <= GP_N(refs); si++) {
+    for (size_t si = 0; si < g->n_series && n_refs + 4 <= GP_N(refs); si++) {
         gp_ref mine[4];
-        size_t m = gp_strength_refs(series[si].cs, us, n_series > 1, mine);
+        size_t m = gp_strength_refs(g->series[si].cs, us, g->n_series > 1, mine);
         for (size_t k = 0; k < m; k++) {
             int dup = 0;
             for (size_t j = 0; j < n_refs; j++)
@@ -451,51 +474,90 @@ void report_gnuplot_forces(FILE *out, int png, units_system us, const report_ser
                 refs[n_refs++] = mine[k];
         }
     }
-    gp_range_and_refs(out, &cv, ymax, refs, n_refs);
-    if (xmin == xmax) /* one speed: a range around it (gnuplot's own would be empty) */
-        fprintf(out, "set xrange [%.8g:%.8g]\n", 0.9 * xmin, 1.1 * xmax);
-    else if (!curves) /* pairs only: room at the sides for the labels of the outer points */
+    gp_range_and_refs(out, cv, g->ymax, refs, n_refs);
+    if (g->xmin == g->xmax) /* one speed: a range around it (gnuplot's own would be empty) */
+        fprintf(out, "set xrange [%.8g:%.8g]\n", 0.9 * g->xmin, 1.1 * g->xmax);
+    else if (!g->curves) /* pairs only: room at the sides for the labels of the outer points */
         fputs("set offsets graph 0.04, graph 0.04, 0, 0\n", out);
+}
+
+/* A paired file's plot: its pairs only, each labelled with its altitude,
+ * in style k. */
+static void forces_plot_pairs(FILE *out, const gp_canvas *cv, const gp_forces *g, size_t si,
+                              size_t k, const char *who, int *first)
+{
+    char text[400];
+    for (int fs = 0; fs <= g->fs_of[si % 64]; fs++) {
+        fprintf(out, "%s$s%zuc0 using 1:%d with points ", *first ? "" : ", ", si, 2 + fs);
+        *first = 0;
+        gp_style(out, k, fs, 1);
+        fputs(" notitle", out);
+        fprintf(out, ", $s%zuc0 using 1:%d:(sprintf('%%.0f %s', $4)) with labels offset "
+                     "char 0,1 font ',%d' notitle", si, 2 + fs, g->ul, cv->small);
+        snprintf(text, sizeof text, "%s, %sthe file's pairs", fs ? "F_s" : "F_o", who);
+        gp_key_entry(out, k, fs, 1, text);
+    }
+}
+
+/* A system's curves, one per release altitude (styles from *k on), with its
+ * cases as points. */
+static void forces_plot_curves(FILE *out, const gp_forces *g, size_t si, size_t *k,
+                               const char *who, int *first)
+{
+    const report_series *sr = &g->series[si];
+    char text[400];
+    for (size_t a = 0; a < sr->n_alt; a++, (*k)++) {
+        double alt = sr->curve[a * sr->n_speed].release_altitude_m * g->fl;
+        for (int fs = 0; fs <= g->fs_of[si % 64]; fs++) {
+            fprintf(out, "%s$s%zua%zu using 1:%d with lines ", *first ? "" : ", ", si, a,
+                    2 + fs);
+            *first = 0;
+            gp_style(out, *k, fs, 0);
+            fputs(" notitle", out);
+            fprintf(out, ", $s%zuc%zu using 1:%d with points ", si, a, 2 + fs);
+            gp_style(out, *k, fs, 1);
+            fputs(" notitle", out);
+            snprintf(text, sizeof text, "%s, %s%.0f %s", fs ? "F_s" : "F_o",
+                     g->n_series > 1 ? who : "release at ", alt, g->ul);
+            gp_key_entry(out, *k, fs, 0, text);
+        }
+    }
+}
+
+void report_gnuplot_forces(FILE *out, int png, units_system us, const report_series *series,
+                           size_t n_series)
+{
+    gp_forces g = {.series = series, .n_series = n_series,
+                   .fl = units_out_factor(us, CHUTE_DIM_LENGTH),
+                   .ff = units_out_factor(us, CHUTE_DIM_FORCE),
+                   .ul = units_out_symbol(us, CHUTE_DIM_LENGTH),
+                   .uf = units_out_symbol(us, CHUTE_DIM_FORCE),
+                   .f0 = us == UNITS_SI ? 1.0 : units_knots_per_ms(),
+                   .u0 = us == UNITS_SI ? "m/s" : "kt"};
+    /* the legend's entries: beside a chart of one system, below one of several */
+    forces_fs_of(&g);
+    size_t entries, longest;
+    forces_key_size(&g, &entries, &longest);
+    /* the legend below the chart, in as many columns as the width holds:
+     * the chart keeps the canvas's width, its axis' label too */
+    int w = n_series == 1 ? 1100 : 1200;
+    gp_canvas cv = gp_canvas_of(png, w, 700, GP_KEY_BELOW);
+    gp_key_below(&cv, entries, longest);
+    forces_labels(out, &cv, &g);
+    forces_data(out, &g);
+    forces_ranges(out, &cv, &g, us);
     gp_emit_terminal(out, &cv);
     fputs("plot ", out);
     int first = 1;
     size_t k = 0; /* the curve's index: its style */
     for (size_t si = 0; si < n_series; si++) {
-        const report_series *sr = &series[si];
         char who[160] = "";
         if (n_series > 1)
-            snprintf(who, sizeof who, "%.120s, ", sr->cs->name);
-        if (!sr->curve) {
-            /* a paired file: its pairs only, each labelled with its altitude */
-            for (int fs = 0; fs <= fs_of[si % 64]; fs++) {
-                fprintf(out, "%s$s%zuc0 using 1:%d with points ", first ? "" : ", ", si, 2 + fs);
-                first = 0;
-                gp_style(out, k, fs, 1);
-                fputs(" notitle", out);
-                fprintf(out, ", $s%zuc0 using 1:%d:(sprintf('%%.0f %s', $4)) with labels offset "
-                             "char 0,1 font ',%d' notitle", si, 2 + fs, ul, cv.small);
-                snprintf(text, sizeof text, "%s, %sthe file's pairs", fs ? "F_s" : "F_o", who);
-                gp_key_entry(out, k, fs, 1, text);
-            }
-            k++;
-            continue;
-        }
-        for (size_t a = 0; a < sr->n_alt; a++, k++) {
-            double alt = sr->curve[a * sr->n_speed].release_altitude_m * fl;
-            for (int fs = 0; fs <= fs_of[si % 64]; fs++) {
-                fprintf(out, "%s$s%zua%zu using 1:%d with lines ", first ? "" : ", ", si, a,
-                        2 + fs);
-                first = 0;
-                gp_style(out, k, fs, 0);
-                fputs(" notitle", out);
-                fprintf(out, ", $s%zuc%zu using 1:%d with points ", si, a, 2 + fs);
-                gp_style(out, k, fs, 1);
-                fputs(" notitle", out);
-                snprintf(text, sizeof text, "%s, %s%.0f %s", fs ? "F_s" : "F_o",
-                         n_series > 1 ? who : "release at ", alt, ul);
-                gp_key_entry(out, k, fs, 0, text);
-            }
-        }
+            snprintf(who, sizeof who, "%.120s, ", series[si].cs->name);
+        if (!series[si].curve)
+            forces_plot_pairs(out, &cv, &g, si, k++, who, &first);
+        else
+            forces_plot_curves(out, &g, si, &k, who, &first);
     }
     fputs("\n", out);
 }
