@@ -42,14 +42,12 @@ static void ten_digits(char *d, uint64_t n)
     }
 }
 
-size_t numfmt_g10(char *buf, double v)
+/* The decimal exponent X of a (normal, 1e-5 <= a < 1e15): 10^X <= a <
+ * 10^(X+1), from the binary exponent (floor(e2 log10 2), or one less),
+ * mended here and in ten_significant where a lies within an ulp of a
+ * power */
+static int decimal_exponent(double a)
 {
-    double a = fabs(v);
-    if (!(a >= 1e-5 && a < 1e15)) /* zero, NaN, infinities and the far ranges */
-        return slow(buf, v);
-    /* the decimal exponent X: 10^X <= a < 10^(X+1), from the binary
-     * exponent (floor(e2 log10 2), or one less), mended below where a lies
-     * within an ulp of a power */
     static const double p10[] = {1e-5, 1e-4, 1e-3, 1e-2, 1e-1, 1e0, 1e1, 1e2, 1e3, 1e4, 1e5,
                                  1e6,  1e7,  1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15};
     uint64_t bits;
@@ -60,9 +58,17 @@ size_t numfmt_g10(char *buf, double v)
         x = -5;
     if (x + 6 <= 20 && a >= p10[x + 6])
         x++;
-    uint64_t digits = 0;
+    return x;
+}
+
+/* a's ten significant digits, rounded, into *digits (from 10^9 to below
+ * 10^10), *x mended where the guess was one off: 0, or -1 where printf is
+ * to decide. */
+static int ten_significant(double a, int *x, uint64_t *digits)
+{
+    uint64_t d = 0;
     for (int tries = 0; tries < 3; tries++) {
-        int s = 9 - x; /* a 10^s in [1e9, 1e10) */
+        int s = 9 - *x; /* a 10^s in [1e9, 1e10) */
         uint64_t whole;
         double frac;
         if (s >= 0) {
@@ -73,11 +79,11 @@ size_t numfmt_g10(char *buf, double v)
                                           1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14};
             double m = a * p10s[s], r = fma(a, p10s[s], -m);
             if (m < 1e9) {
-                x--;
+                (*x)--;
                 continue;
             }
             if (m >= 1e10) {
-                x++;
+                (*x)++;
                 continue;
             }
             whole = (uint64_t)m;
@@ -85,11 +91,11 @@ size_t numfmt_g10(char *buf, double v)
         } else {
             long double m = (long double)a / pow10l_exact(-s);
             if (m < 1e9L) {
-                x--;
+                (*x)--;
                 continue;
             }
             if (m >= 1e10L) {
-                x++;
+                (*x)++;
                 continue;
             }
             whole = (uint64_t)m;
@@ -98,16 +104,24 @@ size_t numfmt_g10(char *buf, double v)
         /* The fraction is within 2^-64 of a 10^s's: one that near a half
          * (or the rounding near 10^10) is printf's to decide. */
         if (fabs(frac - 0.5) < 1e-6)
-            return slow(buf, v);
-        digits = whole + (frac > 0.5);
-        if (digits == 10000000000ull) {
-            digits = 1000000000ull;
-            x++;
+            return -1;
+        d = whole + (frac > 0.5);
+        if (d == 10000000000ull) {
+            d = 1000000000ull;
+            (*x)++;
         }
         break;
     }
-    if (digits < 1000000000ull || digits >= 10000000000ull)
-        return slow(buf, v);
+    if (d < 1000000000ull || d >= 10000000000ull)
+        return -1;
+    *digits = d;
+    return 0;
+}
+
+/* v's ten digits (digits) with the decimal exponent x as "%.10g" writes
+ * them into buf; returns the length. */
+static size_t g10_layout(char *buf, double v, int x, uint64_t digits)
+{
     /* the digits, with room after them for the fixed-size copies below */
     char d[32];
     ten_digits(d, digits);
@@ -149,4 +163,16 @@ size_t numfmt_g10(char *buf, double v)
     }
     *p = '\0';
     return (size_t)(p - buf);
+}
+
+size_t numfmt_g10(char *buf, double v)
+{
+    double a = fabs(v);
+    if (!(a >= 1e-5 && a < 1e15)) /* zero, NaN, infinities and the far ranges */
+        return slow(buf, v);
+    int x = decimal_exponent(a);
+    uint64_t digits;
+    if (ten_significant(a, &x, &digits) != 0)
+        return slow(buf, v);
+    return g10_layout(buf, v, x, digits);
 }
