@@ -235,6 +235,143 @@ static int link_trusted(int dir, const struct stat *link)
     return link->st_uid == geteuid() || link->st_uid == ds.st_uid;
 }
 
+/* A walk under way: the path walked, what is left to walk (rest, a link's
+ * text spliced in front; 2 * cap + 2 bytes), the text of the last link
+ * read (link, PATH_MAX bytes), the links followed (hops), whether the last
+ * component was a link (final_link), and where a failure is said. */
+typedef struct walk_state {
+    const char *path;
+    char *rest, *link;
+    size_t cap;
+    int hops, final_link;
+    char *err;
+    size_t errlen;
+} walk_state;
+
+/* walk_step's "go on with what is left": not a status. */
+enum { WALK_ON = -1 };
+
+/* The last component comp (n bytes; last: nothing after it) does not stat:
+ * a new file (0, its name in p->leaf), or 3 with the message. */
+static int walk_missing(const walk_state *w, place *p, const char *comp, size_t n, int last)
+{
+    const char *path = w->path;
+    if (errno == ENOENT && last && w->final_link) {
+        return fail(w->err, w->errlen, 3,
+                    "'%s': a symbolic link to '%s', which does not exist: give the "
+                    "file itself (a dangling link is not followed)",
+                    path, w->link);
+    } else if (errno == ENOENT && last) {
+        memcpy(p->leaf, comp, n + 1);
+        p->exists = 0; /* a new file */
+        return 0;
+    } else if (errno == ENOENT) {
+        return fail(w->err, w->errlen, 3, "'%s': its directory '%s' does not exist", path,
+                    comp);
+    } else {
+        return fail(w->err, w->errlen, 3, "'%s': %s", path, strerror(errno));
+    }
+}
+
+/* The component comp of p->dir is a symbolic link (st its lstat; q what
+ * follows it): followed under link_trusted(), its text spliced in front of
+ * q in rest (from "/" again where it is absolute).  WALK_ON, or 3 with the
+ * message. */
+static int walk_link(walk_state *w, place *p, const char *comp, const struct stat *st,
+                     const char *q, int last)
+{
+    const char *path = w->path;
+    char *rest = w->rest, *link = w->link;
+    if (!link_trusted(p->dir, st)) {
+        return fail(w->err, w->errlen, 3,
+                    "'%s': the symbolic link '%s' is in a sticky directory others "
+                    "may write, and its owner (uid %lu) is neither you nor the "
+                    "directory's: not followed (the rule of fs.protected_symlinks)",
+                    path, comp, (unsigned long)st->st_uid);
+    }
+    ssize_t len = readlinkat(p->dir, comp, link, PATH_MAX);
+    if (len < 0 || len >= PATH_MAX || ++w->hops > 40) {
+        return fail(w->err, w->errlen, 3, "'%s': %s", path,
+                    strerror(len < 0 ? errno : len >= PATH_MAX ? ENAMETOOLONG : ELOOP));
+    }
+    link[len] = '\0';
+    if (len == 0)
+        return fail(w->err, w->errlen, 3, "'%s': %s", path, strerror(ENOENT));
+    w->final_link = last;
+    size_t tail = strlen(q);
+    if ((size_t)len + 1 + tail + 1 > 2 * w->cap + 2)
+        return fail(w->err, w->errlen, 3, "'%s': %s", path, strerror(ENAMETOOLONG));
+    /* rest = link "/" q (q may be empty) */
+    memmove(rest + len + 1, q, tail + 1);
+    memcpy(rest, link, (size_t)len);
+    rest[len] = tail ? '/' : '\0';
+    if (link[0] == '/') {
+        int root = open("/", O_PATH | O_DIRECTORY | O_CLOEXEC);
+        if (root < 0)
+            return fail(w->err, w->errlen, 3, "'%s': %s", path, strerror(errno));
+        close(p->dir);
+        p->dir = root;
+    }
+    return WALK_ON;
+}
+
+/* The component comp of p->dir is a directory (q what follows it): p->dir
+ * becomes it (O_NOFOLLOW).  WALK_ON, or 3 with the message (the last
+ * component may not be one). */
+static int walk_dir(walk_state *w, place *p, const char *comp, const char *q, int last)
+{
+    const char *path = w->path;
+    if (last)
+        return fail(w->err, w->errlen, 3, "'%s': is a directory; give a file name", path);
+    int next = openat(p->dir, comp, O_PATH | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
+    if (next < 0)
+        return fail(w->err, w->errlen, 3, "'%s': %s", path, strerror(errno));
+    close(p->dir);
+    p->dir = next;
+    memmove(w->rest, q, strlen(q) + 1);
+    return WALK_ON;
+}
+
+/* One component of what is left to walk: WALK_ON, or the walk's end (0:
+ * the destination in p; 3 with the message). */
+static int walk_step(walk_state *w, place *p)
+{
+    const char *path = w->path;
+    char *s = w->rest;
+    while (*s == '/')
+        s++;
+    size_t n = strcspn(s, "/");
+    char *q = s + n;
+    while (*q == '/')
+        q++;
+    int last = *q == '\0', trailing = last && s[n] == '/';
+    if (n == 0 || (last && (trailing || (n == 1 && s[0] == '.') ||
+                            (n == 2 && s[0] == '.' && s[1] == '.'))))
+        return fail(w->err, w->errlen, 3, "'%s': is a directory; give a file name", path);
+    if (n > NAME_MAX)
+        return fail(w->err, w->errlen, 3, "'%s': %s", path, strerror(ENAMETOOLONG));
+    char comp[NAME_MAX + 1];
+    memcpy(comp, s, n);
+    comp[n] = '\0';
+    struct stat st;
+    if (strcmp(comp, ".") == 0) {
+        memmove(w->rest, q, strlen(q) + 1);
+        return WALK_ON;
+    }
+    if (fstatat(p->dir, comp, &st, AT_SYMLINK_NOFOLLOW) != 0)
+        return walk_missing(w, p, comp, n, last);
+    if (S_ISLNK(st.st_mode))
+        return walk_link(w, p, comp, &st, q, last);
+    if (S_ISDIR(st.st_mode))
+        return walk_dir(w, p, comp, q, last);
+    if (!last)
+        return fail(w->err, w->errlen, 3, "'%s': %s", path, strerror(ENOTDIR));
+    memcpy(p->leaf, comp, n + 1);
+    p->exists = 1;
+    p->st = st;
+    return 0;
+}
+
 /* Walk path one component at a time from "/" or ".", through O_PATH
  * descriptors and fstatat(AT_SYMLINK_NOFOLLOW), following each symbolic
  * link under link_trusted(), to the directory and name of the destination.
@@ -246,124 +383,18 @@ static int walk(const char *path, place *p, char *err, size_t errlen)
         return fail(err, errlen, 3, "'%s': %s", path, strerror(errno));
     /* rest: what is left to walk, a link's text spliced in front */
     size_t cap = strlen(path) + 1 > PATH_MAX ? strlen(path) + 1 : PATH_MAX;
-    char *rest = malloc(2 * cap + 2), *link = malloc(PATH_MAX);
-    int status = 0, hops = 0, final_link = 0;
-    if (!rest || !link) {
+    walk_state w = {path, malloc(2 * cap + 2), malloc(PATH_MAX), cap, 0, 0, err, errlen};
+    int status = 0;
+    if (!w.rest || !w.link) {
         status = fail(err, errlen, 3, "out of memory");
         goto done;
     }
-    strcpy(rest, path);
-    for (;;) {
-        char *s = rest;
-        while (*s == '/')
-            s++;
-        size_t n = strcspn(s, "/");
-        char *q = s + n;
-        while (*q == '/')
-            q++;
-        int last = *q == '\0', trailing = last && s[n] == '/';
-        if (n == 0 || (last && (trailing || (n == 1 && s[0] == '.') ||
-                                (n == 2 && s[0] == '.' && s[1] == '.')))) {
-            status = fail(err, errlen, 3, "'%s': is a directory; give a file name", path);
-            break;
-        }
-        if (n > NAME_MAX) {
-            status = fail(err, errlen, 3, "'%s': %s", path, strerror(ENAMETOOLONG));
-            break;
-        }
-        char comp[NAME_MAX + 1];
-        memcpy(comp, s, n);
-        comp[n] = '\0';
-        struct stat st;
-        if (strcmp(comp, ".") == 0) {
-            memmove(rest, q, strlen(q) + 1);
-            continue;
-        }
-        if (fstatat(p->dir, comp, &st, AT_SYMLINK_NOFOLLOW) != 0) {
-            if (errno == ENOENT && last && final_link) {
-                status = fail(err, errlen, 3,
-                              "'%s': a symbolic link to '%s', which does not exist: give the "
-                              "file itself (a dangling link is not followed)",
-                              path, link);
-            } else if (errno == ENOENT && last) {
-                memcpy(p->leaf, comp, n + 1);
-                p->exists = 0; /* a new file */
-            } else if (errno == ENOENT) {
-                status = fail(err, errlen, 3, "'%s': its directory '%s' does not exist", path,
-                              comp);
-            } else {
-                status = fail(err, errlen, 3, "'%s': %s", path, strerror(errno));
-            }
-            break;
-        }
-        if (S_ISLNK(st.st_mode)) {
-            if (!link_trusted(p->dir, &st)) {
-                status = fail(err, errlen, 3,
-                              "'%s': the symbolic link '%s' is in a sticky directory others "
-                              "may write, and its owner (uid %lu) is neither you nor the "
-                              "directory's: not followed (the rule of fs.protected_symlinks)",
-                              path, comp, (unsigned long)st.st_uid);
-                break;
-            }
-            ssize_t len = readlinkat(p->dir, comp, link, PATH_MAX);
-            if (len < 0 || len >= PATH_MAX || ++hops > 40) {
-                status = fail(err, errlen, 3, "'%s': %s", path,
-                              strerror(len < 0 ? errno : len >= PATH_MAX ? ENAMETOOLONG : ELOOP));
-                break;
-            }
-            link[len] = '\0';
-            if (len == 0) {
-                status = fail(err, errlen, 3, "'%s': %s", path, strerror(ENOENT));
-                break;
-            }
-            final_link = last;
-            size_t tail = strlen(q);
-            if ((size_t)len + 1 + tail + 1 > 2 * cap + 2) {
-                status = fail(err, errlen, 3, "'%s': %s", path, strerror(ENAMETOOLONG));
-                break;
-            }
-            /* rest = link "/" q (q may be empty) */
-            memmove(rest + len + 1, q, tail + 1);
-            memcpy(rest, link, (size_t)len);
-            rest[len] = tail ? '/' : '\0';
-            if (link[0] == '/') {
-                int root = open("/", O_PATH | O_DIRECTORY | O_CLOEXEC);
-                if (root < 0) {
-                    status = fail(err, errlen, 3, "'%s': %s", path, strerror(errno));
-                    break;
-                }
-                close(p->dir);
-                p->dir = root;
-            }
-            continue;
-        }
-        if (S_ISDIR(st.st_mode)) {
-            if (last) {
-                status = fail(err, errlen, 3, "'%s': is a directory; give a file name", path);
-                break;
-            }
-            int next = openat(p->dir, comp, O_PATH | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
-            if (next < 0) {
-                status = fail(err, errlen, 3, "'%s': %s", path, strerror(errno));
-                break;
-            }
-            close(p->dir);
-            p->dir = next;
-            memmove(rest, q, strlen(q) + 1);
-            continue;
-        }
-        if (!last) {
-            status = fail(err, errlen, 3, "'%s': %s", path, strerror(ENOTDIR));
-            break;
-        }
-        memcpy(p->leaf, comp, n + 1);
-        p->exists = 1;
-        p->st = st;
-        break;
-    }
+    strcpy(w.rest, path);
+    while ((status = walk_step(&w, p)) == WALK_ON)
+        ;
 done:
-    free(rest);
-    free(link);
+    free(w.rest);
+    free(w.link);
     if (status != 0) {
         close(p->dir);
         p->dir = -1;
