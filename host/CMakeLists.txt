@@ -2,7 +2,8 @@
 add_library(chuteperf_core STATIC
   cli/cli.c cli/cmd_info.c cli/cmd_montecarlo.c cli/cmd_plot.c cli/cmd_run.c cli/cmd_simulate.c
   cli/cmd_sweep.c cli/common.c
-  output/charts.c output/mc_report.c output/numfmt.c output/output.c output/report.c output/sim_history.c output/warn.c
+  output/charts.c output/mc_report.c output/numfmt.c output/output.c output/report.c
+  output/report_json.c output/sim_history.c output/warn.c
   engine/chain.c engine/margin.c engine/mc_statefile.c engine/opening.c engine/mc_stats.c engine/montecarlo.c engine/simulate.c engine/sweep.c
   engine/validity.c engine/warn_tally.c
   system/config.c system/dispersion.c system/materials.c system/units.c
