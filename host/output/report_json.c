@@ -164,6 +164,69 @@ static double have(const chute_state *st, unsigned bit, double v)
     return st->have & bit ? v : NAN;
 }
 
+/* The system's conditions: its release altitudes, landing zone, speeds,
+ * how they combine and the path angle. */
+static json_t *json_conditions(units_system us, const config_system *cs)
+{
+    double fl = units_out_factor(us, CHUTE_DIM_LENGTH), fv = units_out_factor(us, CHUTE_DIM_SPEED);
+    const char *ul = units_out_symbol(us, CHUTE_DIM_LENGTH), *uv = units_out_symbol(us, CHUTE_DIM_SPEED);
+    return json_pack("{s:o, s:o, s:o, s:s, s:o}", "release_altitudes",
+                     json_list(cs->release_altitudes_m, cs->n_altitudes, fl, ul),
+                     isnan(cs->landing_elevation_m) ? "height_above_ground"
+                                                    : "landing_zone_elevation",
+                     json_qty((isnan(cs->landing_elevation_m) ? cs->height_above_ground_m
+                                                              : cs->landing_elevation_m) *
+                                  fl,
+                              ul),
+                     "speeds", json_list(cs->speeds_ms, cs->n_speeds, fv, uv), "combine",
+                     cs->paired ? "paired" : "cross", "path_angle",
+                     json_qty(cs->system.path_angle_rad * units_out_factor(us, CHUTE_DIM_ANGLE),
+                              units_out_symbol(us, CHUTE_DIM_ANGLE)));
+}
+
+/* [strength]: its keys, and each member's strength. */
+static json_t *json_strength(units_system us, const config_system *cs)
+{
+    json_t *strength = json_params(config_host_table("strength"), cs, 1, us);
+    for (size_t i = 0; i < cs->n_members; i++) {
+        char key[96];
+        snprintf(key, sizeof key, "%s_strength", cs->members[i].name);
+        json_object_set_new(strength, key,
+                            json_qty(cs->members[i].strength_n *
+                                         units_out_factor(us, CHUTE_DIM_FORCE),
+                                     units_out_symbol(us, CHUTE_DIM_FORCE)));
+    }
+    return strength;
+}
+
+/* The system's parameters: the host's sections, then each stage's. */
+static json_t *json_parameters(units_system us, const config_system *cs)
+{
+    json_t *params = json_object();
+    if (!isnan(cs->system.load_mass_kg))
+        json_object_set_new(params, "load",
+                            json_params(config_host_table("load"), &cs->system, 1, us));
+    json_t *canopy = json_params(config_host_table("canopy"), cs, 1, us);
+    json_object_set_new(canopy, "type", json_string(cs->canopy_module->id));
+    json_object_set_new(params, "canopy", canopy);
+    json_object_set_new(params, "lines",
+                        json_params(config_host_table("lines"), cs, 1, us));
+    if (cs->atmosphere_line != 0 || cs->temperature_offset_k != 0.0)
+        json_object_set_new(params, "atmosphere",
+                            json_pack("{s:o}", "temperature_offset",
+                                      json_qty(cs->temperature_offset_k * units_out_temp_factor(us),
+                                               units_out_temp_symbol(us))));
+    if (!isnan(cs->design_factor))
+        json_object_set_new(params, "strength", json_strength(us, cs));
+    for (size_t i = 0; i < cs->n_stages; i++) {
+        const chute_plugin *p = cs->stages[i].plugin;
+        if (p->params[0].key)
+            json_object_set_new(params, cs->stages[i].id,
+                                json_params(p->params, cs->stages[i].config, p->hdr.minor, us));
+    }
+    return params;
+}
+
 /* in[0..n_in-1]: a sweep's varied keys, with their values */
 void report_json_system_begin(FILE *out, units_system us, const report_input *in, size_t n_in,
                               const double *values, const config_system *cs, const chain *ch,
@@ -189,53 +252,8 @@ void report_json_system_begin(FILE *out, units_system us, const report_input *in
         json_put(out, files);
     }
     fputs(",\n      \"conditions\": ", out);
-    double fl = units_out_factor(us, CHUTE_DIM_LENGTH), fv = units_out_factor(us, CHUTE_DIM_SPEED);
-    const char *ul = units_out_symbol(us, CHUTE_DIM_LENGTH), *uv = units_out_symbol(us, CHUTE_DIM_SPEED);
-    json_put(out, json_pack("{s:o, s:o, s:o, s:s, s:o}", "release_altitudes",
-                            json_list(cs->release_altitudes_m, cs->n_altitudes, fl, ul),
-                            isnan(cs->landing_elevation_m) ? "height_above_ground"
-                                                           : "landing_zone_elevation",
-                            json_qty((isnan(cs->landing_elevation_m) ? cs->height_above_ground_m
-                                                                     : cs->landing_elevation_m) *
-                                         fl,
-                                     ul),
-                            "speeds", json_list(cs->speeds_ms, cs->n_speeds, fv, uv), "combine",
-                            cs->paired ? "paired" : "cross", "path_angle",
-                            json_qty(cs->system.path_angle_rad *
-                                         units_out_factor(us, CHUTE_DIM_ANGLE),
-                                     units_out_symbol(us, CHUTE_DIM_ANGLE))));
-    json_t *params = json_object();
-    if (!isnan(cs->system.load_mass_kg))
-        json_object_set_new(params, "load",
-                            json_params(config_host_table("load"), &cs->system, 1, us));
-    json_t *canopy = json_params(config_host_table("canopy"), cs, 1, us);
-    json_object_set_new(canopy, "type", json_string(cs->canopy_module->id));
-    json_object_set_new(params, "canopy", canopy);
-    json_object_set_new(params, "lines",
-                        json_params(config_host_table("lines"), cs, 1, us));
-    if (cs->atmosphere_line != 0 || cs->temperature_offset_k != 0.0)
-        json_object_set_new(params, "atmosphere",
-                            json_pack("{s:o}", "temperature_offset",
-                                      json_qty(cs->temperature_offset_k * units_out_temp_factor(us),
-                                               units_out_temp_symbol(us))));
-    if (!isnan(cs->design_factor)) {
-        json_t *strength = json_params(config_host_table("strength"), cs, 1, us);
-        for (size_t i = 0; i < cs->n_members; i++) {
-            char key[96];
-            snprintf(key, sizeof key, "%s_strength", cs->members[i].name);
-            json_object_set_new(strength, key,
-                                json_qty(cs->members[i].strength_n *
-                                             units_out_factor(us, CHUTE_DIM_FORCE),
-                                         units_out_symbol(us, CHUTE_DIM_FORCE)));
-        }
-        json_object_set_new(params, "strength", strength);
-    }
-    for (size_t i = 0; i < cs->n_stages; i++) {
-        const chute_plugin *p = cs->stages[i].plugin;
-        if (p->params[0].key)
-            json_object_set_new(params, cs->stages[i].id,
-                                json_params(p->params, cs->stages[i].config, p->hdr.minor, us));
-    }
+    json_put(out, json_conditions(us, cs));
+    json_t *params = json_parameters(us, cs);
     fputs(",\n      \"parameters\": ", out);
     json_put(out, params);
     if (n_in) {
@@ -251,15 +269,9 @@ void report_json_system_begin(FILE *out, units_system us, const report_input *in
     fputs(",\n      \"cases\": [", out);
 }
 
-void report_json_case(FILE *out, units_system us, const report_case *c, int first,
-                      const report_extra *extras, size_t n_extras, int v0_input)
+/* A case's results: the built-in ones, X, and the chain's declared ones. */
+static json_t *json_results(units_system us, const report_case *c)
 {
-    double fl = units_out_factor(us, CHUTE_DIM_LENGTH);
-    double fv = units_out_factor(us, CHUTE_DIM_SPEED);
-    double ff = units_out_factor(us, CHUTE_DIM_FORCE);
-    const char *ul = units_out_symbol(us, CHUTE_DIM_LENGTH);
-    const char *uv = units_out_symbol(us, CHUTE_DIM_SPEED);
-    const char *uf = units_out_symbol(us, CHUTE_DIM_FORCE);
     const chute_state *st = &c->st;
     int ok = c->status == CHUTE_OK;
     json_t *results = json_object();
@@ -280,32 +292,47 @@ void report_json_case(FILE *out, units_system us, const report_case *c, int firs
                                                           : NAN,
                                      units_out_symbol(us, d->dim)));
     }
+    return results;
+}
+
+/* A case's margins of safety (null where it failed or has none). */
+static json_t *json_margins(units_system us, const report_case *c)
+{
+    double ff = units_out_factor(us, CHUTE_DIM_FORCE);
+    const char *uf = units_out_symbol(us, CHUTE_DIM_FORCE);
     const margin_result *m = &c->margin;
-    json_t *margins;
-    if (!ok || !m->computed) {
-        margins = json_null();
-    } else {
-        margins = json_pack("{s:f, s:o}", "design_factor", m->design_factor, "line_strength",
-                            json_qty(m->strength_n[MARGIN_LINES] * ff, uf));
-        static const char *const members[MARGIN_MEMBERS] = {"lines", "risers",
-                                                            "extraction_line"};
-        for (int k = 0; k < MARGIN_MEMBERS; k++)
-            if (!isnan(m->strength_n[k]))
-                json_object_set_new(margins, members[k],
-                                    json_pack("{s:o, s:o, s:o}", "strength",
-                                              json_qty(m->strength_n[k] * ff, uf), "f_s",
-                                              json_num(m->on_f_s[k]), "f_o",
-                                              json_num(m->on_f_o[k])));
-        for (size_t k = 0; c->ch && k < chain_declared_count(c->ch); k++) {
-            const chain_declared *d = chain_declared_at(c->ch, k);
-            if (d->member)
-                json_object_set_new(margins, d->name,
-                                    json_pack("{s:o, s:o}", "strength",
-                                              json_qty(m->declared_strength_n[k] * ff, uf),
-                                              "margin", json_num(m->on_declared[k])));
-        }
-        json_object_set_new(margins, "negative", json_boolean(m->negative));
+    if (c->status != CHUTE_OK || !m->computed)
+        return json_null();
+    json_t *margins = json_pack("{s:f, s:o}", "design_factor", m->design_factor, "line_strength",
+                                json_qty(m->strength_n[MARGIN_LINES] * ff, uf));
+    static const char *const members[MARGIN_MEMBERS] = {"lines", "risers",
+                                                        "extraction_line"};
+    for (int k = 0; k < MARGIN_MEMBERS; k++)
+        if (!isnan(m->strength_n[k]))
+            json_object_set_new(margins, members[k],
+                                json_pack("{s:o, s:o, s:o}", "strength",
+                                          json_qty(m->strength_n[k] * ff, uf), "f_s",
+                                          json_num(m->on_f_s[k]), "f_o",
+                                          json_num(m->on_f_o[k])));
+    for (size_t k = 0; c->ch && k < chain_declared_count(c->ch); k++) {
+        const chain_declared *d = chain_declared_at(c->ch, k);
+        if (d->member)
+            json_object_set_new(margins, d->name,
+                                json_pack("{s:o, s:o}", "strength",
+                                          json_qty(m->declared_strength_n[k] * ff, uf),
+                                          "margin", json_num(m->on_declared[k])));
     }
+    json_object_set_new(margins, "negative", json_boolean(m->negative));
+    return margins;
+}
+
+/* A case's events: its own (simulate's) or its chain's. */
+static json_t *json_events(units_system us, const report_case *c)
+{
+    double fv = units_out_factor(us, CHUTE_DIM_SPEED);
+    double ff = units_out_factor(us, CHUTE_DIM_FORCE);
+    const char *uv = units_out_symbol(us, CHUTE_DIM_SPEED);
+    const char *uf = units_out_symbol(us, CHUTE_DIM_FORCE);
     json_t *events = json_array();
     size_t n_events = 0;
     const chute_event *ev = c->events ? c->events : c->ch ? chain_events(c->ch, &n_events) : NULL;
@@ -318,26 +345,47 @@ void report_json_case(FILE *out, units_system us, const report_case *c, int firs
                                         json_qty(ev[e].v_load_ms * fv, uv), "v_canopy",
                                         json_qty(ev[e].v_canopy_ms * fv, uv), "force",
                                         json_qty(ev[e].force_n * ff, uf)));
+    return events;
+}
+
+/* The case's extra quantities, each in its group's object (NULL where the
+ * run has none). */
+static json_t *json_extras(units_system us, const report_case *c, const report_extra *extras,
+                           size_t n_extras)
+{
     json_t *groups = n_extras ? json_object() : NULL;
-    if (n_extras) {
-        for (size_t k = 0; k < n_extras; k++) {
-            double v = c->extra ? c->extra[k] : NAN;
-            const char *g = extras[k].group ? extras[k].group : "simulation";
-            json_t *extra = json_object_get(groups, g);
-            if (!extra) {
-                extra = json_object();
-                json_object_set_new(groups, g, extra);
-            }
-            json_object_set_new(extra, extras[k].name,
-                                extras[k].yes_no
-                                    ? (isnan(v) ? json_null() : json_boolean(v != 0.0))
-                                : extras[k].labels
-                                    ? (isnan(v) ? json_null()
-                                                : json_string(extras[k].labels[(size_t)v]))
-                                    : json_qty(v * units_out_factor(us, extras[k].dim),
-                                               units_out_symbol(us, extras[k].dim)));
+    for (size_t k = 0; k < n_extras; k++) {
+        double v = c->extra ? c->extra[k] : NAN;
+        const char *g = extras[k].group ? extras[k].group : "simulation";
+        json_t *extra = json_object_get(groups, g);
+        if (!extra) {
+            extra = json_object();
+            json_object_set_new(groups, g, extra);
         }
+        json_object_set_new(extra, extras[k].name,
+                            extras[k].yes_no
+                                ? (isnan(v) ? json_null() : json_boolean(v != 0.0))
+                            : extras[k].labels
+                                ? (isnan(v) ? json_null()
+                                            : json_string(extras[k].labels[(size_t)v]))
+                                : json_qty(v * units_out_factor(us, extras[k].dim),
+                                           units_out_symbol(us, extras[k].dim)));
     }
+    return groups;
+}
+
+void report_json_case(FILE *out, units_system us, const report_case *c, int first,
+                      const report_extra *extras, size_t n_extras, int v0_input)
+{
+    double fl = units_out_factor(us, CHUTE_DIM_LENGTH);
+    double fv = units_out_factor(us, CHUTE_DIM_SPEED);
+    const char *ul = units_out_symbol(us, CHUTE_DIM_LENGTH);
+    const char *uv = units_out_symbol(us, CHUTE_DIM_SPEED);
+    int ok = c->status == CHUTE_OK;
+    json_t *results = json_results(us, c);
+    json_t *margins = json_margins(us, c);
+    json_t *events = json_events(us, c);
+    json_t *groups = json_extras(us, c, extras, n_extras);
     json_t *one = json_pack("{s:o, s:o, s:o, s:s, s:o, s:o, s:o, s:o}", "release_altitude",
                             json_qty(c->release_altitude_m * fl, ul), "landing_altitude",
                             json_qty(c->landing_altitude_m * fl, ul), "v0",
