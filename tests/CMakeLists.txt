@@ -393,6 +393,8 @@ add_test(NAME versions COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/e2e/versions.sh
          $<TARGET_FILE:chuteperf_exe> ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 # host/ by layer: every include runs down (tests/e2e/layers.sh, host/README.md).
 add_test(NAME layers COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/e2e/layers.sh ${PROJECT_SOURCE_DIR})
+# No function over 100 lines, no source file over 1,000 (tests/e2e/sizes.sh).
+add_test(NAME sizes COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/e2e/sizes.sh ${PROJECT_SOURCE_DIR})
 # Each source cited with one year (tests/e2e/citations.sh).
 add_test(NAME citations COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/e2e/citations.sh ${PROJECT_SOURCE_DIR})
 # docs/cli.md against --help and the man page, both ways; docs/ini-format.md
