@@ -1,7 +1,7 @@
 # The host as a static core library (the tests link it) plus a thin main.c.
 add_library(chuteperf_core STATIC
   cli/cli.c cli/cmd_info.c cli/cmd_montecarlo.c cli/cmd_plot.c cli/cmd_run.c cli/cmd_simulate.c
-  cli/cmd_sweep.c cli/common.c
+  cli/cmd_sweep.c cli/common.c cli/landing.c
   output/charts.c output/mc_report.c output/numfmt.c output/output.c output/report.c
   output/report_json.c output/sim_history.c output/warn.c
   engine/chain.c engine/chain_host.c engine/margin.c engine/mc_statefile.c engine/opening.c

@@ -667,6 +667,11 @@ add_test(NAME staged_reefing COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/e2e/staged_r
          $<TARGET_FILE:chuteperf_exe> ${PROJECT_SOURCE_DIR})
 add_test(NAME overrides COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/e2e/overrides.sh
          $<TARGET_FILE:chuteperf_exe> ${PROJECT_SOURCE_DIR})
+# Winds and soundings end to end: the landing columns by hand, every
+# malformed [wind], sounding and heading refused (tests/e2e/wind.sh).
+add_test(NAME wind COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/e2e/wind.sh
+         $<TARGET_FILE:chuteperf_exe> ${PROJECT_SOURCE_DIR})
+set_tests_properties(wind PROPERTIES ENVIRONMENT "${CHUTE_TEST_ENV}")
 # A new user's frictions of issue 24: each a message, a warning or an option
 # that says what a user would otherwise guess.
 add_test(NAME frictions COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/e2e/frictions.sh

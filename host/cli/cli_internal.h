@@ -182,6 +182,16 @@ void compute_case(const options *o, const config_system *cs, chain *ch,
 
 extern const report_extra closed_form_extras[CLOSED_FORM_EXTRAS];
 
+/* run's landing columns where a system has a wind (cli/landing.c): the
+ * drift, the landing point along and across the track, the landing speed
+ * and energy.  case_landing: case c's into values[0..LANDING_EXTRAS - 1]
+ * (NaN where the system has no wind or the case no descent); -1 with why
+ * where the wind does not reach the case's altitudes. */
+#define LANDING_EXTRAS 10
+extern const report_extra landing_extras[LANDING_EXTRAS];
+int case_landing(const config_system *cs, chain *ch, const report_case *c, double *values,
+                 char *why, size_t why_len);
+
 /* Case c's indicators into values[0..CLOSED_FORM_EXTRAS - 1], the table's
  * note under it into note (c->note where outside the range), counted. */
 void case_validity(const options *o, const config_system *cs, const chain *ch,

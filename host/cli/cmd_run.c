@@ -98,6 +98,15 @@ static void print_check(FILE *f, const config_system *cs, const chain *ch)
     fputc('\n', f);
 }
 
+/* Does a file of the run have a wind (the landing's columns)? */
+static int run_has_wind(const run_files *rf)
+{
+    for (int i = 0; i < rf->n; i++)
+        if (rf->systems[i]->wind)
+            return 1;
+    return 0;
+}
+
 /* The report of every file's cases, and with --ground-check the workspace
  * of its simulations (*ws): NULL when out of memory. */
 static report *run_report_begin(const options *o, FILE *f, const run_files *rf,
@@ -112,7 +121,7 @@ static report *run_report_begin(const options *o, FILE *f, const run_files *rf,
     free(cols);
     /* the closed form's indicators of its own range, then
      * --ground-check's simulated quantities */
-    report_extra extras[CLOSED_FORM_EXTRAS + 3];
+    report_extra extras[CLOSED_FORM_EXTRAS + 3 + LANDING_EXTRAS];
     memcpy(extras, closed_form_extras, sizeof closed_form_extras);
     extras[CLOSED_FORM_EXTRAS] =
         (report_extra){.name = "altitude_loss", .dim = CHUTE_DIM_LENGTH};
@@ -121,6 +130,12 @@ static report *run_report_begin(const options *o, FILE *f, const run_files *rf,
     extras[CLOSED_FORM_EXTRAS + 2] =
         (report_extra){.name = "t_t_ground_checked", .dim = CHUTE_DIM_TIME};
     size_t n_extras = CLOSED_FORM_EXTRAS + (o->ground_check ? 3 : 0);
+    /* and where a file has a wind, the landing's (after them all: the
+     * columns of a system without one are today's) */
+    if (run_has_wind(rf)) {
+        memcpy(extras + n_extras, landing_extras, sizeof landing_extras);
+        n_extras += LANDING_EXTRAS;
+    }
     *ws = o->ground_check ? sim_workspace_new() : NULL;
     for (int i = 0; r && i < rf->n; i++)
         if (chain_replaces(rf->chains[i]) & CHUTE_INPUT_SPEED)
@@ -174,6 +189,22 @@ static void ground_check_said(const options *o, const config_system *cs, report_
     }
 }
 
+/* The landing's columns of a computed case (a wind that does not reach its
+ * altitudes fails it: its row says why). */
+static void run_landing(const options *o, const config_system *cs, chain *ch, report_case *c,
+                        double *values)
+{
+    char why[400];
+    if (case_landing(cs, ch, c, values, why, sizeof why) == 0)
+        return;
+    char name[96], msg[900];
+    report_case_name(name, sizeof name, o->units, c);
+    snprintf(msg, sizeof msg, "chuteperf: %s: case %s: the drift: %s", cs->path, name, why);
+    print_error(msg);
+    c->status = CHUTE_ERR_INPUT;
+    snprintf(c->error, sizeof c->error, "the drift: %s", why);
+}
+
 /* Case k of cs computed, checked against the margin gate and written. */
 static void run_case(const options *o, report *r, sim_workspace *ws, const config_system *cs,
                      chain *ch, size_t k, outside_count *outside, margin_gate *gate,
@@ -184,7 +215,9 @@ static void run_case(const options *o, report *r, sim_workspace *ws, const confi
     /* --ground-check's simulation first: its closed-form hand-over
      * runs the chain, whose events and declared results are then
      * the case's own again */
-    double values[CLOSED_FORM_EXTRAS + 3] = {NAN, NAN, NAN, NAN, NAN, NAN, NAN, NAN};
+    double values[CLOSED_FORM_EXTRAS + 3 + LANDING_EXTRAS];
+    for (size_t i = 0; i < sizeof values / sizeof values[0]; i++)
+        values[i] = NAN;
     char ground_why[480] = "", note[700];
     int grc = CHUTE_OK;
     if (o->ground_check)
@@ -196,6 +229,7 @@ static void run_case(const options *o, report *r, sim_workspace *ws, const confi
     /* where the closed form stops holding */
     case_validity(o, cs, ch, &c, values, note, sizeof note, outside);
     c.extra = values;
+    run_landing(o, cs, ch, &c, values + CLOSED_FORM_EXTRAS + (o->ground_check ? 3 : 0));
     if (c.status != CHUTE_OK)
         *status = CLI_CASE_FAILED;
     else if (!isnan(o->margin_bound)) {

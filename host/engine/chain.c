@@ -1,6 +1,7 @@
 #include "engine/chain.h"
 
 #include "engine/chain_internal.h"
+#include "system/sounding.h"
 
 #include "chuteperf/physics.h"
 #include "base/text.h"
@@ -756,6 +757,10 @@ static int run_stages(chain *c, double release_altitude_m, double landing_altitu
     double rho = chain_system_density(c, release_altitude_m);
     case_conditions k = {release_altitude_m, landing_altitude_m, v0_ms, rho};
     case_state(c, &k, st);
+    const sounding *air = c->cs->sounding;
+    if (air && sounding_covers(air, &air->thermo, "temperature and pressure",
+                               landing_altitude_m, release_altitude_m, err, errlen) != 0)
+        return CHUTE_ERR_INPUT; /* a case beyond the day's air (--altitudes, a sample) */
     if (!(st->rho_kgm3 > 0.0)) {
         snprintf(err, errlen, "no air density at %g m", release_altitude_m);
         return CHUTE_ERR_INPUT;

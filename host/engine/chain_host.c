@@ -1,6 +1,7 @@
 /* The host's services to a chain's stages (chute_host): log, density,
  * declared results, refused keys, the case's warnings and events. */
 #include "engine/chain_internal.h"
+#include "system/sounding.h"
 
 #include "chuteperf/physics.h"
 #include "base/text.h"
@@ -64,6 +65,8 @@ const char *chain_warning(const chain *c, size_t i, size_t *n, size_t *dropped)
  * (a case asks for the same ones, and so does each Monte Carlo sample). */
 static double system_density(chain *c, double altitude_m)
 {
+    if (c->cs->sounding) /* the day's: [atmosphere] sounding (docs/wind.md) */
+        return sounding_density(c->cs->sounding, altitude_m, NULL, NULL);
     size_t i = 0;
     while (i < c->atm_n && c->atm_alt[i] != altitude_m)
         i++;

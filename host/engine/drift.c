@@ -71,7 +71,8 @@ int drift_closed_form(const drift_case *c, drift_result *r, char *err, size_t er
     }
     if (top > bottom && layer(c, z, bottom, r, err, errlen) != 0)
         return -1;
-    double s = sin(c->heading_rad), co = cos(c->heading_rad);
+    double s, co;
+    sounding_sincos(c->heading_rad, &s, &co);
     r->downrange_m = r->east_m * s + r->north_m * co;
     r->crossrange_m = r->east_m * co - r->north_m * s;
     /* touchdown: Eqn 6 at the landing zone's density, and the wind there */

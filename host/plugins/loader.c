@@ -77,7 +77,7 @@ int loader_valid_id(const char *id)
  * take one of their names. */
 static const char *const reserved_ids[] = {"atmosphere", "canopy", "conditions", "dispersion",
                                            "lines",      "load",   "strength",   "system",
-                                           NULL};
+                                           "wind",       NULL};
 
 int loader_reserved_id(const char *id)
 {

@@ -102,10 +102,26 @@ void sounding_free(sounding *s)
 
 /* The wind toward east and north of a wind blowing FROM `from` (radians
  * true, clockwise from north) at speed v. */
+void sounding_sincos(double rad, double *s, double *c)
+{
+    double q = rad / (M_PI / 2.0), k = round(q);
+    if (fabs(q - k) < 1e-12) {
+        static const double sin_q[4] = {0.0, 1.0, 0.0, -1.0}, cos_q[4] = {1.0, 0.0, -1.0, 0.0};
+        int i = (int)fmod(fmod(k, 4.0) + 4.0, 4.0);
+        *s = sin_q[i];
+        *c = cos_q[i];
+        return;
+    }
+    *s = sin(rad);
+    *c = cos(rad);
+}
+
 static void wind_vector(double v, double from_rad, double *east, double *north)
 {
-    *east = -v * sin(from_rad);
-    *north = -v * cos(from_rad);
+    double s, c;
+    sounding_sincos(from_rad, &s, &c);
+    *east = -v * s;
+    *north = -v * c;
 }
 
 /* The rows, in increasing altitude, into the sounding's two series: a row

@@ -61,6 +61,11 @@ double sounding_density(const sounding *s, double z_m, double *t_k, double *p_pa
  * profile (a profile of one level holds at every altitude). */
 int sounding_wind(const sounding *s, double z_m, double *east_ms, double *north_ms);
 
+/* sin and cos of an angle (radians), exact at the multiples of 90 degrees
+ * (a wind from 270 degrees blows due east: no north component of 1e-16 of
+ * it), the libm's elsewhere. */
+void sounding_sincos(double rad, double *s, double *c);
+
 /* Geometric altitude of a geopotential height (the Wyoming listing's HGHT),
  * with the standard atmosphere's r_0 (U.S. Standard Atmosphere, 1976). */
 double sounding_geometric_m(double geopotential_m);

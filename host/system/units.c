@@ -591,6 +591,7 @@ static const char *const imperial_out[CHUTE_DIM_COUNT_] = {"1", "ft", "ft^2", "l
                                                            "s", "arc_degree"};
 static double imperial_factor[CHUTE_DIM_COUNT_] = {NAN, NAN, NAN, NAN, NAN, NAN, NAN, NAN};
 static double knot_factor = NAN;
+static double energy_factor = NAN; /* ft lbf in one J */
 
 /* The factor from SI into `to`: how many `to` one SI unit of dim is. */
 static double si_into(units *u, chute_dimension dim, const char *to)
@@ -611,13 +612,17 @@ static int output_factors(units *u)
             return -1;
     }
     knot_factor = si_into(u, CHUTE_DIM_SPEED, "knot");
-    return knot_factor > 0 ? 0 : -1;
+    /* 1 J = 1 N m: the pound-force's and the foot's factors together */
+    energy_factor = imperial_factor[CHUTE_DIM_FORCE] * imperial_factor[CHUTE_DIM_LENGTH];
+    return knot_factor > 0 && energy_factor > 0 ? 0 : -1;
 }
 
 double units_out_factor(units_system sys, chute_dimension dim)
 {
     if (sys == UNITS_SI && dim != CHUTE_DIM_ANGLE)
         return 1.0;
+    if (dim == UNITS_DIM_ENERGY)
+        return energy_factor;
     return (unsigned)dim < CHUTE_DIM_COUNT_ ? imperial_factor[dim] : NAN;
 }
 
@@ -631,6 +636,8 @@ const char *units_out_symbol(units_system sys, chute_dimension dim)
     static const char *const imperial[CHUTE_DIM_COUNT_] = {"", "ft", "ft^2", "lb", "lbf", "ft/s", "s",
                                                            "deg"};
     static const char *const si[CHUTE_DIM_COUNT_] = {"", "m", "m^2", "kg", "N", "m/s", "s", "deg"};
+    if (dim == UNITS_DIM_ENERGY)
+        return sys == UNITS_SI ? "J" : "ft lbf";
     if ((unsigned)dim >= CHUTE_DIM_COUNT_)
         return "?";
     return sys == UNITS_SI ? si[dim] : imperial[dim];
@@ -657,5 +664,7 @@ const char *units_column_suffix(units_system us, chute_dimension dim)
     static const char *const imperial[CHUTE_DIM_COUNT_] = {"", "ft", "ft2", "lb", "lbf", "fts",
                                                            "s", "deg"};
     static const char *const si[CHUTE_DIM_COUNT_] = {"", "m", "m2", "kg", "n", "ms", "s", "deg"};
+    if (dim == UNITS_DIM_ENERGY)
+        return us == UNITS_SI ? "j" : "ftlbf";
     return (unsigned)dim >= CHUTE_DIM_COUNT_ ? "" : us == UNITS_SI ? si[dim] : imperial[dim];
 }

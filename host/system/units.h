@@ -43,6 +43,11 @@ const char *units_common(chute_dimension dim);
 const char *units_dimension_name(chute_dimension dim);
 const char *units_si_symbol(chute_dimension dim);
 
+/* Energy (the landing energy): an output dimension of the host's only, which
+ * no plugin's parameter or result has (outside chute_dimension's values on
+ * purpose): J in SI, ft lbf in imperial (units_out_factor and the rest). */
+#define UNITS_DIM_ENERGY ((chute_dimension)100)
+
 /* Output systems. */
 typedef enum units_system { UNITS_IMPERIAL = 0, UNITS_SI = 1 } units_system;
 
