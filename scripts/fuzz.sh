@@ -7,7 +7,8 @@
 #   sh scripts/fuzz.sh -r 4000000 case   fuzz_case for 4 million inputs
 #
 # Targets: config (a whole system file), value (one value with its unit),
-# case (a full case, parameters drawn inside every declared range).  New
+# case (a full case, parameters drawn inside every declared range), merge
+# (shards' state files), sounding (a sounding or wind profile file).  New
 # inputs go to build-fuzz/tests/fuzz-corpus/<target>; a crash is written to
 # build-fuzz/tests/fuzz-crash-<target>-* and the script exits non-zero.
 set -eu
@@ -17,11 +18,11 @@ while getopts r:t: opt; do
     case $opt in
     r) limit="-runs=$OPTARG" ;;
     t) limit="-max_total_time=$OPTARG" ;;
-    *) echo "usage: sh scripts/fuzz.sh [-r RUNS | -t SECONDS] [config|value|case ...]" >&2; exit 2 ;;
+    *) echo "usage: sh scripts/fuzz.sh [-r RUNS | -t SECONDS] [config|value|case|merge|sounding ...]" >&2; exit 2 ;;
     esac
 done
 shift $((OPTIND - 1))
-targets=${*:-config value case}
+targets=${*:-config value case merge sounding}
 
 cmake -S . -B build-fuzz -DCMAKE_C_COMPILER=clang -DCHUTEPERF_FUZZ=ON \
       -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
@@ -34,6 +35,8 @@ status=0
 for t in $targets; do
     seeds=""
     [ "$t" = config ] && seeds="conf/systems tests/conf"
+    [ "$t" = merge ] && seeds="tests/fuzz/merge-seeds"
+    [ "$t" = sounding ] && seeds="tests/fuzz/sounding-seeds"
     mkdir -p "$dir/fuzz-corpus/$t"
     echo "== fuzz_$t $limit"
     # shellcheck disable=SC2086

@@ -284,7 +284,7 @@ if(CHUTEPERF_FUZZ)
   # A fixed seed: the CTest run explores the same inputs every time (no
   # flake); scripts/fuzz.sh's long campaigns take random ones.
   set(FUZZ_SEED 1 CACHE STRING "libFuzzer -seed of the CTest runs")
-  foreach(target config value case merge)
+  foreach(target config value case merge sounding)
     add_executable(fuzz_${target} fuzz/fuzz_${target}.c)
     target_link_libraries(fuzz_${target} PRIVATE chuteperf_core)
     target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
@@ -295,6 +295,8 @@ if(CHUTEPERF_FUZZ)
       set(seeds "${PROJECT_SOURCE_DIR}/conf/systems" "${CMAKE_CURRENT_SOURCE_DIR}/conf")
     elseif(target STREQUAL "merge")
       set(seeds "${CMAKE_CURRENT_SOURCE_DIR}/fuzz/merge-seeds")
+    elseif(target STREQUAL "sounding")
+      set(seeds "${CMAKE_CURRENT_SOURCE_DIR}/fuzz/sounding-seeds")
     endif()
     set(runs ${FUZZ_RUNS})
     if(target STREQUAL "case")
@@ -697,7 +699,7 @@ add_test(NAME canopy_types COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/e2e/canopy_typ
          ${CMAKE_CURRENT_BINARY_DIR}/examples)
 
 add_test(NAME contracts COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/e2e/contracts.sh
-         $<TARGET_FILE:chuteperf_exe> ${PROJECT_SOURCE_DIR} ${LIAR_DIR})
+         $<TARGET_FILE:chuteperf_exe> ${PROJECT_SOURCE_DIR} ${LIAR_DIR}:${BROKEN_DIR})
 
 add_test(NAME abi_plugins COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/e2e/abi_plugins.sh
          $<TARGET_FILE:chuteperf_exe> ${PROJECT_SOURCE_DIR} ${ABI_PLUGIN_DIR})

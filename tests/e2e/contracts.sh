@@ -4,7 +4,7 @@
 # a misuse fails the system at `check` (exit 2, file:line) or the case at
 # `run` (exit 1, the stage named, no numbers), never passes as a result.
 #
-# usage: contracts.sh CHUTEPERF REPO_ROOT LIAR_PLUGIN_DIR
+# usage: contracts.sh CHUTEPERF REPO_ROOT LIAR_PLUGIN_DIR:BROKEN_PLUGIN_DIR
 set -u
 exe=$1
 root=$2
@@ -50,6 +50,16 @@ c="static_line, inflation, liar, descent"
 system honest "$c" honest '[strength]\ndesign_factor = 1.5\nlink_strength = 3000 lbf\n'
 "$exe" run "$work/honest.ini" --format csv >"$work/out" 2>"$work/err" &&
     head -n 1 "$work/out" | grep -q ',liar_load_lbf,margin_liar_load,froude_number,' && ok "honest: runs" || bad "honest"
+# a case that fails after a stage set its declared result prints none of
+# it: a failed case's row has no numbers but the conditions
+system failed_after "static_line, inflation, liar, run_error, descent" honest \
+    '[strength]\ndesign_factor = 1.5\nlink_strength = 3000 lbf\n'
+"$exe" run "$work/failed_after.ini" --format csv >"$work/out" 2>"$work/err"
+[ $? -eq 1 ] && [ "$(col "$work/out" liar_load_lbf)" = "" ] &&
+    [ "$(col "$work/out" margin_liar_load)" = "" ] && [ "$(col "$work/out" f_o_lbf)" = "" ] &&
+    grep -q "deliberate failure" "$work/out" &&
+    ok "a case failed after a stage set its result: no result in its row" ||
+    bad "failed after a declared result: $(head -c 400 "$work/out")"
 system built "$c" name_built_at_run_time
 "$exe" check "$work/built.ini" >/dev/null 2>"$work/err" && ok "a name in a local buffer is copied: accepted" ||
     bad "name built at run time"

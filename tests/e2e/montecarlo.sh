@@ -229,7 +229,12 @@ for e in 's/^samples 20000$/samples 0/' 's/^samples 20000$/samples /' 's/^sample
          '0,/^4096 /s/^4096 /4097 /' '0,/^4096 /s/^4096 /4096  /' 's/^blocks .*/blocks 0 2/' 's/^shard 1 4$/shard 1 3/' \
          's/^group 0 1$/group 0 2/' 's/^block 4096$/block 4095/' '/^path /d' '$!{/^fail /d}' \
          '0,/^fail /s/^fail \([0-9]*\) \([0-9]*\) msg /fail \1 \2 msgs /' \
-         '0,/^fail /s/^fail \([0-9]*\) \([0-9]*\) msg /fail \1 \2 msg/'; do
+         '0,/^fail /s/^fail \([0-9]*\) \([0-9]*\) msg /fail \1 \2 msg/' \
+         's/^group 0 1$/group  0 1/' 's/^group 0 1$/group 0  1/' 's/^shard 1 4$/shard  1 4/' \
+         's/^samples 20000$/samples  20000/' 's/^seed 3$/seed  3/' 's/^block 4096$/block  4096/' \
+         's/^blocks /blocks  /' '0,/^H /s/^H /H  /' 's/^B 0$/B  0/' 's/^counts /counts  /' \
+         's/^case /case  /' '0,/^quantity /s/^quantity /quantity  /' '0,/^event /s/^event /event  /' \
+         '0,/^count /s/^count /count  /' '0,/^4096 /s/^4096 /4096 /;0,/^4096 /s/ \([^ ]*\)$/  \1/'; do
     n=$((n + 1))
     edit "v$n" "$e"
     cmp -s "$work/v$n.state" "$work/s1.state" && { bad "value edit $n changed nothing: $e"; continue; }

@@ -403,6 +403,44 @@ static void test_links(void)
     output_set_abort(set);
 }
 
+/* A hard-linked destination gets the output copied into it, whatever its
+ * length: every size around the copy's 64 KiB chunks (one byte past a
+ * chunk, one short of it, whole ones), each byte where it was written. */
+static void test_linked_sizes(void)
+{
+    static const size_t sizes[] = {1, 2, 65535, 65536, 65537, 131071, 131072, 131073};
+    for (size_t k = 0; k < sizeof sizes / sizeof sizes[0]; k++) {
+        char path[256], twin[256], err[512];
+        snprintf(path, sizeof path, "%s/linked-%zu.csv", dir, sizes[k]);
+        snprintf(twin, sizeof twin, "%s/linked-%zu.twin", dir, sizes[k]);
+        write_file(path, "previous\n");
+        unlink(twin);
+        CHECK(link(path, twin) == 0, "link %s", twin);
+        output_set *set;
+        output *o;
+        if (open_one(&set, &o, path, err, sizeof err) != 0) {
+            CHECK(0, "linked output %zu: %s", sizes[k], err);
+            continue;
+        }
+        FILE *f = output_stream(o);
+        for (size_t i = 0; i < sizes[k]; i++)
+            fputc('a' + (int)(i % 26), f);
+        CHECK(output_set_commit(set, err, sizeof err) == 0, "commit %zu: %s", sizes[k], err);
+        struct stat st;
+        CHECK(stat(twin, &st) == 0 && (size_t)st.st_size == sizes[k] && st.st_nlink == 2,
+              "the hard link holds all %zu bytes (has %lld, %lu links)", sizes[k],
+              (long long)st.st_size, (unsigned long)st.st_nlink);
+        FILE *g = fopen(twin, "rb");
+        int same = g != NULL;
+        for (size_t i = 0; same && i < sizes[k]; i++)
+            same = fgetc(g) == 'a' + (int)(i % 26);
+        same = same && g && fgetc(g) == EOF;
+        if (g)
+            fclose(g);
+        CHECK(same, "the hard link's %zu bytes are the output's", sizes[k]);
+    }
+}
+
 int main(void)
 {
     if (!mkdtemp(dir)) {
@@ -431,6 +469,7 @@ int main(void)
     test_together();
     test_read_only();
     test_links();
+    test_linked_sizes();
     char cmd[300];
     snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
     if (system(cmd) != 0)
