@@ -13,7 +13,8 @@ static int wind_at(const drift_case *c, double z, double *e, double *n, char *er
 {
     if (sounding_wind(c->wind, z, e, n) == 0)
         return 0;
-    snprintf(err, errlen, "no wind at %.0f m above mean sea level", z);
+    snprintf(err, errlen, "no wind at %.0f m (%.0f ft) above mean sea level: the wind's "
+                          "levels do not reach it", z, z / 0.3048);
     return -1;
 }
 

@@ -60,6 +60,17 @@ system failed_after "static_line, inflation, liar, run_error, descent" honest \
     grep -q "deliberate failure" "$work/out" &&
     ok "a case failed after a stage set its result: no result in its row" ||
     bad "failed after a declared result: $(head -c 400 "$work/out")"
+# the same where the case fails after its chain ran (the drift: a wind that
+# does not reach --altitudes): its row has no declared result either
+system drift_fail "$c" honest \
+    '[strength]\ndesign_factor = 1.5\nlink_strength = 3000 lbf\n[wind]\naltitudes = 0 ft, 15000 ft\nspeeds = 5 kt, 10 kt\nfrom = 0 deg, 10 deg\n'
+sed -i 's/^height_above_ground = 1500 ft/height_above_ground = 1500 ft\nheading = 0 deg/' "$work/drift_fail.ini"
+"$exe" run "$work/drift_fail.ini" --altitudes '6500 ft, 16000 ft' --format csv >"$work/out" 2>"$work/err"
+[ $? -eq 1 ] && [ "$(col "$work/out" liar_load_lbf 2)" != "" ] && [ "$(col "$work/out" liar_load_lbf 4)" = "" ] &&
+    [ "$(col "$work/out" f_o_lbf 4)" = "" ] && [ "$(col "$work/out" downrange_ft 4)" = "" ] &&
+    grep -q "the drift: no wind at" "$work/out" &&
+    ok "a case failed by its drift: no result in its row, the case before it whole" ||
+    bad "failed by its drift: $(head -c 600 "$work/out")"
 system built "$c" name_built_at_run_time
 "$exe" check "$work/built.ini" >/dev/null 2>"$work/err" && ok "a name in a local buffer is copied: accepted" ||
     bad "name built at run time"
