@@ -148,6 +148,8 @@ plotgold() { # plotgold NAME OUTPUT ARGS...: plot ARGS -o OUTPUT, its script as 
 }
 plotgold forces-t10-g11a forces.svg conf/systems/t10.ini conf/systems/g11a.ini
 plotgold forces-g12d-si forces-si.png conf/systems/g12d-platform.ini --units si
+# one launch speed: its curve is that speed's case alone
+plotgold forces-t10-one-speed forces-one.svg conf/systems/t10.ini --set 'conditions.speeds=90 kt'
 plotgold sweep-t10 sweep.svg conf/systems/t10.ini --vary 'load.weight=200 lb:300 lb:50 lb' \
     --x load.weight
 plotgold opening-cargo opening.svg conf/examples/cargo-28ft-methods.ini --opening

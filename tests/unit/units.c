@@ -121,6 +121,7 @@ static const accepted accepted_values[] = {
     {"1 ft s^-1", CHUTE_DIM_SPEED, FT},
     {"1 ft s\xE2\x81\xBB\xC2\xB9", CHUTE_DIM_SPEED, FT}, /* ft s⁻¹ */
     {"1 ft\xE2\x81\xBA\xC2\xB2", CHUTE_DIM_AREA, FT * FT}, /* ft⁺² */
+    {"1 ft\xE2\x81\xB0\xC2\xB2", CHUTE_DIM_AREA, FT * FT}, /* ft⁰²: a leading zero */
     {"1 m\xE2\x81\xB4 m\xE2\x81\xBB\xC2\xB3", CHUTE_DIM_LENGTH, 1.0}, /* m⁴ m⁻³ */
     {"1 ft/min", CHUTE_DIM_SPEED, FT / 60},
     {"1 kph", CHUTE_DIM_SPEED, 1 / 3.6},
@@ -237,6 +238,12 @@ static const refused refused_values[] = {
     {"6 ft^0", CHUTE_DIM_AREA, "the power in 'ft^0' is out of range"},
     {"6 ft\xE2\x81\xB5", CHUTE_DIM_AREA, "is out of range"}, /* ft⁵ */
     {"6 ft\xE2\x81\xB9", CHUTE_DIM_AREA, "is out of range"}, /* ft⁹: the last superscript digit */
+    /* powers of several superscript digits, read as one number: ft¹² is 12 (out of
+     * range), not 2 nor 1; ft⁰² is 2 with a leading zero; ft¹⁰⁰⁰⁰⁰ stays out of range */
+    {"6 ft\xC2\xB9\xC2\xB2", CHUTE_DIM_AREA, "is out of range"},
+    {"6 ft\xE2\x81\xBB\xC2\xB9\xC2\xB2", CHUTE_DIM_AREA, "is out of range"}, /* ft⁻¹² */
+    {"6 ft\xC2\xB9\xE2\x81\xB0\xE2\x81\xB0\xE2\x81\xB0\xE2\x81\xB0\xE2\x81\xB0",
+     CHUTE_DIM_AREA, "is out of range"}, /* ft¹⁰⁰⁰⁰⁰ */
     {"6 ft^2.5", CHUTE_DIM_AREA, "the power in 'ft^2.5' is not a whole number"},
     {"6 ft^", CHUTE_DIM_AREA, "'ft^' needs a whole number after its '^'"},
     {"6 ft**", CHUTE_DIM_AREA, "'ft**' needs a whole number after its '**'"},
