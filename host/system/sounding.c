@@ -13,7 +13,9 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <fcntl.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #define SOUNDING_MAX_BYTES (16L << 20) /* a sounding of every level is under 1 MB */
 #define SOUNDING_MAX_COLUMNS 32
@@ -225,29 +227,39 @@ static void text_free(text *t)
 static int text_read(const char *path, text *t, char *err, size_t errlen)
 {
     memset(t, 0, sizeof *t);
-    FILE *f = fopen(path, "rb");
-    if (!f)
+    /* O_NONBLOCK: a FIFO is refused below, not waited on */
+    int fd = open(path, O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+    if (fd < 0)
         return say(err, errlen, "%s: cannot open: %s", path, strerror(errno));
     struct stat st;
-    if (fstat(fileno(f), &st) != 0 || !S_ISREG(st.st_mode)) {
-        fclose(f);
+    if (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+        close(fd);
         return say(err, errlen, "%s: not a regular file", path);
     }
     if (st.st_size > SOUNDING_MAX_BYTES) {
-        fclose(f);
+        close(fd);
         return say(err, errlen, "%s: %lld bytes: a sounding is at most %ld", path,
                    (long long)st.st_size, SOUNDING_MAX_BYTES);
     }
     t->buf = malloc((size_t)st.st_size + 1);
     if (!t->buf) {
-        fclose(f);
+        close(fd);
         return say(err, errlen, "%s: out of memory", path);
     }
-    t->len = fread(t->buf, 1, (size_t)st.st_size, f);
-    int bad = ferror(f);
-    fclose(f);
+    size_t got = 0;
+    while (got < (size_t)st.st_size) {
+        ssize_t n = read(fd, t->buf + got, (size_t)st.st_size - got);
+        if (n < 0 && errno == EINTR)
+            continue;
+        if (n <= 0)
+            break;
+        got += (size_t)n;
+    }
+    int bad = got < (size_t)st.st_size;
+    close(fd);
     if (bad)
-        return say(err, errlen, "%s: cannot read", path);
+        return say(err, errlen, "%s: cannot read all of it", path);
+    t->len = got;
     t->buf[t->len] = '\0';
     size_t lines = 1;
     for (size_t i = 0; i < t->len; i++)
@@ -262,9 +274,13 @@ static int text_read(const char *path, text *t, char *err, size_t errlen)
         char *nl = memchr(p, '\n', (size_t)(end - p));
         char *e = nl ? nl : end;
         *e = '\0';
-        if (e > p && e[-1] == '\r')
-            e[-1] = '\0';
-        if (strlen(p) != (size_t)(e - p) || !text_is_clean(p))
+        char *last = e;
+        if (last > p && last[-1] == '\r')
+            *--last = '\0'; /* a CRLF line end (a Windows export) */
+        for (char *c = p; c < last; c++)
+            if (*c == '\t')
+                *c = ' '; /* a tab is a blank, as in a system file */
+        if (strlen(p) != (size_t)(last - p) || !text_is_clean(p))
             return say(err, errlen, "%s:%zu: a byte that is not printable text (a control "
                        "character, a NUL or invalid UTF-8)", path, t->n + 1);
         t->line[t->n++] = p;
@@ -294,8 +310,13 @@ static int field_number(char *s, double *v, const char *path, size_t line,
     }
     char *end;
     errno = 0;
+    /* decimal only (strtod would read 0x1e as 30): digits, a sign, a point
+     * and an exponent */
+    int decimal = strspn(s, "0123456789+-.eE") == strlen(s);
     *v = strtod(s, &end);
-    if (end == s || *end || errno == ERANGE || !isfinite(*v))
+    if (errno == ERANGE && fabs(*v) < 1.0)
+        errno = 0; /* underflow: as near 0 as a double goes */
+    if (!decimal || end == s || *end || errno == ERANGE || !isfinite(*v))
         return say(err, errlen, "%s:%zu: %s '%s': expected a number (or nothing)", path, line,
                    column, s);
     return 0;
@@ -303,30 +324,48 @@ static int field_number(char *s, double *v, const char *path, size_t line,
 
 /* ---- The University of Wyoming's listing --------------------------------------- */
 
-enum { W_PRES, W_HGHT, W_TEMP, W_MIXR, W_DRCT, W_SKNT, W_COLUMNS };
-static const char *const w_name[W_COLUMNS] = {"PRES", "HGHT", "TEMP", "MIXR", "DRCT", "SKNT"};
-static const char *const w_unit[W_COLUMNS] = {"hPa", "m", "C", "g/kg", "deg", "knot"};
+/* The listing's columns (weather.uwyo.edu's "Description of Sounding
+ * Columns") with their units; the first six are read, the others checked. */
+enum { W_PRES, W_HGHT, W_TEMP, W_MIXR, W_DRCT, W_SKNT, W_READ, W_KNOWN = 13 };
+static const char *const w_name[W_KNOWN] = {"PRES", "HGHT", "TEMP", "MIXR", "DRCT", "SKNT",
+                                            "DWPT", "FRPT", "RELH", "RELI", "THTA", "THTE",
+                                            "THTV"};
+static const char *const w_unit[W_KNOWN] = {"hPa", "m", "C", "g/kg", "deg", "knot", "C", "C",
+                                            "%", "%", "K", "K", "K"};
+#define W_MAX_COLUMNS 16
+#define W_MAX_WIDTH 24 /* a column of the listing is 7 characters wide */
 
-/* Is this line the listing's header (PRES HGHT TEMP ...)? */
+/* The header's columns: each one's kind (an index of w_name) and span, from
+ * the end of the name before it to the end of its own (the listing
+ * right-aligns every value under its name). */
+typedef struct w_layout {
+    int n;
+    int kind[W_MAX_COLUMNS];
+    long from[W_MAX_COLUMNS], to[W_MAX_COLUMNS];
+    int at[W_READ]; /* the column of each read kind, -1: none */
+} w_layout;
+
+/* Is this line a listing's header: its first word PRES, then capitals? */
 static int w_is_header(const char *s)
 {
     while (*s == ' ')
         s++;
-    return strncmp(s, "PRES", 4) == 0 && strstr(s, "HGHT") != NULL;
+    if (strncmp(s, "PRES", 4) != 0 || (s[4] != ' ' && s[4] != '\0'))
+        return 0;
+    for (s += 4; *s; s++)
+        if (*s != ' ' && !(*s >= 'A' && *s <= 'Z'))
+            return 0;
+    return 1;
 }
 
-/* Each column's span in the header line: from the end of the name before
- * it to the end of its own name (the listing right-aligns every value under
- * its name); -1 for the columns it does not have. */
-static int w_columns(const text *t, size_t h, long *from, long *to, const char *path,
-                     char *err, size_t errlen)
+static int w_header(const char *hdr, w_layout *w, const char *path, size_t line, char *err,
+                    size_t errlen)
 {
-    const char *hdr = t->line[h];
-    for (int k = 0; k < W_COLUMNS; k++)
-        from[k] = to[k] = -1;
+    memset(w, 0, sizeof *w);
+    for (int k = 0; k < W_READ; k++)
+        w->at[k] = -1;
     long prev_end = 0;
-    const char *p = hdr;
-    while (*p) {
+    for (const char *p = hdr; *p;) {
         while (*p == ' ')
             p++;
         if (!*p)
@@ -334,30 +373,72 @@ static int w_columns(const text *t, size_t h, long *from, long *to, const char *
         const char *q = p;
         while (*q && *q != ' ')
             q++;
-        for (int k = 0; k < W_COLUMNS; k++)
-            if ((size_t)(q - p) == strlen(w_name[k]) && !strncmp(p, w_name[k], (size_t)(q - p))) {
-                from[k] = prev_end;
-                to[k] = q - hdr;
-            }
+        int kind = -1;
+        for (int k = 0; k < W_KNOWN; k++)
+            if ((size_t)(q - p) == strlen(w_name[k]) && !strncmp(p, w_name[k], (size_t)(q - p)))
+                kind = k;
+        if (kind < 0)
+            return say(err, errlen, "%s:%zu: the listing's column '%.*s' is none of PRES HGHT "
+                       "TEMP DWPT FRPT RELH RELI MIXR DRCT SKNT THTA THTE THTV", path, line,
+                       (int)(q - p < 16 ? q - p : 16), p);
+        if (w->n == W_MAX_COLUMNS || (kind < W_READ && w->at[kind] >= 0) ||
+            q - hdr - prev_end > W_MAX_WIDTH)
+            return say(err, errlen, "%s:%zu: the listing's column %s is %s", path, line,
+                       w_name[kind], w->n == W_MAX_COLUMNS ? "one too many"
+                       : q - hdr - prev_end > W_MAX_WIDTH ? "wider than a listing's columns"
+                                                          : "given twice");
+        if (kind < W_READ)
+            w->at[kind] = w->n;
+        w->kind[w->n] = kind;
+        w->from[w->n] = prev_end;
+        w->to[w->n++] = q - hdr;
         prev_end = q - hdr;
         p = q;
     }
-    if (to[W_HGHT] < 0)
-        return say(err, errlen, "%s:%zu: the listing has no HGHT column", path, h + 1);
-    /* its units line: each column's unit under its name */
-    if (h + 1 >= t->n)
-        return say(err, errlen, "%s:%zu: the units line after the header is missing", path,
-                   h + 2);
-    const char *u = t->line[h + 1];
-    for (int k = 0; k < W_COLUMNS; k++) {
-        if (to[k] < 0)
-            continue;
-        char cell[32] = "";
-        if ((size_t)from[k] < strlen(u))
-            snprintf(cell, sizeof cell, "%.*s", (int)(to[k] - from[k]), u + from[k]);
-        if (strcmp(trim(cell), w_unit[k]) != 0)
+    static const int needed[] = {W_PRES, W_HGHT, W_TEMP, W_DRCT, W_SKNT};
+    for (size_t i = 0; i < sizeof needed / sizeof needed[0]; i++)
+        if (w->at[needed[i]] < 0)
+            return say(err, errlen, "%s:%zu: the listing has no %s column", path, line,
+                       w_name[needed[i]]);
+    return 0;
+}
+
+/* Column c's cell of a line, right-aligned under its name: into cell
+ * (blanks trimmed, "" where it has none); -1 (said) where a value crosses
+ * into it from the column before or does not end at its name's end. */
+static int w_cell(const char *s, const w_layout *w, int c, char *cell, const char *path,
+                  size_t line, char *err, size_t errlen)
+{
+    size_t len = strlen(s), from = (size_t)w->from[c], to = (size_t)w->to[c];
+    cell[0] = '\0';
+    if (from >= len)
+        return 0;
+    size_t end = to < len ? to : len;
+    snprintf(cell, W_MAX_WIDTH + 2, "%.*s", (int)(end - from), s + from);
+    char *v = trim(cell);
+    if (!*v)
+        return 0;
+    if (to > len || s[to - 1] == ' ' || (from > 0 && s[from - 1] != ' ' && s[from] != ' '))
+        return say(err, errlen, "%s:%zu: column %s's value '%s' is not right-aligned under its "
+                   "name (a value shifted into the next column?)", path, line,
+                   w_name[w->kind[c]], v);
+    memmove(cell, v, strlen(v) + 1);
+    return 0;
+}
+
+/* The units line: each column's unit under its name. */
+static int w_units(const char *u, const w_layout *w, const char *path, size_t line, char *err,
+                   size_t errlen)
+{
+    for (int c = 0; c < w->n; c++) {
+        char cell[W_MAX_WIDTH + 2] = "";
+        size_t len = strlen(u), from = (size_t)w->from[c];
+        if (from < len)
+            snprintf(cell, sizeof cell, "%.*s", (int)(w->to[c] - w->from[c]), u + from);
+        char *v = trim(cell);
+        if (strcmp(v, w_unit[w->kind[c]]) != 0)
             return say(err, errlen, "%s:%zu: column %s's unit '%s': the listing gives it in %s",
-                       path, h + 2, w_name[k], trim(cell), w_unit[k]);
+                       path, line, w_name[w->kind[c]], v, w_unit[w->kind[c]]);
     }
     return 0;
 }
@@ -371,43 +452,73 @@ static int w_is_data(const char *s)
            (*s == '.' && isdigit((unsigned char)s[1]));
 }
 
+/* One level of the listing: every cell a number or blank, nothing beyond
+ * the last column. */
+static int w_level(const char *s, const w_layout *w, size_t line, rows *r, const char *path,
+                   char *err, size_t errlen)
+{
+    double v[W_READ];
+    for (int k = 0; k < W_READ; k++)
+        v[k] = NAN;
+    const char *moist = NULL; /* a humidity or a potential temperature given */
+    for (int c = 0; c < w->n; c++) {
+        char cell[W_MAX_WIDTH + 2];
+        double x;
+        if (w_cell(s, w, c, cell, path, line, err, errlen) != 0 ||
+            field_number(cell, &x, path, line, w_name[w->kind[c]], err, errlen) != 0)
+            return -1;
+        if (w->kind[c] < W_READ)
+            v[w->kind[c]] = x;
+        if ((w->kind[c] >= W_READ || w->kind[c] == W_MIXR) && !isnan(x))
+            moist = w_name[w->kind[c]];
+    }
+    if (moist && isnan(v[W_TEMP]))
+        return say(err, errlen, "%s:%zu: a level with %s but no TEMP (a value shifted out of "
+                   "its column?)", path, line, moist);
+    if (strlen(s) > (size_t)w->to[w->n - 1] && s[strspn(s + w->to[w->n - 1], " ") +
+                                                (size_t)w->to[w->n - 1]])
+        return say(err, errlen, "%s:%zu: text after the listing's last column", path, line);
+    if (isnan(v[W_HGHT]))
+        return say(err, errlen, "%s:%zu: a level without its HGHT", path, line);
+    row x = {.line = line,
+             .z_m = sounding_geometric_m(v[W_HGHT]),
+             .z_given = v[W_HGHT],
+             .p_pa = 100.0 * v[W_PRES],
+             .t_k = v[W_TEMP] + 273.15,
+             .r_kgkg = v[W_MIXR] / 1000.0,
+             .speed_ms = v[W_SKNT] * (1852.0 / 3600.0),
+             .from_deg = v[W_DRCT]};
+    if (row_check(&x, path, err, errlen) != 0)
+        return -1;
+    return rows_add(r, &x) == 0 ? 0 : say(err, errlen, "%s: out of memory", path);
+}
+
 static int w_rows(const text *t, rows *r, const char *path, char *err, size_t errlen)
 {
     size_t h = 0;
     while (h < t->n && !w_is_header(t->line[h]))
         h++;
-    long from[W_COLUMNS], to[W_COLUMNS];
-    if (w_columns(t, h, from, to, path, err, errlen) != 0)
+    w_layout w;
+    if (w_header(t->line[h], &w, path, h + 1, err, errlen) != 0)
+        return -1;
+    if (h + 1 >= t->n)
+        return say(err, errlen, "%s:%zu: the units line after the header is missing", path,
+                   h + 2);
+    if (w_units(t->line[h + 1], &w, path, h + 2, err, errlen) != 0)
         return -1;
     r->z_unit = "gpm";
     size_t i = h + 2;
     if (i < t->n && strspn(t->line[i], "-") == strlen(t->line[i]) && t->line[i][0])
         i++;
-    for (; i < t->n && w_is_data(t->line[i]); i++) {
-        double v[W_COLUMNS];
-        size_t len = strlen(t->line[i]);
-        for (int k = 0; k < W_COLUMNS; k++) {
-            char cell[64] = "";
-            if (to[k] >= 0 && (size_t)from[k] < len)
-                snprintf(cell, sizeof cell, "%.*s", (int)(to[k] - from[k]), t->line[i] + from[k]);
-            if (field_number(cell, &v[k], path, i + 1, w_name[k], err, errlen) != 0)
-                return -1;
-        }
-        if (isnan(v[W_HGHT]))
-            return say(err, errlen, "%s:%zu: a level without its HGHT", path, i + 1);
-        row x = {.line = i + 1,
-                 .z_m = sounding_geometric_m(v[W_HGHT]),
-                 .z_given = v[W_HGHT],
-                 .p_pa = 100.0 * v[W_PRES],
-                 .t_k = v[W_TEMP] + 273.15,
-                 .r_kgkg = v[W_MIXR] / 1000.0,
-                 .speed_ms = v[W_SKNT] * (1852.0 / 3600.0),
-                 .from_deg = v[W_DRCT]};
-        if (row_check(&x, path, err, errlen) != 0 || rows_add(r, &x) != 0)
-            return err[0] ? -1 : say(err, errlen, "%s: out of memory", path);
-    }
+    for (; i < t->n && w_is_data(t->line[i]); i++)
+        if (w_level(t->line[i], &w, i + 1, r, path, err, errlen) != 0)
+            return -1;
     if (r->n == 0)
         return say(err, errlen, "%s:%zu: no level follows the listing's header", path, h + 1);
+    for (; i < t->n; i++)
+        if (w_is_header(t->line[i]))
+            return say(err, errlen, "%s:%zu: a second listing (the first's header is line "
+                       "%zu): a file holds one sounding", path, i + 1, h + 1);
     return 0;
 }
 

@@ -12,6 +12,7 @@
 #include "system/units.h"
 
 #include <stdlib.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #define KT (1852.0 / 3600.0)
@@ -138,6 +139,12 @@ static void csv_values(void)
     CHECK(s == NULL, "a byte-order mark inside a line is refused");
     CHECK_CONTAINS(err, "bom2.csv:2: a byte that is not printable text", "inner BOM");
     sounding_free(s);
+    /* a CRLF file (a Windows export) and tabs as blanks read as the plain one */
+    p = write_file("crlf.csv", "altitude (m),pressure (hPa),temperature (K)\r\n"
+                               "1000,\t900,280\r\n2000,800,275\r\n");
+    s = sounding_read(p, u, 1, err, sizeof err);
+    CHECK(s && s->thermo.n == 2 && s->thermo.z_m[1] == 2000.0, "CRLF and a tab: %s", err);
+    sounding_free(s);
     /* a listing from the top down reads the same */
     p = write_file("d.csv", "altitude (m),pressure (hPa),temperature (K)\n"
                             "2000,800,275\n1000,900,280\n");
@@ -190,13 +197,41 @@ typedef struct refusal {
 
 static const refusal refusals[] = {
     {"no-hght.txt",
-     "   PRES   TEMP\n    hPa      C\n  900.0   10.0\n", "no '"},
+     "   PRES   TEMP   DRCT   SKNT\n    hPa      C    deg   knot\n  900.0   10.0     10      5\n",
+     ":1: the listing has no HGHT column"},
     {"no-hght2.txt",
      "   PRES  HGHTX   TEMP\n    hPa     m      C\n  900.0    100   10.0\n",
-     ":1: the listing has no HGHT column"},
+     ":1: the listing's column 'HGHTX' is none of PRES HGHT"},
+    {"no-wind.txt", /* a damaged header: MIXR DRCT SKNT run together */
+     "   PRES   HGHT   TEMP  MSKNT\n    hPa     m      C   knot\n  900.0    100   10.0      5\n",
+     ":1: the listing's column 'MSKNT' is none of"},
+    {"no-drct.txt",
+     "   PRES   HGHT   TEMP   SKNT\n    hPa     m      C   knot\n  900.0    100   10.0      5\n",
+     ":1: the listing has no DRCT column"},
     {"units.txt",
-     "   PRES   HGHT   TEMP\n    hPa     ft     C\n  900.0    100   10.0\n",
+     "   PRES   HGHT   TEMP   DRCT   SKNT\n    hPa     ft     C    deg   knot\n"
+     "  900.0    100   10.0     10      5\n",
      ":2: column HGHT's unit 'ft': the listing gives it in m"},
+    {"shifted.txt", W_HEAD /* DRCT's value moved one to the right: it crosses into SKNT */
+     "  950.0    500   10.0                         270     10\n"
+     "  679.1   3250   -6.1                         2  261     19\n",
+     ":8: column DRCT's value '2' is not right-aligned under its name"},
+    {"shifted2.txt", W_HEAD /* TEMP's value under DWPT's name */
+     "  950.0    500          10.0                  270     10\n",
+     ":7: a level with DWPT but no TEMP"},
+    {"garbage.txt", W_HEAD /* an ignored column's cell is still a number or blank */
+     "  950.0    500   10.0    5.0     70   5.00    270     10  29x.0  300.0  291.0\n",
+     ":7: THTA '29x.0': expected a number"},
+    {"beyond.txt", W_HEAD "  950.0    500   10.0                         270     10"
+     "                       x\n", ":7: text after the listing's last column"},
+    {"two.txt", W_HEAD "  950.0    500   10.0                         270     10\n"
+     "</PRE>\n" W_HEAD "  950.0    500   10.0                         200     20\n",
+     ":12: a second listing (the first's header is line 4): a file holds one sounding"},
+    {"wide.txt", "   PRES   HGHT                              TEMP   DRCT   SKNT\n"
+     "    hPa     m                                 C    deg   knot\n",
+     ":1: the listing's column TEMP is wider than a listing's columns"},
+    {"csv-hex.csv", "altitude (m),pressure (hPa),temperature (K)\n100,0x384,280\n",
+     ":2: pressure '0x384': expected a number"},
     {"nonmono.txt", W_HEAD
      "  950.0    500   10.0                         270     10\n"
      "  900.0    400    8.0                         270     10\n"
@@ -251,10 +286,7 @@ static void refused(void)
         sounding *s = sounding_read(p, u, 1, err, sizeof err);
         CHECK(s == NULL, "%s is refused", r->name);
         sounding_free(s);
-        if (strcmp(r->says, "no '") == 0) /* a CSV reading of a header without commas */
-            CHECK(err[0] != '\0', "%s: a message", r->name);
-        else
-            CHECK_CONTAINS(err, r->says, r->name);
+        CHECK_CONTAINS(err, r->says, r->name);
         CHECK(strncmp(err, p, strlen(p)) == 0, "%s: the message starts with the file: %s",
               r->name, err);
     }
@@ -265,6 +297,15 @@ static void refused(void)
     s = sounding_read(dir, u, 1, err, sizeof err);
     CHECK(s == NULL, "a directory is refused");
     CHECK_CONTAINS(err, "not a regular file", "a directory");
+    /* a FIFO is refused, not waited on */
+    char fifo[600];
+    snprintf(fifo, sizeof fifo, "%s/fifo", dir);
+    if (mkfifo(fifo, 0600) == 0) {
+        s = sounding_read(fifo, u, 1, err, sizeof err);
+        CHECK(s == NULL, "a FIFO is refused");
+        CHECK_CONTAINS(err, "fifo: not a regular file", "a FIFO");
+        sounding_free(s);
+    }
     /* a wind profile needs no temperature */
     const char *p = write_file("wind.csv", "altitude (ft),wind_speed (kt),wind_direction (deg)\n"
                                            "0,5,10\n5000,15,30\n");
@@ -284,7 +325,7 @@ static void layers(void)
     char err[256];
     double z[] = {0.0, 1000.0}, v[] = {5.0, 15.0}, from[] = {0.0, M_PI / 2.0};
     sounding *s = sounding_wind_layers(z, v, from, 2, err, sizeof err);
-    double e, n;
+    double e = NAN, n = NAN;
     CHECK(s && sounding_wind(s, 500.0, &e, &n) == 0, "layers: inside");
     CHECK_REL(n, -2.5, 1e-14, "layers halfway: north");
     CHECK_REL(e, -7.5, 1e-14, "layers halfway: east");
