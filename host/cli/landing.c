@@ -48,6 +48,6 @@ int case_landing(const config_system *cs, chain *ch, const report_case *c, doubl
                                 r.v_horizontal_ms, r.energy_j, r.energy_vertical_j,
                                 r.energy_horizontal_j};
     for (int k = 0; k < LANDING_EXTRAS; k++)
-        values[k] = v[k];
+        values[k] = v[k] + 0.0; /* (-0, from a calm wind's components, printed as 0) */
     return 0;
 }

@@ -91,6 +91,10 @@ double chain_density(double altitude_m);
  * the standard one, or with [atmosphere] temperature_offset, a day warmer by
  * that much at the standard pressure, rho = p / (R (T + dT)). */
 double chain_system_density(chain *c, double altitude_m);
+/* The altitudes (m) the system's atmosphere covers: the standard one's, or
+ * its sounding's temperature and pressure; and what it is, for a message
+ * ("the atmosphere model", "the sounding FILE"). */
+void chain_air_span(const chain *c, double *lo_m, double *hi_m, const char **what);
 
 /* chain_run, keeping in before[i] the state each stage i began from (the
  * closed form's hand-over), *reached of them: all of them where every stage

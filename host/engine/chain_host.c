@@ -89,6 +89,20 @@ static double system_density(chain *c, double altitude_m)
     return c->atm_p[i] / (CHUTE_GAS_CONSTANT_AIR * (dt == 0.0 ? c->atm_t[i] : c->atm_t[i] + dt));
 }
 
+void chain_air_span(const chain *c, double *lo_m, double *hi_m, const char **what)
+{
+    const sounding *s = c->cs->sounding;
+    if (s && s->thermo.n) {
+        *lo_m = s->thermo.z_m[0];
+        *hi_m = s->thermo.z_m[s->thermo.n - 1];
+        *what = "the sounding";
+    } else {
+        *lo_m = CHUTE_ATMOSPHERE_MIN_M;
+        *hi_m = CHUTE_ATMOSPHERE_MAX_M;
+        *what = "the atmosphere model";
+    }
+}
+
 double chain_system_density(chain *c, double altitude_m)
 {
     return system_density(c, altitude_m);

@@ -13,8 +13,15 @@ static int wind_at(const drift_case *c, double z, double *e, double *n, char *er
 {
     if (sounding_wind(c->wind, z, e, n) == 0)
         return 0;
-    snprintf(err, errlen, "no wind at %.0f m (%.0f ft) above mean sea level: the wind's "
-                          "levels do not reach it", z, z / 0.3048);
+    const sounding_series *q = &c->wind->wind;
+    if (q->n)
+        snprintf(err, errlen, "no wind at %.0f m (%.0f ft) above mean sea level: the wind's "
+                              "levels cover %.0f m (%.0f ft) to %.0f m (%.0f ft)",
+                 z, z / 0.3048, q->z_m[0], q->z_m[0] / 0.3048, q->z_m[q->n - 1],
+                 q->z_m[q->n - 1] / 0.3048);
+    else
+        snprintf(err, errlen, "no wind at %.0f m (%.0f ft) above mean sea level", z,
+                 z / 0.3048);
     return -1;
 }
 

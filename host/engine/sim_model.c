@@ -21,11 +21,12 @@ static void fail(sim_run *r, const char *why)
     }
 }
 
-static double clamp_altitude(double z)
+static double clamp_altitude(const chain *ch, double z)
 {
-    return !(z >= CHUTE_ATMOSPHERE_MIN_M) ? CHUTE_ATMOSPHERE_MIN_M
-           : z > CHUTE_ATMOSPHERE_MAX_M   ? CHUTE_ATMOSPHERE_MAX_M
-                                          : z;
+    double lo, hi;
+    const char *what;
+    chain_air_span(ch, &lo, &hi, &what);
+    return !(z >= lo) ? lo : z > hi ? hi : z;
 }
 
 /* The point the stage sees at (t, y). */
@@ -43,7 +44,7 @@ int sim_point_at(sim_run *r, double t, const double *y, chute_sim_point *p)
     /* A trial step of the integrator may reach outside the atmosphere model:
      * the air at its edge there (the step is then rejected for its error);
      * an accepted point outside it fails the case (accepted_in_air). */
-    double zl = clamp_altitude(y[1]), zp = clamp_altitude(y[5]);
+    double zl = clamp_altitude(r->ch, y[1]), zp = clamp_altitude(r->ch, y[5]);
     p->rho_load_kgm3 = chain_system_density(r->ch, zl);
     p->rho_pack_kgm3 = chain_system_density(r->ch, zp);
     if (!(p->rho_load_kgm3 > 0.0) || !(p->rho_pack_kgm3 > 0.0)) {

@@ -512,11 +512,17 @@ static int step_checks(sim_flight *f)
                                         "not finite)", f->id, t);
             return f->rc = CHUTE_ERR_NUMERIC;
         }
-    if (!(y[1] >= CHUTE_ATMOSPHERE_MIN_M && y[1] <= CHUTE_ATMOSPHERE_MAX_M &&
-          y[5] >= CHUTE_ATMOSPHERE_MIN_M && y[5] <= CHUTE_ATMOSPHERE_MAX_M)) {
-        snprintf(f->err, f->errlen, "%s: a body left the atmosphere model (-5 km to 86 km) at "
-                                    "%.6g s (the load at %.6g m, the canopy at %.6g m)", f->id, t,
-                 y[1], y[5]);
+    double lo, hi;
+    const char *air;
+    chain_air_span(f->run.ch, &lo, &hi, &air);
+    if (!(y[1] >= lo && y[1] <= hi && y[5] >= lo && y[5] <= hi)) {
+        char span[80];
+        if (lo == CHUTE_ATMOSPHERE_MIN_M && hi == CHUTE_ATMOSPHERE_MAX_M)
+            snprintf(span, sizeof span, "-5 km to 86 km");
+        else
+            snprintf(span, sizeof span, "%.6g m to %.6g m", lo, hi);
+        snprintf(f->err, f->errlen, "%s: a body left %s (%s) at %.6g s (the load at %.6g m, the "
+                                    "canopy at %.6g m)", f->id, air, span, t, y[1], y[5]);
         return f->rc = CHUTE_ERR_PHYSICS;
     }
     if (sim_bodies_at(&f->run, t, y, &f->p, &f->b) != 0)

@@ -25,6 +25,17 @@ static char *beside(const char *system_path, const char *name)
     return p;
 }
 
+/* Where an entry's line is, for a message about another key: "line 12",
+ * or the option that gave it ("--set 'atmosphere.sounding=x'"). */
+static const char *where(const ini_doc *d, int line, char *buf, size_t len)
+{
+    if (line < 0 && (size_t)-line <= d->n_sets)
+        snprintf(buf, len, "%s '%s'", d->sets[-line - 1].option, d->sets[-line - 1].text);
+    else
+        snprintf(buf, len, "line %d", line);
+    return buf;
+}
+
 /* The lowest landing zone and the highest release of the file's cases. */
 static void drop_span(const config_system *cs, double *lo, double *hi)
 {
@@ -80,11 +91,14 @@ int parse_sounding(ini_doc *d, units *u, config_system *cs)
     entry *e = doc_get(d, "atmosphere", "sounding");
     if (!e)
         return 0;
-    if (cs->temperature_offset_k != 0.0) {
-        entry *t = doc_get(d, "atmosphere", "temperature_offset");
-        doc_fail(d, e->line, "[atmosphere] 'sounding': give it or temperature_offset "
-                             "(line %d), not both: the sounding's temperatures are the day's",
-                 t ? t->line : 0);
+    entry *t = doc_get(d, "atmosphere", "temperature_offset");
+    entry *spread = doc_get(d, "dispersion", "atmosphere.temperature_offset");
+    if (cs->temperature_offset_k != 0.0 || spread) {
+        char at[300];
+        doc_fail(d, e->line, "[atmosphere] 'sounding': give it or %s (%s), not both: the "
+                             "sounding's temperatures are the day's",
+                 spread ? "[dispersion] atmosphere.temperature_offset" : "temperature_offset",
+                 where(d, spread ? spread->line : t ? t->line : 0, at, sizeof at));
         return -1;
     }
     cs->sounding = read_file_key(d, u, cs, "atmosphere", "sounding", 1);
@@ -99,18 +113,23 @@ static long parse_from(ini_doc *d, entry *e, double **out)
     const char *s = e->value, *it;
     size_t len;
     while (config_next_item(&s, &it, &len)) {
-        char item[80], msg[200] = "";
+        char *item = strndup(it, len), msg[300] = "";
         double rad = NAN;
-        snprintf(item, sizeof item, "%.*s", (int)(len < 70 ? len : 70), it);
+        if (!item) {
+            free(v);
+            doc_fail(d, e->line, "out of memory");
+            return -1;
+        }
         int bad = len == 0 ? (snprintf(msg, sizeof msg, "an empty item"), 1)
                            : units_parse_angle(item, &rad, msg, sizeof msg) != 0;
         if (!bad && !(rad >= 0.0 && rad <= 2.0 * M_PI * (1.0 + 1e-15))) {
-            snprintf(msg, sizeof msg, "expected a direction from 0 deg to 360 deg (true, the "
-                                      "one it blows from)");
+            snprintf(msg, sizeof msg, "'%.80s': expected a direction from 0 deg to 360 deg "
+                                      "(true, the one it blows from)", item);
             bad = 1;
         }
+        free(item);
         if (bad) {
-            doc_fail(d, e->line, "[wind] 'from': '%s': %s", item, msg);
+            doc_fail(d, e->line, "[wind] 'from': %s", msg);
             free(v);
             return -1;
         }
@@ -182,14 +201,23 @@ static int wind_from_keys(ini_doc *d, units *u, config_system *cs, const section
             goto out;
         }
     }
+    if (alt && nz < 2) {
+        doc_fail(d, alt->line, "[wind] 'altitudes': layers need two altitudes or more (a "
+                               "constant wind is speed and from)");
+        goto out;
+    }
     if (nz != nv || nz != nf) {
-        doc_fail(d, (alt ? alt : from)->line, "[wind]: %ld altitudes, %ld speeds and %ld "
-                 "directions: %s", nz, nv, nf,
-                 alt ? "give one of each a layer" : "a constant wind has one direction");
+        if (alt)
+            doc_fail(d, alt->line, "[wind]: %ld altitudes, %ld speeds and %ld directions: give "
+                     "one of each a layer", nz, nv, nf);
+        else
+            doc_fail(d, from->line, "[wind] 'from': a constant wind has one direction, not "
+                     "%ld", nf);
         goto out;
     }
     char err[300];
     cs->wind = sounding_wind_layers(z, v, f, (size_t)nz, err, sizeof err);
+    cs->wind_owned = 1; /* config_free's, also where it is refused below */
     if (!cs->wind)
         doc_fail(d, (alt ? alt : from)->line, "[wind] 'altitudes': %s", err);
     double lo, hi;
@@ -246,9 +274,10 @@ int parse_wind(ini_doc *d, units *u, config_system *cs)
                                                : !strcmp(k, "speeds") ? "altitudes"
                                                : !strcmp(k, "altitudes") ? "from" : NULL)
                 if (doc_get(d, "wind", k)) {
+                    char at[300];
                     doc_fail(d, doc_get(d, "wind", k)->line, "[wind] '%s': a profile file "
-                             "(line %d) gives the winds: give one or the other", k,
-                             profile->line);
+                             "(%s) gives the winds: give one or the other", k,
+                             where(d, profile->line, at, sizeof at));
                     return -1;
                 }
             if (!(cs->wind = read_file_key(d, u, cs, "wind", "profile", 0)))

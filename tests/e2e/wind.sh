@@ -125,7 +125,13 @@ refuse nofrom "[wind] missing 'from'"
 wind_file from400 'speed = 5 kt\nfrom = 400 deg\n'
 refuse from400 "[wind] 'from': '400 deg': expected a direction from 0 deg to 360 deg"
 wind_file fromempty 'altitudes = 0 ft, 30000 ft\nspeeds = 5 kt, 6 kt\nfrom = 10 deg,\n'
-refuse fromempty "[wind] 'from': '': an empty item"
+refuse fromempty "[wind] 'from': an empty item"
+wind_file onelayer 'altitudes = 5000 ft\nspeeds = 20 kt\nfrom = 270 deg\n'
+refuse onelayer "[wind] 'altitudes': layers need two altitudes or more"
+wind_file twofrom 'speed = 5 kt\nfrom = 10 deg, 20 deg\n'
+refuse twofrom "[wind] 'from': a constant wind has one direction, not 2"
+wind_file longfrom "speed = 5 kt\nfrom = 270.$(printf '%075d' 0) deg\n"
+expect 0 check "$work/longfrom.ini" && ok "a long direction is read whole" || bad "long from"
 wind_file count 'altitudes = 0 ft, 30000 ft\nspeeds = 5 kt, 6 kt\nfrom = 10 deg\n'
 refuse count "[wind]: 2 altitudes, 2 speeds and 1 directions"
 wind_file both 'speed = 5 kt\nspeeds = 5 kt\nfrom = 10 deg\n'
@@ -157,6 +163,14 @@ refuse sound-bad "bad.csv:4: altitude 8000 m after 9000 m (line 3)"
 sed 's/sounding = low.csv/sounding = standard-sounding.csv\ntemperature_offset = 5 K/' "$work/sound-low.ini" >"$work/sound-offset.ini"
 refuse sound-offset "[atmosphere] 'sounding': give it or temperature_offset"
 sed 's/sounding = low.csv/sounding = standard-sounding.csv/' "$work/sound-low.ini" >"$work/sound-ok.ini"
+# a dispersion of the temperature offset would change nothing with a sounding: refused
+cp "$work/sound-ok.ini" "$work/sound-disp.ini"
+printf '\n[dispersion]\natmosphere.temperature_offset = normal(0 K, 5 K)\n' >>"$work/sound-disp.ini"
+refuse sound-disp "[atmosphere] 'sounding': give it or [dispersion] atmosphere.temperature_offset (line"
+# a key given by --set is named by it, not by a line
+expect 2 check "$work/sound-ok.ini" --set 'atmosphere.temperature_offset=10 K' &&
+    has err "give it or temperature_offset (--set 'atmosphere.temperature_offset=10 K')" &&
+    ok "--set's key named by its option in the message" || bad "--set named"
 expect 0 check "$work/sound-ok.ini" && ok "a sounding beside the system file, by its name" || bad "sounding beside"
 # a case beyond the sounding (--altitudes): that case fails with why, exit 1
 expect 1 run "$work/sound-ok.ini" --altitudes '6500 ft, 45000 ft' --format csv &&
