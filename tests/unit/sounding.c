@@ -74,7 +74,7 @@ static void wyoming_values(void)
     CHECK_REL(t, 0.5 * (tv + tv1), 1e-13, "T halfway");
     CHECK_REL(pa, sqrt(95000.0 * 85000.0), 1e-13, "p halfway (geometric mean)");
     /* the wind: from 270 deg at 10 kt blows toward the east */
-    double e, n;
+    double e = NAN, n = NAN;
     CHECK(sounding_wind(s, z0, &e, &n) == 0, "wind at the first level");
     CHECK_REL(e, 10.0 * KT, 1e-14, "from 270: east");
     CHECK(fabs(n) < 1e-14, "from 270: no north component, got %g", n);
@@ -120,7 +120,7 @@ static void csv_values(void)
     double tv = 283.15 * (1.0 + 4e-3 / (18.015 / 28.9644)) / (1.0 + 4e-3);
     CHECK_REL(t, tv, 1e-12, "50 degF with 4 g/kg");
     CHECK_REL(pa, 29.0 * 3386.389, 1e-14, "29 inHg");
-    double e, n;
+    double e = NAN, n = NAN;
     sounding_wind(s, 304.8, &e, &n);
     CHECK_REL(n, 10.0 * KT, 1e-14, "from 180: toward the north");
     /* the wind's levels are the rows that have one: 1000 ft and 3000 ft */
