@@ -270,6 +270,10 @@ add_test(NAME sounding COMMAND test_sounding ${PROJECT_SOURCE_DIR})
 add_executable(test_drift unit/drift.c)
 target_link_libraries(test_drift PRIVATE chuteperf_core)
 add_test(NAME drift COMMAND test_drift)
+# Warnings counted by kind (host/engine/warn_tally.c).
+add_executable(test_warn_tally unit/warn_tally.c)
+target_link_libraries(test_warn_tally PRIVATE chuteperf_core)
+add_test(NAME warn_tally COMMAND test_warn_tally)
 
 # libFuzzer targets (CHUTEPERF_FUZZ=ON, clang).  Each CTest runs a target for
 # a bounded number of inputs from the seeds in conf/, from an empty corpus
