@@ -240,6 +240,23 @@ for f in "$root"/conf/systems/*.ini; do
     run 0 run "$f" --format csv && [ "$(wc -l <"$work/out")" -gt 1 ] && ok "run $(basename "$f")" || bad "run $(basename "$f")"
 done
 run 0 run "$root"/conf/systems/*.ini && ok "run conf/systems/*.ini together" || bad "run all"
+# every option that takes one value is refused when given twice (exit 2,
+# naming it), whichever the command; the lists --set and --vary may repeat
+for spec in '--format csv' '--units si' '-o x.csv' '--output x.csv' '--altitudes 6500ft' \
+    '--speeds 90kt' '--altitude 6500ft' '--speed 90kt' '--samples 10' '--seed 1' '--threads 1' \
+    '--raw r.csv' '--shard 1/2' '--history h.csv' '--tolerance 1e-8' '--max-steps 5000' \
+    '--require-margin 0.1' '--script s.gp' '--chain free_fall' '--canopy ringsail' \
+    '--x load.weight'; do
+    # shellcheck disable=SC2086
+    set -- $spec
+    name=$1
+    [ "$name" = -o ] && name=--output
+    run 2 run "$root/conf/systems/t10.ini" $spec $spec &&
+        has err "option '$name' is given twice: give it once" && [ ! -s "$work/out" ] &&
+        ok "$1 given twice: refused" || bad "$1 given twice"
+done
+run 0 run "$root/conf/systems/t10.ini" --set 'load.weight=260 lb' --set 'lines.count=31' &&
+    ok "--set may repeat" || bad "--set twice"
 
 echo "cli: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]
