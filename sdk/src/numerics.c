@@ -41,12 +41,7 @@ chute_workspace *chute_workspace_new(void)
     }
     for (size_t i = 0; i < CHUTE_GL_POINTS; i++)
         gsl_integration_glfixed_point(0.0, 1.0, i, &ws->gl_x[i], &ws->gl_w[i], ws->gl);
-    for (size_t i = 0; i < CHUTE_FILLING_SLOTS; i++)
-        ws->fill.slot[i].valid = 0;
-    ws->fill.next = 0;
-    for (size_t i = 0; i < CHUTE_FILLING_MODELS; i++)
-        ws->fill.nodes[i].model = NULL;
-    ws->fill.next_nodes = 0;
+    /* the filling memo's slots and nodes start empty: calloc's zeros */
     return ws;
 }
 
