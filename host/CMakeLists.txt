@@ -3,7 +3,7 @@ add_library(chuteperf_core STATIC
   cli/cli.c cli/cmd_info.c cli/cmd_montecarlo.c cli/cmd_plot.c cli/cmd_run.c cli/cmd_simulate.c
   cli/cmd_sweep.c cli/common.c cli/landing.c
   output/charts.c output/mc_report.c output/numfmt.c output/output.c output/report.c
-  output/report_json.c output/sim_history.c output/warn.c
+  output/report_json.c output/report_values.c output/sim_history.c output/warn.c
   engine/chain.c engine/chain_host.c engine/margin.c engine/mc_statefile.c engine/opening.c
   engine/mc_stats.c engine/montecarlo.c engine/simulate.c engine/sweep.c
   engine/sim_model.c engine/sim_peaks.c engine/validity.c engine/warn_tally.c engine/drift.c

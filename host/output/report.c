@@ -1,5 +1,5 @@
 #include "output/report.h"
-#include "output/report_internal.h"
+#include "output/report_json.h"
 
 #include "output/numfmt.h"
 #include "base/text.h"
@@ -14,31 +14,6 @@ enum {
     WARN_LINE = 320,
     WARN_LINES = REPORT_MAX_WARNED * (2 * MARGIN_MEMBERS + CHAIN_MAX_DECLARED)
 };
-
-/* ---- The results, from the table of plugin.h ------------------------- */
-
-static const builtin_result builtin_table[CHUTE_RESULT_COUNT] = {
-#define X(id, name, symbol, dim, field, column, help) \
-    {#name, symbol, dim, offsetof(chute_state, field), CHUTE_HAVE_##id, column},
-    CHUTE_RESULTS(X)
-#undef X
-};
-
-/* The built-in results in the report's order (V_s, V_e, t_Dt, ...). */
-const builtin_result *report_builtin(int column)
-{
-    static const builtin_result *const by_column[CHUTE_RESULT_COUNT] = {
-#define X(id, name, symbol, dim, field, column, help) [column] = &builtin_table[CHUTE_RESULT_##id],
-        CHUTE_RESULTS(X)
-#undef X
-    };
-    return column >= 0 && column < CHUTE_RESULT_COUNT ? by_column[column] : NULL;
-}
-
-double report_builtin_value(const chute_state *st, const builtin_result *b)
-{
-    return *(const double *)((const char *)st + b->offset);
-}
 
 /* The table's width and decimals of a result's cell. */
 static void cell_format(const builtin_result *b, chute_dimension dim, int *width, int *prec)
@@ -132,31 +107,9 @@ static int declared_index(const report *r, const report_column *col)
 #define suffix units_column_suffix
 #define csv_string text_csv_field
 
-/* A varied key's value in the output's units: a temperature difference in
- * K, an angle in degrees (either system), else its dimension's unit. */
-double report_input_factor(units_system us, const report_input *in)
-{
-    return in->temperature ? units_out_temp_factor(us)
-           : in->angle     ? 180.0 / 3.14159265358979323846
-                           : units_out_factor(us, in->dim);
-}
-
-const char *report_input_symbol(units_system us, const report_input *in)
-{
-    return in->temperature ? units_out_temp_symbol(us)
-           : in->angle     ? "deg"
-                           : units_out_symbol(us, in->dim);
-}
-
 static int input_has_unit(const report_input *in)
 {
     return in->temperature || in->angle || in->dim != CHUTE_DIM_NONE;
-}
-
-double report_case_v0(const report_case *c)
-{
-    /* a stage's own launch speed (ABI 1.5), where one replaced the case's */
-    return c->st.v0_used_ms > 0.0 && isfinite(c->st.v0_used_ms) ? c->st.v0_used_ms : c->v0_ms;
 }
 
 void report_case_name(char *buf, size_t len, units_system us, const report_case *c)

@@ -14,45 +14,11 @@
 #include "system/config.h"
 #include "engine/margin.h"
 #include "system/units.h"
+#include "output/report_values.h"
 
 #include <stdio.h>
 
 typedef enum report_format { REPORT_TABLE = 0, REPORT_CSV = 1, REPORT_JSON = 2 } report_format;
-
-/* A quantity beyond the contract's that a command reports for each case
- * (simulate's, run's closed-form indicators): its CSV column "<name>_<unit
- * suffix>" (or "<name>" for a yes/no, labelled or dimensionless one) after
- * the contract's columns (or, trailing, after the declared results'), a
- * member of the case's object `group` in JSON, a line under the case in the
- * table. */
-typedef struct report_extra {
-    char name[96];
-    chute_dimension dim;
-    int yes_no; /* 1: the value is 1 (yes) or 0 (no) */
-    /* or, where not NULL: the value is an index into these words
-     * (NULL-ended), written as the word (a text in JSON) */
-    const char *const *labels;
-    int table_hide;    /* 1: not on the table's line under the case */
-    int trailing;      /* 1: the CSV's column after the declared results' */
-    const char *group; /* the JSON object of the case it goes in (NULL: "simulation") */
-} report_extra;
-
-typedef struct report_case {
-    double release_altitude_m;
-    double landing_altitude_m;
-    double v0_ms;
-    int status;       /* CHUTE_OK or the failing status */
-    char error[512];  /* why the case failed */
-    chute_state st;
-    const chain *ch;  /* that ran it: its events and declared results */
-    margin_result margin; /* of a computed case */
-    const double *extra;  /* report_set_extras' values, SI (NaN: none), or NULL */
-    /* the case's events, where they are not the chain's (simulate's), or NULL */
-    const chute_event *events;
-    size_t n_events;
-    /* a line the table prints under the case (NULL: none) */
-    const char *note;
-} report_case;
 
 /* A column of declared results in the CSV: the union, in the order first
  * seen, of the results the run's systems declare (a system without it
@@ -78,16 +44,6 @@ typedef struct report report;
 report *report_begin(FILE *out, FILE *warn, report_format fmt, units_system us,
                      const report_column *cols, size_t n_cols);
 
-/* A key a sweep varies (--vary): its CSV column "<section>_<key>_<unit
- * suffix>" after the contract's columns, before the declared results. */
-typedef struct report_input {
-    char key[160];  /* section.key */
-    char name[160]; /* section_key: the column's stem */
-    chute_dimension dim;
-    int temperature; /* a temperature difference: K in both unit systems (dim NONE) */
-    int angle;       /* an angle (the path angle): degrees in both (dim NONE) */
-} report_input;
-
 /* report_begin with the columns of the varied keys. */
 report *report_begin_inputs(FILE *out, FILE *warn, report_format fmt, units_system us,
                             const report_column *cols, size_t n_cols, const report_input *in,
@@ -108,9 +64,6 @@ void report_set_margin_note(report *r, const char *note);
  * run has a stage that replaces the launch speed, ABI 1.5). */
 void report_set_v0_input(report *r);
 
-/* The case's launch speed as used: a stage's own (chute_state.v0_used_ms)
- * where one replaced the case's, else the case's. */
-double report_case_v0(const report_case *c);
 void report_system_begin(report *r, const config_system *cs, const chain *ch);
 void report_case_row(report *r, const report_case *c);
 void report_system_end(report *r);

@@ -1,6 +1,6 @@
-/* The report as JSON (report_internal.h): the document's head, each
+/* The report as JSON (report_json.h): the document's head, each
  * system's and each case's objects. */
-#include "output/report_internal.h"
+#include "output/report_json.h"
 
 #include "plugins/canopy.h"
 
