@@ -355,8 +355,8 @@ static void count_events(worker *w, size_t g)
 
 /* Case c of sample i through the chain (bad: the system refused the draws,
  * why in msg; alt_d, v_d the drawn release altitude and speed, or NaN). */
-static void one_case(worker *w, uint64_t i, size_t c, int bad, const char *msg, double alt_d,
-                     double v_d)
+static void sample_case(worker *w, uint64_t i, size_t c, int bad, const char *msg, double alt_d,
+                        double v_d)
 {
     shared *sh = w->sh;
     const dispersion *d = sh->d;
@@ -415,7 +415,7 @@ static int one_sample(worker *w, uint64_t i)
             v_d = w->vals[k];
     }
     for (size_t c = s->c0; c < s->c1; c++)
-        one_case(w, i, c, bad, msg, alt_d, v_d);
+        sample_case(w, i, c, bad, msg, alt_d, v_d);
     return 0;
 }
 
