@@ -10,7 +10,8 @@ add_library(chuteperf_core STATIC
   system/config.c system/config_conditions.c system/config_describe.c system/config_doc.c
   system/config_target.c system/config_values.c system/dispersion.c system/materials.c system/units.c
   system/units_text.c system/sounding.c system/config_wind.c
-  plugins/abi.c plugins/canopy.c plugins/checks.c plugins/loader.c plugins/search.c
+  plugins/abi.c plugins/canopy.c plugins/checks.c plugins/loader.c plugins/loader_core.c
+  plugins/search.c
   stages/builtin_descent.c stages/builtin_inflation.c stages/builtin_line_deployment.c
   base/suggest.c base/text.c)
 target_include_directories(chuteperf_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -7,7 +7,7 @@
 /* The checks of what a plugin hands the host: text fit to print, every
  * pointer and string against the object's own segments, the plugin's
  * struct and parameter table, its entry symbol, a canopy module's entry. */
-#include "plugins/loader_internal.h"
+#include "plugins/checks.h"
 
 #include "base/text.h"
 
@@ -377,12 +377,6 @@ int check_header_sized(const chute_abi_header *h, const char *what,
     return 0;
 }
 
-static int check_header(const chute_abi_header *h, const char *what, const char *structure,
-                        char *err, size_t errlen)
-{
-    return check_header_sized(h, what, structure, ABI_PLUGIN, err, errlen);
-}
-
 /* A field of kind in a config of a plugin of that minor (the LIST field's
  * is the minor's: abi.h). */
 static size_t field_size(chute_param_kind kind, unsigned minor)
@@ -705,13 +699,6 @@ int loader_check_one(const chute_plugin *p, const objmap *m, const char *what, c
     if (check_param_table(p, m, what, err, errlen) != 0)
         return -1;
     return check_notes(p, m, what, err, errlen);
-}
-
-int loader_check_plugin(const chute_plugin *p, const char *what, char *err, size_t errlen)
-{
-    if (check_header(&p->hdr, what, "plugin struct", err, errlen) != 0)
-        return -1;
-    return loader_check_one(p, NULL, what, err, errlen);
 }
 
 /* The entry symbol at addr (from dlsym on the object lm): defined by that

@@ -4,7 +4,9 @@
  * followed. */
 #define _GNU_SOURCE
 
-#include "plugins/loader_internal.h"
+#include "plugins/loader.h"
+#include "plugins/checks.h"
+#include "plugins/search.h"
 
 #include "plugins/abi.h"
 
@@ -12,7 +14,6 @@
 
 #include "chuteperf/physics.h"
 
-#include "stages/builtin.h"
 #include "plugins/canopy.h"
 #include "base/suggest.h"
 
@@ -41,51 +42,6 @@
 #define ENTRY_SYMBOL "chute_plugin_entry_v1"
 
 static void plugin_copy_free(const chute_plugin *c);
-
-static const chute_plugin *const builtins[] = {&builtin_line_deployment, &builtin_inflation,
-                                              &builtin_descent};
-#define N_BUILTINS (sizeof builtins / sizeof builtins[0])
-
-size_t loader_builtin_count(void)
-{
-    return N_BUILTINS;
-}
-
-const chute_plugin *loader_builtin(size_t i)
-{
-    return i < N_BUILTINS ? builtins[i] : NULL;
-}
-
-static const chute_plugin *find_builtin(const char *id)
-{
-    for (size_t i = 0; i < N_BUILTINS; i++)
-        if (strcmp(builtins[i]->id, id) == 0)
-            return builtins[i];
-    return NULL;
-}
-
-int loader_valid_id(const char *id)
-{
-    size_t n = 0;
-    for (const char *c = id; *c; c++, n++)
-        if (!((*c >= 'a' && *c <= 'z') || (*c >= '0' && *c <= '9') || *c == '_'))
-            return 0;
-    return n >= 1 && n <= 64;
-}
-
-/* The host's own sections (system/config.c's host tables): no plugin may
- * take one of their names. */
-static const char *const reserved_ids[] = {"atmosphere", "canopy", "conditions", "dispersion",
-                                           "lines",      "load",   "strength",   "system",
-                                           "wind",       NULL};
-
-int loader_reserved_id(const char *id)
-{
-    for (size_t i = 0; reserved_ids[i]; i++)
-        if (strcmp(reserved_ids[i], id) == 0)
-            return 1;
-    return 0;
-}
 
 static int add_dir(loader *ld, const char *dir)
 {
@@ -210,6 +166,19 @@ size_t loader_dir_count(const loader *ld)
 const char *loader_dir(const loader *ld, size_t i)
 {
     return i < ld->n_dirs ? ld->dirs[i] : NULL;
+}
+
+static int check_header(const chute_abi_header *h, const char *what, const char *structure,
+                        char *err, size_t errlen)
+{
+    return check_header_sized(h, what, structure, ABI_PLUGIN, err, errlen);
+}
+
+int loader_check_plugin(const chute_plugin *p, const char *what, char *err, size_t errlen)
+{
+    if (check_header(&p->hdr, what, "plugin struct", err, errlen) != 0)
+        return -1;
+    return loader_check_one(p, NULL, what, err, errlen);
 }
 
 /* ---- Loading --------------------------------------------------------------- */
@@ -429,7 +398,7 @@ int loader_open_file(loader *ld, const char *path, const chute_plugin **out, cha
     char name_id[72] = "";
     if (len - 3 < sizeof name_id)
         snprintf(name_id, sizeof name_id, "%.*s", (int)(len - 3), file);
-    if (loader_valid_id(name_id) && find_builtin(name_id)) {
+    if (loader_valid_id(name_id) && loader_find_builtin(name_id)) {
         snprintf(err, errlen, "%s: the id '%s' is a built-in stage's; choose another", what,
                  name_id);
         return -1;
@@ -621,7 +590,7 @@ const char *loader_text_problem(loader *ld, const chute_plugin *p, const char *s
 {
     if (!s)
         return "is NULL";
-    if (find_builtin(p->id) == p)
+    if (loader_find_builtin(p->id) == p)
         return NULL; /* the host's own */
     const objmap *own = NULL;
     for (size_t i = 0; i < ld->n_items && !own; i++)
@@ -642,7 +611,7 @@ int loader_find(loader *ld, const char *id, const chute_plugin **out, char *err,
         snprintf(err, errlen, "'%s' is not a method id: an id is [a-z0-9_]+, never a path", id);
         return -1;
     }
-    const chute_plugin *b = find_builtin(id);
+    const chute_plugin *b = loader_find_builtin(id);
     if (b) {
         *out = b;
         return 0;
@@ -704,4 +673,123 @@ int loader_find_canopy(loader *ld, const char *id, const canopy_module **out, ch
     for (size_t i = 0; i < ld->n_dirs && n < errlen; i++)
         n += (size_t)snprintf(err + n, errlen - n, "%s %s", i ? "," : "", ld->dirs[i]);
     return -1;
+}
+
+/* ---- The search path's files -------------------------------------------- */
+
+int loader_trusted_file(const char *path, char *why, size_t len)
+{
+    struct stat st;
+    return check_file(path, &st, why, len) == 0 ? 0 : -1;
+}
+
+/* ---- Scanning the search directories ------------------------------------- */
+
+struct winner {
+    char id[72];
+    char *path;
+};
+
+struct scan_ctx {
+    loader *ld;
+    void (*fn)(void *, const loader_entry *);
+    void *ctx;
+    struct winner *won;
+    size_t n_won, cap_won;
+    int canopies;
+};
+
+static void scan_cb(void *c, size_t dir, const char *id, const char *path, const char *why)
+{
+    struct scan_ctx *s = c;
+    loader_entry e = {LOADER_ENTRY_SKIPPED, id, NULL, path, NULL, why, dir, NULL};
+    if (!id) {
+        e.kind = LOADER_ENTRY_DIR_SKIPPED;
+        s->fn(s->ctx, &e);
+        return;
+    }
+    if (why) {
+        s->fn(s->ctx, &e);
+        return;
+    }
+    for (size_t k = 0; k < s->n_won; k++)
+        if (strcmp(s->won[k].id, id) == 0) {
+            e.kind = LOADER_ENTRY_SHADOWED;
+            e.winner = s->won[k].path;
+            s->fn(s->ctx, &e);
+            return;
+        }
+    if (s->n_won == s->cap_won) {
+        size_t cap = s->cap_won ? 2 * s->cap_won : 16;
+        struct winner *nw = realloc(s->won, cap * sizeof *nw);
+        if (nw) {
+            s->won = nw;
+            s->cap_won = cap;
+        }
+    }
+    char *copy = s->n_won < s->cap_won ? strdup(path) : NULL;
+    if (copy) {
+        snprintf(s->won[s->n_won].id, sizeof s->won[s->n_won].id, "%s", id);
+        s->won[s->n_won++].path = copy;
+    }
+    char err[2048];
+    const chute_plugin *p = NULL;
+    const canopy_module *cm = NULL;
+    if (s->canopies ? loader_open_canopy_file(s->ld, path, &cm, err, sizeof err) != 0
+                    : loader_open_file(s->ld, path, &p, err, sizeof err) != 0) {
+        e.kind = LOADER_ENTRY_REFUSED;
+        e.reason = err;
+    } else {
+        e.kind = LOADER_ENTRY_PLUGIN;
+        e.plugin = p;
+        e.canopy = cm;
+        e.reason = NULL;
+    }
+    s->fn(s->ctx, &e);
+}
+
+/* The files of the search directories, methods or canopy modules. */
+static void scan_files(loader *ld, int canopies, void (*fn)(void *ctx, const loader_entry *e),
+                       void *ctx)
+{
+    struct scan_ctx s = {ld, fn, ctx, NULL, 0, 0, canopies};
+    loader_walk_dirs(ld, canopies, scan_cb, &s);
+    for (size_t k = 0; k < s.n_won; k++)
+        free(s.won[k].path);
+    free(s.won);
+}
+
+void loader_scan(loader *ld, void (*fn)(void *ctx, const loader_entry *e), void *ctx)
+{
+    for (size_t i = 0; i < loader_builtin_count(); i++) {
+        loader_entry e = {LOADER_ENTRY_BUILTIN, loader_builtin(i)->id, loader_builtin(i), NULL,
+                          NULL, NULL, 0, NULL};
+        fn(ctx, &e);
+    }
+    scan_files(ld, 0, fn, ctx);
+}
+
+void loader_scan_canopies(loader *ld, void (*fn)(void *ctx, const loader_entry *e), void *ctx)
+{
+    scan_files(ld, 1, fn, ctx);
+}
+
+static const char *builtin_name(size_t i)
+{
+    return loader_builtin(i)->id;
+}
+
+static const char *canopy_name(size_t i)
+{
+    return canopy_at(i)->id;
+}
+
+const char *loader_suggest(loader *ld, const char *id)
+{
+    return loader_suggest_from(ld, id, builtin_name, loader_builtin_count(), 0);
+}
+
+const char *loader_suggest_canopy(loader *ld, const char *id)
+{
+    return loader_suggest_from(ld, id, canopy_name, canopy_count(), 1);
 }

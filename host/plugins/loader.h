@@ -3,11 +3,11 @@
 #ifndef CHUTEPERF_LOADER_H
 #define CHUTEPERF_LOADER_H
 
+#include "plugins/loader_core.h"
+
 #include "chuteperf/plugin.h"
 
 #include <stddef.h>
-
-typedef struct loader loader;
 
 /* exe_dir: the directory of the running executable (for <exe>/plugins and
  * <exe>/../lib/chuteperf/plugins); may be NULL.  Reads CHUTEPERF_PLUGIN_PATH
@@ -49,14 +49,6 @@ int loader_find(loader *ld, const char *id, const chute_plugin **out, char *err,
 int loader_open_file(loader *ld, const char *path, const chute_plugin **out,
                      char *err, size_t errlen);
 
-/* 1 if id is a valid method id ([a-z0-9_]{1,64}). */
-int loader_valid_id(const char *id);
-
-/* 1 if id is a name the host keeps for a section of its own ([load],
- * [canopy], ...): no plugin may take it.  The system model's host sections
- * are each one of these (tests/test_loader.c checks it). */
-int loader_reserved_id(const char *id);
-
 /* Check a plugin's header, callbacks and parameter table, and that its id,
  * summary and parameter strings are valid UTF-8 without control characters.
  * `what` names it in messages (a file name, or "built-in stage 'x'").  No
@@ -79,10 +71,6 @@ const char *loader_library_file(void);
 /* Search directories in order, for messages and `list`. */
 size_t loader_dir_count(const loader *ld);
 const char *loader_dir(const loader *ld, size_t i);
-
-/* Built-in stages. */
-size_t loader_builtin_count(void);
-const chute_plugin *loader_builtin(size_t i);
 
 /* What loader_scan found.  Every <id>.so of a search directory is reported
  * once, in search order, the files of one directory sorted by name. */

@@ -1,7 +1,8 @@
 /* The search path's files: the trust rules (owner, mode, no links a user
  * does not own), the file an id names, scanning the directories, and the
  * names "did you mean" offers from them. */
-#include "plugins/loader_internal.h"
+#include "plugins/search.h"
+#include "plugins/checks.h"
 
 #include "base/suggest.h"
 
@@ -140,12 +141,6 @@ int check_file(const char *path, struct stat *st, char *why, size_t len)
     return 0;
 }
 
-int loader_trusted_file(const char *path, char *why, size_t len)
-{
-    struct stat st;
-    return check_file(path, &st, why, len) == 0 ? 0 : -1;
-}
-
 /* ---- Finding a file ------------------------------------------------------ */
 
 /* The file <dir>/<id><suffix> of the first search directory that has it:
@@ -186,7 +181,7 @@ static int by_name(const void *a, const void *b)
  * within a directory: why NULL for a trusted regular file, else the reason
  * it is passed over.  A directory that is passed over is reported with id
  * NULL. */
-static void walk_dirs(loader *ld, int canopies,
+void loader_walk_dirs(loader *ld, int canopies,
                       void (*fn)(void *, size_t, const char *, const char *, const char *),
                       void *ctx)
 {
@@ -262,95 +257,6 @@ static void walk_dirs(loader *ld, int canopies,
     }
 }
 
-struct winner {
-    char id[72];
-    char *path;
-};
-
-struct scan_ctx {
-    loader *ld;
-    void (*fn)(void *, const loader_entry *);
-    void *ctx;
-    struct winner *won;
-    size_t n_won, cap_won;
-    int canopies;
-};
-
-static void scan_cb(void *c, size_t dir, const char *id, const char *path, const char *why)
-{
-    struct scan_ctx *s = c;
-    loader_entry e = {LOADER_ENTRY_SKIPPED, id, NULL, path, NULL, why, dir, NULL};
-    if (!id) {
-        e.kind = LOADER_ENTRY_DIR_SKIPPED;
-        s->fn(s->ctx, &e);
-        return;
-    }
-    if (why) {
-        s->fn(s->ctx, &e);
-        return;
-    }
-    for (size_t k = 0; k < s->n_won; k++)
-        if (strcmp(s->won[k].id, id) == 0) {
-            e.kind = LOADER_ENTRY_SHADOWED;
-            e.winner = s->won[k].path;
-            s->fn(s->ctx, &e);
-            return;
-        }
-    if (s->n_won == s->cap_won) {
-        size_t cap = s->cap_won ? 2 * s->cap_won : 16;
-        struct winner *nw = realloc(s->won, cap * sizeof *nw);
-        if (nw) {
-            s->won = nw;
-            s->cap_won = cap;
-        }
-    }
-    char *copy = s->n_won < s->cap_won ? strdup(path) : NULL;
-    if (copy) {
-        snprintf(s->won[s->n_won].id, sizeof s->won[s->n_won].id, "%s", id);
-        s->won[s->n_won++].path = copy;
-    }
-    char err[2048];
-    const chute_plugin *p = NULL;
-    const canopy_module *cm = NULL;
-    if (s->canopies ? loader_open_canopy_file(s->ld, path, &cm, err, sizeof err) != 0
-                    : loader_open_file(s->ld, path, &p, err, sizeof err) != 0) {
-        e.kind = LOADER_ENTRY_REFUSED;
-        e.reason = err;
-    } else {
-        e.kind = LOADER_ENTRY_PLUGIN;
-        e.plugin = p;
-        e.canopy = cm;
-        e.reason = NULL;
-    }
-    s->fn(s->ctx, &e);
-}
-
-/* The files of the search directories, methods or canopy modules. */
-static void scan_files(loader *ld, int canopies, void (*fn)(void *ctx, const loader_entry *e),
-                       void *ctx)
-{
-    struct scan_ctx s = {ld, fn, ctx, NULL, 0, 0, canopies};
-    walk_dirs(ld, canopies, scan_cb, &s);
-    for (size_t k = 0; k < s.n_won; k++)
-        free(s.won[k].path);
-    free(s.won);
-}
-
-void loader_scan(loader *ld, void (*fn)(void *ctx, const loader_entry *e), void *ctx)
-{
-    for (size_t i = 0; i < loader_builtin_count(); i++) {
-        loader_entry e = {LOADER_ENTRY_BUILTIN, loader_builtin(i)->id, loader_builtin(i), NULL,
-                          NULL, NULL, 0, NULL};
-        fn(ctx, &e);
-    }
-    scan_files(ld, 0, fn, ctx);
-}
-
-void loader_scan_canopies(loader *ld, void (*fn)(void *ctx, const loader_entry *e), void *ctx)
-{
-    scan_files(ld, 1, fn, ctx);
-}
-
 struct suggest_ctx {
     const char *word;
     const char *best;
@@ -372,7 +278,7 @@ static void suggest_cb(void *c, size_t dir, const char *id, const char *path, co
 
 /* The closest of the built-in names (name(i) for i < n) and the files of
  * the search directories (canopy modules when canopies) to id. */
-static const char *suggest_from(loader *ld, const char *id, const char *(*name)(size_t),
+const char *loader_suggest_from(loader *ld, const char *id, const char *(*name)(size_t),
                                 size_t n, int canopies)
 {
     struct suggest_ctx s = {id, NULL, ""};
@@ -385,29 +291,9 @@ static const char *suggest_from(loader *ld, const char *id, const char *(*name)(
         snprintf(s.buf, sizeof s.buf, "%s", s.best);
         s.best = s.buf;
     }
-    walk_dirs(ld, canopies, suggest_cb, &s);
+    loader_walk_dirs(ld, canopies, suggest_cb, &s);
     if (!s.best)
         return NULL;
     snprintf(ld->suggestion, sizeof ld->suggestion, "%s", s.best);
     return ld->suggestion;
-}
-
-static const char *builtin_name(size_t i)
-{
-    return loader_builtin(i)->id;
-}
-
-static const char *canopy_name(size_t i)
-{
-    return canopy_at(i)->id;
-}
-
-const char *loader_suggest(loader *ld, const char *id)
-{
-    return suggest_from(ld, id, builtin_name, loader_builtin_count(), 0);
-}
-
-const char *loader_suggest_canopy(loader *ld, const char *id)
-{
-    return suggest_from(ld, id, canopy_name, canopy_count(), 1);
 }
