@@ -8,8 +8,8 @@ add_library(chuteperf_core STATIC
   engine/mc_stats.c engine/montecarlo.c engine/simulate.c engine/sweep.c
   engine/sim_model.c engine/sim_peaks.c engine/validity.c engine/warn_tally.c engine/drift.c
   system/config.c system/config_conditions.c system/config_describe.c system/config_doc.c
-  system/config_target.c system/config_values.c system/dispersion.c system/materials.c system/units.c
-  system/units_text.c system/sounding.c system/config_wind.c
+  system/config_tables.c system/config_target.c system/config_values.c system/config_wind.c
+  system/dispersion.c system/materials.c system/sounding.c system/units.c system/units_text.c
   plugins/abi.c plugins/canopy.c plugins/checks.c plugins/loader.c plugins/loader_core.c
   plugins/search.c
   stages/builtin_descent.c stages/builtin_inflation.c stages/builtin_line_deployment.c

@@ -37,7 +37,7 @@ int loader_valid_id(const char *id)
     return n >= 1 && n <= 64;
 }
 
-/* The host's own sections (system/config.c's host tables): no plugin may
+/* The host's own sections (system/config_tables.c's host tables): no plugin may
  * take one of their names. */
 static const char *const reserved_ids[] = {"atmosphere", "canopy", "conditions", "dispersion",
                                            "lines",      "load",   "strength",   "system",

@@ -294,14 +294,6 @@ static char *doc_reader(char *str, int num, void *stream)
     return str;
 }
 
-int known_key(const chute_param *table, const char *key)
-{
-    for (const chute_param *p = table; p->key; p++)
-        if (strcmp(p->key, key) == 0)
-            return 1;
-    return 0;
-}
-
 static void fail_unknown_key(ini_doc *d, int line, const char *section, const char *key,
                              const chute_param *table)
 {
