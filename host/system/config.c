@@ -437,7 +437,8 @@ static int parse_host_sections(ini_doc *d, units *u, loader *ld, config_system *
     if (!doc_section(d, "load")) {
         sys->load_mass_kg = NAN;
         sys->load_drag_area_m2 = NAN;
-    } else if (fill_table(d, u, "load", config_host_table("load"), sys, "every system", 1, NULL) != 0) {
+    } else if (fill_table(d, u, "load", config_host_table("load"), sys, "every system", 1,
+                          NULL) != 0) {
         return -1;
     }
     if (
@@ -450,7 +451,8 @@ static int parse_host_sections(ini_doc *d, units *u, loader *ld, config_system *
     {
         const section_rec *sec = doc_section(d, "atmosphere");
         cs->atmosphere_line = sec ? sec->line : 0;
-        if (fill_table(d, u, "atmosphere", config_host_table("atmosphere"), cs, "the atmosphere", 1, NULL) ||
+        if (fill_table(d, u, "atmosphere", config_host_table("atmosphere"), cs, "the atmosphere",
+                       1, NULL) ||
             parse_sounding(d, u, cs) != 0 || parse_wind(d, u, cs) != 0)
             return -1;
     }
@@ -462,7 +464,8 @@ static int parse_host_sections(ini_doc *d, units *u, loader *ld, config_system *
         cs->riser_strength_n = NAN;
         cs->extraction_line_strength_n = NAN;
     } else if (parse_members(d, u, cs) != 0 ||
-               fill_table(d, u, "strength", config_host_table("strength"), cs, "the margins", 1, NULL) != 0) {
+               fill_table(d, u, "strength", config_host_table("strength"), cs, "the margins", 1,
+                          NULL) != 0) {
         return -1;
     }
     if (sys->canopy_mass_kg > sys->parachute_mass_kg) {
