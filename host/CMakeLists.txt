@@ -3,14 +3,15 @@ add_library(chuteperf_core STATIC
   cli/cli.c cli/cmd_info.c cli/cmd_montecarlo.c cli/cmd_plot.c cli/cmd_run.c cli/cmd_simulate.c
   cli/cmd_sweep.c cli/common.c cli/landing.c
   output/charts.c output/mc_report.c output/numfmt.c output/output.c output/report.c
-  output/report_json.c output/sim_history.c output/warn.c
+  output/report_json.c output/report_values.c output/sim_history.c output/warn.c
   engine/chain.c engine/chain_host.c engine/margin.c engine/mc_statefile.c engine/opening.c
   engine/mc_stats.c engine/montecarlo.c engine/simulate.c engine/sweep.c
   engine/sim_model.c engine/sim_peaks.c engine/validity.c engine/warn_tally.c engine/drift.c
   system/config.c system/config_conditions.c system/config_describe.c system/config_doc.c
-  system/config_target.c system/config_values.c system/dispersion.c system/materials.c system/units.c
-  system/units_text.c system/sounding.c system/config_wind.c
-  plugins/abi.c plugins/canopy.c plugins/checks.c plugins/loader.c plugins/search.c
+  system/config_tables.c system/config_target.c system/config_values.c system/config_wind.c
+  system/dispersion.c system/materials.c system/sounding.c system/units.c system/units_text.c
+  plugins/abi.c plugins/canopy.c plugins/checks.c plugins/loader.c plugins/loader_core.c
+  plugins/search.c
   stages/builtin_descent.c stages/builtin_inflation.c stages/builtin_line_deployment.c
   base/suggest.c base/text.c)
 target_include_directories(chuteperf_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
