@@ -239,10 +239,10 @@ int one_open(const options *o, const char *file, one_system *x);
 
 /* The case of --altitude and --speed (default: the file's first case),
  * computed. */
-int one_case(const options *o, one_system *x, report_case *c);
+int cli_one_case(const options *o, one_system *x, report_case *c);
 
 /* The conditions of that case. */
-int one_case_conditions(const options *o, one_system *x, report_case *c);
+int cli_one_case_conditions(const options *o, one_system *x, report_case *c);
 
 int cmd_plot(const options *o, int nfiles, char **files);
 

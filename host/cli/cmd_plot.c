@@ -726,7 +726,7 @@ static int plot_timeline(const options *o, one_system *x, FILE *sf, int png, int
         free(rows);
     } else {
         report_case c;
-        rc = one_case(o, x, &c);
+        rc = cli_one_case(o, x, &c);
         *case_failed = c.status != CHUTE_OK;
         if (rc == CLI_OK)
             report_gnuplot_timeline(sf, png, o->units, x->cs, &c);

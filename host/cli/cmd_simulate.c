@@ -91,7 +91,7 @@ static int simulate_cases_given(const options *o, one_system *x, size_t *n_cases
     }
     /* the cases: the file's grid, or the one of --altitude and --speed */
     *n_cases = (o->altitude || o->speed) ? 1 : config_case_count(x->cs);
-    if ((o->altitude || o->speed) && one_case_conditions(o, x, first) != CLI_OK)
+    if ((o->altitude || o->speed) && cli_one_case_conditions(o, x, first) != CLI_OK)
         return CLI_BAD_INPUT;
     if (o->history && *n_cases != 1) {
         fprintf(stderr, "chuteperf: simulate: --history writes the history of one case, and "
@@ -316,7 +316,7 @@ int one_simulated(const options *o, one_system *x, report_case *c, chute_event *
         print_error(msg);
         return CLI_BAD_INPUT;
     }
-    int rc = one_case_conditions(o, x, c);
+    int rc = cli_one_case_conditions(o, x, c);
     if (rc != CLI_OK)
         return rc;
     sim_model_warnings(x->cs, stderr);
@@ -367,7 +367,7 @@ int cmd_timeline(const options *o, const char *file)
         memset(&c, 0, sizeof c);
         rc = one_simulated(o, &x, &c, events, NULL);
     } else {
-        rc = one_case(o, &x, &c);
+        rc = cli_one_case(o, &x, &c);
     }
     if (rc == CLI_OK)
         rc = open_output(o, inputs, 1, x.ld, &os, &out);

@@ -610,16 +610,16 @@ int one_open(const options *o, const char *file, one_system *x)
 
 /* The case of --altitude and --speed (default: the file's first case),
  * computed. */
-int one_case(const options *o, one_system *x, report_case *c)
+int cli_one_case(const options *o, one_system *x, report_case *c)
 {
-    int rc = one_case_conditions(o, x, c);
+    int rc = cli_one_case_conditions(o, x, c);
     if (rc == CLI_OK)
         compute_case(o, x->cs, x->ch, c);
     return rc;
 }
 
 /* The conditions of that case. */
-int one_case_conditions(const options *o, one_system *x, report_case *c)
+int cli_one_case_conditions(const options *o, one_system *x, report_case *c)
 {
     char msg[512];
     const config_system *cs = x->cs;
