@@ -1,6 +1,7 @@
 /* The report as JSON (report_json.h): the document's head, each
  * system's and each case's objects. */
 #include "output/report_json.h"
+#include "system/sounding.h"
 
 #include "plugins/canopy.h"
 
@@ -184,6 +185,34 @@ static json_t *json_conditions(units_system us, const config_system *cs)
                               units_out_symbol(us, CHUTE_DIM_ANGLE)));
 }
 
+/* The wind a system's landing is computed in: where it comes from, and its
+ * levels (altitude, speed, the direction it blows from), or the constant
+ * wind's speed and direction; the aircraft's track. */
+static json_t *json_wind(units_system us, const config_system *cs)
+{
+    const sounding *w = cs->wind;
+    double fl = units_out_factor(us, CHUTE_DIM_LENGTH), fv = units_out_factor(us, CHUTE_DIM_SPEED);
+    double fa = units_out_factor(us, CHUTE_DIM_ANGLE);
+    const char *ul = units_out_symbol(us, CHUTE_DIM_LENGTH), *uv = units_out_symbol(us, CHUTE_DIM_SPEED);
+    const char *ua = units_out_symbol(us, CHUTE_DIM_ANGLE);
+    json_t *levels = json_array();
+    for (size_t i = 0; i < w->wind.n; i++) {
+        double e = w->wind.a[i], n = w->wind.b[i], v = hypot(e, n);
+        double from = v > 0.0 ? atan2(-e, -n) : 0.0; /* from: opposite its motion */
+        if (from < 0.0)
+            from += 2.0 * CHUTE_PI;
+        json_t *l = json_pack("{s:o, s:o}", "speed", json_qty(v * fv, uv), "from",
+                              json_qty(from * fa, ua));
+        if (w->path || w->wind.n > 1)
+            json_object_set_new(l, "altitude", json_qty(w->wind.z_m[i] * fl, ul));
+        json_array_append_new(levels, l);
+    }
+    return json_pack("{s:s, s:o, s:o}", "source",
+                     w->path ? w->path : cs->wind_line ? "[wind]" : "",
+                     "levels", levels, "heading",
+                     json_qty(cs->heading_rad * fa, ua));
+}
+
 /* [strength]: its keys, and each member's strength. */
 static json_t *json_strength(units_system us, const config_system *cs)
 {
@@ -211,11 +240,17 @@ static json_t *json_parameters(units_system us, const config_system *cs)
     json_object_set_new(params, "canopy", canopy);
     json_object_set_new(params, "lines",
                         json_params(config_host_table("lines"), cs, 1, us));
-    if (cs->atmosphere_line != 0 || cs->temperature_offset_k != 0.0)
-        json_object_set_new(params, "atmosphere",
-                            json_pack("{s:o}", "temperature_offset",
-                                      json_qty(cs->temperature_offset_k * units_out_temp_factor(us),
-                                               units_out_temp_symbol(us))));
+    if (cs->atmosphere_line != 0 || cs->temperature_offset_k != 0.0) {
+        json_t *atm = json_pack("{s:o}", "temperature_offset",
+                                json_qty(cs->temperature_offset_k * units_out_temp_factor(us),
+                                         units_out_temp_symbol(us)));
+        /* the day's air in place of the standard atmosphere (docs/wind.md) */
+        if (cs->sounding)
+            json_object_set_new(atm, "sounding", json_string(cs->sounding->path));
+        json_object_set_new(params, "atmosphere", atm);
+    }
+    if (cs->wind)
+        json_object_set_new(params, "wind", json_wind(us, cs));
     if (!isnan(cs->design_factor))
         json_object_set_new(params, "strength", json_strength(us, cs));
     for (size_t i = 0; i < cs->n_stages; i++) {

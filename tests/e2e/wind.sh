@@ -86,6 +86,12 @@ expect 0 run "$work/west.ini" --format csv --units si &&
 # JSON: a landing object in each case
 expect 0 run "$work/west.ini" --format json && has out '"landing"' && has out '"downrange"' &&
     ok "JSON: each case's landing object" || bad "JSON landing"
+# JSON: the wind and the air each system's numbers were computed in
+expect 0 run "$work/west.ini" --format json && has out '"wind": {' && has out '"source": "\[wind\]"' &&
+    has out '"heading": {"value": 90' && ok "JSON: the system's wind and heading" || bad "JSON wind"
+expect 0 run "$root/conf/examples/t10-sounding.ini" --format json &&
+    has out '"sounding": "[^"]*standard-sounding.txt"' && ok "JSON: the system's sounding" ||
+    bad "JSON sounding"
 # the table: a line under each case
 expect 0 run "$work/west.ini" && has out "downrange .* ft, crossrange 0 ft, landing_speed" &&
     ok "the table's landing line" || bad "table landing line"
