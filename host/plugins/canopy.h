@@ -28,7 +28,7 @@ const canopy_module *canopy_at(size_t i);
 extern const char *const canopy_type_ids[CANOPY_TYPES + 1];
 
 /* The range of each constant a canopy module gives, as "min, max" (closed):
- * a module file's value must lie in it (plugins/loader.c), and the [canopy]
+ * a module file's value must lie in it (plugins/checks.c), and the [canopy]
  * key that overrides the constant takes the same range (system/config_tables.c). */
 #define CANOPY_RANGE_CD0 0.01, 3
 #define CANOPY_RANGE_FILL_CONSTANT 1, 30
