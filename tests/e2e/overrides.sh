@@ -105,6 +105,12 @@ run 0 run "$t10" --format csv -o - && head -1 "$work/out" | grep -q '^system,' &
 run 2 run "$t10" --raw "$work/x.csv" && has err "\-\-raw does not apply to run" && ok "run --raw: refused" || bad "run --raw"
 run 2 run "$t10" --format csv --format json && has err "'--format' is given twice" && ok "an option given twice: refused" || bad "option twice"
 run 2 check "$t10" --vary 'load.weight=1 lb, 2 lb' && has err "\-\-vary does not apply to check" && ok "check --vary: refused" || bad "check --vary"
+# a value list's item refused by its place: empty, or too long to be a value
+run 2 sweep "$t10" --vary 'load.weight=200 lb, , 300 lb' && has err "empty value 2" &&
+    ok "--vary: an empty value named by its place" || bad "--vary empty value"
+long=$(awk 'BEGIN { s = ""; while (length(s) < 600) s = s "2"; print s }')
+run 2 sweep "$t10" --vary "load.weight=200 lb, 250 lb, ${long} lb" && has err "value 3 is too long" &&
+    ok "--vary: a value too long named by its place" || bad "--vary long value"
 "$exe" --help >/dev/full 2>"$work/err"; [ $? -eq 3 ] && ok "--help into a full device: exit 3" || bad "--help /dev/full"
 # a --set with a comment after a blank, as the file's line
 run 0 run "$t10" --set 'load.weight=300 lb ; heavier' --format csv && nofile "$work/out" >"$work/a" &&
