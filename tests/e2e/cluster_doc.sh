@@ -9,7 +9,8 @@ exe=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
 root=$2
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-fail=0
+# the counters, ok and bad (tests/e2e/lib.sh)
+. "$root/tests/e2e/lib.sh"
 if ! command -v parallel >/dev/null 2>&1; then
     echo "FAIL GNU parallel is not installed (Debian package parallel): the docs' line cannot run"
     exit 1
@@ -24,10 +25,12 @@ mkdir "$work/bin" "$work/run"
 ln -s "$exe" "$work/bin/chuteperf"
 mkdir -p "$work/run/conf/examples"
 cp "$root/conf/examples/t10-montecarlo.ini" "$work/run/conf/examples/"
-(cd "$work/run" && PATH="$work/bin:$PATH" HOME="$work" sh -e "$work/block.sh") >"$work/log" 2>&1 ||
-    { echo "FAIL the docs' parallel block failed:"; cat "$work/log"; fail=1; }
-[ "$(ls "$work/run"/shard-*.state 2>/dev/null | wc -l)" -eq 4 ] && echo "ok   4 shard states written" || { echo "FAIL shard states"; fail=1; }
+(cd "$work/run" && PATH="$work/bin:$PATH" HOME="$work" sh -e "$work/block.sh") >"$work/log" 2>&1 &&
+    ok "the docs' parallel block runs" || { bad "the docs' parallel block failed:"; cat "$work/log"; }
+[ "$(ls "$work/run"/shard-*.state 2>/dev/null | wc -l)" -eq 4 ] && ok "4 shard states written" ||
+    bad "shard states"
 (cd "$work/run" && "$exe" montecarlo conf/examples/t10-montecarlo.ini --samples 40000 --seed 42 --quiet -o one.txt)
-cmp -s "$work/run/report.txt" "$work/run/one.txt" && echo "ok   the merged report of the docs' 4 shards equals one run" ||
-    { echo "FAIL merged report differs from one run"; fail=1; }
-[ $fail -eq 0 ]
+cmp -s "$work/run/report.txt" "$work/run/one.txt" && ok "the merged report of the docs' 4 shards equals one run" ||
+    bad "merged report differs from one run"
+echo "cluster_doc: $pass passed, $fail failed"
+[ "$fail" -eq 0 ]
