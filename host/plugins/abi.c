@@ -1,7 +1,7 @@
 /* The plugin ABI's version rules (abi.h): one row per minor of this major
  * with every frozen size, and what the loader reads of a struct by its
  * header.  A new minor adds its row here; the static assert below keeps a
- * raised CHUTE_ABI_MINOR from compiling without it, and tests/test_abi.c
+ * raised CHUTE_ABI_MINOR from compiling without it, and tests/unit/abi_layout.c
  * checks that the newest row is today's sizeof of every struct. */
 #include "plugins/abi.h"
 

@@ -14,7 +14,7 @@ int loader_valid_id(const char *id);
 
 /* 1 if id is a name the host keeps for a section of its own ([load],
  * [canopy], ...): no plugin may take it.  The system model's host sections
- * are each one of these (tests/test_loader.c checks it). */
+ * are each one of these (tests/unit/loader.c checks it). */
 int loader_reserved_id(const char *id);
 
 /* Built-in stages. */
