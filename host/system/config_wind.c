@@ -219,7 +219,8 @@ static int wind_from_keys(ini_doc *d, units *u, config_system *cs, const section
     cs->wind = sounding_wind_layers(z, v, f, (size_t)nz, err, sizeof err);
     cs->wind_owned = 1; /* config_free's, also where it is refused below */
     if (!cs->wind)
-        doc_fail(d, (alt ? alt : from)->line, "[wind] 'altitudes': %s", err);
+        doc_fail(d, (alt ? alt : from)->line, "[wind] 'altitudes': '%s': %s",
+                 alt ? alt->value : "", err);
     double lo, hi;
     drop_span(cs, &lo, &hi);
     if (cs->wind && alt && sounding_covers(cs->wind, &cs->wind->wind, "winds", lo, hi, err,

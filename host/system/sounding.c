@@ -741,7 +741,7 @@ sounding *sounding_wind_layers(const double *z_m, const double *speed_ms,
     }
     for (size_t i = 0; i < n; i++) {
         if (i > 0 && !(z_m[i] > z_m[i - 1])) {
-            say(err, errlen, "the altitudes must increase strictly (the %zu-th, %.10g m, "
+            say(err, errlen, "the altitudes must increase strictly (altitude %zu, %.10g m, "
                 "after %.10g m)", i + 1, z_m[i], z_m[i - 1]);
             sounding_free(s);
             return NULL;

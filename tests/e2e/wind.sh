@@ -145,7 +145,7 @@ refuse both "[wind]: a constant wind is speed and from"
 wind_file low 'altitudes = 0 ft, 10000 ft\nspeeds = 5 kt, 6 kt\nfrom = 10 deg, 20 deg\n'
 refuse low "[wind] 'altitudes': the winds cover 0 m (0 ft) to 3048 m (10000 ft)"
 wind_file order 'altitudes = 30000 ft, 0 ft\nspeeds = 5 kt, 6 kt\nfrom = 10 deg, 20 deg\n'
-refuse order "[wind] 'altitudes': the altitudes must increase strictly"
+refuse order "[wind] 'altitudes': '30000 ft, 0 ft': the altitudes must increase strictly (altitude 2,"
 wind_file unknown 'speed = 5 kt\nfrom = 10 deg\ndirection = 10 deg\n'
 refuse unknown "[wind] unknown key 'direction'"
 wind_file negative 'speed = -5 kt\nfrom = 10 deg\n'
