@@ -191,6 +191,14 @@ extern const report_extra closed_form_extras[CLOSED_FORM_EXTRAS];
 extern const report_extra landing_extras[LANDING_EXTRAS];
 int case_landing(const config_system *cs, chain *ch, const report_case *c, double *values,
                  char *why, size_t why_len);
+/* A case that fails after its chain computed it (--ground-check's
+ * simulation, the drift): no number of it is printed, its row says why
+ * (values: its n extra quantities, all NaN). */
+void cli_case_fails(report_case *c, int rc, const char *why, double *values, size_t n);
+/* Case c's landing into values[at..] (of n extras); a wind that does not
+ * reach its altitudes fails it, said. */
+void cli_case_landing(const options *o, const config_system *cs, chain *ch, report_case *c,
+                      double *values, size_t at, size_t n);
 
 /* Case c's indicators into values[0..CLOSED_FORM_EXTRAS - 1], the table's
  * note under it into note (c->note where outside the range), counted. */

@@ -165,20 +165,6 @@ static double ground_checked_t_t(const options *o, int grc, const report_case *c
     return values[CLOSED_FORM_EXTRAS + 2];
 }
 
-/* A case that fails after its chain computed it (--ground-check's
- * simulation, the drift): no number of it is printed, its row says why
- * (values: its n extra quantities). */
-static void case_fails(report_case *c, int rc, const char *why, double *values, size_t n)
-{
-    c->status = rc;
-    size_t len = strnlen(why, sizeof c->error - 1); /* (cut at the row's field) */
-    memcpy(c->error, why, len);
-    c->error[len] = '\0';
-    c->st.have = 0;
-    for (size_t i = 0; i < n; i++)
-        values[i] = NAN;
-}
-
 #define RUN_EXTRAS (CLOSED_FORM_EXTRAS + 3 + LANDING_EXTRAS)
 
 /* What --ground-check found of a computed case: its failure (the case
@@ -197,29 +183,13 @@ static void ground_check_said(const options *o, const config_system *cs, report_
         *status = CLI_CASE_FAILED;
         char why[520];
         snprintf(why, sizeof why, "--ground-check: %s", ground_why);
-        case_fails(c, grc, why, values, RUN_EXTRAS);
+        cli_case_fails(c, grc, why, values, RUN_EXTRAS);
     } else if (values[CLOSED_FORM_EXTRAS + 1] == 0.0) {
         snprintf(msg, sizeof msg, "%s: case %s: the canopy is not open before "
                                   "the load reaches the ground (simulated)",
                  cs->path, name);
         warn_print(stderr, o->units, msg);
     }
-}
-
-/* The landing's columns of a computed case (a wind that does not reach its
- * altitudes fails it: its row says why). */
-static void run_landing(const options *o, const config_system *cs, chain *ch, report_case *c,
-                        double *values, int at)
-{
-    char why[400];
-    if (case_landing(cs, ch, c, values + at, why, sizeof why) == 0)
-        return;
-    char name[96], msg[900], said[420];
-    report_case_name(name, sizeof name, o->units, c);
-    snprintf(msg, sizeof msg, "chuteperf: %s: case %s: the drift: %s", cs->path, name, why);
-    print_error(msg);
-    snprintf(said, sizeof said, "the drift: %s", why);
-    case_fails(c, CHUTE_ERR_INPUT, said, values, RUN_EXTRAS);
 }
 
 /* Case k of cs computed, checked against the margin gate and written. */
@@ -246,7 +216,8 @@ static void run_case(const options *o, report *r, sim_workspace *ws, const confi
     /* where the closed form stops holding */
     case_validity(o, cs, ch, &c, values, note, sizeof note, outside);
     c.extra = values;
-    run_landing(o, cs, ch, &c, values, CLOSED_FORM_EXTRAS + (o->ground_check ? 3 : 0));
+    cli_case_landing(o, cs, ch, &c, values, CLOSED_FORM_EXTRAS + (o->ground_check ? 3 : 0),
+                     RUN_EXTRAS);
     if (c.status != CHUTE_OK)
         *status = CLI_CASE_FAILED;
     else if (!isnan(o->margin_bound)) {

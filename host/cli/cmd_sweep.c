@@ -200,10 +200,17 @@ static void sweep_variant_cases(const options *o, report *r, const config_system
         compute_case(o, cs, ch, &c);
         if (c.status != CHUTE_OK)
             *status = CLI_CASE_FAILED;
-        double indicators[CLOSED_FORM_EXTRAS];
+        double indicators[CLOSED_FORM_EXTRAS + LANDING_EXTRAS];
         char note[700];
         case_validity(o, cs, ch, &c, indicators, note, sizeof note, outside);
         c.extra = indicators;
+        /* where the file has a wind, the landing's (a variant's as the base's) */
+        if (cs->wind) {
+            cli_case_landing(o, cs, ch, &c, indicators, CLOSED_FORM_EXTRAS,
+                             CLOSED_FORM_EXTRAS + LANDING_EXTRAS);
+            if (c.status != CHUTE_OK)
+                *status = CLI_CASE_FAILED;
+        }
         report_case_row(r, &c);
         (*n_swept)++;
     }
@@ -281,7 +288,11 @@ int cmd_sweep(const options *o, const char *file)
         goto done;
     report *r = report_begin_inputs(output_stream(out), stderr, o->format, o->units, cols,
                                     n_cols, in, s.n_ax);
-    if (!r || report_set_extras(r, closed_form_extras, CLOSED_FORM_EXTRAS) != 0) {
+    report_extra extras[CLOSED_FORM_EXTRAS + LANDING_EXTRAS];
+    memcpy(extras, closed_form_extras, sizeof closed_form_extras);
+    memcpy(extras + CLOSED_FORM_EXTRAS, landing_extras, sizeof landing_extras);
+    if (!r || report_set_extras(r, extras, CLOSED_FORM_EXTRAS +
+                                               (base->wind ? LANDING_EXTRAS : 0)) != 0) {
         report_end(r);
         status = CLI_IO_ERROR;
         goto done;

@@ -4,6 +4,8 @@
 #include "engine/drift.h"
 
 #include <math.h>
+#include <stdio.h>
+#include <string.h>
 
 #define LANDING(n, d, hide) .name = n, .dim = d, .table_hide = hide, .trailing = 1, \
                             .group = "landing"
@@ -50,4 +52,29 @@ int case_landing(const config_system *cs, chain *ch, const report_case *c, doubl
     for (int k = 0; k < LANDING_EXTRAS; k++)
         values[k] = v[k] + 0.0; /* (-0, from a calm wind's components, printed as 0) */
     return 0;
+}
+
+void cli_case_fails(report_case *c, int rc, const char *why, double *values, size_t n)
+{
+    c->status = rc;
+    size_t len = strnlen(why, sizeof c->error - 1); /* (cut at the row's field) */
+    memcpy(c->error, why, len);
+    c->error[len] = '\0';
+    c->st.have = 0;
+    for (size_t i = 0; i < n; i++)
+        values[i] = NAN;
+}
+
+void cli_case_landing(const options *o, const config_system *cs, chain *ch, report_case *c,
+                      double *values, size_t at, size_t n)
+{
+    char why[400];
+    if (case_landing(cs, ch, c, values + at, why, sizeof why) == 0)
+        return;
+    char name[96], msg[900], said[420];
+    report_case_name(name, sizeof name, o->units, c);
+    snprintf(msg, sizeof msg, "chuteperf: %s: case %s: the drift: %s", cs->path, name, why);
+    print_error(msg);
+    snprintf(said, sizeof said, "the drift: %s", why);
+    cli_case_fails(c, CHUTE_ERR_INPUT, said, values, n);
 }

@@ -96,6 +96,17 @@ expect 0 run "$root/conf/examples/t10-sounding.ini" --format json &&
 expect 0 run "$work/west.ini" && has out "downrange .* ft, crossrange 0 ft, landing_speed" &&
     ok "the table's landing line" || bad "table landing line"
 
+# sweep: each variant's landing is run's of the same file (its first variant
+# is the file's own weight), and a heavier load drifts less
+lw=$root/conf/examples/t10-layered-wind.ini
+drifts() { awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "drift_ft") k = i; next } { print $k }' "$1"; }
+expect 0 run "$lw" --format csv && drifts "$work/out" >"$work/run.drift" &&
+    expect 0 sweep "$lw" --vary 'load.weight=250 lb, 300 lb' --format csv &&
+    drifts "$work/out" >"$work/sweep.drift" && n=$(wc -l <"$work/run.drift") &&
+    head -n "$n" "$work/sweep.drift" | cmp -s - "$work/run.drift" &&
+    awk -v n="$n" 'NR <= n { a[NR] = $1; next } { m++; if (!($1 < a[NR - n])) bad++ }
+                   END { exit !(m == n && bad == 0) }' "$work/sweep.drift" &&
+    ok "sweep: a variant's landing is run's; a heavier load drifts less" || bad "sweep landing"
 # The shipped examples: a layered wind and a sounding run; the sounding's
 # loads are the standard day's within its rounding (0.1 hPa, 0.1 K)
 for f in t10-layered-wind t10-sounding; do
